@@ -1,0 +1,41 @@
+# The whole workspace in a few commands; see README.md.
+# Every target installs what is missing first (tools/setup.sh), so a fresh clone needs only these.
+SHELL := /bin/bash
+.SHELLFLAGS := -eo pipefail -c
+# Debian's ROS lives in /usr; a pyenv python3 earlier on PATH lacks the ROS modules.
+export PATH := /usr/bin:/bin:/usr/sbin:/sbin:$(PATH)
+export ROS_HOME := $(CURDIR)/catkin_ws/build/ros_home
+export ROS_LOG_DIR := $(ROS_HOME)/log
+
+WS := catkin_ws
+JOBS ?= $(shell nproc)
+CATKIN_ARGS := -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release
+CATKIN_MAKE := cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS)
+DEVEL := source $(WS)/devel/setup.bash
+
+.PHONY: setup build test run bench lint format clean
+
+setup:
+	@tools/setup.sh
+
+build: setup
+	@$(CATKIN_MAKE)
+
+test: build
+	@tools/run_tests.sh
+
+run: build
+	@$(DEVEL) && tools/run.sh
+
+bench: build
+	@$(CATKIN_MAKE) benchmarks
+	@$(DEVEL) && tools/run_benchmarks.sh
+
+lint: setup
+	@tools/lint.sh
+
+format: setup
+	@find $(WS)/src \( -name '*.cpp' -o -name '*.h' \) -print0 | xargs -0 clang-format -i
+
+clean:
+	rm -rf $(WS)/build $(WS)/devel $(WS)/install

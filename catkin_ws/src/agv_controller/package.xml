@@ -1,0 +1,11 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>agv_controller</name>
+  <version>0.1.0</version>
+  <description>Per-vehicle path following, lift control and localisation (EKF, tf2).</description>
+  <maintainer email="dev@warehouse-automation.example">Warehouse automation developers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <test_depend>rosunit</test_depend>
+</package>

@@ -1,0 +1,41 @@
+#include <gtest/gtest.h>
+
+#include "goto_bridge/bridge_params.h"
+
+namespace goto_bridge
+{
+namespace
+{
+BridgeParams validParams()
+{
+  BridgeParams p;
+  p.vehicle_id = "agv_1";
+  return p;
+}
+
+template <typename Change>
+void expectRejected(Change change, const std::string& field)
+{
+  BridgeParams p = validParams();
+  change(p);
+  const std::string error = p.validate();
+  EXPECT_EQ(error.rfind(field + ":", 0), 0u) << "expected an error naming " << field << ", got '" << error << "'";
+}
+
+TEST(BridgeParamsTest, DefaultsAreValid)
+{
+  EXPECT_EQ(validParams().validate(), "");
+}
+
+TEST(BridgeParamsTest, InvalidFieldsAreNamed)
+{
+  expectRejected([](auto& p) { p.vehicle_id = ""; }, "vehicle_id");
+  expectRejected([](auto& p) { p.host = ""; }, "host");
+  expectRejected([](auto& p) { p.port = 0; }, "port");
+  expectRejected([](auto& p) { p.heartbeat_period_s = 0.0; }, "heartbeat_period_s");
+  expectRejected([](auto& p) { p.reconnect_min_s = 0.0; }, "reconnect_min_s");
+  expectRejected([](auto& p) { p.reconnect_max_s = 0.1; }, "reconnect_max_s");
+}
+
+}  // namespace
+}  // namespace goto_bridge

@@ -1,0 +1,7 @@
+# mission_planner: every parameter with its default.
+method: "munkres_sa"  # assignment strategy: munkres, munkres_sa, cyclic, max_demand, greedy
+release: "on_group_done"  # when a later loading group may start: on_group_done (paper) or on_pickup
+sa_temperature: 5800.0  # simulated annealing start temperature T
+sa_cooling: 0.6  # cooling constant alpha, in (0, 1)
+sa_iterations: 10  # I_max, >= 0
+seed: 1  # random seed, deterministic for a seed

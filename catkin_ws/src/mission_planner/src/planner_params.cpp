@@ -1,0 +1,21 @@
+#include "mission_planner/planner_params.h"
+
+namespace mission_planner
+{
+std::string PlannerParams::validate() const
+{
+  if (method != "munkres" && method != "munkres_sa" && method != "cyclic" && method != "max_demand" &&
+      method != "greedy")
+    return "method: unknown assignment method '" + method + "' (munkres, munkres_sa, cyclic, max_demand, greedy)";
+  if (release != "on_group_done" && release != "on_pickup")
+    return "release: unknown release policy '" + release + "' (on_group_done, on_pickup)";
+  if (!(sa_temperature > 0.0))
+    return "sa_temperature: must be > 0";
+  if (!(sa_cooling > 0.0 && sa_cooling < 1.0))
+    return "sa_cooling: must be in (0, 1)";
+  if (sa_iterations < 0)
+    return "sa_iterations: must be >= 0";
+  return "";
+}
+
+}  // namespace mission_planner

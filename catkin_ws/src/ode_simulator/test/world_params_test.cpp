@@ -1,0 +1,45 @@
+#include <gtest/gtest.h>
+
+#include "ode_simulator/world_params.h"
+
+namespace ode_simulator
+{
+namespace
+{
+WorldParams validParams()
+{
+  WorldParams p;
+
+  return p;
+}
+
+template <typename Change>
+void expectRejected(Change change, const std::string& field)
+{
+  WorldParams p = validParams();
+  change(p);
+  const std::string error = p.validate();
+  EXPECT_EQ(error.rfind(field + ":", 0), 0u) << "expected an error naming " << field << ", got '" << error << "'";
+}
+
+TEST(WorldParamsTest, DefaultsAreValid)
+{
+  EXPECT_EQ(validParams().validate(), "");
+}
+
+TEST(WorldParamsTest, InvalidFieldsAreNamed)
+{
+  expectRejected([](auto& p) { p.step_s = 0.0; }, "step_s");
+  expectRejected([](auto& p) { p.real_time_factor = -1.0; }, "real_time_factor");
+  expectRejected([](auto& p) { p.chassis_mass_kg = 0.0; }, "chassis_mass_kg");
+  expectRejected([](auto& p) { p.wheel_radius_m = 0.0; }, "wheel_radius_m");
+  expectRejected([](auto& p) { p.max_wheel_speed = 0.0; }, "max_wheel_speed");
+  expectRejected([](auto& p) { p.wheel_torque_nm = 0.0; }, "wheel_torque_nm");
+  expectRejected([](auto& p) { p.pallet_mass_kg = -1.0; }, "pallet_mass_kg");
+  expectRejected([](auto& p) { p.production_delay_s = -1.0; }, "production_delay_s");
+  expectRejected([](auto& p) { p.pose_fix_rate_hz = 0.0; }, "pose_fix_rate_hz");
+  expectRejected([](auto& p) { p.pose_fix_noise_m = -0.1; }, "pose_fix_noise_m");
+}
+
+}  // namespace
+}  // namespace ode_simulator

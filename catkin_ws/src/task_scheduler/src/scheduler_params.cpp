@@ -1,0 +1,22 @@
+#include "task_scheduler/scheduler_params.h"
+
+namespace task_scheduler
+{
+std::string SchedulerParams::validate() const
+{
+  if (supervisor != "banker" && supervisor != "modified_banker")
+    return "supervisor: unknown supervisor '" + supervisor + "' (banker, modified_banker)";
+  if (k_routes < 1)
+    return "k_routes: must be >= 1";
+  if (address.empty())
+    return "address: must not be empty";
+  if (port < 1 || port > 65535)
+    return "port: must be in 1..65535";
+  if (!(heartbeat_timeout_s > 0.0))
+    return "heartbeat_timeout_s: must be > 0";
+  if (max_line_bytes < 64)
+    return "max_line_bytes: must be >= 64";
+  return "";
+}
+
+}  // namespace task_scheduler

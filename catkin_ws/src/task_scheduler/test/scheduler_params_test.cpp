@@ -1,0 +1,41 @@
+#include <gtest/gtest.h>
+
+#include "task_scheduler/scheduler_params.h"
+
+namespace task_scheduler
+{
+namespace
+{
+SchedulerParams validParams()
+{
+  SchedulerParams p;
+
+  return p;
+}
+
+template <typename Change>
+void expectRejected(Change change, const std::string& field)
+{
+  SchedulerParams p = validParams();
+  change(p);
+  const std::string error = p.validate();
+  EXPECT_EQ(error.rfind(field + ":", 0), 0u) << "expected an error naming " << field << ", got '" << error << "'";
+}
+
+TEST(SchedulerParamsTest, DefaultsAreValid)
+{
+  EXPECT_EQ(validParams().validate(), "");
+}
+
+TEST(SchedulerParamsTest, InvalidFieldsAreNamed)
+{
+  expectRejected([](auto& p) { p.supervisor = "optimistic"; }, "supervisor");
+  expectRejected([](auto& p) { p.k_routes = 0; }, "k_routes");
+  expectRejected([](auto& p) { p.address = ""; }, "address");
+  expectRejected([](auto& p) { p.port = 70000; }, "port");
+  expectRejected([](auto& p) { p.heartbeat_timeout_s = 0.0; }, "heartbeat_timeout_s");
+  expectRejected([](auto& p) { p.max_line_bytes = 10; }, "max_line_bytes");
+}
+
+}  // namespace
+}  // namespace task_scheduler

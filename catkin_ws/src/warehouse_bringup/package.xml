@@ -1,0 +1,14 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>warehouse_bringup</name>
+  <version>0.1.0</version>
+  <description>Launch files of the whole warehouse system, and the system-level rostests of tests/.</description>
+  <maintainer email="dev@warehouse-automation.example">Warehouse automation developers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <exec_depend>warehouse_msgs</exec_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>rospy</test_depend>
+  <test_depend>warehouse_msgs</test_depend>
+</package>

@@ -1,0 +1,2 @@
+# Raise or lower a vehicle's lift.
+bool up

@@ -1,0 +1,13 @@
+# The paper's Table III figures for one run, live or final.
+Header header
+float64 distance_m       # total metres driven by all vehicles
+float64 time_s           # start to the last pallet delivered (so far)
+uint32 pallets           # delivered
+uint32 pallets_ordered
+float64 idle_pct         # mean share of time a vehicle is idle at its dock
+float64 waiting_pct      # mean share of time a vehicle is stopped by the supervisor
+uint32 deadlocks
+uint32 collisions
+uint32 order_violations
+float64 lb_s             # lower bound on time_s
+bool complete

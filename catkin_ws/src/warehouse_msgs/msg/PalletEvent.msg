@@ -1,0 +1,16 @@
+# A pallet's life: produced at a loading station, picked, delivered to a truck.
+uint8 PRODUCED=0
+uint8 PICKED=1
+uint8 DELIVERED=2
+uint8 UNDELIVERABLE=3    # reported with a reason; never silently dropped
+
+Header header
+uint8 kind
+uint32 pallet_id
+string pallet_type
+string station           # where it happened
+string vehicle
+int64 mission_id
+string truck
+uint32 stop
+string reason            # UNDELIVERABLE only

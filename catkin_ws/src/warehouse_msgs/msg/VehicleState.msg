@@ -1,0 +1,22 @@
+# What the scheduler knows of one vehicle.
+uint8 IDLE=0       # at its dock, no mission
+uint8 MOVING=1
+uint8 WAITING=2    # stopped by the supervisor
+uint8 LIFTING=3
+uint8 FAULT=4
+uint8 OFFLINE=5    # GoTo session lost; holds its resources where it stopped
+
+Header header
+string vehicle
+uint8 state
+geometry_msgs/Pose2D pose
+uint32 last_node
+int64 mission_id          # -1: none
+bool loaded
+string pallet_type
+uint32[] route_arcs       # the route still ahead
+uint32[] granted_arcs     # the part of it the supervisor has granted
+float64 distance_m        # driven so far
+float64 moving_s          # time moving so far
+float64 waiting_s         # time waiting on the supervisor so far
+float64 idle_s            # time idle at the dock so far

@@ -1,0 +1,12 @@
+#include "warehouse_status/status_params.h"
+
+namespace warehouse_status
+{
+std::string StatusParams::validate() const
+{
+  if (!(progress_period_s > 0.0))
+    return "progress_period_s: must be > 0";
+  return "";
+}
+
+}  // namespace warehouse_status

@@ -1,0 +1,36 @@
+#include <gtest/gtest.h>
+
+#include "warehouse_status/status_params.h"
+
+namespace warehouse_status
+{
+namespace
+{
+StatusParams validParams()
+{
+  StatusParams p;
+
+  return p;
+}
+
+template <typename Change>
+void expectRejected(Change change, const std::string& field)
+{
+  StatusParams p = validParams();
+  change(p);
+  const std::string error = p.validate();
+  EXPECT_EQ(error.rfind(field + ":", 0), 0u) << "expected an error naming " << field << ", got '" << error << "'";
+}
+
+TEST(StatusParamsTest, DefaultsAreValid)
+{
+  EXPECT_EQ(validParams().validate(), "");
+}
+
+TEST(StatusParamsTest, InvalidFieldsAreNamed)
+{
+  expectRejected([](auto& p) { p.progress_period_s = 0.0; }, "progress_period_s");
+}
+
+}  // namespace
+}  // namespace warehouse_status

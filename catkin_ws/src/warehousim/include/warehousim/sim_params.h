@@ -1,0 +1,21 @@
+#pragma once
+/// Parameters of warehousim, with their defaults (config/default.yaml mirrors them).
+#include <string>
+
+namespace warehousim
+{
+struct SimParams
+{
+  double speed = 0.5;                 ///< m/s nominal vehicle speed
+  double yaw_rate = 1.0;              ///< rad/s turning in place
+  double lift_up_s = 2.0;             ///< s to lift a pallet
+  double lift_down_s = 2.0;           ///< s to lower a pallet
+  double production_delay_s = 5.0;    ///< a new pallet appears this long after the last is taken
+  double deadlock_timeout_s = 120.0;  ///< virtual s with missions pending and nobody moving
+  int seed = 1;                       ///< random seed
+
+  /// Empty if valid, else "field: what is wrong".
+  std::string validate() const;
+};
+
+}  // namespace warehousim

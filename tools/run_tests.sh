@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Runs every check, unit test and rostest of the workspace; ends with "N passed, N failed".
+set -o pipefail
+cd "$(dirname "$0")/.."
+ws=catkin_ws
+results=$ws/build/test_results
+# shellcheck disable=SC1091
+source $ws/devel/setup.bash
+set -u
+
+checks=()
+if tools/lint.sh; then checks+=("lint=pass"); else checks+=("lint=fail"); fi
+
+rm -rf "$results"
+status=pass
+(cd $ws && catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -j"$(nproc)" tests) || status=fail
+checks+=("build_tests=$status")
+# One test at a time: rostests start their own masters and scenario runs want both cores.
+(cd $ws && catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -j1 run_tests) || true
+tools/test_summary.py "$results" "${checks[@]}"

@@ -1,0 +1,53 @@
+#!/usr/bin/env python3
+"""Counts the JUnit results of a test run and prints one line: N passed, N failed[, N skipped].
+
+Exits non-zero on any failure or when no test ran. Failed cases are listed before the line.
+"""
+import sys
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+
+def count(results_dir, extra):
+    passed, failed, skipped, names = 0, 0, 0, []
+    for path in sorted(Path(results_dir).rglob("*.xml")):
+        try:
+            root = ET.parse(path).getroot()
+        except ET.ParseError as error:
+            failed += 1
+            names.append(f"{path.name}: unreadable result ({error})")
+            continue
+        for case in root.iter("testcase"):
+            name = f"{case.get('classname', '')}.{case.get('name', '')}"
+            if case.find("failure") is not None or case.find("error") is not None:
+                failed += 1
+                names.append(name)
+            elif case.find("skipped") is not None or case.get("status") == "notrun":
+                skipped += 1
+            else:
+                passed += 1
+    for item in extra:  # "name=pass|fail" for checks run outside catkin (lint)
+        name, _, outcome = item.partition("=")
+        if outcome == "pass":
+            passed += 1
+        else:
+            failed += 1
+            names.append(name)
+    return passed, failed, skipped, names
+
+
+def main():
+    if len(sys.argv) < 2:
+        sys.exit("usage: test_summary.py RESULTS_DIR [name=pass|fail ...]")
+    passed, failed, skipped, names = count(sys.argv[1], sys.argv[2:])
+    for name in names:
+        print(f"FAILED: {name}")
+    line = f"{passed} passed, {failed} failed"
+    if skipped:
+        line += f", {skipped} skipped"
+    print(line)
+    sys.exit(1 if failed or passed == 0 else 0)
+
+
+if __name__ == "__main__":
+    main()
