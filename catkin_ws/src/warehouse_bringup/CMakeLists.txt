@@ -14,4 +14,3 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
 endif()
 
-install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
