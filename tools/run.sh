@@ -10,12 +10,16 @@ echo "make run: map=$map scenario=$scenario"
 ran=0
 if [ -f "$map" ] && command -v rosrun >/dev/null && rospack find map_processing >/dev/null 2>&1 \
    && [ -x catkin_ws/devel/lib/map_processing/map_tool ]; then
-  echo "map_processing:"
+  echo "map_processing (lane graph of the map):"
   rosrun map_processing map_tool "$map"
   ran=1
 fi
+if [ -d "$scenario" ] && [ -x catkin_ws/devel/lib/mission_planner/order_tool ]; then
+  echo "mission_planner (loading groups of $scenario):"
+  rosrun mission_planner order_tool --map "$map" "$scenario"
+fi
 cat <<MSG
-Not yet there: mission_planner (issue 4), task_scheduler (issue 5), warehousim (issue 6),
+Not yet there: mission planning as a node (issue 4), task_scheduler (issue 5), warehousim (issue 6),
 ode_simulator (issue 7), agv_controller and goto_bridge (issue 8), warehouse_status (issue 9).
 The full system run (roslaunch warehouse_bringup warehouse.launch) arrives with the simulators.
 MSG

@@ -8,4 +8,16 @@
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <build_depend>pkg-config</build_depend>
+  <depend>boost</depend>
+  <depend>geometry_msgs</depend>
+  <depend>libcairo2-dev</depend>
+  <depend>nav_msgs</depend>
+  <depend>roscpp</depend>
+  <depend>visualization_msgs</depend>
+  <depend>warehouse_msgs</depend>
+  <depend>yaml-cpp</depend>
+  <test_depend>rospy</test_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>rosunit</test_depend>
 </package>

@@ -1,0 +1,9 @@
+# map_processing: every parameter with its default (GraphParams).
+map_file: ""             # required: the floorplan, a .mif with its .mid beside it
+vehicle_length: 0.762    # m, Table I
+vehicle_width: 0.635     # m, Table I
+safety_margin: 0.10      # m added to the half-width when growing obstacles
+resolution: 0.05         # m per cell of the clearance grid
+vehicle_gap: 0.5         # m between queued vehicles, for arc capacity
+min_spur_length: 1.0     # m; dead-end skeleton branches shorter than this are pruned
+simplify_tolerance: 0.05 # m, Douglas-Peucker tolerance for arc polylines

@@ -1,0 +1,42 @@
+#pragma once
+/// Parameters of lane-graph generation, with defaults (Table I vehicle).
+#include <cstddef>
+#include <string>
+
+namespace map_processing
+{
+struct GraphParams
+{
+  double vehicle_length = 0.762;     ///< m, Table I
+  double vehicle_width = 0.635;      ///< m, Table I
+  double safety_margin = 0.10;       ///< m, added to the half-width when growing obstacles
+  double resolution = 0.05;          ///< m per cell of the clearance grid
+  double vehicle_gap = 0.5;          ///< m between queued vehicles, for arc capacity
+  double min_spur_length = 1.0;      ///< m; dead-end skeleton branches shorter than this are pruned
+  double simplify_tolerance = 0.05;  ///< m, Douglas-Peucker tolerance for arc polylines
+  double two_lane_min_width = 0.0;   ///< m of free aisle width from which two one-way lanes are made; 0 = never
+
+  // Added for lane generation (lane_builder.cpp); the defaults suit the Table I vehicle.
+  double node_merge_distance = 0.0;  ///< m; junctions closer than this become one node; 0 = vehicle_length
+  /// m; a station's approach arc ends at an existing node this close to its attachment point rather than
+  /// splitting the lane there (a split closer than that would make a near-duplicate node); 0 = mergeDistance()
+  double attach_snap_distance = 0.0;
+  /// m; a station this close to a lane is put on the lane itself instead of getting a (degenerate) approach arc
+  double station_on_lane_distance = 0.1;
+  double lane_snap_tolerance = 0.1;  ///< m; explicit lanes' endpoints and crossings this close are one node
+  bool prune_dead_ends = true;       ///< generated lanes: drop dead ends and components that lead to no station
+  /// Largest clearance grid; beyond it the resolution is coarsened (with a warning), as long as it stays valid.
+  std::size_t max_grid_cells = 16000000;
+
+  /// Distance below which junctions are merged.
+  double mergeDistance() const { return node_merge_distance > 0.0 ? node_merge_distance : vehicle_length; }
+  /// Distance within which a station's approach reuses a node.
+  double attachSnapDistance() const { return attach_snap_distance > 0.0 ? attach_snap_distance : mergeDistance(); }
+
+  /// Clearance every lane point keeps from walls and obstacles.
+  double clearance() const { return 0.5 * vehicle_width + safety_margin; }
+  /// Empty if valid, else "field: what is wrong".
+  std::string validate() const;
+};
+
+}  // namespace map_processing

@@ -1,0 +1,20 @@
+#pragma once
+/// Lanes generated from free space: the skeleton of the clearance grid, traced and cleaned.
+#include "map_processing/clearance_grid.h"
+#include "map_processing/graph_params.h"
+#include "map_processing/lane_network.h"
+
+namespace map_processing
+{
+/// The lane network of a grid's free space, without stations: the skeleton (thinSkeleton()) of
+/// the cells with clearance of at least params.clearance() plus one cell, traced into chains
+/// between junctions and ends (traceSkeleton()); dead-end spurs shorter than
+/// params.min_spur_length pruned, chains simplified (params.simplify_tolerance) without losing
+/// params.clearance(), junctions closer than params.mergeDistance() merged, short loops dropped.
+///
+/// The extra cell of clearance on the skeleton is what lets every chain, even a diagonal
+/// staircase of cells, keep params.clearance() between its cell centres under bilinear
+/// interpolation; it costs one cell of usable aisle width on each side.
+LaneNetwork extractLanes(const ClearanceGrid& grid, const GraphParams& params);
+
+}  // namespace map_processing

@@ -1,0 +1,97 @@
+#pragma once
+/// The lane graph all planning runs on (paper Section IV, Fig. 3).
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "map_processing/geometry.h"
+
+namespace map_processing
+{
+enum class NodeKind
+{
+  Intersection,
+  Loading,
+  Unloading,
+  Dock
+};
+
+using NodeId = std::uint32_t;
+using ArcId = std::uint32_t;
+constexpr NodeId kNoNode = std::numeric_limits<NodeId>::max();
+
+struct LaneNode
+{
+  NodeId id = 0;
+  Point2 position;
+  NodeKind kind = NodeKind::Intersection;
+  std::string name;         ///< station name; empty for intersections
+  std::string pallet_type;  ///< Loading only
+};
+
+/// A lane between two nodes. Two-way unless oneway, in which case it runs from -> to.
+struct LaneArc
+{
+  ArcId id = 0;
+  NodeId from = 0;
+  NodeId to = 0;
+  double length = 0.0;         ///< metres, along points
+  std::uint32_t capacity = 1;  ///< vehicles it can hold at once, at least 1
+  bool oneway = false;
+  Polyline points;  ///< geometry from `from` to `to`, endpoints included
+};
+
+/// A path through the graph: arcs in travel order, with the nodes they visit.
+struct GraphPath
+{
+  std::vector<ArcId> arcs;
+  std::vector<NodeId> nodes;  ///< nodes.size() == arcs.size() + 1 when not empty
+  double length = std::numeric_limits<double>::infinity();
+  bool empty() const { return nodes.empty(); }
+};
+
+/// Nodes and arcs with the queries the planner and the scheduler need.
+/// Ids are dense: node i is nodes()[i], arc j is arcs()[j].
+class LaneGraph
+{
+public:
+  NodeId addNode(Point2 position, NodeKind kind = NodeKind::Intersection, const std::string& name = "",
+                 const std::string& pallet_type = "");
+  /// Adds an arc; length is computed from points (which must start at from and end at to).
+  ArcId addArc(NodeId from, NodeId to, Polyline points, std::uint32_t capacity, bool oneway);
+
+  const std::vector<LaneNode>& nodes() const { return nodes_; }
+  const std::vector<LaneArc>& arcs() const { return arcs_; }
+  const LaneNode& node(NodeId id) const { return nodes_.at(id); }
+  const LaneArc& arc(ArcId id) const { return arcs_.at(id); }
+
+  /// Arcs leaving a node in the direction of travel allowed (two-way arcs count both ways).
+  const std::vector<ArcId>& outArcs(NodeId id) const { return out_.at(id); }
+  /// The node at the other end of arc when leaving from node.
+  NodeId otherEnd(ArcId arc, NodeId node) const;
+
+  /// Node by station name, kNoNode if none.
+  NodeId findStation(const std::string& name) const;
+  /// Stations of one kind, in file order.
+  std::vector<NodeId> stations(NodeKind kind) const;
+
+  /// Number of connected components, arcs taken as undirected.
+  int components() const;
+
+  /// Shortest path (Dijkstra on arc length); empty path if unreachable.
+  GraphPath shortestPath(NodeId from, NodeId to) const;
+  /// Up to k shortest loopless paths, shortest first (Yen's algorithm).
+  std::vector<GraphPath> kShortestPaths(NodeId from, NodeId to, std::size_t k) const;
+  /// Shortest distances from one node to all nodes (infinity where unreachable).
+  std::vector<double> distancesFrom(NodeId from) const;
+
+private:
+  std::vector<LaneNode> nodes_;
+  std::vector<LaneArc> arcs_;
+  std::vector<std::vector<ArcId>> out_;
+  /// Arcs that may be traversed arriving at a node; the reverse graph for Yen's heuristic.
+  std::vector<std::vector<ArcId>> in_;
+};
+
+}  // namespace map_processing

@@ -1,0 +1,74 @@
+#include "map_processing/graph_params.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace map_processing
+{
+namespace
+{
+std::string number(double value)
+{
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+// The checks are written as "!(value > 0)" rather than "value <= 0" so that NaN fails them too.
+std::string mustBePositive(const char* field, double value)
+{
+  if (!(value > 0.0) || !std::isfinite(value))
+    return std::string(field) + ": must be a positive finite number of metres (got " + number(value) + ")";
+  return "";
+}
+
+std::string mustBeNonNegative(const char* field, double value)
+{
+  if (!(value >= 0.0) || !std::isfinite(value))
+    return std::string(field) + ": must be a non-negative finite number of metres (got " + number(value) + ")";
+  return "";
+}
+
+}  // namespace
+
+std::string GraphParams::validate() const
+{
+  const std::string checks[] = {
+    mustBePositive("vehicle_length", vehicle_length),
+    mustBePositive("vehicle_width", vehicle_width),
+    mustBeNonNegative("safety_margin", safety_margin),
+    mustBePositive("resolution", resolution),
+    mustBeNonNegative("vehicle_gap", vehicle_gap),
+    mustBeNonNegative("min_spur_length", min_spur_length),
+    mustBeNonNegative("simplify_tolerance", simplify_tolerance),
+    mustBeNonNegative("two_lane_min_width", two_lane_min_width),
+    mustBeNonNegative("node_merge_distance", node_merge_distance),
+    mustBeNonNegative("attach_snap_distance", attach_snap_distance),
+    mustBeNonNegative("station_on_lane_distance", station_on_lane_distance),
+    mustBeNonNegative("lane_snap_tolerance", lane_snap_tolerance),
+  };
+  for (const std::string& problem : checks)
+    if (!problem.empty())
+      return problem;
+
+  // A coarser grid cannot represent the clearance band around obstacles: the skeleton would
+  // run through gaps the vehicle does not fit in, or vanish from aisles it does fit in.
+  if (resolution > 0.5 * clearance())
+    return "resolution: " + number(resolution) + " m is coarser than half the clearance (" + number(0.5 * clearance()) +
+           " m = (vehicle_width / 2 + safety_margin) / 2)";
+  // Deviation beyond the clearance would let simplified lanes leave the skeleton's corridor
+  // entirely; the clearance check would then split nearly every segment again.
+  if (simplify_tolerance > clearance())
+    return "simplify_tolerance: " + number(simplify_tolerance) + " m exceeds the clearance (" + number(clearance()) +
+           " m)";
+  if (two_lane_min_width > 0.0)
+    return "two_lane_min_width: two one-way lanes per aisle are not implemented yet; must be 0";
+  if (station_on_lane_distance > attachSnapDistance())
+    return "station_on_lane_distance: " + number(station_on_lane_distance) +
+           " m must not exceed the attach snap distance (" + number(attachSnapDistance()) + " m)";
+  if (max_grid_cells < 16)
+    return "max_grid_cells: must be at least 16 (got " + std::to_string(max_grid_cells) + ")";
+  return "";
+}
+
+}  // namespace map_processing

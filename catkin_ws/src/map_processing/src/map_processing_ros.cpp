@@ -1,0 +1,65 @@
+#include "map_processing/map_processing_ros.h"
+
+#include <nav_msgs/OccupancyGrid.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <stdexcept>
+
+#include "map_processing/floorplan_reader.h"
+#include "map_processing/graph_conversion.h"
+#include "map_processing/graph_export.h"
+#include "map_processing/lane_builder.h"
+
+namespace map_processing
+{
+MapNodeParams loadMapNodeParams(const ros::NodeHandle& private_nh)
+{
+  MapNodeParams params;
+  if (!private_nh.getParam("map_file", params.map_file) || params.map_file.empty())
+    throw std::invalid_argument(private_nh.resolveName("map_file") + ": required parameter missing");
+  GraphParams& g = params.graph;
+  private_nh.param("vehicle_length", g.vehicle_length, g.vehicle_length);
+  private_nh.param("vehicle_width", g.vehicle_width, g.vehicle_width);
+  private_nh.param("safety_margin", g.safety_margin, g.safety_margin);
+  private_nh.param("resolution", g.resolution, g.resolution);
+  private_nh.param("vehicle_gap", g.vehicle_gap, g.vehicle_gap);
+  private_nh.param("min_spur_length", g.min_spur_length, g.min_spur_length);
+  private_nh.param("simplify_tolerance", g.simplify_tolerance, g.simplify_tolerance);
+  const std::string invalid = g.validate();
+  if (!invalid.empty())
+    throw std::invalid_argument(private_nh.getNamespace() + "/" + invalid);
+  return params;
+}
+
+MapProcessingRos::MapProcessingRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
+{
+  const MapNodeParams params = loadMapNodeParams(private_nh);
+  const Floorplan plan = readFloorplan(params.map_file);
+  const LaneBuildResult built = buildLaneGraphWithGrid(plan, params.graph);
+  for (const std::string& warning : built.warnings)
+    ROS_WARN_STREAM("map_processing: " << warning);
+  ROS_INFO_STREAM("map_processing: " << params.map_file << ": " << summaryLine(built.graph));
+
+  const ros::Time stamp = ros::Time::now();
+  graph_msg_ = toMessage(built.graph, params.map_file);
+  graph_msg_.header.stamp = stamp;
+  nav_msgs::OccupancyGrid grid = toOccupancyGrid(built.grid, params.graph.clearance());
+  grid.header.stamp = stamp;
+  grid.info.map_load_time = stamp;
+
+  graph_pub_ = nh.advertise<warehouse_msgs::WarehouseGraph>("warehouse_graph", 1, true);
+  grid_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
+  marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("lane_markers", 1, true);
+  graph_srv_ = nh.advertiseService("get_graph", &MapProcessingRos::getGraph, this);
+  graph_pub_.publish(graph_msg_);
+  grid_pub_.publish(grid);
+  marker_pub_.publish(toMarkers(built.graph));
+}
+
+bool MapProcessingRos::getGraph(warehouse_msgs::GetGraph::Request&, warehouse_msgs::GetGraph::Response& response)
+{
+  response.graph = graph_msg_;
+  return true;
+}
+
+}  // namespace map_processing

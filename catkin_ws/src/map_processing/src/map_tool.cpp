@@ -1,0 +1,120 @@
+// map_tool: a floorplan's lane graph from the command line (see the package README).
+#include <boost/program_options.hpp>
+
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+
+#include "map_processing/floorplan_reader.h"
+#include "map_processing/graph_export.h"
+#include "map_processing/lane_builder.h"
+#include "map_processing/map_render.h"
+#include "map_processing/mif_reader.h"
+#include "map_processing/parse_error.h"
+
+namespace po = boost::program_options;
+using namespace map_processing;
+
+namespace
+{
+constexpr int kBadInput = 2;
+
+template <typename Write>
+void writeFile(const std::string& path, Write write)
+{
+  std::ofstream out(path);
+  if (!out)
+    throw std::runtime_error(path + ": cannot open for writing");
+  write(out);
+  if (!out)
+    throw std::runtime_error(path + ": write failed");
+}
+
+/// The paper's C0 layout: one row per dock, one column per loading station, each cell the
+/// shortest distance dock -> loading station -> truck (metres).
+void printCosts(const LaneGraph& graph, const std::string& truck_name)
+{
+  const NodeId truck = graph.findStation(truck_name);
+  if (truck == kNoNode)
+    throw std::runtime_error("no unloading station named " + truck_name);
+  const std::vector<double> to_truck = graph.distancesFrom(truck);
+  std::cout << "costs to " << truck_name << " (m)";
+  const std::vector<NodeId> loadings = graph.stations(NodeKind::Loading);
+  for (NodeId loading : loadings)
+    std::cout << "\t" << graph.node(loading).name;
+  std::cout << "\n" << std::fixed << std::setprecision(2);
+  for (NodeId dock : graph.stations(NodeKind::Dock))
+  {
+    const std::vector<double> from_dock = graph.distancesFrom(dock);
+    std::cout << graph.node(dock).name;
+    for (NodeId loading : loadings)
+      std::cout << "\t" << from_dock[loading] + to_truck[loading];
+    std::cout << "\n";
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  GraphParams params;
+  std::string map, yaml, dot, png, objects, costs;
+  po::options_description options("map_tool MAP.mif [--yaml OUT] [--dot OUT] [--png OUT] | --objects FILE.mif");
+  options.add_options()("help,h", "this help")("map", po::value(&map), "floorplan (.mif with its .mid)")(
+    "yaml", po::value(&yaml), "write the graph as YAML")("dot", po::value(&dot), "write the graph as Graphviz DOT")(
+    "png", po::value(&png), "draw floor, obstacles, lanes and stations")(
+    "objects", po::value(&objects), "list every object of any MIF/MID file and exit")(
+    "costs", po::value(&costs), "print dock -> loading -> this truck distances (the paper's C0)")(
+    "margin", po::value(&params.safety_margin)->default_value(params.safety_margin), "safety margin (m)")(
+    "resolution", po::value(&params.resolution)->default_value(params.resolution), "clearance grid cell (m)");
+  po::positional_options_description positional;
+  positional.add("map", 1);
+  try
+  {
+    po::variables_map vm;
+    po::store(po::command_line_parser(argc, argv).options(options).positional(positional).run(), vm);
+    po::notify(vm);
+    if (vm.count("help"))
+    {
+      std::cout << options << "\n";
+      return 0;
+    }
+    if (!objects.empty())
+    {
+      std::cout << describeObjects(readMif(objects));
+      return 0;
+    }
+    if (map.empty())
+    {
+      std::cerr << "map_tool: no map given\n" << options << "\n";
+      return kBadInput;
+    }
+    const std::string invalid = params.validate();
+    if (!invalid.empty())
+      throw std::invalid_argument("parameter " + invalid);
+
+    const Floorplan plan = readFloorplan(map);
+    const LaneBuildResult built = buildLaneGraphWithGrid(plan, params);
+    for (const std::string& warning : built.warnings)
+      std::cerr << "map_tool: warning: " << warning << "\n";
+    std::cout << summaryLine(built.graph) << "\n";
+    if (!yaml.empty())
+      writeFile(yaml, [&](std::ostream& out) { writeYaml(built.graph, out); });
+    if (!dot.empty())
+      writeFile(dot, [&](std::ostream& out) { writeDot(built.graph, out); });
+    if (!png.empty())
+      renderPng(plan, built.graph, png);
+    if (!costs.empty())
+      printCosts(built.graph, costs);
+    return 0;
+  }
+  catch (const po::error& e)
+  {
+    std::cerr << "map_tool: " << e.what() << "\n";
+  }
+  catch (const std::exception& e)  // ParseError and GraphBuildError carry file:line or the station
+  {
+    std::cerr << e.what() << "\n";
+  }
+  return kBadInput;
+}
