@@ -5,21 +5,57 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED)
+find_package(catkin REQUIRED COMPONENTS map_processing)
+find_package(Boost REQUIRED COMPONENTS program_options)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TINYXML2 REQUIRED tinyxml2)
 
-catkin_package(INCLUDE_DIRS include LIBRARIES ${PROJECT_NAME}_core)
+catkin_package(INCLUDE_DIRS include LIBRARIES ${PROJECT_NAME}_core CATKIN_DEPENDS map_processing)
 
-include_directories(include)
+include_directories(include ${catkin_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS} ${TINYXML2_INCLUDE_DIRS})
 
-add_library(${PROJECT_NAME}_core src/planner_params.cpp)
+# ROS-free core: orders, missions, loading order, assignment strategies.
+add_library(${PROJECT_NAME}_core
+  src/cost_file.cpp
+  src/linear_assignment.cpp
+  src/mission.cpp
+  src/order_book.cpp
+  src/planner_params.cpp
+  src/truck_order.cpp)
+target_link_libraries(${PROJECT_NAME}_core ${catkin_LIBRARIES} ${TINYXML2_LIBRARIES})
+
+foreach(tool assign_tool order_tool)
+  add_executable(${tool} src/${tool}.cpp)
+  target_link_libraries(${tool} ${PROJECT_NAME}_core ${Boost_LIBRARIES})
+endforeach()
+
+# Benchmarks: built by `make bench` (target benchmarks), never by the default build.
+if(NOT TARGET benchmarks)
+  add_custom_target(benchmarks)
+endif()
+add_executable(munkres_bench EXCLUDE_FROM_ALL bench/munkres_bench.cpp)
+target_link_libraries(munkres_bench ${PROJECT_NAME}_core)
+target_compile_definitions(munkres_bench PRIVATE
+  MUNKRES_BENCH_SCIPY_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/bench/scipy_lsa.py")
+add_dependencies(benchmarks munkres_bench)
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(${PROJECT_NAME}_test test/planner_params_test.cpp)
+  catkin_add_gtest(${PROJECT_NAME}_test
+    test/cost_file_test.cpp
+    test/linear_assignment_test.cpp
+    test/mission_test.cpp
+    test/order_book_test.cpp
+    test/planner_params_test.cpp
+    test/truck_order_test.cpp)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core GTest::gtest_main)
+  target_compile_definitions(${PROJECT_NAME}_test PRIVATE
+    MISSION_PLANNER_ORDERS="${CMAKE_CURRENT_SOURCE_DIR}/../../../orders")
 endif()
 
 install(TARGETS ${PROJECT_NAME}_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(TARGETS assign_tool order_tool RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS munkres_bench OPTIONAL RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

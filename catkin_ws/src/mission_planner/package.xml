@@ -7,5 +7,9 @@
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <build_depend>pkg-config</build_depend>
+  <depend>boost</depend>
+  <depend>map_processing</depend>
+  <depend>tinyxml2</depend>
   <test_depend>rosunit</test_depend>
 </package>

@@ -1,0 +1,68 @@
+#pragma once
+/// The state of every mission and which may be assigned or delivered now (loading order).
+#include <string>
+#include <vector>
+
+#include "mission_planner/mission.h"
+
+namespace mission_planner
+{
+enum class ReleasePolicy
+{
+  OnGroupDone,  ///< paper: group k+1 is assignable only when every pallet of group k is delivered
+  OnPickup      ///< later groups may be fetched early; their pallets wait until the truck may take them
+};
+
+/// "on_group_done" or "on_pickup". @throws std::invalid_argument naming the value otherwise.
+ReleasePolicy parseReleasePolicy(const std::string& name);
+
+enum class MissionState
+{
+  Pending,       ///< not assigned
+  Assigned,      ///< a vehicle is on its way to the loading station
+  Picked,        ///< the pallet is on a vehicle
+  Delivered,     ///< the truck has it
+  Undeliverable  ///< reported with a reason; counts as finished for the loading order
+};
+
+/// Nothing is lost: every mission ends Delivered or Undeliverable, and every transition is checked.
+class OrderBook
+{
+public:
+  OrderBook(MissionPlan plan, ReleasePolicy policy);
+
+  const MissionPlan& plan() const { return plan_; }
+  ReleasePolicy policy() const { return policy_; }
+  MissionState state(MissionId id) const { return state_.at(id); }
+  const std::string& reason(MissionId id) const { return reason_.at(id); }
+
+  /// Pending missions that may be assigned now, in id order; under OnPickup the truck's current
+  /// group comes first.
+  std::vector<MissionId> assignable() const;
+  /// Whether the mission's group is its truck's current one (the truck may take the pallet now).
+  bool mayDeliver(MissionId id) const;
+  /// The truck's current loading group: the first with a mission not yet finished; groups.size() when done.
+  int currentGroup(const std::string& truck) const;
+
+  /// @throws std::logic_error naming the mission on a transition out of order.
+  void assign(MissionId id);
+  /// A vehicle gave its mission back before picking (fault, re-plan): Assigned -> Pending.
+  void unassign(MissionId id);
+  void pick(MissionId id);
+  void deliver(MissionId id);
+  void markUndeliverable(MissionId id, const std::string& reason);
+
+  std::size_t count(MissionState state) const;
+  bool complete() const;
+
+private:
+  void expect(MissionId id, MissionState expected, const char* action) const;
+  bool finished(MissionId id) const;
+
+  MissionPlan plan_;
+  ReleasePolicy policy_;
+  std::vector<MissionState> state_;
+  std::vector<std::string> reason_;
+};
+
+}  // namespace mission_planner

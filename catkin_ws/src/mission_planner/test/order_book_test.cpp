@@ -1,0 +1,116 @@
+#include <gtest/gtest.h>
+
+#include "mission_planner/order_book.h"
+
+#ifndef MISSION_PLANNER_ORDERS
+#define MISSION_PLANNER_ORDERS "orders"
+#endif
+
+namespace mission_planner
+{
+namespace
+{
+OrderBook s2Book(ReleasePolicy policy)
+{
+  return OrderBook(makeMissions(readScenario(std::string(MISSION_PLANNER_ORDERS) + "/s2")), policy);
+}
+
+std::vector<MissionId> groupOf(const OrderBook& book, const std::string& truck, int group)
+{
+  return book.plan().groups.at(truck).at(group).missions;
+}
+
+bool contains(const std::vector<MissionId>& ids, MissionId id)
+{
+  return std::find(ids.begin(), ids.end(), id) != ids.end();
+}
+
+TEST(OrderBookTest, OnGroupDoneReleasesOneGroupAtATime)
+{
+  OrderBook book = s2Book(ReleasePolicy::OnGroupDone);
+  // Truck-1: one group of 6; Truck-2: groups [A] [A C C] [A B] -> 6 + 1 assignable at first.
+  EXPECT_EQ(book.assignable().size(), 7u);
+  const MissionId first = groupOf(book, "Truck-2", 0)[0];
+  const MissionId second = groupOf(book, "Truck-2", 1)[0];
+  EXPECT_FALSE(contains(book.assignable(), second));
+  EXPECT_THROW(book.assign(second), std::logic_error);
+  book.assign(first);
+  book.pick(first);
+  EXPECT_EQ(book.currentGroup("Truck-2"), 0);
+  book.deliver(first);
+  EXPECT_EQ(book.currentGroup("Truck-2"), 1);
+  EXPECT_TRUE(contains(book.assignable(), second));
+}
+
+TEST(OrderBookTest, OnPickupFetchesEarlyButDeliversInOrder)
+{
+  OrderBook book = s2Book(ReleasePolicy::OnPickup);
+  EXPECT_EQ(book.assignable().size(), 12u);
+  const MissionId first = groupOf(book, "Truck-2", 0)[0];
+  const MissionId later = groupOf(book, "Truck-2", 2)[0];
+  // The current group comes first in the list.
+  const std::vector<MissionId> order = book.assignable();
+  EXPECT_LT(std::find(order.begin(), order.end(), first), std::find(order.begin(), order.end(), later));
+  book.assign(later);
+  book.pick(later);
+  EXPECT_FALSE(book.mayDeliver(later));
+  EXPECT_THROW(book.deliver(later), std::logic_error);
+  book.assign(first);
+  book.pick(first);
+  book.deliver(first);
+  for (MissionId id : groupOf(book, "Truck-2", 1))
+  {
+    book.assign(id);
+    book.pick(id);
+    book.deliver(id);
+  }
+  EXPECT_TRUE(book.mayDeliver(later));
+  book.deliver(later);
+}
+
+TEST(OrderBookTest, TransitionsAreChecked)
+{
+  OrderBook book = s2Book(ReleasePolicy::OnGroupDone);
+  const MissionId id = book.assignable().front();
+  EXPECT_THROW(book.pick(id), std::logic_error);
+  EXPECT_THROW(book.deliver(id), std::logic_error);
+  EXPECT_THROW(book.assign(99), std::logic_error);
+  book.assign(id);
+  EXPECT_THROW(book.assign(id), std::logic_error);
+  book.unassign(id);
+  EXPECT_EQ(book.state(id), MissionState::Pending);
+  book.assign(id);
+  book.pick(id);
+  book.deliver(id);
+  EXPECT_THROW(book.markUndeliverable(id, "late"), std::logic_error);
+}
+
+TEST(OrderBookTest, NothingIsLost)
+{
+  OrderBook book = s2Book(ReleasePolicy::OnGroupDone);
+  const MissionId blocked = groupOf(book, "Truck-2", 0)[0];
+  book.markUndeliverable(blocked, "Loading-A unreachable");
+  EXPECT_EQ(book.reason(blocked), "Loading-A unreachable");
+  // An undeliverable pallet does not hold the truck's later groups back.
+  EXPECT_EQ(book.currentGroup("Truck-2"), 1);
+  while (!book.assignable().empty())
+  {
+    const MissionId id = book.assignable().front();
+    book.assign(id);
+    book.pick(id);
+    book.deliver(id);
+  }
+  EXPECT_TRUE(book.complete());
+  EXPECT_EQ(book.count(MissionState::Delivered), 11u);
+  EXPECT_EQ(book.count(MissionState::Undeliverable), 1u);
+}
+
+TEST(OrderBookTest, ParsesPolicyNames)
+{
+  EXPECT_EQ(parseReleasePolicy("on_group_done"), ReleasePolicy::OnGroupDone);
+  EXPECT_EQ(parseReleasePolicy("on_pickup"), ReleasePolicy::OnPickup);
+  EXPECT_THROW(parseReleasePolicy("eager"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mission_planner
