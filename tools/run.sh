@@ -19,7 +19,7 @@ if [ -d "$scenario" ] && [ -x catkin_ws/devel/lib/mission_planner/order_tool ]; 
   rosrun mission_planner order_tool --map "$map" "$scenario"
 fi
 cat <<MSG
-Not yet there: mission planning as a node (issue 4), task_scheduler (issue 5), warehousim (issue 6),
+Not yet there: task_scheduler (issue 5), warehousim (issue 6),
 ode_simulator (issue 7), agv_controller and goto_bridge (issue 8), warehouse_status (issue 9).
 The full system run (roslaunch warehouse_bringup warehouse.launch) arrives with the simulators.
 MSG

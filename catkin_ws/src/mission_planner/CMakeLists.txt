@@ -5,24 +5,34 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS map_processing)
+find_package(catkin REQUIRED COMPONENTS map_processing roscpp warehouse_msgs)
 find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TINYXML2 REQUIRED tinyxml2)
 
-catkin_package(INCLUDE_DIRS include LIBRARIES ${PROJECT_NAME}_core CATKIN_DEPENDS map_processing)
+catkin_package(INCLUDE_DIRS include LIBRARIES ${PROJECT_NAME}_core CATKIN_DEPENDS map_processing roscpp warehouse_msgs)
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS} ${TINYXML2_INCLUDE_DIRS})
 
 # ROS-free core: orders, missions, loading order, assignment strategies.
 add_library(${PROJECT_NAME}_core
+  src/annealing.cpp
+  src/assignment_problem.cpp
+  src/assignment_strategy.cpp
+  src/baseline_strategies.cpp
   src/cost_file.cpp
   src/linear_assignment.cpp
   src/mission.cpp
+  src/mission_planner.cpp
+  src/optimal_strategies.cpp
   src/order_book.cpp
   src/planner_params.cpp
   src/truck_order.cpp)
 target_link_libraries(${PROJECT_NAME}_core ${catkin_LIBRARIES} ${TINYXML2_LIBRARIES})
+
+add_executable(${PROJECT_NAME}_node src/mission_planner_node.cpp src/mission_planner_ros.cpp)
+target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
 
 foreach(tool assign_tool order_tool)
   add_executable(${tool} src/${tool}.cpp)
@@ -46,16 +56,22 @@ if(CATKIN_ENABLE_TESTING)
     test/mission_test.cpp
     test/order_book_test.cpp
     test/planner_params_test.cpp
+    test/planner_test.cpp
+    test/strategy_test.cpp
     test/truck_order_test.cpp)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core GTest::gtest_main)
+  find_package(rostest REQUIRED)
+  add_rostest(test/node.test)
   target_compile_definitions(${PROJECT_NAME}_test PRIVATE
-    MISSION_PLANNER_ORDERS="${CMAKE_CURRENT_SOURCE_DIR}/../../../orders")
+    MISSION_PLANNER_ORDERS="${CMAKE_CURRENT_SOURCE_DIR}/../../../orders"
+    MISSION_PLANNER_MAPS="${CMAKE_CURRENT_SOURCE_DIR}/../../../maps")
 endif()
 
 install(TARGETS ${PROJECT_NAME}_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(TARGETS ${PROJECT_NAME}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS assign_tool order_tool RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS munkres_bench OPTIONAL RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

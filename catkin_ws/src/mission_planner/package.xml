@@ -10,6 +10,10 @@
   <build_depend>pkg-config</build_depend>
   <depend>boost</depend>
   <depend>map_processing</depend>
+  <depend>roscpp</depend>
   <depend>tinyxml2</depend>
+  <depend>warehouse_msgs</depend>
+  <test_depend>rospy</test_depend>
+  <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
 </package>

@@ -1,4 +1,5 @@
 # mission_planner: every parameter with its default.
+scenario_dir: ""  # required: one truck order XML file per truck
 method: "munkres_sa"  # assignment strategy: munkres, munkres_sa, cyclic, max_demand, greedy
 release: "on_group_done"  # when a later loading group may start: on_group_done (paper) or on_pickup
 sa_temperature: 5800.0  # simulated annealing start temperature T

@@ -1,0 +1,67 @@
+#pragma once
+/// One instant's assignment problem (paper Section V.A): vehicles x active missions, with the
+/// cost c_t(i, k) of each pair and the route behind it (for the overlap penalty of Section V.B).
+#include <map_processing/lane_graph.h>
+
+#include <string>
+#include <vector>
+
+#include "mission_planner/cost_matrix.h"
+#include "mission_planner/mission.h"
+
+namespace mission_planner
+{
+/// A vehicle as the planner sees it at time t.
+struct VehicleStatus
+{
+  std::string name;
+  /// Where its next mission would start: its position if idle, the end of its current mission if busy.
+  map_processing::NodeId from = map_processing::kNoNode;
+  double remaining_m = 0.0;  ///< busy: distance still to drive to finish the current mission
+  bool idle = true;          ///< idle vehicles are the only ones dispatched now (X_t)
+};
+
+/// The route of one (vehicle, mission) pair: vehicle -> loading station -> truck.
+struct PairRoute
+{
+  map_processing::NodeId input = map_processing::kNoNode;  ///< the loading station chosen
+  map_processing::NodeId output = map_processing::kNoNode;
+  std::vector<map_processing::ArcId> arcs;  ///< sorted, unique: for overlap
+  double length = CostMatrix::kForbidden;
+};
+
+class AssignmentProblem
+{
+public:
+  /// Costs of every (vehicle, mission) pair: the shortest distance from the vehicle over the best
+  /// loading station of the pallet's type to the truck (plus remaining_m for busy vehicles);
+  /// CostMatrix::kForbidden where no route exists.
+  AssignmentProblem(const map_processing::LaneGraph& graph, const MissionPlan& plan,
+                    std::vector<VehicleStatus> vehicles, std::vector<MissionId> missions);
+
+  const std::vector<VehicleStatus>& vehicles() const { return vehicles_; }
+  const std::vector<MissionId>& missions() const { return missions_; }
+  const CostMatrix& costs() const { return costs_; }
+  const PairRoute& route(std::size_t vehicle, std::size_t mission) const
+  {
+    return routes_[vehicle * missions_.size() + mission];
+  }
+  const map_processing::LaneGraph& graph() const { return graph_; }
+  const MissionPlan& plan() const { return plan_; }
+
+  /// Length of the arcs two pair routes share.
+  double overlap(const PairRoute& a, const PairRoute& b) const;
+
+private:
+  const map_processing::LaneGraph& graph_;
+  const MissionPlan& plan_;
+  std::vector<VehicleStatus> vehicles_;
+  std::vector<MissionId> missions_;
+  CostMatrix costs_;
+  std::vector<PairRoute> routes_;  ///< row-major like costs_
+};
+
+/// A decision: vehicle index -> mission index of an AssignmentProblem (-1: none).
+using Decision = std::vector<int>;
+
+}  // namespace mission_planner

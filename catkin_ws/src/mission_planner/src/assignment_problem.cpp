@@ -1,0 +1,96 @@
+#include "mission_planner/assignment_problem.h"
+
+#include <algorithm>
+#include <map>
+
+namespace mission_planner
+{
+namespace
+{
+using map_processing::NodeId;
+
+void appendArcs(const map_processing::GraphPath& path, std::vector<map_processing::ArcId>& arcs)
+{
+  arcs.insert(arcs.end(), path.arcs.begin(), path.arcs.end());
+}
+
+}  // namespace
+
+AssignmentProblem::AssignmentProblem(const map_processing::LaneGraph& graph, const MissionPlan& plan,
+                                     std::vector<VehicleStatus> vehicles, std::vector<MissionId> missions)
+  : graph_(graph),
+    plan_(plan),
+    vehicles_(std::move(vehicles)),
+    missions_(std::move(missions)),
+    costs_(vehicles_.size(), missions_.size(), CostMatrix::kForbidden),
+    routes_(vehicles_.size() * missions_.size())
+{
+  // One Dijkstra per vehicle start and per station involved, not per pair.
+  std::map<std::string, std::vector<NodeId>> loadings;
+  for (NodeId id : graph.stations(map_processing::NodeKind::Loading))
+    loadings[graph.node(id).pallet_type].push_back(id);
+  std::map<NodeId, std::vector<double>> from;
+  const auto distances = [&](NodeId node) -> const std::vector<double>&
+  {
+    auto it = from.find(node);
+    if (it == from.end())
+      it = from.emplace(node, graph.distancesFrom(node)).first;
+    return it->second;
+  };
+
+  for (std::size_t k = 0; k < missions_.size(); ++k)
+  {
+    const Mission& mission = plan.missions.at(missions_[k]);
+    const NodeId truck = graph.findStation(mission.truck);
+    const auto candidates = loadings.find(mission.pallet_type);
+    if (truck == map_processing::kNoNode || candidates == loadings.end())
+      continue;
+    for (std::size_t i = 0; i < vehicles_.size(); ++i)
+    {
+      if (vehicles_[i].from == map_processing::kNoNode)
+        continue;
+      const std::vector<double>& to_all = distances(vehicles_[i].from);
+      PairRoute& best = routes_[i * missions_.size() + k];
+      for (NodeId input : candidates->second)
+      {
+        const double length = vehicles_[i].remaining_m + to_all[input] + distances(input)[truck];
+        if (length < best.length)
+        {
+          best.length = length;
+          best.input = input;
+          best.output = truck;
+        }
+      }
+      if (best.input == map_processing::kNoNode)
+        continue;
+      appendArcs(graph.shortestPath(vehicles_[i].from, best.input), best.arcs);
+      appendArcs(graph.shortestPath(best.input, truck), best.arcs);
+      std::sort(best.arcs.begin(), best.arcs.end());
+      best.arcs.erase(std::unique(best.arcs.begin(), best.arcs.end()), best.arcs.end());
+      costs_(i, k) = best.length;
+    }
+  }
+}
+
+double AssignmentProblem::overlap(const PairRoute& a, const PairRoute& b) const
+{
+  double shared = 0.0;
+  auto x = a.arcs.begin();
+  auto y = b.arcs.begin();
+  while (x != a.arcs.end() && y != b.arcs.end())
+  {
+    if (*x < *y)
+      ++x;
+    else if (*y < *x)
+      ++y;
+    else
+    {
+      shared += graph_.arc(*x).length;
+      ++x;
+      ++y;
+    }
+  }
+  return shared;
+}
+
+}  // namespace mission_planner

@@ -1,0 +1,99 @@
+#include "mission_planner/mission_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace mission_planner
+{
+MissionPlanner::MissionPlanner(const map_processing::LaneGraph& graph, MissionPlan plan, const PlannerParams& params)
+  : graph_(graph), book_(std::move(plan), parseReleasePolicy(params.release)), strategy_(makeStrategy(params))
+{
+  const std::string invalid = params.validate();
+  if (!invalid.empty())
+    throw std::invalid_argument(invalid);
+}
+
+void MissionPlanner::updateVehicle(const VehicleStatus& status)
+{
+  const auto it =
+    std::find_if(vehicles_.begin(), vehicles_.end(), [&](const VehicleStatus& v) { return v.name == status.name; });
+  if (it == vehicles_.end())
+    vehicles_.push_back(status);
+  else
+    *it = status;
+  if (status.idle)
+    mission_of_.erase(status.name);
+}
+
+std::size_t MissionPlanner::vehiclesHoldingEarlyMissions() const
+{
+  std::size_t early = 0;
+  for (const auto& [vehicle, mission] : mission_of_)
+  {
+    const MissionState state = book_.state(mission);
+    if ((state == MissionState::Assigned || state == MissionState::Picked) && !book_.mayDeliver(mission))
+      ++early;
+  }
+  return early;
+}
+
+std::vector<Dispatch> MissionPlanner::assignAmong(const std::vector<MissionId>& missions, std::size_t max_pairs)
+{
+  std::vector<Dispatch> dispatched;
+  if (missions.empty() || max_pairs == 0)
+    return dispatched;
+  // Busy vehicles take part (from the end of their mission), so the plan looks ahead; only idle
+  // vehicles' pairs are dispatched now (X_t).
+  const std::vector<VehicleStatus> candidates = vehicles_;
+  const AssignmentProblem problem(graph_, book_.plan(), candidates, missions);
+
+  // Nobody can ever do it: report rather than keep it pending forever.
+  for (std::size_t k = 0; k < missions.size(); ++k)
+  {
+    bool reachable = false;
+    for (std::size_t i = 0; i < candidates.size() && !reachable; ++i)
+      reachable = std::isfinite(problem.costs()(i, k));
+    if (!reachable && !candidates.empty())
+    {
+      const Mission& m = book_.plan().missions[missions[k]];
+      book_.markUndeliverable(
+        missions[k], "no vehicle can reach a Loading station of type " + m.pallet_type + " and then " + m.truck);
+    }
+  }
+
+  const Decision decision = strategy_->assign(problem);
+  for (std::size_t i = 0; i < decision.size() && dispatched.size() < max_pairs; ++i)
+  {
+    const int k = decision[i];
+    if (k < 0 || !candidates[i].idle || book_.state(missions[k]) != MissionState::Pending)
+      continue;
+    const PairRoute& route = problem.route(i, static_cast<std::size_t>(k));
+    book_.assign(missions[k]);
+    mission_of_[candidates[i].name] = missions[k];
+    dispatched.push_back({candidates[i].name, missions[k], route.input, route.output, route.length});
+    // Until the vehicle reports, it is busy and its next mission would start at the truck.
+    vehicles_[i].idle = false;
+    vehicles_[i].from = route.output;
+    vehicles_[i].remaining_m = route.length;
+  }
+  return dispatched;
+}
+
+std::vector<Dispatch> MissionPlanner::dispatch()
+{
+  std::vector<MissionId> current, early;
+  for (MissionId id : book_.assignable())
+    (book_.mayDeliver(id) ? current : early).push_back(id);
+
+  std::vector<Dispatch> dispatched = assignAmong(current, vehicles_.size());
+  // Early pallets wait on their vehicles; keep one vehicle free of them so that the current
+  // groups always have someone to carry them.
+  const std::size_t held = vehiclesHoldingEarlyMissions();
+  const std::size_t cap = vehicles_.size() > 1 + held ? vehicles_.size() - 1 - held : 0;
+  for (const Dispatch& d : assignAmong(early, cap))
+    dispatched.push_back(d);
+  return dispatched;
+}
+
+}  // namespace mission_planner

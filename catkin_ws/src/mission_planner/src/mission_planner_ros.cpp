@@ -1,0 +1,145 @@
+#include "mission_planner/mission_planner_ros.h"
+
+#include <map_processing/graph_conversion.h>
+#include <warehouse_msgs/AssignmentArray.h>
+#include <warehouse_msgs/MissionStatus.h>
+
+#include <stdexcept>
+
+namespace mission_planner
+{
+PlannerNodeParams loadPlannerNodeParams(const ros::NodeHandle& private_nh)
+{
+  PlannerNodeParams params;
+  if (!private_nh.getParam("scenario_dir", params.scenario_dir) || params.scenario_dir.empty())
+    throw std::invalid_argument(private_nh.resolveName("scenario_dir") + ": required parameter missing");
+  PlannerParams& p = params.planner;
+  private_nh.param("method", p.method, p.method);
+  private_nh.param("release", p.release, p.release);
+  private_nh.param("sa_temperature", p.sa_temperature, p.sa_temperature);
+  private_nh.param("sa_cooling", p.sa_cooling, p.sa_cooling);
+  private_nh.param("sa_iterations", p.sa_iterations, p.sa_iterations);
+  private_nh.param("seed", p.seed, p.seed);
+  const std::string invalid = p.validate();
+  if (!invalid.empty())
+    throw std::invalid_argument(private_nh.getNamespace() + "/" + invalid);
+  return params;
+}
+
+VehicleStatus fromMessage(const warehouse_msgs::VehicleState& state)
+{
+  VehicleStatus status;
+  status.name = state.vehicle;
+  status.from = state.last_node;
+  status.idle = state.mission_id < 0 && state.state != warehouse_msgs::VehicleState::FAULT &&
+                state.state != warehouse_msgs::VehicleState::OFFLINE;
+  return status;
+}
+
+namespace
+{
+warehouse_msgs::Mission toMessage(const Mission& mission)
+{
+  warehouse_msgs::Mission out;
+  out.id = static_cast<std::uint32_t>(mission.id);
+  out.pallet_type = mission.pallet_type;
+  out.input_station = "Loading-" + mission.pallet_type;
+  out.output_station = mission.truck;
+  out.stop = static_cast<std::uint32_t>(mission.stop);
+  out.group = static_cast<std::uint32_t>(mission.group);
+  return out;
+}
+
+}  // namespace
+
+MissionPlannerRos::MissionPlannerRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
+  : params_(loadPlannerNodeParams(private_nh)), orders_(readScenario(params_.scenario_dir))
+{
+  makeStrategy(params_.planner);  // an unknown method fails now, not when the graph arrives
+  assignments_pub_ = nh.advertise<warehouse_msgs::AssignmentArray>("assignments", 16);
+  status_pub_ = nh.advertise<warehouse_msgs::MissionStatus>("mission_status", 1, true);
+  graph_sub_ = nh.subscribe("warehouse_graph", 1, &MissionPlannerRos::onGraph, this);
+  vehicles_sub_ = nh.subscribe("vehicle_states", 16, &MissionPlannerRos::onVehicles, this);
+  events_sub_ = nh.subscribe("pallet_events", 64, &MissionPlannerRos::onPalletEvent, this);
+}
+
+void MissionPlannerRos::onGraph(const warehouse_msgs::WarehouseGraph& message)
+{
+  if (planner_)
+  {
+    ROS_WARN("mission_planner: a second graph arrived; keeping the first (missions are under way)");
+    return;
+  }
+  graph_ = std::make_unique<map_processing::LaneGraph>(map_processing::fromMessage(message));
+  validateAgainstMap(orders_, *graph_);
+  planner_ = std::make_unique<MissionPlanner>(*graph_, makeMissions(orders_), params_.planner);
+  ROS_INFO_STREAM("mission_planner: " << planner_->book().plan().missions.size() << " missions, method "
+                                      << planner_->strategy().name() << ", release " << params_.planner.release);
+  publishStatus();
+}
+
+void MissionPlannerRos::onVehicles(const warehouse_msgs::VehicleStateArray& message)
+{
+  if (!planner_)
+    return;
+  for (const warehouse_msgs::VehicleState& state : message.vehicles)
+    planner_->updateVehicle(fromMessage(state));
+  replan();
+}
+
+void MissionPlannerRos::onPalletEvent(const warehouse_msgs::PalletEvent& event)
+{
+  if (!planner_ || event.mission_id < 0)
+    return;
+  const MissionId id = static_cast<MissionId>(event.mission_id);
+  try
+  {
+    if (event.kind == warehouse_msgs::PalletEvent::PICKED)
+      planner_->picked(id);
+    else if (event.kind == warehouse_msgs::PalletEvent::DELIVERED)
+      planner_->delivered(id);
+  }
+  catch (const std::logic_error& e)  // a duplicate or out-of-order event: say so, keep going
+  {
+    ROS_WARN_STREAM("mission_planner: ignoring pallet event: " << e.what());
+  }
+  publishStatus();
+}
+
+void MissionPlannerRos::replan()
+{
+  const std::vector<Dispatch> dispatched = planner_->dispatch();
+  if (dispatched.empty())
+    return;
+  warehouse_msgs::AssignmentArray message;
+  message.header.stamp = ros::Time::now();
+  message.method = planner_->strategy().name();
+  for (const Dispatch& d : dispatched)
+  {
+    warehouse_msgs::Assignment assignment;
+    assignment.vehicle = d.vehicle;
+    assignment.mission = toMessage(planner_->book().plan().missions[d.mission]);
+    assignment.mission.input_station = graph_->node(d.input).name;
+    assignment.cost = d.cost;
+    message.assignments.push_back(assignment);
+  }
+  assignments_pub_.publish(message);
+  publishStatus();
+}
+
+void MissionPlannerRos::publishStatus()
+{
+  const OrderBook& book = planner_->book();
+  warehouse_msgs::MissionStatus status;
+  status.header.stamp = ros::Time::now();
+  status.pending = static_cast<std::uint32_t>(book.count(MissionState::Pending));
+  status.active = static_cast<std::uint32_t>(book.count(MissionState::Assigned) + book.count(MissionState::Picked));
+  status.done = static_cast<std::uint32_t>(book.count(MissionState::Delivered));
+  status.undeliverable = static_cast<std::uint32_t>(book.count(MissionState::Undeliverable));
+  for (const Mission& mission : book.plan().missions)
+    if (book.state(mission.id) == MissionState::Pending)
+      status.missions_pending.push_back(toMessage(mission));
+  status_pub_.publish(status);
+}
+
+}  // namespace mission_planner

@@ -1,0 +1,144 @@
+#include <gtest/gtest.h>
+
+#include "mission_planner/mission_planner.h"
+#include "test_maps.h"
+
+namespace mission_planner
+{
+namespace
+{
+using map_processing::NodeId;
+
+struct Outcome
+{
+  std::map<std::string, std::vector<MissionId>> loaded;  ///< per truck, in delivery order
+  int rounds = 0;
+  int idle_vehicle_rounds = 0;  ///< vehicles left without a mission after a round's dispatch
+};
+
+/// A minimal fleet: each round, every vehicle with a mission picks (if not yet) and delivers
+/// when the truck may take it; idle vehicles are dispatched. Checks the loading order as it goes.
+Outcome runToCompletion(const std::string& scenario, PlannerParams params)
+{
+  const auto& graph = vmac2011();
+  MissionPlanner planner(graph, scenarioPlan(scenario), params);
+  std::map<std::string, NodeId> dock;
+  for (NodeId d : graph.stations(map_processing::NodeKind::Dock))
+  {
+    dock[graph.node(d).name] = d;
+    planner.updateVehicle({graph.node(d).name, d, 0.0, true});
+  }
+  std::map<std::string, Dispatch> carrying;
+  Outcome outcome;
+  while (!planner.book().complete() && outcome.rounds < 1000)
+  {
+    ++outcome.rounds;
+    for (const Dispatch& d : planner.dispatch())
+    {
+      EXPECT_FALSE(carrying.count(d.vehicle)) << d.vehicle << " got two missions";
+      carrying[d.vehicle] = d;
+      planner.picked(d.mission);
+    }
+    outcome.idle_vehicle_rounds += static_cast<int>(dock.size() - carrying.size());
+    for (auto it = carrying.begin(); it != carrying.end();)
+    {
+      if (!planner.book().mayDeliver(it->second.mission))
+      {
+        ++it;
+        continue;
+      }
+      planner.delivered(it->second.mission);
+      outcome.loaded[planner.book().plan().missions[it->second.mission].truck].push_back(it->second.mission);
+      planner.updateVehicle({it->first, it->second.output, 0.0, true});
+      it = carrying.erase(it);
+    }
+  }
+  EXPECT_TRUE(planner.book().complete());
+  EXPECT_EQ(planner.book().count(MissionState::Delivered), planner.book().plan().missions.size());
+  return outcome;
+}
+
+/// Delivered groups never go backwards: the loading order of each truck holds.
+void expectLoadingOrder(const Outcome& outcome, const MissionPlan& plan)
+{
+  for (const auto& [truck, missions] : outcome.loaded)
+  {
+    int group = 0;
+    for (MissionId id : missions)
+    {
+      EXPECT_GE(plan.missions[id].group, group) << truck;
+      group = plan.missions[id].group;
+    }
+    EXPECT_EQ(missions.size(),
+              [&]
+              {
+                std::size_t n = 0;
+                for (const Mission& m : plan.missions)
+                  n += m.truck == truck;
+                return n;
+              }());
+  }
+}
+
+TEST(MissionPlannerTest, EveryMethodAndPolicyDeliversEverythingInOrder)
+{
+  for (const char* scenario : {"s1", "s2", "s3"})
+    for (const char* method : {"munkres", "munkres_sa", "cyclic", "max_demand", "greedy"})
+      for (const char* release : {"on_group_done", "on_pickup"})
+      {
+        SCOPED_TRACE(std::string(scenario) + " " + method + " " + release);
+        PlannerParams params;
+        params.method = method;
+        params.release = release;
+        expectLoadingOrder(runToCompletion(scenario, params), scenarioPlan(scenario));
+      }
+}
+
+TEST(MissionPlannerTest, OnPickupFetchesLaterGroupsEarly)
+{
+  PlannerParams paper, early;
+  early.release = "on_pickup";
+  // S3's trucks have three groups each: fetching early leaves vehicles idle less often.
+  const Outcome with_early = runToCompletion("s3", early);
+  const Outcome with_paper = runToCompletion("s3", paper);
+  EXPECT_LT(with_early.idle_vehicle_rounds, with_paper.idle_vehicle_rounds);
+  EXPECT_LE(with_early.rounds, with_paper.rounds);
+}
+
+TEST(MissionPlannerTest, OnlyIdleVehiclesAreDispatched)
+{
+  const auto& graph = vmac2011();
+  MissionPlanner planner(graph, scenarioPlan("s1"), PlannerParams());
+  const NodeId dock = graph.findStation("Dock-1");
+  planner.updateVehicle({"agv_1", dock, 0.0, true});
+  planner.updateVehicle({"agv_2", graph.findStation("Dock-2"), 30.0, false});
+  const std::vector<Dispatch> first = planner.dispatch();
+  ASSERT_EQ(first.size(), 1u);
+  EXPECT_EQ(first[0].vehicle, "agv_1");
+  EXPECT_GT(first[0].cost, 0.0);
+  EXPECT_TRUE(planner.dispatch().empty());  // agv_1 is busy now until it reports
+  planner.returned(first[0].mission);
+  planner.updateVehicle({"agv_1", dock, 0.0, true});
+  EXPECT_EQ(planner.dispatch().size(), 1u);
+}
+
+TEST(MissionPlannerTest, UnreachableMissionsAreReportedNotLost)
+{
+  // A graph whose only loading station is cut off from the truck.
+  map_processing::LaneGraph graph;
+  const NodeId dock = graph.addNode({0, 0}, map_processing::NodeKind::Dock, "Dock-1");
+  const NodeId truck = graph.addNode({5, 0}, map_processing::NodeKind::Unloading, "Truck-1");
+  graph.addNode({50, 50}, map_processing::NodeKind::Loading, "Loading-A", "A");
+  graph.addArc(dock, truck, {}, 1, false);
+  const MissionPlan plan = makeMissions({parseTruckOrder(
+    "<truckOrder truck=\"Truck-1\"><stop id=\"1\"><pallet type=\"A\" quantity=\"2\"/></stop></truckOrder>", "o.xml")});
+  MissionPlanner planner(graph, plan, PlannerParams());
+  planner.updateVehicle({"agv_1", dock, 0.0, true});
+  EXPECT_TRUE(planner.dispatch().empty());
+  EXPECT_TRUE(planner.book().complete());
+  EXPECT_EQ(planner.book().count(MissionState::Undeliverable), 2u);
+  EXPECT_NE(planner.book().reason(0).find("Truck-1"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace mission_planner

@@ -1,0 +1,32 @@
+#pragma once
+// The bundled map and scenarios, for the planner tests.
+#include <map_processing/floorplan_reader.h>
+#include <map_processing/lane_builder.h>
+
+#include <string>
+
+#include "mission_planner/mission.h"
+
+#ifndef MISSION_PLANNER_ORDERS
+#define MISSION_PLANNER_ORDERS "orders"
+#endif
+#ifndef MISSION_PLANNER_MAPS
+#define MISSION_PLANNER_MAPS "maps"
+#endif
+
+namespace mission_planner
+{
+/// vmac2011's lane graph, built once per test binary.
+inline const map_processing::LaneGraph& vmac2011()
+{
+  static const map_processing::LaneGraph graph = map_processing::buildLaneGraph(
+    map_processing::readFloorplan(std::string(MISSION_PLANNER_MAPS) + "/vmac2011.mif"), map_processing::GraphParams());
+  return graph;
+}
+
+inline MissionPlan scenarioPlan(const std::string& name)
+{
+  return makeMissions(readScenario(std::string(MISSION_PLANNER_ORDERS) + "/" + name));
+}
+
+}  // namespace mission_planner
