@@ -16,6 +16,16 @@ std::string SimParams::validate() const
     return "production_delay_s: must be >= 0";
   if (!(deadlock_timeout_s > 0.0))
     return "deadlock_timeout_s: must be > 0";
+  if (!(step_s > 0.0 && step_s <= 0.5))
+    return "step_s: must be in (0, 0.5]";
+  if (!(vehicle_length > 0.0))
+    return "vehicle_length: must be > 0";
+  if (!(vehicle_width > 0.0))
+    return "vehicle_width: must be > 0";
+  if (!(following_gap >= 0.0))
+    return "following_gap: must be >= 0";
+  if (!(turn_threshold > 0.0))
+    return "turn_threshold: must be > 0";
   return "";
 }
 

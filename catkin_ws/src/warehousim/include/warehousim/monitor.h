@@ -1,0 +1,48 @@
+#pragma once
+/// The independent monitor: it trusts nothing the scheduler says and watches the world itself
+/// for collisions, deadlocks, loading-order violations and lost or duplicated pallets.
+#include <mission_planner/mission.h>
+
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "warehousim/sim_world.h"
+
+namespace warehousim
+{
+class Monitor
+{
+public:
+  /// orders: what the trucks ordered, read from the order files, not from the planner.
+  Monitor(const mission_planner::MissionPlan& orders, double deadlock_timeout_s);
+
+  /// Checks the world after a step. missions_left: whether the run is still supposed to progress.
+  void check(const SimWorld& world, bool missions_left);
+  /// The run ended: every pallet ordered must have been delivered exactly once.
+  void finish(const SimWorld& world);
+
+  int collisions() const { return collisions_; }
+  int deadlocks() const { return deadlocks_; }
+  int orderViolations() const { return order_violations_; }
+  int lostOrDuplicated() const { return lost_or_duplicated_; }
+  bool clean() const { return report_.empty(); }
+  /// One line per problem, with the virtual time and who was involved.
+  const std::vector<std::string>& report() const { return report_; }
+
+private:
+  void checkDelivery(const Delivery& delivery);
+
+  /// Per truck, per loading group still open, the pallets of each type still expected.
+  std::map<std::string, std::vector<std::map<std::string, int>>> expected_;
+  double deadlock_timeout_s_;
+  std::size_t deliveries_seen_ = 0;
+  std::set<int> pallets_seen_;
+  std::set<std::pair<std::size_t, std::size_t>> touching_;  ///< pairs overlapping at the last check
+  bool in_deadlock_ = false;
+  int collisions_ = 0, deadlocks_ = 0, order_violations_ = 0, lost_or_duplicated_ = 0;
+  std::vector<std::string> report_;
+};
+
+}  // namespace warehousim

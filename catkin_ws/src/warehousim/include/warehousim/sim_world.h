@@ -1,0 +1,126 @@
+#pragma once
+/// The discrete-time world of warehousim: vehicles following the paths they are sent, lifting
+/// pallets at stations, loading stations producing pallets, trucks counting them. Virtual time,
+/// fixed step, deterministic.
+#include <map_processing/lane_graph.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "warehousim/footprint.h"
+#include "warehousim/sim_params.h"
+
+namespace warehousim
+{
+using map_processing::NodeId;
+
+/// A GoTo command: follow path to the target node (queued behind earlier ones).
+struct PathCommand
+{
+  NodeId target = map_processing::kNoNode;
+  map_processing::Polyline path;  ///< from (about) the vehicle's position to the target
+  bool stop = false;              ///< stop precisely at the end (a station)
+  std::uint64_t ref = 0;          ///< the command's sequence number, echoed in its Arrived event
+};
+
+struct SimEvent
+{
+  enum class Kind
+  {
+    Arrived,  ///< reached the end of a PathCommand
+    Lifted    ///< a lift command finished (ok) or was refused
+  };
+  Kind kind = Kind::Arrived;
+  std::size_t vehicle = 0;
+  NodeId node = map_processing::kNoNode;
+  std::uint64_t ref = 0;
+  bool up = false;
+  bool ok = false;
+  std::string reason;       ///< refused lifts
+  std::string pallet_type;  ///< lifts
+  int pallet = -1;          ///< pallet id, lifts
+  double time = 0.0;
+};
+
+/// One pallet handed to a truck.
+struct Delivery
+{
+  std::string truck;
+  std::string pallet_type;
+  int pallet = -1;
+  std::size_t vehicle = 0;
+  double time = 0.0;
+};
+
+class SimWorld
+{
+public:
+  /// Vehicle i starts at the i-th dock, facing along its first arc.
+  /// @throws std::invalid_argument if params are invalid or there are more vehicles than docks.
+  SimWorld(const map_processing::LaneGraph& graph, const SimParams& params, std::size_t vehicles);
+
+  std::size_t vehicleCount() const { return vehicles_.size(); }
+  std::string vehicleName(std::size_t v) const { return "agv_" + std::to_string(v + 1); }
+  NodeId dock(std::size_t v) const { return vehicles_.at(v).dock; }
+
+  void goTo(std::size_t v, PathCommand command);
+  void lift(std::size_t v, bool up, std::uint64_t ref);
+
+  /// Advances virtual time by one step; returns what finished during it.
+  std::vector<SimEvent> step();
+
+  double now() const { return now_; }
+  Footprint footprint(std::size_t v) const;
+  NodeId lastNode(std::size_t v) const { return vehicles_.at(v).last_node; }
+  double distance(std::size_t v) const { return vehicles_.at(v).distance; }
+  /// Whether it has nothing left to do: no path queued, no lift under way.
+  bool still(std::size_t v) const;
+  bool loaded(std::size_t v) const { return vehicles_.at(v).pallet >= 0; }
+  /// Virtual time of the last change of anyone's position, heading or lift.
+  double lastActivity() const { return last_activity_; }
+  const std::vector<Delivery>& deliveries() const { return deliveries_; }
+
+private:
+  struct Lift
+  {
+    bool active = false;
+    bool up = false;
+    std::uint64_t ref = 0;
+    double done_at = 0.0;  ///< when it finishes; a pick waits for the pallet to appear first
+  };
+  struct Vehicle
+  {
+    NodeId dock = map_processing::kNoNode;
+    NodeId last_node = map_processing::kNoNode;
+    Pose pose;
+    std::vector<PathCommand> queue;  ///< front is being followed
+    std::size_t next_point = 0;      ///< in queue.front().path
+    Lift lift;
+    int pallet = -1;
+    std::string pallet_type;
+    double distance = 0.0;
+  };
+  struct Station
+  {
+    NodeId node = map_processing::kNoNode;
+    double available_at = 0.0;  ///< a pallet is there from this time on, until taken
+    bool taken = false;
+  };
+
+  void move(std::size_t v, std::vector<SimEvent>& events);
+  void finishLift(std::size_t v, std::vector<SimEvent>& events);
+  bool blocked(std::size_t v, map_processing::Point2 direction) const;
+  Station* stationAt(std::size_t v);
+
+  const map_processing::LaneGraph& graph_;
+  SimParams params_;
+  std::vector<Vehicle> vehicles_;
+  std::vector<Station> loading_;
+  std::vector<Delivery> deliveries_;
+  double now_ = 0.0;
+  double last_activity_ = 0.0;
+  int next_pallet_ = 0;
+};
+
+}  // namespace warehousim

@@ -1,0 +1,218 @@
+#include "warehousim/sim_world.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace warehousim
+{
+namespace
+{
+using map_processing::Point2;
+constexpr double kAtStation = 0.05;  ///< m: how close to a station node a lift is accepted
+
+double wrap(double angle)
+{
+  return std::atan2(std::sin(angle), std::cos(angle));
+}
+
+}  // namespace
+
+SimWorld::SimWorld(const map_processing::LaneGraph& graph, const SimParams& params, std::size_t vehicles)
+  : graph_(graph), params_(params)
+{
+  const std::string invalid = params.validate();
+  if (!invalid.empty())
+    throw std::invalid_argument("warehousim: " + invalid);
+  const std::vector<NodeId> docks = graph.stations(map_processing::NodeKind::Dock);
+  if (vehicles > docks.size())
+    throw std::invalid_argument("warehousim: " + std::to_string(vehicles) + " vehicles but only " +
+                                std::to_string(docks.size()) + " docks");
+  for (std::size_t v = 0; v < vehicles; ++v)
+  {
+    Vehicle vehicle;
+    vehicle.dock = vehicle.last_node = docks[v];
+    vehicle.pose.position = graph.node(docks[v]).position;
+    if (!graph.outArcs(docks[v]).empty())
+    {
+      const map_processing::ArcId arc = graph.outArcs(docks[v]).front();
+      const Point2 ahead = graph.node(graph.otherEnd(arc, docks[v])).position - vehicle.pose.position;
+      vehicle.pose.yaw = std::atan2(ahead.y, ahead.x);
+    }
+    vehicles_.push_back(vehicle);
+  }
+  for (NodeId id : graph.stations(map_processing::NodeKind::Loading))
+    loading_.push_back({id, 0.0, false});
+}
+
+void SimWorld::goTo(std::size_t v, PathCommand command)
+{
+  Vehicle& vehicle = vehicles_.at(v);
+  if (command.path.empty())
+    command.path.push_back(graph_.node(command.target).position);
+  vehicle.queue.push_back(std::move(command));
+}
+
+SimWorld::Station* SimWorld::stationAt(std::size_t v)
+{
+  for (Station& station : loading_)
+    if (map_processing::distance(graph_.node(station.node).position, vehicles_[v].pose.position) < kAtStation)
+      return &station;
+  return nullptr;
+}
+
+void SimWorld::lift(std::size_t v, bool up, std::uint64_t ref)
+{
+  Vehicle& vehicle = vehicles_.at(v);
+  vehicle.lift = {true, up, ref, now_ + (up ? params_.lift_up_s : params_.lift_down_s)};
+  if (up)
+    if (Station* station = stationAt(v))
+      vehicle.lift.done_at = std::max(vehicle.lift.done_at, station->available_at + params_.lift_up_s);
+}
+
+bool SimWorld::still(std::size_t v) const
+{
+  return vehicles_.at(v).queue.empty() && !vehicles_.at(v).lift.active;
+}
+
+Footprint SimWorld::footprint(std::size_t v) const
+{
+  return {vehicles_.at(v).pose, params_.vehicle_length, params_.vehicle_width};
+}
+
+bool SimWorld::blocked(std::size_t v, Point2 direction) const
+{
+  // Following traffic only: someone within a vehicle length plus the gap straight ahead, heading
+  // our way. Crossing and head-on traffic is the supervisor's to prevent; the monitor must see it.
+  const Point2 p = vehicles_[v].pose.position;
+  for (std::size_t u = 0; u < vehicles_.size(); ++u)
+  {
+    if (u == v || std::cos(vehicles_[u].pose.yaw - std::atan2(direction.y, direction.x)) < std::cos(M_PI / 4))
+      continue;
+    const Point2 rel = vehicles_[u].pose.position - p;
+    const double ahead = map_processing::dot(rel, direction);
+    if (ahead > 1e-6 && ahead < params_.vehicle_length + params_.following_gap &&
+        std::fabs(map_processing::cross(direction, rel)) < params_.vehicle_width)
+      return true;
+  }
+  return false;
+}
+
+void SimWorld::finishLift(std::size_t v, std::vector<SimEvent>& events)
+{
+  Vehicle& vehicle = vehicles_[v];
+  SimEvent event;
+  event.kind = SimEvent::Kind::Lifted;
+  event.vehicle = v;
+  event.node = vehicle.last_node;
+  event.ref = vehicle.lift.ref;
+  event.up = vehicle.lift.up;
+  event.time = now_;
+  vehicle.lift.active = false;
+  const map_processing::LaneNode& here = graph_.node(vehicle.last_node);
+  const bool at_node = map_processing::distance(here.position, vehicle.pose.position) < kAtStation;
+  if (event.up)
+  {
+    Station* station = stationAt(v);
+    if (vehicle.pallet >= 0)
+      event.reason = "already carrying a pallet";
+    else if (station == nullptr)
+      event.reason = "no pallet here: not at a loading station";
+    else
+    {
+      vehicle.pallet = next_pallet_++;
+      vehicle.pallet_type = graph_.node(station->node).pallet_type;
+      station->available_at = now_ + params_.production_delay_s;
+      event.ok = true;
+    }
+  }
+  else
+  {
+    if (vehicle.pallet < 0)
+      event.reason = "not carrying a pallet";
+    else if (!at_node || here.kind != map_processing::NodeKind::Unloading)
+      event.reason = "not at a truck";
+    else
+    {
+      deliveries_.push_back({here.name, vehicle.pallet_type, vehicle.pallet, v, now_});
+      event.ok = true;
+    }
+  }
+  event.pallet = vehicle.pallet;
+  event.pallet_type = vehicle.pallet_type;
+  if (!event.up && event.ok)
+  {
+    vehicle.pallet = -1;
+    vehicle.pallet_type.clear();
+  }
+  last_activity_ = now_;
+  events.push_back(event);
+}
+
+void SimWorld::move(std::size_t v, std::vector<SimEvent>& events)
+{
+  Vehicle& vehicle = vehicles_[v];
+  double budget = params_.step_s;  // seconds of motion left in this step
+  while (budget > 1e-12 && !vehicle.queue.empty())
+  {
+    PathCommand& command = vehicle.queue.front();
+    if (vehicle.next_point >= command.path.size())
+    {
+      vehicle.last_node = command.target;
+      events.push_back({SimEvent::Kind::Arrived, v, command.target, command.ref, false, true, "", "", -1, now_});
+      vehicle.queue.erase(vehicle.queue.begin());
+      vehicle.next_point = 0;
+      continue;
+    }
+    const Point2 goal = command.path[vehicle.next_point];
+    const Point2 to_goal = goal - vehicle.pose.position;
+    const double gap = map_processing::norm(to_goal);
+    if (gap < 1e-9)
+    {
+      ++vehicle.next_point;
+      continue;
+    }
+    const double heading = std::atan2(to_goal.y, to_goal.x);
+    const double error = wrap(heading - vehicle.pose.yaw);
+    if (std::fabs(error) > params_.turn_threshold)
+    {
+      const double turn = std::min(std::fabs(error), params_.yaw_rate * budget);
+      vehicle.pose.yaw = wrap(vehicle.pose.yaw + std::copysign(turn, error));
+      budget -= turn / params_.yaw_rate;
+      last_activity_ = now_;
+      continue;
+    }
+    const Point2 direction = (1.0 / gap) * to_goal;
+    if (blocked(v, direction))
+      return;
+    const double advance = std::min(gap, params_.speed * budget);
+    vehicle.pose.position = vehicle.pose.position + advance * direction;
+    vehicle.pose.yaw = heading;
+    vehicle.distance += advance;
+    budget -= advance / params_.speed;
+    last_activity_ = now_;
+    if (advance >= gap - 1e-12)
+    {
+      vehicle.pose.position = goal;
+      ++vehicle.next_point;
+    }
+  }
+}
+
+std::vector<SimEvent> SimWorld::step()
+{
+  std::vector<SimEvent> events;
+  for (std::size_t v = 0; v < vehicles_.size(); ++v)
+  {
+    if (vehicles_[v].lift.active)
+    {
+      if (now_ + params_.step_s >= vehicles_[v].lift.done_at - 1e-9)
+        finishLift(v, events);
+      continue;
+    }
+    move(v, events);
+  }
+  now_ += params_.step_s;
+  return events;
+}
+
+}  // namespace warehousim

@@ -1,0 +1,226 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "warehousim/monitor.h"
+#include "warehousim/sim_world.h"
+
+namespace warehousim
+{
+namespace
+{
+using map_processing::LaneGraph;
+using map_processing::NodeKind;
+
+/// Dock-1 (0,0) - X (10,0) - Loading-A (10,5); Dock-2 (0,-2) - X; Truck-1 (20,0) - X.
+struct Line
+{
+  LaneGraph graph;
+  NodeId dock1, dock2, cross, loading, truck;
+  Line()
+  {
+    dock1 = graph.addNode({0, 0}, NodeKind::Dock, "Dock-1");
+    dock2 = graph.addNode({0, -2}, NodeKind::Dock, "Dock-2");
+    cross = graph.addNode({10, 0});
+    loading = graph.addNode({10, 5}, NodeKind::Loading, "Loading-A", "A");
+    truck = graph.addNode({20, 0}, NodeKind::Unloading, "Truck-1");
+    graph.addArc(dock1, cross, {}, 3, false);
+    graph.addArc(dock2, cross, {}, 3, false);
+    graph.addArc(cross, loading, {}, 1, false);
+    graph.addArc(cross, truck, {}, 3, false);
+  }
+};
+
+/// Steps until the world reports an event (or gives up), returning them all.
+std::vector<SimEvent> runUntilEvent(SimWorld& world, int max_steps = 100000)
+{
+  for (int k = 0; k < max_steps; ++k)
+  {
+    std::vector<SimEvent> events = world.step();
+    if (!events.empty())
+      return events;
+  }
+  return {};
+}
+
+TEST(SimWorldTest, DrivesAtNominalSpeed)
+{
+  Line line;
+  SimParams params;
+  SimWorld world(line.graph, params, 1);
+  world.goTo(0, {line.cross, {{10, 0}}, false, 7});
+  const std::vector<SimEvent> events = runUntilEvent(world);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].kind, SimEvent::Kind::Arrived);
+  EXPECT_EQ(events[0].node, line.cross);
+  EXPECT_EQ(events[0].ref, 7u);
+  EXPECT_NEAR(events[0].time, 10.0 / params.speed, 2 * params.step_s);
+  EXPECT_NEAR(world.distance(0), 10.0, 1e-9);
+  EXPECT_EQ(world.lastNode(0), line.cross);
+}
+
+TEST(SimWorldTest, TurnsInPlaceAtTheYawRate)
+{
+  Line line;
+  SimParams params;
+  SimWorld world(line.graph, params, 1);
+  world.goTo(0, {line.cross, {{10, 0}}, false, 1});
+  runUntilEvent(world);
+  const double before = world.now();
+  world.goTo(0, {line.loading, {{10, 5}}, true, 2});  // a quarter turn, then 5 m
+  const std::vector<SimEvent> events = runUntilEvent(world);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_NEAR(events[0].time - before, (M_PI / 2) / params.yaw_rate + 5.0 / params.speed, 3 * params.step_s);
+}
+
+TEST(SimWorldTest, PicksWaitsForProductionAndDelivers)
+{
+  Line line;
+  SimParams params;
+  SimWorld world(line.graph, params, 1);
+  world.lift(0, true, 1);  // at a dock: refused, with the reason
+  std::vector<SimEvent> events = runUntilEvent(world);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_FALSE(events[0].ok);
+  EXPECT_NE(events[0].reason.find("not at a loading station"), std::string::npos);
+
+  world.goTo(0, {line.loading, {{10, 0}, {10, 5}}, true, 2});
+  runUntilEvent(world);
+  world.lift(0, true, 3);
+  events = runUntilEvent(world);
+  ASSERT_TRUE(events[0].ok);
+  EXPECT_EQ(events[0].pallet_type, "A");
+  EXPECT_TRUE(world.loaded(0));
+  world.goTo(0, {line.truck, {{10, 0}, {20, 0}}, true, 4});
+  runUntilEvent(world);
+  world.lift(0, false, 5);
+  events = runUntilEvent(world);
+  ASSERT_TRUE(events[0].ok);
+  ASSERT_EQ(world.deliveries().size(), 1u);
+  EXPECT_EQ(world.deliveries()[0].truck, "Truck-1");
+  EXPECT_FALSE(world.loaded(0));
+
+  // Back for a second pallet: it appears production_delay_s after the first was taken.
+  const double taken = world.deliveries()[0].time;  // later than the pick, which is what matters
+  world.goTo(0, {line.loading, {{10, 0}, {10, 5}}, true, 6});
+  runUntilEvent(world);
+  world.lift(0, true, 7);
+  events = runUntilEvent(world);
+  ASSERT_TRUE(events[0].ok);
+  EXPECT_GT(events[0].time, taken);
+}
+
+TEST(SimWorldTest, LoweringAwayFromATruckIsRefused)
+{
+  Line line;
+  SimWorld world(line.graph, SimParams(), 1);
+  world.goTo(0, {line.loading, {{10, 0}, {10, 5}}, true, 1});
+  runUntilEvent(world);
+  world.lift(0, true, 2);
+  runUntilEvent(world);
+  world.goTo(0, {line.cross, {{10, 0}}, false, 3});
+  runUntilEvent(world);
+  world.lift(0, false, 4);
+  const std::vector<SimEvent> events = runUntilEvent(world);
+  EXPECT_FALSE(events[0].ok);
+  EXPECT_EQ(events[0].reason, "not at a truck");
+  EXPECT_TRUE(world.loaded(0));
+}
+
+TEST(SimWorldTest, AVehicleStopsBehindTheOneAhead)
+{
+  Line line;
+  SimParams params;
+  SimWorld world(line.graph, params, 2);
+  // agv_1 waits at the crossing; agv_2 drives up behind it along the same line and must stop short.
+  world.goTo(0, {line.cross, {{10, 0}}, false, 1});
+  runUntilEvent(world);
+  world.goTo(1, {line.cross, {{0, 0}, {10, 0}}, false, 2});
+  for (int k = 0; k < 2000; ++k)
+    world.step();
+  const double gap = map_processing::distance(world.footprint(0).pose.position, world.footprint(1).pose.position);
+  EXPECT_GE(gap, params.vehicle_length);
+  EXPECT_LT(gap, params.vehicle_length + params.following_gap + 0.1);
+  EXPECT_FALSE(overlap(world.footprint(0), world.footprint(1)));
+}
+
+TEST(SimWorldTest, MoreVehiclesThanDocksIsAnError)
+{
+  Line line;
+  EXPECT_THROW(SimWorld(line.graph, SimParams(), 3), std::invalid_argument);
+}
+
+TEST(FootprintTest, OverlapOfOrientedRectangles)
+{
+  const Footprint a{{{0, 0}, 0.0}, 0.762, 0.635};
+  EXPECT_TRUE(overlap(a, {{{0.7, 0}, 0.0}, 0.762, 0.635}));
+  EXPECT_FALSE(overlap(a, {{{0.8, 0}, 0.0}, 0.762, 0.635}));
+  EXPECT_FALSE(overlap(a, {{{0, 0.7}, 0.0}, 0.762, 0.635}));
+  EXPECT_TRUE(overlap(a, {{{0.6, 0.3}, M_PI / 4}, 0.762, 0.635}));
+  EXPECT_FALSE(overlap(a, {{{0.9, 0.6}, M_PI / 4}, 0.762, 0.635}));
+}
+
+mission_planner::MissionPlan twoGroupOrder()
+{
+  return mission_planner::makeMissions({mission_planner::parseTruckOrder(
+    "<truckOrder truck=\"Truck-1\"><stop id=\"1\"><pallet type=\"A\" quantity=\"1\"/></stop>"
+    "<stop id=\"2\"><pallet type=\"B\" quantity=\"1\"/></stop></truckOrder>",
+    "o.xml")});
+}
+
+TEST(MonitorTest, SeesCollisionsItself)
+{
+  Line line;
+  SimWorld world(line.graph, SimParams(), 2);
+  Monitor monitor(twoGroupOrder(), 60.0);
+  // agv_1 stops on the line; agv_2 crosses it right there: crossing traffic is not held back by
+  // the bumper (that is the supervisor's job), so the monitor must see the crash.
+  world.goTo(0, {line.cross, {{5, 0}}, false, 1});
+  world.goTo(1, {line.cross, {{5, -2}, {5, 2}}, false, 1});
+  for (int k = 0; k < 1000; ++k)
+  {
+    world.step();
+    monitor.check(world, true);
+  }
+  EXPECT_EQ(monitor.collisions(), 1);
+  EXPECT_NE(monitor.report()[0].find("collision between agv_1 and agv_2"), std::string::npos);
+}
+
+TEST(MonitorTest, DeadlockIsNobodyMovingWithMissionsLeft)
+{
+  Line line;
+  SimParams params;
+  SimWorld world(line.graph, params, 1);
+  Monitor monitor(twoGroupOrder(), 10.0);
+  for (int k = 0; k < static_cast<int>(20.0 / params.step_s); ++k)
+  {
+    world.step();
+    monitor.check(world, true);
+  }
+  EXPECT_EQ(monitor.deadlocks(), 1);
+  monitor.finish(world);
+  EXPECT_EQ(monitor.lostOrDuplicated(), 2);  // neither pallet arrived
+  EXPECT_FALSE(monitor.clean());
+}
+
+TEST(MonitorTest, LoadingOrderIsCheckedFromTheOrdersNotTheScheduler)
+{
+  // Truck-1 must load B (stop 2) before A (stop 1); deliver A first.
+  Line line;
+  SimWorld world(line.graph, SimParams(), 1);
+  Monitor monitor(twoGroupOrder(), 1000.0);
+  world.goTo(0, {line.loading, {{10, 0}, {10, 5}}, true, 1});
+  runUntilEvent(world);
+  world.lift(0, true, 2);
+  runUntilEvent(world);
+  world.goTo(0, {line.truck, {{10, 0}, {20, 0}}, true, 3});
+  runUntilEvent(world);
+  world.lift(0, false, 4);
+  runUntilEvent(world);
+  monitor.check(world, true);
+  EXPECT_EQ(monitor.orderViolations(), 1);
+  EXPECT_NE(monitor.report().back().find("out of its loading order"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace warehousim
