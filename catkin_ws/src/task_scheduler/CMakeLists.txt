@@ -5,20 +5,60 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED)
+find_package(catkin REQUIRED COMPONENTS map_processing)
+find_package(Boost REQUIRED COMPONENTS system)
+find_package(Threads REQUIRED)
 
-catkin_package(INCLUDE_DIRS include LIBRARIES ${PROJECT_NAME}_core)
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_goto
+  CATKIN_DEPENDS map_processing)
 
-include_directories(include)
+include_directories(include ${catkin_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS})
 
-add_library(${PROJECT_NAME}_core src/scheduler_params.cpp)
+# ROS-free core: resources, fleet state, safety tests, supervisor, routing and the task scheduler.
+add_library(${PROJECT_NAME}_core
+  src/banker_safety.cpp
+  src/fleet_state.cpp
+  src/invariants.cpp
+  src/modified_banker_safety.cpp
+  src/request_decision.cpp
+  src/resource_model.cpp
+  src/route_geometry.cpp
+  src/safety_test.cpp
+  src/scheduler_params.cpp
+  src/sequential_completion.cpp
+  src/supervisor.cpp
+  src/task_scheduler.cpp
+  src/vehicle_metrics.cpp
+  src/verdict.cpp)
+target_link_libraries(${PROJECT_NAME}_core ${catkin_LIBRARIES})
+
+# The GoTo protocol (docs/goto_protocol.md): codec, sessions, Boost.Asio server and client.
+add_library(${PROJECT_NAME}_goto
+  src/goto_client.cpp
+  src/goto_message.cpp
+  src/goto_server.cpp
+  src/goto_session.cpp)
+target_link_libraries(${PROJECT_NAME}_goto ${PROJECT_NAME}_core ${Boost_LIBRARIES} Threads::Threads)
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(${PROJECT_NAME}_test test/scheduler_params_test.cpp)
+  catkin_add_gtest(${PROJECT_NAME}_test
+    test/banker_safety_test.cpp
+    test/exhaustive_verification_test.cpp
+    test/fleet_state_test.cpp
+    test/resource_model_test.cpp
+    test/scheduler_params_test.cpp
+    test/supervisor_test.cpp)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core GTest::gtest_main)
+  catkin_add_gtest(${PROJECT_NAME}_goto_test
+    test/goto_message_test.cpp
+    test/goto_server_test.cpp
+    test/goto_session_test.cpp)
+  target_link_libraries(${PROJECT_NAME}_goto_test ${PROJECT_NAME}_goto GTest::gtest_main)
 endif()
 
-install(TARGETS ${PROJECT_NAME}_core
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_goto
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})

@@ -7,5 +7,7 @@
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>boost</depend>
+  <depend>map_processing</depend>
   <test_depend>rosunit</test_depend>
 </package>

@@ -5,20 +5,38 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS map_processing mission_planner)
+find_package(catkin REQUIRED COMPONENTS map_processing mission_planner task_scheduler)
+find_package(Boost REQUIRED COMPONENTS program_options)
 
-catkin_package(INCLUDE_DIRS include LIBRARIES ${PROJECT_NAME}_core CATKIN_DEPENDS map_processing mission_planner)
+catkin_package(INCLUDE_DIRS include LIBRARIES ${PROJECT_NAME}_core CATKIN_DEPENDS map_processing mission_planner task_scheduler)
 
 include_directories(include ${catkin_INCLUDE_DIRS})
 
-add_library(${PROJECT_NAME}_core src/footprint.cpp src/monitor.cpp src/sim_params.cpp src/sim_world.cpp)
+add_library(${PROJECT_NAME}_core
+  src/batch_run.cpp
+  src/footprint.cpp
+  src/monitor.cpp
+  src/run_metrics.cpp
+  src/sim_params.cpp
+  src/sim_world.cpp)
 target_link_libraries(${PROJECT_NAME}_core ${catkin_LIBRARIES})
 
+add_executable(${PROJECT_NAME} src/warehousim_main.cpp)
+target_link_libraries(${PROJECT_NAME} ${PROJECT_NAME}_core ${Boost_LIBRARIES})
+
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(${PROJECT_NAME}_test test/sim_params_test.cpp test/sim_world_test.cpp)
+  catkin_add_gtest(${PROJECT_NAME}_test
+    test/batch_run_test.cpp
+    test/run_metrics_test.cpp
+    test/sim_params_test.cpp
+    test/sim_world_test.cpp)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core GTest::gtest_main)
+  target_compile_definitions(${PROJECT_NAME}_test PRIVATE
+    WAREHOUSIM_MAPS="${CMAKE_CURRENT_SOURCE_DIR}/../../../maps"
+    WAREHOUSIM_ORDERS="${CMAKE_CURRENT_SOURCE_DIR}/../../../orders")
 endif()
 
+install(TARGETS ${PROJECT_NAME} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS ${PROJECT_NAME}_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})

@@ -8,6 +8,8 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>map_processing</depend>
+  <depend>boost</depend>
   <depend>mission_planner</depend>
+  <depend>task_scheduler</depend>
   <test_depend>rosunit</test_depend>
 </package>

@@ -82,6 +82,8 @@ std::vector<Dispatch> MissionPlanner::assignAmong(const std::vector<MissionId>& 
 
 std::vector<Dispatch> MissionPlanner::dispatch()
 {
+  if (std::none_of(vehicles_.begin(), vehicles_.end(), [](const VehicleStatus& v) { return v.idle; }))
+    return {};
   std::vector<MissionId> current, early;
   for (MissionId id : book_.assignable())
     (book_.mayDeliver(id) ? current : early).push_back(id);

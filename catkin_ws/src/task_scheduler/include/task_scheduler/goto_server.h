@@ -1,0 +1,91 @@
+#pragma once
+/// The scheduler's end of the GoTo link (docs/goto_protocol.md): a TCP server, one session per
+/// vehicle, polled from one thread. Asio lives in the .cpp only.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "task_scheduler/goto_message.h"
+#include "task_scheduler/scheduler_params.h"
+
+namespace task_scheduler
+{
+/// What the scheduler implements to hear from its vehicles. Every callback runs inside
+/// GotoServer::poll(), after the network work of that call; callbacks other than knownVehicle may
+/// call GotoServer::send().
+class GotoServerHandler
+{
+public:
+  virtual ~GotoServerHandler() = default;
+
+  /// Whether a HELLO with this id is accepted. Called during network work: must not call the server.
+  virtual bool knownVehicle(const std::string& vehicle) = 0;
+  /// A session started. resumed = false: a new session; whatever was sent to this vehicle before and
+  /// not acknowledged is dropped, so the scheduler should re-plan from the vehicle's next report.
+  virtual void onConnected(const std::string& /*vehicle*/, bool /*resumed*/) {}
+  /// The session ended (closed, dropped, heartbeat timeout, vehicle not reading). The vehicle is to be
+  /// treated as stopped where it is, holding its resources; it may reconnect and resume.
+  virtual void onDisconnected(const std::string& /*vehicle*/, const std::string& /*reason*/) {}
+  virtual void onArrived(const std::string& /*vehicle*/, const ArrivedReport& /*report*/) {}
+  virtual void onLifted(const std::string& /*vehicle*/, const LiftedReport& /*report*/) {}
+  virtual void onPose(const std::string& /*vehicle*/, const PoseReport& /*report*/) {}
+  virtual void onFault(const std::string& /*vehicle*/, const FaultReport& /*report*/) {}
+  /// The vehicle sent ERROR about a message of ours (ref: its seq, 0 if unknown).
+  virtual void onPeerError(const std::string& /*vehicle*/, std::uint64_t /*ref*/, const std::string& /*reason*/) {}
+  /// Worth a log line: refused connections, lines answered with ERROR. peer: vehicle id or address.
+  virtual void onNotice(const std::string& /*peer*/, const std::string& /*text*/) {}
+};
+
+/// Limits and timing beyond SchedulerParams (address, port, heartbeat_timeout_s, max_line_bytes).
+struct GotoServerOptions
+{
+  double heartbeat_period_s = 1.0;         ///< HEARTBEAT after this long with nothing sent
+  std::size_t max_output_bytes = 1 << 20;  ///< per connection; a vehicle letting more pile up is dropped
+  std::size_t max_unacked = 256;           ///< per vehicle; send() fails beyond
+  std::size_t max_connections = 64;        ///< further connections are REFUSED
+  double close_linger_s = 1.0;             ///< a closing connection's last words get this long to drain
+  std::string session_epoch;               ///< prefix of session ids; empty: random per server
+};
+
+/// The GoTo TCP server. Never blocks and never throws after construction: a malformed, oversized or
+/// unknown message gets an ERROR reply and the session goes on; a slow or hostile peer is dropped.
+class GotoServer
+{
+public:
+  /// Listens on params.address:params.port; port 0 picks an ephemeral port (see port()).
+  /// @throws std::invalid_argument on invalid params or options (naming the field)
+  /// @throws std::runtime_error if it cannot listen (bad address, port in use)
+  GotoServer(const SchedulerParams& params, GotoServerHandler& handler,
+             const GotoServerOptions& options = GotoServerOptions());
+  ~GotoServer();
+  GotoServer(const GotoServer&) = delete;
+  GotoServer& operator=(const GotoServer&) = delete;
+
+  /// The port listened on.
+  unsigned short port() const;
+
+  /// Runs ready network work (accepts, reads, writes), then heartbeats and timeouts at now, then the
+  /// handler's callbacks. now: seconds on a steady clock, the same clock on every call.
+  void poll(double now);
+
+  /// Queues a GOTO for vehicle: sent now if it is connected, else when it reconnects, and resent after
+  /// a reconnect until acknowledged. Its seq (quoted by ARRIVED), or 0 and *error if the command is
+  /// invalid (e.g. empty path), too long for a line, or too many are unacknowledged.
+  std::uint64_t send(const std::string& vehicle, const MoveCommand& command, std::string* error = nullptr);
+  /// Queues a LIFT, as send(GOTO); its seq is quoted by LIFTED.
+  std::uint64_t send(const std::string& vehicle, const LiftCommand& command, std::string* error = nullptr);
+
+  /// The vehicle has a session now.
+  bool connected(const std::string& vehicle) const;
+  /// Messages sent to vehicle and not yet acknowledged.
+  std::size_t unacknowledged(const std::string& vehicle) const;
+  /// Open connections, with or without a session yet.
+  std::size_t connectionCount() const;
+
+private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace task_scheduler

@@ -1,0 +1,131 @@
+#pragma once
+/// The centralised supervisor (paper Section VI): grants each vehicle its next resource only if the state stays
+/// safe, so that vehicles never collide and never deadlock.
+///
+/// Protocol, one vehicle at a time, every call with the caller's time (seconds, never decreasing):
+/// 1. addVehicle(): the vehicle is idle at its parking (a resource only it may use; docks are leaves).
+/// 2. setRoute(): a mission was assigned or a pallet picked; the path starts where the vehicle is (position()) and
+///    ends at its parking. Accepted only if the resulting state is safe; otherwise try another path (k shortest),
+///    or keep the current route and try again later. A route from the parking is always accepted.
+/// 3. request(): the vehicle reached the end of what it holds and asks for its next stage. Granted: it holds
+///    both stages and drives into the next one. Denied for waiting (Occupied, OppositeDirection, NotFront,
+///    Unsafe, Blocked): it stops and joins the waiting list; it is re-checked, oldest first, whenever resources
+///    are freed or routes change, and the grants so made are collected by takeGrants().
+/// 4. advance(): the vehicle has physically left its previous stage, which is released.
+/// setOnline(false) marks a faulty vehicle: it keeps what it holds and is a static obstacle. Vehicles that can
+/// then not be shown to finish are denied with Verdict::Blocked until rerouted around it or it comes back.
+///
+/// Every decision is a function of the state and the event; nothing reads a clock.
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "map_processing/lane_graph.h"
+#include "task_scheduler/fleet_state.h"
+#include "task_scheduler/resource_model.h"
+#include "task_scheduler/safety_test.h"
+#include "task_scheduler/scheduler_params.h"
+#include "task_scheduler/vehicle_metrics.h"
+#include "task_scheduler/verdict.h"
+
+namespace task_scheduler
+{
+class Supervisor
+{
+public:
+  /// Uses the safety test params.supervisor names. model must outlive the supervisor.
+  /// @throws std::invalid_argument if params.supervisor names no safety test
+  Supervisor(const ResourceModel& model, const SchedulerParams& params);
+  /// Uses the given safety test. model must outlive the supervisor.
+  /// @throws std::invalid_argument if test is null
+  Supervisor(const ResourceModel& model, std::unique_ptr<SafetyTest> test);
+
+  /// Name of the safety test in use ("banker", "modified_banker").
+  std::string safetyTestName() const { return test_->name(); }
+
+  /// Adds an idle vehicle at its parking node, which becomes its own.
+  /// @throws std::invalid_argument if the id exists, the node is unknown, or its resource is another vehicle's
+  ///         parking, occupied, or on another vehicle's route
+  void addVehicle(const std::string& id, map_processing::NodeId parking, double now);
+  /// Whether a vehicle of that id exists.
+  bool hasVehicle(const std::string& id) const { return index_.count(id) != 0; }
+
+  /// Gives the vehicle a new route, if the resulting state is safe and the route avoids other vehicles' parkings.
+  /// The path starts at position(id), or any node of the node or cluster resource the vehicle is on, and ends at
+  /// the vehicle's parking. A transition in progress is kept.
+  /// @return whether the route was accepted (otherwise the old one stays)
+  /// @throws std::invalid_argument if the path is malformed, starts elsewhere or ends elsewhere
+  bool setRoute(const std::string& id, const map_processing::GraphPath& path, double now);
+  /// As above, for a node path (the shortest allowed arc between consecutive nodes).
+  bool setRoute(const std::string& id, const std::vector<map_processing::NodeId>& nodes, double now);
+  /// The node a new route must start at: where the vehicle leaves its current stage.
+  map_processing::NodeId position(const std::string& id) const;
+
+  /// The vehicle asks for its next stage. Granted: it holds it now (in transition until advance()). A vehicle
+  /// already granted by a re-check and not yet told (takeGrants) is answered Granted. Wait verdicts put it on the
+  /// waiting list; InTransition, RouteDone and Offline do not.
+  Verdict request(const std::string& id, double now);
+  /// The vehicle has left the stage it came from, which is released; waiting vehicles are re-checked.
+  /// @throws std::logic_error if it was not in transition
+  void advance(const std::string& id, double now);
+  /// Marks the vehicle offline (a static obstacle keeping what it holds) or back online.
+  void setOnline(const std::string& id, bool online, double now);
+
+  /// Vehicles granted by re-checks since the last call, in grant order (each now in transition).
+  std::vector<std::string> takeGrants();
+  /// Vehicles waiting for the supervisor, longest-waiting first.
+  std::vector<std::string> waiting() const;
+  /// Why a waiting vehicle was last denied; Verdict::Granted if it is not waiting.
+  Verdict waitReason(const std::string& id) const;
+
+  /// Whether the vehicle is at the end of its route.
+  bool routeDone(const std::string& id) const { return state_.done(index(id)); }
+  /// Whether the vehicle was granted a stage it has not yet fully entered.
+  bool inTransition(const std::string& id) const { return state_.inTransition(index(id)); }
+  /// The vehicle's time accounting up to now.
+  VehicleMetrics metrics(const std::string& id, double now) const;
+  /// Broken invariants (invariants.h), vehicles named by index(); empty if none.
+  std::vector<std::string> invariantViolations() const;
+
+  /// Index of a vehicle in state(). @throws std::invalid_argument if unknown
+  VehicleIndex index(const std::string& id) const;
+  /// Id of a vehicle index.
+  const std::string& id(VehicleIndex v) const { return ids_.at(v); }
+  /// The state decided on.
+  const FleetState& state() const { return state_; }
+  /// The resources.
+  const ResourceModel& model() const { return *model_; }
+
+private:
+  struct WaitEntry
+  {
+    VehicleIndex vehicle;
+    Verdict reason;
+  };
+
+  void tick(double now);
+  bool applyRoute(VehicleIndex v, const StagedRoute& staged, map_processing::NodeId start, double now);
+  void grant(VehicleIndex v, double now);
+  void wait(VehicleIndex v, Verdict reason, double now);
+  void stopWaiting(VehicleIndex v);
+  void settleActivity(VehicleIndex v, double now);
+  void refreshBlocked();
+  void recheck(double now);
+
+  const ResourceModel* model_;
+  std::unique_ptr<SafetyTest> test_;
+  FleetState state_;
+  std::vector<std::string> ids_;
+  std::unordered_map<std::string, VehicleIndex> index_;
+  std::vector<std::vector<map_processing::NodeId>> exits_;  ///< per vehicle, per stage of its route
+  std::vector<ActivityClock> clocks_;
+  std::vector<WaitEntry> waiting_;  ///< oldest first
+  std::vector<VehicleIndex> granted_;
+  std::size_t offline_count_ = 0;
+  bool degraded_ = false;  ///< some vehicle may be blocked: recompute who after every change
+  double now_;
+  std::vector<char> finishable_;
+};
+
+}  // namespace task_scheduler

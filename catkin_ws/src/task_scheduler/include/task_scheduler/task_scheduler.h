@@ -1,0 +1,144 @@
+#pragma once
+/// The task scheduler (paper Section VI): routes each assigned mission (shortest first, then longer
+/// alternatives, only if safe), drives every vehicle stage by stage under the Supervisor, and turns
+/// vehicle reports into pallet events. Event-driven and ROS-free: every call carries the time.
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "task_scheduler/resource_model.h"
+#include "task_scheduler/route_geometry.h"
+#include "task_scheduler/scheduler_params.h"
+#include "task_scheduler/supervisor.h"
+#include "task_scheduler/vehicle_link.h"
+
+namespace task_scheduler
+{
+/// A mission as the scheduler needs it.
+struct MissionOrder
+{
+  int id = -1;
+  map_processing::NodeId input = map_processing::kNoNode;   ///< loading station
+  map_processing::NodeId output = map_processing::kNoNode;  ///< truck
+};
+
+/// What the scheduler tells the rest of the system (planner, status).
+class SchedulerListener
+{
+public:
+  virtual ~SchedulerListener() = default;
+  virtual void onPicked(const std::string& vehicle, int mission, double now) = 0;
+  virtual void onDelivered(const std::string& vehicle, int mission, double now) = 0;
+  /// The vehicle could not do the mission (a refused lift); it is free again, the mission is not done.
+  virtual void onMissionFailed(const std::string& vehicle, int mission, const std::string& reason, double now) = 0;
+};
+
+enum class VehiclePhase
+{
+  Idle,      ///< no mission
+  ToPick,    ///< on its way to the loading station
+  Picking,   ///< lifting
+  Carrying,  ///< loaded, on its way to the truck (or holding the pallet at its parking)
+  Dropping,  ///< lowering at the truck
+};
+
+/// A vehicle as the status and the planner see it.
+struct VehicleReport
+{
+  std::string id;
+  VehiclePhase phase = VehiclePhase::Idle;
+  Activity activity = Activity::Idle;
+  int mission = -1;
+  map_processing::NodeId last_node = map_processing::kNoNode;
+  bool loaded = false;
+  VehicleMetrics metrics;
+};
+
+class TaskScheduler
+{
+public:
+  /// may_deliver: whether the truck may take a mission's pallet now (the loading order).
+  /// @throws std::invalid_argument on invalid params
+  TaskScheduler(const map_processing::LaneGraph& graph, const SchedulerParams& params, VehicleLink& link,
+                SchedulerListener& listener, std::function<bool(int)> may_deliver);
+
+  /// Adds a vehicle idle at its dock.
+  void addVehicle(const std::string& id, map_processing::NodeId dock, double now);
+  /// A mission for an idle vehicle (it may still be driving home). @throws std::logic_error if it has one
+  void assign(const std::string& id, const MissionOrder& mission, double now);
+
+  /// The vehicle reached the end of the GoTo command ref.
+  void onArrived(const std::string& id, std::uint64_t ref, double now);
+  /// The vehicle's lift command ref finished (ok) or was refused (reason).
+  void onLifted(const std::string& id, std::uint64_t ref, bool ok, const std::string& reason, double now);
+  /// The vehicle's link went down (it stops and keeps what it holds) or came back.
+  void setOnline(const std::string& id, bool online, double now);
+  /// Something outside changed (e.g. a truck's loading group advanced, the planner had its say):
+  /// retry what waits, and send vehicles that became free and got no new mission home.
+  void poke(double now);
+
+  std::vector<VehicleReport> reports(double now) const;
+  const Supervisor& supervisor() const { return supervisor_; }
+  const ResourceModel& model() const { return model_; }
+  std::vector<std::string> vehicles() const;
+
+private:
+  /// What a vehicle's arrival at the end of a GoTo command means.
+  enum class Arrival
+  {
+    LeftNode,     ///< out of the node's zone on the arc: the node is released (advance)
+    AtHold,       ///< at its hold point on the arc: it asks for the next node
+    EnteredNode,  ///< on the next node: the arc is released (advance)
+    AtNode,       ///< at the next lane node within a node or cluster stage
+  };
+  struct Expected
+  {
+    std::uint64_t ref;
+    Arrival arrival;
+  };
+  struct Vehicle
+  {
+    std::string id;
+    map_processing::NodeId dock = map_processing::kNoNode;
+    std::optional<MissionOrder> mission;
+    VehiclePhase phase = VehiclePhase::Idle;
+    bool loaded = false;
+    bool want_route = false;
+    std::vector<StageGeometry> stages;  ///< the route; stages[i] is the supervisor's stage base + i
+    std::size_t base = 0;
+    std::vector<Expected> expected;  ///< GoTo commands under way, oldest first
+    std::uint64_t lift_ref = 0;      ///< 0: no lift under way
+    std::size_t at = 0;              ///< node stages: index in stages[0].nodes where the vehicle is
+    double arc_s = 0.0;              ///< arc stages: where along the arc the last command sent leads
+    std::size_t slot = 0;            ///< arc stages: its place in the queue when last sent to a hold point
+    bool entering = false;           ///< an entry into the next node has been sent
+    bool just_freed = false;         ///< delivered and stays put until the next poke(): a new mission may come
+    map_processing::NodeId last_node = map_processing::kNoNode;
+  };
+
+  Vehicle& vehicle(const std::string& id);
+  std::size_t stageOffset(const Vehicle& v) const;
+  const StageGeometry& current(const Vehicle& v) const { return v.stages[stageOffset(v)]; }
+  bool stationAction(const Vehicle& v, map_processing::NodeId node) const;
+  bool tryRoute(Vehicle& v, double now);
+  void drive(Vehicle& v, double now);
+  void startTransition(Vehicle& v);
+  std::uint64_t sendGoto(Vehicle& v, map_processing::NodeId node, map_processing::Polyline path, bool stop,
+                         Arrival arrival);
+  void reslotQueues();
+  void settle(double now);
+
+  ArcSpacing spacing_;
+  ResourceModel model_;
+  Supervisor supervisor_;
+  SchedulerParams params_;
+  VehicleLink& link_;
+  SchedulerListener& listener_;
+  std::function<bool(int)> may_deliver_;
+  std::map<std::string, Vehicle> vehicles_;
+};
+
+}  // namespace task_scheduler

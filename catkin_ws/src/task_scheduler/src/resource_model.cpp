@@ -1,0 +1,216 @@
+#include "task_scheduler/resource_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+#include <utility>
+
+namespace task_scheduler
+{
+using map_processing::ArcId;
+using map_processing::GraphPath;
+using map_processing::LaneArc;
+using map_processing::LaneGraph;
+using map_processing::NodeId;
+
+namespace
+{
+class DisjointSets
+{
+public:
+  explicit DisjointSets(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0u); }
+
+  std::size_t find(std::size_t x)
+  {
+    while (parent_[x] != x)
+    {
+      parent_[x] = parent_[parent_[x]];
+      x = parent_[x];
+    }
+    return x;
+  }
+
+  void join(std::size_t a, std::size_t b)
+  {
+    a = find(a);
+    b = find(b);
+    // The smaller root survives, so that cluster numbering follows node ids.
+    if (a != b)
+      parent_[std::max(a, b)] = std::min(a, b);
+  }
+
+private:
+  std::vector<std::size_t> parent_;
+};
+
+void appendStage(StagedRoute& route, Stage stage, NodeId exit)
+{
+  if (!route.stages.empty() && route.stages.back() == stage)
+  {
+    route.exits.back() = exit;
+    return;
+  }
+  route.stages.push_back(stage);
+  route.exits.push_back(exit);
+}
+
+}  // namespace
+
+ResourceModel::ResourceModel(LaneGraph graph, double vehicle_length, double vehicle_gap)
+  : graph_(std::move(graph)), merge_distance_(vehicle_length + vehicle_gap)
+{
+  if (!(merge_distance_ > 0.0) || !std::isfinite(merge_distance_))
+    throw std::invalid_argument("ResourceModel: vehicle_length + vehicle_gap must be positive and finite");
+
+  const auto& nodes = graph_.nodes();
+  DisjointSets sets(nodes.size());
+  // A sweep along x keeps merging near-linear in the node count on real maps.
+  std::vector<NodeId> by_x(nodes.size());
+  std::iota(by_x.begin(), by_x.end(), 0u);
+  std::sort(by_x.begin(), by_x.end(),
+            [&nodes](NodeId a, NodeId b) { return nodes[a].position.x < nodes[b].position.x; });
+  for (std::size_t i = 0; i < by_x.size(); ++i)
+    for (std::size_t j = i + 1; j < by_x.size(); ++j)
+    {
+      const auto& a = nodes[by_x[i]].position;
+      const auto& b = nodes[by_x[j]].position;
+      if (b.x - a.x >= merge_distance_)
+        break;
+      if (map_processing::distance(a, b) < merge_distance_)
+        sets.join(by_x[i], by_x[j]);
+    }
+  for (const LaneArc& arc : graph_.arcs())
+    if (arc.length < merge_distance_)
+      sets.join(arc.from, arc.to);
+
+  node_resource_.assign(nodes.size(), kNoResource);
+  std::vector<ResourceId> root_resource(nodes.size(), kNoResource);
+  for (NodeId n = 0; n < nodes.size(); ++n)
+  {
+    const std::size_t root = sets.find(n);
+    if (root_resource[root] == kNoResource)
+    {
+      Resource r;
+      r.id = static_cast<ResourceId>(resources_.size());
+      root_resource[root] = r.id;
+      resources_.push_back(std::move(r));
+    }
+    node_resource_[n] = root_resource[root];
+    resources_[node_resource_[n]].nodes.push_back(n);
+  }
+  for (Resource& r : resources_)
+    r.kind = r.nodes.size() > 1 ? ResourceKind::Cluster : ResourceKind::Node;
+
+  arc_resource_.assign(graph_.arcs().size(), kNoResource);
+  for (const LaneArc& arc : graph_.arcs())
+  {
+    if (arc.length < merge_distance_)
+    {
+      arc_resource_[arc.id] = node_resource_[arc.from];
+      resources_[arc_resource_[arc.id]].arcs.push_back(arc.id);
+      continue;
+    }
+    Resource r;
+    r.id = static_cast<ResourceId>(resources_.size());
+    r.kind = ResourceKind::Arc;
+    r.capacity = std::max<std::uint32_t>(1, arc.capacity);
+    r.oneway = arc.oneway;
+    r.arc = arc.id;
+    arc_resource_[arc.id] = r.id;
+    resources_.push_back(std::move(r));
+  }
+}
+
+Stage ResourceModel::arcStage(ArcId arc_id, NodeId from) const
+{
+  const LaneArc& arc = graph_.arc(arc_id);
+  if (from != arc.from && from != arc.to)
+    throw std::invalid_argument("ResourceModel: node " + std::to_string(from) + " is not an end of arc " +
+                                std::to_string(arc_id));
+  if (arc.oneway && from != arc.from)
+    throw std::invalid_argument("ResourceModel: arc " + std::to_string(arc_id) + " is one-way from node " +
+                                std::to_string(arc.from));
+  const ResourceId r = arc_resource_[arc_id];
+  if (!isArc(r))
+    return {r, Direction::None};
+  return {r, from == arc.from ? Direction::Forward : Direction::Backward};
+}
+
+NodeId ResourceModel::exitNode(const Stage& stage) const
+{
+  if (stage.resource >= resources_.size() || !isArc(stage.resource) || stage.direction == Direction::None)
+    throw std::invalid_argument("ResourceModel::exitNode: not an arc stage");
+  const LaneArc& arc = graph_.arc(resources_[stage.resource].arc);
+  return stage.direction == Direction::Forward ? arc.to : arc.from;
+}
+
+StagedRoute ResourceModel::stages(const GraphPath& path) const
+{
+  if (path.nodes.empty())
+    throw std::invalid_argument("ResourceModel: empty path");
+  if (path.nodes.size() != path.arcs.size() + 1)
+    throw std::invalid_argument("ResourceModel: path needs one more node than arcs");
+  for (NodeId n : path.nodes)
+    if (n >= graph_.nodes().size())
+      throw std::invalid_argument("ResourceModel: unknown node " + std::to_string(n));
+  StagedRoute route;
+  appendStage(route, {node_resource_[path.nodes[0]], Direction::None}, path.nodes[0]);
+  for (std::size_t i = 0; i < path.arcs.size(); ++i)
+  {
+    const ArcId a = path.arcs.at(i);
+    if (a >= graph_.arcs().size())
+      throw std::invalid_argument("ResourceModel: unknown arc " + std::to_string(a));
+    const NodeId from = path.nodes[i];
+    const NodeId to = path.nodes[i + 1];
+    const LaneArc& arc = graph_.arc(a);
+    if (!((arc.from == from && arc.to == to) || (arc.from == to && arc.to == from)))
+      throw std::invalid_argument("ResourceModel: arc " + std::to_string(a) + " does not join nodes " +
+                                  std::to_string(from) + " and " + std::to_string(to));
+    appendStage(route, arcStage(a, from), to);
+    appendStage(route, {node_resource_[to], Direction::None}, to);
+  }
+  return route;
+}
+
+StagedRoute ResourceModel::stages(const std::vector<NodeId>& nodes) const
+{
+  GraphPath path;
+  path.nodes = nodes;
+  for (std::size_t i = 0; i + 1 < nodes.size(); ++i)
+  {
+    if (nodes[i] >= graph_.nodes().size())
+      throw std::invalid_argument("ResourceModel: unknown node " + std::to_string(nodes[i]));
+    ArcId best = 0;
+    bool found = false;
+    for (ArcId a : graph_.outArcs(nodes[i]))
+      if (graph_.otherEnd(a, nodes[i]) == nodes[i + 1] && (!found || graph_.arc(a).length < graph_.arc(best).length))
+      {
+        best = a;
+        found = true;
+      }
+    if (!found)
+      throw std::invalid_argument("ResourceModel: no arc from node " + std::to_string(nodes[i]) + " to node " +
+                                  std::to_string(nodes[i + 1]));
+    path.arcs.push_back(best);
+  }
+  return stages(path);
+}
+
+std::string ResourceModel::describe(ResourceId id) const
+{
+  const Resource& r = resources_.at(id);
+  if (r.kind == ResourceKind::Arc)
+  {
+    const LaneArc& arc = graph_.arc(r.arc);
+    return "arc " + std::to_string(r.arc) + " (" + std::to_string(arc.from) + "-" + std::to_string(arc.to) + ")";
+  }
+  if (r.kind == ResourceKind::Node)
+    return "node " + std::to_string(r.nodes.front());
+  std::string text = "cluster {";
+  for (std::size_t i = 0; i < r.nodes.size(); ++i)
+    text += (i ? ", " : "") + std::to_string(r.nodes[i]);
+  return text + "}";
+}
+
+}  // namespace task_scheduler

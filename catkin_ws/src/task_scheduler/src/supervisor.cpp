@@ -1,0 +1,310 @@
+#include "task_scheduler/supervisor.h"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+
+#include "task_scheduler/invariants.h"
+#include "task_scheduler/request_decision.h"
+
+namespace task_scheduler
+{
+using map_processing::GraphPath;
+using map_processing::NodeId;
+
+Supervisor::Supervisor(const ResourceModel& model, const SchedulerParams& params)
+  : Supervisor(model, makeSafetyTest(params.supervisor))
+{
+}
+
+Supervisor::Supervisor(const ResourceModel& model, std::unique_ptr<SafetyTest> test)
+  : model_(&model), test_(std::move(test)), state_(model), now_(-std::numeric_limits<double>::infinity())
+{
+  if (!test_)
+    throw std::invalid_argument("Supervisor: no safety test");
+}
+
+void Supervisor::addVehicle(const std::string& id, NodeId parking, double now)
+{
+  tick(now);
+  if (hasVehicle(id))
+    throw std::invalid_argument("Supervisor::addVehicle: vehicle '" + id + "' exists");
+  if (parking >= model_->graph().nodes().size())
+    throw std::invalid_argument("Supervisor::addVehicle: unknown parking node " + std::to_string(parking));
+  const ResourceId r = model_->nodeResource(parking);
+  for (VehicleIndex v = 0; v < state_.vehicleCount(); ++v)
+  {
+    const auto& route = state_.route(v);
+    if (std::any_of(route.begin() + static_cast<std::ptrdiff_t>(state_.stageIndex(v)), route.end(),
+                    [r](const Stage& s) { return s.resource == r; }))
+      throw std::invalid_argument("Supervisor::addVehicle: parking " + model_->describe(r) + " is on the route of '" +
+                                  ids_[v] + "'");
+  }
+  const VehicleIndex v = state_.addVehicle(r);
+  ids_.push_back(id);
+  index_.emplace(id, v);
+  exits_.push_back({parking});
+  clocks_.emplace_back(Activity::Idle, now);
+}
+
+VehicleIndex Supervisor::index(const std::string& id) const
+{
+  const auto it = index_.find(id);
+  if (it == index_.end())
+    throw std::invalid_argument("Supervisor: unknown vehicle '" + id + "'");
+  return it->second;
+}
+
+NodeId Supervisor::position(const std::string& id) const
+{
+  const VehicleIndex v = index(id);
+  return exits_[v][state_.stageIndex(v)];
+}
+
+bool Supervisor::setRoute(const std::string& id, const GraphPath& path, double now)
+{
+  tick(now);
+  const VehicleIndex v = index(id);
+  const StagedRoute staged = model_->stages(path);
+  return applyRoute(v, staged, path.nodes.front(), now);
+}
+
+bool Supervisor::setRoute(const std::string& id, const std::vector<NodeId>& nodes, double now)
+{
+  tick(now);
+  const VehicleIndex v = index(id);
+  const StagedRoute staged = model_->stages(nodes);
+  return applyRoute(v, staged, nodes.front(), now);
+}
+
+bool Supervisor::applyRoute(VehicleIndex v, const StagedRoute& staged, NodeId start, double now)
+{
+  const Stage current = state_.currentStage(v);
+  std::vector<Stage> stages;
+  std::vector<NodeId> exits;
+  if (model_->isArc(current.resource))
+  {
+    if (start != model_->exitNode(current))
+      throw std::invalid_argument("Supervisor::setRoute: '" + ids_[v] + "' is on " +
+                                  model_->describe(current.resource) + "; its new route must start at node " +
+                                  std::to_string(model_->exitNode(current)));
+    stages.push_back(current);
+    exits.push_back(start);
+  }
+  else if (model_->nodeResource(start) != current.resource)
+  {
+    throw std::invalid_argument("Supervisor::setRoute: '" + ids_[v] + "' is on " + model_->describe(current.resource) +
+                                ", not at node " + std::to_string(start));
+  }
+  stages.insert(stages.end(), staged.stages.begin(), staged.stages.end());
+  exits.insert(exits.end(), staged.exits.begin(), staged.exits.end());
+  if (stages.back() != Stage{state_.parking(v), Direction::None})
+    throw std::invalid_argument("Supervisor::setRoute: the route of '" + ids_[v] + "' must end at its parking " +
+                                model_->describe(state_.parking(v)));
+  for (const Stage& stage : stages)
+  {
+    const VehicleIndex owner = state_.parkingOwner(stage.resource);
+    if (owner != kNoVehicle && owner != v)
+      return false;
+  }
+
+  // A refused route leaves everything as it was, place in the old route included.
+  const FleetState::RouteMark old_route = state_.routeMark(v);
+  const bool was_blocked = state_.blocked(v);
+  state_.setBlocked(v, false);
+  state_.replaceRoute(v, std::move(stages));
+  if (!test_->isSafe(state_, v))
+  {
+    state_.restoreRoute(v, old_route);
+    state_.setBlocked(v, was_blocked);
+    return false;
+  }
+  exits_[v] = std::move(exits);
+  if (state_.done(v))
+    stopWaiting(v);
+  settleActivity(v, now);
+  refreshBlocked();
+  recheck(now);
+  return true;
+}
+
+Verdict Supervisor::request(const std::string& id, double now)
+{
+  tick(now);
+  const VehicleIndex v = index(id);
+  if (state_.inTransition(v))
+  {
+    const auto it = std::find(granted_.begin(), granted_.end(), v);
+    if (it == granted_.end())
+      return Verdict::InTransition;
+    granted_.erase(it);
+    return Verdict::Granted;
+  }
+  const Verdict verdict = decideRequest(state_, test_.get(), v);
+  if (verdict == Verdict::Granted)
+  {
+    stopWaiting(v);
+    grant(v, now);
+  }
+  else if (isWait(verdict))
+  {
+    clocks_[v].countDenial();
+    wait(v, verdict, now);
+  }
+  return verdict;
+}
+
+void Supervisor::advance(const std::string& id, double now)
+{
+  tick(now);
+  const VehicleIndex v = index(id);
+  state_.clearPrevious(v);
+  settleActivity(v, now);
+  refreshBlocked();
+  recheck(now);
+}
+
+void Supervisor::setOnline(const std::string& id, bool online, double now)
+{
+  tick(now);
+  const VehicleIndex v = index(id);
+  if (state_.online(v) == online)
+    return;
+  state_.setOnline(v, online);
+  if (online)
+    --offline_count_;
+  else
+    ++offline_count_;
+  if (!online)
+    stopWaiting(v);
+  settleActivity(v, now);
+  degraded_ = true;
+  refreshBlocked();
+  recheck(now);
+}
+
+std::vector<std::string> Supervisor::takeGrants()
+{
+  std::vector<std::string> ids;
+  ids.reserve(granted_.size());
+  for (VehicleIndex v : granted_)
+    ids.push_back(ids_[v]);
+  granted_.clear();
+  return ids;
+}
+
+std::vector<std::string> Supervisor::waiting() const
+{
+  std::vector<std::string> ids;
+  ids.reserve(waiting_.size());
+  for (const WaitEntry& entry : waiting_)
+    ids.push_back(ids_[entry.vehicle]);
+  return ids;
+}
+
+Verdict Supervisor::waitReason(const std::string& id) const
+{
+  const VehicleIndex v = index(id);
+  for (const WaitEntry& entry : waiting_)
+    if (entry.vehicle == v)
+      return entry.reason;
+  return Verdict::Granted;
+}
+
+VehicleMetrics Supervisor::metrics(const std::string& id, double now) const
+{
+  return clocks_[index(id)].read(now);
+}
+
+std::vector<std::string> Supervisor::invariantViolations() const
+{
+  return task_scheduler::invariantViolations(state_);
+}
+
+void Supervisor::tick(double now)
+{
+  if (now < now_)
+    throw std::invalid_argument("Supervisor: time went back from " + std::to_string(now_) + " to " +
+                                std::to_string(now));
+  now_ = now;
+}
+
+void Supervisor::grant(VehicleIndex v, double now)
+{
+  state_.enterNext(v);
+  clocks_[v].countGrant();
+  clocks_[v].enter(Activity::Moving, now);
+}
+
+void Supervisor::wait(VehicleIndex v, Verdict reason, double now)
+{
+  const auto it =
+    std::find_if(waiting_.begin(), waiting_.end(), [v](const WaitEntry& entry) { return entry.vehicle == v; });
+  if (it == waiting_.end())
+    waiting_.push_back({v, reason});
+  else
+    it->reason = reason;
+  clocks_[v].enter(Activity::Waiting, now);
+}
+
+void Supervisor::stopWaiting(VehicleIndex v)
+{
+  waiting_.erase(
+    std::remove_if(waiting_.begin(), waiting_.end(), [v](const WaitEntry& entry) { return entry.vehicle == v; }),
+    waiting_.end());
+}
+
+void Supervisor::settleActivity(VehicleIndex v, double now)
+{
+  Activity activity = Activity::Moving;
+  if (!state_.online(v))
+    activity = Activity::Offline;
+  else if (state_.done(v) && !state_.inTransition(v))
+    activity = Activity::Idle;
+  else if (std::any_of(waiting_.begin(), waiting_.end(), [v](const WaitEntry& entry) { return entry.vehicle == v; }))
+    activity = Activity::Waiting;
+  clocks_[v].enter(activity, now);
+}
+
+void Supervisor::refreshBlocked()
+{
+  if (offline_count_ == 0 && !degraded_)
+    return;
+  for (VehicleIndex v = 0; v < state_.vehicleCount(); ++v)
+    state_.setBlocked(v, false);
+  test_->findFinishable(state_, finishable_);
+  degraded_ = false;
+  for (VehicleIndex v = 0; v < state_.vehicleCount(); ++v)
+    if (state_.candidate(v) && !finishable_[v])
+    {
+      state_.setBlocked(v, true);
+      degraded_ = true;
+    }
+}
+
+void Supervisor::recheck(double now)
+{
+  // One pass suffices: a grant made here frees nothing physically, and its advance() re-checks again.
+  for (std::size_t i = 0; i < waiting_.size();)
+  {
+    const VehicleIndex v = waiting_[i].vehicle;
+    const Verdict verdict = decideRequest(state_, test_.get(), v);
+    if (verdict == Verdict::Granted)
+    {
+      waiting_.erase(waiting_.begin() + static_cast<std::ptrdiff_t>(i));
+      grant(v, now);
+      granted_.push_back(v);
+      continue;
+    }
+    if (!isWait(verdict))
+    {
+      waiting_.erase(waiting_.begin() + static_cast<std::ptrdiff_t>(i));
+      continue;
+    }
+    waiting_[i].reason = verdict;
+    ++i;
+  }
+}
+
+}  // namespace task_scheduler

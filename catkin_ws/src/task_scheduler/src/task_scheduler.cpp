@@ -1,0 +1,425 @@
+#include "task_scheduler/task_scheduler.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace task_scheduler
+{
+namespace
+{
+using map_processing::GraphPath;
+using map_processing::NodeId;
+
+constexpr double kPhysicalGap = 0.3;  ///< m between queued vehicles and around node zones
+
+GraphPath concatenate(GraphPath a, const GraphPath& b)
+{
+  if (a.empty())
+    return b;
+  a.arcs.insert(a.arcs.end(), b.arcs.begin(), b.arcs.end());
+  a.nodes.insert(a.nodes.end(), b.nodes.begin() + 1, b.nodes.end());
+  a.length += b.length;
+  return a;
+}
+
+}  // namespace
+
+TaskScheduler::TaskScheduler(const map_processing::LaneGraph& graph, const SchedulerParams& params, VehicleLink& link,
+                             SchedulerListener& listener, std::function<bool(int)> may_deliver)
+  : spacing_{0.762, kPhysicalGap}  // Nodes closer than two zones are one resource, so that every arc stage has room to
+                                   // leave one node's zone and to wait outside the next one's.
+    ,
+    model_(withPhysicalCapacities(graph, spacing_), spacing_.vehicle_length,
+           2.0 * spacing_.zone() - spacing_.vehicle_length),
+    supervisor_(model_, params),
+    params_(params),
+    link_(link),
+    listener_(listener),
+    may_deliver_(std::move(may_deliver))
+{
+  const std::string invalid = params.validate();
+  if (!invalid.empty())
+    throw std::invalid_argument(invalid);
+}
+
+TaskScheduler::Vehicle& TaskScheduler::vehicle(const std::string& id)
+{
+  const auto it = vehicles_.find(id);
+  if (it == vehicles_.end())
+    throw std::invalid_argument("task_scheduler: unknown vehicle " + id);
+  return it->second;
+}
+
+std::vector<std::string> TaskScheduler::vehicles() const
+{
+  std::vector<std::string> ids;
+  for (const auto& [id, v] : vehicles_)
+    ids.push_back(id);
+  return ids;
+}
+
+std::size_t TaskScheduler::stageOffset(const Vehicle& v) const
+{
+  return supervisor_.state().stageIndex(supervisor_.index(v.id)) - v.base;
+}
+
+void TaskScheduler::addVehicle(const std::string& id, NodeId dock, double now)
+{
+  supervisor_.addVehicle(id, dock, now);
+  Vehicle v;
+  v.id = id;
+  v.dock = v.last_node = dock;
+  GraphPath here;
+  here.nodes = {dock};
+  here.length = 0.0;
+  v.stages = routeGeometry(model_, here);
+  v.base = supervisor_.state().stageIndex(supervisor_.index(id));
+  vehicles_.emplace(id, std::move(v));
+}
+
+void TaskScheduler::assign(const std::string& id, const MissionOrder& mission, double now)
+{
+  Vehicle& v = vehicle(id);
+  if (v.mission)
+    throw std::logic_error("task_scheduler: " + id + " already has mission " + std::to_string(v.mission->id));
+  v.mission = mission;
+  v.phase = VehiclePhase::ToPick;
+  v.want_route = true;
+  v.just_freed = false;
+  drive(v, now);
+  settle(now);
+}
+
+bool TaskScheduler::stationAction(const Vehicle& v, NodeId node) const
+{
+  if (!v.mission)
+    return false;
+  if (v.phase == VehiclePhase::ToPick)
+    return node == v.mission->input;
+  return v.phase == VehiclePhase::Carrying && node == v.mission->output && may_deliver_(v.mission->id);
+}
+
+bool TaskScheduler::tryRoute(Vehicle& v, double now)
+{
+  const map_processing::LaneGraph& graph = model_.graph();
+  const NodeId from = supervisor_.position(v.id);
+  NodeId station = map_processing::kNoNode;
+  if (v.phase == VehiclePhase::ToPick)
+    station = v.mission->input;
+  else if (v.phase == VehiclePhase::Carrying && may_deliver_(v.mission->id))
+    station = v.mission->output;
+
+  // Shortest first, then longer alternatives for the leg to the station (paper Section VI).
+  std::vector<GraphPath> candidates;
+  if (station == map_processing::kNoNode)
+    candidates.push_back(graph.shortestPath(from, v.dock));
+  else
+  {
+    const GraphPath home = graph.shortestPath(station, v.dock);
+    for (const GraphPath& leg : graph.kShortestPaths(from, station, static_cast<std::size_t>(params_.k_routes)))
+      if (!home.empty())
+        candidates.push_back(concatenate(leg, home));
+  }
+  const StageGeometry old = current(v);
+  for (const GraphPath& path : candidates)
+  {
+    if (path.empty())
+      continue;
+    const std::size_t offset = stageOffset(v);
+    if (!supervisor_.setRoute(v.id, path, now))
+    {
+      // A refused route leaves the supervisor on the rest of the old one, counted from its current stage.
+      v.stages.erase(v.stages.begin(), v.stages.begin() + static_cast<std::ptrdiff_t>(offset));
+      v.base = supervisor_.state().stageIndex(supervisor_.index(v.id));
+      continue;
+    }
+    // The vehicle may be inside a cluster stage, short of the node the new route starts from: keep
+    // the rest of the old stage in front of the new one.
+    std::vector<StageGeometry> stages = routeGeometry(model_, path);
+    StageGeometry first = stages.front();
+    if (v.at + 1 < old.nodes.size())
+    {
+      StageGeometry merged = old;
+      merged.nodes.erase(merged.nodes.begin(), merged.nodes.begin() + static_cast<std::ptrdiff_t>(v.at));
+      merged.points = slice(old.points, old.node_s[v.at], old.length);
+      const double shift = old.node_s[v.at];
+      merged.node_s.clear();
+      for (std::size_t k = v.at; k < old.node_s.size(); ++k)
+        merged.node_s.push_back(old.node_s[k] - shift);
+      merged.length = old.length - shift;
+      for (std::size_t k = 1; k < first.nodes.size(); ++k)
+      {
+        merged.nodes.push_back(first.nodes[k]);
+        merged.node_s.push_back(merged.length + first.node_s[k]);
+      }
+      merged.points.insert(merged.points.end(), first.points.begin() + 1, first.points.end());
+      merged.length += first.length;
+      merged.exit = first.exit;
+      first = merged;
+    }
+    stages.front() = first;
+    v.stages = std::move(stages);
+    v.base = supervisor_.state().stageIndex(supervisor_.index(v.id));
+    v.at = 0;
+    v.want_route = false;
+    return true;
+  }
+  return false;
+}
+
+std::uint64_t TaskScheduler::sendGoto(Vehicle& v, NodeId node, map_processing::Polyline path, bool stop,
+                                      Arrival arrival)
+{
+  GotoCommand command;
+  command.vehicle = v.id;
+  command.node = node;
+  command.path = std::move(path);
+  command.stop = stop;
+  const std::uint64_t ref = link_.sendGoto(command);
+  v.expected.push_back({ref, arrival});
+  return ref;
+}
+
+void TaskScheduler::startTransition(Vehicle& v)
+{
+  const std::size_t offset = stageOffset(v);  // the supervisor already moved it: this is the new stage
+  const StageGeometry& next = v.stages.at(offset);
+  if (next.stage.direction != Direction::None)
+  {
+    // Out of the node's zone (then the node is released), and on to its place in the arc's queue.
+    const std::vector<VehicleIndex>& queue = supervisor_.state().arcQueue(next.stage.resource);
+    const auto place = std::find(queue.begin(), queue.end(), supervisor_.index(v.id));
+    v.slot = static_cast<std::size_t>(place - queue.begin());
+    const double clear = std::min(spacing_.zone(), next.length);
+    v.arc_s = std::max(clear, spacing_.holdPoint(next.length, v.slot));
+    v.entering = false;
+    sendGoto(v, next.exit, slice(next.points, 0.0, clear), false, Arrival::LeftNode);
+    sendGoto(v, next.exit, slice(next.points, clear, v.arc_s), false, Arrival::AtHold);
+    return;
+  }
+  // From the arc into the node (then the arc is released); stop there if something happens there.
+  const StageGeometry& arc = v.stages.at(offset - 1);
+  const NodeId node = next.nodes.front();
+  const bool stop = stationAction(v, node) || offset + 1 == v.stages.size() || next.nodes.size() > 1;
+  v.entering = true;
+  sendGoto(v, node, slice(arc.points, v.arc_s, arc.length), stop, Arrival::EnteredNode);
+}
+
+void TaskScheduler::drive(Vehicle& v, double now)
+{
+  if (!v.expected.empty() || v.lift_ref != 0 || supervisor_.inTransition(v.id) ||
+      !supervisor_.state().online(supervisor_.index(v.id)))
+    return;
+  const StageGeometry& stage = current(v);
+  if (stage.stage.direction != Direction::None)
+  {
+    // At its hold point on an arc: ask for the next node.
+    if (supervisor_.request(v.id, now) == Verdict::Granted)
+      startTransition(v);
+    return;
+  }
+  const NodeId node = stage.nodes[v.at];
+  v.last_node = node;
+  if (stationAction(v, node))
+  {
+    const bool up = v.phase == VehiclePhase::ToPick;
+    v.phase = up ? VehiclePhase::Picking : VehiclePhase::Dropping;
+    v.lift_ref = link_.sendLift(v.id, up);
+    return;
+  }
+  if (v.at + 1 < stage.nodes.size())
+  {
+    // On through the cluster to its next lane node.
+    const NodeId to = stage.nodes[v.at + 1];
+    sendGoto(v, to, slice(stage.points, stage.node_s[v.at], stage.node_s[v.at + 1]),
+             stationAction(v, to) || v.at + 2 == stage.nodes.size(), Arrival::AtNode);
+    return;
+  }
+  if (v.want_route)
+    tryRoute(v, now);
+  else if (v.just_freed)
+    return;
+  if (supervisor_.routeDone(v.id))
+  {
+    if (!v.mission)
+      v.phase = VehiclePhase::Idle;
+    return;
+  }
+  if (supervisor_.request(v.id, now) == Verdict::Granted)
+    startTransition(v);
+}
+
+void TaskScheduler::reslotQueues()
+{
+  // Vehicles waiting on an arc move up as the ones ahead leave it.
+  for (auto& [id, v] : vehicles_)
+  {
+    if (v.entering || supervisor_.inTransition(id))
+      continue;
+    const StageGeometry& stage = current(v);
+    if (stage.stage.direction == Direction::None)
+      continue;
+    const std::vector<VehicleIndex>& queue = supervisor_.state().arcQueue(stage.stage.resource);
+    const std::size_t place =
+      static_cast<std::size_t>(std::find(queue.begin(), queue.end(), supervisor_.index(id)) - queue.begin());
+    if (place >= v.slot)
+      continue;
+    const double hold = spacing_.holdPoint(stage.length, place);
+    if (hold > v.arc_s + 1e-9)
+    {
+      const double from = v.arc_s;
+      v.arc_s = hold;
+      sendGoto(v, stage.exit, slice(stage.points, from, hold), false, Arrival::AtHold);
+    }
+    v.slot = place;
+  }
+}
+
+void TaskScheduler::settle(double now)
+{
+  // Grants made by the supervisor's re-checks, and routes that could not be given before, until
+  // nothing changes (bounded: each pass either grants, routes, or stops).
+  for (std::size_t pass = 0; pass < 4 * vehicles_.size() + 4; ++pass)
+  {
+    bool changed = false;
+    for (const std::string& id : supervisor_.takeGrants())
+    {
+      startTransition(vehicle(id));
+      changed = true;
+    }
+    for (auto& [id, v] : vehicles_)
+    {
+      if (v.phase == VehiclePhase::Carrying && v.mission && !v.want_route && may_deliver_(v.mission->id))
+      {
+        // A pallet held back for the loading order may now go to its truck.
+        bool leads_to_truck = false;
+        for (std::size_t k = stageOffset(v); k < v.stages.size() && !leads_to_truck; ++k)
+          leads_to_truck = std::count(v.stages[k].nodes.begin(), v.stages[k].nodes.end(), v.mission->output) > 0;
+        v.want_route = !leads_to_truck;
+      }
+      if (v.want_route && v.expected.empty() && v.lift_ref == 0 && !supervisor_.inTransition(id) &&
+          current(v).stage.direction == Direction::None && v.at + 1 >= current(v).nodes.size())
+      {
+        const bool routed = tryRoute(v, now);
+        if (routed)
+        {
+          drive(v, now);
+          changed = true;
+        }
+      }
+    }
+    reslotQueues();
+    if (!changed)
+      break;
+  }
+}
+
+void TaskScheduler::onArrived(const std::string& id, std::uint64_t ref, double now)
+{
+  Vehicle& v = vehicle(id);
+  const auto it = std::find_if(v.expected.begin(), v.expected.end(), [&](const Expected& e) { return e.ref == ref; });
+  if (it == v.expected.end())
+    return;  // a duplicate or stale report
+  // Commands complete in order: everything up to ref has been done.
+  const std::vector<Expected> done(v.expected.begin(), it + 1);
+  v.expected.erase(v.expected.begin(), it + 1);
+  for (const Expected& e : done)
+  {
+    switch (e.arrival)
+    {
+      case Arrival::LeftNode:
+        supervisor_.advance(id, now);
+        break;
+      case Arrival::AtHold:
+        break;
+      case Arrival::EnteredNode:
+        supervisor_.advance(id, now);
+        v.entering = false;
+        v.at = 0;
+        v.arc_s = 0.0;
+        break;
+      case Arrival::AtNode:
+        ++v.at;
+        break;
+    }
+  }
+  drive(v, now);
+  settle(now);
+}
+
+void TaskScheduler::onLifted(const std::string& id, std::uint64_t ref, bool ok, const std::string& reason, double now)
+{
+  Vehicle& v = vehicle(id);
+  if (ref != v.lift_ref || !v.mission)
+    return;
+  v.lift_ref = 0;
+  const int mission = v.mission->id;
+  if (!ok)
+  {
+    // Nothing is lost: the mission goes back to the planner with the reason, the vehicle home.
+    v.mission.reset();
+    v.phase = VehiclePhase::Idle;
+    v.want_route = !v.loaded;
+    listener_.onMissionFailed(id, mission, reason, now);
+  }
+  else if (v.phase == VehiclePhase::Picking)
+  {
+    v.loaded = true;
+    v.phase = VehiclePhase::Carrying;
+    v.want_route = true;
+    listener_.onPicked(id, mission, now);
+  }
+  else
+  {
+    v.loaded = false;
+    v.mission.reset();
+    v.phase = VehiclePhase::Idle;
+    v.just_freed = true;  // the planner may give it its next mission right here, at the truck
+    listener_.onDelivered(id, mission, now);
+  }
+  drive(v, now);
+  settle(now);
+}
+
+void TaskScheduler::setOnline(const std::string& id, bool online, double now)
+{
+  vehicle(id);
+  supervisor_.setOnline(id, online, now);
+  if (online)
+    drive(vehicle(id), now);
+  settle(now);
+}
+
+void TaskScheduler::poke(double now)
+{
+  for (auto& [id, v] : vehicles_)
+  {
+    v.just_freed = false;
+    drive(v, now);
+  }
+  settle(now);
+}
+
+std::vector<VehicleReport> TaskScheduler::reports(double now) const
+{
+  std::vector<VehicleReport> out;
+  for (const auto& [id, v] : vehicles_)
+  {
+    VehicleReport report;
+    report.id = id;
+    report.phase = v.phase;
+    report.metrics = supervisor_.metrics(id, now);
+    report.activity = supervisor_.state().online(supervisor_.index(id))
+                        ? (supervisor_.waitReason(id) != Verdict::Granted ? Activity::Waiting
+                           : (supervisor_.routeDone(id) && !v.mission)    ? Activity::Idle
+                                                                          : Activity::Moving)
+                        : Activity::Offline;
+    report.mission = v.mission ? v.mission->id : -1;
+    report.last_node = v.last_node;
+    report.loaded = v.loaded;
+    out.push_back(report);
+  }
+  return out;
+}
+
+}  // namespace task_scheduler

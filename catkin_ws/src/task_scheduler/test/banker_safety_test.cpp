@@ -1,0 +1,236 @@
+// The two safety tests on hand-placed states.
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <stdexcept>
+
+#include "task_scheduler/banker_safety.h"
+#include "task_scheduler/fleet_state.h"
+#include "task_scheduler/modified_banker_safety.h"
+#include "task_scheduler/safety_test.h"
+#include "test_graphs.h"
+
+namespace task_scheduler
+{
+namespace
+{
+using map_processing::NodeKind;
+using testing::GraphBuilder;
+
+/// A fleet on a hand-made layout, moved by hand (unchecked).
+struct Scene
+{
+  explicit Scene(const GraphBuilder& builder)
+    : b(builder), model(b.graph(), testing::kVehicleLength, testing::kVehicleGap), state(model)
+  {
+  }
+
+  VehicleIndex vehicle(std::initializer_list<const char*> route)
+  {
+    const auto nodes = b.path(route);
+    const VehicleIndex v = state.addVehicle(model.nodeResource(nodes.front()));
+    state.replaceRoute(v, model.stages(nodes).stages);
+    return v;
+  }
+
+  /// Moves v until its current stage is the k-th visit of the named node (k = 1: first).
+  void moveToNode(VehicleIndex v, const char* name, int k = 1)
+  {
+    const ResourceId r = model.nodeResource(b.id(name));
+    int seen = 0;
+    while (true)
+    {
+      if (state.currentStage(v).resource == r && ++seen == k)
+        return;
+      ASSERT_FALSE(state.done(v)) << "route never reaches " << name;
+      state.enterNext(v);
+      state.clearPrevious(v);
+    }
+  }
+
+  /// Moves v one stage on (onto the arc after the node it is at).
+  void moveOn(VehicleIndex v)
+  {
+    state.enterNext(v);
+    state.clearPrevious(v);
+  }
+
+  GraphBuilder b;
+  ResourceModel model;
+  FleetState state;
+};
+
+/// D0 - J0 - C - J1 - D1 with stations S0 off J0 and S1 off J1.
+GraphBuilder corridor()
+{
+  GraphBuilder b;
+  b.node("D0", 0, 0, NodeKind::Dock);
+  b.node("J0", 2, 0);
+  b.node("C", 4, 0);
+  b.node("J1", 6, 0);
+  b.node("D1", 8, 0, NodeKind::Dock);
+  b.node("S0", 2, 2, NodeKind::Loading);
+  b.node("S1", 6, 2, NodeKind::Loading);
+  b.arc("D0", "J0");
+  b.arc("J0", "C");
+  b.arc("C", "J1");
+  b.arc("J1", "D1");
+  b.arc("J0", "S0");
+  b.arc("J1", "S1");
+  return b;
+}
+
+/// Square U X Z Y with the diagonal X-Y; docks DV off U and DW off X, station S off Y.
+GraphBuilder square()
+{
+  GraphBuilder b;
+  b.node("U", 0, 0);
+  b.node("X", 4, 0);
+  b.node("Z", 4, 4);
+  b.node("Y", 0, 4);
+  b.node("DV", -2, 0, NodeKind::Dock);
+  b.node("DW", 6, 0, NodeKind::Dock);
+  b.node("S", -2, 4, NodeKind::Loading);
+  b.arc("U", "X");
+  b.arc("X", "Z");
+  b.arc("Z", "Y");
+  b.arc("Y", "U");
+  b.arc("X", "Y");
+  b.arc("U", "DV");
+  b.arc("X", "DW");
+  b.arc("Y", "S");
+  return b;
+}
+
+TEST(SafetyTestFactoryTest, MakesTestsByName)
+{
+  EXPECT_EQ(makeSafetyTest("banker")->name(), "banker");
+  EXPECT_EQ(makeSafetyTest("modified_banker")->name(), "modified_banker");
+  try
+  {
+    makeSafetyTest("optimistic");
+    FAIL() << "expected std::invalid_argument";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("optimistic"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("modified_banker"), std::string::npos);
+  }
+}
+
+TEST(BankerSafetyTest, IdleFleetIsSafe)
+{
+  Scene s(corridor());
+  s.vehicle({"D0"});
+  s.vehicle({"D1", "J1", "S1", "J1", "D1"});
+  BankerSafety banker;
+  EXPECT_TRUE(banker.isSafe(s.state, 1));
+}
+
+TEST(BankerSafetyTest, HeadOnInTheCorridorIsUnsafe)
+{
+  Scene s(corridor());
+  const VehicleIndex east = s.vehicle({"D0", "J0", "C", "J1", "S1", "J1", "C", "J0", "D0"});
+  const VehicleIndex west = s.vehicle({"D1", "J1", "C", "J0", "S0", "J0", "C", "J1", "D1"});
+  s.moveToNode(east, "C");
+  s.moveOn(west);  // on the dock arc: east can still finish first
+  BankerSafety banker;
+  ModifiedBankerSafety modified;
+  EXPECT_TRUE(banker.isSafe(s.state, west));
+  s.moveOn(west);  // at J1, facing east's vehicle in the corridor
+  EXPECT_FALSE(banker.isSafe(s.state, west));
+  EXPECT_FALSE(modified.isSafe(s.state, west));
+  EXPECT_FALSE(modified.isSafe(s.state, east));
+  std::vector<char> finishable;
+  banker.findFinishable(s.state, finishable);
+  EXPECT_EQ(finishable, (std::vector<char>{0, 0}));
+}
+
+TEST(BankerSafetyTest, VehiclesQueuedOnOneArcFinishInTheirOrder)
+{
+  GraphBuilder b;
+  b.node("a", 0, 0);
+  b.node("b", 8, 0);
+  b.node("c", 4, 4);
+  b.node("P0", -2, 1, NodeKind::Dock);
+  b.node("P1", -2, -1, NodeKind::Dock);
+  b.arc("a", "b", 4, true);
+  b.arc("b", "c", 1, true);
+  b.arc("c", "a", 1, true);
+  b.arc("a", "P0");
+  b.arc("a", "P1");
+  Scene s(b);
+  const VehicleIndex first = s.vehicle({"P0", "a", "b", "c", "a", "P0"});
+  const VehicleIndex second = s.vehicle({"P1", "a", "b", "c", "a", "P1"});
+  s.moveToNode(first, "a");
+  s.moveOn(first);
+  s.moveToNode(second, "a");
+  s.moveOn(second);
+  ASSERT_EQ(s.state.holderQueue(s.state.currentStage(first).resource), (std::vector<VehicleIndex>{first, second}));
+  BankerSafety banker;
+  std::vector<char> finishable;
+  banker.findFinishable(s.state, finishable);
+  EXPECT_EQ(finishable, (std::vector<char>{1, 1}));
+}
+
+TEST(BankerSafetyTest, OfflineVehiclesAreStaticObstacles)
+{
+  Scene s(corridor());
+  const VehicleIndex broken = s.vehicle({"D0", "J0", "C", "J0", "D0"});
+  const VehicleIndex through = s.vehicle({"D1", "J1", "C", "J0", "S0", "J0", "C", "J1", "D1"});
+  s.moveToNode(broken, "C");
+  s.state.setOnline(broken, false);
+  BankerSafety banker;
+  EXPECT_FALSE(banker.isSafe(s.state, through));  // its route crosses C
+  s.state.replaceRoute(through, s.model.stages(s.b.path({"D1", "J1", "S1", "J1", "D1"})).stages);
+  EXPECT_TRUE(banker.isSafe(s.state, through));  // the broken vehicle need not finish
+  std::vector<char> finishable;
+  banker.findFinishable(s.state, finishable);
+  EXPECT_EQ(finishable, (std::vector<char>{0, 1}));
+}
+
+TEST(ModifiedBankerSafetyTest, AcceptsWhatTheBankerRefusesWhenTheMoverCanClearTheWay)
+{
+  Scene s(square());
+  const VehicleIndex v = s.vehicle({"DV", "U", "X", "Z", "Y", "U", "DV"});
+  const VehicleIndex w = s.vehicle({"DW", "X", "Y", "S", "Y", "X", "DW"});
+  s.moveToNode(w, "Y", 2);  // back from the station, about to take the diagonal to X
+  s.moveToNode(v, "U");
+  s.moveOn(v);  // on U-X
+  BankerSafety banker;
+  ModifiedBankerSafety modified;
+  ASSERT_TRUE(banker.isSafe(s.state, v));
+  s.moveOn(v);  // at X: on w's way, and w at Y is on v's
+  const std::string before = s.state.key();
+  EXPECT_FALSE(banker.isSafe(s.state, v));
+  EXPECT_TRUE(modified.isSafe(s.state, v));  // v goes on to X-Z, then w finishes, then v
+  EXPECT_EQ(s.state.key(), before);
+  std::vector<char> finishable;
+  banker.findFinishable(s.state, finishable);
+  EXPECT_EQ(finishable, (std::vector<char>{0, 0}));
+  modified.findFinishable(s.state, finishable);
+  EXPECT_EQ(finishable, (std::vector<char>{1, 1}));
+  EXPECT_EQ(s.state.key(), before);
+}
+
+TEST(ModifiedBankerSafetyTest, RefusesWhenTheMoverCannotGetOutOfTheWay)
+{
+  GraphBuilder b = square();
+  b.node("DZ", 6, 4, NodeKind::Dock);
+  b.arc("Z", "DZ");
+  Scene s(b);
+  const VehicleIndex v = s.vehicle({"DV", "U", "X", "Z", "Y", "U", "DV"});
+  const VehicleIndex w = s.vehicle({"DW", "X", "Y", "S", "Y", "X", "DW"});
+  const VehicleIndex u = s.vehicle({"DZ", "Z", "X", "Z", "DZ"});
+  s.moveToNode(w, "Y", 2);
+  s.moveToNode(u, "Z");
+  s.moveOn(u);  // on Z-X, coming toward X
+  s.state.setOnline(u, false);
+  s.moveToNode(v, "X");
+  ModifiedBankerSafety modified;
+  EXPECT_FALSE(modified.isSafe(s.state, v));  // v cannot move on to X-Z against u
+  EXPECT_FALSE(modified.isSafe(s.state, w));
+}
+
+}  // namespace
+}  // namespace task_scheduler

@@ -1,0 +1,361 @@
+#pragma once
+// Randomised mission sets run through the Supervisor as the task scheduler would drive it (paper Section VI):
+// a mission's route is dock -> loading station -> dock; at the station (pallet picked) the vehicle is rerouted
+// station -> truck -> dock, trying the k shortest paths; if none is safe it carries on toward its dock and tries
+// again at every step. Vehicles act in a random order; a vehicle that cannot act is skipped. If nobody can act
+// before every mission is done, that is a deadlock. Optionally vehicles go offline for a while (faults).
+// Shared by test/stress_test.cpp and bench/supervisor_stress.cpp.
+#include <algorithm>
+#include <cstdio>
+#include <deque>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "task_scheduler/invariants.h"
+#include "task_scheduler/supervisor.h"
+#include "test_graphs.h"
+
+namespace task_scheduler
+{
+namespace testing
+{
+struct Mission
+{
+  map_processing::NodeId input = map_processing::kNoNode;
+  map_processing::NodeId output = map_processing::kNoNode;
+};
+
+/// Totals over mission sets.
+struct StressStats
+{
+  std::size_t mission_sets = 0;
+  std::size_t missions = 0;
+  std::size_t vehicles = 0;
+  std::size_t events = 0;
+  std::size_t grants = 0;
+  std::size_t denials = 0;
+  std::size_t routes_refused = 0;  ///< setRoute calls refused as unsafe (each alternative counted)
+  std::size_t faults = 0;          ///< vehicles taken offline
+  std::size_t deadlocks = 0;
+  std::size_t invariant_breaks = 0;
+  std::size_t longest_denial_run = 0;  ///< most consecutive denied requests of one vehicle
+  std::string first_failure;
+};
+
+/// A fleet layout: graph resources, docks (one per vehicle, in order) and the stations missions go between.
+struct StressLayout
+{
+  const ResourceModel* model = nullptr;
+  std::vector<map_processing::NodeId> docks;
+  std::vector<map_processing::NodeId> inputs;
+  std::vector<map_processing::NodeId> outputs;
+};
+
+class MissionRun
+{
+public:
+  MissionRun(const StressLayout& layout, std::size_t vehicles, const std::string& test, bool faults, std::mt19937& rng,
+             std::size_t missions_per_vehicle)
+    : layout_(layout), supervisor_(*layout.model, params(test)), faults_(faults), rng_(rng)
+  {
+    std::uniform_int_distribution<std::size_t> in(0, layout.inputs.size() - 1), out(0, layout.outputs.size() - 1);
+    std::uniform_int_distribution<std::size_t> count(1, missions_per_vehicle);
+    for (std::size_t v = 0; v < vehicles; ++v)
+    {
+      Agent a;
+      a.id = "agv_" + std::to_string(v + 1);
+      a.dock = layout.docks[v];
+      const std::size_t n = count(rng_);
+      for (std::size_t m = 0; m < n; ++m)
+        a.missions.push_back({layout.inputs[in(rng_)], layout.outputs[out(rng_)]});
+      supervisor_.addVehicle(a.id, a.dock, now_);
+      agents_.push_back(a);
+    }
+  }
+
+  /// Runs to the end; false on a deadlock or a broken invariant (stats.first_failure says which).
+  bool run(StressStats& stats, std::size_t max_events = 2000000)
+  {
+    ++stats.mission_sets;
+    stats.vehicles += agents_.size();
+    for (const Agent& a : agents_)
+      stats.missions += a.missions.size();
+    std::vector<std::size_t> untried;
+    auto resetUntried = [&]()
+    {
+      untried.clear();
+      for (std::size_t i = 0; i < agents_.size(); ++i)
+        if (!agents_[i].offline)
+          untried.push_back(i);
+    };
+    resetUntried();
+    std::bernoulli_distribution fault(faults_ ? 0.01 : 0.0);
+    for (std::size_t event = 0; event < max_events; ++event)
+    {
+      if (allDone())
+        return true;
+      for (Agent& a : agents_)
+        if (a.offline && --a.offline_events == 0)
+        {
+          setOnline(a, true, stats);
+          resetUntried();
+        }
+      if (fault(rng_))
+        takeOffline(stats);
+      if (untried.empty())
+      {
+        // Nobody online can act. Only a fault may explain it: bring a vehicle back.
+        auto off = std::find_if(agents_.begin(), agents_.end(), [](const Agent& a) { return a.offline; });
+        if (off == agents_.end())
+          return fail(stats, "deadlock: no vehicle can move", true);
+        setOnline(*off, true, stats);
+        resetUntried();
+        continue;
+      }
+      std::uniform_int_distribution<std::size_t> pick(0, untried.size() - 1);
+      const std::size_t k = pick(rng_);
+      Agent& a = agents_[untried[k]];
+      now_ += 0.25;
+      ++stats.events;
+      const bool acted = act(a, stats);
+      const bool others = !supervisor_.takeGrants().empty();
+      const auto violations = supervisor_.invariantViolations();
+      if (!violations.empty())
+      {
+        ++stats.invariant_breaks;
+        return fail(stats, "invariant: " + violations.front(), false);
+      }
+      if (acted || others)
+        resetUntried();
+      else
+        untried.erase(untried.begin() + static_cast<std::ptrdiff_t>(k));
+    }
+    return fail(stats, "event limit reached", true);
+  }
+
+  const Supervisor& supervisor() const { return supervisor_; }
+
+private:
+  enum class Phase
+  {
+    Home,     ///< no mission: at or on its way to its dock
+    ToInput,  ///< on its way to the loading station
+    ToOutput  ///< loaded, on its way to the truck
+  };
+  struct Agent
+  {
+    std::string id;
+    map_processing::NodeId dock = map_processing::kNoNode;
+    std::deque<Mission> missions;
+    Phase phase = Phase::Home;
+    bool leg_pending = false;  ///< picked, still without a route to the truck
+    std::size_t target_stage = static_cast<std::size_t>(-1);
+    bool offline = false;
+    std::size_t offline_events = 0;
+    std::size_t denial_run = 0;
+  };
+
+  static SchedulerParams params(const std::string& test)
+  {
+    SchedulerParams p;
+    p.supervisor = test;
+    return p;
+  }
+
+  bool allDone() const
+  {
+    for (const Agent& a : agents_)
+      if (!a.missions.empty() || a.phase != Phase::Home || a.offline || !supervisor_.routeDone(a.id) ||
+          supervisor_.inTransition(a.id))
+        return false;
+    return true;
+  }
+
+  bool fail(StressStats& stats, const std::string& what, bool deadlock)
+  {
+    if (deadlock)
+      ++stats.deadlocks;
+    if (stats.first_failure.empty())
+      stats.first_failure =
+        what + " (" + supervisor_.safetyTestName() + ", set " + std::to_string(stats.mission_sets) + ")";
+    return false;
+  }
+
+  /// Tries routes from where the vehicle is, via the station, to its dock: the k shortest first legs.
+  bool tryRoute(Agent& a, map_processing::NodeId via, StressStats& stats)
+  {
+    const auto& graph = layout_.model->graph();
+    const map_processing::NodeId from = supervisor_.position(a.id);
+    const map_processing::GraphPath back = graph.shortestPath(via, a.dock);
+    for (const map_processing::GraphPath& leg : graph.kShortestPaths(from, via, 3))
+    {
+      map_processing::GraphPath path = leg;
+      path.nodes.insert(path.nodes.end(), back.nodes.begin() + 1, back.nodes.end());
+      path.arcs.insert(path.arcs.end(), back.arcs.begin(), back.arcs.end());
+      if (supervisor_.setRoute(a.id, path, now_))
+      {
+        const std::size_t full = layout_.model->stages(path).stages.size();
+        const std::size_t offset = supervisor_.state().route(supervisor_.index(a.id)).size() - full;
+        a.target_stage = offset + layout_.model->stages(leg).stages.size() - 1;
+        return true;
+      }
+      ++stats.routes_refused;
+    }
+    return false;
+  }
+
+  bool atTarget(const Agent& a) const
+  {
+    const VehicleIndex v = supervisor_.index(a.id);
+    return supervisor_.state().stageIndex(v) == a.target_stage && !supervisor_.inTransition(a.id);
+  }
+
+  /// One step of one vehicle; whether anything changed.
+  bool act(Agent& a, StressStats& stats)
+  {
+    if (supervisor_.inTransition(a.id))
+    {
+      supervisor_.advance(a.id, now_);
+      return true;
+    }
+    if (a.phase == Phase::ToInput && atTarget(a))
+    {
+      a.phase = Phase::ToOutput;  // picked
+      a.leg_pending = true;
+      a.target_stage = static_cast<std::size_t>(-1);
+      return true;
+    }
+    if (a.phase == Phase::ToOutput && !a.leg_pending && atTarget(a))
+    {
+      a.phase = Phase::Home;  // dropped; the route goes on to the dock
+      a.missions.pop_front();
+      a.target_stage = static_cast<std::size_t>(-1);
+      return true;
+    }
+    if (a.leg_pending && tryRoute(a, a.missions.front().output, stats))
+    {
+      a.leg_pending = false;
+      return true;
+    }
+    if (a.phase == Phase::Home && !a.missions.empty() && supervisor_.routeDone(a.id))
+    {
+      if (tryRoute(a, a.missions.front().input, stats))
+      {
+        a.phase = Phase::ToInput;
+        return true;
+      }
+      return false;
+    }
+    if (supervisor_.routeDone(a.id))
+      return false;
+    const Verdict verdict = supervisor_.request(a.id, now_);
+    if (verdict == Verdict::Granted)
+    {
+      ++stats.grants;
+      a.denial_run = 0;
+      return true;
+    }
+    ++stats.denials;
+    stats.longest_denial_run = std::max(stats.longest_denial_run, ++a.denial_run);
+    return false;
+  }
+
+  void takeOffline(StressStats& stats)
+  {
+    std::uniform_int_distribution<std::size_t> pick(0, agents_.size() - 1);
+    Agent& a = agents_[pick(rng_)];
+    if (a.offline || std::any_of(agents_.begin(), agents_.end(), [](const Agent& x) { return x.offline; }))
+      return;
+    std::uniform_int_distribution<std::size_t> length(10, 200);
+    a.offline = true;
+    a.offline_events = length(rng_);
+    supervisor_.setOnline(a.id, false, now_);
+    ++stats.faults;
+  }
+
+  void setOnline(Agent& a, bool online, StressStats& /*stats*/)
+  {
+    a.offline = !online;
+    a.offline_events = 0;
+    supervisor_.setOnline(a.id, online, now_);
+  }
+
+  const StressLayout& layout_;
+  Supervisor supervisor_;
+  bool faults_;
+  std::mt19937& rng_;
+  std::vector<Agent> agents_;
+  double now_ = 0.0;
+};
+
+/// Runs sets mission sets on one layout with its docks' vehicles (at most vehicles of them), alternating the safety
+/// tests; faults (a vehicle offline for a while) in about one set in ten.
+inline void runLayoutSets(const StressLayout& layout, std::size_t vehicles, std::size_t sets, std::uint32_t seed,
+                          StressStats& stats)
+{
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<std::size_t> fleet(std::min<std::size_t>(2, vehicles), vehicles);
+  std::bernoulli_distribution faults(0.1);
+  for (std::size_t i = 0; i < sets; ++i)
+  {
+    MissionRun run(layout, fleet(rng), i % 2 ? "banker" : "modified_banker", faults(rng), rng, 3);
+    run.run(stats);
+  }
+}
+
+/// Runs sets mission sets, each on a freshly generated layout: grids (4-7 x 4-6, some with squeezed columns that
+/// make clusters) and rings (8-14 nodes, one-way or two-way), with 4-8 vehicles and 2-6 stations.
+inline void runGeneratedSets(std::size_t sets, std::uint32_t seed, StressStats& stats)
+{
+  std::mt19937 rng(seed);
+  for (std::size_t i = 0; i < sets; ++i)
+  {
+    std::uniform_int_distribution<int> vehicles(4, 8), stations(2, 6);
+    const int n = vehicles(rng);
+    const int st = stations(rng);
+    Layout layout;
+    if (i % 3 == 2)
+    {
+      std::uniform_int_distribution<int> size(8, 14);
+      const int ring = std::max(size(rng), std::max(n, st));
+      layout = ringLayout(ring, 3.0, rng() % 2 == 0, n, st);
+    }
+    else
+    {
+      std::uniform_int_distribution<int> cols(4, 7), rows(4, 6);
+      const bool squeeze = rng() % 2 == 0;
+      int c = cols(rng), r = rows(rng);
+      while ((squeeze ? 2 * r : 2 * (r + c) - 4) < n)
+        ++r;
+      layout = gridLayout(c, r, 2.0, n, std::min(st, (c - 2) * (r - 2)), rng, squeeze);
+    }
+    const ResourceModel model(layout.graph, kVehicleLength, kVehicleGap);
+    StressLayout stress;
+    stress.model = &model;
+    stress.docks = layout.docks;
+    const std::size_t half = std::max<std::size_t>(1, layout.stations.size() / 2);
+    stress.inputs.assign(layout.stations.begin(), layout.stations.begin() + static_cast<std::ptrdiff_t>(half));
+    stress.outputs.assign(layout.stations.begin() + static_cast<std::ptrdiff_t>(half), layout.stations.end());
+    if (stress.outputs.empty())
+      stress.outputs = stress.inputs;
+    std::bernoulli_distribution faults(0.1);
+    MissionRun run(stress, layout.docks.size(), i % 2 ? "banker" : "modified_banker", faults(rng), rng, 3);
+    run.run(stats);
+  }
+}
+
+/// One line of totals.
+inline std::string summary(const std::string& name, const StressStats& s)
+{
+  char line[512];
+  std::snprintf(line, sizeof(line),
+                "[stress] %s mission_sets=%zu vehicles=%zu missions=%zu events=%zu grants=%zu denials=%zu "
+                "routes_refused=%zu faults=%zu deadlocks=%zu invariant_breaks=%zu longest_denial_run=%zu",
+                name.c_str(), s.mission_sets, s.vehicles, s.missions, s.events, s.grants, s.denials, s.routes_refused,
+                s.faults, s.deadlocks, s.invariant_breaks, s.longest_denial_run);
+  return line;
+}
+
+}  // namespace testing
+}  // namespace task_scheduler

@@ -1,0 +1,41 @@
+#pragma once
+/// One warehouse run in one process: the real planner and scheduler cores driving SimWorld
+/// through in-process links (no ROS master, no sockets), watched by the Monitor.
+#include <map_processing/lane_graph.h>
+#include <mission_planner/mission.h>
+#include <mission_planner/planner_params.h>
+#include <task_scheduler/scheduler_params.h>
+
+#include <string>
+#include <vector>
+
+#include "warehousim/run_metrics.h"
+#include "warehousim/sim_params.h"
+
+namespace warehousim
+{
+struct RunConfig
+{
+  mission_planner::PlannerParams planner;
+  task_scheduler::SchedulerParams scheduler;
+  SimParams sim;
+  std::size_t vehicles = 0;   ///< 0: one per dock
+  double max_time_s = 36000;  ///< virtual time after which an unfinished run stops
+};
+
+struct RunResult
+{
+  RunMetrics metrics;
+  bool complete = false;                   ///< every pallet delivered
+  std::vector<std::string> report;         ///< the monitor's findings, and why a run stopped early
+  std::vector<std::string> undeliverable;  ///< missions reported not deliverable, with the reason
+  /// Per vehicle: "agv_1 moving_s=.. waiting_s=.. idle_s=.. grants=.. denials=.. longest_wait_s=.. distance_m=.."
+  std::vector<std::string> vehicles;
+};
+
+/// Runs the orders to completion (or until the monitor sees a deadlock, or max_time_s).
+/// @throws std::invalid_argument on invalid parameters
+RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner::MissionPlan& plan,
+                   const RunConfig& config);
+
+}  // namespace warehousim

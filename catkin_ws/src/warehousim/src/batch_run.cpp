@@ -1,0 +1,167 @@
+#include "warehousim/batch_run.h"
+
+#include <mission_planner/mission_planner.h>
+#include <task_scheduler/task_scheduler.h>
+
+#include <cstdio>
+#include <map>
+#include <utility>
+
+#include "warehousim/monitor.h"
+#include "warehousim/sim_world.h"
+
+namespace warehousim
+{
+namespace
+{
+/// The scheduler's commands, straight into the simulated vehicles.
+class InProcessLink : public task_scheduler::VehicleLink
+{
+public:
+  InProcessLink(SimWorld& world, const std::map<std::string, std::size_t>& index) : world_(world), index_(index) {}
+  std::uint64_t sendGoto(const task_scheduler::GotoCommand& command) override
+  {
+    world_.goTo(index_.at(command.vehicle), {command.node, command.path, command.stop, ++seq_});
+    return seq_;
+  }
+  std::uint64_t sendLift(const std::string& vehicle, bool up) override
+  {
+    world_.lift(index_.at(vehicle), up, ++seq_);
+    return seq_;
+  }
+
+private:
+  SimWorld& world_;
+  const std::map<std::string, std::size_t>& index_;
+  std::uint64_t seq_ = 0;
+};
+
+/// The scheduler's pallet events, straight into the planner.
+class PlannerFeed : public task_scheduler::SchedulerListener
+{
+public:
+  explicit PlannerFeed(mission_planner::MissionPlanner& planner) : planner_(planner) {}
+  void onPicked(const std::string&, int mission, double) override { planner_.picked(mission); }
+  void onDelivered(const std::string&, int mission, double) override
+  {
+    planner_.delivered(mission);
+    delivered_ = true;
+  }
+  void onMissionFailed(const std::string&, int mission, const std::string&, double) override
+  {
+    planner_.returned(mission);
+  }
+  /// Whether a delivery happened since the last call (a loading group may have advanced).
+  bool takeDelivered() { return std::exchange(delivered_, false); }
+
+private:
+  mission_planner::MissionPlanner& planner_;
+  bool delivered_ = false;
+};
+
+}  // namespace
+
+RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner::MissionPlan& plan,
+                   const RunConfig& config)
+{
+  const std::size_t count = config.vehicles ? config.vehicles : graph.stations(map_processing::NodeKind::Dock).size();
+  SimWorld world(graph, config.sim, count);
+  Monitor monitor(plan, config.sim.deadlock_timeout_s);
+  mission_planner::PlannerParams planner_params = config.planner;
+  planner_params.seed = config.sim.seed;
+  mission_planner::MissionPlanner planner(graph, plan, planner_params);
+  std::map<std::string, std::size_t> index;
+  for (std::size_t v = 0; v < count; ++v)
+    index[world.vehicleName(v)] = v;
+  InProcessLink link(world, index);
+  PlannerFeed feed(planner);
+  task_scheduler::TaskScheduler scheduler(graph, config.scheduler, link, feed,
+                                          [&](int mission) { return planner.book().mayDeliver(mission); });
+  std::map<std::string, mission_planner::Dispatch> busy;
+  for (std::size_t v = 0; v < count; ++v)
+    scheduler.addVehicle(world.vehicleName(v), world.dock(v), 0.0);
+
+  RunResult result;
+  while (!planner.book().complete() && world.now() < config.max_time_s && monitor.deadlocks() == 0)
+  {
+    const double now = world.now();
+    for (const task_scheduler::VehicleReport& report : scheduler.reports(now))
+    {
+      if (report.mission < 0)
+        busy.erase(report.id);
+      const auto it = busy.find(report.id);
+      planner.updateVehicle(
+        {report.id, it == busy.end() ? report.last_node : it->second.output, 0.0, it == busy.end()});
+    }
+    for (const mission_planner::Dispatch& d : planner.dispatch())
+    {
+      busy[d.vehicle] = d;
+      scheduler.assign(d.vehicle, {d.mission, d.input, d.output}, now);
+    }
+    for (const SimEvent& event : world.step())
+    {
+      const std::string name = world.vehicleName(event.vehicle);
+      if (event.kind == SimEvent::Kind::Arrived)
+        scheduler.onArrived(name, event.ref, world.now());
+      else
+        scheduler.onLifted(name, event.ref, event.ok, event.reason, world.now());
+    }
+    if (feed.takeDelivered())
+    {
+      // The planner has its say on the vehicles just freed before they head home.
+      for (const task_scheduler::VehicleReport& report : scheduler.reports(world.now()))
+        if (report.mission < 0)
+        {
+          busy.erase(report.id);
+          planner.updateVehicle({report.id, report.last_node, 0.0, true});
+        }
+      for (const mission_planner::Dispatch& d : planner.dispatch())
+      {
+        busy[d.vehicle] = d;
+        scheduler.assign(d.vehicle, {d.mission, d.input, d.output}, world.now());
+      }
+      scheduler.poke(world.now());
+    }
+    monitor.check(world, !planner.book().complete());
+  }
+  monitor.finish(world);
+
+  RunMetrics& m = result.metrics;
+  result.complete = planner.book().complete();
+  m.time_s = world.deliveries().empty() ? world.now() : world.deliveries().back().time;
+  m.pallets = static_cast<int>(world.deliveries().size());
+  for (std::size_t v = 0; v < count; ++v)
+    m.distance_m += world.distance(v);
+  for (const task_scheduler::VehicleReport& report : scheduler.reports(m.time_s))
+  {
+    const task_scheduler::VehicleMetrics& t = report.metrics;
+    char line[256];
+    std::snprintf(
+      line, sizeof line,
+      "%s moving_s=%.1f waiting_s=%.1f idle_s=%.1f grants=%zu denials=%zu longest_wait_s=%.1f distance_m=%.1f",
+      report.id.c_str(), t.moving_s, t.waiting_s, t.idle_s, t.grants, t.denials, t.longest_wait_s,
+      world.distance(index.at(report.id)));
+    result.vehicles.push_back(line);
+    if (m.time_s > 0)
+    {
+      m.idle_pct += 100.0 * report.metrics.idle_s / m.time_s / static_cast<double>(count);
+      m.waiting_pct += 100.0 * report.metrics.waiting_s / m.time_s / static_cast<double>(count);
+    }
+  }
+  m.deadlocks = monitor.deadlocks();
+  m.collisions = monitor.collisions();
+  m.order_violations = monitor.orderViolations();
+  m.lost_or_duplicated = monitor.lostOrDuplicated();
+  m.lb_s = timeLowerBound(graph, plan, config.sim, count);
+  m.loading = loadingSequences(world.deliveries(), plan);
+  result.report = monitor.report();
+  if (!result.complete && monitor.deadlocks() == 0)
+    result.report.push_back("stopped at the time limit of " + std::to_string(config.max_time_s) + " s");
+  for (const mission_planner::Mission& mission : plan.missions)
+    if (planner.book().state(mission.id) == mission_planner::MissionState::Undeliverable)
+      result.undeliverable.push_back("mission " + std::to_string(mission.id) + " (" + mission.pallet_type + " for " +
+                                     mission.truck + "): " + planner.book().reason(mission.id));
+  return result;
+}
+
+}  // namespace warehousim

@@ -1,0 +1,136 @@
+// warehousim: batch runs of the whole warehouse in one process (see the package README).
+#include <map_processing/floorplan_reader.h>
+#include <map_processing/lane_builder.h>
+#include <mission_planner/mission.h>
+
+#include <boost/program_options.hpp>
+#include <fstream>
+#include <iostream>
+
+#include "warehousim/batch_run.h"
+
+namespace po = boost::program_options;
+using namespace warehousim;
+
+namespace
+{
+void writeJson(const std::string& path, const std::vector<RunResult>& runs)
+{
+  std::ofstream out(path);
+  if (!out)
+    throw std::runtime_error(path + ": cannot open for writing");
+  out << "[\n";
+  for (std::size_t r = 0; r < runs.size(); ++r)
+  {
+    const RunMetrics& m = runs[r].metrics;
+    out << "  {\"distance_m\": " << m.distance_m << ", \"time_s\": " << m.time_s << ", \"pallets\": " << m.pallets
+        << ", \"idle_pct\": " << m.idle_pct << ", \"waiting_pct\": " << m.waiting_pct
+        << ", \"deadlocks\": " << m.deadlocks << ", \"collisions\": " << m.collisions
+        << ", \"order_violations\": " << m.order_violations << ", \"lost_or_duplicated\": " << m.lost_or_duplicated
+        << ", \"lb_s\": " << m.lb_s << ", \"complete\": " << (runs[r].complete ? "true" : "false")
+        << ", \"loading\": {";
+    std::size_t k = 0;
+    for (const auto& [truck, sequence] : m.loading)
+      out << (k++ ? ", " : "") << "\"" << truck << "\": \"" << sequence << "\"";
+    out << "}}" << (r + 1 < runs.size() ? "," : "") << "\n";
+  }
+  out << "]\n";
+}
+
+RunMetrics mean(const std::vector<RunResult>& runs)
+{
+  RunMetrics m = runs.front().metrics;
+  if (runs.size() == 1)
+    return m;
+  m = RunMetrics();
+  for (const RunResult& run : runs)
+  {
+    const RunMetrics& r = run.metrics;
+    m.distance_m += r.distance_m / runs.size();
+    m.time_s += r.time_s / runs.size();
+    m.pallets += r.pallets;
+    m.idle_pct += r.idle_pct / runs.size();
+    m.waiting_pct += r.waiting_pct / runs.size();
+    m.deadlocks += r.deadlocks;
+    m.collisions += r.collisions;
+    m.order_violations += r.order_violations;
+    m.lb_s = r.lb_s;
+  }
+  m.pallets /= static_cast<int>(runs.size());
+  m.loading = runs.front().metrics.loading;
+  return m;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  std::string map, orders, json;
+  RunConfig config;
+  int runs = 1;
+  po::options_description options(
+    "warehousim --map MAP.mif --orders DIR [--planner NAME] [--supervisor NAME] [--release NAME] [--vehicles N] "
+    "[--speed V] [--seed S] [--runs R] [--json OUT]");
+  options.add_options()("help,h", "this help")("map", po::value(&map), "floorplan")("orders", po::value(&orders),
+                                                                                    "scenario directory")(
+    "planner", po::value(&config.planner.method)->default_value(config.planner.method),
+    "munkres, munkres_sa, cyclic, max_demand, greedy")(
+    "supervisor", po::value(&config.scheduler.supervisor)->default_value(config.scheduler.supervisor),
+    "banker, modified_banker")("release", po::value(&config.planner.release)->default_value(config.planner.release),
+                               "on_group_done, on_pickup")("vehicles", po::value(&config.vehicles)->default_value(0),
+                                                           "vehicles (0: one per dock)")(
+    "speed", po::value(&config.sim.speed)->default_value(config.sim.speed), "m/s")(
+    "seed", po::value(&config.sim.seed)->default_value(config.sim.seed), "first seed")(
+    "runs", po::value(&runs)->default_value(1), "runs, seeds seed..seed+runs-1; prints their mean")(
+    "json", po::value(&json), "write every run's figures as JSON")("vehicle-stats", "print each vehicle's times too");
+  try
+  {
+    po::variables_map vm;
+    po::store(po::parse_command_line(argc, argv, options), vm);
+    po::notify(vm);
+    if (vm.count("help"))
+    {
+      std::cout << options << "\n";
+      return 0;
+    }
+    if (map.empty() || orders.empty() || runs < 1)
+    {
+      std::cerr << "warehousim: need --map, --orders and --runs >= 1\n" << options << "\n";
+      return 2;
+    }
+    const map_processing::LaneGraph graph =
+      map_processing::buildLaneGraph(map_processing::readFloorplan(map), map_processing::GraphParams());
+    const std::vector<mission_planner::TruckOrder> truck_orders = mission_planner::readScenario(orders);
+    mission_planner::validateAgainstMap(truck_orders, graph);
+    const mission_planner::MissionPlan plan = mission_planner::makeMissions(truck_orders);
+
+    std::vector<RunResult> results;
+    const int first_seed = config.sim.seed;
+    bool clean = true;
+    for (int r = 0; r < runs; ++r)
+    {
+      config.sim.seed = first_seed + r;
+      results.push_back(runBatch(graph, plan, config));
+      for (const std::string& line : results.back().report)
+        std::cerr << "warehousim: seed " << config.sim.seed << ": " << line << "\n";
+      for (const std::string& line : results.back().undeliverable)
+        std::cerr << "warehousim: not deliverable: " << line << "\n";
+      clean = clean && results.back().complete && results.back().report.empty();
+      if (vm.count("vehicle-stats"))
+        for (const std::string& line : results.back().vehicles)
+          std::cout << "seed " << config.sim.seed << ": " << line << "\n";
+    }
+    const RunMetrics m = mean(results);
+    std::cout << metricsLine(m) << "\n";
+    for (const auto& [truck, sequence] : m.loading)
+      std::cout << truck << ": " << sequence << "\n";
+    if (!json.empty())
+      writeJson(json, results);
+    return clean ? 0 : 1;
+  }
+  catch (const std::exception& e)  // bad options, maps or orders: the message names file and line
+  {
+    std::cerr << e.what() << "\n";
+  }
+  return 2;
+}

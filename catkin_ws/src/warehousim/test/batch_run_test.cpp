@@ -1,0 +1,118 @@
+// Whole runs in one process: the real planner and scheduler on the simulated fleet. Every
+// scenario, supervisor, planner and release policy must finish with every pallet delivered in
+// loading order and nothing the monitor objects to.
+#include <gtest/gtest.h>
+
+#include <map_processing/floorplan_reader.h>
+#include <map_processing/lane_builder.h>
+
+#include "warehousim/batch_run.h"
+
+#ifndef WAREHOUSIM_MAPS
+#define WAREHOUSIM_MAPS "maps"
+#endif
+#ifndef WAREHOUSIM_ORDERS
+#define WAREHOUSIM_ORDERS "orders"
+#endif
+
+namespace warehousim
+{
+namespace
+{
+const map_processing::LaneGraph& vmac2011()
+{
+  static const map_processing::LaneGraph graph = map_processing::buildLaneGraph(
+    map_processing::readFloorplan(std::string(WAREHOUSIM_MAPS) + "/vmac2011.mif"), map_processing::GraphParams());
+  return graph;
+}
+
+mission_planner::MissionPlan scenario(const std::string& name)
+{
+  return mission_planner::makeMissions(mission_planner::readScenario(std::string(WAREHOUSIM_ORDERS) + "/" + name));
+}
+
+void expectClean(const RunResult& result, std::size_t pallets)
+{
+  EXPECT_TRUE(result.complete);
+  EXPECT_EQ(result.metrics.pallets, static_cast<int>(pallets));
+  EXPECT_EQ(result.metrics.deadlocks, 0);
+  EXPECT_EQ(result.metrics.collisions, 0);
+  EXPECT_EQ(result.metrics.order_violations, 0);
+  EXPECT_EQ(result.metrics.lost_or_duplicated, 0);
+  for (const std::string& line : result.report)
+    ADD_FAILURE() << line;
+  EXPECT_GE(result.metrics.time_s, result.metrics.lb_s);
+}
+
+TEST(BatchRunTest, TableTwoScenariosWithBothSupervisors)
+{
+  for (const char* name : {"s1", "s2", "s3"})
+    for (const char* supervisor : {"banker", "modified_banker"})
+    {
+      SCOPED_TRACE(std::string(name) + " " + supervisor);
+      RunConfig config;
+      config.scheduler.supervisor = supervisor;
+      const mission_planner::MissionPlan plan = scenario(name);
+      const RunResult result = runBatch(vmac2011(), plan, config);
+      expectClean(result, plan.missions.size());
+      EXPECT_EQ(result.metrics.loading.size(), 2u);
+    }
+}
+
+TEST(BatchRunTest, EveryPlannerAndReleasePolicy)
+{
+  for (const char* method : {"munkres", "munkres_sa", "cyclic", "max_demand", "greedy"})
+    for (const char* release : {"on_group_done", "on_pickup"})
+    {
+      SCOPED_TRACE(std::string(method) + " " + release);
+      RunConfig config;
+      config.planner.method = method;
+      config.planner.release = release;
+      const mission_planner::MissionPlan plan = scenario("s3");
+      expectClean(runBatch(vmac2011(), plan, config), plan.missions.size());
+    }
+}
+
+TEST(BatchRunTest, FewerVehiclesStillFinish)
+{
+  for (std::size_t vehicles : {1u, 2u, 3u})
+  {
+    RunConfig config;
+    config.vehicles = vehicles;
+    const mission_planner::MissionPlan plan = scenario("s2");
+    expectClean(runBatch(vmac2011(), plan, config), plan.missions.size());
+  }
+}
+
+TEST(BatchRunTest, DeterministicForASeed)
+{
+  RunConfig config;
+  config.sim.seed = 7;
+  const mission_planner::MissionPlan plan = scenario("s1");
+  const RunResult a = runBatch(vmac2011(), plan, config);
+  const RunResult b = runBatch(vmac2011(), plan, config);
+  EXPECT_EQ(a.metrics.time_s, b.metrics.time_s);
+  EXPECT_EQ(a.metrics.distance_m, b.metrics.distance_m);
+  EXPECT_EQ(a.metrics.loading, b.metrics.loading);
+}
+
+TEST(BatchRunTest, LargeMapWithManyTrucks)
+{
+  const map_processing::LaneGraph graph = map_processing::buildLaneGraph(
+    map_processing::readFloorplan(std::string(WAREHOUSIM_MAPS) + "/large.mif"), map_processing::GraphParams());
+  std::vector<mission_planner::TruckOrder> orders;
+  const char* types = "ABCDEFGHIJKL";
+  for (int t = 1; t <= 4; ++t)
+    orders.push_back(mission_planner::parseTruckOrder(
+      "<truckOrder truck=\"Truck-" + std::to_string(t) + "\"><stop id=\"1\"><pallet type=\"" +
+        std::string(1, types[t]) + "\" quantity=\"2\"/></stop><stop id=\"2\"><pallet type=\"" +
+        std::string(1, types[t + 6]) + "\" quantity=\"1\"/></stop></truckOrder>",
+      "t" + std::to_string(t) + ".xml"));
+  const mission_planner::MissionPlan plan = mission_planner::makeMissions(orders);
+  RunConfig config;
+  config.vehicles = 8;
+  expectClean(runBatch(graph, plan, config), plan.missions.size());
+}
+
+}  // namespace
+}  // namespace warehousim
