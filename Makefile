@@ -13,7 +13,7 @@ CATKIN_ARGS := -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release
 CATKIN_MAKE := cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS)
 DEVEL := source $(WS)/devel/setup.bash
 
-.PHONY: setup build test run bench lint format clean
+.PHONY: setup build test run bench table lint format clean
 
 setup:
 	@tools/setup.sh
@@ -30,6 +30,9 @@ run: build
 bench: build
 	@$(CATKIN_MAKE) benchmarks > $(WS)/build/benchmarks.log 2>&1 || { cat $(WS)/build/benchmarks.log; exit 1; }
 	@$(DEVEL) && tools/run_benchmarks.sh
+
+table: build
+	@tools/table3.py
 
 lint: setup
 	@tools/lint.sh

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Writes maps/large.mif/.mid: a generated 120 x 80 m warehouse for scale tests and benchmarks.
 
-Rows of racks with 2.4 m aisles, two cross aisles, 32 docks in alcoves along the left wall,
+Rows of racks with 2.4 m aisles, two cross aisles, 24 docks in alcoves along the left wall,
 12 loading stations (types A..L) in alcoves along the top wall, 8 trucks along the right wall,
 and pillars in the cross aisles. Deterministic: `maps/make_large.py maps/large`.
 """
@@ -23,7 +23,7 @@ def main(stem):
         step = (axis_hi - axis_lo) / count
         return [axis_lo + step * (k + 0.5) for k in range(count)]
 
-    left = alcoves_along(y_lo + 2, y_hi - 2, 32)
+    left = alcoves_along(y_lo + 2, y_hi - 2, 24)  # 3 m apart: each dock its own resource
     top = alcoves_along(x_lo + 4, x_hi - 4, 12)
     right = alcoves_along(y_lo + 4, y_hi - 4, 8)
 

@@ -21,6 +21,7 @@ add_library(${PROJECT_NAME}_core
   src/banker_safety.cpp
   src/fleet_state.cpp
   src/invariants.cpp
+  src/lookahead_safety.cpp
   src/modified_banker_safety.cpp
   src/request_decision.cpp
   src/resource_model.cpp
@@ -42,6 +43,18 @@ add_library(${PROJECT_NAME}_goto
   src/goto_session.cpp)
 target_link_libraries(${PROJECT_NAME}_goto ${PROJECT_NAME}_core ${Boost_LIBRARIES} Threads::Threads)
 
+# Benchmarks: built by `make bench` (target benchmarks), never by the default build.
+if(NOT TARGET benchmarks)
+  add_custom_target(benchmarks)
+endif()
+foreach(bench supervisor_bench supervisor_stress)
+  add_executable(${bench} EXCLUDE_FROM_ALL bench/${bench}.cpp)
+  target_include_directories(${bench} PRIVATE test)
+  target_link_libraries(${bench} ${PROJECT_NAME}_core)
+  target_compile_definitions(${bench} PRIVATE TASK_SCHEDULER_MAPS="${CMAKE_CURRENT_SOURCE_DIR}/../../../maps")
+  add_dependencies(benchmarks ${bench})
+endforeach()
+
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test
     test/banker_safety_test.cpp
@@ -49,8 +62,11 @@ if(CATKIN_ENABLE_TESTING)
     test/fleet_state_test.cpp
     test/resource_model_test.cpp
     test/scheduler_params_test.cpp
+    test/stress_test.cpp
     test/supervisor_test.cpp)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core GTest::gtest_main)
+  target_compile_definitions(${PROJECT_NAME}_test PRIVATE
+    TASK_SCHEDULER_MAPS="${CMAKE_CURRENT_SOURCE_DIR}/../../../maps" TASK_SCHEDULER_STRESS_SETS=10000)
   catkin_add_gtest(${PROJECT_NAME}_goto_test
     test/goto_message_test.cpp
     test/goto_server_test.cpp
@@ -61,5 +77,6 @@ endif()
 install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_goto
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(TARGETS supervisor_bench supervisor_stress OPTIONAL RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -71,7 +71,7 @@ TEST(Vmac2011MapTest, CostsMatchThePapersC0)
 TEST(LargeMapTest, OneConnectedGraphWithEveryStation)
 {
   const LaneBuildResult built = buildMap("large.mif");
-  EXPECT_EQ(built.graph.stations(NodeKind::Dock).size(), 32u);
+  EXPECT_EQ(built.graph.stations(NodeKind::Dock).size(), 24u);
   EXPECT_EQ(built.graph.stations(NodeKind::Loading).size(), 12u);
   EXPECT_EQ(built.graph.stations(NodeKind::Unloading).size(), 8u);
   EXPECT_EQ(built.graph.components(), 1);

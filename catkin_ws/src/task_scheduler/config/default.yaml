@@ -1,5 +1,5 @@
 # task_scheduler: every parameter with its default.
-supervisor: "modified_banker"  # safety test: banker or modified_banker
+supervisor: "modified_banker"  # safety test: banker, modified_banker or lookahead
 k_routes: 5  # alternative routes tried (k shortest), >= 1
 address: "127.0.0.1"  # GoTo server address (loopback by default)
 port: 7373  # GoTo server TCP port, 1..65535

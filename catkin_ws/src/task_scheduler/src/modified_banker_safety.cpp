@@ -10,8 +10,64 @@ bool ModifiedBankerSafety::isSafe(FleetState& state, VehicleIndex mover)
     return true;
   if (mover >= state.vehicleCount() || !state.candidate(mover))
     return false;
+  // The mover only ever gets in the others' way: if they cannot all finish even without it, no advance helps.
+  if (completion_.run(state, nullptr, mover) != 0)
+    return false;
+
+  // Quick accept: an advance to a stage no other candidate will need, past every static vehicle, lets the others
+  // finish as if the mover were not there, and the mover last.
+  const ResourceModel& model = state.model();
+  if (needed_.size() != model.resources().size())
+  {
+    needed_.assign(model.resources().size(), 0);
+    static_held_.assign(model.resources().size(), 0);
+  }
+  if (++stamp_ == 0)
+  {
+    std::fill(needed_.begin(), needed_.end(), 0);
+    std::fill(static_held_.begin(), static_held_.end(), 0);
+    stamp_ = 1;
+  }
+  for (VehicleIndex v = 0; v < state.vehicleCount(); ++v)
+  {
+    if (v == mover || state.done(v))
+      continue;
+    if (!state.candidate(v))
+    {
+      static_held_[state.currentStage(v).resource] = stamp_;
+      continue;
+    }
+    const auto& route = state.route(v);
+    for (std::size_t j = state.stageIndex(v) + 1; j < route.size(); ++j)
+      needed_[route[j].resource] = stamp_;
+  }
+  const auto& route = state.route(mover);
+  std::size_t clear_from = state.stageIndex(mover) + 1;  // first stage index after the last static-held stage
+  for (std::size_t j = route.size(); j > state.stageIndex(mover) + 1; --j)
+    if (static_held_[route[j - 1].resource] == stamp_)
+    {
+      clear_from = j;
+      break;
+    }
+
   std::size_t steps = 0;
   bool safe = false;
+  while (!state.done(mover) && state.canStepAlone(mover))
+  {
+    state.step(mover);
+    ++steps;
+    if (state.stageIndex(mover) >= clear_from && needed_[state.currentStage(mover).resource] != stamp_)
+    {
+      safe = true;
+      break;
+    }
+  }
+  for (; steps > 0; --steps)
+    state.unstep(mover);
+  if (safe)
+    return true;
+
+  // Otherwise the mover may need to finish before some of the others: the full test at every stage of the advance.
   while (!state.done(mover) && state.canStepAlone(mover))
   {
     state.step(mover);
@@ -33,14 +89,18 @@ void ModifiedBankerSafety::findFinishable(FleetState& state, std::vector<char>& 
   if (unfinished == 0)
     return;
   auto count = [](const std::vector<char>& marks) { return std::count(marks.begin(), marks.end(), 1); };
+  const auto all = count(finishable) + static_cast<std::ptrdiff_t>(unfinished);
   const std::vector<char> banker = finishable;
   auto best = count(finishable);
-  for (VehicleIndex m = 0; m < state.vehicleCount(); ++m)
+  // A vehicle the Banker's order finishes anyway frees all it holds then, more than advancing it first could;
+  // so only the others are tried as the one that advances. Every stage of the advance is tried, since finishing
+  // the pivot early need not finish everyone.
+  for (VehicleIndex m = 0; m < state.vehicleCount() && best < all; ++m)
   {
     if (!state.candidate(m) || banker[m])
       continue;
     std::size_t steps = 0;
-    while (!state.done(m) && state.canStepAlone(m))
+    while (!state.done(m) && state.canStepAlone(m) && best < all)
     {
       state.step(m);
       ++steps;
@@ -54,7 +114,6 @@ void ModifiedBankerSafety::findFinishable(FleetState& state, std::vector<char>& 
           best = found;
           finishable = trial_;
         }
-        break;
       }
     }
     for (; steps > 0; --steps)

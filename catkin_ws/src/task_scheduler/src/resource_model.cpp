@@ -57,7 +57,9 @@ void appendStage(StagedRoute& route, Stage stage, NodeId exit)
 
 }  // namespace
 
-ResourceModel::ResourceModel(LaneGraph graph, double vehicle_length, double vehicle_gap)
+ResourceModel::ResourceModel(LaneGraph graph, double vehicle_length, double vehicle_gap,
+                             std::function<bool(const map_processing::LaneArc&)> merge_arc,
+                             const std::vector<std::pair<NodeId, NodeId>>& merge_nodes)
   : graph_(std::move(graph)), merge_distance_(vehicle_length + vehicle_gap)
 {
   if (!(merge_distance_ > 0.0) || !std::isfinite(merge_distance_))
@@ -80,9 +82,12 @@ ResourceModel::ResourceModel(LaneGraph graph, double vehicle_length, double vehi
       if (map_processing::distance(a, b) < merge_distance_)
         sets.join(by_x[i], by_x[j]);
     }
+  const auto merged = [&](const LaneArc& arc) { return arc.length < merge_distance_ || (merge_arc && merge_arc(arc)); };
   for (const LaneArc& arc : graph_.arcs())
-    if (arc.length < merge_distance_)
+    if (merged(arc))
       sets.join(arc.from, arc.to);
+  for (const auto& [a, b] : merge_nodes)
+    sets.join(a, b);
 
   node_resource_.assign(nodes.size(), kNoResource);
   std::vector<ResourceId> root_resource(nodes.size(), kNoResource);
@@ -105,7 +110,7 @@ ResourceModel::ResourceModel(LaneGraph graph, double vehicle_length, double vehi
   arc_resource_.assign(graph_.arcs().size(), kNoResource);
   for (const LaneArc& arc : graph_.arcs())
   {
-    if (arc.length < merge_distance_)
+    if (merged(arc))
     {
       arc_resource_[arc.id] = node_resource_[arc.from];
       resources_[arc_resource_[arc.id]].arcs.push_back(arc.id);

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "task_scheduler/banker_safety.h"
+#include "task_scheduler/lookahead_safety.h"
 #include "task_scheduler/modified_banker_safety.h"
 
 namespace task_scheduler
@@ -13,7 +14,9 @@ std::unique_ptr<SafetyTest> makeSafetyTest(const std::string& name)
     return std::make_unique<BankerSafety>();
   if (name == "modified_banker")
     return std::make_unique<ModifiedBankerSafety>();
-  throw std::invalid_argument("unknown supervisor safety test '" + name + "' (banker, modified_banker)");
+  if (name == "lookahead")
+    return std::make_unique<LookaheadSafety>();
+  throw std::invalid_argument("unknown supervisor safety test '" + name + "' (banker, modified_banker, lookahead)");
 }
 
 }  // namespace task_scheduler

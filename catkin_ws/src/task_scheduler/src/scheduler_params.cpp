@@ -4,8 +4,8 @@ namespace task_scheduler
 {
 std::string SchedulerParams::validate() const
 {
-  if (supervisor != "banker" && supervisor != "modified_banker")
-    return "supervisor: unknown supervisor '" + supervisor + "' (banker, modified_banker)";
+  if (supervisor != "banker" && supervisor != "modified_banker" && supervisor != "lookahead")
+    return "supervisor: unknown supervisor '" + supervisor + "' (banker, modified_banker, lookahead)";
   if (k_routes < 1)
     return "k_routes: must be >= 1";
   if (address.empty())

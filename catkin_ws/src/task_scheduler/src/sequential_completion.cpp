@@ -2,7 +2,7 @@
 
 namespace task_scheduler
 {
-std::size_t SequentialCompletion::run(const FleetState& state, std::vector<char>* finished)
+std::size_t SequentialCompletion::run(const FleetState& state, std::vector<char>* finished, VehicleIndex absent)
 {
   const ResourceModel& model = state.model();
   const std::size_t n = state.vehicleCount();
@@ -18,7 +18,7 @@ std::size_t SequentialCompletion::run(const FleetState& state, std::vector<char>
   std::size_t slots = 0;
   for (VehicleIndex v = 0; v < n; ++v)
   {
-    if (state.done(v))
+    if (state.done(v) || v == absent)
       continue;
     const ResourceId r = state.currentStage(v).resource;
     if (slot_[r] < 0)
@@ -33,7 +33,7 @@ std::size_t SequentialCompletion::run(const FleetState& state, std::vector<char>
       }
       slot_resource_[slots] = r;
       live_holders_[slots] = 0;
-      front_[slots] = 0;
+      front_[slots] = model.isArc(r) && !state.holderQueue(r).empty() && state.holderQueue(r).front() == absent ? 1 : 0;
       waiters_[slots].clear();
       ++slots;
     }
@@ -43,7 +43,7 @@ std::size_t SequentialCompletion::run(const FleetState& state, std::vector<char>
   std::size_t candidates = 0;
   for (VehicleIndex v = 0; v < n; ++v)
   {
-    if (!state.candidate(v))
+    if (!state.candidate(v) || v == absent)
       continue;
     ++candidates;
     const auto& route = state.route(v);
@@ -67,7 +67,8 @@ std::size_t SequentialCompletion::run(const FleetState& state, std::vector<char>
       while (queue[queue_position_[v]] != v)
         ++queue_position_[v];
     }
-    if (blocked_stages_[v] == 0 && queue_position_[v] == 0)
+    if (blocked_stages_[v] == 0 &&
+        (!model.isArc(here) || queue_position_[v] == front_[static_cast<std::size_t>(slot_[here])]))
       ready_.push_back(v);
   }
 
@@ -97,7 +98,9 @@ std::size_t SequentialCompletion::run(const FleetState& state, std::vector<char>
     {
       // Only the front finishes, so the one behind it is the new front.
       const auto& queue = state.holderQueue(r);
-      const std::uint32_t next = ++front_[s];
+      std::uint32_t next = ++front_[s];
+      if (next < queue.size() && queue[next] == absent)
+        next = ++front_[s];
       if (next < queue.size())
       {
         const VehicleIndex x = queue[next];

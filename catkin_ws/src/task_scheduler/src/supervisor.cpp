@@ -108,6 +108,11 @@ bool Supervisor::applyRoute(VehicleIndex v, const StagedRoute& staged, NodeId st
     if (owner != kNoVehicle && owner != v)
       return false;
   }
+  // An offline vehicle is a static obstacle others were judged against where it is and where it goes: changing its
+  // route would void that. While vehicles stay blocked after a fault, idle vehicles get no new work, so that the
+  // others drain away and the blocked ones can be shown to finish.
+  if (!state_.online(v) || (draining() && state_.done(v)))
+    return false;
 
   // A refused route leaves everything as it was, place in the old route included.
   const FleetState::RouteMark old_route = state_.routeMark(v);
@@ -159,10 +164,14 @@ void Supervisor::advance(const std::string& id, double now)
 {
   tick(now);
   const VehicleIndex v = index(id);
+  if (!state_.inTransition(v))
+    throw std::logic_error("Supervisor::advance: '" + id + "' has no stage it is entering");
+  const ResourceId released = state_.trailingStage(v).resource;
   state_.clearPrevious(v);
   settleActivity(v, now);
   refreshBlocked();
-  recheck(now);
+  // The grant that began this transition changed who stands where, so safety denials are worth another look too.
+  recheck(now, blocked_count_ > 0 ? kNoResource : released);
 }
 
 void Supervisor::setOnline(const std::string& id, bool online, double now)
@@ -179,7 +188,7 @@ void Supervisor::setOnline(const std::string& id, bool online, double now)
   if (!online)
     stopWaiting(v);
   settleActivity(v, now);
-  degraded_ = true;
+  degraded_ = true;  // recompute who is blocked even if nobody is offline any more
   refreshBlocked();
   recheck(now);
 }
@@ -242,9 +251,12 @@ void Supervisor::wait(VehicleIndex v, Verdict reason, double now)
   const auto it =
     std::find_if(waiting_.begin(), waiting_.end(), [v](const WaitEntry& entry) { return entry.vehicle == v; });
   if (it == waiting_.end())
-    waiting_.push_back({v, reason});
+    waiting_.push_back({v, reason, waitedOn(v, reason)});
   else
+  {
     it->reason = reason;
+    it->on = waitedOn(v, reason);
+  }
   clocks_[v].enter(Activity::Waiting, now);
 }
 
@@ -269,26 +281,47 @@ void Supervisor::settleActivity(VehicleIndex v, double now)
 
 void Supervisor::refreshBlocked()
 {
-  if (offline_count_ == 0 && !degraded_)
+  if (offline_count_ == 0 && blocked_count_ == 0 && !degraded_)
     return;
   for (VehicleIndex v = 0; v < state_.vehicleCount(); ++v)
     state_.setBlocked(v, false);
   test_->findFinishable(state_, finishable_);
   degraded_ = false;
+  blocked_count_ = 0;
   for (VehicleIndex v = 0; v < state_.vehicleCount(); ++v)
     if (state_.candidate(v) && !finishable_[v])
     {
       state_.setBlocked(v, true);
-      degraded_ = true;
+      ++blocked_count_;
     }
 }
 
-void Supervisor::recheck(double now)
+ResourceId Supervisor::waitedOn(VehicleIndex v, Verdict reason) const
 {
-  // One pass suffices: a grant made here frees nothing physically, and its advance() re-checks again.
+  switch (reason)
+  {
+    case Verdict::NotFront:
+      return state_.currentStage(v).resource;
+    case Verdict::Occupied:
+    case Verdict::OppositeDirection:
+      return state_.route(v)[state_.stageIndex(v) + 1].resource;
+    default:
+      return kNoResource;
+  }
+}
+
+void Supervisor::recheck(double now, ResourceId released)
+{
+  // One pass suffices: a grant made here frees nothing physically, and its advance() re-checks again. Room,
+  // direction and order only change when a vehicle leaves a resource, so such waits are re-checked only then.
   for (std::size_t i = 0; i < waiting_.size();)
   {
     const VehicleIndex v = waiting_[i].vehicle;
+    if (released != kNoResource && waiting_[i].on != kNoResource && waiting_[i].on != released)
+    {
+      ++i;
+      continue;
+    }
     const Verdict verdict = decideRequest(state_, test_.get(), v);
     if (verdict == Verdict::Granted)
     {
@@ -303,6 +336,7 @@ void Supervisor::recheck(double now)
       continue;
     }
     waiting_[i].reason = verdict;
+    waiting_[i].on = waitedOn(v, verdict);
     ++i;
   }
 }

@@ -10,7 +10,7 @@ namespace
 using map_processing::GraphPath;
 using map_processing::NodeId;
 
-constexpr double kPhysicalGap = 0.3;  ///< m between queued vehicles and around node zones
+constexpr double kPhysicalGap = 0.3;  ///< m kept between vehicles, on top of their footprints
 
 GraphPath concatenate(GraphPath a, const GraphPath& b)
 {
@@ -26,11 +26,10 @@ GraphPath concatenate(GraphPath a, const GraphPath& b)
 
 TaskScheduler::TaskScheduler(const map_processing::LaneGraph& graph, const SchedulerParams& params, VehicleLink& link,
                              SchedulerListener& listener, std::function<bool(int)> may_deliver)
-  : spacing_{0.762, kPhysicalGap}  // Nodes closer than two zones are one resource, so that every arc stage has room to
-                                   // leave one node's zone and to wait outside the next one's.
-    ,
-    model_(withPhysicalCapacities(graph, spacing_), spacing_.vehicle_length,
-           2.0 * spacing_.zone() - spacing_.vehicle_length),
+  : spacing_{0.762, 0.635, kPhysicalGap},
+    physical_(buildPhysicalModel(graph, spacing_)),
+    model_(*physical_.model),
+    holds_(*physical_.holds),
     supervisor_(model_, params),
     params_(params),
     link_(link),
@@ -159,7 +158,8 @@ bool TaskScheduler::tryRoute(Vehicle& v, double now)
     }
     stages.front() = first;
     v.stages = std::move(stages);
-    v.base = supervisor_.state().stageIndex(supervisor_.index(v.id));
+    // The re-check inside setRoute may already have granted the new route's next stage.
+    v.base = supervisor_.state().stageIndex(supervisor_.index(v.id)) - (supervisor_.inTransition(v.id) ? 1 : 0);
     v.at = 0;
     v.want_route = false;
     return true;
@@ -180,21 +180,35 @@ std::uint64_t TaskScheduler::sendGoto(Vehicle& v, NodeId node, map_processing::P
   return ref;
 }
 
-void TaskScheduler::startTransition(Vehicle& v)
+void TaskScheduler::sendExit(Vehicle& v)
+{
+  const StageGeometry& next = current(v);
+  // Out of the node's zone (then the node is released), and on to its place in the arc's queue.
+  const std::vector<VehicleIndex>& queue = supervisor_.state().arcQueue(next.stage.resource);
+  const auto place = std::find(queue.begin(), queue.end(), supervisor_.index(v.id));
+  v.slot = static_cast<std::size_t>(place - queue.begin());
+  const map_processing::ArcId arc = model_.resource(next.stage.resource).arc;
+  const double clear = holds_.clearPoint(arc, next.entry);
+  v.arc_s = std::max(clear, holds_.holdPoint(arc, next.entry, v.slot));
+  v.entering = false;
+  sendGoto(v, next.exit, slice(next.points, 0.0, clear), false, Arrival::LeftNode);
+  sendGoto(v, next.exit, slice(next.points, clear, v.arc_s), false, Arrival::AtHold);
+}
+
+void TaskScheduler::startTransition(Vehicle& v, double now)
 {
   const std::size_t offset = stageOffset(v);  // the supervisor already moved it: this is the new stage
   const StageGeometry& next = v.stages.at(offset);
   if (next.stage.direction != Direction::None)
   {
-    // Out of the node's zone (then the node is released), and on to its place in the arc's queue.
-    const std::vector<VehicleIndex>& queue = supervisor_.state().arcQueue(next.stage.resource);
-    const auto place = std::find(queue.begin(), queue.end(), supervisor_.index(v.id));
-    v.slot = static_cast<std::size_t>(place - queue.begin());
-    const double clear = std::min(spacing_.zone(), next.length);
-    v.arc_s = std::max(clear, spacing_.holdPoint(next.length, v.slot));
-    v.entering = false;
-    sendGoto(v, next.exit, slice(next.points, 0.0, clear), false, Arrival::LeftNode);
-    sendGoto(v, next.exit, slice(next.points, clear, v.arc_s), false, Arrival::AtHold);
+    const StageGeometry& here = v.stages.at(offset - 1);
+    if (v.at + 1 < here.nodes.size() || stationAction(v, here.nodes[v.at]) || v.lift_ref != 0 || !v.expected.empty())
+    {
+      v.exit_pending = true;
+      drive(v, now);
+    }
+    else
+      sendExit(v);
     return;
   }
   // From the arc into the node (then the arc is released); stop there if something happens there.
@@ -207,15 +221,15 @@ void TaskScheduler::startTransition(Vehicle& v)
 
 void TaskScheduler::drive(Vehicle& v, double now)
 {
-  if (!v.expected.empty() || v.lift_ref != 0 || supervisor_.inTransition(v.id) ||
+  if (!v.expected.empty() || v.lift_ref != 0 || (supervisor_.inTransition(v.id) && !v.exit_pending) ||
       !supervisor_.state().online(supervisor_.index(v.id)))
     return;
-  const StageGeometry& stage = current(v);
+  const StageGeometry& stage = v.exit_pending ? v.stages.at(stageOffset(v) - 1) : current(v);
   if (stage.stage.direction != Direction::None)
   {
     // At its hold point on an arc: ask for the next node.
     if (supervisor_.request(v.id, now) == Verdict::Granted)
-      startTransition(v);
+      startTransition(v, now);
     return;
   }
   const NodeId node = stage.nodes[v.at];
@@ -235,6 +249,12 @@ void TaskScheduler::drive(Vehicle& v, double now)
              stationAction(v, to) || v.at + 2 == stage.nodes.size(), Arrival::AtNode);
     return;
   }
+  if (v.exit_pending)
+  {
+    v.exit_pending = false;
+    sendExit(v);
+    return;
+  }
   if (v.want_route)
     tryRoute(v, now);
   else if (v.just_freed)
@@ -246,7 +266,7 @@ void TaskScheduler::drive(Vehicle& v, double now)
     return;
   }
   if (supervisor_.request(v.id, now) == Verdict::Granted)
-    startTransition(v);
+    startTransition(v, now);
 }
 
 void TaskScheduler::reslotQueues()
@@ -264,7 +284,7 @@ void TaskScheduler::reslotQueues()
       static_cast<std::size_t>(std::find(queue.begin(), queue.end(), supervisor_.index(id)) - queue.begin());
     if (place >= v.slot)
       continue;
-    const double hold = spacing_.holdPoint(stage.length, place);
+    const double hold = holds_.holdPoint(model_.resource(stage.stage.resource).arc, stage.entry, place);
     if (hold > v.arc_s + 1e-9)
     {
       const double from = v.arc_s;
@@ -284,7 +304,7 @@ void TaskScheduler::settle(double now)
     bool changed = false;
     for (const std::string& id : supervisor_.takeGrants())
     {
-      startTransition(vehicle(id));
+      startTransition(vehicle(id), now);
       changed = true;
     }
     for (auto& [id, v] : vehicles_)
@@ -398,6 +418,29 @@ void TaskScheduler::poke(double now)
     drive(v, now);
   }
   settle(now);
+}
+
+std::vector<std::string> TaskScheduler::describe() const
+{
+  static const char* phases[] = {"idle", "to_pick", "picking", "carrying", "dropping"};
+  std::vector<std::string> lines;
+  for (const auto& [id, v] : vehicles_)
+  {
+    const VehicleIndex index = supervisor_.index(id);
+    const Stage& stage = supervisor_.state().currentStage(index);
+    std::string line =
+      id + ": " + phases[static_cast<int>(v.phase)] + " mission=" + std::to_string(v.mission ? v.mission->id : -1) +
+      " on " + model_.describe(stage.resource) + " stage " + std::to_string(supervisor_.state().stageIndex(index)) +
+      "/" + std::to_string(supervisor_.state().route(index).size()) +
+      (supervisor_.inTransition(id) ? " in-transition" : "") + " waiting=" + toString(supervisor_.waitReason(id)) +
+      " commands=" + std::to_string(v.expected.size()) + (v.lift_ref ? " lifting" : "") +
+      (v.want_route ? " wants-route" : "") + (v.just_freed ? " just-freed" : "");
+    if (supervisor_.state().stageIndex(index) + 1 < supervisor_.state().route(index).size())
+      line += " next=" +
+              model_.describe(supervisor_.state().route(index)[supervisor_.state().stageIndex(index) + 1].resource);
+    lines.push_back(line);
+  }
+  return lines;
 }
 
 std::vector<VehicleReport> TaskScheduler::reports(double now) const

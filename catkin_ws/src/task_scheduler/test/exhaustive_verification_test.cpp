@@ -15,6 +15,7 @@
 #include "task_scheduler/banker_safety.h"
 #include "task_scheduler/fleet_state.h"
 #include "task_scheduler/invariants.h"
+#include "task_scheduler/lookahead_safety.h"
 #include "task_scheduler/modified_banker_safety.h"
 #include "task_scheduler/request_decision.h"
 #include "task_scheduler/resource_model.h"
@@ -202,6 +203,7 @@ struct Totals
   std::size_t route_sets = 0;
   std::size_t banker_states = 0;
   std::size_t modified_states = 0;
+  std::size_t lookahead_states = 0;
   std::size_t unsupervised_states = 0;
   std::size_t unsupervised_cannot_finish = 0;
   std::size_t unsupervised_dead_ends = 0;
@@ -226,6 +228,7 @@ Totals verify(const Instance& instance)
   Totals totals;
   BankerSafety banker;
   ModifiedBankerSafety modified;
+  LookaheadSafety lookahead;
   for (std::size_t c = 0; c < combinations; c += stride)
   {
     std::vector<std::vector<Stage>> routes;
@@ -240,8 +243,9 @@ Totals verify(const Instance& instance)
 
     const Exploration b = explore(model, parkings, routes, &banker);
     const Exploration m = explore(model, parkings, routes, &modified);
+    const Exploration l = explore(model, parkings, routes, &lookahead);
     const Exploration u = explore(model, parkings, routes, nullptr);
-    for (const Exploration* e : {&b, &m, &u})
+    for (const Exploration* e : {&b, &m, &l, &u})
       EXPECT_TRUE(e->violations.empty()) << label << ": " << e->violations.front();
     EXPECT_TRUE(b.all_done_reached) << label;
     EXPECT_EQ(b.cannot_finish, 0u) << label << " (banker)";
@@ -249,6 +253,11 @@ Totals verify(const Instance& instance)
     EXPECT_TRUE(m.all_done_reached) << label;
     EXPECT_EQ(m.cannot_finish, 0u) << label << " (modified_banker)";
     EXPECT_EQ(m.dead_ends, 0u) << label << " (modified_banker)";
+    EXPECT_TRUE(l.all_done_reached) << label;
+    EXPECT_EQ(l.cannot_finish, 0u) << label << " (lookahead)";
+    EXPECT_EQ(l.dead_ends, 0u) << label << " (lookahead)";
+    EXPECT_GE(l.states, m.states) << label;  // it grants whatever the modified test grants
+    EXPECT_LE(l.states, u.states) << label;
     // The modified test grants whatever the Banker's grants, so it reaches at least the same states.
     EXPECT_GE(m.states, b.states) << label;
     // Supervision only removes moves.
@@ -256,6 +265,7 @@ Totals verify(const Instance& instance)
 
     totals.banker_states += b.states;
     totals.modified_states += m.states;
+    totals.lookahead_states += l.states;
     totals.unsupervised_states += u.states;
     totals.unsupervised_cannot_finish += u.cannot_finish;
     totals.unsupervised_dead_ends += u.dead_ends;
@@ -264,10 +274,10 @@ Totals verify(const Instance& instance)
   }
   std::printf(
     "[exhaustive] instance=%s vehicles=%zu resources=%zu route_sets=%zu states_banker=%zu "
-    "states_modified_banker=%zu states_unsupervised=%zu unsupervised_deadlock_states=%zu "
+    "states_modified_banker=%zu states_lookahead=%zu states_unsupervised=%zu unsupervised_deadlock_states=%zu "
     "route_sets_deadlocking_unsupervised=%zu\n",
     instance.name.c_str(), instance.docks.size(), model.resources().size(), totals.route_sets, totals.banker_states,
-    totals.modified_states, totals.unsupervised_states, totals.unsupervised_dead_ends,
+    totals.modified_states, totals.lookahead_states, totals.unsupervised_states, totals.unsupervised_dead_ends,
     totals.route_sets_deadlocking_unsupervised);
   if (instance.deadlocks_without_supervisor)
   {

@@ -21,7 +21,7 @@ namespace
 using map_processing::NodeKind;
 using testing::GraphBuilder;
 
-const char* const kTests[] = {"banker", "modified_banker"};
+const char* const kTests[] = {"banker", "modified_banker", "lookahead"};
 
 /// A layout, its resources and a supervisor, with the time advancing by one second per event.
 struct World

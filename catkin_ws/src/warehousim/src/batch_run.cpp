@@ -155,6 +155,9 @@ RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner
   m.lb_s = timeLowerBound(graph, plan, config.sim, count);
   m.loading = loadingSequences(world.deliveries(), plan);
   result.report = monitor.report();
+  if (monitor.deadlocks() > 0)
+    for (const std::string& line : scheduler.describe())
+      result.report.push_back("  " + line);
   if (!result.complete && monitor.deadlocks() == 0)
     result.report.push_back("stopped at the time limit of " + std::to_string(config.max_time_s) + " s");
   for (const mission_planner::Mission& mission : plan.missions)

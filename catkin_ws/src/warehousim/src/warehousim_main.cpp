@@ -76,9 +76,9 @@ int main(int argc, char** argv)
     "planner", po::value(&config.planner.method)->default_value(config.planner.method),
     "munkres, munkres_sa, cyclic, max_demand, greedy")(
     "supervisor", po::value(&config.scheduler.supervisor)->default_value(config.scheduler.supervisor),
-    "banker, modified_banker")("release", po::value(&config.planner.release)->default_value(config.planner.release),
-                               "on_group_done, on_pickup")("vehicles", po::value(&config.vehicles)->default_value(0),
-                                                           "vehicles (0: one per dock)")(
+    "banker, modified_banker, lookahead")(
+    "release", po::value(&config.planner.release)->default_value(config.planner.release), "on_group_done, on_pickup")(
+    "vehicles", po::value(&config.vehicles)->default_value(0), "vehicles (0: one per dock)")(
     "speed", po::value(&config.sim.speed)->default_value(config.sim.speed), "m/s")(
     "seed", po::value(&config.sim.seed)->default_value(config.sim.seed), "first seed")(
     "runs", po::value(&runs)->default_value(1), "runs, seeds seed..seed+runs-1; prints their mean")(

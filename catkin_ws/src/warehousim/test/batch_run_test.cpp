@@ -47,7 +47,7 @@ void expectClean(const RunResult& result, std::size_t pallets)
 TEST(BatchRunTest, TableTwoScenariosWithBothSupervisors)
 {
   for (const char* name : {"s1", "s2", "s3"})
-    for (const char* supervisor : {"banker", "modified_banker"})
+    for (const char* supervisor : {"banker", "modified_banker", "lookahead"})
     {
       SCOPED_TRACE(std::string(name) + " " + supervisor);
       RunConfig config;

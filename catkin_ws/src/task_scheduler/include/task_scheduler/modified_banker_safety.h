@@ -1,5 +1,8 @@
 #pragma once
 /// The paper's modified Banker's algorithm (Section VI): less conservative for some layouts.
+#include <cstdint>
+#include <vector>
+
 #include "task_scheduler/safety_test.h"
 #include "task_scheduler/sequential_completion.h"
 
@@ -9,8 +12,10 @@ namespace task_scheduler
 /// static (each step feasible: room, no oncoming vehicle, first on its arc), reaches a Banker-safe state. Such a
 /// state is safe: the mover's advance followed by the Banker's order finishes everyone.
 ///
-/// The cost over the Banker's test is one sequential completion per stage advanced, paid only when the Banker's
-/// test alone refuses.
+/// When the Banker's test refuses, two cheap checks decide most cases exactly: if the others cannot finish even
+/// without the mover, nothing helps; if the mover can advance to a stage no other route still needs (and past any
+/// static vehicle), the others finish as if it were not there and it finishes last. Only otherwise is the Banker's
+/// test rerun at every stage of the advance.
 class ModifiedBankerSafety : public SafetyTest
 {
 public:
@@ -23,6 +28,9 @@ public:
 private:
   SequentialCompletion completion_;
   std::vector<char> trial_;
+  std::vector<std::uint32_t> needed_;       ///< per resource: stamp_ if another candidate's route still needs it
+  std::vector<std::uint32_t> static_held_;  ///< per resource: stamp_ if a static vehicle holds it
+  std::uint32_t stamp_ = 0;
 };
 
 }  // namespace task_scheduler

@@ -15,6 +15,7 @@
 /// Two vehicles whose lanes cross without a common node, or a vehicle stopped on a node lying close to another
 /// arc's middle, are not modelled: the lane builder splits crossings into nodes.
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -79,7 +80,12 @@ public:
   /// @param vehicle_length metres
   /// @param vehicle_gap    metres kept between vehicles; nodes closer than length + gap are merged
   /// @throws std::invalid_argument if length + gap is not positive and finite
-  ResourceModel(map_processing::LaneGraph graph, double vehicle_length, double vehicle_gap);
+  /// @param merge_arc      arcs (besides the short ones) whose two ends must be one resource, e.g. arcs on which
+  ///                       no vehicle can stop clear of both ends; none if empty
+  /// @param merge_nodes    further pairs of nodes that must be one resource (vehicles on them could touch)
+  ResourceModel(map_processing::LaneGraph graph, double vehicle_length, double vehicle_gap,
+                std::function<bool(const map_processing::LaneArc&)> merge_arc = {},
+                const std::vector<std::pair<map_processing::NodeId, map_processing::NodeId>>& merge_nodes = {});
 
   /// The lane graph the resources were built from.
   const map_processing::LaneGraph& graph() const { return graph_; }

@@ -1,6 +1,7 @@
 #pragma once
 /// Where a vehicle drives for each stage of its route: the polylines behind the supervisor's stages,
 /// and the points on an arc where it leaves a node's zone and where it queues for the next node.
+#include <memory>
 #include <vector>
 
 #include "map_processing/lane_graph.h"
@@ -29,23 +30,56 @@ std::vector<StageGeometry> routeGeometry(const ResourceModel& model, const map_p
 /// The part of a polyline between arc lengths from and to (clamped to [0, length]).
 map_processing::Polyline slice(const map_processing::Polyline& line, double from, double to);
 
-/// Vehicle zones along arcs: a vehicle centred at least zone() from a node's centre is clear of any
-/// vehicle on that node, whatever their headings; queued vehicles stand spacing() apart.
+/// Vehicle dimensions for stopping places.
 struct ArcSpacing
 {
   double vehicle_length = 0.762;
+  double vehicle_width = 0.635;
   double gap = 0.3;
-  double zone() const { return vehicle_length + gap; }
+  /// Centre distance at which two vehicles are clear of each other whatever their headings.
+  double separation() const;
+  /// Centre distance between vehicles queued one behind the other on an arc.
   double spacing() const { return vehicle_length + gap; }
-  /// Where the vehicle k-th in an arc's queue (0 = front) waits for the next node, on an arc of
-  /// length; never closer to the arc's start than zone().
-  double holdPoint(double length, std::size_t k) const;
-  /// How many vehicles can queue on an arc of length without one covering either end's zone.
-  std::size_t slots(double length) const;
 };
 
-/// A copy of graph whose arc capacities never exceed what fits between the node zones, so that
-/// the supervisor's counts are also room on the floor.
-map_processing::LaneGraph withPhysicalCapacities(const map_processing::LaneGraph& graph, const ArcSpacing& spacing);
+/// Where vehicles may stop on arcs. Each arc end gets a hold distance: a vehicle stopped that far
+/// from the node (or cluster) is clear of anything on it and of vehicles entering or leaving it by
+/// its other arcs, however sharply the arcs meet. Arcs too short to stop on clear of both ends
+/// must belong to the cluster of their ends (buildPhysicalModel does that).
+class ArcHolds
+{
+public:
+  ArcHolds(const ResourceModel& model, const ArcSpacing& spacing);
+
+  /// Distance from end along arc within which a stopped vehicle would be in end's way.
+  double hold(map_processing::ArcId arc, map_processing::NodeId end) const;
+  /// Whether no vehicle can stop on the arc clear of both ends.
+  bool tooShort(map_processing::ArcId arc) const;
+  /// Vehicles that can queue on the arc, one behind the other, clear of both ends (>= 1).
+  std::size_t slots(map_processing::ArcId arc) const;
+  /// Arc length from `from` at which the vehicle k-th in the queue (0 = front) waits for the other end.
+  double holdPoint(map_processing::ArcId arc, map_processing::NodeId from, std::size_t k) const;
+  /// Arc length from `from` at which a vehicle leaving `from` is out of its way.
+  double clearPoint(map_processing::ArcId arc, map_processing::NodeId from) const { return hold(arc, from); }
+
+private:
+  /// Queue places of vehicles travelling the arc from `from`, front first, as arc length from `from`.
+  const std::vector<double>& queue(map_processing::ArcId arc, map_processing::NodeId from) const;
+
+  const ResourceModel& model_;
+  ArcSpacing spacing_;
+  std::vector<double> hold_from_, hold_to_;                          ///< per arc
+  std::vector<std::vector<double>> queue_forward_, queue_backward_;  ///< per arc
+};
+
+/// The resources for vehicles of this size on graph: nodes closer than a separation are one
+/// resource, arcs too short to stop on join their ends' cluster, and arc capacities never exceed
+/// the vehicles that fit between the hold points.
+struct PhysicalModel
+{
+  std::unique_ptr<ResourceModel> model;
+  std::unique_ptr<ArcHolds> holds;
+};
+PhysicalModel buildPhysicalModel(const map_processing::LaneGraph& graph, const ArcSpacing& spacing);
 
 }  // namespace task_scheduler

@@ -26,7 +26,7 @@ public:
   virtual void findFinishable(FleetState& state, std::vector<char>& finishable) = 0;
 };
 
-/// "banker" or "modified_banker".
+/// "banker", "modified_banker" or "lookahead".
 /// @throws std::invalid_argument naming the test if unknown
 std::unique_ptr<SafetyTest> makeSafetyTest(const std::string& name);
 

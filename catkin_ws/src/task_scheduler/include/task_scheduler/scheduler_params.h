@@ -6,7 +6,7 @@ namespace task_scheduler
 {
 struct SchedulerParams
 {
-  std::string supervisor = "modified_banker";  ///< safety test: banker or modified_banker
+  std::string supervisor = "modified_banker";  ///< safety test: banker, modified_banker or lookahead
   int k_routes = 5;                            ///< alternative routes tried (k shortest), >= 1
   std::string address = "127.0.0.1";           ///< GoTo server address (loopback by default)
   int port = 7373;                             ///< GoTo server TCP port, 1..65535

@@ -20,9 +20,9 @@ class SequentialCompletion
 {
 public:
   /// Runs the test on the state (not changed). If finished is given, it is resized to vehicleCount() and marks
-  /// the candidates finished.
+  /// the candidates finished. A vehicle given as absent is left out altogether, as if it were not there.
   /// @return how many candidates cannot finish (0: the state is Banker-safe)
-  std::size_t run(const FleetState& state, std::vector<char>* finished = nullptr);
+  std::size_t run(const FleetState& state, std::vector<char>* finished = nullptr, VehicleIndex absent = kNoVehicle);
 
 private:
   std::vector<std::uint32_t> blocked_stages_;       ///< per vehicle

@@ -12,8 +12,10 @@
 ///    Unsafe, Blocked): it stops and joins the waiting list; it is re-checked, oldest first, whenever resources
 ///    are freed or routes change, and the grants so made are collected by takeGrants().
 /// 4. advance(): the vehicle has physically left its previous stage, which is released.
-/// setOnline(false) marks a faulty vehicle: it keeps what it holds and is a static obstacle. Vehicles that can
-/// then not be shown to finish are denied with Verdict::Blocked until rerouted around it or it comes back.
+/// setOnline(false) marks a faulty vehicle: it keeps what it holds, its route, and is a static obstacle. Vehicles
+/// that can then not be shown to finish are blocked (Verdict::Blocked, held where they are) until rerouted around
+/// it or, once it is back, until they can be shown to finish again; meanwhile idle vehicles get no new routes, so
+/// that the others finish and the blocked ones' way clears. Vehicles out of its way carry on.
 ///
 /// Every decision is a function of the state and the event; nothing reads a clock.
 #include <memory>
@@ -52,6 +54,7 @@ public:
   bool hasVehicle(const std::string& id) const { return index_.count(id) != 0; }
 
   /// Gives the vehicle a new route, if the resulting state is safe and the route avoids other vehicles' parkings.
+  /// Refused for an offline vehicle, and for an idle one while vehicles are blocked with no vehicle offline.
   /// The path starts at position(id), or any node of the node or cluster resource the vehicle is on, and ends at
   /// the vehicle's parking. A transition in progress is kept.
   /// @return whether the route was accepted (otherwise the old one stays)
@@ -102,6 +105,7 @@ private:
   {
     VehicleIndex vehicle;
     Verdict reason;
+    ResourceId on;  ///< for room, direction and order: the resource waited for; re-checked when it is released
   };
 
   void tick(double now);
@@ -109,9 +113,12 @@ private:
   void grant(VehicleIndex v, double now);
   void wait(VehicleIndex v, Verdict reason, double now);
   void stopWaiting(VehicleIndex v);
+  ResourceId waitedOn(VehicleIndex v, Verdict reason) const;
   void settleActivity(VehicleIndex v, double now);
   void refreshBlocked();
-  void recheck(double now);
+  /// Re-checks waiting vehicles, oldest first: those a physical release of `released` may unblock and those
+  /// denied for safety, or everyone if released is kNoResource.
+  void recheck(double now, ResourceId released = kNoResource);
 
   const ResourceModel* model_;
   std::unique_ptr<SafetyTest> test_;
@@ -122,8 +129,11 @@ private:
   std::vector<ActivityClock> clocks_;
   std::vector<WaitEntry> waiting_;  ///< oldest first
   std::vector<VehicleIndex> granted_;
+  bool draining() const { return offline_count_ == 0 && blocked_count_ > 0; }
+
   std::size_t offline_count_ = 0;
-  bool degraded_ = false;  ///< some vehicle may be blocked: recompute who after every change
+  std::size_t blocked_count_ = 0;  ///< vehicles blocked by faults; while any, recomputed after every change
+  bool degraded_ = false;          ///< recompute the blocked vehicles at the next change
   double now_;
   std::vector<char> finishable_;
 };

@@ -81,6 +81,8 @@ public:
   void poke(double now);
 
   std::vector<VehicleReport> reports(double now) const;
+  /// One line per vehicle with everything the scheduler knows of it: for reports on a stalled run.
+  std::vector<std::string> describe() const;
   const Supervisor& supervisor() const { return supervisor_; }
   const ResourceModel& model() const { return model_; }
   std::vector<std::string> vehicles() const;
@@ -116,6 +118,9 @@ private:
     std::size_t slot = 0;            ///< arc stages: its place in the queue when last sent to a hold point
     bool entering = false;           ///< an entry into the next node has been sent
     bool just_freed = false;         ///< delivered and stays put until the next poke(): a new mission may come
+    /// Granted its next arc while still busy inside its node stage (a station to serve, nodes of a
+    /// cluster to pass): it holds both and leaves for the arc once done.
+    bool exit_pending = false;
     map_processing::NodeId last_node = map_processing::kNoNode;
   };
 
@@ -125,14 +130,17 @@ private:
   bool stationAction(const Vehicle& v, map_processing::NodeId node) const;
   bool tryRoute(Vehicle& v, double now);
   void drive(Vehicle& v, double now);
-  void startTransition(Vehicle& v);
+  void startTransition(Vehicle& v, double now);
+  void sendExit(Vehicle& v);
   std::uint64_t sendGoto(Vehicle& v, map_processing::NodeId node, map_processing::Polyline path, bool stop,
                          Arrival arrival);
   void reslotQueues();
   void settle(double now);
 
   ArcSpacing spacing_;
-  ResourceModel model_;
+  PhysicalModel physical_;
+  const ResourceModel& model_;
+  const ArcHolds& holds_;
   Supervisor supervisor_;
   SchedulerParams params_;
   VehicleLink& link_;
