@@ -5,14 +5,14 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS map_processing)
+find_package(catkin REQUIRED COMPONENTS map_processing roscpp warehouse_msgs)
 find_package(Boost REQUIRED COMPONENTS system)
 find_package(Threads REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_goto
-  CATKIN_DEPENDS map_processing)
+  CATKIN_DEPENDS map_processing roscpp warehouse_msgs)
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS})
 
@@ -42,6 +42,10 @@ add_library(${PROJECT_NAME}_goto
   src/goto_server.cpp
   src/goto_session.cpp)
 target_link_libraries(${PROJECT_NAME}_goto ${PROJECT_NAME}_core ${Boost_LIBRARIES} Threads::Threads)
+
+add_executable(${PROJECT_NAME}_node src/task_scheduler_node.cpp src/task_scheduler_ros.cpp)
+target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_goto ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
 
 # Benchmarks: built by `make bench` (target benchmarks), never by the default build.
 if(NOT TARGET benchmarks)
@@ -77,6 +81,7 @@ endif()
 install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_goto
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(TARGETS ${PROJECT_NAME}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS supervisor_bench supervisor_stress OPTIONAL RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

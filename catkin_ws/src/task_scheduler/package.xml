@@ -9,5 +9,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>boost</depend>
   <depend>map_processing</depend>
+  <depend>roscpp</depend>
+  <depend>warehouse_msgs</depend>
   <test_depend>rosunit</test_depend>
 </package>

@@ -4,6 +4,8 @@ project(warehouse_bringup)
 find_package(catkin REQUIRED)
 catkin_package()
 
+install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
 # System-level rostests and scenario checks live in the repository's top-level tests/.
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)

@@ -7,7 +7,13 @@
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <exec_depend>map_processing</exec_depend>
+  <exec_depend>mission_planner</exec_depend>
+  <exec_depend>rosbag</exec_depend>
+  <exec_depend>rostopic</exec_depend>
+  <exec_depend>task_scheduler</exec_depend>
   <exec_depend>warehouse_msgs</exec_depend>
+  <exec_depend>warehousim</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>warehouse_msgs</test_depend>

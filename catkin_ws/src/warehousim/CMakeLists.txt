@@ -5,10 +5,10 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS map_processing mission_planner task_scheduler)
+find_package(catkin REQUIRED COMPONENTS map_processing mission_planner roscpp rosgraph_msgs task_scheduler warehouse_msgs)
 find_package(Boost REQUIRED COMPONENTS program_options)
 
-catkin_package(INCLUDE_DIRS include LIBRARIES ${PROJECT_NAME}_core CATKIN_DEPENDS map_processing mission_planner task_scheduler)
+catkin_package(INCLUDE_DIRS include LIBRARIES ${PROJECT_NAME}_core CATKIN_DEPENDS map_processing mission_planner roscpp rosgraph_msgs task_scheduler warehouse_msgs)
 
 include_directories(include ${catkin_INCLUDE_DIRS})
 
@@ -24,6 +24,11 @@ target_link_libraries(${PROJECT_NAME}_core ${catkin_LIBRARIES})
 add_executable(${PROJECT_NAME} src/warehousim_main.cpp)
 target_link_libraries(${PROJECT_NAME} ${PROJECT_NAME}_core ${Boost_LIBRARIES})
 
+# The fleet behind the GoTo port, under roslaunch.
+add_executable(${PROJECT_NAME}_node src/fleet_node.cpp src/fleet_ros.cpp)
+target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
+
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test
     test/batch_run_test.cpp
@@ -36,9 +41,9 @@ if(CATKIN_ENABLE_TESTING)
     WAREHOUSIM_ORDERS="${CMAKE_CURRENT_SOURCE_DIR}/../../../orders")
 endif()
 
-install(TARGETS ${PROJECT_NAME} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS ${PROJECT_NAME}_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -10,6 +10,9 @@
   <depend>map_processing</depend>
   <depend>boost</depend>
   <depend>mission_planner</depend>
+  <depend>roscpp</depend>
+  <depend>rosgraph_msgs</depend>
   <depend>task_scheduler</depend>
+  <depend>warehouse_msgs</depend>
   <test_depend>rosunit</test_depend>
 </package>

@@ -98,6 +98,8 @@ void MissionPlannerRos::onPalletEvent(const warehouse_msgs::PalletEvent& event)
       planner_->picked(id);
     else if (event.kind == warehouse_msgs::PalletEvent::DELIVERED)
       planner_->delivered(id);
+    else if (event.kind == warehouse_msgs::PalletEvent::RETURNED)
+      planner_->returned(id);
   }
   catch (const std::logic_error& e)  // a duplicate or out-of-order event: say so, keep going
   {
@@ -133,12 +135,18 @@ void MissionPlannerRos::publishStatus()
   warehouse_msgs::MissionStatus status;
   status.header.stamp = ros::Time::now();
   status.pending = static_cast<std::uint32_t>(book.count(MissionState::Pending));
+  status.assignable = static_cast<std::uint32_t>(book.assignable().size());
   status.active = static_cast<std::uint32_t>(book.count(MissionState::Assigned) + book.count(MissionState::Picked));
   status.done = static_cast<std::uint32_t>(book.count(MissionState::Delivered));
   status.undeliverable = static_cast<std::uint32_t>(book.count(MissionState::Undeliverable));
   for (const Mission& mission : book.plan().missions)
-    if (book.state(mission.id) == MissionState::Pending)
+  {
+    const MissionState state = book.state(mission.id);
+    if (state == MissionState::Pending)
       status.missions_pending.push_back(toMessage(mission));
+    if ((state == MissionState::Assigned || state == MissionState::Picked) && book.mayDeliver(mission.id))
+      status.deliverable.push_back(static_cast<std::uint32_t>(mission.id));
+  }
   status_pub_.publish(status);
 }
 

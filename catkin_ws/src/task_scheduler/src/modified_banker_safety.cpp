@@ -17,15 +17,13 @@ bool ModifiedBankerSafety::isSafe(FleetState& state, VehicleIndex mover)
   // Quick accept: an advance to a stage no other candidate will need, past every static vehicle, lets the others
   // finish as if the mover were not there, and the mover last.
   const ResourceModel& model = state.model();
-  if (needed_.size() != model.resources().size())
+  const std::size_t resources = model.resources().size();
+  if (++stamp_ == 0 || needed_.size() != resources)
   {
-    needed_.assign(model.resources().size(), 0);
-    static_held_.assign(model.resources().size(), 0);
-  }
-  if (++stamp_ == 0)
-  {
-    std::fill(needed_.begin(), needed_.end(), 0);
-    std::fill(static_held_.begin(), static_held_.end(), 0);
+    for (auto* marks : {&needed_, &static_held_, &last_use_stamp_, &worst_stamp_})
+      marks->assign(resources, 0);
+    last_use_.assign(resources, 0);
+    worst_.assign(resources, 0);
     stamp_ = 1;
   }
   for (VehicleIndex v = 0; v < state.vehicleCount(); ++v)
@@ -67,11 +65,41 @@ bool ModifiedBankerSafety::isSafe(FleetState& state, VehicleIndex mover)
   if (safe)
     return true;
 
-  // Otherwise the mover may need to finish before some of the others: the full test at every stage of the advance.
+  // Otherwise the mover may need to finish before some of the others: the full test at every stage of the advance,
+  // except where the mover would stand on a stage needed by a vehicle that stands on the mover's way on (or ahead
+  // of it on that stage): neither could ever go first.
+  const std::size_t here = state.stageIndex(mover);
+  for (std::size_t j = here + 1; j < route.size(); ++j)
+  {
+    last_use_[route[j].resource] = j;
+    last_use_stamp_[route[j].resource] = stamp_;
+  }
+  constexpr std::size_t kAhead = static_cast<std::size_t>(-1);
+  for (VehicleIndex v = 0; v < state.vehicleCount(); ++v)
+  {
+    if (v == mover || !state.candidate(v))
+      continue;
+    const ResourceId at = state.currentStage(v).resource;
+    const std::size_t reach = last_use_stamp_[at] == stamp_ ? last_use_[at] : 0;
+    const auto& other = state.route(v);
+    for (std::size_t j = state.stageIndex(v) + 1; j < other.size(); ++j)
+    {
+      const ResourceId r = other[j].resource;
+      const std::size_t value = r == at ? kAhead : reach;
+      if (worst_stamp_[r] != stamp_ || worst_[r] < value)
+      {
+        worst_[r] = value;
+        worst_stamp_[r] = stamp_;
+      }
+    }
+  }
   while (!state.done(mover) && state.canStepAlone(mover))
   {
     state.step(mover);
     ++steps;
+    const ResourceId r = state.currentStage(mover).resource;
+    if (worst_stamp_[r] == stamp_ && worst_[r] > state.stageIndex(mover))
+      continue;
     if (completion_.run(state) == 0)
     {
       safe = true;

@@ -48,19 +48,25 @@ std::size_t SequentialCompletion::run(const FleetState& state, std::vector<char>
     ++candidates;
     const auto& route = state.route(v);
     const ResourceId here = route[state.stageIndex(v)].resource;
-    for (std::size_t j = state.stageIndex(v) + 1; j < route.size(); ++j)
+    // The hot loop of every safety test: plain pointers, so that nothing is reloaded per stage.
+    const Stage* stage = route.data() + state.stageIndex(v) + 1;
+    const Stage* const end = route.data() + route.size();
+    const std::int32_t* const slot = slot_.data();
+    const std::uint32_t* const live = live_holders_.data();
+    std::uint32_t blocked = 0;
+    for (; stage != end; ++stage)
     {
-      const ResourceId r = route[j].resource;
-      const std::int32_t s = slot_[r];
+      const ResourceId r = stage->resource;
+      const std::int32_t s = slot[r];
       if (s < 0)
         continue;
-      const std::uint32_t others = live_holders_[static_cast<std::size_t>(s)] - (r == here ? 1u : 0u);
-      if (others > 0)
+      if (live[s] > (r == here ? 1u : 0u))
       {
-        ++blocked_stages_[v];
+        ++blocked;
         waiters_[static_cast<std::size_t>(s)].push_back(v);
       }
     }
+    blocked_stages_[v] = blocked;
     if (model.isArc(here))
     {
       const auto& queue = state.holderQueue(here);

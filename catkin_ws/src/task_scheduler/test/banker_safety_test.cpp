@@ -1,13 +1,17 @@
 // The two safety tests on hand-placed states.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <memory>
+#include <random>
 #include <stdexcept>
 
 #include "task_scheduler/banker_safety.h"
 #include "task_scheduler/fleet_state.h"
 #include "task_scheduler/modified_banker_safety.h"
+#include "task_scheduler/request_decision.h"
 #include "task_scheduler/safety_test.h"
+#include "task_scheduler/sequential_completion.h"
 #include "test_graphs.h"
 
 namespace task_scheduler
@@ -230,6 +234,90 @@ TEST(ModifiedBankerSafetyTest, RefusesWhenTheMoverCannotGetOutOfTheWay)
   ModifiedBankerSafety modified;
   EXPECT_FALSE(modified.isSafe(s.state, v));  // v cannot move on to X-Z against u
   EXPECT_FALSE(modified.isSafe(s.state, w));
+}
+
+/// The modified Banker's test as the paper states it, without shortcuts.
+bool referenceModifiedBanker(FleetState& s, VehicleIndex mover)
+{
+  SequentialCompletion completion;
+  if (completion.run(s) == 0)
+    return true;
+  if (!s.candidate(mover))
+    return false;
+  std::size_t steps = 0;
+  bool safe = false;
+  while (!s.done(mover) && s.canStepAlone(mover))
+  {
+    s.step(mover);
+    ++steps;
+    if (completion.run(s) == 0)
+    {
+      safe = true;
+      break;
+    }
+  }
+  for (; steps > 0; --steps)
+    s.unstep(mover);
+  return safe;
+}
+
+TEST(ModifiedBankerSafetyTest, AgreesWithThePlainDefinitionOnRandomStates)
+{
+  // Random states, safe or not (moves are made with room checks only), on grids with clusters, some vehicles
+  // offline: the shortcuts must never change an answer.
+  std::mt19937 rng(2024);
+  std::size_t compared = 0, accepted = 0, banker_refused = 0, only_modified = 0;
+  for (int trial = 0; trial < 60; ++trial)
+  {
+    const testing::Layout layout = testing::gridLayout(5, 5, 2.0, 8, 6, rng, trial % 2 == 0);
+    const ResourceModel model(layout.graph, testing::kVehicleLength, testing::kVehicleGap);
+    FleetState state(model);
+    std::uniform_int_distribution<std::size_t> station(0, layout.stations.size() - 1);
+    for (std::size_t v = 0; v < layout.docks.size(); ++v)
+    {
+      const VehicleIndex i = state.addVehicle(model.nodeResource(layout.docks[v]));
+      const auto s = layout.stations[station(rng)];
+      auto there = layout.graph.shortestPath(layout.docks[v], s);
+      const auto back = layout.graph.shortestPath(s, layout.docks[v]);
+      there.nodes.insert(there.nodes.end(), back.nodes.begin() + 1, back.nodes.end());
+      there.arcs.insert(there.arcs.end(), back.arcs.begin(), back.arcs.end());
+      state.replaceRoute(i, model.stages(there).stages);
+    }
+    ModifiedBankerSafety modified;
+    BankerSafety banker;
+    std::uniform_int_distribution<VehicleIndex> pick(0, static_cast<VehicleIndex>(state.vehicleCount() - 1));
+    for (int move = 0; move < 400; ++move)
+    {
+      const VehicleIndex v = pick(rng);
+      if (rng() % 50 == 0)
+        state.setOnline(v, !state.online(v));
+      if (state.inTransition(v))
+      {
+        state.clearPrevious(v);
+        continue;
+      }
+      if (decideRequest(state, nullptr, v) != Verdict::Granted)
+        continue;
+      state.step(v);
+      const std::string before = state.key();
+      const bool expected = referenceModifiedBanker(state, v);
+      ASSERT_EQ(modified.isSafe(state, v), expected) << "trial " << trial << " move " << move;
+      ASSERT_EQ(state.key(), before);
+      const bool banker_safe = banker.isSafe(state, v);
+      banker_refused += banker_safe ? 0 : 1;
+      only_modified += expected && !banker_safe ? 1 : 0;
+      state.unstep(v);
+      ++compared;
+      accepted += expected ? 1 : 0;
+      state.enterNext(v);
+    }
+  }
+  EXPECT_GT(compared, 1000u);
+  EXPECT_GT(accepted, 100u);
+  EXPECT_GT(banker_refused, 100u);
+  EXPECT_GT(only_modified, 10u) << "too few states where the modification matters";
+  std::printf("[modified_banker] compared=%zu accepted=%zu banker_refused=%zu only_modified=%zu\n", compared, accepted,
+              banker_refused, only_modified);
 }
 
 }  // namespace

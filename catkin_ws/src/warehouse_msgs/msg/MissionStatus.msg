@@ -1,7 +1,9 @@
 # The planner's progress.
 Header header
 uint32 pending           # not yet assigned
+uint32 assignable        # of those, released now (the loading order allows them)
 uint32 active            # assigned, not delivered
 uint32 done
 uint32 undeliverable
 Mission[] missions_pending
+uint32[] deliverable     # active missions whose truck may take the pallet now (loading order)

@@ -3,6 +3,7 @@ uint8 PRODUCED=0
 uint8 PICKED=1
 uint8 DELIVERED=2
 uint8 UNDELIVERABLE=3    # reported with a reason; never silently dropped
+uint8 RETURNED=4         # a vehicle gave its mission back before picking (reason): it is pending again
 
 Header header
 uint8 kind

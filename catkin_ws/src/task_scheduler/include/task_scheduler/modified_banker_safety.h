@@ -30,6 +30,10 @@ private:
   std::vector<char> trial_;
   std::vector<std::uint32_t> needed_;       ///< per resource: stamp_ if another candidate's route still needs it
   std::vector<std::uint32_t> static_held_;  ///< per resource: stamp_ if a static vehicle holds it
+  std::vector<std::size_t> last_use_;       ///< per resource: last stage of the mover's route on it
+  std::vector<std::uint32_t> last_use_stamp_;
+  std::vector<std::size_t> worst_;  ///< per resource: furthest mover stage held by a vehicle needing it
+  std::vector<std::uint32_t> worst_stamp_;
   std::uint32_t stamp_ = 0;
 };
 

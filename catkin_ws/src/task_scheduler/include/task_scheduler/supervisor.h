@@ -6,12 +6,22 @@
 /// 1. addVehicle(): the vehicle is idle at its parking (a resource only it may use; docks are leaves).
 /// 2. setRoute(): a mission was assigned or a pallet picked; the path starts where the vehicle is (position()) and
 ///    ends at its parking. Accepted only if the resulting state is safe; otherwise try another path (k shortest),
-///    or keep the current route and try again later. A route from the parking is always accepted.
+///    or keep the current route and try again later. A route from the parking is accepted whenever the others
+///    could finish one by one (the vehicle then goes last): always with banker, after a few moves at worst with
+///    modified_banker.
 /// 3. request(): the vehicle reached the end of what it holds and asks for its next stage. Granted: it holds
 ///    both stages and drives into the next one. Denied for waiting (Occupied, OppositeDirection, NotFront,
-///    Unsafe, Blocked): it stops and joins the waiting list; it is re-checked, oldest first, whenever resources
-///    are freed or routes change, and the grants so made are collected by takeGrants().
+///    Unsafe, Blocked): it stops and joins the waiting list, and need not ask again: it is re-checked, oldest
+///    first, when what it waits for is released (room, direction, order) or after every move and route change
+///    (safety), and the grants so made are collected by takeGrants().
 /// 4. advance(): the vehicle has physically left its previous stage, which is released.
+/// Two-phase moves keep a resource held until the vehicle's body has left it; the safety tests judge the state as
+/// if every transition had completed, since completing one needs nothing new.
+///
+/// Never a deadlock: only safe states are entered, and a safe state always has a grantable move (the first one
+/// of its completion), which the re-checks find. No starvation: released room goes to the longest-waiting vehicle
+/// first; a vehicle denied for safety waits for vehicles ahead of it in a completion order, and routes are finite,
+/// so it is granted once they are through (unless the mission layer keeps giving those vehicles new routes).
 /// setOnline(false) marks a faulty vehicle: it keeps what it holds, its route, and is a static obstacle. Vehicles
 /// that can then not be shown to finish are blocked (Verdict::Blocked, held where they are) until rerouted around
 /// it or, once it is back, until they can be shown to finish again; meanwhile idle vehicles get no new routes, so

@@ -1,0 +1,74 @@
+#pragma once
+/// The task_scheduler node: assignments in, the GoTo TCP server out to the vehicles, pallet events
+/// and vehicle states out to the rest. Callbacks translate and call TaskScheduler and GotoServer.
+#include <ros/ros.h>
+#include <warehouse_msgs/AssignmentArray.h>
+#include <warehouse_msgs/MissionStatus.h>
+#include <warehouse_msgs/WarehouseGraph.h>
+
+#include <memory>
+#include <set>
+#include <string>
+
+#include "task_scheduler/goto_server.h"
+#include "task_scheduler/scheduler_params.h"
+#include "task_scheduler/task_scheduler.h"
+
+namespace task_scheduler
+{
+/// Every parameter of the node, loaded in one place.
+struct SchedulerNodeParams
+{
+  SchedulerParams scheduler;
+  int vehicles = 0;              ///< agv_1..agv_N at docks 1..N; 0: one per dock
+  double poll_rate_hz = 200.0;   ///< GoTo server polling
+  double status_period_s = 0.5;  ///< vehicle_states at least this often
+};
+
+/// Reads the SchedulerParams fields (same names) and the node's own from the private node handle.
+/// @throws std::invalid_argument naming the parameter that is invalid
+SchedulerNodeParams loadSchedulerNodeParams(const ros::NodeHandle& private_nh);
+
+class TaskSchedulerRos : public GotoServerHandler, public VehicleLink, public SchedulerListener
+{
+public:
+  TaskSchedulerRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh);
+
+  // GotoServerHandler
+  bool knownVehicle(const std::string& vehicle) override;
+  void onConnected(const std::string& vehicle, bool resumed) override;
+  void onDisconnected(const std::string& vehicle, const std::string& reason) override;
+  void onArrived(const std::string& vehicle, const ArrivedReport& report) override;
+  void onLifted(const std::string& vehicle, const LiftedReport& report) override;
+  void onFault(const std::string& vehicle, const FaultReport& report) override;
+  void onNotice(const std::string& peer, const std::string& text) override;
+  // VehicleLink
+  std::uint64_t sendGoto(const GotoCommand& command) override;
+  std::uint64_t sendLift(const std::string& vehicle, bool up) override;
+  // SchedulerListener
+  void onPicked(const std::string& vehicle, int mission, double now) override;
+  void onDelivered(const std::string& vehicle, int mission, double now) override;
+  void onMissionFailed(const std::string& vehicle, int mission, const std::string& reason, double now) override;
+
+private:
+  void onGraph(const warehouse_msgs::WarehouseGraph& message);
+  void onAssignments(const warehouse_msgs::AssignmentArray& message);
+  void onMissionStatus(const warehouse_msgs::MissionStatus& message);
+  void onPoll(const ros::WallTimerEvent& event);
+  void publishStates();
+  void publishEvent(std::uint8_t kind, const std::string& vehicle, int mission, const std::string& reason);
+  double now() const { return ros::Time::now().toSec(); }
+
+  SchedulerNodeParams params_;
+  ros::NodeHandle nh_;
+  std::unique_ptr<map_processing::LaneGraph> graph_;
+  std::unique_ptr<TaskScheduler> scheduler_;
+  std::unique_ptr<GotoServer> server_;
+  std::set<int> deliverable_;
+  ros::Time last_states_;
+  ros::Subscriber graph_sub_, assignments_sub_, status_sub_;
+  ros::Publisher states_pub_, events_pub_;
+  ros::WallTimer poll_timer_;  ///< wall time: under a paused simulated clock the network must go on
+};
+
+}  // namespace task_scheduler

@@ -1,0 +1,268 @@
+#include "task_scheduler/task_scheduler_ros.h"
+
+#include <map_processing/graph_conversion.h>
+#include <warehouse_msgs/PalletEvent.h>
+#include <warehouse_msgs/VehicleStateArray.h>
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace task_scheduler
+{
+namespace
+{
+/// Seconds on a steady clock, for the network layer's heartbeats and timeouts only.
+double steadyNow()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+std::uint8_t toStateCode(const VehicleReport& report)
+{
+  if (report.activity == Activity::Offline)
+    return warehouse_msgs::VehicleState::OFFLINE;
+  if (report.phase == VehiclePhase::Picking || report.phase == VehiclePhase::Dropping)
+    return warehouse_msgs::VehicleState::LIFTING;
+  if (report.activity == Activity::Waiting)
+    return warehouse_msgs::VehicleState::WAITING;
+  return report.activity == Activity::Idle ? warehouse_msgs::VehicleState::IDLE : warehouse_msgs::VehicleState::MOVING;
+}
+
+}  // namespace
+
+SchedulerNodeParams loadSchedulerNodeParams(const ros::NodeHandle& private_nh)
+{
+  SchedulerNodeParams params;
+  SchedulerParams& s = params.scheduler;
+  private_nh.param("supervisor", s.supervisor, s.supervisor);
+  private_nh.param("k_routes", s.k_routes, s.k_routes);
+  private_nh.param("address", s.address, s.address);
+  private_nh.param("port", s.port, s.port);
+  private_nh.param("heartbeat_timeout_s", s.heartbeat_timeout_s, s.heartbeat_timeout_s);
+  private_nh.param("max_line_bytes", s.max_line_bytes, s.max_line_bytes);
+  private_nh.param("vehicles", params.vehicles, params.vehicles);
+  private_nh.param("poll_rate_hz", params.poll_rate_hz, params.poll_rate_hz);
+  private_nh.param("status_period_s", params.status_period_s, params.status_period_s);
+  std::string invalid = s.validate();
+  if (invalid.empty() && params.vehicles < 0)
+    invalid = "vehicles: must be >= 0";
+  if (invalid.empty() && !(params.poll_rate_hz > 0.0))
+    invalid = "poll_rate_hz: must be > 0";
+  if (invalid.empty() && !(params.status_period_s > 0.0))
+    invalid = "status_period_s: must be > 0";
+  if (!invalid.empty())
+    throw std::invalid_argument(private_nh.getNamespace() + "/" + invalid);
+  return params;
+}
+
+TaskSchedulerRos::TaskSchedulerRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
+  : params_(loadSchedulerNodeParams(private_nh)), nh_(nh)
+{
+  states_pub_ = nh.advertise<warehouse_msgs::VehicleStateArray>("vehicle_states", 16);
+  events_pub_ = nh.advertise<warehouse_msgs::PalletEvent>("pallet_events", 64);
+  graph_sub_ = nh.subscribe("warehouse_graph", 1, &TaskSchedulerRos::onGraph, this);
+  assignments_sub_ = nh.subscribe("assignments", 16, &TaskSchedulerRos::onAssignments, this);
+  status_sub_ = nh.subscribe("mission_status", 16, &TaskSchedulerRos::onMissionStatus, this);
+}
+
+void TaskSchedulerRos::onGraph(const warehouse_msgs::WarehouseGraph& message)
+{
+  if (scheduler_)
+    return;
+  graph_ = std::make_unique<map_processing::LaneGraph>(map_processing::fromMessage(message));
+  scheduler_ = std::make_unique<TaskScheduler>(*graph_, params_.scheduler, *this, *this,
+                                               [this](int mission) { return deliverable_.count(mission) > 0; });
+  const std::vector<map_processing::NodeId> docks = graph_->stations(map_processing::NodeKind::Dock);
+  const std::size_t count = params_.vehicles > 0 ? static_cast<std::size_t>(params_.vehicles) : docks.size();
+  if (count > docks.size())
+    throw std::invalid_argument("task_scheduler: " + std::to_string(count) + " vehicles but only " +
+                                std::to_string(docks.size()) + " docks");
+  for (std::size_t v = 0; v < count; ++v)
+  {
+    scheduler_->addVehicle("agv_" + std::to_string(v + 1), docks[v], now());
+    scheduler_->setOnline("agv_" + std::to_string(v + 1), false, now());  // until its GoTo session starts
+  }
+  server_ = std::make_unique<GotoServer>(params_.scheduler, *this);
+  ROS_INFO_STREAM("task_scheduler: " << count << " vehicles, supervisor " << scheduler_->supervisor().safetyTestName()
+                                     << ", GoTo server on " << params_.scheduler.address << ":" << server_->port());
+  poll_timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / params_.poll_rate_hz), &TaskSchedulerRos::onPoll, this);
+  publishStates();
+}
+
+void TaskSchedulerRos::onAssignments(const warehouse_msgs::AssignmentArray& message)
+{
+  if (!scheduler_)
+    return;
+  for (const warehouse_msgs::Assignment& a : message.assignments)
+  {
+    MissionOrder order;
+    order.id = static_cast<int>(a.mission.id);
+    order.input = graph_->findStation(a.mission.input_station);
+    order.output = graph_->findStation(a.mission.output_station);
+    if (order.input == map_processing::kNoNode || order.output == map_processing::kNoNode)
+    {
+      ROS_ERROR_STREAM("task_scheduler: assignment of mission " << order.id << " names unknown stations "
+                                                                << a.mission.input_station << " / "
+                                                                << a.mission.output_station);
+      publishEvent(warehouse_msgs::PalletEvent::RETURNED, a.vehicle, order.id, "unknown station");
+      continue;
+    }
+    try
+    {
+      scheduler_->assign(a.vehicle, order, now());
+    }
+    catch (const std::exception& e)  // unknown vehicle or one already busy: give the mission back
+    {
+      ROS_WARN_STREAM("task_scheduler: " << e.what());
+      publishEvent(warehouse_msgs::PalletEvent::RETURNED, a.vehicle, order.id, e.what());
+    }
+  }
+  publishStates();
+}
+
+void TaskSchedulerRos::onMissionStatus(const warehouse_msgs::MissionStatus& message)
+{
+  deliverable_.clear();
+  deliverable_.insert(message.deliverable.begin(), message.deliverable.end());
+  if (!scheduler_)
+    return;
+  // The planner has had its say on the last deliveries: vehicles it gave nothing may head home,
+  // and pallets now allowed may go to their trucks.
+  scheduler_->poke(now());
+  publishStates();
+}
+
+void TaskSchedulerRos::onPoll(const ros::WallTimerEvent&)
+{
+  server_->poll(steadyNow());
+  if ((ros::Time::now() - last_states_).toSec() >= params_.status_period_s)
+    publishStates();
+}
+
+void TaskSchedulerRos::publishStates()
+{
+  warehouse_msgs::VehicleStateArray states;
+  states.header.stamp = last_states_ = ros::Time::now();
+  for (const VehicleReport& report : scheduler_->reports(now()))
+  {
+    warehouse_msgs::VehicleState state;
+    state.header.stamp = states.header.stamp;
+    state.vehicle = report.id;
+    state.state = toStateCode(report);
+    state.last_node = report.last_node;
+    if (report.last_node != map_processing::kNoNode)
+    {
+      state.pose.x = graph_->node(report.last_node).position.x;
+      state.pose.y = graph_->node(report.last_node).position.y;
+    }
+    state.mission_id = report.mission;
+    state.loaded = report.loaded;
+    state.moving_s = report.metrics.moving_s;
+    state.waiting_s = report.metrics.waiting_s;
+    state.idle_s = report.metrics.idle_s;
+    states.vehicles.push_back(state);
+  }
+  states_pub_.publish(states);
+}
+
+void TaskSchedulerRos::publishEvent(std::uint8_t kind, const std::string& vehicle, int mission,
+                                    const std::string& reason)
+{
+  warehouse_msgs::PalletEvent event;
+  event.header.stamp = ros::Time::now();
+  event.kind = kind;
+  event.vehicle = vehicle;
+  event.mission_id = mission;
+  event.reason = reason;
+  events_pub_.publish(event);
+}
+
+bool TaskSchedulerRos::knownVehicle(const std::string& vehicle)
+{
+  const std::vector<std::string> ids = scheduler_->vehicles();
+  return std::find(ids.begin(), ids.end(), vehicle) != ids.end();
+}
+
+void TaskSchedulerRos::onConnected(const std::string& vehicle, bool resumed)
+{
+  ROS_INFO_STREAM("task_scheduler: " << vehicle << (resumed ? " resumed its session" : " connected"));
+  scheduler_->setOnline(vehicle, true, now());
+  publishStates();
+}
+
+void TaskSchedulerRos::onDisconnected(const std::string& vehicle, const std::string& reason)
+{
+  // It stops where it is and keeps what it holds; the rest of the fleet drives around it safely.
+  ROS_WARN_STREAM("task_scheduler: " << vehicle << " is offline: " << reason);
+  scheduler_->setOnline(vehicle, false, now());
+  publishStates();
+}
+
+void TaskSchedulerRos::onArrived(const std::string& vehicle, const ArrivedReport& report)
+{
+  scheduler_->onArrived(vehicle, report.goto_seq, now());
+}
+
+void TaskSchedulerRos::onLifted(const std::string& vehicle, const LiftedReport& report)
+{
+  scheduler_->onLifted(vehicle, report.lift_seq, report.ok, report.reason, now());
+  publishStates();
+}
+
+void TaskSchedulerRos::onFault(const std::string& vehicle, const FaultReport& report)
+{
+  ROS_ERROR_STREAM("task_scheduler: " << vehicle << " reports fault " << report.code << ": " << report.text);
+}
+
+void TaskSchedulerRos::onNotice(const std::string& peer, const std::string& text)
+{
+  ROS_INFO_STREAM("task_scheduler: " << peer << ": " << text);
+}
+
+std::uint64_t TaskSchedulerRos::sendGoto(const GotoCommand& command)
+{
+  MoveCommand move;
+  move.node = command.node;
+  for (const map_processing::Point2& p : command.path)
+    move.path.push_back({p.x, p.y});
+  if (move.path.empty())
+    move.path.push_back({graph_->node(command.node).position.x, graph_->node(command.node).position.y});
+  move.x = move.path.back().x;
+  move.y = move.path.back().y;
+  move.stop = command.stop;
+  std::string error;
+  const std::uint64_t seq = server_->send(command.vehicle, move, &error);
+  if (seq == 0)
+    ROS_ERROR_STREAM("task_scheduler: GOTO for " << command.vehicle << " not sent: " << error);
+  return seq;
+}
+
+std::uint64_t TaskSchedulerRos::sendLift(const std::string& vehicle, bool up)
+{
+  LiftCommand lift;
+  lift.up = up;
+  std::string error;
+  const std::uint64_t seq = server_->send(vehicle, lift, &error);
+  if (seq == 0)
+    ROS_ERROR_STREAM("task_scheduler: LIFT for " << vehicle << " not sent: " << error);
+  return seq;
+}
+
+void TaskSchedulerRos::onPicked(const std::string& vehicle, int mission, double)
+{
+  publishEvent(warehouse_msgs::PalletEvent::PICKED, vehicle, mission, "");
+}
+
+void TaskSchedulerRos::onDelivered(const std::string& vehicle, int mission, double)
+{
+  deliverable_.erase(mission);
+  publishEvent(warehouse_msgs::PalletEvent::DELIVERED, vehicle, mission, "");
+}
+
+void TaskSchedulerRos::onMissionFailed(const std::string& vehicle, int mission, const std::string& reason, double)
+{
+  publishEvent(warehouse_msgs::PalletEvent::RETURNED, vehicle, mission, reason);
+}
+
+}  // namespace task_scheduler

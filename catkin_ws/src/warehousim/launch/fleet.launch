@@ -1,0 +1,14 @@
+<!-- The simulated fleet on the GoTo port, in lock-step virtual time; prints the run's figures. -->
+<launch>
+  <arg name="scenario" default="$(find warehousim)/../../../orders/s1"/>
+  <arg name="vehicles" default="0"/>
+  <arg name="port" default="7373"/>
+  <arg name="exit_when_done" default="true"/>
+  <node pkg="warehousim" type="warehousim_node" name="warehousim" output="screen" required="true">
+    <rosparam command="load" file="$(find warehousim)/config/default.yaml"/>
+    <param name="scenario_dir" value="$(arg scenario)"/>
+    <param name="vehicles" value="$(arg vehicles)"/>
+    <param name="port" value="$(arg port)"/>
+    <param name="exit_when_done" value="$(arg exit_when_done)"/>
+  </node>
+</launch>
