@@ -28,7 +28,7 @@ run: build
 	@$(DEVEL) && tools/run.sh
 
 bench: build
-	@$(CATKIN_MAKE) benchmarks > $(WS)/build/benchmarks.log 2>&1 || { cat $(WS)/build/benchmarks.log; exit 1; }
+	@$(CATKIN_MAKE) benchmarks > $(CURDIR)/$(WS)/build/benchmarks.log 2>&1 || { cat $(CURDIR)/$(WS)/build/benchmarks.log; exit 1; }
 	@$(DEVEL) && tools/run_benchmarks.sh
 
 table: build

@@ -29,6 +29,17 @@ add_executable(${PROJECT_NAME}_node src/fleet_node.cpp src/fleet_ros.cpp)
 target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
 
+# Benchmarks: built by `make bench` (target benchmarks), never by the default build.
+if(NOT TARGET benchmarks)
+  add_custom_target(benchmarks)
+endif()
+add_executable(batch_bench EXCLUDE_FROM_ALL bench/batch_bench.cpp)
+target_link_libraries(batch_bench ${PROJECT_NAME}_core)
+target_compile_definitions(batch_bench PRIVATE
+  WAREHOUSIM_MAPS="${CMAKE_CURRENT_SOURCE_DIR}/../../../maps"
+  WAREHOUSIM_ORDERS="${CMAKE_CURRENT_SOURCE_DIR}/../../../orders")
+add_dependencies(benchmarks batch_bench)
+
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test
     test/batch_run_test.cpp
@@ -42,6 +53,7 @@ if(CATKIN_ENABLE_TESTING)
 endif()
 
 install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS batch_bench OPTIONAL RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS ${PROJECT_NAME}_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})

@@ -4,7 +4,10 @@ namespace task_scheduler
 {
 bool BankerSafety::isSafe(FleetState& state, VehicleIndex /*mover*/)
 {
-  return completion_.run(state) == 0;
+  known_ = completion_.run(state) != 0;
+  if (known_)
+    completion_.unfinished(state, obstacles_);
+  return !known_;
 }
 
 void BankerSafety::findFinishable(FleetState& state, std::vector<char>& finishable)

@@ -6,13 +6,20 @@ namespace task_scheduler
 {
 bool ModifiedBankerSafety::isSafe(FleetState& state, VehicleIndex mover)
 {
+  known_ = false;
   if (completion_.run(state) == 0)
     return true;
   if (mover >= state.vehicleCount() || !state.candidate(mover))
     return false;
+  // Whatever else happens below, the answer is no for as long as the vehicles collected in obstacles_ stay put.
+  completion_.unfinished(state, obstacles_);
   // The mover only ever gets in the others' way: if they cannot all finish even without it, no advance helps.
   if (completion_.run(state, nullptr, mover) != 0)
+  {
+    completion_.unfinished(state, obstacles_);
+    known_ = true;
     return false;
+  }
 
   // Quick accept: an advance to a stage no other candidate will need, past every static vehicle, lets the others
   // finish as if the mover were not there, and the mover last.
@@ -24,6 +31,7 @@ bool ModifiedBankerSafety::isSafe(FleetState& state, VehicleIndex mover)
       marks->assign(resources, 0);
     last_use_.assign(resources, 0);
     worst_.assign(resources, 0);
+    worst_vehicle_.assign(resources, kNoVehicle);
     stamp_ = 1;
   }
   for (VehicleIndex v = 0; v < state.vehicleCount(); ++v)
@@ -89,6 +97,7 @@ bool ModifiedBankerSafety::isSafe(FleetState& state, VehicleIndex mover)
       if (worst_stamp_[r] != stamp_ || worst_[r] < value)
       {
         worst_[r] = value;
+        worst_vehicle_[r] = v;
         worst_stamp_[r] = stamp_;
       }
     }
@@ -99,16 +108,57 @@ bool ModifiedBankerSafety::isSafe(FleetState& state, VehicleIndex mover)
     ++steps;
     const ResourceId r = state.currentStage(mover).resource;
     if (worst_stamp_[r] == stamp_ && worst_[r] > state.stageIndex(mover))
+    {
+      obstacles_.push_back(worst_vehicle_[r]);
       continue;
+    }
     if (completion_.run(state) == 0)
     {
       safe = true;
       break;
     }
+    completion_.unfinished(state, residual_);
+    obstacles_.insert(obstacles_.end(), residual_.begin(), residual_.end());
   }
+  if (!safe)
+    addAdvanceBlockers(state, mover);
   for (; steps > 0; --steps)
     state.unstep(mover);
-  return safe;
+  if (safe)
+    return true;
+  std::sort(obstacles_.begin(), obstacles_.end());
+  obstacles_.erase(std::unique(obstacles_.begin(), obstacles_.end()), obstacles_.end());
+  known_ = true;
+  return false;
+}
+
+void ModifiedBankerSafety::addAdvanceBlockers(const FleetState& state, VehicleIndex mover)
+{
+  // Whoever stops the mover's advance where it stopped: the vehicles ahead of it on its arc, and those on its next
+  // stage's resource.
+  if (state.done(mover))
+    return;
+  const ResourceModel& model = state.model();
+  const ResourceId here = state.currentStage(mover).resource;
+  if (model.isArc(here))
+    for (VehicleIndex v : state.holderQueue(here))
+    {
+      if (v == mover)
+        break;
+      obstacles_.push_back(v);
+    }
+  const ResourceId next = state.route(mover)[state.stageIndex(mover) + 1].resource;
+  if (model.isArc(next))
+  {
+    const auto& queue = state.holderQueue(next);
+    obstacles_.insert(obstacles_.end(), queue.begin(), queue.end());
+  }
+  else if (state.holders(next) > 0)
+  {
+    for (VehicleIndex v = 0; v < state.vehicleCount(); ++v)
+      if (state.currentStage(v).resource == next)
+        obstacles_.push_back(v);
+  }
 }
 
 void ModifiedBankerSafety::findFinishable(FleetState& state, std::vector<char>& finishable)

@@ -8,6 +8,7 @@ std::size_t SequentialCompletion::run(const FleetState& state, std::vector<char>
   const std::size_t n = state.vehicleCount();
   if (slot_.size() != model.resources().size())
     slot_.assign(model.resources().size(), -1);
+  absent_ = absent;
   blocked_stages_.assign(n, 0);
   removed_.assign(n, 0);
   queue_position_.assign(n, 0);
@@ -125,6 +126,14 @@ std::size_t SequentialCompletion::run(const FleetState& state, std::vector<char>
       (*finished)[v] = removed_[v];
   }
   return candidates - finished_count;
+}
+
+void SequentialCompletion::unfinished(const FleetState& state, std::vector<VehicleIndex>& out) const
+{
+  out.clear();
+  for (VehicleIndex v = 0; v < state.vehicleCount() && v < removed_.size(); ++v)
+    if (state.candidate(v) && v != absent_ && !removed_[v])
+      out.push_back(v);
 }
 
 }  // namespace task_scheduler

@@ -46,6 +46,7 @@ void Supervisor::addVehicle(const std::string& id, NodeId parking, double now)
   index_.emplace(id, v);
   exits_.push_back({parking});
   clocks_.emplace_back(Activity::Idle, now);
+  moved_at_.push_back(0);
 }
 
 VehicleIndex Supervisor::index(const std::string& id) const
@@ -126,6 +127,7 @@ bool Supervisor::applyRoute(VehicleIndex v, const StagedRoute& staged, NodeId st
     return false;
   }
   exits_[v] = std::move(exits);
+  invalidateWaits();
   if (state_.done(v))
     stopWaiting(v);
   settleActivity(v, now);
@@ -187,6 +189,7 @@ void Supervisor::setOnline(const std::string& id, bool online, double now)
     ++offline_count_;
   if (!online)
     stopWaiting(v);
+  invalidateWaits();
   settleActivity(v, now);
   degraded_ = true;  // recompute who is blocked even if nobody is offline any more
   refreshBlocked();
@@ -242,6 +245,7 @@ void Supervisor::tick(double now)
 void Supervisor::grant(VehicleIndex v, double now)
 {
   state_.enterNext(v);
+  moved_at_[v] = ++moves_;
   clocks_[v].countGrant();
   clocks_[v].enter(Activity::Moving, now);
 }
@@ -251,11 +255,15 @@ void Supervisor::wait(VehicleIndex v, Verdict reason, double now)
   const auto it =
     std::find_if(waiting_.begin(), waiting_.end(), [v](const WaitEntry& entry) { return entry.vehicle == v; });
   if (it == waiting_.end())
-    waiting_.push_back({v, reason, waitedOn(v, reason)});
+  {
+    WaitEntry entry;
+    entry.vehicle = v;
+    waiting_.push_back(entry);
+    note(waiting_.back(), reason);
+  }
   else
   {
-    it->reason = reason;
-    it->on = waitedOn(v, reason);
+    note(*it, reason);
   }
   clocks_[v].enter(Activity::Waiting, now);
 }
@@ -286,6 +294,7 @@ void Supervisor::refreshBlocked()
   for (VehicleIndex v = 0; v < state_.vehicleCount(); ++v)
     state_.setBlocked(v, false);
   test_->findFinishable(state_, finishable_);
+  invalidateWaits();
   degraded_ = false;
   blocked_count_ = 0;
   for (VehicleIndex v = 0; v < state_.vehicleCount(); ++v)
@@ -310,6 +319,33 @@ ResourceId Supervisor::waitedOn(VehicleIndex v, Verdict reason) const
   }
 }
 
+void Supervisor::note(WaitEntry& entry, Verdict verdict)
+{
+  entry.reason = verdict;
+  entry.on = waitedOn(entry.vehicle, verdict);
+  entry.checked = moves_;
+  const std::vector<VehicleIndex>* obstacles = verdict == Verdict::Unsafe ? test_->obstacles() : nullptr;
+  entry.obstacles_known = obstacles != nullptr;
+  if (obstacles)
+    entry.obstacles = *obstacles;
+}
+
+bool Supervisor::mayHaveChanged(const WaitEntry& entry, ResourceId released) const
+{
+  if (entry.on != kNoResource)
+    return released == kNoResource || entry.on == released;
+  if (!entry.obstacles_known)
+    return true;
+  return std::any_of(entry.obstacles.begin(), entry.obstacles.end(),
+                     [&](VehicleIndex o) { return moved_at_[o] > entry.checked; });
+}
+
+void Supervisor::invalidateWaits()
+{
+  for (WaitEntry& entry : waiting_)
+    entry.obstacles_known = false;
+}
+
 void Supervisor::recheck(double now, ResourceId released)
 {
   // One pass suffices: a grant made here frees nothing physically, and its advance() re-checks again. Room,
@@ -317,7 +353,7 @@ void Supervisor::recheck(double now, ResourceId released)
   for (std::size_t i = 0; i < waiting_.size();)
   {
     const VehicleIndex v = waiting_[i].vehicle;
-    if (released != kNoResource && waiting_[i].on != kNoResource && waiting_[i].on != released)
+    if (!mayHaveChanged(waiting_[i], released))
     {
       ++i;
       continue;
@@ -335,8 +371,7 @@ void Supervisor::recheck(double now, ResourceId released)
       waiting_.erase(waiting_.begin() + static_cast<std::ptrdiff_t>(i));
       continue;
     }
-    waiting_[i].reason = verdict;
-    waiting_[i].on = waitedOn(v, verdict);
+    note(waiting_[i], verdict);
     ++i;
   }
 }

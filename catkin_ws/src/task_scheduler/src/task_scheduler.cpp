@@ -460,6 +460,21 @@ std::vector<VehicleReport> TaskScheduler::reports(double now) const
     report.mission = v.mission ? v.mission->id : -1;
     report.last_node = v.last_node;
     report.loaded = v.loaded;
+    // Granted: the stage it holds (and, in transition, the one it comes from); the rest is ahead.
+    const std::size_t offset = stageOffset(v);
+    for (std::size_t k = offset > 0 && supervisor_.inTransition(id) ? offset - 1 : offset; k < v.stages.size(); ++k)
+    {
+      const Resource& resource = model_.resource(v.stages[k].stage.resource);
+      std::vector<map_processing::ArcId> arcs = resource.kind == ResourceKind::Arc
+                                                  ? std::vector<map_processing::ArcId>{resource.arc}
+                                                  : std::vector<map_processing::ArcId>{};
+      for (map_processing::ArcId arc : arcs)
+      {
+        (k <= offset ? report.granted_arcs : report.route_arcs).push_back(arc);
+        if (k <= offset)
+          report.route_arcs.push_back(arc);
+      }
+    }
     out.push_back(report);
   }
   return out;

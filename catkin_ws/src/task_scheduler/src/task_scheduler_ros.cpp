@@ -161,6 +161,8 @@ void TaskSchedulerRos::publishStates()
     state.moving_s = report.metrics.moving_s;
     state.waiting_s = report.metrics.waiting_s;
     state.idle_s = report.metrics.idle_s;
+    state.route_arcs.assign(report.route_arcs.begin(), report.route_arcs.end());
+    state.granted_arcs.assign(report.granted_arcs.begin(), report.granted_arcs.end());
     states.vehicles.push_back(state);
   }
   states_pub_.publish(states);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "task_scheduler/invariants.h"
+#include "task_scheduler/request_decision.h"
 #include "task_scheduler/supervisor.h"
 #include "test_graphs.h"
 
@@ -40,6 +41,8 @@ struct StressStats
   std::size_t deadlocks = 0;
   std::size_t invariant_breaks = 0;
   std::size_t longest_denial_run = 0;  ///< most consecutive denied requests of one vehicle
+  std::size_t audits = 0;              ///< events after which every waiting vehicle was checked anew
+  std::size_t missed_grants = 0;       ///< waiting vehicles found grantable with nobody left to re-check them
   std::string first_failure;
 };
 
@@ -73,6 +76,10 @@ public:
       agents_.push_back(a);
     }
   }
+
+  /// With audit, after every event at which no vehicle is in transition (so that no advance() will re-check the
+  /// waiting vehicles), every waiting vehicle is decided anew on a copy of the state: none may be grantable.
+  void setAudit(bool audit) { audit_ = audit; }
 
   /// Runs to the end; false on a deadlock or a broken invariant (stats.first_failure says which).
   bool run(StressStats& stats, std::size_t max_events = 2000000)
@@ -126,6 +133,8 @@ public:
         ++stats.invariant_breaks;
         return fail(stats, "invariant: " + violations.front(), false);
       }
+      if (audit_ && !auditWaiting(stats))
+        return fail(stats, "a waiting vehicle could be granted but nobody will re-check it", false);
       if (acted || others)
         resetUntried();
       else
@@ -137,6 +146,24 @@ public:
   const Supervisor& supervisor() const { return supervisor_; }
 
 private:
+  bool auditWaiting(StressStats& stats)
+  {
+    const FleetState& state = supervisor_.state();
+    for (VehicleIndex v = 0; v < state.vehicleCount(); ++v)
+      if (state.inTransition(v))
+        return true;
+    ++stats.audits;
+    FleetState copy = state;
+    const auto test = makeSafetyTest(supervisor_.safetyTestName());
+    for (const std::string& id : supervisor_.waiting())
+      if (decideRequest(copy, test.get(), supervisor_.index(id)) == Verdict::Granted)
+      {
+        ++stats.missed_grants;
+        return false;
+      }
+    return true;
+  }
+
   enum class Phase
   {
     Home,     ///< no mission: at or on its way to its dock
@@ -284,6 +311,7 @@ private:
   const StressLayout& layout_;
   Supervisor supervisor_;
   bool faults_;
+  bool audit_ = false;
   std::mt19937& rng_;
   std::vector<Agent> agents_;
   double now_ = 0.0;
@@ -300,6 +328,7 @@ inline void runLayoutSets(const StressLayout& layout, std::size_t vehicles, std:
   for (std::size_t i = 0; i < sets; ++i)
   {
     MissionRun run(layout, fleet(rng), i % 2 ? "banker" : "modified_banker", faults(rng), rng, 3);
+    run.setAudit(i % 20 < 2);
     run.run(stats);
   }
 }
@@ -341,6 +370,7 @@ inline void runGeneratedSets(std::size_t sets, std::uint32_t seed, StressStats& 
       stress.outputs = stress.inputs;
     std::bernoulli_distribution faults(0.1);
     MissionRun run(stress, layout.docks.size(), i % 2 ? "banker" : "modified_banker", faults(rng), rng, 3);
+    run.setAudit(i % 20 < 2);
     run.run(stats);
   }
 }
@@ -351,9 +381,10 @@ inline std::string summary(const std::string& name, const StressStats& s)
   char line[512];
   std::snprintf(line, sizeof(line),
                 "[stress] %s mission_sets=%zu vehicles=%zu missions=%zu events=%zu grants=%zu denials=%zu "
-                "routes_refused=%zu faults=%zu deadlocks=%zu invariant_breaks=%zu longest_denial_run=%zu",
+                "routes_refused=%zu faults=%zu deadlocks=%zu invariant_breaks=%zu longest_denial_run=%zu audits=%zu "
+                "missed_grants=%zu",
                 name.c_str(), s.mission_sets, s.vehicles, s.missions, s.events, s.grants, s.denials, s.routes_refused,
-                s.faults, s.deadlocks, s.invariant_breaks, s.longest_denial_run);
+                s.faults, s.deadlocks, s.invariant_breaks, s.longest_denial_run, s.audits, s.missed_grants);
   return line;
 }
 

@@ -44,6 +44,8 @@ TEST(StressTest, Vmac2011MissionSets)
   EXPECT_EQ(stats.deadlocks, 0u) << stats.first_failure;
   EXPECT_EQ(stats.invariant_breaks, 0u) << stats.first_failure;
   EXPECT_EQ(stats.mission_sets, kMapSets);
+  EXPECT_GT(stats.audits, 0u);
+  EXPECT_EQ(stats.missed_grants, 0u) << stats.first_failure;
 }
 
 TEST(StressTest, GeneratedGridAndRingMissionSets)
@@ -54,6 +56,8 @@ TEST(StressTest, GeneratedGridAndRingMissionSets)
   EXPECT_EQ(stats.deadlocks, 0u) << stats.first_failure;
   EXPECT_EQ(stats.invariant_breaks, 0u) << stats.first_failure;
   EXPECT_EQ(stats.mission_sets, kGeneratedSets);
+  EXPECT_GT(stats.audits, 0u);
+  EXPECT_EQ(stats.missed_grants, 0u) << stats.first_failure;
 }
 
 }  // namespace

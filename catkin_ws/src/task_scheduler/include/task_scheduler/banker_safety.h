@@ -13,9 +13,13 @@ public:
   std::string name() const override { return "banker"; }
   bool isSafe(FleetState& state, VehicleIndex mover) override;
   void findFinishable(FleetState& state, std::vector<char>& finishable) override;
+  /// The vehicles the last refused state could not finish.
+  const std::vector<VehicleIndex>* obstacles() const override { return known_ ? &obstacles_ : nullptr; }
 
 private:
   SequentialCompletion completion_;
+  std::vector<VehicleIndex> obstacles_;
+  bool known_ = false;
 };
 
 }  // namespace task_scheduler

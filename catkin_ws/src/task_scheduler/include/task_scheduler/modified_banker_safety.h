@@ -24,15 +24,23 @@ public:
   /// The Banker's set, or larger sets found by letting one vehicle outside it advance first (taken only if that
   /// vehicle finishes too, since everyone outside the set is held static where it is).
   void findFinishable(FleetState& state, std::vector<char>& finishable) override;
+  /// Known when the others could not finish even without the mover: those that could not.
+  const std::vector<VehicleIndex>* obstacles() const override { return known_ ? &obstacles_ : nullptr; }
 
 private:
+  void addAdvanceBlockers(const FleetState& state, VehicleIndex mover);
+
   SequentialCompletion completion_;
   std::vector<char> trial_;
+  std::vector<VehicleIndex> obstacles_;
+  bool known_ = false;
   std::vector<std::uint32_t> needed_;       ///< per resource: stamp_ if another candidate's route still needs it
   std::vector<std::uint32_t> static_held_;  ///< per resource: stamp_ if a static vehicle holds it
   std::vector<std::size_t> last_use_;       ///< per resource: last stage of the mover's route on it
   std::vector<std::uint32_t> last_use_stamp_;
-  std::vector<std::size_t> worst_;  ///< per resource: furthest mover stage held by a vehicle needing it
+  std::vector<std::size_t> worst_;           ///< per resource: furthest mover stage held by a vehicle needing it
+  std::vector<VehicleIndex> worst_vehicle_;  ///< that vehicle
+  std::vector<VehicleIndex> residual_;
   std::vector<std::uint32_t> worst_stamp_;
   std::uint32_t stamp_ = 0;
 };

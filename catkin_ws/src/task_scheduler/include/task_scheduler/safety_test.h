@@ -24,6 +24,10 @@ public:
   /// Marks (resizing finishable to vehicleCount()) a set of candidates that can all finish, as large as the test
   /// can find; used to tell which vehicles an offline vehicle blocks. Leaves the state as it found it.
   virtual void findFinishable(FleetState& state, std::vector<char>& finishable) = 0;
+  /// After isSafe() answered false: vehicles such that the answer stays false as long as none of them moves and no
+  /// route, online or blocked flag changes; nullptr if the test cannot tell. Valid until the next call. Lets the
+  /// supervisor skip re-checking waiting vehicles that nothing relevant has happened to.
+  virtual const std::vector<VehicleIndex>* obstacles() const { return nullptr; }
 };
 
 /// "banker", "modified_banker" or "lookahead".

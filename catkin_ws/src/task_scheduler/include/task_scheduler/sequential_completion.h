@@ -23,6 +23,9 @@ public:
   /// the candidates finished. A vehicle given as absent is left out altogether, as if it were not there.
   /// @return how many candidates cannot finish (0: the state is Banker-safe)
   std::size_t run(const FleetState& state, std::vector<char>* finished = nullptr, VehicleIndex absent = kNoVehicle);
+  /// The candidates the last run() could not finish, on the same state. They block one another (or are blocked by
+  /// static vehicles), so they stay unfinished whatever the other vehicles do, as long as none of them moves.
+  void unfinished(const FleetState& state, std::vector<VehicleIndex>& out) const;
 
 private:
   std::vector<std::uint32_t> blocked_stages_;       ///< per vehicle
@@ -34,6 +37,7 @@ private:
   std::vector<std::uint32_t> front_;                ///< per slot: holder queue index of the first unfinished vehicle
   std::vector<std::vector<VehicleIndex>> waiters_;  ///< per slot: one entry per blocked stage ahead of a vehicle
   std::vector<VehicleIndex> ready_;
+  VehicleIndex absent_ = kNoVehicle;
 };
 
 }  // namespace task_scheduler

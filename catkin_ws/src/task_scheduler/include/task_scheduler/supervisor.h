@@ -28,6 +28,7 @@
 /// that the others finish and the blocked ones' way clears. Vehicles out of its way carry on.
 ///
 /// Every decision is a function of the state and the event; nothing reads a clock.
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -113,9 +114,12 @@ public:
 private:
   struct WaitEntry
   {
-    VehicleIndex vehicle;
-    Verdict reason;
-    ResourceId on;  ///< for room, direction and order: the resource waited for; re-checked when it is released
+    VehicleIndex vehicle = kNoVehicle;
+    Verdict reason = Verdict::Unsafe;
+    ResourceId on = kNoResource;   ///< room, direction, order: the resource waited for; re-checked when released
+    std::uint64_t checked = 0;     ///< moves_ when last decided
+    bool obstacles_known = false;  ///< for safety: obstacles holds vehicles one of which must move first
+    std::vector<VehicleIndex> obstacles;
   };
 
   void tick(double now);
@@ -124,6 +128,9 @@ private:
   void wait(VehicleIndex v, Verdict reason, double now);
   void stopWaiting(VehicleIndex v);
   ResourceId waitedOn(VehicleIndex v, Verdict reason) const;
+  void note(WaitEntry& entry, Verdict verdict);
+  bool mayHaveChanged(const WaitEntry& entry, ResourceId released) const;
+  void invalidateWaits();
   void settleActivity(VehicleIndex v, double now);
   void refreshBlocked();
   /// Re-checks waiting vehicles, oldest first: those a physical release of `released` may unblock and those
@@ -137,7 +144,9 @@ private:
   std::unordered_map<std::string, VehicleIndex> index_;
   std::vector<std::vector<map_processing::NodeId>> exits_;  ///< per vehicle, per stage of its route
   std::vector<ActivityClock> clocks_;
-  std::vector<WaitEntry> waiting_;  ///< oldest first
+  std::vector<std::uint64_t> moved_at_;  ///< per vehicle: moves_ at its last grant
+  std::uint64_t moves_ = 0;              ///< grants so far
+  std::vector<WaitEntry> waiting_;       ///< oldest first
   std::vector<VehicleIndex> granted_;
   bool draining() const { return offline_count_ == 0 && blocked_count_ > 0; }
 

@@ -55,6 +55,8 @@ struct VehicleReport
   map_processing::NodeId last_node = map_processing::kNoNode;
   bool loaded = false;
   VehicleMetrics metrics;
+  std::vector<map_processing::ArcId> route_arcs;    ///< lane arcs still ahead on its route
+  std::vector<map_processing::ArcId> granted_arcs;  ///< of those and the one it is on, the granted ones
 };
 
 class TaskScheduler
