@@ -191,6 +191,6 @@ int main(int argc, char** argv)
   const std::pair<std::size_t, int> sizes[] = {{4, 10}, {16, 20}, {64, 30}, {256, 40}};
   for (const auto& [vehicles, side] : sizes)
     for (const char* test : {"banker", "modified_banker"})
-      run(vehicles, side, test, missions);
+      run(vehicles, side, test, vehicles > 64 ? 1 : missions);  // 256 vehicles: one mission each keeps it minutes
   return 0;
 }
