@@ -186,10 +186,28 @@ bool TaskSchedulerRos::knownVehicle(const std::string& vehicle)
   return std::find(ids.begin(), ids.end(), vehicle) != ids.end();
 }
 
+namespace
+{
+/// A vehicle report the scheduler cannot use is logged, never allowed to stop the node.
+template <typename Call>
+void guarded(const std::string& what, Call call)
+{
+  try
+  {
+    call();
+  }
+  catch (const std::exception& e)
+  {
+    ROS_ERROR_STREAM("task_scheduler: " << what << ": " << e.what());
+  }
+}
+
+}  // namespace
+
 void TaskSchedulerRos::onConnected(const std::string& vehicle, bool resumed)
 {
   ROS_INFO_STREAM("task_scheduler: " << vehicle << (resumed ? " resumed its session" : " connected"));
-  scheduler_->setOnline(vehicle, true, now());
+  guarded("connect of " + vehicle, [&] { scheduler_->setOnline(vehicle, true, now()); });
   publishStates();
 }
 
@@ -197,18 +215,19 @@ void TaskSchedulerRos::onDisconnected(const std::string& vehicle, const std::str
 {
   // It stops where it is and keeps what it holds; the rest of the fleet drives around it safely.
   ROS_WARN_STREAM("task_scheduler: " << vehicle << " is offline: " << reason);
-  scheduler_->setOnline(vehicle, false, now());
+  guarded("disconnect of " + vehicle, [&] { scheduler_->setOnline(vehicle, false, now()); });
   publishStates();
 }
 
 void TaskSchedulerRos::onArrived(const std::string& vehicle, const ArrivedReport& report)
 {
-  scheduler_->onArrived(vehicle, report.goto_seq, now());
+  guarded("arrival report of " + vehicle, [&] { scheduler_->onArrived(vehicle, report.goto_seq, now()); });
 }
 
 void TaskSchedulerRos::onLifted(const std::string& vehicle, const LiftedReport& report)
 {
-  scheduler_->onLifted(vehicle, report.lift_seq, report.ok, report.reason, now());
+  guarded("lift report of " + vehicle,
+          [&] { scheduler_->onLifted(vehicle, report.lift_seq, report.ok, report.reason, now()); });
   publishStates();
 }
 
