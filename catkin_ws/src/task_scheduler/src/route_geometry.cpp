@@ -121,16 +121,12 @@ ArcHolds::ArcHolds(const ResourceModel& model, const ArcSpacing& spacing) : mode
           {
             if (b == arc.id)
               continue;
-            Polyline points = graph.arc(b).points;
-            if (graph.arc(b).from != n)
-              std::reverse(points.begin(), points.end());
+            const Polyline points = oriented(graph.arc(b), n);
             const bool inside = !model.isArc(model.arcResource(b));
             others.push_back(inside ? points : slice(points, 0.0, holdRef(b, n)));
           }
         }
-        Polyline along = arc.points;
-        if (arc.from != end)
-          std::reverse(along.begin(), along.end());
+        const Polyline along = oriented(arc, end);
         double& h = holdRef(arc.id, end);
         double s = h;
         const double step = 0.05;
@@ -164,9 +160,7 @@ ArcHolds::ArcHolds(const ResourceModel& model, const ArcSpacing& spacing) : mode
     for (const map_processing::NodeId from : {arc.from, arc.to})
     {
       const map_processing::NodeId to = from == arc.from ? arc.to : arc.from;
-      Polyline along = arc.points;
-      if (arc.from != from)
-        std::reverse(along.begin(), along.end());
+      const Polyline along = oriented(arc, from);
       std::vector<double>& places = from == arc.from ? queue_forward_[arc.id] : queue_backward_[arc.id];
       const double first = holdRef(arc.id, from), last = arc.length - holdRef(arc.id, to);
       for (double s = last; s >= first - 1e-9;)

@@ -81,10 +81,10 @@ RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner
   for (std::size_t v = 0; v < count; ++v)
     scheduler.addVehicle(world.vehicleName(v), world.dock(v), 0.0);
 
-  RunResult result;
-  while (!planner.book().complete() && world.now() < config.max_time_s && monitor.deadlocks() == 0)
+  // The planner sees every vehicle (busy ones from the end of their mission) and dispatches the
+  // idle ones; what it decides goes straight to the scheduler.
+  const auto planAndAssign = [&](double now)
   {
-    const double now = world.now();
     for (const task_scheduler::VehicleReport& report : scheduler.reports(now))
     {
       if (report.mission < 0)
@@ -98,6 +98,13 @@ RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner
       busy[d.vehicle] = d;
       scheduler.assign(d.vehicle, {d.mission, d.input, d.output}, now);
     }
+  };
+
+  RunResult result;
+  while (!planner.book().complete() && world.now() < config.max_time_s && monitor.deadlocks() == 0)
+  {
+    const double now = world.now();
+    planAndAssign(now);
     for (const SimEvent& event : world.step())
     {
       const std::string name = world.vehicleName(event.vehicle);
@@ -109,17 +116,7 @@ RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner
     if (feed.takeDelivered())
     {
       // The planner has its say on the vehicles just freed before they head home.
-      for (const task_scheduler::VehicleReport& report : scheduler.reports(world.now()))
-        if (report.mission < 0)
-        {
-          busy.erase(report.id);
-          planner.updateVehicle({report.id, report.last_node, 0.0, true});
-        }
-      for (const mission_planner::Dispatch& d : planner.dispatch())
-      {
-        busy[d.vehicle] = d;
-        scheduler.assign(d.vehicle, {d.mission, d.input, d.output}, world.now());
-      }
+      planAndAssign(world.now());
       scheduler.poke(world.now());
     }
     monitor.check(world, !planner.book().complete());
