@@ -63,6 +63,7 @@ FleetNodeParams loadFleetNodeParams(const ros::NodeHandle& private_nh)
   private_nh.param("port", params.port, params.port);
   private_nh.param("settle_s", params.settle_s, params.settle_s);
   private_nh.param("owed_timeout_s", params.owed_timeout_s, params.owed_timeout_s);
+  private_nh.param("still_timeout_s", params.still_timeout_s, params.still_timeout_s);
   private_nh.param("max_time_s", params.max_time_s, params.max_time_s);
   private_nh.param("exit_when_done", params.exit_when_done, params.exit_when_done);
   SimParams& s = params.sim;
@@ -143,6 +144,9 @@ bool FleetRos::readyToStep(double wall) const
   // Virtual time waits (a bounded while, in wall time) for the planner to dispatch idle vehicles.
   if (plannerOwes() && owed_since_ >= 0.0 && wall - owed_since_ < params_.owed_timeout_s)
     return false;
+  // Nobody has anything to do: time would only run ahead of a slow control side.
+  if (still_since_ >= 0.0 && wall - still_since_ < params_.still_timeout_s)
+    return false;
   for (const auto& session : sessions_)
     if (!session->client().connected() || session->client().unacknowledged() > 0)
       return false;
@@ -160,6 +164,13 @@ void FleetRos::onTick(const ros::WallTimerEvent&)
     owed_since_ = -1.0;
   else if (owed_since_ < 0.0)
     owed_since_ = wall;
+  bool all_still = true;
+  for (std::size_t v = 0; v < world_->vehicleCount() && all_still; ++v)
+    all_still = world_->still(v);
+  if (!all_still)
+    still_since_ = -1.0;
+  else if (still_since_ < 0.0)
+    still_since_ = wall;
   // Lock-step: take steps until something happens that the scheduler must answer.
   for (int k = 0; k < 200 && readyToStep(wall); ++k)
   {

@@ -28,6 +28,9 @@ struct FleetNodeParams
   int port = 7373;
   double settle_s = 0.05;       ///< wall s after a pallet event for the planner to answer before time goes on
   double owed_timeout_s = 2.0;  ///< wall s time waits at most for the planner to dispatch an idle vehicle
+  /// wall s time waits at most, with every vehicle still, for the control side to send something:
+  /// a loaded machine must not look like a deadlock, a real deadlock still shows after this
+  double still_timeout_s = 10.0;
   double max_time_s = 36000.0;  ///< virtual s after which an unfinished run stops
   bool exit_when_done = true;   ///< shut down (ending a roslaunch whose node is required) after the report
   SimParams sim;
@@ -63,8 +66,9 @@ private:
   warehouse_msgs::VehicleStateArray last_states_;
   warehouse_msgs::MissionStatus last_status_;
   bool have_status_ = false;
-  double owed_since_ = -1.0;  ///< wall time since when the planner owes a mission
-  double hold_until_ = 0.0;   ///< wall time before which no step is taken
+  double owed_since_ = -1.0;   ///< wall time since when the planner owes a mission
+  double still_since_ = -1.0;  ///< wall time since when every vehicle has nothing to do
+  double hold_until_ = 0.0;    ///< wall time before which no step is taken
   bool done_ = false;
   ros::Subscriber graph_sub_, states_sub_, status_sub_;
   ros::Publisher metrics_pub_, clock_pub_;
