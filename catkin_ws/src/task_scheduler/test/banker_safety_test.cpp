@@ -84,28 +84,6 @@ GraphBuilder corridor()
   return b;
 }
 
-/// Square U X Z Y with the diagonal X-Y; docks DV off U and DW off X, station S off Y.
-GraphBuilder square()
-{
-  GraphBuilder b;
-  b.node("U", 0, 0);
-  b.node("X", 4, 0);
-  b.node("Z", 4, 4);
-  b.node("Y", 0, 4);
-  b.node("DV", -2, 0, NodeKind::Dock);
-  b.node("DW", 6, 0, NodeKind::Dock);
-  b.node("S", -2, 4, NodeKind::Loading);
-  b.arc("U", "X");
-  b.arc("X", "Z");
-  b.arc("Z", "Y");
-  b.arc("Y", "U");
-  b.arc("X", "Y");
-  b.arc("U", "DV");
-  b.arc("X", "DW");
-  b.arc("Y", "S");
-  return b;
-}
-
 TEST(SafetyTestFactoryTest, MakesTestsByName)
 {
   EXPECT_EQ(makeSafetyTest("banker")->name(), "banker");
@@ -195,7 +173,7 @@ TEST(BankerSafetyTest, OfflineVehiclesAreStaticObstacles)
 
 TEST(ModifiedBankerSafetyTest, AcceptsWhatTheBankerRefusesWhenTheMoverCanClearTheWay)
 {
-  Scene s(square());
+  Scene s(testing::squareLayout());
   const VehicleIndex v = s.vehicle({"DV", "U", "X", "Z", "Y", "U", "DV"});
   const VehicleIndex w = s.vehicle({"DW", "X", "Y", "S", "Y", "X", "DW"});
   s.moveToNode(w, "Y", 2);  // back from the station, about to take the diagonal to X
@@ -219,7 +197,7 @@ TEST(ModifiedBankerSafetyTest, AcceptsWhatTheBankerRefusesWhenTheMoverCanClearTh
 
 TEST(ModifiedBankerSafetyTest, RefusesWhenTheMoverCannotGetOutOfTheWay)
 {
-  GraphBuilder b = square();
+  GraphBuilder b = testing::squareLayout();
   b.node("DZ", 6, 4, NodeKind::Dock);
   b.arc("Z", "DZ");
   Scene s(b);

@@ -411,22 +411,7 @@ Instance crossing(std::size_t vehicles)
 {
   Instance in;
   in.name = "crossing" + std::to_string(vehicles);
-  auto& b = in.builder;
-  b.node("X", 0, 0);
-  b.node("N", 0, 3);
-  b.node("S", 0, -3);
-  b.node("E", 3, 0);
-  b.node("W", -3, 0);
-  b.node("DN", 0, 5, NodeKind::Dock);
-  b.node("DE", 5, 0, NodeKind::Dock);
-  b.node("DS", 0, -5, NodeKind::Dock);
-  b.node("DW", -5, 0, NodeKind::Dock);
-  for (const char* arm : {"N", "S", "E", "W"})
-    b.arc("X", arm);
-  b.arc("N", "DN");
-  b.arc("E", "DE");
-  b.arc("S", "DS");
-  b.arc("W", "DW");
+  in.builder = testing::crossingLayout();
   const std::vector<std::string> docks = {"DN", "DE", "DS", "DW"};
   in.docks.assign(docks.begin(), docks.begin() + static_cast<std::ptrdiff_t>(vehicles));
   in.stations = {"N", "E", "S", "W"};
@@ -440,22 +425,7 @@ Instance square()
 {
   Instance in;
   in.name = "square";
-  auto& b = in.builder;
-  b.node("U", 0, 0);
-  b.node("X", 4, 0);
-  b.node("Z", 4, 4);
-  b.node("Y", 0, 4);
-  b.node("DV", -2, 0, NodeKind::Dock);
-  b.node("DW", 6, 0, NodeKind::Dock);
-  b.node("S", -2, 4, NodeKind::Loading);
-  b.arc("U", "X");
-  b.arc("X", "Z");
-  b.arc("Z", "Y");
-  b.arc("Y", "U");
-  b.arc("X", "Y");
-  b.arc("U", "DV");
-  b.arc("X", "DW");
-  b.arc("Y", "S");
+  in.builder = testing::squareLayout();
   in.docks = {"DV", "DW"};
   in.fixed_tours = {
     {{"DV", "U", "X", "Z", "Y", "U", "DV"}, {"DV", "U", "Y", "Z", "X", "U", "DV"}},

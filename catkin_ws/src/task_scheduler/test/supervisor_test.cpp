@@ -405,35 +405,13 @@ TEST(SupervisorTest, NobodyEntersADeadEndAnotherMustLeaveThrough)
   }
 }
 
-/// Two single-lane corridors N-S and E-W crossing at X, a dock beyond each arm.
-GraphBuilder crossing()
-{
-  GraphBuilder b;
-  b.node("X", 0, 0);
-  b.node("N", 0, 3);
-  b.node("S", 0, -3);
-  b.node("E", 3, 0);
-  b.node("W", -3, 0);
-  b.node("DN", 0, 5, NodeKind::Dock);
-  b.node("DE", 5, 0, NodeKind::Dock);
-  b.node("DS", 0, -5, NodeKind::Dock);
-  b.node("DW", -5, 0, NodeKind::Dock);
-  for (const char* arm : {"N", "S", "E", "W"})
-    b.arc("X", arm);
-  b.arc("N", "DN");
-  b.arc("E", "DE");
-  b.arc("S", "DS");
-  b.arc("W", "DW");
-  return b;
-}
-
 TEST(SupervisorTest, CrossingCorridors)
 {
   std::mt19937 rng(13);
   for (const char* test : kTests)
     for (int run = 0; run < 200; ++run)
     {
-      World w(crossing(), test);
+      World w(testing::crossingLayout(), test);
       w.add("n", "DN");
       w.add("e", "DE");
       w.add("s", "DS");
@@ -448,34 +426,12 @@ TEST(SupervisorTest, CrossingCorridors)
     }
 }
 
-/// Square U X Z Y with the diagonal X-Y; docks DV off U, DW off X; station S off Y.
-GraphBuilder square()
-{
-  GraphBuilder b;
-  b.node("U", 0, 0);
-  b.node("X", 4, 0);
-  b.node("Z", 4, 4);
-  b.node("Y", 0, 4);
-  b.node("DV", -2, 0, NodeKind::Dock);
-  b.node("DW", 6, 0, NodeKind::Dock);
-  b.node("S", -2, 4, NodeKind::Loading);
-  b.arc("U", "X");
-  b.arc("X", "Z");
-  b.arc("Z", "Y");
-  b.arc("Y", "U");
-  b.arc("X", "Y");
-  b.arc("U", "DV");
-  b.arc("X", "DW");
-  b.arc("Y", "S");
-  return b;
-}
-
 TEST(SupervisorTest, ModifiedBankerGrantsWhatTheBankerDeniesAndBothFinish)
 {
   std::map<std::string, Verdict> verdicts;
   for (const char* test : kTests)
   {
-    World w(square(), test);
+    World w(testing::squareLayout(), test);
     w.add("v", "DV");
     w.add("w", "DW");
     ASSERT_TRUE(w.route("w", {"DW", "X", "Y", "S", "Y", "X", "DW"}));
@@ -499,7 +455,7 @@ TEST(SupervisorTest, WaitingVehiclesAreServedOldestFirst)
 {
   for (const char* test : kTests)
   {
-    World w(crossing(), test);
+    World w(testing::crossingLayout(), test);
     w.add("holder", "DW");
     w.add("older", "DN");
     w.add("younger", "DS");

@@ -190,5 +190,50 @@ inline Layout ringLayout(int n, double spacing, bool oneway, int docks, int stat
   return layout;
 }
 
+/// Two single-lane corridors N-S and E-W crossing at X (arms 3 m), a dock beyond each arm.
+inline GraphBuilder crossingLayout()
+{
+  GraphBuilder b;
+  b.node("X", 0, 0);
+  b.node("N", 0, 3);
+  b.node("S", 0, -3);
+  b.node("E", 3, 0);
+  b.node("W", -3, 0);
+  b.node("DN", 0, 5, NodeKind::Dock);
+  b.node("DE", 5, 0, NodeKind::Dock);
+  b.node("DS", 0, -5, NodeKind::Dock);
+  b.node("DW", -5, 0, NodeKind::Dock);
+  for (const char* arm : {"N", "S", "E", "W"})
+    b.arc("X", arm);
+  b.arc("N", "DN");
+  b.arc("E", "DE");
+  b.arc("S", "DS");
+  b.arc("W", "DW");
+  return b;
+}
+
+/// Square U X Z Y (4 m) with the diagonal X-Y; docks DV off U and DW off X, station S off Y: the
+/// layout where the modified Banker's test grants what the Banker's denies.
+inline GraphBuilder squareLayout()
+{
+  GraphBuilder b;
+  b.node("U", 0, 0);
+  b.node("X", 4, 0);
+  b.node("Z", 4, 4);
+  b.node("Y", 0, 4);
+  b.node("DV", -2, 0, NodeKind::Dock);
+  b.node("DW", 6, 0, NodeKind::Dock);
+  b.node("S", -2, 4, NodeKind::Loading);
+  b.arc("U", "X");
+  b.arc("X", "Z");
+  b.arc("Z", "Y");
+  b.arc("Y", "U");
+  b.arc("X", "Y");
+  b.arc("U", "DV");
+  b.arc("X", "DW");
+  b.arc("Y", "S");
+  return b;
+}
+
 }  // namespace testing
 }  // namespace task_scheduler
