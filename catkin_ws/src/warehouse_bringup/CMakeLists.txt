@@ -6,11 +6,12 @@ catkin_package()
 
 install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
-# System-level rostests and scenario checks live in the repository's top-level tests/.
+# System-level rostests and scenario checks live in the repository's top-level tests/, linked
+# here as tests/. Registered by their path inside the package, so every one has its own result
+# file whatever the checkout's path (rostest names results up to the path's first dot).
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  get_filename_component(SYSTEM_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../../../tests ABSOLUTE)
-  file(GLOB SYSTEM_TESTS ${SYSTEM_TESTS_DIR}/*.test)
+  file(GLOB SYSTEM_TESTS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.test)
   foreach(system_test ${SYSTEM_TESTS})
     add_rostest(${system_test})
   endforeach()
