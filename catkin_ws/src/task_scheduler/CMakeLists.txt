@@ -5,14 +5,14 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS map_processing roscpp warehouse_msgs)
+find_package(catkin REQUIRED COMPONENTS map_processing roscpp visualization_msgs warehouse_msgs)
 find_package(Boost REQUIRED COMPONENTS system)
 find_package(Threads REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_goto
-  CATKIN_DEPENDS map_processing roscpp warehouse_msgs)
+  CATKIN_DEPENDS map_processing roscpp visualization_msgs warehouse_msgs)
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS})
 
@@ -43,7 +43,7 @@ add_library(${PROJECT_NAME}_goto
   src/goto_session.cpp)
 target_link_libraries(${PROJECT_NAME}_goto ${PROJECT_NAME}_core ${Boost_LIBRARIES} Threads::Threads)
 
-add_executable(${PROJECT_NAME}_node src/task_scheduler_node.cpp src/task_scheduler_ros.cpp)
+add_executable(${PROJECT_NAME}_node src/route_markers.cpp src/task_scheduler_node.cpp src/task_scheduler_ros.cpp)
 target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_goto ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
 
@@ -65,6 +65,7 @@ if(CATKIN_ENABLE_TESTING)
     test/exhaustive_verification_test.cpp
     test/fleet_state_test.cpp
     test/resource_model_test.cpp
+    test/scheduler_commands_test.cpp
     test/scheduler_params_test.cpp
     test/stress_test.cpp
     test/supervisor_test.cpp)
@@ -76,6 +77,9 @@ if(CATKIN_ENABLE_TESTING)
     test/goto_server_test.cpp
     test/goto_session_test.cpp)
   target_link_libraries(${PROJECT_NAME}_goto_test ${PROJECT_NAME}_goto GTest::gtest_main)
+  catkin_add_gtest(${PROJECT_NAME}_markers_test src/route_markers.cpp test/route_markers_test.cpp)
+  target_link_libraries(${PROJECT_NAME}_markers_test ${PROJECT_NAME}_core ${catkin_LIBRARIES} GTest::gtest_main)
+  add_dependencies(${PROJECT_NAME}_markers_test ${catkin_EXPORTED_TARGETS})
 endif()
 
 install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_goto

@@ -10,6 +10,7 @@
   <depend>boost</depend>
   <depend>map_processing</depend>
   <depend>roscpp</depend>
+  <depend>visualization_msgs</depend>
   <depend>warehouse_msgs</depend>
   <test_depend>rosunit</test_depend>
 </package>

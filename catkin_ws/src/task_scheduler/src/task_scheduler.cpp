@@ -176,7 +176,7 @@ std::uint64_t TaskScheduler::sendGoto(Vehicle& v, NodeId node, map_processing::P
   command.path = std::move(path);
   command.stop = stop;
   const std::uint64_t ref = link_.sendGoto(command);
-  v.expected.push_back({ref, arrival});
+  v.expected.push_back({ref, arrival, std::move(command)});
   return ref;
 }
 
@@ -407,6 +407,19 @@ void TaskScheduler::setOnline(const std::string& id, bool online, double now)
   supervisor_.setOnline(id, online, now);
   if (online)
     drive(vehicle(id), now);
+  settle(now);
+}
+
+void TaskScheduler::resendCommands(const std::string& id, double now)
+{
+  Vehicle& v = vehicle(id);
+  // A vehicle joins a path at its point nearest to it, so a command it had half done finishes
+  // where it should; a lift already in the wanted position is answered at once.
+  for (Expected& e : v.expected)
+    e.ref = link_.sendGoto(e.command);
+  if (v.lift_ref != 0)
+    v.lift_ref = link_.sendLift(v.id, v.phase == VehiclePhase::Picking);
+  drive(v, now);
   settle(now);
 }
 

@@ -1,5 +1,7 @@
 #include "task_scheduler/task_scheduler_ros.h"
 
+#include "task_scheduler/route_markers.h"
+
 #include <map_processing/graph_conversion.h>
 #include <warehouse_msgs/PalletEvent.h>
 #include <warehouse_msgs/VehicleStateArray.h>
@@ -61,6 +63,7 @@ TaskSchedulerRos::TaskSchedulerRos(ros::NodeHandle& nh, const ros::NodeHandle& p
 {
   states_pub_ = nh.advertise<warehouse_msgs::VehicleStateArray>("vehicle_states", 16);
   events_pub_ = nh.advertise<warehouse_msgs::PalletEvent>("pallet_events", 64);
+  markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("task_scheduler/markers", 4);
   graph_sub_ = nh.subscribe("warehouse_graph", 1, &TaskSchedulerRos::onGraph, this);
   assignments_sub_ = nh.subscribe("assignments", 16, &TaskSchedulerRos::onAssignments, this);
   status_sub_ = nh.subscribe("mission_status", 16, &TaskSchedulerRos::onMissionStatus, this);
@@ -166,6 +169,8 @@ void TaskSchedulerRos::publishStates()
     states.vehicles.push_back(state);
   }
   states_pub_.publish(states);
+  if (markers_pub_.getNumSubscribers() > 0)
+    markers_pub_.publish(routeMarkers(*graph_, states));
 }
 
 void TaskSchedulerRos::publishEvent(std::uint8_t kind, const std::string& vehicle, int mission,
@@ -207,7 +212,13 @@ void guarded(const std::string& what, Call call)
 void TaskSchedulerRos::onConnected(const std::string& vehicle, bool resumed)
 {
   ROS_INFO_STREAM("task_scheduler: " << vehicle << (resumed ? " resumed its session" : " connected"));
-  guarded("connect of " + vehicle, [&] { scheduler_->setOnline(vehicle, true, now()); });
+  guarded("connect of " + vehicle,
+          [&]
+          {
+            scheduler_->setOnline(vehicle, true, now());
+            if (!resumed)
+              scheduler_->resendCommands(vehicle, now());
+          });
   publishStates();
 }
 

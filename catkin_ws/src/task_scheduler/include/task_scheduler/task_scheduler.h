@@ -78,6 +78,9 @@ public:
   void onLifted(const std::string& id, std::uint64_t ref, bool ok, const std::string& reason, double now);
   /// The vehicle's link went down (it stops and keeps what it holds) or came back.
   void setOnline(const std::string& id, bool online, double now);
+  /// The vehicle's link started a new session: it dropped every command it had not finished, so the
+  /// ones under way are sent again (they lie within what it holds, so this is always safe).
+  void resendCommands(const std::string& id, double now);
   /// Something outside changed (e.g. a truck's loading group advanced, the planner had its say):
   /// retry what waits, and send vehicles that became free and got no new mission home.
   void poke(double now);
@@ -102,6 +105,7 @@ private:
   {
     std::uint64_t ref;
     Arrival arrival;
+    GotoCommand command;  ///< kept to send again after a new session
   };
   struct Vehicle
   {

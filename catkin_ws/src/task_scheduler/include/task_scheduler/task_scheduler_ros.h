@@ -68,7 +68,8 @@ private:
   ros::Time last_states_;
   ros::Subscriber graph_sub_, assignments_sub_, status_sub_;
   ros::Publisher states_pub_, events_pub_;
-  ros::WallTimer poll_timer_;  ///< wall time: under a paused simulated clock the network must go on
+  ros::Publisher markers_pub_;  ///< routes and grants for rviz
+  ros::WallTimer poll_timer_;   ///< wall time: under a paused simulated clock the network must go on
 };
 
 }  // namespace task_scheduler

@@ -1,0 +1,164 @@
+// TaskScheduler against a recording link: missions drive a vehicle command by command, and a vehicle
+// that starts a new session (it forgot its commands) gets the ones under way again.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "task_scheduler/task_scheduler.h"
+
+namespace task_scheduler
+{
+namespace
+{
+using map_processing::LaneGraph;
+using map_processing::NodeKind;
+
+struct RecordingLink : VehicleLink
+{
+  struct Sent
+  {
+    std::uint64_t ref;
+    bool lift;
+    bool up;
+    GotoCommand command;
+  };
+  std::uint64_t sendGoto(const GotoCommand& command) override
+  {
+    sent.push_back({++last, false, false, command});
+    return last;
+  }
+  std::uint64_t sendLift(const std::string& vehicle, bool up) override
+  {
+    GotoCommand none;
+    none.vehicle = vehicle;
+    sent.push_back({++last, true, up, none});
+    return last;
+  }
+  std::uint64_t last = 0;
+  std::vector<Sent> sent;
+};
+
+struct CountingListener : SchedulerListener
+{
+  void onPicked(const std::string&, int, double) override { ++picked; }
+  void onDelivered(const std::string&, int, double) override { ++delivered; }
+  void onMissionFailed(const std::string&, int, const std::string&, double) override { ++failed; }
+  int picked = 0, delivered = 0, failed = 0;
+};
+
+/// Dock - loading station - truck in a line, 8 m apart.
+struct Line
+{
+  Line()
+  {
+    dock = graph.addNode({0, 0}, NodeKind::Dock, "Dock-1");
+    loading = graph.addNode({8, 0}, NodeKind::Loading, "Loading-A", "A");
+    truck = graph.addNode({16, 0}, NodeKind::Unloading, "Truck-1");
+    graph.addArc(dock, loading, {}, 1, false);
+    graph.addArc(loading, truck, {}, 1, false);
+  }
+  LaneGraph graph;
+  map_processing::NodeId dock, loading, truck;
+};
+
+/// Answers every command the vehicle has been sent, in order, until nothing is outstanding; the
+/// lifts succeed. Returns how many commands it answered.
+std::size_t serveAll(TaskScheduler& scheduler, RecordingLink& link, std::size_t& answered, double& now)
+{
+  const std::size_t start = answered;
+  while (answered < link.sent.size())
+  {
+    const RecordingLink::Sent sent = link.sent[answered++];
+    now += 1.0;
+    if (sent.lift)
+      scheduler.onLifted("agv_1", sent.ref, true, "", now);
+    else
+      scheduler.onArrived("agv_1", sent.ref, now);
+  }
+  return answered - start;
+}
+
+/// One vehicle at its dock, given one mission.
+class SchedulerCommands : public ::testing::Test
+{
+protected:
+  SchedulerCommands() : scheduler(line.graph, SchedulerParams{}, link, listener, [](int) { return true; })
+  {
+    scheduler.addVehicle("agv_1", line.dock, 0.0);
+    scheduler.assign("agv_1", {7, line.loading, line.truck}, 0.0);
+  }
+  Line line;
+  RecordingLink link;
+  CountingListener listener;
+  TaskScheduler scheduler;
+};
+
+TEST_F(SchedulerCommands, DeliversAMissionCommandByCommand)
+{
+  double now = 0.0;
+  std::size_t answered = 0;
+  serveAll(scheduler, link, answered, now);
+  EXPECT_EQ(listener.picked, 1);
+  EXPECT_EQ(listener.delivered, 1);
+  EXPECT_EQ(listener.failed, 0);
+}
+
+TEST_F(SchedulerCommands, NewSessionResendsTheCommandsUnderWayAndIgnoresTheOldOnes)
+{
+  ASSERT_FALSE(link.sent.empty());
+  const std::vector<RecordingLink::Sent> before = link.sent;
+
+  // The vehicle restarts: it drops everything, its old arrival reports never come.
+  scheduler.setOnline("agv_1", false, 1.0);
+  scheduler.setOnline("agv_1", true, 2.0);
+  scheduler.resendCommands("agv_1", 2.0);
+  ASSERT_EQ(link.sent.size(), 2 * before.size());
+  for (std::size_t i = 0; i < before.size(); ++i)
+  {
+    const RecordingLink::Sent& again = link.sent[before.size() + i];
+    EXPECT_GT(again.ref, before.back().ref);
+    EXPECT_EQ(again.lift, before[i].lift);
+    EXPECT_EQ(again.command.node, before[i].command.node);
+    EXPECT_EQ(again.command.path.size(), before[i].command.path.size());
+    EXPECT_EQ(again.command.stop, before[i].command.stop);
+  }
+
+  // A late report on an old reference changes nothing; the new ones finish the mission.
+  scheduler.onArrived("agv_1", before.front().ref, 3.0);
+  EXPECT_EQ(link.sent.size(), 2 * before.size());
+  double now = 3.0;
+  std::size_t answered = before.size();
+  serveAll(scheduler, link, answered, now);
+  EXPECT_EQ(listener.picked, 1);
+  EXPECT_EQ(listener.delivered, 1);
+}
+
+TEST_F(SchedulerCommands, NewSessionDuringALiftSendsTheLiftAgain)
+{
+  double now = 0.0;
+  std::size_t answered = 0;
+  // Answer the GOTOs until the lift up is sent, and leave it unanswered.
+  while (answered < link.sent.size() && !link.sent[answered].lift)
+  {
+    now += 1.0;
+    scheduler.onArrived("agv_1", link.sent[answered++].ref, now);
+  }
+  ASSERT_LT(answered, link.sent.size());
+  ASSERT_TRUE(link.sent[answered].lift && link.sent[answered].up);
+  const std::uint64_t old_lift = link.sent[answered].ref;
+  const std::size_t count = link.sent.size();
+  scheduler.resendCommands("agv_1", now);
+  ASSERT_EQ(link.sent.size(), count + 1);
+  EXPECT_TRUE(link.sent.back().lift && link.sent.back().up);
+  scheduler.onLifted("agv_1", old_lift, true, "", now);
+  EXPECT_EQ(listener.picked, 0);  // the old lift's answer belongs to no command
+  answered = count;
+  serveAll(scheduler, link, answered, now);
+  EXPECT_EQ(listener.picked, 1);
+  EXPECT_EQ(listener.delivered, 1);
+}
+
+}  // namespace
+}  // namespace task_scheduler
