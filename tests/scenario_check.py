@@ -1,8 +1,15 @@
 #!/usr/bin/env python3
 """Scenario outcome check: waits for the run's Metrics and asserts the outcomes, not that a process ran.
 
-Parameters (private): pallets (expected count), timeout_s (wall).
+Parameters (private): pallets (expected count), timeout_s (wall), and optionally batch_args: the
+arguments of a batch run (`rosrun warehousim warehousim ...`) that must give the same figures, in
+one process without ROS or sockets, as this run through the ROS graph and the GoTo TCP interface.
 """
+import json
+import os
+import shlex
+import subprocess
+import tempfile
 import time
 import unittest
 
@@ -28,6 +35,26 @@ class ScenarioCheck(unittest.TestCase):
         self.assertEqual(m.order_violations, 0)
         self.assertTrue(m.complete)
         self.assertGreaterEqual(m.time_s, m.lb_s)
+        batch_args = rospy.get_param("~batch_args", "")
+        if batch_args:
+            self.assert_same_as_batch(m, shlex.split(batch_args))
+
+    def assert_same_as_batch(self, m, args):
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "batch.json")
+            subprocess.run(["rosrun", "warehousim", "warehousim"] + args + ["--json", out], check=True,
+                           stdout=subprocess.DEVNULL, timeout=120)
+            with open(out) as f:
+                batch = json.load(f)[0]
+        rospy.loginfo("scenario_check: ROS graph %s / batch %s", m, batch)
+        self.assertEqual(m.pallets, batch["pallets"])
+        # Same decisions, same instants: equal up to the printing of the numbers.
+        self.assertAlmostEqual(m.distance_m, batch["distance_m"], delta=1e-3)
+        self.assertAlmostEqual(m.time_s, batch["time_s"], delta=1e-3)
+        self.assertAlmostEqual(m.idle_pct, batch["idle_pct"], delta=1e-3)
+        self.assertAlmostEqual(m.waiting_pct, batch["waiting_pct"], delta=1e-3)
+        self.assertAlmostEqual(m.lb_s, batch["lb_s"], delta=0.01)
+        self.assertEqual(sorted(m.loading), sorted("%s: %s" % kv for kv in batch["loading"].items()))
 
 
 if __name__ == "__main__":

@@ -1,19 +1,22 @@
 #!/usr/bin/env python3
-"""Prints the README's Table III: our warehousim rows beside the paper's WHSim rows.
+"""Table III: our warehousim rows beside the paper's WHSim rows, written by one command.
 
 Runs `warehousim` (the batch simulator) for every scenario, planner, supervisor and release
-policy on maps/vmac2011 with 4 vehicles, and prints one Markdown table. `make table` runs it.
+policy on maps/vmac2011 with 4 vehicles, writes the whole table to docs/table3.md and the
+summary (the paper's method: munkres_sa, on_group_done, both supervisors of the paper and ours)
+into README.md between its table3 markers. `make table` runs it.
 """
 import os
+import re
 import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 WAREHOUSIM = os.path.join(ROOT, "catkin_ws", "devel", "lib", "warehousim", "warehousim")
-PAPER = {  # Table III, WHSim rows: distance m, time, waiting %
-    "s1": ("818", "6:51", "11.64"),
-    "s2": ("793", "7:56", "14.74"),
-    "s3": ("814", "7:33", "15.33"),
+PAPER = {  # Table III, WHSim rows: distance m, time, waiting %, idle %, Truck-2's loading (Table II)
+    "s1": ("818", "6:51", "11.64", "0", "CBCACA"),
+    "s2": ("793", "7:56", "14.74", "1.78", "BA-CCA-A"),
+    "s3": ("814", "7:33", "15.33", "3.43", "ABC-CA-A"),
 }
 PLANNERS = ["munkres_sa", "munkres", "greedy", "cyclic", "max_demand"]
 SUPERVISORS = ["modified_banker", "banker", "lookahead"]
@@ -40,24 +43,69 @@ def mmss(seconds):
     return "%d:%02d" % (seconds // 60, seconds % 60)
 
 
-def main():
-    print("| scenario | planner | supervisor | release | distance | time | time / lb | pallets | idle | waiting "
-          "| incidents | loading (T1 T2) |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+def full_table(results):
+    rows = ["| scenario | planner | supervisor | release | distance | time | time / lb | pallets | idle | waiting "
+            "| incidents | loading (T1 T2) |",
+            "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for scenario in ["s1", "s2", "s3"]:
-        distance, time, waiting = PAPER[scenario]
-        print("| %s | paper WHSim | modified banker | on group done | %s m | %s | | 12 | | %s%% | | |"
-              % (scenario.upper(), distance, time, waiting))
+        distance, time, waiting = PAPER[scenario][:3]
+        rows.append("| %s | paper WHSim | modified banker | on group done | %s m | %s | | 12 | | %s%% | | |"
+                    % (scenario.upper(), distance, time, waiting))
+        for (sc, planner, supervisor, release), f in results.items():
+            if sc != scenario:
+                continue
+            rows.append("| %s | %s | %s | %s | %.0f m | %s | %.2f | %s | %s%% | %s%% | %d%s | %s |" % (
+                scenario.upper(), planner, supervisor, release, float(f["distance_m"]), mmss(f["time_s"]),
+                float(f["time_s"]) / float(f["lb_s"]), f["pallets"], f["idle_pct"], f["waiting_pct"],
+                incidents(f), "" if f["clean"] else " (failed)", f["loading"]))
+    return rows
+
+
+def summary_table(results):
+    rows = ["| scenario | run | distance | time | time / lb | idle | waiting | incidents | loading T2 |",
+            "|---|---|---|---|---|---|---|---|---|"]
+    for scenario in ["s1", "s2", "s3"]:
+        distance, time, waiting, idle, loading = PAPER[scenario]
+        rows.append("| %s | paper WHSim | %s m | %s | | %s%% | %s%% | | %s |"
+                    % (scenario.upper(), distance, time, idle, waiting, loading))
+        for supervisor, label in [("modified_banker", "ours, modified Banker"), ("lookahead", "ours, lookahead")]:
+            f = results[(scenario, "munkres_sa", supervisor, "on_group_done")]
+            rows.append("| %s | %s | %.0f m | %s | %.2f | %s%% | %s%% | %d | %s |" % (
+                scenario.upper(), label, float(f["distance_m"]), mmss(f["time_s"]),
+                float(f["time_s"]) / float(f["lb_s"]), f["idle_pct"], f["waiting_pct"], incidents(f),
+                f["loading"].split(" ")[-1]))
+    return rows
+
+
+def incidents(f):
+    return int(f["deadlocks"]) + int(f["collisions"]) + int(f["order_violations"])
+
+
+def main():
+    results = {}
+    for scenario in ["s1", "s2", "s3"]:
         for planner in PLANNERS:
             for supervisor in SUPERVISORS:
                 for release in RELEASES:
-                    f = run(scenario, planner, supervisor, release)
-                    incidents = int(f["deadlocks"]) + int(f["collisions"]) + int(f["order_violations"])
-                    print("| %s | %s | %s | %s | %.0f m | %s | %.2f | %s | %s%% | %s%% | %d%s | %s |" % (
-                        scenario.upper(), planner, supervisor, release, float(f["distance_m"]),
-                        mmss(f["time_s"]), float(f["time_s"]) / float(f["lb_s"]), f["pallets"],
-                        f["idle_pct"], f["waiting_pct"], incidents, "" if f["clean"] else " (failed)",
-                        f["loading"]))
+                    results[(scenario, planner, supervisor, release)] = run(scenario, planner, supervisor, release)
+    full = "\n".join(full_table(results)) + "\n"
+    with open(os.path.join(ROOT, "docs", "table3.md"), "w") as f:
+        f.write("# Table III, every configuration\n\nWritten by `make table` (tools/table3.py): batch runs of "
+                "warehousim on maps/vmac2011, 4 vehicles at 0.5 m/s, seed 1.\n\n" + full)
+    readme = os.path.join(ROOT, "README.md")
+    with open(readme) as f:
+        text = f.read()
+    summary = "\n".join(summary_table(results))
+    updated, count = re.subn(r"(<!-- table3:begin -->\n).*?(\n<!-- table3:end -->)",
+                             lambda m: m.group(1) + summary + m.group(2), text, flags=re.S)
+    if count != 1:
+        sys.exit("README.md: no <!-- table3:begin --> ... <!-- table3:end --> section")
+    with open(readme, "w") as f:
+        f.write(updated)
+    print(full, end="")
+    failed = [key for key, f in results.items() if not f["clean"] or int(f["pallets"]) != 12]
+    if failed:
+        sys.exit("runs that did not deliver everything cleanly: %s" % failed)
 
 
 if __name__ == "__main__":

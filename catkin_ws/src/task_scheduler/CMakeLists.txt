@@ -64,6 +64,7 @@ if(CATKIN_ENABLE_TESTING)
     test/banker_safety_test.cpp
     test/exhaustive_verification_test.cpp
     test/fleet_state_test.cpp
+    test/planner_sync_test.cpp
     test/resource_model_test.cpp
     test/scheduler_commands_test.cpp
     test/scheduler_params_test.cpp

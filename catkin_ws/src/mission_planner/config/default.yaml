@@ -6,3 +6,4 @@ sa_temperature: 5800.0  # simulated annealing start temperature T
 sa_cooling: 0.6  # cooling constant alpha, in (0, 1)
 sa_iterations: 10  # I_max, >= 0
 seed: 1  # random seed, deterministic for a seed
+fleet_wait_s: 5.0  # at start, s (ROS time) to wait for the whole fleet online before dispatching to part of it

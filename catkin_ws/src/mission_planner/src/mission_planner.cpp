@@ -16,36 +16,57 @@ MissionPlanner::MissionPlanner(const map_processing::LaneGraph& graph, MissionPl
 
 void MissionPlanner::updateVehicle(const VehicleStatus& status)
 {
+  VehicleStatus known = status;
+  if (status.idle)
+  {
+    mission_of_.erase(status.name);
+    ends_at_.erase(status.name);
+  }
+  else if (ends_at_.count(status.name) > 0)
+    known.from = ends_at_.at(status.name);  // busy with our mission: it starts the next one at its truck
   const auto it =
     std::find_if(vehicles_.begin(), vehicles_.end(), [&](const VehicleStatus& v) { return v.name == status.name; });
   if (it == vehicles_.end())
-    vehicles_.push_back(status);
+    vehicles_.push_back(known);
   else
-    *it = status;
-  if (status.idle)
-    mission_of_.erase(status.name);
+    *it = known;
+}
+
+bool MissionPlanner::holdsEarlyMission(const std::string& vehicle) const
+{
+  const auto it = mission_of_.find(vehicle);
+  if (it == mission_of_.end())
+    return false;
+  const MissionState state = book_.state(it->second);
+  return (state == MissionState::Assigned || state == MissionState::Picked) && !book_.mayDeliver(it->second);
 }
 
 std::size_t MissionPlanner::vehiclesHoldingEarlyMissions() const
 {
   std::size_t early = 0;
   for (const auto& [vehicle, mission] : mission_of_)
-  {
-    const MissionState state = book_.state(mission);
-    if ((state == MissionState::Assigned || state == MissionState::Picked) && !book_.mayDeliver(mission))
-      ++early;
-  }
+    early += holdsEarlyMission(vehicle) ? 1 : 0;
   return early;
 }
 
-std::vector<Dispatch> MissionPlanner::assignAmong(const std::vector<MissionId>& missions, std::size_t max_pairs)
+std::vector<Dispatch> MissionPlanner::assignAmong(const std::vector<MissionId>& missions, std::size_t max_pairs,
+                                                  bool holders_out)
 {
   std::vector<Dispatch> dispatched;
   if (missions.empty() || max_pairs == 0)
     return dispatched;
   // Busy vehicles take part (from the end of their mission), so the plan looks ahead; only idle
   // vehicles' pairs are dispatched now (X_t).
-  const std::vector<VehicleStatus> candidates = vehicles_;
+  std::vector<std::size_t> index;  // candidates[i] is vehicles_[index[i]]
+  std::vector<VehicleStatus> candidates;
+  for (std::size_t v = 0; v < vehicles_.size(); ++v)
+    if (!holders_out || !holdsEarlyMission(vehicles_[v].name))
+    {
+      index.push_back(v);
+      candidates.push_back(vehicles_[v]);
+    }
+  if (candidates.empty())
+    return dispatched;
   const AssignmentProblem problem(graph_, book_.plan(), candidates, missions);
 
   // Nobody can ever do it: report rather than keep it pending forever.
@@ -54,7 +75,7 @@ std::vector<Dispatch> MissionPlanner::assignAmong(const std::vector<MissionId>& 
     bool reachable = false;
     for (std::size_t i = 0; i < candidates.size() && !reachable; ++i)
       reachable = std::isfinite(problem.costs()(i, k));
-    if (!reachable && !candidates.empty())
+    if (!reachable && candidates.size() == vehicles_.size())  // every vehicle asked
     {
       const Mission& m = book_.plan().missions[missions[k]];
       book_.markUndeliverable(
@@ -71,11 +92,13 @@ std::vector<Dispatch> MissionPlanner::assignAmong(const std::vector<MissionId>& 
     const PairRoute& route = problem.route(i, static_cast<std::size_t>(k));
     book_.assign(missions[k]);
     mission_of_[candidates[i].name] = missions[k];
+    ends_at_[candidates[i].name] = route.output;
     dispatched.push_back({candidates[i].name, missions[k], route.input, route.output, route.length});
     // Until the vehicle reports, it is busy and its next mission would start at the truck.
-    vehicles_[i].idle = false;
-    vehicles_[i].from = route.output;
-    vehicles_[i].remaining_m = route.length;
+    VehicleStatus& vehicle = vehicles_[index[i]];
+    vehicle.idle = false;
+    vehicle.from = route.output;
+    vehicle.remaining_m = route.length;
   }
   return dispatched;
 }
@@ -88,12 +111,15 @@ std::vector<Dispatch> MissionPlanner::dispatch()
   for (MissionId id : book_.assignable())
     (book_.mayDeliver(id) ? current : early).push_back(id);
 
-  std::vector<Dispatch> dispatched = assignAmong(current, vehicles_.size());
+  // A vehicle holding an early pallet ends its mission only after the current groups are delivered:
+  // it cannot be the one to carry them next. Planned in, it would keep a current mission from an
+  // idle vehicle, and the two would wait for each other for ever.
+  std::vector<Dispatch> dispatched = assignAmong(current, vehicles_.size(), true);
   // Early pallets wait on their vehicles; keep one vehicle free of them so that the current
   // groups always have someone to carry them.
   const std::size_t held = vehiclesHoldingEarlyMissions();
   const std::size_t cap = vehicles_.size() > 1 + held ? vehicles_.size() - 1 - held : 0;
-  for (const Dispatch& d : assignAmong(early, cap))
+  for (const Dispatch& d : assignAmong(early, cap, false))
     dispatched.push_back(d);
   return dispatched;
 }

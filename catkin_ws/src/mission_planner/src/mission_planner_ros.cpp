@@ -4,6 +4,7 @@
 #include <warehouse_msgs/AssignmentArray.h>
 #include <warehouse_msgs/MissionStatus.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace mission_planner
@@ -20,7 +21,10 @@ PlannerNodeParams loadPlannerNodeParams(const ros::NodeHandle& private_nh)
   private_nh.param("sa_cooling", p.sa_cooling, p.sa_cooling);
   private_nh.param("sa_iterations", p.sa_iterations, p.sa_iterations);
   private_nh.param("seed", p.seed, p.seed);
-  const std::string invalid = p.validate();
+  private_nh.param("fleet_wait_s", params.fleet_wait_s, params.fleet_wait_s);
+  std::string invalid = p.validate();
+  if (invalid.empty() && !(params.fleet_wait_s >= 0.0))
+    invalid = "fleet_wait_s: must be >= 0";
   if (!invalid.empty())
     throw std::invalid_argument(private_nh.getNamespace() + "/" + invalid);
   return params;
@@ -78,13 +82,55 @@ void MissionPlannerRos::onGraph(const warehouse_msgs::WarehouseGraph& message)
   publishStatus();
 }
 
+bool MissionPlannerRos::waitingForFleet(const warehouse_msgs::VehicleStateArray& message)
+{
+  if (fleet_complete_)
+    return false;
+  if (!first_states_)
+    first_states_ = ros::Time::now();
+  fleet_complete_ = std::none_of(message.vehicles.begin(), message.vehicles.end(),
+                                 [](const warehouse_msgs::VehicleState& state)
+                                 { return state.state == warehouse_msgs::VehicleState::OFFLINE; });
+  if (!fleet_complete_ && (ros::Time::now() - *first_states_).toSec() >= params_.fleet_wait_s)
+  {
+    ROS_WARN_STREAM("mission_planner: after " << params_.fleet_wait_s << " s part of the fleet is still offline; "
+                                              << "dispatching to the vehicles online");
+    fleet_complete_ = true;
+  }
+  return !fleet_complete_;
+}
+
 void MissionPlannerRos::onVehicles(const warehouse_msgs::VehicleStateArray& message)
 {
   if (!planner_)
     return;
-  for (const warehouse_msgs::VehicleState& state : message.vehicles)
+  if (message.revision == 0)  // a scheduler that does not number its states: plan on every one
+  {
+    for (const warehouse_msgs::VehicleState& state : message.vehicles)
+      planner_->updateVehicle(fromMessage(state));
+    if (!waitingForFleet(message))
+      replan();
+    return;
+  }
+  // Older revisions predate our last answer (and the missions it gave): they would mislead.
+  if (message.revision <= answered_)
+    return;
+  pending_ = message;
+  answerPending();
+}
+
+void MissionPlannerRos::answerPending()
+{
+  if (!pending_ || events_seen_ < pending_->pallet_events)
+    return;  // the events these states follow are still on their way
+  const warehouse_msgs::VehicleStateArray states = *pending_;
+  pending_.reset();
+  for (const warehouse_msgs::VehicleState& state : states.vehicles)
     planner_->updateVehicle(fromMessage(state));
-  replan();
+  answered_ = states.revision;
+  const std::vector<Dispatch> dispatched = waitingForFleet(states) ? std::vector<Dispatch>{} : planner_->dispatch();
+  publishAssignments(dispatched, answered_);
+  publishStatus(answered_);
 }
 
 void MissionPlannerRos::onPalletEvent(const warehouse_msgs::PalletEvent& event)
@@ -105,7 +151,14 @@ void MissionPlannerRos::onPalletEvent(const warehouse_msgs::PalletEvent& event)
   {
     ROS_WARN_STREAM("mission_planner: ignoring pallet event: " << e.what());
   }
-  publishStatus();
+  if (event.seq == 0)
+  {
+    publishStatus();
+    return;
+  }
+  // Numbered events are answered with the states that follow them, in one go.
+  events_seen_ = std::max(events_seen_, event.seq);
+  answerPending();
 }
 
 void MissionPlannerRos::replan()
@@ -113,8 +166,15 @@ void MissionPlannerRos::replan()
   const std::vector<Dispatch> dispatched = planner_->dispatch();
   if (dispatched.empty())
     return;
+  publishAssignments(dispatched, 0);
+  publishStatus();
+}
+
+void MissionPlannerRos::publishAssignments(const std::vector<Dispatch>& dispatched, std::uint64_t answers)
+{
   warehouse_msgs::AssignmentArray message;
   message.header.stamp = ros::Time::now();
+  message.answers = answers;
   message.method = planner_->strategy().name();
   for (const Dispatch& d : dispatched)
   {
@@ -126,14 +186,14 @@ void MissionPlannerRos::replan()
     message.assignments.push_back(assignment);
   }
   assignments_pub_.publish(message);
-  publishStatus();
 }
 
-void MissionPlannerRos::publishStatus()
+void MissionPlannerRos::publishStatus(std::uint64_t answers)
 {
   const OrderBook& book = planner_->book();
   warehouse_msgs::MissionStatus status;
   status.header.stamp = ros::Time::now();
+  status.answers = answers;
   status.pending = static_cast<std::uint32_t>(book.count(MissionState::Pending));
   status.assignable = static_cast<std::uint32_t>(book.assignable().size());
   status.active = static_cast<std::uint32_t>(book.count(MissionState::Assigned) + book.count(MissionState::Picked));

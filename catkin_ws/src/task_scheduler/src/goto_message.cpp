@@ -129,6 +129,13 @@ void setOptionalText(GotoMessage& message, const std::string& key, const std::st
     message.set(key, textValue(text, false));
 }
 
+/// Times go with microseconds, so a simulator's virtual time survives the trip unchanged.
+void setOptionalTime(GotoMessage& message, double time)
+{
+  if (time >= 0.0)
+    message.set("time", formatNumber(time, 6));
+}
+
 std::string flag(bool value)
 {
   return value ? "1" : "0";
@@ -461,6 +468,18 @@ bool GotoFieldReader::readNumber(const std::string& key, double& value, bool all
   return true;
 }
 
+bool GotoFieldReader::readTime(const std::string& key, double& value)
+{
+  const std::string* text = get(key, false);
+  if (text == nullptr)
+    return ok();
+  double parsed = 0.0;
+  if (!parseNumber(*text, parsed) || !(parsed >= 0.0))
+    return fail(key, *text, "a finite number >= 0");
+  value = parsed;
+  return true;
+}
+
 bool GotoFieldReader::readBool(const std::string& key, bool& value, bool required)
 {
   const std::string* text = get(key, required);
@@ -558,6 +577,7 @@ GotoMessage toMessage(const ArrivedReport& report)
 {
   GotoMessage message{0, "ARRIVED", {}};
   message.set("goto", std::to_string(report.goto_seq)).set("node", std::to_string(report.node));
+  setOptionalTime(message, report.time);
   return message;
 }
 
@@ -566,6 +586,7 @@ GotoMessage toMessage(const LiftedReport& report)
   GotoMessage message{0, "LIFTED", {}};
   message.set("lift", std::to_string(report.lift_seq)).set("ok", flag(report.ok));
   setOptionalText(message, "reason", report.reason);
+  setOptionalTime(message, report.time);
   return message;
 }
 
@@ -691,6 +712,7 @@ std::string fromMessage(const GotoMessage& message, ArrivedReport& report)
   GotoFieldReader reader(message);
   reader.readUnsigned("goto", parsed.goto_seq);
   reader.readNode("node", parsed.node);
+  reader.readTime("time", parsed.time);
   if (reader.ok())
     report = parsed;
   return reader.error();
@@ -706,6 +728,7 @@ std::string fromMessage(const GotoMessage& message, LiftedReport& report)
   reader.readUnsigned("lift", parsed.lift_seq);
   reader.readBool("ok", parsed.ok);
   reader.readText("reason", parsed.reason);
+  reader.readTime("time", parsed.time);
   if (reader.ok())
     report = parsed;
   return reader.error();

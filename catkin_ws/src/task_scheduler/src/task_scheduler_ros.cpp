@@ -121,6 +121,11 @@ void TaskSchedulerRos::onAssignments(const warehouse_msgs::AssignmentArray& mess
       publishEvent(warehouse_msgs::PalletEvent::RETURNED, a.vehicle, order.id, e.what());
     }
   }
+  if (!message.assignments.empty())
+    sync_.changed();
+  if (sync_.assignmentsAnswered(message.answers))
+    if (sync_.statusAnswered(message.answers))
+      scheduler_->poke(now());
   publishStates();
 }
 
@@ -132,21 +137,27 @@ void TaskSchedulerRos::onMissionStatus(const warehouse_msgs::MissionStatus& mess
     return;
   // The planner has had its say on the last deliveries: vehicles it gave nothing may head home,
   // and pallets now allowed may go to their trucks.
-  scheduler_->poke(now());
+  if (sync_.statusAnswered(message.answers))
+    scheduler_->poke(now());
   publishStates();
 }
 
 void TaskSchedulerRos::onPoll(const ros::WallTimerEvent&)
 {
   server_->poll(steadyNow());
-  if ((ros::Time::now() - last_states_).toSec() >= params_.status_period_s)
-    publishStates();
+  if (states_due_ || (ros::Time::now() - last_states_).toSec() >= params_.status_period_s)
+    sendStates();
 }
 
-void TaskSchedulerRos::publishStates()
+void TaskSchedulerRos::sendStates()
 {
+  states_due_ = false;
+  last_states_ = ros::Time::now();
   warehouse_msgs::VehicleStateArray states;
-  states.header.stamp = last_states_ = ros::Time::now();
+  states.header.stamp.fromSec(now());
+  states.revision = sync_.revision();
+  states.pallet_events = sync_.events();
+  states.answered = sync_.answered();
   for (const VehicleReport& report : scheduler_->reports(now()))
   {
     warehouse_msgs::VehicleState state;
@@ -166,6 +177,7 @@ void TaskSchedulerRos::publishStates()
     state.idle_s = report.metrics.idle_s;
     state.route_arcs.assign(report.route_arcs.begin(), report.route_arcs.end());
     state.granted_arcs.assign(report.granted_arcs.begin(), report.granted_arcs.end());
+    state.reports = reports_[report.id];
     states.vehicles.push_back(state);
   }
   states_pub_.publish(states);
@@ -177,7 +189,8 @@ void TaskSchedulerRos::publishEvent(std::uint8_t kind, const std::string& vehicl
                                     const std::string& reason)
 {
   warehouse_msgs::PalletEvent event;
-  event.header.stamp = ros::Time::now();
+  event.header.stamp.fromSec(now());
+  event.seq = sync_.eventPublished();
   event.kind = kind;
   event.vehicle = vehicle;
   event.mission_id = mission;
@@ -212,6 +225,7 @@ void guarded(const std::string& what, Call call)
 void TaskSchedulerRos::onConnected(const std::string& vehicle, bool resumed)
 {
   ROS_INFO_STREAM("task_scheduler: " << vehicle << (resumed ? " resumed its session" : " connected"));
+  sync_.changed();
   guarded("connect of " + vehicle,
           [&]
           {
@@ -226,17 +240,27 @@ void TaskSchedulerRos::onDisconnected(const std::string& vehicle, const std::str
 {
   // It stops where it is and keeps what it holds; the rest of the fleet drives around it safely.
   ROS_WARN_STREAM("task_scheduler: " << vehicle << " is offline: " << reason);
+  sync_.changed();
   guarded("disconnect of " + vehicle, [&] { scheduler_->setOnline(vehicle, false, now()); });
+  publishStates();
+}
+
+void TaskSchedulerRos::takeReportTime(const std::string& vehicle, double time)
+{
+  ++reports_[vehicle];
+  report_time_ = std::max(report_time_, time);
   publishStates();
 }
 
 void TaskSchedulerRos::onArrived(const std::string& vehicle, const ArrivedReport& report)
 {
+  takeReportTime(vehicle, report.time);
   guarded("arrival report of " + vehicle, [&] { scheduler_->onArrived(vehicle, report.goto_seq, now()); });
 }
 
 void TaskSchedulerRos::onLifted(const std::string& vehicle, const LiftedReport& report)
 {
+  takeReportTime(vehicle, report.time);
   guarded("lift report of " + vehicle,
           [&] { scheduler_->onLifted(vehicle, report.lift_seq, report.ok, report.reason, now()); });
   publishStates();
@@ -290,6 +314,7 @@ void TaskSchedulerRos::onDelivered(const std::string& vehicle, int mission, doub
 {
   deliverable_.erase(mission);
   publishEvent(warehouse_msgs::PalletEvent::DELIVERED, vehicle, mission, "");
+  sync_.deliveryPublished();
 }
 
 void TaskSchedulerRos::onMissionFailed(const std::string& vehicle, int mission, const std::string& reason, double)

@@ -224,6 +224,8 @@ TEST(GotoMessageTest, RejectsBadFieldValues)
   EXPECT_NE(decodeError<LiftedReport>("1 LIFTED lift=1 ok=yes").find("'ok'"), std::string::npos);
   EXPECT_NE(decodeError<LiftedReport>("1 LIFTED lift=1 ok=1 reason=%G1").find("'reason'"), std::string::npos);
   EXPECT_NE(decodeError<LiftedReport>("1 LIFTED lift=1 ok=1 reason=ab%4").find("'reason'"), std::string::npos);
+  EXPECT_NE(decodeError<LiftedReport>("1 LIFTED lift=1 ok=1 time=-1").find("'time'"), std::string::npos);
+  EXPECT_NE(decodeError<ArrivedReport>("1 ARRIVED goto=1 node=2 time=nan").find("'time'"), std::string::npos);
   EXPECT_NE(decodeError<FaultReport>("1 FAULT code=a/b").find("'code'"), std::string::npos);
   EXPECT_NE(decodeError<FaultReport>("1 FAULT code=" + std::string(65, 'a')).find("'code'"), std::string::npos);
   EXPECT_NE(decodeError<PoseReport>("1 POSE x=1 y=2 yaw=nan").find("'yaw'"), std::string::npos);
@@ -232,6 +234,17 @@ TEST(GotoMessageTest, RejectsBadFieldValues)
   EXPECT_NE(decodeError<WelcomeMessage>("0 WELCOME version=1").find("'session'"), std::string::npos);
   EXPECT_NE(decodeError<AckMessage>("0 ACK").find("'ack'"), std::string::npos);
   EXPECT_NE(decodeError<PoseReport>("1 GOTO x=1").find("expected POSE"), std::string::npos);
+}
+
+TEST(GotoMessageTest, ReportTimesAreOptionalAndKeepMicroseconds)
+{
+  EXPECT_EQ(roundTrip(ArrivedReport{1, 2}).time, kNoTime);
+  EXPECT_EQ(encode(toMessage(ArrivedReport{1, 2})), "0 ARRIVED goto=1 node=2\n");
+  ArrivedReport arrived{1, 2, 1234.56789};
+  EXPECT_DOUBLE_EQ(roundTrip(arrived).time, 1234.56789);
+  LiftedReport lifted{3, true, "", 0.05 * 7};
+  EXPECT_NEAR(roundTrip(lifted).time, 0.35, 1e-9);
+  EXPECT_EQ(roundTrip(LiftedReport{3, true, "", 0.0}).time, 0.0);
 }
 
 TEST(GotoMessageTest, DecodesByDirection)

@@ -11,3 +11,4 @@ uint32 collisions
 uint32 order_violations
 float64 lb_s             # lower bound on time_s
 bool complete
+string[] loading         # per truck, its loading sequence grouped by stop, as in Table II ("Truck-2: BA-CCA-A")

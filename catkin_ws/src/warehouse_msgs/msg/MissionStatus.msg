@@ -7,3 +7,4 @@ uint32 done
 uint32 undeliverable
 Mission[] missions_pending
 uint32[] deliverable     # active missions whose truck may take the pallet now (loading order)
+uint64 answers           # the vehicle_states revision this status answers (0: not an answer)

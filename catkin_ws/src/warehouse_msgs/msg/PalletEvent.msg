@@ -6,6 +6,7 @@ uint8 UNDELIVERABLE=3    # reported with a reason; never silently dropped
 uint8 RETURNED=4         # a vehicle gave its mission back before picking (reason): it is pending again
 
 Header header
+uint64 seq               # the publisher's running number (1, 2, ...): listeners can tell they saw them all
 uint8 kind
 uint32 pallet_id
 string pallet_type

@@ -20,3 +20,4 @@ float64 distance_m        # driven so far
 float64 moving_s          # time moving so far
 float64 waiting_s         # time waiting on the supervisor so far
 float64 idle_s            # time idle at the dock so far
+uint64 reports            # reports (ARRIVED, LIFTED) the scheduler has taken in from this vehicle

@@ -77,47 +77,47 @@ RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner
   PlannerFeed feed(planner);
   task_scheduler::TaskScheduler scheduler(graph, config.scheduler, link, feed,
                                           [&](int mission) { return planner.book().mayDeliver(mission); });
-  std::map<std::string, mission_planner::Dispatch> busy;
   for (std::size_t v = 0; v < count; ++v)
     scheduler.addVehicle(world.vehicleName(v), world.dock(v), 0.0);
 
-  // The planner sees every vehicle (busy ones from the end of their mission) and dispatches the
-  // idle ones; what it decides goes straight to the scheduler.
+  // The planner sees every vehicle and dispatches the idle ones; what it decides goes straight to
+  // the scheduler. Its inputs change only with lifts (a pallet picked or delivered, a vehicle
+  // freed) and with its own missions taken up, so it plans exactly when the ROS graph's planner
+  // answers a new revision of the scheduler's states (PlannerSync): after a lift, and again after
+  // each non-empty dispatch. The two ways of running take the same decisions in the same order.
   const auto planAndAssign = [&](double now)
   {
     for (const task_scheduler::VehicleReport& report : scheduler.reports(now))
-    {
-      if (report.mission < 0)
-        busy.erase(report.id);
-      const auto it = busy.find(report.id);
-      planner.updateVehicle(
-        {report.id, it == busy.end() ? report.last_node : it->second.output, 0.0, it == busy.end()});
-    }
-    for (const mission_planner::Dispatch& d : planner.dispatch())
-    {
-      busy[d.vehicle] = d;
+      planner.updateVehicle({report.id, report.last_node, 0.0, report.mission < 0});
+    const std::vector<mission_planner::Dispatch> dispatched = planner.dispatch();
+    for (const mission_planner::Dispatch& d : dispatched)
       scheduler.assign(d.vehicle, {d.mission, d.input, d.output}, now);
-    }
+    return !dispatched.empty();
+  };
+  // After a delivery the vehicles the first answer left free head home before any further answer.
+  const auto answer = [&](double now, bool poke)
+  {
+    bool more = planAndAssign(now);
+    if (poke)
+      scheduler.poke(now);
+    while (more)
+      more = planAndAssign(now);
   };
 
   RunResult result;
+  answer(0.0, false);
   while (!planner.book().complete() && world.now() < config.max_time_s && monitor.deadlocks() == 0)
   {
-    const double now = world.now();
-    planAndAssign(now);
     for (const SimEvent& event : world.step())
     {
       const std::string name = world.vehicleName(event.vehicle);
       if (event.kind == SimEvent::Kind::Arrived)
+      {
         scheduler.onArrived(name, event.ref, world.now());
-      else
-        scheduler.onLifted(name, event.ref, event.ok, event.reason, world.now());
-    }
-    if (feed.takeDelivered())
-    {
-      // The planner has its say on the vehicles just freed before they head home.
-      planAndAssign(world.now());
-      scheduler.poke(world.now());
+        continue;
+      }
+      scheduler.onLifted(name, event.ref, event.ok, event.reason, world.now());
+      answer(world.now(), feed.takeDelivered());
     }
     monitor.check(world, !planner.book().complete());
   }

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <stdexcept>
+#include <utility>
 
 namespace warehousim
 {
@@ -32,6 +33,7 @@ public:
   }
   void onGoto(std::uint64_t seq, const task_scheduler::MoveCommand& command) override
   {
+    ++commands_;
     PathCommand path;
     path.target = static_cast<NodeId>(command.node);
     for (const task_scheduler::GotoPoint& p : command.path)
@@ -42,14 +44,18 @@ public:
   }
   void onLift(std::uint64_t seq, const task_scheduler::LiftCommand& command) override
   {
+    ++commands_;
     world_.lift(vehicle_, command.up, seq);
   }
   void onNotice(const std::string& text) override { ROS_DEBUG_STREAM(world_.vehicleName(vehicle_) << ": " << text); }
   task_scheduler::GotoClient& client() { return *client_; }
+  /// Commands received since the last call.
+  std::size_t takeCommands() { return std::exchange(commands_, 0); }
 
 private:
   SimWorld& world_;
   std::size_t vehicle_;
+  std::size_t commands_ = 0;
   std::unique_ptr<task_scheduler::GotoClient> client_;
 };
 
@@ -61,9 +67,7 @@ FleetNodeParams loadFleetNodeParams(const ros::NodeHandle& private_nh)
   private_nh.param("vehicles", params.vehicles, params.vehicles);
   private_nh.param("host", params.host, params.host);
   private_nh.param("port", params.port, params.port);
-  private_nh.param("settle_s", params.settle_s, params.settle_s);
-  private_nh.param("owed_timeout_s", params.owed_timeout_s, params.owed_timeout_s);
-  private_nh.param("still_timeout_s", params.still_timeout_s, params.still_timeout_s);
+  private_nh.param("sync_timeout_s", params.sync_timeout_s, params.sync_timeout_s);
   private_nh.param("max_time_s", params.max_time_s, params.max_time_s);
   private_nh.param("exit_when_done", params.exit_when_done, params.exit_when_done);
   SimParams& s = params.sim;
@@ -77,8 +81,8 @@ FleetNodeParams loadFleetNodeParams(const ros::NodeHandle& private_nh)
   std::string invalid = s.validate();
   if (invalid.empty() && params.vehicles < 0)
     invalid = "vehicles: must be >= 0";
-  if (invalid.empty() && !(params.settle_s >= 0.0))
-    invalid = "settle_s: must be >= 0";
+  if (invalid.empty() && !(params.sync_timeout_s > 0.0))
+    invalid = "sync_timeout_s: must be > 0";
   if (!invalid.empty())
     throw std::invalid_argument(private_nh.getNamespace() + "/" + invalid);
   return params;
@@ -92,8 +96,7 @@ FleetRos::FleetRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
   // Virtual time is the ROS time of the whole graph (use_sim_time), so the scheduler's figures are in it too.
   clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 16);
   graph_sub_ = nh.subscribe("warehouse_graph", 1, &FleetRos::onGraph, this);
-  states_sub_ = nh.subscribe("vehicle_states", 16, &FleetRos::onVehicleStates, this);
-  status_sub_ = nh.subscribe("mission_status", 16, &FleetRos::onMissionStatus, this);
+  states_sub_ = nh.subscribe("vehicle_states", 64, &FleetRos::onVehicleStates, this);
 }
 
 FleetRos::~FleetRos() = default;
@@ -109,6 +112,7 @@ void FleetRos::onGraph(const warehouse_msgs::WarehouseGraph& message)
   monitor_ = std::make_unique<Monitor>(orders_, params_.sim.deadlock_timeout_s);
   for (std::size_t v = 0; v < count; ++v)
     sessions_.push_back(std::make_unique<VehicleSession>(*world_, v, params_));
+  sent_.assign(count, 0);
   tick_ = nh_.createWallTimer(ros::WallDuration(0.001), &FleetRos::onTick, this);
   ROS_INFO_STREAM("warehousim: " << count << " vehicles connecting to " << params_.host << ":" << params_.port);
 }
@@ -118,39 +122,53 @@ void FleetRos::onVehicleStates(const warehouse_msgs::VehicleStateArray& message)
   last_states_ = message;
 }
 
-void FleetRos::onMissionStatus(const warehouse_msgs::MissionStatus& message)
+bool FleetRos::statesCaughtUp() const
 {
-  last_status_ = message;
-  have_status_ = true;
-}
-
-bool FleetRos::plannerOwes() const
-{
-  if (!have_status_)
-    return true;  // the control side is still starting
-  if (last_status_.assignable == 0)
+  if (last_states_.revision == 0 || last_states_.answered < last_states_.revision ||
+      last_states_.vehicles.size() != sessions_.size())
     return false;
-  // Our vehicles are all connected when time moves, so an OFFLINE state is only stale news.
   for (const warehouse_msgs::VehicleState& state : last_states_.vehicles)
-    if (state.mission_id < 0)
-      return true;
-  return last_states_.vehicles.empty();
+  {
+    const auto v = world_->vehicleIndex(state.vehicle);
+    if (!v || state.reports != sent_[*v])
+      return false;
+  }
+  return true;
 }
 
-bool FleetRos::readyToStep(double wall) const
+bool FleetRos::linksIdle() const
 {
-  if (wall < hold_until_)
-    return false;
-  // Virtual time waits (a bounded while, in wall time) for the planner to dispatch idle vehicles.
-  if (plannerOwes() && owed_since_ >= 0.0 && wall - owed_since_ < params_.owed_timeout_s)
-    return false;
-  // Nobody has anything to do: time would only run ahead of a slow control side.
-  if (still_since_ >= 0.0 && wall - still_since_ < params_.still_timeout_s)
-    return false;
   for (const auto& session : sessions_)
     if (!session->client().connected() || session->client().unacknowledged() > 0)
       return false;
   return true;
+}
+
+bool FleetRos::answered(bool caught_up, double wall)
+{
+  if (caught_up)
+  {
+    waiting_since_ = -1.0;
+    return true;
+  }
+  if (waiting_since_ < 0.0)
+    waiting_since_ = wall;
+  if (wall - waiting_since_ < params_.sync_timeout_s)
+    return false;
+  ROS_WARN_STREAM("warehousim: the control side has not answered for "
+                  << params_.sync_timeout_s << " s at t=" << world_->now() << " s; time goes on");
+  waiting_since_ = -1.0;
+  return true;
+}
+
+void FleetRos::send(const SimEvent& event)
+{
+  task_scheduler::GotoClient& client = sessions_[event.vehicle]->client();
+  ++sent_[event.vehicle];
+  if (event.kind == SimEvent::Kind::Arrived)
+    client.sendArrived({event.ref, event.node, world_->now()});
+  else
+    client.sendLifted({event.ref, event.ok, event.reason, world_->now()});
 }
 
 void FleetRos::onTick(const ros::WallTimerEvent&)
@@ -158,47 +176,46 @@ void FleetRos::onTick(const ros::WallTimerEvent&)
   if (done_)
     return;
   const double wall = steadyNow();
+  // States received before this poll; the commands they follow were on the wire before them.
+  const bool caught_up = statesCaughtUp();
+  std::size_t commands = 0;
   for (const auto& session : sessions_)
+  {
     session->client().poll(wall);
-  if (!plannerOwes())
-    owed_since_ = -1.0;
-  else if (owed_since_ < 0.0)
-    owed_since_ = wall;
-  bool all_still = true;
-  for (std::size_t v = 0; v < world_->vehicleCount() && all_still; ++v)
-    all_still = world_->still(v);
-  if (!all_still)
-    still_since_ = -1.0;
-  else if (still_since_ < 0.0)
-    still_since_ = wall;
-  // Lock-step: take steps until something happens that the scheduler must answer.
-  for (int k = 0; k < 200 && readyToStep(wall); ++k)
+    commands += session->takeCommands();
+  }
+  if (!linksIdle() || commands > 0 || !answered(caught_up, wall))
+    return;
+  if (!outbox_.empty())
+  {
+    send(outbox_.front());
+    outbox_.pop_front();
+    return;
+  }
+  if (!over_.empty())
+    return finish(over_);
+  advance();
+}
+
+void FleetRos::advance()
+{
+  for (int k = 0; k < 200; ++k)
   {
     const std::vector<SimEvent> events = world_->step();
     rosgraph_msgs::Clock clock;
     clock.clock.fromSec(world_->now());
     clock_pub_.publish(clock);
-    for (const SimEvent& event : events)
-    {
-      task_scheduler::GotoClient& client = sessions_[event.vehicle]->client();
-      if (event.kind == SimEvent::Kind::Arrived)
-        client.sendArrived({event.ref, event.node});
-      else
-      {
-        client.sendLifted({event.ref, event.ok, event.reason});
-        hold_until_ = wall + params_.settle_s;  // pallet events travel through the planner
-      }
-    }
+    outbox_.insert(outbox_.end(), events.begin(), events.end());
     const bool ordered_all = world_->deliveries().size() >= orders_.missions.size();
     monitor_->check(*world_, !ordered_all);
     if (ordered_all)
-      return finish("every pallet delivered");
-    if (monitor_->deadlocks() > 0)
-      return finish("deadlock");
-    if (world_->now() > params_.max_time_s)
-      return finish("time limit");
-    if (!events.empty())
-      break;
+      over_ = "every pallet delivered";
+    else if (monitor_->deadlocks() > 0)
+      over_ = "deadlock";
+    else if (world_->now() > params_.max_time_s)
+      over_ = "time limit";
+    if (!over_.empty() || !events.empty())
+      return;
   }
 }
 
@@ -213,11 +230,15 @@ void FleetRos::finish(const std::string& why)
     m.distance_m += world_->distance(v);
   const double n = static_cast<double>(world_->vehicleCount());
   for (const warehouse_msgs::VehicleState& state : last_states_.vehicles)
+  {
+    ROS_INFO("warehousim: %s moving_s=%.1f waiting_s=%.1f idle_s=%.1f (scheduler, at t=%.2f s)", state.vehicle.c_str(),
+             state.moving_s, state.waiting_s, state.idle_s, last_states_.header.stamp.toSec());
     if (m.time_s > 0)
     {
       m.idle_pct += 100.0 * state.idle_s / m.time_s / n;
       m.waiting_pct += 100.0 * state.waiting_s / m.time_s / n;
     }
+  }
   m.deadlocks = monitor_->deadlocks();
   m.collisions = monitor_->collisions();
   m.order_violations = monitor_->orderViolations();
@@ -245,6 +266,8 @@ void FleetRos::finish(const std::string& why)
   metrics.order_violations = static_cast<std::uint32_t>(m.order_violations + m.lost_or_duplicated);
   metrics.lb_s = m.lb_s;
   metrics.complete = m.pallets == static_cast<int>(orders_.missions.size()) && monitor_->clean();
+  for (const auto& [truck, sequence] : m.loading)
+    metrics.loading.push_back(truck + ": " + sequence);
   metrics_pub_.publish(metrics);
   if (params_.exit_when_done)  // a moment for the latched figures to reach recorders and listeners
     exit_timer_ = nh_.createWallTimer(

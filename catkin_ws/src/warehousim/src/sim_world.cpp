@@ -133,7 +133,8 @@ void SimWorld::finishLift(std::size_t v, std::vector<SimEvent>& events)
       event.reason = "not at a truck";
     else
     {
-      deliveries_.push_back({here.name, vehicle.pallet_type, vehicle.pallet, v, now_});
+      // At the end of the step, when the lift's report goes out: Time is the instant the system learns it.
+      deliveries_.push_back({here.name, vehicle.pallet_type, vehicle.pallet, v, now_ + params_.step_s});
       event.ok = true;
     }
   }
@@ -213,6 +214,18 @@ std::vector<SimEvent> SimWorld::step()
   }
   now_ += params_.step_s;
   return events;
+}
+
+std::optional<std::size_t> SimWorld::vehicleIndex(const std::string& name) const
+{
+  const std::string prefix = "agv_";
+  if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0 || name.size() > prefix.size() + 9 ||
+      name.find_first_not_of("0123456789", prefix.size()) != std::string::npos)
+    return std::nullopt;
+  const std::size_t number = std::stoul(name.substr(prefix.size()));
+  if (number == 0 || number > vehicleCount() || vehicleName(number - 1) != name)  // "agv_01" is nobody
+    return std::nullopt;
+  return number - 1;
 }
 
 }  // namespace warehousim

@@ -19,6 +19,7 @@ void writeJson(const std::string& path, const std::vector<RunResult>& runs)
   std::ofstream out(path);
   if (!out)
     throw std::runtime_error(path + ": cannot open for writing");
+  out.precision(12);  // full figures: a comparison with another run must not depend on rounding
   out << "[\n";
   for (std::size_t r = 0; r < runs.size(); ++r)
   {

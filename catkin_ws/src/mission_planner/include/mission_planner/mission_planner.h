@@ -30,7 +30,8 @@ public:
   /// @throws std::invalid_argument if params are invalid.
   MissionPlanner(const map_processing::LaneGraph& graph, MissionPlan plan, const PlannerParams& params);
 
-  /// Adds or updates a vehicle: where it is (idle) or where its current mission ends (busy).
+  /// Adds or updates a vehicle: where it is (idle) or where its current mission ends (busy; for a
+  /// mission this planner dispatched, it knows the end itself and status.from may be where it is).
   void updateVehicle(const VehicleStatus& status);
 
   /// Assigns released missions to idle vehicles and marks them assigned. Missions of the trucks'
@@ -48,14 +49,17 @@ public:
   const AssignmentStrategy& strategy() const { return *strategy_; }
 
 private:
-  std::vector<Dispatch> assignAmong(const std::vector<MissionId>& missions, std::size_t max_pairs);
+  /// holders_out: leave out the vehicles holding early pallets (see dispatch()).
+  std::vector<Dispatch> assignAmong(const std::vector<MissionId>& missions, std::size_t max_pairs, bool holders_out);
+  bool holdsEarlyMission(const std::string& vehicle) const;
   std::size_t vehiclesHoldingEarlyMissions() const;
 
   const map_processing::LaneGraph& graph_;
   OrderBook book_;
   std::unique_ptr<AssignmentStrategy> strategy_;
   std::vector<VehicleStatus> vehicles_;
-  std::map<std::string, MissionId> mission_of_;  ///< vehicles' current missions
+  std::map<std::string, MissionId> mission_of_;            ///< vehicles' current missions
+  std::map<std::string, map_processing::NodeId> ends_at_;  ///< where they end (their next mission's start)
 };
 
 }  // namespace mission_planner

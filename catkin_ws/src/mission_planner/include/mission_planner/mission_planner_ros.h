@@ -7,6 +7,7 @@
 #include <warehouse_msgs/WarehouseGraph.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "mission_planner/mission_planner.h"
@@ -18,6 +19,9 @@ struct PlannerNodeParams
 {
   std::string scenario_dir;  ///< required: one truck order XML file per truck
   PlannerParams planner;
+  /// At start, how long (ROS time from the first vehicle states) to wait for the whole fleet to be
+  /// online before dispatching to part of it. Under a simulator's paused clock: until all are in.
+  double fleet_wait_s = 5.0;
 };
 
 /// Reads ~scenario_dir and the PlannerParams fields (same names).
@@ -39,12 +43,22 @@ private:
   void onVehicles(const warehouse_msgs::VehicleStateArray& message);
   void onPalletEvent(const warehouse_msgs::PalletEvent& event);
   void replan();
-  void publishStatus();
+  /// Answers the latest vehicle states' revision once every pallet event before it has arrived.
+  void answerPending();
+  bool waitingForFleet(const warehouse_msgs::VehicleStateArray& message);
+  void publishAssignments(const std::vector<Dispatch>& dispatched, std::uint64_t answers);
+  void publishStatus(std::uint64_t answers = 0);
 
   PlannerNodeParams params_;
   std::vector<TruckOrder> orders_;
   std::unique_ptr<map_processing::LaneGraph> graph_;
   std::unique_ptr<MissionPlanner> planner_;
+  // Lock-step with the scheduler (warehouse_msgs/VehicleStateArray): revisions answered, events seen.
+  std::uint64_t answered_ = 0;
+  std::uint64_t events_seen_ = 0;
+  std::optional<warehouse_msgs::VehicleStateArray> pending_;
+  std::optional<ros::Time> first_states_;
+  bool fleet_complete_ = false;
   ros::Subscriber graph_sub_, vehicles_sub_, events_sub_;
   ros::Publisher assignments_pub_, status_pub_;
 };

@@ -96,6 +96,8 @@ public:
   bool readNode(const std::string& key, GotoNodeId& value, bool required = true);
   /// A finite number. @param allow_nan  also accept "nan" (GOTO yaw: any heading)
   bool readNumber(const std::string& key, double& value, bool allow_nan = false, bool required = true);
+  /// An optional time: a finite number >= 0 (seconds on the sender's clock).
+  bool readTime(const std::string& key, double& value);
   /// "1" or "0".
   bool readBool(const std::string& key, bool& value, bool required = true);
   /// An id (isGotoToken).
@@ -165,10 +167,14 @@ struct LiftCommand
 };
 
 /// Vehicle -> scheduler: reached the end of a GOTO's path.
+/// A report's time when the vehicle does not send one.
+constexpr double kNoTime = -1.0;
+
 struct ArrivedReport
 {
   std::uint64_t goto_seq = 0;  ///< seq of the GOTO
   GotoNodeId node = 0;
+  double time = kNoTime;  ///< optional: when, on the vehicle's clock (a simulator's virtual time)
 };
 
 /// Vehicle -> scheduler: a LIFT finished (ok) or failed (reason).
@@ -176,7 +182,8 @@ struct LiftedReport
 {
   std::uint64_t lift_seq = 0;  ///< seq of the LIFT
   bool ok = true;
-  std::string reason;  ///< optional, free text
+  std::string reason;     ///< optional, free text
+  double time = kNoTime;  ///< optional: when, on the vehicle's clock (a simulator's virtual time)
 };
 
 /// Vehicle -> scheduler: where it is.

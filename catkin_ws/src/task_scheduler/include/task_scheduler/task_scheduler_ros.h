@@ -6,11 +6,14 @@
 #include <warehouse_msgs/MissionStatus.h>
 #include <warehouse_msgs/WarehouseGraph.h>
 
+#include <algorithm>
+#include <map>
 #include <memory>
 #include <set>
 #include <string>
 
 #include "task_scheduler/goto_server.h"
+#include "task_scheduler/planner_sync.h"
 #include "task_scheduler/scheduler_params.h"
 #include "task_scheduler/task_scheduler.h"
 
@@ -55,9 +58,14 @@ private:
   void onAssignments(const warehouse_msgs::AssignmentArray& message);
   void onMissionStatus(const warehouse_msgs::MissionStatus& message);
   void onPoll(const ros::WallTimerEvent& event);
-  void publishStates();
+  /// States go out from the poll loop, after the GoTo commands they imply are on the wire, so a
+  /// simulator that sees the states can count on having the commands.
+  void publishStates() { states_due_ = true; }
+  void sendStates();
   void publishEvent(std::uint8_t kind, const std::string& vehicle, int mission, const std::string& reason);
-  double now() const { return ros::Time::now().toSec(); }
+  /// A report's own time (a simulator's virtual time) if it is later than the clock we have heard.
+  void takeReportTime(const std::string& vehicle, double time);
+  double now() const { return std::max(ros::Time::now().toSec(), report_time_); }
 
   SchedulerNodeParams params_;
   ros::NodeHandle nh_;
@@ -65,6 +73,10 @@ private:
   std::unique_ptr<TaskScheduler> scheduler_;
   std::unique_ptr<GotoServer> server_;
   std::set<int> deliverable_;
+  PlannerSync sync_;
+  std::map<std::string, std::uint64_t> reports_;  ///< per vehicle, reports taken in
+  double report_time_ = 0.0;
+  bool states_due_ = false;
   ros::Time last_states_;
   ros::Subscriber graph_sub_, assignments_sub_, status_sub_;
   ros::Publisher states_pub_, events_pub_;

@@ -1,14 +1,20 @@
 #pragma once
 /// warehousim as the fleet behind the GoTo port: one GoTo session per simulated vehicle, virtual
-/// time advanced in lock-step (a step is taken only when the scheduler has acknowledged every
-/// report of the last one), the independent monitor watching, and the run's figures published
+/// time advanced in lock-step, the independent monitor watching, and the run's figures published
 /// and printed at the end.
+///
+/// Lock-step: the reports of an instant go out one at a time, in the order a batch run handles
+/// them, each only once the control side has answered the one before: the scheduler's vehicle
+/// states count it as taken in, the planner has answered the states' revision (PlannerSync), and a
+/// poll of every link has brought nothing new (the scheduler sends its commands before the states
+/// that follow them). Time moves on only then, so decisions land on the instant that caused them
+/// and the run takes the same decisions as the batch run for the same seed.
 #include <ros/ros.h>
 #include <task_scheduler/goto_client.h>
-#include <warehouse_msgs/MissionStatus.h>
 #include <warehouse_msgs/VehicleStateArray.h>
 #include <warehouse_msgs/WarehouseGraph.h>
 
+#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,11 +32,9 @@ struct FleetNodeParams
   int vehicles = 0;          ///< 0: one per dock
   std::string host = "127.0.0.1";
   int port = 7373;
-  double settle_s = 0.05;       ///< wall s after a pallet event for the planner to answer before time goes on
-  double owed_timeout_s = 2.0;  ///< wall s time waits at most for the planner to dispatch an idle vehicle
-  /// wall s time waits at most, with every vehicle still, for the control side to send something:
-  /// a loaded machine must not look like a deadlock, a real deadlock still shows after this
-  double still_timeout_s = 10.0;
+  /// wall s the lock-step waits at most for the control side to answer before time goes on anyway
+  /// (with a warning): a control side that stopped answering must not hang the simulation
+  double sync_timeout_s = 10.0;
   double max_time_s = 36000.0;  ///< virtual s after which an unfinished run stops
   bool exit_when_done = true;   ///< shut down (ending a roslaunch whose node is required) after the report
   SimParams sim;
@@ -49,11 +53,16 @@ private:
   class VehicleSession;
   void onGraph(const warehouse_msgs::WarehouseGraph& message);
   void onVehicleStates(const warehouse_msgs::VehicleStateArray& message);
-  void onMissionStatus(const warehouse_msgs::MissionStatus& message);
-  /// Whether the planner still owes an idle vehicle a released mission (time must wait for it).
-  bool plannerOwes() const;
   void onTick(const ros::WallTimerEvent& event);
-  bool readyToStep(double wall) const;
+  /// The last vehicle states count every report sent and the planner has answered them.
+  bool statesCaughtUp() const;
+  /// Every link is up and has nothing unacknowledged.
+  bool linksIdle() const;
+  /// Whether the control side has answered (or the wait timed out, at wall time).
+  bool answered(bool caught_up, double wall);
+  void send(const SimEvent& event);
+  /// Steps (a bounded number) until something happens or the run is over.
+  void advance();
   void finish(const std::string& why);
 
   FleetNodeParams params_;
@@ -64,13 +73,12 @@ private:
   std::unique_ptr<Monitor> monitor_;
   std::vector<std::unique_ptr<VehicleSession>> sessions_;
   warehouse_msgs::VehicleStateArray last_states_;
-  warehouse_msgs::MissionStatus last_status_;
-  bool have_status_ = false;
-  double owed_since_ = -1.0;   ///< wall time since when the planner owes a mission
-  double still_since_ = -1.0;  ///< wall time since when every vehicle has nothing to do
-  double hold_until_ = 0.0;    ///< wall time before which no step is taken
+  std::deque<SimEvent> outbox_;      ///< reports of the current instant not yet sent
+  std::vector<std::uint64_t> sent_;  ///< per vehicle, reports sent
+  double waiting_since_ = -1.0;      ///< wall time since when the lock-step waits; -1: it does not
+  std::string over_;                 ///< why the run is over, once it is (finished when the outbox is sent)
   bool done_ = false;
-  ros::Subscriber graph_sub_, states_sub_, status_sub_;
+  ros::Subscriber graph_sub_, states_sub_;
   ros::Publisher metrics_pub_, clock_pub_;
   ros::WallTimer tick_, exit_timer_;
 };

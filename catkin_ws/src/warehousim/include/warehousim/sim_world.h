@@ -5,6 +5,7 @@
 #include <map_processing/lane_graph.h>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,8 @@ public:
 
   std::size_t vehicleCount() const { return vehicles_.size(); }
   std::string vehicleName(std::size_t v) const { return "agv_" + std::to_string(v + 1); }
+  /// The vehicle named so, if there is one.
+  std::optional<std::size_t> vehicleIndex(const std::string& name) const;
   NodeId dock(std::size_t v) const { return vehicles_.at(v).dock; }
 
   void goTo(std::size_t v, PathCommand command);
