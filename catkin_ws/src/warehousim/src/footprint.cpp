@@ -37,6 +37,11 @@ bool separated(const std::array<Point2, 4>& p, const std::array<Point2, 4>& q, P
 
 bool overlap(const Footprint& a, const Footprint& b)
 {
+  // Far apart (beyond the circumscribed circles): the common case, without any trigonometry.
+  const double reach = 0.5 * (std::hypot(a.length, a.width) + std::hypot(b.length, b.width));
+  const Point2 gap = a.pose.position - b.pose.position;
+  if (map_processing::dot(gap, gap) > reach * reach)
+    return false;
   const std::array<Point2, 4> p = corners(a), q = corners(b);
   for (double yaw : {a.pose.yaw, b.pose.yaw})
   {

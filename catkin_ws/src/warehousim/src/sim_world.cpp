@@ -10,9 +10,10 @@ namespace
 using map_processing::Point2;
 constexpr double kAtStation = 0.05;  ///< m: how close to a station node a lift is accepted
 
+/// Into [-pi, pi], exactly and without trigonometry (this runs every step of every vehicle).
 double wrap(double angle)
 {
-  return std::atan2(std::sin(angle), std::cos(angle));
+  return std::remainder(angle, 2.0 * M_PI);
 }
 
 }  // namespace
@@ -86,12 +87,16 @@ bool SimWorld::blocked(std::size_t v, Point2 direction) const
   const Point2 p = vehicles_[v].pose.position;
   for (std::size_t u = 0; u < vehicles_.size(); ++u)
   {
-    if (u == v || std::cos(vehicles_[u].pose.yaw - std::atan2(direction.y, direction.x)) < std::cos(M_PI / 4))
+    if (u == v)
       continue;
     const Point2 rel = vehicles_[u].pose.position - p;
     const double ahead = map_processing::dot(rel, direction);
-    if (ahead > 1e-6 && ahead < params_.vehicle_length + params_.following_gap &&
-        std::fabs(map_processing::cross(direction, rel)) < params_.vehicle_width)
+    if (ahead <= 1e-6 || ahead >= params_.vehicle_length + params_.following_gap ||
+        std::fabs(map_processing::cross(direction, rel)) >= params_.vehicle_width)
+      continue;
+    // Close ahead: blocking only if it heads our way (within 45 degrees).
+    const double heading = std::atan2(direction.y, direction.x);
+    if (std::cos(vehicles_[u].pose.yaw - heading) >= std::cos(M_PI / 4))
       return true;
   }
   return false;
