@@ -80,6 +80,7 @@ void MissionPlannerRos::onGraph(const warehouse_msgs::WarehouseGraph& message)
   ROS_INFO_STREAM("mission_planner: " << planner_->book().plan().missions.size() << " missions, method "
                                       << planner_->strategy().name() << ", release " << params_.planner.release);
   publishStatus();
+  answerPending();  // states that came before the graph still want their answer
 }
 
 bool MissionPlannerRos::waitingForFleet(const warehouse_msgs::VehicleStateArray& message)
@@ -102,7 +103,7 @@ bool MissionPlannerRos::waitingForFleet(const warehouse_msgs::VehicleStateArray&
 
 void MissionPlannerRos::onVehicles(const warehouse_msgs::VehicleStateArray& message)
 {
-  if (!planner_)
+  if (!planner_ && message.revision == 0)
     return;
   if (message.revision == 0)  // a scheduler that does not number its states: plan on every one
   {
@@ -121,7 +122,7 @@ void MissionPlannerRos::onVehicles(const warehouse_msgs::VehicleStateArray& mess
 
 void MissionPlannerRos::answerPending()
 {
-  if (!pending_ || events_seen_ < pending_->pallet_events)
+  if (!planner_ || !pending_ || events_seen_ < pending_->pallet_events)
     return;  // the events these states follow are still on their way
   const warehouse_msgs::VehicleStateArray states = *pending_;
   pending_.reset();

@@ -192,6 +192,14 @@ public:
     return it == streams_.end() ? 0 : it->second.unacked().size();
   }
 
+  bool outputPending() const
+  {
+    for (const auto& entry : connections_)
+      if (!entry.second->dead && (entry.second->write_in_flight || !entry.second->pending.empty()))
+        return true;
+    return false;
+  }
+
   std::size_t connectionCount() const
   {
     std::size_t open = 0;
@@ -482,6 +490,11 @@ bool GotoServer::connected(const std::string& vehicle) const
 std::size_t GotoServer::unacknowledged(const std::string& vehicle) const
 {
   return impl_->unacknowledged(vehicle);
+}
+
+bool GotoServer::outputPending() const
+{
+  return impl_->outputPending();
 }
 
 std::size_t GotoServer::connectionCount() const

@@ -61,7 +61,8 @@ SchedulerNodeParams loadSchedulerNodeParams(const ros::NodeHandle& private_nh)
 TaskSchedulerRos::TaskSchedulerRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
   : params_(loadSchedulerNodeParams(private_nh)), nh_(nh)
 {
-  states_pub_ = nh.advertise<warehouse_msgs::VehicleStateArray>("vehicle_states", 16);
+  // Latched: a node that starts late (or restarts) gets the states it must answer at once.
+  states_pub_ = nh.advertise<warehouse_msgs::VehicleStateArray>("vehicle_states", 16, true);
   events_pub_ = nh.advertise<warehouse_msgs::PalletEvent>("pallet_events", 64);
   markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("task_scheduler/markers", 4);
   graph_sub_ = nh.subscribe("warehouse_graph", 1, &TaskSchedulerRos::onGraph, this);
@@ -145,14 +146,18 @@ void TaskSchedulerRos::onMissionStatus(const warehouse_msgs::MissionStatus& mess
 void TaskSchedulerRos::onPoll(const ros::WallTimerEvent&)
 {
   server_->poll(steadyNow());
-  if (states_due_ || (ros::Time::now() - last_states_).toSec() >= params_.status_period_s)
+  // Never states ahead of the commands they follow: a lock-stepped simulator counts on it.
+  if (server_->outputPending())
+    return;
+  // Wall time for the steady re-send: under a paused simulated clock the states must still go out.
+  if (states_due_ || (ros::WallTime::now() - last_states_).toSec() >= params_.status_period_s)
     sendStates();
 }
 
 void TaskSchedulerRos::sendStates()
 {
   states_due_ = false;
-  last_states_ = ros::Time::now();
+  last_states_ = ros::WallTime::now();
   warehouse_msgs::VehicleStateArray states;
   states.header.stamp.fromSec(now());
   states.revision = sync_.revision();

@@ -449,6 +449,17 @@ TEST_F(GotoServerTest, ReconnectResendsUnackedGotosAndDuplicatesNothing)
   EXPECT_EQ(handler_.count("connected agv_1 resumed"), 2u);
 }
 
+TEST_F(GotoServerTest, OutputIsPendingUntilHandedToTheSocket)
+{
+  start();
+  auto client = handshake("agv_1");
+  EXPECT_TRUE(pumpUntil([&] { return !server_->outputPending(); }));
+  EXPECT_EQ(server_->send("agv_1", command(21)), 1u);
+  EXPECT_TRUE(server_->outputPending()) << "queued, not yet written";
+  EXPECT_TRUE(pumpUntil([&] { return !server_->outputPending(); }));
+  EXPECT_EQ(waitForPrefix(*client, "1 GOTO").rfind("1 GOTO node=21 ", 0), 0u);
+}
+
 TEST_F(GotoServerTest, AClientThatNeverReadsIsDroppedAndOthersAreServed)
 {
   options_.max_output_bytes = 64 * 1024;

@@ -82,6 +82,8 @@ public:
   std::size_t unacknowledged(const std::string& vehicle) const;
   /// Open connections, with or without a session yet.
   std::size_t connectionCount() const;
+  /// Some output is not yet handed to the operating system (a write under way, or queued behind one).
+  bool outputPending() const;
 
 private:
   class Impl;

@@ -25,7 +25,7 @@ struct SchedulerNodeParams
   SchedulerParams scheduler;
   int vehicles = 0;              ///< agv_1..agv_N at docks 1..N; 0: one per dock
   double poll_rate_hz = 200.0;   ///< GoTo server polling
-  double status_period_s = 0.5;  ///< vehicle_states at least this often
+  double status_period_s = 0.5;  ///< vehicle_states at least this often (wall time)
 };
 
 /// Reads the SchedulerParams fields (same names) and the node's own from the private node handle.
@@ -77,7 +77,7 @@ private:
   std::map<std::string, std::uint64_t> reports_;  ///< per vehicle, reports taken in
   double report_time_ = 0.0;
   bool states_due_ = false;
-  ros::Time last_states_;
+  ros::WallTime last_states_;
   ros::Subscriber graph_sub_, assignments_sub_, status_sub_;
   ros::Publisher states_pub_, events_pub_;
   ros::Publisher markers_pub_;  ///< routes and grants for rviz
