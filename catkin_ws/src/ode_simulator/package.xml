@@ -7,5 +7,8 @@
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <build_depend>pkg-config</build_depend>
+  <depend>libode-dev</depend>
+  <depend>map_processing</depend>
   <test_depend>rosunit</test_depend>
 </package>

@@ -1,5 +1,5 @@
 #pragma once
-/// Parameters of ode_simulator, with their defaults (config/default.yaml mirrors them).
+/// Parameters of ode_simulator's physics world, with their defaults (config/default.yaml mirrors them).
 #include <string>
 
 namespace ode_simulator
@@ -7,7 +7,7 @@ namespace ode_simulator
 struct WorldParams
 {
   double step_s = 0.005;            ///< fixed physics step
-  double real_time_factor = 0.0;    ///< 1 = wall-clock pace, 0 = as fast as possible
+  double real_time_factor = 0.0;    ///< 1 = wall-clock pace, 0 = as fast as possible (the node's pacing)
   double chassis_mass_kg = 150.0;   ///< Table I
   double wheel_radius_m = 0.1;      ///< Table I
   double max_wheel_speed = 20.0;    ///< rad/s, Table I
@@ -17,6 +17,26 @@ struct WorldParams
   bool laser = true;                ///< simulate laser scans
   double pose_fix_rate_hz = 2.0;    ///< absolute pose fix rate
   double pose_fix_noise_m = 0.02;   ///< pose fix standard deviation
+
+  // Added with the world (world.cpp); the defaults suit the Table I vehicle.
+  double chassis_length_m = 0.762;    ///< Table I
+  double chassis_width_m = 0.635;     ///< Table I
+  double chassis_height_m = 0.406;    ///< Table I
+  double wheel_track_m = 0.46;        ///< distance between the two driven wheels
+  double wheel_friction = 0.9;        ///< Coulomb friction of a wheel on the floor (contact normal force times this)
+  double lift_time_s = 2.0;           ///< a lift raises or lowers in this time
+  double lift_tolerance_m = 0.25;     ///< a lift attaches a pallet whose centre is this close to the vehicle's
+  double truck_tolerance_m = 0.5;     ///< a pallet is handed over when the vehicle is this close to a truck
+  double pallet_size_m = 1.0;         ///< side of the (square) pallet
+  double wall_height_m = 2.0;         ///< walls and obstacles are extruded to this height
+  int laser_beams = 91;               ///< rays per scan, evenly over laser_fov_rad
+  double laser_fov_rad = 4.71238898;  ///< 270 degrees
+  double laser_range_m = 8.0;         ///< rays end here
+  double laser_rate_hz = 10.0;        ///< scans per second of simulated time
+  double pose_fix_noise_rad = 0.01;   ///< pose fix heading standard deviation
+  double odom_rate_hz = 50.0;         ///< odometry, tf and ground truth rate
+  double cmd_vel_timeout_s = 0.5;     ///< a vehicle without a cmd_vel for this long (simulated time) stops
+  int seed = 1;                       ///< pose fix noise
 
   /// Empty if valid, else "field: what is wrong".
   std::string validate() const;
