@@ -8,7 +8,18 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <build_depend>pkg-config</build_depend>
+  <depend>geometry_msgs</depend>
   <depend>libode-dev</depend>
   <depend>map_processing</depend>
+  <depend>nav_msgs</depend>
+  <depend>roscpp</depend>
+  <depend>rosgraph_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>tf2_ros</depend>
+  <depend>visualization_msgs</depend>
+  <depend>warehouse_msgs</depend>
+  <exec_depend>roslaunch</exec_depend>
+  <test_depend>rospy</test_depend>
+  <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
 </package>

@@ -142,6 +142,7 @@ struct World::Impl
     Twist2 odom_twist;
     LiftState lift;
     bool lift_up_target = false;
+    std::uint64_t lift_ref = 0;
     double lift_done_at = 0.0;
     int pallet = -1;  ///< index in pallets, if carried
     bool in_contact = false;
@@ -502,7 +503,7 @@ struct World::Impl
     }
     state.ok = reason.empty();
     state.reason = reason;
-    lift_results.push_back({v, vehicle.lift_up_target, state.ok, reason, time});
+    lift_results.push_back({v, vehicle.lift_up_target, state.ok, reason, time, vehicle.lift_ref});
   }
 
   void integrateOdometry(double h)
@@ -664,14 +665,15 @@ void World::setTwist(std::size_t v, Twist2 twist)
   setWheelSpeeds(v, left, right);
 }
 
-void World::lift(std::size_t v, bool up)
+void World::lift(std::size_t v, bool up, std::uint64_t ref)
 {
   Impl::Vehicle& vehicle = impl_->vehicles.at(v);
   if (vehicle.lift.busy)
   {
-    impl_->lift_results.push_back({v, up, false, "lift busy", time_});
+    impl_->lift_results.push_back({v, up, false, "lift busy", time_, ref});
     return;
   }
+  vehicle.lift_ref = ref;
   vehicle.lift.busy = true;
   vehicle.lift_up_target = up;
   vehicle.lift_done_at = time_ + params_.lift_time_s;

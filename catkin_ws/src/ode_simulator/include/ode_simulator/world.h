@@ -6,6 +6,7 @@
 #include <map_processing/lane_graph.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -60,6 +61,7 @@ struct LiftResult
   bool ok = false;
   std::string reason;
   double time = 0.0;
+  std::uint64_t ref = 0;  ///< the command's, as given to lift()
 };
 
 /// A pallet's life in the world.
@@ -147,8 +149,8 @@ public:
   /// Starts raising (up) or lowering the lift; the result comes lift_time_s later (takeLiftResults).
   /// Raising picks the pallet under the vehicle (within lift_tolerance_m), lowering hands a carried
   /// pallet to the truck within truck_tolerance_m; otherwise the command is refused and the lift
-  /// stays as it was. A command while the lift travels is refused at once.
-  void lift(std::size_t v, bool up);
+  /// stays as it was. A command while the lift travels is refused at once. ref comes back in the result.
+  void lift(std::size_t v, bool up, std::uint64_t ref = 0);
 
   /// Advances time by dt (in steps of at most params.step_s).
   void step(double dt);

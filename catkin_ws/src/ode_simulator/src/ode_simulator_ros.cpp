@@ -1,0 +1,447 @@
+#include "ode_simulator/ode_simulator_ros.h"
+
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <map_processing/floorplan_reader.h>
+#include <map_processing/lane_builder.h>
+#include <nav_msgs/Odometry.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/LaserScan.h>
+#include <visualization_msgs/MarkerArray.h>
+#include <warehouse_msgs/CollisionEvent.h>
+#include <warehouse_msgs/LiftState.h>
+#include <warehouse_msgs/PalletEvent.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace ode_simulator
+{
+namespace
+{
+constexpr double kMarkersRateHz = 5.0;
+
+/// Reads an optional parameter; present with the wrong type is an error, not a silent default.
+template <typename T>
+void optional(const ros::NodeHandle& nh, const std::string& name, T& value)
+{
+  if (nh.hasParam(name) && !nh.getParam(name, value))
+    throw std::invalid_argument(nh.resolveName(name) + ": wrong type");
+}
+
+geometry_msgs::Quaternion yawQuaternion(double yaw)
+{
+  geometry_msgs::Quaternion q;
+  q.z = std::sin(0.5 * yaw);
+  q.w = std::cos(0.5 * yaw);
+  return q;
+}
+
+visualization_msgs::Marker boxMarker(const std::string& ns, int id, const Box& box, float r, float g, float b)
+{
+  visualization_msgs::Marker m;
+  m.header.frame_id = "map";
+  m.ns = ns;
+  m.id = id;
+  m.type = visualization_msgs::Marker::CUBE;
+  m.action = visualization_msgs::Marker::ADD;
+  m.pose.position.x = box.x;
+  m.pose.position.y = box.y;
+  m.pose.position.z = box.z;
+  m.pose.orientation = yawQuaternion(box.yaw);
+  m.scale.x = box.length;
+  m.scale.y = box.width;
+  m.scale.z = box.height;
+  m.color.r = r;
+  m.color.g = g;
+  m.color.b = b;
+  m.color.a = 0.9f;
+  return m;
+}
+
+}  // namespace
+
+std::string NodeParams::validate() const
+{
+  if (map.empty())
+    return "map: required (path of the floorplan MIF)";
+  if (vehicles < 0)
+    return "vehicles: must be >= 0";
+  if (!(max_time_s >= 0.0))
+    return "max_time_s: must be >= 0";
+  return world.validate();
+}
+
+NodeParams loadNodeParams(const ros::NodeHandle& private_nh)
+{
+  NodeParams p;
+  optional(private_nh, "map", p.map);
+  optional(private_nh, "vehicles", p.vehicles);
+  optional(private_nh, "max_time_s", p.max_time_s);
+  WorldParams& w = p.world;
+  optional(private_nh, "step_s", w.step_s);
+  optional(private_nh, "real_time_factor", w.real_time_factor);
+  optional(private_nh, "chassis_mass_kg", w.chassis_mass_kg);
+  optional(private_nh, "wheel_radius_m", w.wheel_radius_m);
+  optional(private_nh, "max_wheel_speed", w.max_wheel_speed);
+  optional(private_nh, "wheel_torque_nm", w.wheel_torque_nm);
+  optional(private_nh, "pallet_mass_kg", w.pallet_mass_kg);
+  optional(private_nh, "production_delay_s", w.production_delay_s);
+  optional(private_nh, "laser", w.laser);
+  optional(private_nh, "pose_fix_rate_hz", w.pose_fix_rate_hz);
+  optional(private_nh, "pose_fix_noise_m", w.pose_fix_noise_m);
+  optional(private_nh, "chassis_length_m", w.chassis_length_m);
+  optional(private_nh, "chassis_width_m", w.chassis_width_m);
+  optional(private_nh, "chassis_height_m", w.chassis_height_m);
+  optional(private_nh, "wheel_track_m", w.wheel_track_m);
+  optional(private_nh, "wheel_friction", w.wheel_friction);
+  optional(private_nh, "lift_time_s", w.lift_time_s);
+  optional(private_nh, "lift_tolerance_m", w.lift_tolerance_m);
+  optional(private_nh, "truck_tolerance_m", w.truck_tolerance_m);
+  optional(private_nh, "pallet_size_m", w.pallet_size_m);
+  optional(private_nh, "wall_height_m", w.wall_height_m);
+  optional(private_nh, "laser_beams", w.laser_beams);
+  optional(private_nh, "laser_fov_rad", w.laser_fov_rad);
+  optional(private_nh, "laser_range_m", w.laser_range_m);
+  optional(private_nh, "laser_rate_hz", w.laser_rate_hz);
+  optional(private_nh, "pose_fix_noise_rad", w.pose_fix_noise_rad);
+  optional(private_nh, "odom_rate_hz", w.odom_rate_hz);
+  optional(private_nh, "cmd_vel_timeout_s", w.cmd_vel_timeout_s);
+  optional(private_nh, "seed", w.seed);
+  const std::string invalid = p.validate();
+  if (!invalid.empty())
+    throw std::invalid_argument(private_nh.resolveName(invalid.substr(0, invalid.find(':'))) +
+                                invalid.substr(invalid.find(':')));
+  return p;
+}
+
+OdeSimulatorRos::OdeSimulatorRos(ros::NodeHandle& nh, ros::NodeHandle& private_nh, const NodeParams& params)
+  : params_(params), rng_(static_cast<std::uint32_t>(params.world.seed))
+{
+  const std::string invalid = params.validate();
+  if (!invalid.empty())
+    throw std::invalid_argument(invalid);
+  const map_processing::Floorplan plan = map_processing::readFloorplan(params.map);
+  const map_processing::LaneGraph graph = map_processing::buildLaneGraph(plan, map_processing::GraphParams());
+  world_ =
+    std::make_unique<World>(plan, graph, params.world, startPoses(graph, static_cast<std::size_t>(params.vehicles)));
+
+  clock_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  collisions_ = nh.advertise<warehouse_msgs::CollisionEvent>("/collisions", 100);
+  pallet_events_ = nh.advertise<warehouse_msgs::PalletEvent>("/sim_pallet_events", 100);
+  markers_ = private_nh.advertise<visualization_msgs::MarkerArray>("markers", 2);
+  vehicles_.resize(world_->vehicleCount());
+  for (std::size_t v = 0; v < vehicles_.size(); ++v)
+  {
+    Vehicle& vehicle = vehicles_[v];
+    vehicle.name = World::vehicleName(v);
+    ros::NodeHandle vnh(nh, vehicle.name);
+    vehicle.odom = vnh.advertise<nav_msgs::Odometry>("odom", 10);
+    vehicle.pose_fix = vnh.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose_fix", 10);
+    if (params.world.laser)
+      vehicle.scan = vnh.advertise<sensor_msgs::LaserScan>("scan", 5);
+    vehicle.ground_truth = vnh.advertise<nav_msgs::Odometry>("ground_truth", 10);
+    vehicle.lift_state = vnh.advertise<warehouse_msgs::LiftState>("lift_state", 10, true);
+    vehicle.cmd_vel = vnh.subscribe<geometry_msgs::Twist>(
+      "cmd_vel", 10, [this, v](const geometry_msgs::Twist::ConstPtr& msg) { onCmdVel(v, *msg); });
+    vehicle.lift_cmd = vnh.subscribe<warehouse_msgs::LiftCommand>(
+      "lift_cmd", 10, [this, v](const warehouse_msgs::LiftCommand::ConstPtr& msg) { onLiftCmd(v, *msg); });
+    vehicle.published = world_->liftState(v);
+    publishLiftState(v);
+  }
+  ROS_INFO_STREAM("ode_simulator: " << params.map << ", " << vehicles_.size() << " vehicles, " << world_->walls().size()
+                                    << " wall boxes, step " << params.world.step_s << " s, real_time_factor "
+                                    << params.world.real_time_factor
+                                    << (params.world.laser ? ", laser on" : ", laser off"));
+}
+
+OdeSimulatorRos::~OdeSimulatorRos() = default;
+
+void OdeSimulatorRos::onCmdVel(std::size_t v, const geometry_msgs::Twist& msg)
+{
+  if (!std::isfinite(msg.linear.x) || !std::isfinite(msg.angular.z))
+  {
+    ROS_WARN_STREAM_THROTTLE(5.0, vehicles_[v].name << "/cmd_vel: not finite, ignored");
+    return;
+  }
+  world_->setTwist(v, {msg.linear.x, msg.angular.z});
+  vehicles_[v].last_cmd = world_->time();
+}
+
+void OdeSimulatorRos::onLiftCmd(std::size_t v, const warehouse_msgs::LiftCommand& msg)
+{
+  world_->lift(v, msg.up, ++vehicles_[v].received);
+}
+
+void OdeSimulatorRos::publishLiftState(std::size_t v)
+{
+  const Vehicle& vehicle = vehicles_[v];
+  warehouse_msgs::LiftState msg;
+  msg.header.stamp = ros::Time(world_->time());
+  msg.header.frame_id = vehicle.name + "/base_link";
+  msg.command_count = vehicle.answered;
+  msg.up = vehicle.published.up;
+  msg.busy = vehicle.published.busy;
+  msg.loaded = vehicle.published.loaded;
+  msg.pallet_type = vehicle.published.pallet_type;
+  msg.ok = vehicle.last_ok;
+  msg.reason = vehicle.last_reason;
+  vehicle.lift_state.publish(msg);
+}
+
+void OdeSimulatorRos::afterStep()
+{
+  const double now = world_->time();
+  const ros::Time stamp(now);
+  rosgraph_msgs::Clock clock;
+  clock.clock = stamp;
+  clock_.publish(clock);
+
+  for (std::size_t v = 0; v < vehicles_.size(); ++v)
+  {
+    Vehicle& vehicle = vehicles_[v];
+    if (vehicle.last_cmd >= 0.0 && now - vehicle.last_cmd > params_.world.cmd_vel_timeout_s)
+    {
+      world_->setTwist(v, {0.0, 0.0});
+      vehicle.last_cmd = -1.0;
+    }
+  }
+
+  // Lift answers in command order: command_count n is published only with the answer to command n.
+  for (const LiftResult& r : world_->takeLiftResults())
+    vehicles_[r.vehicle].results[static_cast<std::uint32_t>(r.ref)] = r;
+  for (std::size_t v = 0; v < vehicles_.size(); ++v)
+  {
+    Vehicle& vehicle = vehicles_[v];
+    bool changed = false;
+    for (auto it = vehicle.results.find(vehicle.answered + 1); it != vehicle.results.end();
+         it = vehicle.results.find(vehicle.answered + 1))
+    {
+      ++vehicle.answered;
+      vehicle.last_ok = it->second.ok;
+      vehicle.last_reason = it->second.reason;
+      vehicle.results.erase(it);
+      vehicle.published = world_->liftState(v);
+      publishLiftState(v);
+      changed = true;
+    }
+    const LiftState& state = world_->liftState(v);
+    if (!changed && (state.up != vehicle.published.up || state.busy != vehicle.published.busy ||
+                     state.loaded != vehicle.published.loaded || state.pallet_type != vehicle.published.pallet_type))
+    {
+      vehicle.published = state;
+      publishLiftState(v);
+    }
+  }
+
+  for (const Collision& c : world_->takeCollisions())
+  {
+    warehouse_msgs::CollisionEvent msg;
+    msg.header.stamp = ros::Time(c.time);
+    msg.header.frame_id = "map";
+    msg.a = World::vehicleName(c.vehicle);
+    msg.b = c.wall ? "wall" : World::vehicleName(c.other);
+    msg.position.x = c.x;
+    msg.position.y = c.y;
+    collisions_.publish(msg);
+    ROS_WARN_STREAM("ode_simulator: collision " << msg.a << " - " << msg.b << " at (" << c.x << ", " << c.y
+                                                << "), t = " << c.time);
+  }
+  for (const PalletEvent& e : world_->takePalletEvents())
+  {
+    warehouse_msgs::PalletEvent msg;
+    msg.header.stamp = ros::Time(e.time);
+    msg.header.frame_id = "map";
+    msg.kind = e.kind == PalletEvent::Kind::Produced ? warehouse_msgs::PalletEvent::PRODUCED
+               : e.kind == PalletEvent::Kind::Picked ? warehouse_msgs::PalletEvent::PICKED
+                                                     : warehouse_msgs::PalletEvent::DELIVERED;
+    msg.pallet_id = static_cast<std::uint32_t>(e.pallet);
+    msg.pallet_type = e.pallet_type;
+    msg.station = e.station;
+    msg.mission_id = -1;  // the simulator knows no missions
+    if (e.kind != PalletEvent::Kind::Produced)
+      msg.vehicle = World::vehicleName(e.vehicle);
+    if (e.kind == PalletEvent::Kind::Delivered)
+      msg.truck = e.station;
+    pallet_events_.publish(msg);
+  }
+
+  const double eps = 1e-9;
+  const bool odom = now >= next_odom_ - eps, fix = now >= next_fix_ - eps;
+  const bool scan = params_.world.laser && now >= next_scan_ - eps;
+  if (odom)
+    next_odom_ += 1.0 / params_.world.odom_rate_hz;
+  if (fix)
+    next_fix_ += 1.0 / params_.world.pose_fix_rate_hz;
+  if (scan)
+    next_scan_ += 1.0 / params_.world.laser_rate_hz;
+  if (odom || fix || scan)
+    publishVehicles(odom, fix, scan);
+  if (now >= next_markers_ - eps)
+  {
+    next_markers_ += 1.0 / kMarkersRateHz;
+    if (markers_.getNumSubscribers() > 0)
+      publishMarkers();
+  }
+}
+
+void OdeSimulatorRos::publishVehicles(bool odom, bool fix, bool scan)
+{
+  const ros::Time stamp(world_->time());
+  std::normal_distribution<double> position_noise(0.0, params_.world.pose_fix_noise_m);
+  std::normal_distribution<double> yaw_noise(0.0, params_.world.pose_fix_noise_rad);
+  for (std::size_t v = 0; v < vehicles_.size(); ++v)
+  {
+    const Vehicle& vehicle = vehicles_[v];
+    const std::string base = vehicle.name + "/base_link";
+    if (odom)
+    {
+      const Pose2 pose = world_->odomPose(v);
+      const Twist2 twist = world_->odomTwist(v);
+      nav_msgs::Odometry msg;
+      msg.header.stamp = stamp;
+      msg.header.frame_id = vehicle.name + "/odom";
+      msg.child_frame_id = base;
+      msg.pose.pose.position.x = pose.x;
+      msg.pose.pose.position.y = pose.y;
+      msg.pose.pose.orientation = yawQuaternion(pose.yaw);
+      msg.twist.twist.linear.x = twist.linear;
+      msg.twist.twist.angular.z = twist.angular;
+      for (int i : {0, 7, 35})  // x, y, yaw: grows with distance in truth; a nominal figure here
+        msg.pose.covariance[i] = 0.01;
+      for (int i : {14, 21, 28})
+        msg.pose.covariance[i] = 1e6;  // z, roll, pitch: not estimated
+      vehicle.odom.publish(msg);
+
+      geometry_msgs::TransformStamped tf;
+      tf.header = msg.header;
+      tf.child_frame_id = base;
+      tf.transform.translation.x = pose.x;
+      tf.transform.translation.y = pose.y;
+      tf.transform.rotation = msg.pose.pose.orientation;
+      tf_.sendTransform(tf);
+
+      const Pose2 truth = world_->truePose(v);
+      const Twist2 true_twist = world_->trueTwist(v);
+      nav_msgs::Odometry gt;
+      gt.header.stamp = stamp;
+      gt.header.frame_id = "map";
+      gt.child_frame_id = base;
+      gt.pose.pose.position.x = truth.x;
+      gt.pose.pose.position.y = truth.y;
+      gt.pose.pose.orientation = yawQuaternion(truth.yaw);
+      gt.twist.twist.linear.x = true_twist.linear;
+      gt.twist.twist.angular.z = true_twist.angular;
+      vehicle.ground_truth.publish(gt);
+    }
+    if (fix)
+    {
+      const Pose2 truth = world_->truePose(v);
+      geometry_msgs::PoseWithCovarianceStamped msg;
+      msg.header.stamp = stamp;
+      msg.header.frame_id = "map";
+      msg.pose.pose.position.x = truth.x + position_noise(rng_);
+      msg.pose.pose.position.y = truth.y + position_noise(rng_);
+      msg.pose.pose.orientation = yawQuaternion(truth.yaw + yaw_noise(rng_));
+      const double sp = params_.world.pose_fix_noise_m, sy = params_.world.pose_fix_noise_rad;
+      msg.pose.covariance[0] = msg.pose.covariance[7] = sp * sp;
+      msg.pose.covariance[35] = sy * sy;
+      msg.pose.covariance[14] = msg.pose.covariance[21] = msg.pose.covariance[28] = 1e6;
+      vehicle.pose_fix.publish(msg);
+    }
+    if (scan && vehicle.scan.getNumSubscribers() > 0)
+    {
+      const Scan s = world_->scan(v);
+      sensor_msgs::LaserScan msg;
+      msg.header.stamp = stamp;
+      msg.header.frame_id = base;
+      msg.angle_min = static_cast<float>(s.angle_min);
+      msg.angle_increment = static_cast<float>(s.angle_increment);
+      msg.angle_max = static_cast<float>(s.angle_min + s.angle_increment * (s.ranges.size() - 1));
+      msg.scan_time = static_cast<float>(1.0 / params_.world.laser_rate_hz);
+      msg.range_min = 0.05f;
+      msg.range_max = static_cast<float>(s.range_max);
+      msg.ranges = s.ranges;
+      vehicle.scan.publish(msg);
+    }
+  }
+}
+
+void OdeSimulatorRos::publishMarkers()
+{
+  visualization_msgs::MarkerArray array;
+  visualization_msgs::Marker clear;
+  clear.header.frame_id = "map";
+  clear.action = visualization_msgs::Marker::DELETEALL;
+  array.markers.push_back(clear);
+
+  visualization_msgs::Marker walls;
+  walls.header.frame_id = "map";
+  walls.ns = "walls";
+  walls.type = visualization_msgs::Marker::LINE_LIST;
+  walls.action = visualization_msgs::Marker::ADD;
+  walls.pose.orientation.w = 1.0;
+  walls.scale.x = 0.1;
+  walls.color.r = walls.color.g = walls.color.b = 0.4f;
+  walls.color.a = 1.0f;
+  for (const Box& box : world_->walls())
+  {
+    const double c = std::cos(box.yaw) * 0.5 * box.length, s = std::sin(box.yaw) * 0.5 * box.length;
+    geometry_msgs::Point a, b;
+    a.x = box.x - c;
+    a.y = box.y - s;
+    b.x = box.x + c;
+    b.y = box.y + s;
+    a.z = b.z = 0.5;
+    walls.points.push_back(a);
+    walls.points.push_back(b);
+  }
+  array.markers.push_back(walls);
+
+  for (std::size_t v = 0; v < vehicles_.size(); ++v)
+  {
+    const bool hit = world_->inContact(v);
+    array.markers.push_back(
+      boxMarker("vehicles", static_cast<int>(v), world_->chassis(v), hit ? 1.0f : 0.9f, hit ? 0.1f : 0.6f, 0.1f));
+    visualization_msgs::Marker label = boxMarker("names", static_cast<int>(v), world_->chassis(v), 1, 1, 1);
+    label.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+    label.text = vehicles_[v].name;
+    label.pose.position.z = 1.0;
+    label.scale.x = label.scale.y = label.scale.z = 0.4;
+    array.markers.push_back(label);
+  }
+  for (const PalletView& p : world_->pallets())
+    array.markers.push_back(boxMarker("pallets", p.pallet, p.box, 0.55f, 0.35f, 0.15f));
+  const ros::Time stamp(world_->time());
+  for (auto& m : array.markers)
+    m.header.stamp = stamp;
+  markers_.publish(array);
+}
+
+void OdeSimulatorRos::run()
+{
+  const double step = params_.world.step_s;
+  const double rtf = params_.world.real_time_factor;
+  const ros::WallTime start = ros::WallTime::now();
+  afterStep();  // time 0: clock, initial odometry, the first pallets
+  while (ros::ok())
+  {
+    ros::spinOnce();
+    world_->step(step);
+    afterStep();
+    if (params_.max_time_s > 0.0 && world_->time() >= params_.max_time_s)
+      break;
+    if (rtf > 0.0)
+    {
+      const double ahead = world_->time() / rtf - (ros::WallTime::now() - start).toSec();
+      if (ahead > 0.0)
+        ros::WallDuration(ahead).sleep();
+    }
+  }
+  const double wall = (ros::WallTime::now() - start).toSec();
+  ROS_INFO_STREAM("ode_simulator: " << world_->time() << " s simulated in " << wall << " s wall ("
+                                    << (wall > 0.0 ? world_->time() / wall : 0.0) << "x real time), "
+                                    << world_->deliveries().size() << " pallets delivered");
+}
+
+}  // namespace ode_simulator
