@@ -21,7 +21,7 @@ pkg_check_modules(ODE REQUIRED ode)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS geometry_msgs map_processing roscpp tf2_ros warehouse_msgs)
+  CATKIN_DEPENDS geometry_msgs map_processing nav_msgs roscpp rosgraph_msgs sensor_msgs tf2_ros visualization_msgs warehouse_msgs)
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${ODE_INCLUDE_DIRS})
 
