@@ -245,6 +245,32 @@ TEST(WorldTest, AHeavyPalletSlowsTheAcceleration)
   EXPECT_GT(heavy, 0.0);
 }
 
+TEST(WorldTest, FullBrakeWithAHeavyPalletKeepsTheChassisOnItsWheels)
+{
+  WorldParams params;
+  params.pallet_mass_kg = 300.0;
+  params.lift_time_s = 0.0;
+  World world(hall(40, 10), stations({{NodeKind::Loading, {3, 5}}}), params, {{3, 5, 0}});
+  const double level = world.chassis(0).z;
+  world.lift(0, true);
+  run(world, 0.1);
+  ASSERT_TRUE(world.liftState(0).loaded);
+  world.setWheelSpeeds(0, 20, 20);
+  run(world, 3.0);
+  EXPECT_GT(world.trueTwist(0).linear, 1.8);
+  world.setWheelSpeeds(0, 0, 0);
+  double highest = 0.0;
+  for (int i = 0; i < 400; ++i)
+  {
+    world.step(params.step_s);
+    highest = std::max(highest, std::fabs(world.chassis(0).z - level));
+  }
+  EXPECT_LT(highest, 0.02) << "the chassis pitched";
+  EXPECT_NEAR(world.trueTwist(0).linear, 0.0, 0.01);
+  EXPECT_TRUE(world.liftState(0).loaded);
+  EXPECT_TRUE(world.takeCollisions().empty());
+}
+
 TEST(WorldTest, WheelOdometryFollowsTheTruePoseOnACurve)
 {
   World world(hall(20, 20), LaneGraph(), WorldParams(), {{5, 5, 0.5}});
