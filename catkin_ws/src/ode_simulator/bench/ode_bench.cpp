@@ -36,9 +36,10 @@ Row run(const map_processing::Floorplan& plan, const map_processing::LaneGraph& 
   for (int i = 0; i < steps; ++i)
   {
     const double t = i * step;
-    // Every vehicle drives back and forth while turning: about half a metre either side of its start.
+    // Every vehicle drives up to 1 m ahead of its start and back, weaving (+-0.2 rad): clear of the
+    // walls of the dock alcoves, so the figures are mostly free driving.
     for (std::size_t v = 0; v < vehicles; ++v)
-      world.setTwist(v, {0.5 * std::sin(t + 0.7 * v), 0.3 * std::cos(0.5 * t + 0.3 * v)});
+      world.setTwist(v, {0.5 * std::sin(t), 0.1 * std::cos(0.5 * t + 0.3 * v)});
     world.step(step);
     if (laser && i % scan_every == 0)
       for (std::size_t v = 0; v < vehicles; ++v)

@@ -28,3 +28,4 @@ pose_fix_noise_rad: 0.01  # pose fix heading standard deviation
 odom_rate_hz: 50.0  # odometry, tf and ground truth
 cmd_vel_timeout_s: 0.5  # stop without cmd_vel for this long (simulated time)
 seed: 1  # pose fix noise
+solver_iterations: 20  # dWorldQuickStep iterations (10: faster, wheels creep more)

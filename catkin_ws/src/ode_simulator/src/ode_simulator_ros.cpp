@@ -108,6 +108,7 @@ NodeParams loadNodeParams(const ros::NodeHandle& private_nh)
   optional(private_nh, "odom_rate_hz", w.odom_rate_hz);
   optional(private_nh, "cmd_vel_timeout_s", w.cmd_vel_timeout_s);
   optional(private_nh, "seed", w.seed);
+  optional(private_nh, "solver_iterations", w.solver_iterations);
   const std::string invalid = p.validate();
   if (!invalid.empty())
     throw std::invalid_argument(private_nh.resolveName(invalid.substr(0, invalid.find(':'))) +
@@ -290,6 +291,7 @@ void OdeSimulatorRos::publishVehicles(bool odom, bool fix, bool scan)
   const ros::Time stamp(world_->time());
   std::normal_distribution<double> position_noise(0.0, params_.world.pose_fix_noise_m);
   std::normal_distribution<double> yaw_noise(0.0, params_.world.pose_fix_noise_rad);
+  std::vector<geometry_msgs::TransformStamped> transforms;
   for (std::size_t v = 0; v < vehicles_.size(); ++v)
   {
     const Vehicle& vehicle = vehicles_[v];
@@ -319,7 +321,7 @@ void OdeSimulatorRos::publishVehicles(bool odom, bool fix, bool scan)
       tf.transform.translation.x = pose.x;
       tf.transform.translation.y = pose.y;
       tf.transform.rotation = msg.pose.pose.orientation;
-      tf_.sendTransform(tf);
+      transforms.push_back(tf);
 
       const Pose2 truth = world_->truePose(v);
       const Twist2 true_twist = world_->trueTwist(v);
@@ -365,6 +367,8 @@ void OdeSimulatorRos::publishVehicles(bool odom, bool fix, bool scan)
       vehicle.scan.publish(msg);
     }
   }
+  if (!transforms.empty())
+    tf_.sendTransform(transforms);  // one /tf message for the fleet
 }
 
 void OdeSimulatorRos::publishMarkers()

@@ -562,7 +562,7 @@ World::World(const map_processing::Floorplan& plan, const map_processing::LaneGr
   dWorldSetGravity(w.world, 0, 0, -9.81);
   dWorldSetERP(w.world, 0.2);
   dWorldSetCFM(w.world, 1e-5);
-  dWorldSetQuickStepNumIterations(w.world, 20);
+  dWorldSetQuickStepNumIterations(w.world, params.solver_iterations);
   dWorldSetContactMaxCorrectingVel(w.world, 1.0);
   dWorldSetContactSurfaceLayer(w.world, 0.001);
 

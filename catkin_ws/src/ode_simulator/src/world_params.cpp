@@ -60,6 +60,8 @@ std::string WorldParams::validate() const
     return "odom_rate_hz: must be >= 20 (docs/vehicle_topics.md)";
   if (!(cmd_vel_timeout_s > 0.0))
     return "cmd_vel_timeout_s: must be > 0";
+  if (!(solver_iterations >= 1 && solver_iterations <= 1000))
+    return "solver_iterations: must be in [1, 1000]";
   return "";
 }
 

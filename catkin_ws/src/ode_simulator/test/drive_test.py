@@ -5,6 +5,7 @@ import unittest
 
 import rospy
 import rostest
+import tf2_ros
 from geometry_msgs.msg import PoseWithCovarianceStamped, Twist
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
@@ -29,6 +30,8 @@ class DriveTest(unittest.TestCase):
         cls.odom = None
         cls.truth = None
         cls.lift = []
+        cls.tf_buffer = tf2_ros.Buffer()
+        cls.tf_listener = tf2_ros.TransformListener(cls.tf_buffer)
         rospy.Subscriber("/agv_1/odom", Odometry, lambda m: setattr(cls, "odom", m))
         rospy.Subscriber("/agv_1/ground_truth", Odometry, lambda m: setattr(cls, "truth", m))
         rospy.Subscriber("/agv_1/lift_state", LiftState, cls.lift.append)
@@ -108,6 +111,9 @@ class DriveTest(unittest.TestCase):
         scan = rospy.wait_for_message("/agv_1/scan", LaserScan, timeout=10.0)
         self.assertEqual(scan.header.frame_id, "agv_1/base_link")
         self.assertTrue(any(r < scan.range_max for r in scan.ranges), "the laser sees no wall")
+        tf = self.tf_buffer.lookup_transform("agv_1/odom", "agv_1/base_link", rospy.Time(0), rospy.Duration(10.0))
+        odom = self.odom.pose.pose.position
+        self.assertLess(math.hypot(tf.transform.translation.x - odom.x, tf.transform.translation.y - odom.y), 0.05)
         markers = rospy.wait_for_message("/ode_simulator/markers", MarkerArray, timeout=10.0)
         self.assertEqual(sum(1 for m in markers.markers if m.ns == "vehicles"), 4)
         self.assertTrue(any(m.ns == "walls" and m.points for m in markers.markers))

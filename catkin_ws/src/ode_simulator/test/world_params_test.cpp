@@ -39,6 +39,20 @@ TEST(WorldParamsTest, InvalidFieldsAreNamed)
   expectRejected([](auto& p) { p.production_delay_s = -1.0; }, "production_delay_s");
   expectRejected([](auto& p) { p.pose_fix_rate_hz = 0.0; }, "pose_fix_rate_hz");
   expectRejected([](auto& p) { p.pose_fix_noise_m = -0.1; }, "pose_fix_noise_m");
+  expectRejected([](auto& p) { p.wheel_track_m = 0.7; }, "wheel_track_m");
+  expectRejected([](auto& p) { p.wheel_friction = 0.0; }, "wheel_friction");
+  expectRejected([](auto& p) { p.lift_time_s = -1.0; }, "lift_time_s");
+  expectRejected([](auto& p) { p.lift_tolerance_m = 0.0; }, "lift_tolerance_m");
+  expectRejected([](auto& p) { p.truck_tolerance_m = 0.0; }, "truck_tolerance_m");
+  expectRejected([](auto& p) { p.pallet_size_m = 0.0; }, "pallet_size_m");
+  expectRejected([](auto& p) { p.wall_height_m = 0.0; }, "wall_height_m");
+  expectRejected([](auto& p) { p.laser_beams = 0; }, "laser_beams");
+  expectRejected([](auto& p) { p.laser_fov_rad = 7.0; }, "laser_fov_rad");
+  expectRejected([](auto& p) { p.laser_range_m = 0.0; }, "laser_range_m");
+  expectRejected([](auto& p) { p.laser_rate_hz = 0.0; }, "laser_rate_hz");
+  expectRejected([](auto& p) { p.odom_rate_hz = 10.0; }, "odom_rate_hz");
+  expectRejected([](auto& p) { p.cmd_vel_timeout_s = 0.0; }, "cmd_vel_timeout_s");
+  expectRejected([](auto& p) { p.solver_iterations = 0; }, "solver_iterations");
 }
 
 }  // namespace

@@ -37,6 +37,8 @@ struct WorldParams
   double odom_rate_hz = 50.0;         ///< odometry, tf and ground truth rate
   double cmd_vel_timeout_s = 0.5;     ///< a vehicle without a cmd_vel for this long (simulated time) stops
   int seed = 1;                       ///< pose fix noise
+  int solver_iterations =
+    20;  ///< dWorldQuickStep iterations (10 is faster but lets the wheels creep: odometry drifts more)
 
   /// Empty if valid, else "field: what is wrong".
   std::string validate() const;
