@@ -6,7 +6,9 @@ std::string StatusParams::validate() const
 {
   if (!(progress_period_s > 0.0))
     return "progress_period_s: must be > 0";
-  return "";
+  if (!(publish_period_s > 0.0))
+    return "publish_period_s: must be > 0";
+  return sim.validate();
 }
 
 }  // namespace warehouse_status

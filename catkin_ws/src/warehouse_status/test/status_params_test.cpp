@@ -30,6 +30,8 @@ TEST(StatusParamsTest, DefaultsAreValid)
 TEST(StatusParamsTest, InvalidFieldsAreNamed)
 {
   expectRejected([](auto& p) { p.progress_period_s = 0.0; }, "progress_period_s");
+  expectRejected([](auto& p) { p.publish_period_s = -1.0; }, "publish_period_s");
+  expectRejected([](auto& p) { p.sim.speed = 0.0; }, "speed");
 }
 
 }  // namespace

@@ -1,0 +1,62 @@
+#pragma once
+/// The thin node: the other modules' messages into WarehouseState; status, live metrics and
+/// markers out; the headless progress line; the report at completion.
+#include <ros/ros.h>
+#include <warehouse_msgs/AssignmentArray.h>
+#include <warehouse_msgs/CollisionEvent.h>
+#include <warehouse_msgs/Metrics.h>
+#include <warehouse_msgs/MissionStatus.h>
+#include <warehouse_msgs/PalletEvent.h>
+#include <warehouse_msgs/VehicleStateArray.h>
+#include <warehouse_msgs/WarehouseGraph.h>
+#include <warehouse_msgs/WarehouseStatus.h>
+
+#include <string>
+
+#include "warehouse_status/status_params.h"
+#include "warehouse_status/warehouse_state.h"
+
+namespace warehouse_status
+{
+struct StatusNodeParams
+{
+  StatusParams status;
+  bool headless = true;                ///< print the progress line
+  std::string report_name = "report";  ///< <report_dir>/<report_name>.yaml and .md
+};
+
+/// Reads ~ parameters. @throws std::invalid_argument naming the parameter.
+StatusNodeParams loadStatusNodeParams(const ros::NodeHandle& private_nh);
+
+warehouse_msgs::Metrics toMessage(const LiveMetrics& live, const ros::Time& stamp);
+warehouse_msgs::WarehouseStatus toMessage(const WarehouseState& state, const ros::Time& stamp);
+
+class StatusRos
+{
+public:
+  StatusRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh);
+  ~StatusRos();
+
+private:
+  void warnIf(const std::string& warning);
+  void onGraph(const warehouse_msgs::WarehouseGraph& message);
+  void onAssignments(const warehouse_msgs::AssignmentArray& message);
+  void onMissionStatus(const warehouse_msgs::MissionStatus& message);
+  void onVehicleStates(const warehouse_msgs::VehicleStateArray& message);
+  void onPalletEvent(const warehouse_msgs::PalletEvent& message);
+  void onCollision(const warehouse_msgs::CollisionEvent& message);
+  void onPublish(const ros::WallTimerEvent&);
+  void onProgress(const ros::WallTimerEvent&);
+  void report();
+
+  StatusNodeParams params_;
+  WarehouseState state_;
+  ros::Publisher status_pub_, metrics_pub_, markers_pub_;
+  ros::Subscriber graph_sub_, assignments_sub_, status_sub_, states_sub_, events_sub_, collisions_sub_;
+  ros::WallTimer publish_timer_, progress_timer_;
+  double progress_sim_ = 0.0;
+  double progress_wall_ = -1.0;
+  std::string reported_;  ///< the metrics row last reported
+};
+
+}  // namespace warehouse_status

@@ -1,0 +1,151 @@
+#pragma once
+/// The state of the warehouse kept from the other modules' events (paper Fig. 2, "Warehouse
+/// status"), and the live Table III figures with warehousim's definitions (run_metrics.h).
+#include <map_processing/lane_graph.h>
+#include <mission_planner/mission.h>
+#include <warehousim/run_metrics.h>
+#include <warehousim/sim_params.h>
+
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "warehouse_status/status_events.h"
+
+namespace warehouse_status
+{
+enum class MissionPhase
+{
+  Pending,
+  Active,
+  Done,
+  Undeliverable
+};
+
+/// A vehicle's figures at one time, kept so the metrics can be read at the last delivery.
+struct VehicleSample
+{
+  double time = 0.0;
+  double distance_m = 0.0;
+  double idle_s = 0.0;
+  double waiting_s = 0.0;
+};
+
+struct VehicleView
+{
+  VehicleReport last;       ///< the last accepted report
+  double stamp = -1.0;      ///< its time
+  double distance_m = 0.0;  ///< reported, or measured on the lane graph between reported nodes
+  long pallet = -1;         ///< mission of the pallet it carries (PICKED, not yet DELIVERED)
+  std::vector<VehicleSample> samples;
+};
+
+struct StationView
+{
+  std::string name, pallet_type;
+  map_processing::NodeId node = 0;
+  int produced = 0, picked = 0;
+  int stock() const { return produced > picked ? produced - picked : 0; }
+};
+
+struct LoadedPallet
+{
+  long mission = -1;
+  std::string pallet_type;
+  int stop = 0;
+  double time = 0.0;
+  std::string vehicle;
+};
+
+struct TruckView
+{
+  std::string name;
+  map_processing::NodeId node = 0;
+  std::vector<LoadedPallet> loaded;  ///< in loading order
+};
+
+/// Table III as warehousim defines it, plus what a live run knows.
+struct LiveMetrics
+{
+  warehousim::RunMetrics run;
+  int pallets_ordered = 0;
+  bool complete = false;  ///< every mission settled (planner) and every ordered pallet delivered cleanly
+};
+
+class WarehouseState
+{
+public:
+  /// sim: the vehicles' nominal figures, for the lower bound lb_s.
+  explicit WarehouseState(const warehousim::SimParams& sim = {});
+
+  /// Every apply returns an empty string if the event was taken, else a warning saying why it was
+  /// ignored (out of order: older than the last for that entity; duplicate; unknown). Never throws.
+  std::string applyGraph(const map_processing::LaneGraph& graph, const std::string& map_name);
+  std::string applyAssignment(const AssignmentReport& assignment, double time);
+  std::string applyMissionStatus(const MissionProgress& status, double time);
+  std::string applyVehicleState(const VehicleReport& report, double time);
+  std::string applyPalletEvent(const PalletReport& event, double time);
+  std::string applyCollision(const CollisionReport& collision, double time);
+
+  const std::map<std::string, VehicleView>& vehicles() const { return vehicles_; }
+  const std::map<std::string, StationView>& stations() const { return stations_; }
+  const std::map<std::string, TruckView>& trucks() const { return trucks_; }
+  const std::map<long, mission_planner::Mission>& missions() const { return missions_; }
+  MissionPhase phase(long mission) const;
+  const MissionProgress& missionProgress() const { return progress_; }
+  const map_processing::LaneGraph* graph() const { return graph_.get(); }
+  const std::string& mapName() const { return map_name_; }
+  /// Latest stamp of any accepted event.
+  double now() const { return now_; }
+  int rejected() const { return rejected_; }
+
+  /// Missions the warehouse ordered (the most the planner has counted), delivered so far.
+  int palletsOrdered() const;
+  int palletsDelivered() const { return static_cast<int>(deliveries_.size()); }
+  /// The planner has settled every mission and at least one was ordered.
+  bool allDone() const;
+  /// Table III now: time_s is the last delivery (the latest event if none), and the vehicles'
+  /// figures are their last reports at or before it.
+  LiveMetrics metrics() const;
+  /// Per truck, Table II's notation (warehousim::loadingSequences).
+  std::map<std::string, std::string> loadingSequences() const;
+  /// Per truck, deliveries out of its loading order (warehousim Monitor's rule) so far.
+  std::map<std::string, int> orderViolations() const;
+  /// Missions seen so far as a plan (groups by truck), for the lower bound and the loading order.
+  mission_planner::MissionPlan plan() const;
+
+private:
+  std::string reject(const std::string& why);
+  void learnMission(const mission_planner::Mission& mission);
+  void fillFromMission(PalletReport& event) const;
+  double graphDistance(map_processing::NodeId from, map_processing::NodeId to) const;
+
+  warehousim::SimParams sim_;
+  std::unique_ptr<map_processing::LaneGraph> graph_;
+  std::string map_name_;
+  std::map<std::string, VehicleView> vehicles_;
+  std::map<std::string, StationView> stations_;
+  std::map<std::string, TruckView> trucks_;
+  std::map<long, mission_planner::Mission> missions_;
+  std::map<long, MissionPhase> phases_;
+  MissionProgress progress_;
+  double progress_stamp_ = -1.0;
+  int ordered_ = 0;
+  std::map<std::string, double> assignment_stamps_;
+  /// Per mission: the kinds seen, and its last event time (out of order: older than that).
+  std::map<long, std::set<PalletKind>> kinds_seen_;
+  std::map<long, double> pallet_stamps_;
+  std::map<long, std::pair<std::string, double>> last_returned_;
+  std::map<std::pair<std::string, std::string>, double> collision_stamps_;
+  std::vector<warehousim::Delivery> deliveries_;
+  int collisions_ = 0;
+  int rejected_ = 0;
+  double now_ = 0.0;
+};
+
+const char* modeName(VehicleMode mode);
+const char* phaseName(MissionPhase phase);
+
+}  // namespace warehouse_status

@@ -1,0 +1,310 @@
+#include "warehouse_status/status_ros.h"
+
+#include <map_processing/graph_conversion.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "warehouse_status/status_markers.h"
+#include "warehouse_status/status_report.h"
+
+namespace warehouse_status
+{
+namespace
+{
+mission_planner::Mission fromMessage(const warehouse_msgs::Mission& m)
+{
+  mission_planner::Mission mission;
+  mission.id = static_cast<mission_planner::MissionId>(m.id);
+  mission.pallet_type = m.pallet_type;
+  mission.truck = m.output_station;
+  mission.stop = static_cast<int>(m.stop);
+  mission.group = static_cast<int>(m.group);
+  return mission;
+}
+
+}  // namespace
+
+StatusNodeParams loadStatusNodeParams(const ros::NodeHandle& private_nh)
+{
+  StatusNodeParams params;
+  StatusParams& s = params.status;
+  private_nh.param("progress_period_s", s.progress_period_s, s.progress_period_s);
+  private_nh.param("report_dir", s.report_dir, s.report_dir);
+  private_nh.param("publish_period_s", s.publish_period_s, s.publish_period_s);
+  private_nh.param("speed", s.sim.speed, s.sim.speed);
+  private_nh.param("lift_up_s", s.sim.lift_up_s, s.sim.lift_up_s);
+  private_nh.param("lift_down_s", s.sim.lift_down_s, s.sim.lift_down_s);
+  private_nh.param("production_delay_s", s.sim.production_delay_s, s.sim.production_delay_s);
+  private_nh.param("headless", params.headless, params.headless);
+  private_nh.param("report_name", params.report_name, params.report_name);
+  std::string invalid = s.validate();
+  if (invalid.empty() && params.report_name.empty())
+    invalid = "report_name: must not be empty";
+  if (!invalid.empty())
+    throw std::invalid_argument(private_nh.getNamespace() + "/" + invalid);
+  return params;
+}
+
+warehouse_msgs::Metrics toMessage(const LiveMetrics& live, const ros::Time& stamp)
+{
+  const warehousim::RunMetrics& m = live.run;
+  warehouse_msgs::Metrics message;
+  message.header.stamp = stamp;
+  message.distance_m = m.distance_m;
+  message.time_s = m.time_s;
+  message.pallets = static_cast<std::uint32_t>(m.pallets);
+  message.pallets_ordered = static_cast<std::uint32_t>(live.pallets_ordered);
+  message.idle_pct = m.idle_pct;
+  message.waiting_pct = m.waiting_pct;
+  message.deadlocks = static_cast<std::uint32_t>(m.deadlocks);
+  message.collisions = static_cast<std::uint32_t>(m.collisions);
+  message.order_violations = static_cast<std::uint32_t>(m.order_violations);
+  message.lb_s = m.lb_s;
+  message.complete = live.complete;
+  return message;
+}
+
+warehouse_msgs::WarehouseStatus toMessage(const WarehouseState& state, const ros::Time& stamp)
+{
+  warehouse_msgs::WarehouseStatus message;
+  message.header.stamp = stamp;
+  message.header.frame_id = "map";
+  message.map_name = state.mapName();
+  for (const auto& [name, vehicle] : state.vehicles())
+  {
+    const VehicleReport& r = vehicle.last;
+    warehouse_msgs::VehicleStatus v;
+    v.vehicle = name;
+    v.state = static_cast<std::uint8_t>(r.mode);
+    v.pose.x = r.x;
+    v.pose.y = r.y;
+    v.pose.theta = r.theta;
+    v.last_node = r.last_node;
+    v.mission_id = r.mission_id;
+    v.loaded = r.loaded;
+    v.pallet_id = vehicle.pallet;
+    const auto mission = state.missions().find(vehicle.pallet >= 0 ? vehicle.pallet : r.mission_id);
+    if (mission != state.missions().end())
+      v.pallet_type = mission->second.pallet_type;
+    v.route_arcs = r.route_arcs;
+    v.granted_arcs = r.granted_arcs;
+    v.distance_m = vehicle.distance_m;
+    v.moving_s = r.moving_s;
+    v.waiting_s = r.waiting_s;
+    v.idle_s = r.idle_s;
+    v.last_update.fromSec(std::max(0.0, vehicle.stamp));
+    message.vehicles.push_back(v);
+  }
+  std::map<std::string, std::uint32_t> pending_at, ordered;
+  for (const auto& [id, mission] : state.missions())
+  {
+    ++ordered[mission.truck];
+    if (state.phase(id) == MissionPhase::Pending)
+      for (const auto& [name, station] : state.stations())
+        if (station.pallet_type == mission.pallet_type)
+        {
+          ++pending_at[name];
+          break;
+        }
+  }
+  for (const auto& [name, station] : state.stations())
+  {
+    warehouse_msgs::StationStatus s;
+    s.name = name;
+    s.pallet_type = station.pallet_type;
+    s.node = station.node;
+    s.stock = static_cast<std::uint32_t>(station.stock());
+    s.picked = static_cast<std::uint32_t>(station.picked);
+    s.pending = pending_at[name];
+    message.stations.push_back(s);
+  }
+  const std::map<std::string, std::string> sequences = state.loadingSequences();
+  const std::map<std::string, int> violations = state.orderViolations();
+  for (const auto& [name, truck] : state.trucks())
+  {
+    warehouse_msgs::TruckStatus t;
+    t.name = name;
+    t.node = truck.node;
+    t.ordered = ordered[name];
+    t.loaded = static_cast<std::uint32_t>(truck.loaded.size());
+    for (const LoadedPallet& pallet : truck.loaded)
+    {
+      t.pallet_ids.push_back(pallet.mission);
+      t.pallet_types.push_back(pallet.pallet_type);
+      t.stops.push_back(static_cast<std::uint32_t>(pallet.stop));
+      t.times.push_back(pallet.time);
+    }
+    const auto sequence = sequences.find(name);
+    if (sequence != sequences.end())
+      t.loading = sequence->second;
+    const auto violation = violations.find(name);
+    if (violation != violations.end())
+      t.order_violations = static_cast<std::uint32_t>(violation->second);
+    message.trucks.push_back(t);
+  }
+  const MissionProgress& progress = state.missionProgress();
+  message.missions_pending = progress.pending;
+  message.missions_active = progress.active;
+  message.missions_done = progress.done;
+  message.missions_undeliverable = progress.undeliverable;
+  message.metrics = toMessage(state.metrics(), stamp);
+  message.rejected_events = static_cast<std::uint32_t>(state.rejected());
+  return message;
+}
+
+StatusRos::StatusRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
+  : params_(loadStatusNodeParams(private_nh)), state_(params_.status.sim)
+{
+  status_pub_ = nh.advertise<warehouse_msgs::WarehouseStatus>("warehouse_status", 1, true);
+  // Not "metrics": warehousim's fleet node publishes the run's final figures there.
+  metrics_pub_ = nh.advertise<warehouse_msgs::Metrics>("status_metrics", 1, true);
+  markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("warehouse_status/markers", 1, true);
+  graph_sub_ = nh.subscribe("warehouse_graph", 1, &StatusRos::onGraph, this);
+  assignments_sub_ = nh.subscribe("assignments", 64, &StatusRos::onAssignments, this);
+  status_sub_ = nh.subscribe("mission_status", 64, &StatusRos::onMissionStatus, this);
+  states_sub_ = nh.subscribe("vehicle_states", 256, &StatusRos::onVehicleStates, this);
+  events_sub_ = nh.subscribe("pallet_events", 256, &StatusRos::onPalletEvent, this);
+  collisions_sub_ = nh.subscribe("collision_events", 64, &StatusRos::onCollision, this);
+  publish_timer_ = nh.createWallTimer(ros::WallDuration(params_.status.publish_period_s), &StatusRos::onPublish, this);
+  if (params_.headless)
+    progress_timer_ =
+      nh.createWallTimer(ros::WallDuration(params_.status.progress_period_s), &StatusRos::onProgress, this);
+}
+
+StatusRos::~StatusRos()
+{
+  // roslaunch may stop us right after the last delivery: the report must not be lost.
+  if (state_.allDone())
+    report();
+}
+
+void StatusRos::warnIf(const std::string& warning)
+{
+  if (!warning.empty())
+    ROS_WARN_STREAM("warehouse_status: " << warning);
+}
+
+void StatusRos::onGraph(const warehouse_msgs::WarehouseGraph& message)
+{
+  try
+  {
+    warnIf(state_.applyGraph(map_processing::fromMessage(message), message.map_name));
+  }
+  catch (const std::exception& e)
+  {
+    ROS_ERROR_STREAM("warehouse_status: warehouse_graph ignored: " << e.what());
+  }
+}
+
+void StatusRos::onAssignments(const warehouse_msgs::AssignmentArray& message)
+{
+  for (const warehouse_msgs::Assignment& a : message.assignments)
+    warnIf(state_.applyAssignment({a.vehicle, fromMessage(a.mission)}, message.header.stamp.toSec()));
+}
+
+void StatusRos::onMissionStatus(const warehouse_msgs::MissionStatus& message)
+{
+  MissionProgress progress;
+  progress.pending = message.pending;
+  progress.assignable = message.assignable;
+  progress.active = message.active;
+  progress.done = message.done;
+  progress.undeliverable = message.undeliverable;
+  for (const warehouse_msgs::Mission& m : message.missions_pending)
+    progress.missions_pending.push_back(fromMessage(m));
+  warnIf(state_.applyMissionStatus(progress, message.header.stamp.toSec()));
+}
+
+void StatusRos::onVehicleStates(const warehouse_msgs::VehicleStateArray& message)
+{
+  for (const warehouse_msgs::VehicleState& s : message.vehicles)
+  {
+    VehicleReport r;
+    r.vehicle = s.vehicle;
+    r.mode = s.state <= static_cast<std::uint8_t>(VehicleMode::Offline) ? static_cast<VehicleMode>(s.state)
+                                                                        : VehicleMode::Fault;
+    r.x = s.pose.x;
+    r.y = s.pose.y;
+    r.theta = s.pose.theta;
+    r.last_node = s.last_node;
+    r.mission_id = s.mission_id;
+    r.loaded = s.loaded;
+    r.route_arcs = s.route_arcs;
+    r.granted_arcs = s.granted_arcs;
+    r.distance_m = s.distance_m;
+    r.moving_s = s.moving_s;
+    r.waiting_s = s.waiting_s;
+    r.idle_s = s.idle_s;
+    const double stamp = (s.header.stamp.isZero() ? message.header.stamp : s.header.stamp).toSec();
+    warnIf(state_.applyVehicleState(r, stamp));
+  }
+}
+
+void StatusRos::onPalletEvent(const warehouse_msgs::PalletEvent& message)
+{
+  if (message.kind > static_cast<std::uint8_t>(PalletKind::Returned))
+  {
+    ROS_WARN_STREAM("warehouse_status: pallet_events: unknown kind " << static_cast<int>(message.kind) << ", ignored");
+    return;
+  }
+  PalletReport e;
+  e.kind = static_cast<PalletKind>(message.kind);
+  e.mission_id = message.mission_id;
+  e.pallet_type = message.pallet_type;
+  e.station = message.station;
+  e.vehicle = message.vehicle;
+  e.truck = message.truck;
+  e.reason = message.reason;
+  warnIf(state_.applyPalletEvent(e, message.header.stamp.toSec()));
+}
+
+void StatusRos::onCollision(const warehouse_msgs::CollisionEvent& message)
+{
+  warnIf(state_.applyCollision({message.a, message.b, message.position.x, message.position.y},
+                               message.header.stamp.toSec()));
+}
+
+void StatusRos::onPublish(const ros::WallTimerEvent&)
+{
+  const ros::Time stamp = ros::Time::now();
+  status_pub_.publish(toMessage(state_, stamp));
+  metrics_pub_.publish(toMessage(state_.metrics(), stamp));
+  markers_pub_.publish(statusMarkers(state_, stamp));
+  if (state_.allDone())
+    report();
+}
+
+void StatusRos::onProgress(const ros::WallTimerEvent& event)
+{
+  const double wall = event.current_real.toSec();
+  const double wall_elapsed = progress_wall_ < 0.0 ? 0.0 : wall - progress_wall_;
+  ROS_INFO_STREAM("warehouse_status: " << progressLine(state_, state_.now() - progress_sim_, wall_elapsed));
+  progress_wall_ = wall;
+  progress_sim_ = state_.now();
+}
+
+void StatusRos::report()
+{
+  // Written again only if a late event changed the figures.
+  const LiveMetrics live = state_.metrics();
+  const std::string row = warehousim::metricsLine(live.run);
+  if (row == reported_)
+    return;
+  reported_ = row;
+  std::printf("warehouse_status: %s\n", row.c_str());
+  for (const auto& [truck, sequence] : live.run.loading)
+    std::printf("warehouse_status: %s: %s\n", truck.c_str(), sequence.c_str());
+  std::fflush(stdout);
+  if (params_.status.report_dir.empty())
+    return;
+  const std::string error = writeReport(state_, params_.status.report_dir, params_.report_name);
+  if (!error.empty())
+    ROS_ERROR_STREAM("warehouse_status: report not written: " << error);
+  else
+    ROS_INFO_STREAM("warehouse_status: report in " << params_.status.report_dir << "/" << params_.report_name
+                                                   << ".{yaml,md}");
+}
+
+}  // namespace warehouse_status

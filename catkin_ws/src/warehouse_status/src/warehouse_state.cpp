@@ -1,0 +1,424 @@
+#include "warehouse_status/warehouse_state.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace warehouse_status
+{
+namespace
+{
+std::string missionName(long id)
+{
+  return "mission " + std::to_string(id);
+}
+
+const char* kindName(PalletKind kind)
+{
+  switch (kind)
+  {
+    case PalletKind::Produced:
+      return "PRODUCED";
+    case PalletKind::Picked:
+      return "PICKED";
+    case PalletKind::Delivered:
+      return "DELIVERED";
+    case PalletKind::Undeliverable:
+      return "UNDELIVERABLE";
+    case PalletKind::Returned:
+      return "RETURNED";
+  }
+  return "?";
+}
+
+}  // namespace
+
+const char* modeName(VehicleMode mode)
+{
+  switch (mode)
+  {
+    case VehicleMode::Idle:
+      return "idle";
+    case VehicleMode::Moving:
+      return "moving";
+    case VehicleMode::Waiting:
+      return "waiting";
+    case VehicleMode::Lifting:
+      return "lifting";
+    case VehicleMode::Fault:
+      return "fault";
+    case VehicleMode::Offline:
+      return "offline";
+  }
+  return "?";
+}
+
+const char* phaseName(MissionPhase phase)
+{
+  switch (phase)
+  {
+    case MissionPhase::Pending:
+      return "pending";
+    case MissionPhase::Active:
+      return "active";
+    case MissionPhase::Done:
+      return "done";
+    case MissionPhase::Undeliverable:
+      return "undeliverable";
+  }
+  return "?";
+}
+
+WarehouseState::WarehouseState(const warehousim::SimParams& sim) : sim_(sim) {}
+
+std::string WarehouseState::reject(const std::string& why)
+{
+  ++rejected_;
+  return why;
+}
+
+std::string WarehouseState::applyGraph(const map_processing::LaneGraph& graph, const std::string& map_name)
+{
+  if (graph_)
+    return reject("graph: already known (" + map_name_ + "), ignored");
+  graph_ = std::make_unique<map_processing::LaneGraph>(graph);
+  map_name_ = map_name;
+  for (const map_processing::LaneNode& node : graph_->nodes())
+    if (node.kind == map_processing::NodeKind::Loading)
+    {
+      StationView& station = stations_[node.name];
+      station.name = node.name;
+      station.pallet_type = node.pallet_type;
+      station.node = node.id;
+    }
+    else if (node.kind == map_processing::NodeKind::Unloading)
+    {
+      TruckView& truck = trucks_[node.name];
+      truck.name = node.name;
+      truck.node = node.id;
+    }
+  return "";
+}
+
+void WarehouseState::learnMission(const mission_planner::Mission& mission)
+{
+  missions_[mission.id] = mission;
+  phases_.emplace(mission.id, MissionPhase::Pending);
+  if (!trucks_.count(mission.truck))
+    trucks_[mission.truck].name = mission.truck;
+}
+
+std::string WarehouseState::applyMissionStatus(const MissionProgress& status, double time)
+{
+  if (time < progress_stamp_)
+    return reject("mission_status: out of order (t=" + std::to_string(time) + " < " + std::to_string(progress_stamp_) +
+                  "), ignored");
+  progress_stamp_ = time;
+  now_ = std::max(now_, time);
+  progress_ = status;
+  for (const mission_planner::Mission& mission : status.missions_pending)
+  {
+    learnMission(mission);
+    MissionPhase& phase = phases_[mission.id];
+    if (phase == MissionPhase::Active)  // given back: pending again
+      phase = MissionPhase::Pending;
+  }
+  ordered_ =
+    std::max<int>(ordered_, static_cast<int>(status.pending + status.active + status.done + status.undeliverable));
+  return "";
+}
+
+std::string WarehouseState::applyAssignment(const AssignmentReport& assignment, double time)
+{
+  if (assignment.vehicle.empty())
+    return reject("assignment: no vehicle, ignored");
+  auto stamp = assignment_stamps_.find(assignment.vehicle);
+  if (stamp != assignment_stamps_.end() && time < stamp->second)
+    return reject("assignment to " + assignment.vehicle + ": out of order, ignored");
+  const long id = assignment.mission.id;
+  const auto phase = phases_.find(id);
+  if (phase != phases_.end() && (phase->second == MissionPhase::Done || phase->second == MissionPhase::Undeliverable))
+    return reject("assignment of " + missionName(id) + " to " + assignment.vehicle + ": already " +
+                  phaseName(phase->second) + ", ignored");
+  assignment_stamps_[assignment.vehicle] = time;
+  now_ = std::max(now_, time);
+  learnMission(assignment.mission);
+  phases_[id] = MissionPhase::Active;
+  return "";
+}
+
+double WarehouseState::graphDistance(map_processing::NodeId from, map_processing::NodeId to) const
+{
+  if (!graph_ || from >= graph_->nodes().size() || to >= graph_->nodes().size() || from == to)
+    return 0.0;
+  double best = std::numeric_limits<double>::infinity();
+  for (map_processing::ArcId arc : graph_->outArcs(from))
+    if (graph_->otherEnd(arc, from) == to)
+      best = std::min(best, graph_->arc(arc).length);
+  if (!std::isfinite(best))
+    best = graph_->shortestPath(from, to).length;
+  return std::isfinite(best) ? best : 0.0;
+}
+
+std::string WarehouseState::applyVehicleState(const VehicleReport& report, double time)
+{
+  if (report.vehicle.empty())
+    return reject("vehicle_states: a vehicle without a name, ignored");
+  VehicleView& view = vehicles_[report.vehicle];
+  if (time < view.stamp)
+    return reject("vehicle_states of " + report.vehicle + ": out of order (t=" + std::to_string(time) + " < " +
+                  std::to_string(view.stamp) + "), ignored");
+  // The scheduler knows vehicles at nodes only; without a reported odometer the lanes between
+  // the nodes it reports are what the vehicle drove.
+  if (report.distance_m > 0.0)
+    view.distance_m = report.distance_m;
+  else if (view.stamp >= 0.0 && report.last_node != view.last.last_node)
+    view.distance_m += graphDistance(view.last.last_node, report.last_node);
+  view.last = report;
+  view.stamp = time;
+  now_ = std::max(now_, time);
+  VehicleSample sample{time, view.distance_m, report.idle_s, report.waiting_s};
+  if (!view.samples.empty() && view.samples.back().time == time)
+    view.samples.back() = sample;
+  else
+    view.samples.push_back(sample);
+  return "";
+}
+
+void WarehouseState::fillFromMission(PalletReport& event) const
+{
+  const auto mission = missions_.find(event.mission_id);
+  if (mission == missions_.end())
+    return;
+  if (event.pallet_type.empty())
+    event.pallet_type = mission->second.pallet_type;
+  if (event.truck.empty())
+    event.truck = mission->second.truck;
+  if (event.station.empty())
+  {
+    if (event.kind == PalletKind::Delivered)
+      event.station = event.truck;
+    else
+      for (const auto& [name, station] : stations_)
+        if (station.pallet_type == event.pallet_type)
+        {
+          event.station = name;
+          break;
+        }
+  }
+}
+
+std::string WarehouseState::applyPalletEvent(const PalletReport& reported, double time)
+{
+  if (reported.mission_id < 0)
+    return reject(std::string("pallet_events: ") + kindName(reported.kind) + " without a mission, ignored");
+  PalletReport event = reported;
+  fillFromMission(event);
+  const long id = event.mission_id;
+  const std::string what = std::string("pallet_events: ") + kindName(event.kind) + " of " + missionName(id);
+  if (event.kind == PalletKind::Delivered && event.truck.empty())
+    return reject(what + ": no truck (unknown mission), ignored");
+  const auto stamp = pallet_stamps_.find(id);
+  if (stamp != pallet_stamps_.end() && time < stamp->second)
+    return reject(what + ": out of order (t=" + std::to_string(time) + " < " + std::to_string(stamp->second) +
+                  "), ignored");
+  std::set<PalletKind>& seen = kinds_seen_[id];
+  if (event.kind == PalletKind::Returned)
+  {
+    // Given back twice is possible; the same report twice is not.
+    const auto last = last_returned_.find(id);
+    if (last != last_returned_.end() && last->second == std::make_pair(event.vehicle, time))
+      return reject(what + ": duplicate, ignored");
+    last_returned_[id] = {event.vehicle, time};
+  }
+  else if (seen.count(event.kind))
+    return reject(what + ": duplicate, ignored");
+  if ((event.kind == PalletKind::Delivered || event.kind == PalletKind::Undeliverable) &&
+      (seen.count(PalletKind::Delivered) || seen.count(PalletKind::Undeliverable)))
+    return reject(what + ": already settled, ignored");
+  seen.insert(event.kind);
+  pallet_stamps_[id] = time;
+  now_ = std::max(now_, time);
+
+  auto vehicle = vehicles_.find(event.vehicle);
+  switch (event.kind)
+  {
+    case PalletKind::Produced:
+      if (stations_.count(event.station))
+        ++stations_[event.station].produced;
+      break;
+    case PalletKind::Picked:
+      if (stations_.count(event.station))
+        ++stations_[event.station].picked;
+      if (vehicle != vehicles_.end())
+        vehicle->second.pallet = id;
+      phases_[id] = MissionPhase::Active;
+      break;
+    case PalletKind::Delivered:
+    {
+      const auto mission = missions_.find(id);
+      TruckView& truck = trucks_[event.truck];
+      truck.name = event.truck;
+      truck.loaded.push_back(
+        {id, event.pallet_type, mission != missions_.end() ? mission->second.stop : 0, time, event.vehicle});
+      warehousim::Delivery delivery;
+      delivery.truck = event.truck;
+      delivery.pallet_type = event.pallet_type;
+      delivery.pallet = static_cast<int>(id);
+      delivery.vehicle = static_cast<std::size_t>(std::distance(vehicles_.begin(), vehicle));
+      delivery.time = time;
+      deliveries_.push_back(delivery);
+      if (vehicle != vehicles_.end())
+        vehicle->second.pallet = -1;
+      phases_[id] = MissionPhase::Done;
+      break;
+    }
+    case PalletKind::Undeliverable:
+      phases_[id] = MissionPhase::Undeliverable;
+      break;
+    case PalletKind::Returned:
+      if (vehicle != vehicles_.end() && vehicle->second.pallet == id)
+        vehicle->second.pallet = -1;
+      phases_[id] = MissionPhase::Pending;
+      break;
+  }
+  return "";
+}
+
+std::string WarehouseState::applyCollision(const CollisionReport& collision, double time)
+{
+  if (collision.a.empty() || collision.b.empty())
+    return reject("collision: a side without a name, ignored");
+  const auto pair = std::minmax(collision.a, collision.b);
+  const auto key = std::make_pair(pair.first, pair.second);
+  const auto last = collision_stamps_.find(key);
+  if (last != collision_stamps_.end())
+  {
+    if (time == last->second)
+      return reject("collision " + key.first + "/" + key.second + ": duplicate, ignored");
+    if (time < last->second)
+      return reject("collision " + key.first + "/" + key.second + ": out of order, ignored");
+  }
+  collision_stamps_[key] = time;
+  now_ = std::max(now_, time);
+  ++collisions_;
+  return "";
+}
+
+MissionPhase WarehouseState::phase(long mission) const
+{
+  const auto found = phases_.find(mission);
+  return found == phases_.end() ? MissionPhase::Pending : found->second;
+}
+
+int WarehouseState::palletsOrdered() const
+{
+  return std::max(ordered_, static_cast<int>(missions_.size()));
+}
+
+bool WarehouseState::allDone() const
+{
+  return progress_stamp_ >= 0.0 && progress_.pending == 0 && progress_.active == 0 &&
+         progress_.done + progress_.undeliverable > 0;
+}
+
+mission_planner::MissionPlan WarehouseState::plan() const
+{
+  mission_planner::MissionPlan plan;
+  for (const auto& [id, mission] : missions_)
+  {
+    plan.missions.push_back(mission);
+    std::vector<mission_planner::LoadingGroup>& groups = plan.groups[mission.truck];
+    if (mission.group >= 0 && static_cast<std::size_t>(mission.group) >= groups.size())
+      groups.resize(static_cast<std::size_t>(mission.group) + 1);
+    if (mission.group >= 0)
+    {
+      groups[static_cast<std::size_t>(mission.group)].stop = mission.stop;
+      groups[static_cast<std::size_t>(mission.group)].missions.push_back(mission.id);
+    }
+  }
+  return plan;
+}
+
+std::map<std::string, int> WarehouseState::orderViolations() const
+{
+  // warehousim Monitor's rule: each delivery must be of a type its truck's first unfinished group still lacks.
+  std::map<std::string, std::vector<std::map<std::string, int>>> expected;
+  for (const auto& [truck, groups] : plan().groups)
+    for (const mission_planner::LoadingGroup& group : groups)
+    {
+      std::map<std::string, int> counts;
+      for (mission_planner::MissionId id : group.missions)
+        ++counts[missions_.at(id).pallet_type];
+      expected[truck].push_back(counts);
+    }
+  std::map<std::string, int> violations;
+  for (const warehousim::Delivery& delivery : deliveries_)
+  {
+    violations[delivery.truck] += 0;
+    auto truck = expected.find(delivery.truck);
+    if (truck == expected.end())
+    {
+      ++violations[delivery.truck];
+      continue;
+    }
+    std::vector<std::map<std::string, int>>& groups = truck->second;
+    while (!groups.empty() && groups.front().empty())
+      groups.erase(groups.begin());
+    if (groups.empty() || !groups.front().count(delivery.pallet_type))
+    {
+      ++violations[delivery.truck];
+      continue;
+    }
+    if (--groups.front()[delivery.pallet_type] == 0)
+      groups.front().erase(delivery.pallet_type);
+  }
+  return violations;
+}
+
+std::map<std::string, std::string> WarehouseState::loadingSequences() const
+{
+  return warehousim::loadingSequences(deliveries_, plan());
+}
+
+LiveMetrics WarehouseState::metrics() const
+{
+  LiveMetrics live;
+  warehousim::RunMetrics& m = live.run;
+  m.pallets = static_cast<int>(deliveries_.size());
+  m.time_s = now_;
+  if (!deliveries_.empty())
+  {
+    m.time_s = 0.0;
+    for (const warehousim::Delivery& delivery : deliveries_)
+      m.time_s = std::max(m.time_s, delivery.time);
+  }
+  const double n = static_cast<double>(vehicles_.size());
+  for (const auto& [name, view] : vehicles_)
+  {
+    // The last report at or before time_s, as warehousim reads them when the last pallet is delivered.
+    const VehicleSample* at = nullptr;
+    for (const VehicleSample& sample : view.samples)
+      if (sample.time <= m.time_s)
+        at = &sample;
+    if (!at)
+      continue;
+    m.distance_m += at->distance_m;
+    if (m.time_s > 0.0)
+    {
+      m.idle_pct += 100.0 * at->idle_s / m.time_s / n;
+      m.waiting_pct += 100.0 * at->waiting_s / m.time_s / n;
+    }
+  }
+  m.collisions = collisions_;
+  for (const auto& [truck, count] : orderViolations())
+    m.order_violations += count;
+  if (graph_ && !missions_.empty() && !vehicles_.empty())
+    m.lb_s = warehousim::timeLowerBound(*graph_, plan(), sim_, vehicles_.size());
+  m.loading = loadingSequences();
+  live.pallets_ordered = palletsOrdered();
+  live.complete = allDone() && m.pallets == live.pallets_ordered && m.collisions == 0 && m.order_violations == 0;
+  return live;
+}
+
+}  // namespace warehouse_status

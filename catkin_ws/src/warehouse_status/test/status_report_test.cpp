@@ -1,0 +1,70 @@
+#include "warehouse_status/status_report.h"
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "test_warehouse.h"
+
+namespace warehouse_status
+{
+namespace
+{
+WarehouseState deliveredOne()
+{
+  WarehouseState s;
+  s.applyGraph(testGraph(), "test");
+  s.applyMissionStatus(allPending(), 0.0);
+  s.applyVehicleState(at("agv_1", 0, VehicleMode::Idle), 0.0);
+  s.applyVehicleState(at("agv_1", 3, VehicleMode::Lifting, 1.0, 2.0), 40.0);
+  s.applyPalletEvent(pallet(PalletKind::Delivered, 0, "agv_1"), 40.0);
+  return s;
+}
+
+TEST(StatusReportTest, ProgressLineSaysPalletsTimeAndFactor)
+{
+  const WarehouseState s = deliveredOne();
+  EXPECT_EQ(progressLine(s, 20.0, 10.0), "progress: 1/2 pallets delivered, sim 40.0 s, real-time factor 2.0");
+  EXPECT_EQ(progressLine(s, 20.0, 0.0), "progress: 1/2 pallets delivered, sim 40.0 s, real-time factor -");
+}
+
+TEST(StatusReportTest, YamlHoldsTheMetricsAndTheTrucks)
+{
+  const WarehouseState s = deliveredOne();
+  const YAML::Node report = YAML::Load(reportYaml(s));
+  EXPECT_EQ(report["map"].as<std::string>(), "test");
+  EXPECT_DOUBLE_EQ(report["metrics"]["time_s"].as<double>(), 40.0);
+  EXPECT_DOUBLE_EQ(report["metrics"]["distance_m"].as<double>(), 4.0);
+  EXPECT_EQ(report["metrics"]["pallets"].as<int>(), 1);
+  EXPECT_EQ(report["metrics"]["pallets_ordered"].as<int>(), 2);
+  EXPECT_DOUBLE_EQ(report["metrics"]["waiting_pct"].as<double>(), 5.0);
+  EXPECT_FALSE(report["metrics"]["complete"].as<bool>());
+  EXPECT_EQ(report["trucks"]["Truck-1"]["loading"].as<std::string>(), "A");
+  EXPECT_EQ(report["trucks"]["Truck-1"]["pallets"][0]["vehicle"].as<std::string>(), "agv_1");
+  EXPECT_DOUBLE_EQ(report["vehicles"]["agv_1"]["idle_s"].as<double>(), 1.0);
+}
+
+TEST(StatusReportTest, MarkdownHasTheRow)
+{
+  const std::string md = reportMarkdown(deliveredOne());
+  EXPECT_NE(md.find("| 4.0 | 40.0 | 1/2 | 2.50 | 5.00 | 0 | 0 | 0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| Truck-1 | A |"), std::string::npos) << md;
+}
+
+TEST(StatusReportTest, WriteReportWritesBothFilesOrNamesTheProblem)
+{
+  const std::string dir = ::testing::TempDir() + "/warehouse_status_report_test";
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(writeReport(deliveredOne(), dir + "/nested", "run"), "");
+  EXPECT_TRUE(std::filesystem::exists(dir + "/nested/run.yaml"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/nested/run.md"));
+  std::ofstream(dir + "/file") << "x";
+  const std::string error = writeReport(deliveredOne(), dir + "/file/below", "run");
+  EXPECT_NE(error.find(dir + "/file/below"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace warehouse_status
