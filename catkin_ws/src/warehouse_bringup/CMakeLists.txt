@@ -4,7 +4,7 @@ project(warehouse_bringup)
 find_package(catkin REQUIRED)
 catkin_package()
 
-install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # System-level rostests and scenario checks live in the repository's top-level tests/, linked
 # here as tests/. Registered by their path inside the package, so every one has its own result

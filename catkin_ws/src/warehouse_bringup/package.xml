@@ -11,8 +11,10 @@
   <exec_depend>mission_planner</exec_depend>
   <exec_depend>rosbag</exec_depend>
   <exec_depend>rostopic</exec_depend>
+  <exec_depend>rviz</exec_depend>
   <exec_depend>task_scheduler</exec_depend>
   <exec_depend>warehouse_msgs</exec_depend>
+  <exec_depend>warehouse_status</exec_depend>
   <exec_depend>warehousim</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rospy</test_depend>

@@ -16,6 +16,8 @@ find_package(catkin REQUIRED COMPONENTS
   warehousim)
 find_package(yaml-cpp REQUIRED)
 
+catkin_python_setup()
+
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
@@ -36,10 +38,16 @@ add_executable(${PROJECT_NAME}_node src/node_main.cpp src/status_markers.cpp src
 target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
 
+catkin_install_python(PROGRAMS scripts/analyze_bag test/bag_check.py test/analyze_bag_test.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test test/status_params_test.cpp test/status_report_test.cpp
     test/warehouse_state_test.cpp)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core GTest::gtest_main)
+  find_package(rostest REQUIRED)
+  add_rostest(test/bag_replay.test)
+  add_rostest(test/analyze_bag.test)
 endif()
 
 install(TARGETS ${PROJECT_NAME}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

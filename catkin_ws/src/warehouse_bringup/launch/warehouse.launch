@@ -1,7 +1,10 @@
 <!-- The whole warehouse: map_processing, mission_planner, task_scheduler and a simulated fleet on the
      GoTo port. Ends by itself when the order is complete and prints the metrics row.
      sim:=des is warehousim (discrete events, virtual time as fast as the machine allows);
-     the ODE physics world (sim:=ode) arrives with ode_simulator, agv_controller and goto_bridge. -->
+     the ODE physics world (sim:=ode) arrives with ode_simulator, agv_controller and goto_bridge.
+     warehouse_status always runs (status, status_metrics, markers, report at completion);
+     rviz:=true opens rviz/warehouse.rviz; record:=true records every topic (scans only with
+     record_scans:=true) into warehouse_<map>_<scenario>_<start time>.bag in the current directory. -->
 <launch>
   <arg name="sim" default="des"/>
   <arg name="map" default="$(find warehouse_bringup)/../../../maps/vmac2011.mif"/>
@@ -15,8 +18,33 @@
   <arg name="exit_when_done" default="true"/>
   <arg name="headless" default="true"/>
   <arg name="record" default="false"/>
+  <arg name="record_scans" default="false"/>
+  <arg name="rviz" default="false"/>
+  <arg name="map_name" default="$(eval arg('map').split('/')[-1].rsplit('.', 1)[0])"/>
+  <arg name="report_dir" default="$(optenv ROS_HOME /tmp)/warehouse_status"/>
 
   <param name="/use_sim_time" value="true"/>
+
+  <!-- First, so they are listening when the others start: roslaunch starts nodes in this order. -->
+  <include file="$(find warehouse_status)/launch/warehouse_status.launch">
+    <arg name="headless" value="$(arg headless)"/>
+    <arg name="report_dir" value="$(arg report_dir)"/>
+    <arg name="report_name" value="$(arg map_name)_$(arg scenario)"/>
+    <arg name="scenario" value="$(arg orders)"/>
+  </include>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find warehouse_bringup)/rviz/warehouse.rviz"/>
+
+  <!-- rosbag names the bag <prefix>_<start time>.bag. The warehouse topics are named, not found
+       with -a: rosbag subscribes to named topics at once but looks for others only after a second,
+       by when virtual time has run on and the first (unlatched) assignments are gone. -->
+  <arg name="record_topics" default="/clock /rosout /warehouse_graph /map /lane_markers /assignments /mission_status
+       /vehicle_states /pallet_events /collision_events /metrics /status_metrics /warehouse_status
+       /warehouse_status/markers /warehouse_status/missions"/>
+  <node if="$(eval record and not record_scans)" pkg="rosbag" type="record" name="record"
+        args="-o $(env PWD)/warehouse_$(arg map_name)_$(arg scenario) $(arg record_topics)"/>
+  <node if="$(eval record and record_scans)" pkg="rosbag" type="record" name="record"
+        args="-o $(env PWD)/warehouse_$(arg map_name)_$(arg scenario) -a"/>
 
   <include file="$(find map_processing)/launch/map_processing.launch">
     <arg name="map" value="$(arg map)"/>
@@ -45,6 +73,4 @@
           args="echo -n 1 /sim_$(arg sim)_is_not_available_yet__use_sim_des"/>
   </group>
 
-  <node if="$(arg record)" pkg="rosbag" type="record" name="record"
-        args="-o $(env PWD)/warehouse_$(arg scenario) -x '.*/scan' -a"/>
 </launch>

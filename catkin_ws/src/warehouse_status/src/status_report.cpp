@@ -37,6 +37,7 @@ std::string reportYaml(const WarehouseState& state)
   const LiveMetrics live = state.metrics();
   const warehousim::RunMetrics& m = live.run;
   YAML::Emitter out;
+  out.SetDoublePrecision(12);  // 1191.9, not 1191.9000000000001
   out << YAML::BeginMap;
   out << YAML::Key << "map" << YAML::Value << state.mapName();
   out << YAML::Key << "metrics" << YAML::Value << YAML::BeginMap;

@@ -1,9 +1,11 @@
 #include "warehouse_status/status_ros.h"
 
 #include <map_processing/graph_conversion.h>
+#include <mission_planner/truck_order.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 
 #include "warehouse_status/status_markers.h"
@@ -39,6 +41,7 @@ StatusNodeParams loadStatusNodeParams(const ros::NodeHandle& private_nh)
   private_nh.param("production_delay_s", s.sim.production_delay_s, s.sim.production_delay_s);
   private_nh.param("headless", params.headless, params.headless);
   private_nh.param("report_name", params.report_name, params.report_name);
+  private_nh.param("scenario_dir", params.scenario_dir, params.scenario_dir);
   std::string invalid = s.validate();
   if (invalid.empty() && params.report_name.empty())
     invalid = "report_name: must not be empty";
@@ -161,6 +164,30 @@ StatusRos::StatusRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
   // Not "metrics": warehousim's fleet node publishes the run's final figures there.
   metrics_pub_ = nh.advertise<warehouse_msgs::Metrics>("status_metrics", 1, true);
   markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("warehouse_status/markers", 1, true);
+  if (!params_.scenario_dir.empty())
+  {
+    // Known from the start: a mission whose assignment we miss (joined late) still counts.
+    const mission_planner::MissionPlan plan =
+      mission_planner::makeMissions(mission_planner::readScenario(params_.scenario_dir));
+    warnIf(state_.applyPlan(plan.missions));
+    warehouse_msgs::MissionList list;
+    list.header.stamp = ros::Time::now();
+    for (const mission_planner::Mission& m : plan.missions)
+    {
+      warehouse_msgs::Mission mission;
+      mission.id = static_cast<std::uint32_t>(m.id);
+      mission.pallet_type = m.pallet_type;
+      mission.input_station = "Loading-" + m.pallet_type;
+      mission.output_station = m.truck;
+      mission.stop = static_cast<std::uint32_t>(m.stop);
+      mission.group = static_cast<std::uint32_t>(m.group);
+      list.missions.push_back(mission);
+    }
+    missions_pub_ = nh.advertise<warehouse_msgs::MissionList>("warehouse_status/missions", 1, true);
+    missions_pub_.publish(list);
+  }
+  else
+    missions_sub_ = nh.subscribe("warehouse_status/missions", 1, &StatusRos::onMissions, this);
   graph_sub_ = nh.subscribe("warehouse_graph", 1, &StatusRos::onGraph, this);
   assignments_sub_ = nh.subscribe("assignments", 64, &StatusRos::onAssignments, this);
   status_sub_ = nh.subscribe("mission_status", 64, &StatusRos::onMissionStatus, this);
@@ -190,12 +217,21 @@ void StatusRos::onGraph(const warehouse_msgs::WarehouseGraph& message)
 {
   try
   {
-    warnIf(state_.applyGraph(map_processing::fromMessage(message), message.map_name));
+    // The map's name, not the path it was read from.
+    warnIf(state_.applyGraph(map_processing::fromMessage(message), std::filesystem::path(message.map_name).stem()));
   }
   catch (const std::exception& e)
   {
     ROS_ERROR_STREAM("warehouse_status: warehouse_graph ignored: " << e.what());
   }
+}
+
+void StatusRos::onMissions(const warehouse_msgs::MissionList& message)
+{
+  std::vector<mission_planner::Mission> missions;
+  for (const warehouse_msgs::Mission& m : message.missions)
+    missions.push_back(fromMessage(m));
+  warnIf(state_.applyPlan(missions));
 }
 
 void StatusRos::onAssignments(const warehouse_msgs::AssignmentArray& message)

@@ -108,6 +108,16 @@ void WarehouseState::learnMission(const mission_planner::Mission& mission)
     trucks_[mission.truck].name = mission.truck;
 }
 
+std::string WarehouseState::applyPlan(const std::vector<mission_planner::Mission>& missions)
+{
+  if (missions.empty())
+    return reject("missions: an empty plan, ignored");
+  for (const mission_planner::Mission& mission : missions)
+    learnMission(mission);
+  ordered_ = std::max(ordered_, static_cast<int>(missions.size()));
+  return "";
+}
+
 std::string WarehouseState::applyMissionStatus(const MissionProgress& status, double time)
 {
   if (time < progress_stamp_)

@@ -50,6 +50,18 @@ TEST(WarehouseStateTest, MissionStatusLearnsMissionsAndRejectsOlderOnes)
   EXPECT_TRUE(s.allDone()) << "the older status must not have been applied";
 }
 
+TEST(WarehouseStateTest, PlanMakesMissionsKnownBeforeAnyStatus)
+{
+  WarehouseState s;
+  s.applyGraph(testGraph(), "test");
+  EXPECT_TRUE(mentions(s.applyPlan({}), "empty"));
+  EXPECT_EQ(s.applyPlan(allPending().missions_pending), "");
+  EXPECT_EQ(s.palletsOrdered(), 2);
+  // A delivery of a mission whose assignment was missed still reaches its truck.
+  EXPECT_EQ(s.applyPalletEvent(pallet(PalletKind::Delivered, 1, "agv_1"), 3.0), "");
+  EXPECT_EQ(s.trucks().at("Truck-1").loaded.size(), 1u);
+}
+
 TEST(WarehouseStateTest, AssignmentActivatesAndRejectsOutOfOrderAndSettled)
 {
   WarehouseState s = started();

@@ -5,6 +5,7 @@
 #include <warehouse_msgs/AssignmentArray.h>
 #include <warehouse_msgs/CollisionEvent.h>
 #include <warehouse_msgs/Metrics.h>
+#include <warehouse_msgs/MissionList.h>
 #include <warehouse_msgs/MissionStatus.h>
 #include <warehouse_msgs/PalletEvent.h>
 #include <warehouse_msgs/VehicleStateArray.h>
@@ -23,6 +24,9 @@ struct StatusNodeParams
   StatusParams status;
   bool headless = true;                ///< print the progress line
   std::string report_name = "report";  ///< <report_dir>/<report_name>.yaml and .md
+  /// The truck orders (as mission_planner and warehousim read them); published latched on
+  /// warehouse_status/missions. Empty: the missions come from that topic (another instance, a bag).
+  std::string scenario_dir;
 };
 
 /// Reads ~ parameters. @throws std::invalid_argument naming the parameter.
@@ -40,6 +44,7 @@ public:
 private:
   void warnIf(const std::string& warning);
   void onGraph(const warehouse_msgs::WarehouseGraph& message);
+  void onMissions(const warehouse_msgs::MissionList& message);
   void onAssignments(const warehouse_msgs::AssignmentArray& message);
   void onMissionStatus(const warehouse_msgs::MissionStatus& message);
   void onVehicleStates(const warehouse_msgs::VehicleStateArray& message);
@@ -51,8 +56,8 @@ private:
 
   StatusNodeParams params_;
   WarehouseState state_;
-  ros::Publisher status_pub_, metrics_pub_, markers_pub_;
-  ros::Subscriber graph_sub_, assignments_sub_, status_sub_, states_sub_, events_sub_, collisions_sub_;
+  ros::Publisher status_pub_, metrics_pub_, markers_pub_, missions_pub_;
+  ros::Subscriber missions_sub_, graph_sub_, assignments_sub_, status_sub_, states_sub_, events_sub_, collisions_sub_;
   ros::WallTimer publish_timer_, progress_timer_;
   double progress_sim_ = 0.0;
   double progress_wall_ = -1.0;

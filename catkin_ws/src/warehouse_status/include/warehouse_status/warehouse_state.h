@@ -83,6 +83,8 @@ public:
   /// Every apply returns an empty string if the event was taken, else a warning saying why it was
   /// ignored (out of order: older than the last for that entity; duplicate; unknown). Never throws.
   std::string applyGraph(const map_processing::LaneGraph& graph, const std::string& map_name);
+  /// Every mission of the truck orders, known before the planner assigns any.
+  std::string applyPlan(const std::vector<mission_planner::Mission>& missions);
   std::string applyAssignment(const AssignmentReport& assignment, double time);
   std::string applyMissionStatus(const MissionProgress& status, double time);
   std::string applyVehicleState(const VehicleReport& report, double time);

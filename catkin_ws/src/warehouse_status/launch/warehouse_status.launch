@@ -1,0 +1,15 @@
+<!-- warehouse_status: the warehouse's state from the other modules' events; status, status_metrics,
+     warehouse_status/markers; the progress line when headless; the report at completion. -->
+<launch>
+  <arg name="headless" default="true"/>
+  <arg name="report_dir" default=""/>
+  <arg name="report_name" default="report"/>
+  <arg name="scenario" default=""/>
+  <node pkg="warehouse_status" type="warehouse_status_node" name="warehouse_status" output="screen">
+    <rosparam command="load" file="$(find warehouse_status)/config/default.yaml"/>
+    <param name="headless" value="$(arg headless)"/>
+    <param name="report_dir" value="$(arg report_dir)"/>
+    <param name="report_name" value="$(arg report_name)"/>
+    <param name="scenario_dir" value="$(arg scenario)"/>
+  </node>
+</launch>
