@@ -152,6 +152,22 @@ warehouse_msgs::WarehouseStatus toMessage(const WarehouseState& state, const ros
   message.missions_active = progress.active;
   message.missions_done = progress.done;
   message.missions_undeliverable = progress.undeliverable;
+  for (const auto& [id, mission] : state.missions())
+    switch (state.phase(id))
+    {
+      case MissionPhase::Pending:
+        message.pending_ids.push_back(id);
+        break;
+      case MissionPhase::Active:
+        message.active_ids.push_back(id);
+        break;
+      case MissionPhase::Done:
+        message.done_ids.push_back(id);
+        break;
+      case MissionPhase::Undeliverable:
+        message.undeliverable_ids.push_back(id);
+        break;
+    }
   message.metrics = toMessage(state.metrics(), stamp);
   message.rejected_events = static_cast<std::uint32_t>(state.rejected());
   return message;

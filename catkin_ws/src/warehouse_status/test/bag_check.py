@@ -55,6 +55,8 @@ class BagReplayCheck(unittest.TestCase):
         self.assertTrue(self.status)
         self.assertEqual({t.name: t.loading for t in self.status[-1].trucks if t.loading}, loading)
         self.assertEqual(self.status[-1].rejected_events, 0)
+        self.assertEqual(len(self.status[-1].done_ids), expected)
+        self.assertFalse(self.status[-1].pending_ids or self.status[-1].active_ids)
 
         with open(report) as f:
             written = yaml.safe_load(f)
