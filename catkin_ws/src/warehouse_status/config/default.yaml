@@ -7,3 +7,4 @@ speed: 0.5  # m/s
 lift_up_s: 2.0  # s
 lift_down_s: 2.0  # s
 production_delay_s: 5.0  # s
+deadlock_timeout_s: 120.0  # simulated s with missions left and no progress reported: a deadlock

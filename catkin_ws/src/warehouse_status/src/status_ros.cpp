@@ -39,6 +39,7 @@ StatusNodeParams loadStatusNodeParams(const ros::NodeHandle& private_nh)
   private_nh.param("lift_up_s", s.sim.lift_up_s, s.sim.lift_up_s);
   private_nh.param("lift_down_s", s.sim.lift_down_s, s.sim.lift_down_s);
   private_nh.param("production_delay_s", s.sim.production_delay_s, s.sim.production_delay_s);
+  private_nh.param("deadlock_timeout_s", s.sim.deadlock_timeout_s, s.sim.deadlock_timeout_s);
   private_nh.param("headless", params.headless, params.headless);
   private_nh.param("report_name", params.report_name, params.report_name);
   private_nh.param("scenario_dir", params.scenario_dir, params.scenario_dir);

@@ -180,6 +180,8 @@ std::string WarehouseState::applyVehicleState(const VehicleReport& report, doubl
                   std::to_string(view.stamp) + "), ignored");
   // The scheduler knows vehicles at nodes only; without a reported odometer the lanes between
   // the nodes it reports are what the vehicle drove.
+  if (view.stamp < 0.0 || report.last_node != view.last.last_node || report.moving_s > view.last.moving_s)
+    last_activity_ = std::max(last_activity_, time);
   if (report.distance_m > 0.0)
     view.distance_m = report.distance_m;
   else if (view.stamp >= 0.0 && report.last_node != view.last.last_node)
@@ -192,7 +194,17 @@ std::string WarehouseState::applyVehicleState(const VehicleReport& report, doubl
     view.samples.back() = sample;
   else
     view.samples.push_back(sample);
+  checkDeadlock(time);
   return "";
+}
+
+void WarehouseState::checkDeadlock(double time)
+{
+  const bool missions_left = palletsOrdered() > 0 && !allDone();
+  const bool stuck = missions_left && time - last_activity_ > sim_.deadlock_timeout_s;
+  if (stuck && !in_deadlock_)
+    ++deadlocks_;
+  in_deadlock_ = stuck;
 }
 
 void WarehouseState::fillFromMission(PalletReport& event) const
@@ -249,6 +261,7 @@ std::string WarehouseState::applyPalletEvent(const PalletReport& reported, doubl
   seen.insert(event.kind);
   pallet_stamps_[id] = time;
   now_ = std::max(now_, time);
+  last_activity_ = std::max(last_activity_, time);
 
   auto vehicle = vehicles_.find(event.vehicle);
   switch (event.kind)
@@ -421,13 +434,15 @@ LiveMetrics WarehouseState::metrics() const
     }
   }
   m.collisions = collisions_;
+  m.deadlocks = deadlocks_;
   for (const auto& [truck, count] : orderViolations())
     m.order_violations += count;
   if (graph_ && !missions_.empty() && !vehicles_.empty())
     m.lb_s = warehousim::timeLowerBound(*graph_, plan(), sim_, vehicles_.size());
   m.loading = loadingSequences();
   live.pallets_ordered = palletsOrdered();
-  live.complete = allDone() && m.pallets == live.pallets_ordered && m.collisions == 0 && m.order_violations == 0;
+  live.complete =
+    allDone() && m.pallets == live.pallets_ordered && m.collisions == 0 && m.order_violations == 0 && m.deadlocks == 0;
   return live;
 }
 

@@ -4,7 +4,7 @@ as bag_replay.test's), agreement with the live figures the bag holds, the three 
 analysis's own event rules (duplicates and out-of-order events ignored) on hand-made messages.
 
 Parameters (private): bag, and pallets, pallets_ordered, distance_m, time_s, idle_pct, waiting_pct,
-lb_s, collisions, order_violations, loading as in bag_check.py.
+lb_s, deadlocks, collisions, order_violations, loading as in bag_check.py.
 """
 import os
 import subprocess
@@ -19,7 +19,7 @@ from warehouse_msgs.msg import (GraphArc, GraphNode, Mission, MissionList, Palle
 from warehouse_status.bag_analysis import DELIVERED, PICKED, RunAnalysis, metrics_line, read_bag
 
 FIELDS = [("distance_m", 1), ("time_s", 1), ("idle_pct", 2), ("waiting_pct", 2), ("lb_s", 1)]
-COUNTS = ["pallets", "pallets_ordered", "collisions", "order_violations"]
+COUNTS = ["pallets", "pallets_ordered", "deadlocks", "collisions", "order_violations"]
 
 
 def small_graph():
@@ -75,6 +75,19 @@ class AnalyzeBagTest(unittest.TestCase):
         self.assertAlmostEqual(m["lb_s"], 14.0)
         self.assertEqual(run.loading_sequences(), {"Truck-1": "A"})
         self.assertTrue(metrics_line(m).startswith("distance_m=5.0 time_s=10.0 pallets=1 idle_pct=10.00"))
+
+    def test_no_progress_with_missions_left_is_one_deadlock_per_episode(self):
+        run = RunAnalysis(deadlock_timeout_s=100.0)
+        run.apply("/warehouse_graph", small_graph())
+        run.apply("/warehouse_status/missions",
+                  MissionList(missions=[Mission(id=0, pallet_type="A", output_station="Truck-1", stop=1)]))
+        for time in (0.0, 90.0, 101.0, 150.0):
+            run.apply("/vehicle_states", states(time, 0))
+        self.assertEqual(run.metrics()["deadlocks"], 1)
+        run.apply("/vehicle_states", states(160.0, 1))  # it moves again
+        run.apply("/vehicle_states", states(261.0, 1))
+        self.assertEqual(run.metrics()["deadlocks"], 2)
+        self.assertFalse(run.metrics()["complete"])
 
     def test_recorded_run_gives_its_figures(self):
         run = read_bag(self.expected("bag"))

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Bag round trip: warehouse_status, fed by `rosbag play --clock` of a recorded run, must come to the
 run's figures, given as parameters (private): pallets, pallets_ordered, distance_m, time_s, idle_pct,
-waiting_pct, lb_s, collisions, order_violations, loading (e.g. "Truck-1:BAACBB Truck-2:CBAAAC"),
+waiting_pct, lb_s, deadlocks, collisions, order_violations, loading (e.g. "Truck-1:BAACBB Truck-2:CBAAAC"),
 report (the YAML the node writes at completion), timeout_s (wall).
 The live figures recorded in the bag (played on recorded/status_metrics) must agree too.
 """
@@ -15,7 +15,7 @@ import yaml
 from warehouse_msgs.msg import Metrics, WarehouseStatus
 
 FIELDS = [("distance_m", 1), ("time_s", 1), ("idle_pct", 2), ("waiting_pct", 2), ("lb_s", 1)]
-COUNTS = ["pallets", "pallets_ordered", "collisions", "order_violations"]
+COUNTS = ["pallets", "pallets_ordered", "deadlocks", "collisions", "order_violations"]
 
 
 class BagReplayCheck(unittest.TestCase):

@@ -194,6 +194,30 @@ TEST(WarehouseStateTest, DeliveryOutOfLoadingOrderIsAViolation)
   EXPECT_FALSE(live.complete);
 }
 
+TEST(WarehouseStateTest, NoProgressWithMissionsLeftIsOneDeadlockPerEpisode)
+{
+  warehousim::SimParams sim;
+  sim.deadlock_timeout_s = 100.0;
+  WarehouseState s(sim);
+  s.applyGraph(testGraph(), "test");
+  s.applyMissionStatus(allPending(), 0.0);
+  VehicleReport r = at("agv_1", 0, VehicleMode::Waiting);
+  s.applyVehicleState(r, 0.0);
+  s.applyVehicleState(r, 90.0);
+  EXPECT_EQ(s.metrics().run.deadlocks, 0);
+  s.applyVehicleState(r, 101.0);
+  s.applyVehicleState(r, 150.0);
+  EXPECT_EQ(s.metrics().run.deadlocks, 1) << "one episode counts once";
+  r.moving_s = 1.0;  // it moves again
+  s.applyVehicleState(r, 160.0);
+  r.last_node = 1;
+  s.applyVehicleState(r, 200.0);
+  EXPECT_EQ(s.metrics().run.deadlocks, 1);
+  s.applyVehicleState(r, 301.0);
+  EXPECT_EQ(s.metrics().run.deadlocks, 2);
+  EXPECT_FALSE(s.metrics().complete);
+}
+
 TEST(WarehouseStateTest, NothingKnownGivesEmptyFigures)
 {
   WarehouseState s;

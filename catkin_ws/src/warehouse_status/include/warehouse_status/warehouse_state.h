@@ -143,6 +143,12 @@ private:
   std::map<std::pair<std::string, std::string>, double> collision_stamps_;
   std::vector<warehousim::Delivery> deliveries_;
   int collisions_ = 0;
+  /// warehousim's deadlock as the scheduler's reports show it: missions left and, for
+  /// sim.deadlock_timeout_s, no vehicle reached a node or moved and no pallet changed hands.
+  double last_activity_ = 0.0;
+  bool in_deadlock_ = false;
+  int deadlocks_ = 0;
+  void checkDeadlock(double time);
   int rejected_ = 0;
   double now_ = 0.0;
 };

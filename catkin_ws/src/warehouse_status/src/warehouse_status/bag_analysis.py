@@ -109,7 +109,11 @@ class Mission:
 class RunAnalysis:
     """The run's events applied as WarehouseState applies them, out-of-order and duplicate ones ignored."""
 
-    def __init__(self, speed=0.5, lift_up_s=2.0, lift_down_s=2.0, production_delay_s=5.0):
+    def __init__(self, speed=0.5, lift_up_s=2.0, lift_down_s=2.0, production_delay_s=5.0, deadlock_timeout_s=120.0):
+        self.deadlock_timeout_s = deadlock_timeout_s
+        self.last_activity = 0.0
+        self.in_deadlock = False
+        self.deadlocks = 0
         self.speed, self.lift_up_s, self.lift_down_s = speed, lift_up_s, lift_down_s
         self.production_delay_s = production_delay_s
         self.graph = None
@@ -187,12 +191,15 @@ class RunAnalysis:
             self.rejected += 1
             return
         if state.vehicle not in self.vehicles:
-            self.vehicles[state.vehicle] = dict(stamp=-1.0, node=None, distance=0.0, samples=[], states=[], nodes=[])
+            self.vehicles[state.vehicle] = dict(stamp=-1.0, node=None, moving=0.0, distance=0.0, samples=[], states=[], nodes=[])
             self.vehicle_order.append(state.vehicle)
         v = self.vehicles[state.vehicle]
         if time < v["stamp"]:
             self.rejected += 1
             return
+        if v["stamp"] < 0.0 or state.last_node != v["node"] or state.moving_s > v["moving"]:
+            self.last_activity = max(self.last_activity, time)
+        v["moving"] = state.moving_s
         if state.distance_m > 0.0:
             v["distance"] = state.distance_m
         elif v["stamp"] >= 0.0 and state.last_node != v["node"] and self.graph is not None:
@@ -207,6 +214,12 @@ class RunAnalysis:
         v["states"].append((time, state.state))
         if not v["nodes"] or v["nodes"][-1][1] != state.last_node:
             v["nodes"].append((time, state.last_node))
+        # WarehouseState::checkDeadlock
+        missions_left = max(self.ordered, len(self.missions)) > 0 and not self.all_done()
+        stuck = missions_left and time - self.last_activity > self.deadlock_timeout_s
+        if stuck and not self.in_deadlock:
+            self.deadlocks += 1
+        self.in_deadlock = stuck
 
     def _pallet_event(self, event, time):
         mission = self.missions.get(event.mission_id)
@@ -236,6 +249,7 @@ class RunAnalysis:
         seen.add(event.kind)
         self.pallet_stamps[event.mission_id] = time
         self.now = max(self.now, time)
+        self.last_activity = max(self.last_activity, time)
         if event.kind == DELIVERED:
             stop = mission.stop if mission else 0
             self.deliveries.append(dict(truck=truck, type=pallet_type, mission=event.mission_id,
@@ -370,9 +384,10 @@ class RunAnalysis:
         ordered = max(self.ordered, len(self.missions))
         pallets = len(self.deliveries)
         return dict(distance_m=distance, time_s=time_s, pallets=pallets, pallets_ordered=ordered, idle_pct=idle,
-                    waiting_pct=waiting, deadlocks=0, collisions=self.collisions, order_violations=violations,
+                    waiting_pct=waiting, deadlocks=self.deadlocks, collisions=self.collisions, order_violations=violations,
                     lb_s=self.lower_bound(),
-                    complete=self.all_done() and pallets == ordered and self.collisions == 0 and violations == 0)
+                    complete=(self.all_done() and pallets == ordered and self.collisions == 0 and violations == 0
+                              and self.deadlocks == 0))
 
 
 def metrics_line(m):
