@@ -345,6 +345,7 @@ void TaskScheduler::onArrived(const std::string& id, std::uint64_t ref, double n
   v.expected.erase(v.expected.begin(), it + 1);
   for (const Expected& e : done)
   {
+    v.distance_m += map_processing::polylineLength(e.command.path);
     switch (e.arrival)
     {
       case Arrival::LeftNode:
@@ -473,6 +474,7 @@ std::vector<VehicleReport> TaskScheduler::reports(double now) const
     report.mission = v.mission ? v.mission->id : -1;
     report.last_node = v.last_node;
     report.loaded = v.loaded;
+    report.distance_m = v.distance_m;
     // Granted: the stage it holds (and, in transition, the one it comes from); the rest is ahead.
     const std::size_t offset = stageOffset(v);
     for (std::size_t k = offset > 0 && supervisor_.inTransition(id) ? offset - 1 : offset; k < v.stages.size(); ++k)

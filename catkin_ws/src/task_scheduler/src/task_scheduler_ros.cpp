@@ -177,6 +177,7 @@ void TaskSchedulerRos::sendStates()
     }
     state.mission_id = report.mission;
     state.loaded = report.loaded;
+    state.distance_m = report.distance_m;
     state.moving_s = report.metrics.moving_s;
     state.waiting_s = report.metrics.waiting_s;
     state.idle_s = report.metrics.idle_s;

@@ -103,6 +103,7 @@ TEST_F(SchedulerCommands, DeliversAMissionCommandByCommand)
   EXPECT_EQ(listener.picked, 1);
   EXPECT_EQ(listener.delivered, 1);
   EXPECT_EQ(listener.failed, 0);
+  EXPECT_NEAR(scheduler.reports(now).front().distance_m, 16.0, 1e-9);  // dock -> station -> truck
 }
 
 TEST_F(SchedulerCommands, NewSessionResendsTheCommandsUnderWayAndIgnoresTheOldOnes)

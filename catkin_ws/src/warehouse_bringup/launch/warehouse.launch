@@ -39,7 +39,7 @@
        with -a: rosbag subscribes to named topics at once but looks for others only after a second,
        by when virtual time has run on and the first (unlatched) assignments are gone. -->
   <arg name="record_topics" default="/clock /rosout /warehouse_graph /map /lane_markers /assignments /mission_status
-       /vehicle_states /pallet_events /collision_events /metrics /status_metrics /warehouse_status
+       /vehicle_states /pallet_events /collisions /sim_pallet_events /metrics /status_metrics /warehouse_status
        /warehouse_status/markers /warehouse_status/missions"/>
   <node if="$(eval record and not record_scans)" pkg="rosbag" type="record" name="record"
         args="-o $(env PWD)/warehouse_$(arg map_name)_$(arg scenario) $(arg record_topics)"/>

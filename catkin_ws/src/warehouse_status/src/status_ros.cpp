@@ -210,7 +210,7 @@ StatusRos::StatusRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
   status_sub_ = nh.subscribe("mission_status", 64, &StatusRos::onMissionStatus, this);
   states_sub_ = nh.subscribe("vehicle_states", 256, &StatusRos::onVehicleStates, this);
   events_sub_ = nh.subscribe("pallet_events", 256, &StatusRos::onPalletEvent, this);
-  collisions_sub_ = nh.subscribe("collision_events", 64, &StatusRos::onCollision, this);
+  collisions_sub_ = nh.subscribe("collisions", 64, &StatusRos::onCollision, this);
   publish_timer_ = nh.createWallTimer(ros::WallDuration(params_.status.publish_period_s), &StatusRos::onPublish, this);
   if (params_.headless)
     progress_timer_ =

@@ -54,6 +54,7 @@ struct VehicleReport
   int mission = -1;
   map_processing::NodeId last_node = map_processing::kNoNode;
   bool loaded = false;
+  double distance_m = 0.0;  ///< along the paths of the commands it has reported done
   VehicleMetrics metrics;
   std::vector<map_processing::ArcId> route_arcs;    ///< lane arcs still ahead on its route
   std::vector<map_processing::ArcId> granted_arcs;  ///< of those and the one it is on, the granted ones
@@ -128,6 +129,7 @@ private:
     /// cluster to pass): it holds both and leaves for the arc once done.
     bool exit_pending = false;
     map_processing::NodeId last_node = map_processing::kNoNode;
+    double distance_m = 0.0;
   };
 
   Vehicle& vehicle(const std::string& id);

@@ -2,7 +2,7 @@
 warehouse_status's core (warehouse_state.cpp), which are warehousim's (run_metrics.cpp).
 
 Only the events are read (warehouse_graph, assignments, mission_status, vehicle_states, pallet_events,
-collision_events, and the truck orders' missions warehouse_status publishes latched), never
+collisions, and the truck orders' missions warehouse_status publishes latched), never
 warehouse_status's figures, so the analysis checks the live report instead of copying it.
 """
 import heapq
@@ -14,7 +14,7 @@ STATE_NAMES = ["idle", "moving", "waiting", "lifting", "fault", "offline"]
 STATE_COLOURS = ["#999999", "#1acc33", "#ff9900", "#3366ff", "#e61a1a", "#1a1a1a"]
 LOADING, UNLOADING, DOCK = 1, 2, 3
 INPUT_TOPICS = ["warehouse_status/missions", "warehouse_graph", "assignments", "mission_status", "vehicle_states", "pallet_events",
-                "collision_events"]
+                "collisions"]
 
 
 class LaneGraph:
@@ -159,7 +159,7 @@ class RunAnalysis:
                 self._vehicle_state(state, stamp.to_sec())
         elif topic == "pallet_events":
             self._pallet_event(message, message.header.stamp.to_sec())
-        elif topic == "collision_events":
+        elif topic == "collisions":
             self._collision(message, message.header.stamp.to_sec())
 
     def _learn(self, mission_message):
