@@ -6,15 +6,23 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED)
+find_package(Eigen3 REQUIRED)
 
-catkin_package(INCLUDE_DIRS include LIBRARIES ${PROJECT_NAME}_core)
+catkin_package(INCLUDE_DIRS include LIBRARIES ${PROJECT_NAME}_core DEPENDS EIGEN3)
 
-include_directories(include)
+include_directories(include ${EIGEN3_INCLUDE_DIRS})
 
-add_library(${PROJECT_NAME}_core src/controller_params.cpp)
+add_library(${PROJECT_NAME}_core
+  src/controller.cpp
+  src/controller_params.cpp
+  src/ekf.cpp
+  src/path_follower.cpp)
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(${PROJECT_NAME}_test test/controller_params_test.cpp)
+  catkin_add_gtest(${PROJECT_NAME}_test
+    test/controller_params_test.cpp
+    test/ekf_test.cpp
+    test/follower_test.cpp)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core GTest::gtest_main)
 endif()
 

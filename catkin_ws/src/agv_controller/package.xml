@@ -7,5 +7,6 @@
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>eigen</depend>
   <test_depend>rosunit</test_depend>
 </package>

@@ -1,0 +1,59 @@
+#pragma once
+/// The vehicle's controller, ROS-free: localisation (Ekf) and path following (PathFollower) stepped by
+/// update(time, period). The node feeds it odometry and pose fixes and sends what update() returns.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "agv_controller/controller_params.h"
+#include "agv_controller/ekf.h"
+#include "agv_controller/path_follower.h"
+
+namespace agv_controller
+{
+class Controller
+{
+public:
+  /// @throws std::invalid_argument if params.validate() finds a problem
+  explicit Controller(const ControllerParams& params);
+
+  /// Wheel odometry: the pose in the odom frame at time (s).
+  void odometry(double time, const Pose2D& odom_pose);
+  /// An absolute pose fix in the map frame with its (x, y, yaw) covariance; false if unusable.
+  bool poseFix(double time, const Pose2D& fix, const Eigen::Matrix3d& covariance);
+
+  /// Follows points (map frame), replacing any path (see PathFollower::setPath). "" if accepted, else
+  /// the reason, starting with a fault code ("lost: ...", "path: ...").
+  std::string followPath(double time, const std::vector<Point2D>& points, double final_yaw, bool precise);
+  /// Stops following; brakes to a stop.
+  void cancel();
+
+  /// One control step: the velocities to send. Checks the watchdogs (odometry, pose fix).
+  VelocityCommand update(double time, double period);
+
+  FollowState state() const { return follower_.state(); }
+  /// Why the last path failed, "code: text" (codes as the GoTo FAULT's: lost, station, ...).
+  const std::string& failure() const { return follower_.failure(); }
+  double progress() const { return follower_.progress(); }
+  double remaining() const { return follower_.remaining(); }
+  double crossTrackRms() const { return follower_.crossTrackRms(); }
+  /// Not moving (the last command is zero).
+  bool stopped() const;
+
+  bool localised() const { return ekf_.initialised(); }
+  /// The estimate, map frame.
+  Pose2D pose() const { return ekf_.pose(); }
+  /// map -> odom for tf.
+  Pose2D mapToOdom() const { return ekf_.mapToOdom(); }
+  const Ekf& ekf() const { return ekf_; }
+  const ControllerParams& params() const { return params_; }
+
+private:
+  ControllerParams params_;
+  Ekf ekf_;
+  PathFollower follower_;
+  double last_odom_time_ = -1.0;
+  double last_fix_time_ = -1.0;
+};
+
+}  // namespace agv_controller

@@ -1,0 +1,56 @@
+#pragma once
+/// Localisation: an extended Kalman filter on the map-frame pose (x, y, yaw). Wheel odometry enters as
+/// the control input (its increments between two odometry readings, in the body frame), the absolute
+/// pose fix as a measurement with its covariance. The map -> odom correction follows from the estimate
+/// and the latest odometry pose (mapToOdom).
+#include <Eigen/Core>
+
+#include "agv_controller/pose2d.h"
+
+namespace agv_controller
+{
+/// How much the odometry is trusted.
+struct EkfNoise
+{
+  double trans_per_m = 0.001;      ///< position sigma^2 (m^2) added per metre driven
+  double rot_per_rad = 0.002;      ///< yaw sigma^2 (rad^2) added per radian turned
+  double rot_per_m = 0.001;        ///< yaw sigma^2 (rad^2) added per metre driven
+  double min_fix_sigma_m = 0.005;  ///< fixes claiming a smaller position sigma are taken as this
+  double min_fix_sigma_rad = 0.005;
+};
+
+class Ekf
+{
+public:
+  explicit Ekf(const EkfNoise& noise = EkfNoise()) : noise_(noise) {}
+
+  /// Starts from pose with covariance diag(sigma_xy^2, sigma_xy^2, sigma_yaw^2).
+  void reset(const Pose2D& pose, double sigma_xy, double sigma_yaw);
+  /// Has been reset (or initialised by a fix).
+  bool initialised() const { return initialised_; }
+
+  /// An odometry reading (odom frame). The first one after construction only sets the reference.
+  void predictOdom(const Pose2D& odom_pose);
+  /// An absolute pose fix; cov: row-major 3x3 of (x, y, yaw) as in PoseWithCovariance's x, y, yaw
+  /// rows/columns. The first fix of an uninitialised filter initialises it. Returns false (and
+  /// ignores it) if the covariance is not usable.
+  bool updateFix(const Pose2D& fix, const Eigen::Matrix3d& cov);
+
+  /// The estimate in the map frame.
+  Pose2D pose() const { return {x_(0), x_(1), x_(2)}; }
+  const Eigen::Matrix3d& covariance() const { return p_; }
+  /// map -> odom: the transform that places the latest odometry pose at the estimate.
+  Pose2D mapToOdom() const;
+  /// The latest odometry pose given to predictOdom.
+  const Pose2D& lastOdom() const { return last_odom_; }
+
+private:
+  EkfNoise noise_;
+  Eigen::Vector3d x_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d p_ = Eigen::Matrix3d::Identity();
+  Pose2D last_odom_;
+  bool have_odom_ = false;
+  bool initialised_ = false;
+};
+
+}  // namespace agv_controller

@@ -1,0 +1,83 @@
+#include "agv_controller/controller.h"
+
+#include <stdexcept>
+
+namespace agv_controller
+{
+namespace
+{
+ControllerParams checked(const ControllerParams& params)
+{
+  const std::string problem = params.validate();
+  if (!problem.empty())
+    throw std::invalid_argument("agv_controller: " + problem);
+  return params;
+}
+
+EkfNoise noiseOf(const ControllerParams& p)
+{
+  EkfNoise noise;
+  noise.trans_per_m = p.odom_trans_noise;
+  noise.rot_per_rad = p.odom_rot_noise;
+  noise.rot_per_m = p.odom_rot_per_m_noise;
+  noise.min_fix_sigma_m = p.min_fix_sigma;
+  noise.min_fix_sigma_rad = p.min_fix_sigma;
+  return noise;
+}
+
+}  // namespace
+
+Controller::Controller(const ControllerParams& params)
+  : params_(checked(params)), ekf_(noiseOf(params_)), follower_(params_)
+{
+}
+
+void Controller::odometry(double time, const Pose2D& odom_pose)
+{
+  ekf_.predictOdom(odom_pose);
+  last_odom_time_ = time;
+}
+
+bool Controller::poseFix(double time, const Pose2D& fix, const Eigen::Matrix3d& covariance)
+{
+  if (!ekf_.updateFix(fix, covariance))
+    return false;
+  last_fix_time_ = time;
+  return true;
+}
+
+std::string Controller::followPath(double time, const std::vector<Point2D>& points, double final_yaw, bool precise)
+{
+  if (!ekf_.initialised())
+    return "lost: not localised (no pose fix yet)";
+  if (last_odom_time_ < 0.0 || time - last_odom_time_ > params_.odom_timeout_s)
+    return "lost: no odometry";
+  return follower_.setPath(points, final_yaw, precise, ekf_.pose());
+}
+
+void Controller::cancel()
+{
+  follower_.cancel();
+}
+
+bool Controller::stopped() const
+{
+  return follower_.lastCommand().v == 0.0 && follower_.lastCommand().w == 0.0;
+}
+
+VelocityCommand Controller::update(double time, double period)
+{
+  if (follower_.state() == FollowState::Following)
+  {
+    std::string lost;
+    if (time - last_odom_time_ > params_.odom_timeout_s)
+      lost = "lost: no odometry for " + std::to_string(time - last_odom_time_) + " s";
+    else if (time - last_fix_time_ > params_.fix_timeout_s)
+      lost = "lost: no pose fix for " + std::to_string(time - last_fix_time_) + " s";
+    if (!lost.empty())
+      follower_.abort(lost);
+  }
+  return follower_.update(ekf_.pose(), period);
+}
+
+}  // namespace agv_controller

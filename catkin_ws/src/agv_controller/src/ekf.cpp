@@ -1,0 +1,80 @@
+#include "agv_controller/ekf.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <algorithm>
+
+namespace agv_controller
+{
+void Ekf::reset(const Pose2D& pose, double sigma_xy, double sigma_yaw)
+{
+  x_ << pose.x, pose.y, wrapAngle(pose.yaw);
+  p_ = Eigen::Vector3d(sigma_xy * sigma_xy, sigma_xy * sigma_xy, sigma_yaw * sigma_yaw).asDiagonal();
+  initialised_ = true;
+}
+
+void Ekf::predictOdom(const Pose2D& odom_pose)
+{
+  if (!have_odom_)
+  {
+    last_odom_ = odom_pose;
+    have_odom_ = true;
+    return;
+  }
+  // The increment in the body frame at the previous reading: independent of odometry's drifted frame.
+  const Pose2D d = between(last_odom_, odom_pose);
+  last_odom_ = odom_pose;
+  if (!initialised_)
+    return;
+  const double c = std::cos(x_(2)), s = std::sin(x_(2));
+  Eigen::Matrix3d f = Eigen::Matrix3d::Identity();
+  f(0, 2) = -s * d.x - c * d.y;
+  f(1, 2) = c * d.x - s * d.y;
+  x_(0) += c * d.x - s * d.y;
+  x_(1) += s * d.x + c * d.y;
+  x_(2) = wrapAngle(x_(2) + d.yaw);
+  const double dist = std::hypot(d.x, d.y);
+  const double q_xy = noise_.trans_per_m * dist;
+  const double q_yaw = noise_.rot_per_rad * std::abs(d.yaw) + noise_.rot_per_m * dist;
+  p_ = f * p_ * f.transpose();
+  p_ += Eigen::Vector3d(q_xy, q_xy, q_yaw).asDiagonal();
+}
+
+bool Ekf::updateFix(const Pose2D& fix, const Eigen::Matrix3d& cov)
+{
+  if (!cov.allFinite() || !std::isfinite(fix.x) || !std::isfinite(fix.y) || !std::isfinite(fix.yaw))
+    return false;
+  if (cov(0, 0) < 0.0 || cov(1, 1) < 0.0 || cov(2, 2) < 0.0)
+    return false;
+  Eigen::Matrix3d r = 0.5 * (cov + cov.transpose());
+  const double min_xy = noise_.min_fix_sigma_m * noise_.min_fix_sigma_m;
+  const double min_yaw = noise_.min_fix_sigma_rad * noise_.min_fix_sigma_rad;
+  r(0, 0) = std::max(r(0, 0), min_xy);
+  r(1, 1) = std::max(r(1, 1), min_xy);
+  r(2, 2) = std::max(r(2, 2), min_yaw);
+  if (r.llt().info() != Eigen::Success)
+    return false;
+  if (!initialised_)
+  {
+    x_ << fix.x, fix.y, wrapAngle(fix.yaw);
+    p_ = r;
+    initialised_ = true;
+    return true;
+  }
+  Eigen::Vector3d innovation(fix.x - x_(0), fix.y - x_(1), wrapAngle(fix.yaw - x_(2)));
+  const Eigen::Matrix3d s = p_ + r;
+  const Eigen::Matrix3d k = p_ * s.inverse();
+  x_ += k * innovation;
+  x_(2) = wrapAngle(x_(2));
+  // Joseph form: stays symmetric positive definite with small covariances.
+  const Eigen::Matrix3d ik = Eigen::Matrix3d::Identity() - k;
+  p_ = ik * p_ * ik.transpose() + k * r * k.transpose();
+  return true;
+}
+
+Pose2D Ekf::mapToOdom() const
+{
+  return compose(pose(), inverse(last_odom_));
+}
+
+}  // namespace agv_controller

@@ -1,0 +1,338 @@
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <limits>
+
+#include "agv_controller/controller.h"
+#include "kinematic_model.h"
+
+namespace agv_controller
+{
+namespace
+{
+/// Distance from p to the polyline, and the arc length of the nearest point.
+double distanceToPath(const std::vector<Point2D>& path, const Pose2D& p)
+{
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < path.size(); ++i)
+  {
+    const double dx = path[i + 1].x - path[i].x, dy = path[i + 1].y - path[i].y;
+    const double len2 = dx * dx + dy * dy;
+    double t = len2 > 0.0 ? ((p.x - path[i].x) * dx + (p.y - path[i].y) * dy) / len2 : 0.0;
+    t = std::max(0.0, std::min(1.0, t));
+    best = std::min(best, std::hypot(p.x - path[i].x - t * dx, p.y - path[i].y - t * dy));
+  }
+  return best;
+}
+
+std::vector<Point2D> arc(Point2D centre, double radius, double from, double to, int samples)
+{
+  std::vector<Point2D> points;
+  for (int i = 0; i <= samples; ++i)
+  {
+    const double a = from + (to - from) * i / samples;
+    points.push_back({centre.x + radius * std::cos(a), centre.y + radius * std::sin(a)});
+  }
+  return points;
+}
+
+struct RunResult
+{
+  FollowState state = FollowState::Idle;
+  std::string failure;
+  double rms = 0.0;  ///< true cross-track error while moving, m
+  double max = 0.0;
+  double stop_error = 0.0;     ///< true distance from the last point at the end, m
+  double heading_error = 0.0;  ///< true, rad
+  double duration = 0.0;       ///< s
+  double max_speed = 0.0;
+  double max_yaw_rate = 0.0;
+  double max_accel = 0.0;
+  double min_speed_after_start = std::numeric_limits<double>::infinity();
+  double overshoot = 0.0;  ///< how far beyond the end along the last segment, m
+};
+
+/// Follows path with the controller (EKF in the loop) on the kinematic model: odometry 50 Hz, fixes
+/// 5 Hz, control 25 Hz.
+RunResult run(const std::vector<Point2D>& path, double final_yaw, bool precise, unsigned seed, const Pose2D& start,
+              const ControllerParams& params = ControllerParams(), double limit_s = 120.0)
+{
+  KinematicModel model(seed, start);
+  Controller controller(params);
+  const double dt = 0.02;
+  double t = 0.0;
+  controller.odometry(t, model.odom);
+  controller.poseFix(t, model.fix(), model.fixCovariance());
+  EXPECT_EQ(controller.followPath(t, path, final_yaw, precise), "");
+  RunResult r;
+  double sq = 0.0;
+  int count = 0;
+  VelocityCommand cmd, previous;
+  for (int i = 1; t < limit_s; ++i)
+  {
+    t = i * dt;
+    model.step(cmd, dt);
+    controller.odometry(t, model.odom);
+    if (i % 10 == 0)
+      controller.poseFix(t, model.fix(), model.fixCovariance());
+    if (i % 2 == 0)
+    {
+      previous = cmd;
+      cmd = controller.update(t, 2 * dt);
+      r.max_speed = std::max(r.max_speed, std::abs(cmd.v));
+      r.max_yaw_rate = std::max(r.max_yaw_rate, std::abs(cmd.w));
+      if (cmd.v > previous.v)
+        r.max_accel = std::max(r.max_accel, (cmd.v - previous.v) / (2 * dt));
+      if (controller.state() != FollowState::Following)
+        break;
+    }
+    if (std::abs(cmd.v) > 1e-6)
+    {
+      const double d = distanceToPath(path, model.truth);
+      sq += d * d;
+      ++count;
+      r.max = std::max(r.max, d);
+    }
+  }
+  r.state = controller.state();
+  r.failure = controller.failure();
+  r.rms = count > 0 ? std::sqrt(sq / count) : 0.0;
+  r.stop_error = std::hypot(model.truth.x - path.back().x, model.truth.y - path.back().y);
+  r.heading_error = std::isnan(final_yaw) ? 0.0 : std::abs(wrapAngle(model.truth.yaw - final_yaw));
+  r.duration = t;
+  if (path.size() >= 2)
+  {
+    const Point2D& a = path[path.size() - 2];
+    const Point2D& b = path.back();
+    const double len = std::hypot(b.x - a.x, b.y - a.y);
+    r.overshoot = ((model.truth.x - b.x) * (b.x - a.x) + (model.truth.y - b.y) * (b.y - a.y)) / len;
+  }
+  return r;
+}
+
+void report(const std::string& name, const std::vector<RunResult>& runs)
+{
+  double rms = 0.0, max = 0.0, stop = 0.0, heading = 0.0;
+  for (const RunResult& r : runs)
+  {
+    rms = std::max(rms, r.rms);
+    max = std::max(max, r.max);
+    stop = std::max(stop, r.stop_error);
+    heading = std::max(heading, r.heading_error);
+  }
+  std::cout << "[ figures  ] " << name << " over " << runs.size() << " seeds: cross-track RMS <= " << rms << " m, max "
+            << max << " m; stop error <= " << stop << " m, heading error <= " << heading << " rad\n";
+}
+
+std::vector<RunResult> runSeeds(const std::vector<Point2D>& path, double final_yaw, bool precise, const Pose2D& start)
+{
+  std::vector<RunResult> runs;
+  for (unsigned seed = 1; seed <= 8; ++seed)
+    runs.push_back(run(path, final_yaw, precise, seed, start));
+  return runs;
+}
+
+TEST(FollowerTest, TracksAStraightPath)
+{
+  const std::vector<Point2D> path{{0.0, 0.0}, {8.0, 0.0}};
+  const auto runs = runSeeds(path, std::nan(""), false, {0.0, 0.05, 0.1});
+  const ControllerParams p;
+  for (const RunResult& r : runs)
+  {
+    EXPECT_EQ(r.state, FollowState::Done) << r.failure;
+    EXPECT_LT(r.rms, 0.03);
+    EXPECT_LT(r.max, 0.08);
+    EXPECT_LT(r.stop_error, p.coarse_position_tolerance);
+    EXPECT_LE(r.max_speed, p.max_speed + 1e-9);
+    EXPECT_LE(r.max_accel, p.max_accel + 1e-6);
+    // Reaches cruise speed and so takes about length / speed plus accelerating and braking.
+    EXPECT_GT(r.max_speed, 0.95 * p.max_speed);
+    EXPECT_LT(r.duration, 8.0 / p.max_speed + 2.0 * p.max_speed / p.max_accel + 3.0);
+    // Never beyond the end by more than the localisation error (fix sigma 2 cm).
+    EXPECT_LT(r.overshoot, 0.04);
+  }
+  report("straight 8 m", runs);
+}
+
+TEST(FollowerTest, TracksACurvedPathAndSlowsOnIt)
+{
+  // Straight, a quarter circle of 1.2 m radius sampled every ~0.1 m (as arcs' polylines are), straight.
+  std::vector<Point2D> path{{0.0, 0.0}, {3.0, 0.0}};
+  for (const Point2D& p : arc({3.0, 1.2}, 1.2, -M_PI / 2, 0.0, 19))
+    path.push_back(p);
+  path.push_back({4.2, 4.0});
+  const auto runs = runSeeds(path, std::nan(""), false, {0.0, 0.0, 0.0});
+  for (const RunResult& r : runs)
+  {
+    EXPECT_EQ(r.state, FollowState::Done) << r.failure;
+    EXPECT_LT(r.rms, 0.04);
+    EXPECT_LT(r.max, 0.10);
+  }
+  report("straight + quarter circle r=1.2 m + straight", runs);
+
+  // On the curve the speed respects the lateral acceleration limit: v^2 / r <= max_lateral_accel.
+  ControllerParams p;
+  p.max_lateral_accel = 0.1;
+  KinematicModel model(3);
+  PathFollower follower(p);
+  ASSERT_EQ(follower.setPath(path, std::nan(""), false, model.truth), "");
+  double max_on_curve = 0.0;
+  for (int i = 0; i < 3000 && follower.state() == FollowState::Following; ++i)
+  {
+    const VelocityCommand c = follower.update(model.truth, 0.04);
+    model.step(c, 0.04);
+    if (model.truth.x > 3.3 && model.truth.y < 0.9)
+      max_on_curve = std::max(max_on_curve, c.v);
+  }
+  EXPECT_LE(max_on_curve * max_on_curve / 1.2, p.max_lateral_accel * 1.3);
+  EXPECT_LT(max_on_curve, 0.9 * p.max_speed);
+}
+
+TEST(FollowerTest, TracksAPolylineWithCornersTurningInPlace)
+{
+  // A 90 degree corner (turn in place), a 25 degree bend (driven through), a U-turn-like 135 degrees.
+  const std::vector<Point2D> path{{0.0, 0.0}, {4.0, 0.0}, {4.0, 3.0}, {5.5, 3.7}, {5.5, 6.0}, {3.0, 3.5}};
+  const auto runs = runSeeds(path, std::nan(""), false, {0.0, 0.0, 0.0});
+  for (const RunResult& r : runs)
+  {
+    EXPECT_EQ(r.state, FollowState::Done) << r.failure;
+    EXPECT_LT(r.rms, 0.04);
+    EXPECT_LT(r.max, 0.12);
+  }
+  report("polyline with 90/25/45/135 degree corners", runs);
+}
+
+TEST(FollowerTest, StopsPreciselyAtAStation)
+{
+  const ControllerParams p;
+  const std::vector<Point2D> path{{0.0, 0.0}, {3.0, 0.0}, {3.0, 2.5}};
+  std::vector<RunResult> runs;
+  for (unsigned seed = 1; seed <= 12; ++seed)
+  {
+    // Starting off the path and askew: the approach must straighten out before the station.
+    runs.push_back(run(path, M_PI, true, seed, {0.0, 0.08, -0.2}));
+    const RunResult& r = runs.back();
+    EXPECT_EQ(r.state, FollowState::Done) << r.failure;
+    EXPECT_LT(r.stop_error, p.position_tolerance) << "seed " << seed;
+    EXPECT_LT(r.heading_error, p.heading_tolerance) << "seed " << seed;
+    EXPECT_LT(r.overshoot, p.position_tolerance);
+  }
+  report("station stop (3 m, corner, 2.5 m, final yaw pi)", runs);
+}
+
+TEST(FollowerTest, CorrectsAMissedStationStop)
+{
+  // A path ending at a point the vehicle reaches well off the line (no room to converge): the
+  // follower corrects until within the tolerance.
+  const ControllerParams p;
+  const std::vector<Point2D> path{{0.0, 0.0}, {0.3, 0.0}};
+  const RunResult r = run(path, 0.0, true, 5, {0.0, 0.12, 0.0});
+  EXPECT_EQ(r.state, FollowState::Done) << r.failure;
+  EXPECT_LT(r.stop_error, p.position_tolerance);
+  EXPECT_LT(r.heading_error, p.heading_tolerance);
+}
+
+TEST(FollowerTest, ExtendingThePathOnTheMoveDoesNotStop)
+{
+  ControllerParams p;
+  PathFollower follower(p);
+  Pose2D pose;
+  ASSERT_EQ(follower.setPath({{0.0, 0.0}, {4.0, 0.0}}, std::nan(""), false, pose), "");
+  double min_speed = 1e9;
+  bool extended = false;
+  KinematicModel model(1);
+  model.velocity_noise = 0.0;
+  model.yaw_rate_noise = 0.0;
+  for (int i = 0; i < 1000 && follower.state() == FollowState::Following; ++i)
+  {
+    const VelocityCommand c = follower.update(model.truth, 0.04);
+    model.step(c, 0.04);
+    if (!extended && model.truth.x > 2.0)
+    {
+      // The rest of the first path from where the vehicle is, then more.
+      ASSERT_EQ(follower.setPath({{model.truth.x, 0.0}, {4.0, 0.0}, {8.0, 0.0}}, std::nan(""), false, model.truth), "");
+      extended = true;
+    }
+    if (extended && model.truth.x < 6.0)
+      min_speed = std::min(min_speed, c.v);
+  }
+  EXPECT_TRUE(extended);
+  EXPECT_EQ(follower.state(), FollowState::Done);
+  EXPECT_GT(min_speed, 0.9 * p.max_speed);
+  EXPECT_NEAR(model.truth.x, 8.0, p.coarse_position_tolerance);
+}
+
+TEST(FollowerTest, ProgressRunsAlongThePath)
+{
+  ControllerParams p;
+  PathFollower follower(p);
+  KinematicModel model(2);
+  ASSERT_EQ(follower.setPath({{0.0, 0.0}, {2.0, 0.0}, {2.0, 2.0}}, std::nan(""), true, model.truth), "");
+  EXPECT_DOUBLE_EQ(follower.length(), 4.0);
+  double last = 0.0;
+  while (follower.state() == FollowState::Following)
+  {
+    model.step(follower.update(model.truth, 0.04), 0.04);
+    EXPECT_GE(follower.progress(), last - 1e-9);
+    last = follower.progress();
+    EXPECT_NEAR(follower.remaining(), 4.0 - last, 1e-9);
+  }
+  EXPECT_EQ(follower.progress(), 4.0);
+}
+
+TEST(FollowerTest, BadPathsAreRefused)
+{
+  PathFollower follower{ControllerParams()};
+  EXPECT_NE(follower.setPath({}, 0.0, false, Pose2D()), "");
+  EXPECT_NE(follower.setPath({{0.0, std::nan("")}}, 0.0, false, Pose2D()), "");
+  EXPECT_NE(follower.setPath({{1.0, 1.0}}, INFINITY, false, Pose2D()), "");
+  EXPECT_EQ(follower.state(), FollowState::Idle);
+}
+
+TEST(FollowerTest, ASinglePointIsAPathFromTheVehicle)
+{
+  const ControllerParams p;
+  const RunResult r = run({{1.5, 0.5}}, std::nan(""), true, 4, {0.0, 0.0, 0.0});
+  EXPECT_EQ(r.state, FollowState::Done) << r.failure;
+  EXPECT_LT(r.stop_error, p.position_tolerance);
+}
+
+TEST(ControllerTest, RefusesPathsUntilLocalised)
+{
+  Controller controller{ControllerParams()};
+  controller.odometry(0.0, Pose2D());
+  EXPECT_EQ(controller.followPath(0.0, {{1.0, 0.0}}, 0.0, false).rfind("lost:", 0), 0u);
+  controller.poseFix(0.0, Pose2D(), Eigen::Matrix3d::Identity() * 1e-4);
+  EXPECT_EQ(controller.followPath(0.0, {{1.0, 0.0}}, 0.0, false), "");
+}
+
+TEST(ControllerTest, FailsWhenOdometryStops)
+{
+  ControllerParams p;
+  Controller controller(p);
+  controller.odometry(0.0, Pose2D());
+  controller.poseFix(0.0, Pose2D(), Eigen::Matrix3d::Identity() * 1e-4);
+  ASSERT_EQ(controller.followPath(0.0, {{0.0, 0.0}, {3.0, 0.0}}, std::nan(""), false), "");
+  VelocityCommand c;
+  for (double t = 0.04; t < 0.4; t += 0.04)
+  {
+    controller.odometry(t, Pose2D());
+    c = controller.update(t, 0.04);
+  }
+  EXPECT_GT(c.v, 0.0);
+  for (double t = 0.4; t < 2.0; t += 0.04)
+    c = controller.update(t, 0.04);
+  EXPECT_EQ(controller.state(), FollowState::Failed);
+  EXPECT_EQ(controller.failure().rfind("lost:", 0), 0u) << controller.failure();
+  EXPECT_EQ(c.v, 0.0);
+}
+
+TEST(ControllerTest, InvalidParamsThrow)
+{
+  ControllerParams p;
+  p.max_speed = -1.0;
+  EXPECT_THROW(Controller{p}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace agv_controller
