@@ -5,29 +5,41 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED)
+find_package(catkin REQUIRED COMPONENTS actionlib geometry_msgs move_base_msgs nav_msgs roscpp tf2_ros warehouse_msgs)
 find_package(Eigen3 REQUIRED)
 
-catkin_package(INCLUDE_DIRS include LIBRARIES ${PROJECT_NAME}_core DEPENDS EIGEN3)
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME}_core
+  CATKIN_DEPENDS actionlib geometry_msgs move_base_msgs nav_msgs roscpp tf2_ros warehouse_msgs
+  DEPENDS EIGEN3)
 
-include_directories(include ${EIGEN3_INCLUDE_DIRS})
+include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 
+# ROS-free core: localisation, path following, lift answers.
 add_library(${PROJECT_NAME}_core
   src/controller.cpp
   src/controller_params.cpp
   src/ekf.cpp
+  src/lift_tracker.cpp
   src/path_follower.cpp)
+
+add_executable(${PROJECT_NAME}_node src/controller_ros.cpp src/node_main.cpp)
+target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test
     test/controller_params_test.cpp
     test/ekf_test.cpp
-    test/follower_test.cpp)
+    test/follower_test.cpp
+    test/lift_tracker_test.cpp)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core GTest::gtest_main)
 endif()
 
 install(TARGETS ${PROJECT_NAME}_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(TARGETS ${PROJECT_NAME}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -7,6 +7,14 @@
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>actionlib</depend>
   <depend>eigen</depend>
+  <depend>geometry_msgs</depend>
+  <depend>move_base_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>roscpp</depend>
+  <depend>tf2_ros</depend>
+  <depend>warehouse_msgs</depend>
+  <exec_depend>goto_bridge</exec_depend>
   <test_depend>rosunit</test_depend>
 </package>

@@ -1,0 +1,24 @@
+<!-- One vehicle's on-board stack: agv_controller and goto_bridge in namespace /$(arg vehicle).
+     The driver (ode_simulator or a real robot's) offers the topics of docs/vehicle_topics.md there.
+     Include once per vehicle: <include file="$(find agv_controller)/launch/vehicle.launch">
+     <arg name="vehicle" value="agv_1"/></include> -->
+<launch>
+  <arg name="vehicle" doc="the vehicle id the scheduler knows (agv_1, agv_2, ...); also the namespace"/>
+  <arg name="host" default="127.0.0.1" doc="the scheduler's GoTo address"/>
+  <arg name="port" default="7373" doc="the scheduler's GoTo port"/>
+  <arg name="controller_config" default="$(find agv_controller)/config/default.yaml"/>
+  <arg name="bridge_config" default="$(find goto_bridge)/config/default.yaml"/>
+  <arg name="output" default="log"/>
+
+  <group ns="$(arg vehicle)">
+    <node pkg="agv_controller" type="agv_controller_node" name="agv_controller" output="$(arg output)" required="false">
+      <rosparam command="load" file="$(arg controller_config)"/>
+    </node>
+    <node pkg="goto_bridge" type="goto_bridge_node" name="goto_bridge" output="$(arg output)">
+      <rosparam command="load" file="$(arg bridge_config)"/>
+      <param name="vehicle_id" value="$(arg vehicle)"/>
+      <param name="host" value="$(arg host)"/>
+      <param name="port" value="$(arg port)"/>
+    </node>
+  </group>
+</launch>
