@@ -5,21 +5,32 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED)
+find_package(catkin REQUIRED COMPONENTS actionlib geometry_msgs roscpp task_scheduler warehouse_msgs)
+find_package(Boost REQUIRED COMPONENTS system)
 
-catkin_package(INCLUDE_DIRS include LIBRARIES ${PROJECT_NAME}_core)
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME}_core
+  CATKIN_DEPENDS actionlib geometry_msgs roscpp task_scheduler warehouse_msgs)
 
-include_directories(include)
+include_directories(include ${catkin_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS})
 
-add_library(${PROJECT_NAME}_core src/bridge_params.cpp)
+# ROS-free core: the command queue and reports on task_scheduler's GotoClient.
+add_library(${PROJECT_NAME}_core src/bridge.cpp src/bridge_params.cpp)
+target_link_libraries(${PROJECT_NAME}_core ${catkin_LIBRARIES})
+
+add_executable(${PROJECT_NAME}_node src/bridge_ros.cpp src/node_main.cpp)
+target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(${PROJECT_NAME}_test test/bridge_params_test.cpp)
-  target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core GTest::gtest_main)
+  catkin_add_gtest(${PROJECT_NAME}_test test/bridge_params_test.cpp test/bridge_test.cpp)
+  target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core ${Boost_LIBRARIES} GTest::gtest_main)
 endif()
 
 install(TARGETS ${PROJECT_NAME}_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(TARGETS ${PROJECT_NAME}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

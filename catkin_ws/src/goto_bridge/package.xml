@@ -7,5 +7,11 @@
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>actionlib</depend>
+  <depend>boost</depend>
+  <depend>geometry_msgs</depend>
+  <depend>roscpp</depend>
+  <depend>task_scheduler</depend>
+  <depend>warehouse_msgs</depend>
   <test_depend>rosunit</test_depend>
 </package>

@@ -60,6 +60,7 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, const ControllerParams& params)
 {
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   lift_pub_ = nh_.advertise<warehouse_msgs::LiftCommand>("lift_cmd", 10);
+  pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("pose", 10);
   odom_sub_ = nh_.subscribe("odom", 50, &ControllerRos::onOdom, this);
   fix_sub_ = nh_.subscribe("pose_fix", 10, &ControllerRos::onFix, this);
   lift_sub_ = nh_.subscribe("lift_state", 10, &ControllerRos::onLiftState, this);
@@ -311,6 +312,24 @@ void ControllerRos::onTimer(const ros::TimerEvent&)
       lift_server_->setSucceeded(result);
     else
       lift_server_->setAborted(result, result.reason);
+  }
+
+  if (controller_.localised())
+  {
+    const Pose2D pose = controller_.pose();
+    geometry_msgs::PoseWithCovarianceStamped msg;
+    msg.header.stamp = now;
+    msg.header.frame_id = controller_.params().map_frame;
+    msg.pose.pose.position.x = pose.x;
+    msg.pose.pose.position.y = pose.y;
+    msg.pose.pose.orientation.z = std::sin(0.5 * pose.yaw);
+    msg.pose.pose.orientation.w = std::cos(0.5 * pose.yaw);
+    const Eigen::Matrix3d& p = controller_.ekf().covariance();
+    const int index[3] = {0, 1, 5};  // x, y, yaw in the 6x6 covariance
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        msg.pose.covariance[index[r] * 6 + index[c]] = p(r, c);
+    pose_pub_.publish(msg);
   }
 
   if (controller_.localised() && !odom_frame_.empty())

@@ -1,7 +1,11 @@
 # goto_bridge: every parameter with its default.
-vehicle_id: ""  # required: the id the scheduler knows this vehicle by
+vehicle_id: ""  # required (the node defaults it to its namespace): the id the scheduler knows this vehicle by
 host: "127.0.0.1"  # scheduler address
 port: 7373  # scheduler GoTo port
 heartbeat_period_s: 1.0  # s between heartbeats
+heartbeat_timeout_s: 3.0  # the link is lost after this long with nothing received
 reconnect_min_s: 0.5  # first reconnect back-off
 reconnect_max_s: 8.0  # largest reconnect back-off
+pose_period_s: 0.5  # POSE reports while connected
+arrive_margin_m: 0.02  # a GOTO followed by more is ARRIVED this close to its end
+poll_rate_hz: 20.0  # the node's loop (network, vehicle status)

@@ -12,10 +12,18 @@ std::string BridgeParams::validate() const
     return "port: must be in 1..65535";
   if (!(heartbeat_period_s > 0.0))
     return "heartbeat_period_s: must be > 0";
+  if (!(heartbeat_timeout_s > heartbeat_period_s))
+    return "heartbeat_timeout_s: must be > heartbeat_period_s";
   if (!(reconnect_min_s > 0.0))
     return "reconnect_min_s: must be > 0";
   if (!(reconnect_max_s >= reconnect_min_s))
     return "reconnect_max_s: must be >= reconnect_min_s";
+  if (!(pose_period_s > 0.0))
+    return "pose_period_s: must be > 0";
+  if (!(arrive_margin_m >= 0.0))
+    return "arrive_margin_m: must be >= 0";
+  if (!(poll_rate_hz >= 1.0 && poll_rate_hz <= 1000.0))
+    return "poll_rate_hz: must be in [1, 1000]";
   return "";
 }
 

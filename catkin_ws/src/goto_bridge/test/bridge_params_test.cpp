@@ -35,6 +35,10 @@ TEST(BridgeParamsTest, InvalidFieldsAreNamed)
   expectRejected([](auto& p) { p.heartbeat_period_s = 0.0; }, "heartbeat_period_s");
   expectRejected([](auto& p) { p.reconnect_min_s = 0.0; }, "reconnect_min_s");
   expectRejected([](auto& p) { p.reconnect_max_s = 0.1; }, "reconnect_max_s");
+  expectRejected([](auto& p) { p.heartbeat_timeout_s = 0.5; }, "heartbeat_timeout_s");
+  expectRejected([](auto& p) { p.pose_period_s = 0.0; }, "pose_period_s");
+  expectRejected([](auto& p) { p.arrive_margin_m = -0.1; }, "arrive_margin_m");
+  expectRejected([](auto& p) { p.poll_rate_hz = 0.0; }, "poll_rate_hz");
 }
 
 }  // namespace

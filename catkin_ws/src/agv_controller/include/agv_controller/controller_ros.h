@@ -58,7 +58,7 @@ private:
   ros::NodeHandle nh_;
   Controller controller_;
   LiftTracker lift_;
-  ros::Publisher cmd_pub_, lift_pub_;
+  ros::Publisher cmd_pub_, lift_pub_, pose_pub_;
   ros::Subscriber odom_sub_, fix_sub_, lift_sub_;
   tf2_ros::TransformBroadcaster tf_;
   std::unique_ptr<FollowServer> follow_server_;

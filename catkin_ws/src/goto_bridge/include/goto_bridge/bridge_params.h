@@ -6,12 +6,16 @@ namespace goto_bridge
 {
 struct BridgeParams
 {
-  std::string vehicle_id = "";      ///< required: the id the scheduler knows this vehicle by
-  std::string host = "127.0.0.1";   ///< scheduler address
-  int port = 7373;                  ///< scheduler GoTo port
-  double heartbeat_period_s = 1.0;  ///< s between heartbeats
-  double reconnect_min_s = 0.5;     ///< first reconnect back-off
-  double reconnect_max_s = 8.0;     ///< largest reconnect back-off
+  std::string vehicle_id = "";       ///< required: the id the scheduler knows this vehicle by
+  std::string host = "127.0.0.1";    ///< scheduler address
+  int port = 7373;                   ///< scheduler GoTo port
+  double heartbeat_period_s = 1.0;   ///< s between heartbeats
+  double heartbeat_timeout_s = 3.0;  ///< the link is lost after this long with nothing received
+  double reconnect_min_s = 0.5;      ///< first reconnect back-off
+  double reconnect_max_s = 8.0;      ///< largest reconnect back-off
+  double pose_period_s = 0.5;        ///< POSE reports while connected
+  double arrive_margin_m = 0.02;     ///< a GOTO followed by more is ARRIVED this close to its end
+  double poll_rate_hz = 20.0;        ///< the node's loop (network, vehicle status)
 
   /// Empty if valid, else "field: what is wrong".
   std::string validate() const;

@@ -1,0 +1,197 @@
+#include "goto_bridge/bridge_ros.h"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace goto_bridge
+{
+namespace
+{
+using actionlib::SimpleClientGoalState;
+
+/// A pose older than this is not reported.
+constexpr double kPoseStaleS = 2.0;
+
+double steadyNow()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+void rosLog(int level, const std::string& text)
+{
+  if (level > 0)
+    ROS_WARN_STREAM("goto_bridge: " << text);
+  else
+    ROS_INFO_STREAM("goto_bridge: " << text);
+}
+
+std::string lastName(const std::string& ns)
+{
+  const std::size_t slash = ns.find_last_of('/');
+  return slash == std::string::npos ? ns : ns.substr(slash + 1);
+}
+
+}  // namespace
+
+BridgeParams loadBridgeParams(const ros::NodeHandle& private_nh)
+{
+  BridgeParams p;
+  p.vehicle_id = lastName(ros::this_node::getNamespace());
+  private_nh.param("vehicle_id", p.vehicle_id, p.vehicle_id);
+  if (p.vehicle_id.empty())
+    p.vehicle_id = lastName(ros::this_node::getNamespace());
+  private_nh.param("host", p.host, p.host);
+  private_nh.param("port", p.port, p.port);
+  private_nh.param("heartbeat_period_s", p.heartbeat_period_s, p.heartbeat_period_s);
+  private_nh.param("heartbeat_timeout_s", p.heartbeat_timeout_s, p.heartbeat_timeout_s);
+  private_nh.param("reconnect_min_s", p.reconnect_min_s, p.reconnect_min_s);
+  private_nh.param("reconnect_max_s", p.reconnect_max_s, p.reconnect_max_s);
+  private_nh.param("pose_period_s", p.pose_period_s, p.pose_period_s);
+  private_nh.param("arrive_margin_m", p.arrive_margin_m, p.arrive_margin_m);
+  private_nh.param("poll_rate_hz", p.poll_rate_hz, p.poll_rate_hz);
+  const std::string problem = p.validate();
+  if (!problem.empty())
+    throw std::invalid_argument(private_nh.resolveName(problem.substr(0, problem.find(':'))) +
+                                problem.substr(problem.find(':')));
+  return p;
+}
+
+ActionVehicle::ActionVehicle(ros::NodeHandle nh) : follow_(nh, "follow_path", false), lift_(nh, "lift", false)
+{
+  pose_sub_ = nh.subscribe("pose", 5, &ActionVehicle::onPose, this);
+}
+
+void ActionVehicle::followPath(const std::vector<task_scheduler::GotoPoint>& points, double final_yaw, bool precise)
+{
+  warehouse_msgs::FollowPathGoal goal;
+  for (const task_scheduler::GotoPoint& p : points)
+  {
+    geometry_msgs::Point point;
+    point.x = p.x;
+    point.y = p.y;
+    goal.points.push_back(point);
+  }
+  goal.final_yaw = final_yaw;
+  goal.precise = precise;
+  progress_ = 0.0;
+  path_failure_.clear();
+  path_stopped_ = false;
+  path_sent_ = true;
+  if (!follow_.isServerConnected())
+  {
+    path_failure_ = "internal: agv_controller's follow_path action server is not up";
+    return;
+  }
+  follow_.sendGoal(goal, FollowClient::SimpleDoneCallback(), FollowClient::SimpleActiveCallback(),
+                   [this](const warehouse_msgs::FollowPathFeedbackConstPtr& feedback)
+                   { progress_ = feedback->progress_m; });
+}
+
+void ActionVehicle::stopPath()
+{
+  path_stopped_ = true;
+  if (path_sent_ && path_failure_.empty())
+    follow_.cancelGoal();
+}
+
+RequestState ActionVehicle::pathState() const
+{
+  if (!path_sent_ || path_stopped_)
+    return RequestState::Idle;
+  if (!path_failure_.empty())
+    return RequestState::Failed;
+  const SimpleClientGoalState state = follow_.getState();
+  switch (state.state_)
+  {
+    case SimpleClientGoalState::PENDING:
+    case SimpleClientGoalState::ACTIVE:
+      return RequestState::Active;
+    case SimpleClientGoalState::SUCCEEDED:
+      return RequestState::Succeeded;
+    default:
+    {
+      const auto result = follow_.getResult();
+      path_failure_ =
+        result && !result->reason.empty() ? result->reason : "internal: follow_path goal " + state.toString();
+      return RequestState::Failed;
+    }
+  }
+}
+
+void ActionVehicle::lift(bool up)
+{
+  warehouse_msgs::LiftGoal goal;
+  goal.up = up;
+  lift_failure_.clear();
+  lift_sent_ = true;
+  if (!lift_.isServerConnected())
+  {
+    lift_failure_ = "agv_controller's lift action server is not up";
+    return;
+  }
+  lift_.sendGoal(goal);
+}
+
+RequestState ActionVehicle::liftState() const
+{
+  if (!lift_sent_)
+    return RequestState::Idle;
+  if (!lift_failure_.empty())
+    return RequestState::Failed;
+  const SimpleClientGoalState state = lift_.getState();
+  switch (state.state_)
+  {
+    case SimpleClientGoalState::PENDING:
+    case SimpleClientGoalState::ACTIVE:
+      return RequestState::Active;
+    case SimpleClientGoalState::SUCCEEDED:
+    {
+      const auto result = lift_.getResult();
+      if (result && !result->success)
+      {
+        lift_failure_ = result->reason;
+        return RequestState::Failed;
+      }
+      return RequestState::Succeeded;
+    }
+    default:
+    {
+      const auto result = lift_.getResult();
+      lift_failure_ = result && !result->reason.empty() ? result->reason : "lift goal " + state.toString();
+      return RequestState::Failed;
+    }
+  }
+}
+
+void ActionVehicle::onPose(const geometry_msgs::PoseWithCovarianceStamped& msg)
+{
+  const auto& q = msg.pose.pose.orientation;
+  pose_.x = msg.pose.pose.position.x;
+  pose_.y = msg.pose.pose.position.y;
+  pose_.yaw = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+  pose_time_ = ros::WallTime::now();
+  have_pose_ = std::isfinite(pose_.x) && std::isfinite(pose_.y) && std::isfinite(pose_.yaw);
+}
+
+bool ActionVehicle::pose(task_scheduler::PoseReport& pose) const
+{
+  if (!have_pose_ || (ros::WallTime::now() - pose_time_).toSec() > kPoseStaleS)
+    return false;
+  pose = pose_;
+  return true;
+}
+
+BridgeRos::BridgeRos(ros::NodeHandle nh, const BridgeParams& params) : vehicle_(nh), bridge_(params, vehicle_, rosLog)
+{
+  ROS_INFO_STREAM("goto_bridge: vehicle " << params.vehicle_id << ", scheduler at " << params.host << ":"
+                                          << params.port);
+  timer_ = nh.createSteadyTimer(ros::WallDuration(1.0 / params.poll_rate_hz), &BridgeRos::onTimer, this);
+}
+
+void BridgeRos::onTimer(const ros::SteadyTimerEvent&)
+{
+  bridge_.poll(steadyNow());
+}
+
+}  // namespace goto_bridge
