@@ -49,6 +49,13 @@ bool Bridge::connected() const
 
 void Bridge::poll(double now)
 {
+  if (!started_)
+  {
+    if (!vehicle_.ready())
+      return;
+    started_ = true;
+    log(0, "vehicle ready: connecting to the scheduler");
+  }
   client_->poll(now);
   step(now);
 }

@@ -62,6 +62,11 @@ ActionVehicle::ActionVehicle(ros::NodeHandle nh) : follow_(nh, "follow_path", fa
   pose_sub_ = nh.subscribe("pose", 5, &ActionVehicle::onPose, this);
 }
 
+bool ActionVehicle::ready() const
+{
+  return follow_.isServerConnected() && lift_.isServerConnected() && have_pose_;
+}
+
 void ActionVehicle::followPath(const std::vector<task_scheduler::GotoPoint>& points, double final_yaw, bool precise)
 {
   warehouse_msgs::FollowPathGoal goal;

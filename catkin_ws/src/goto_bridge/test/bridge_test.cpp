@@ -371,6 +371,20 @@ TEST(BridgeTest, ASilentSchedulerTimesOutAndTheSessionResumes)
   EXPECT_EQ(vehicle.paths.size(), 2u);
 }
 
+TEST(BridgeTest, ConnectsOnlyOnceTheVehicleIsReady)
+{
+  Scheduler scheduler;
+  FakeVehicle vehicle;
+  vehicle.is_ready = false;
+  Bridge bridge(bridgeParams(scheduler.server->port()), vehicle);
+  runUntil(
+    &scheduler, bridge, vehicle, [] { return false; }, 0.3);
+  EXPECT_EQ(scheduler.server->connectionCount(), 0u);
+  EXPECT_FALSE(bridge.connected());
+  vehicle.is_ready = true;
+  EXPECT_TRUE(runUntil(&scheduler, bridge, vehicle, [&] { return scheduler.server->connected("agv_1"); }));
+}
+
 TEST(BridgeTest, InvalidParamsThrow)
 {
   FakeVehicle vehicle;

@@ -20,6 +20,7 @@ public:
     double time = 0.0;
   };
 
+  bool is_ready = true;      ///< ready() answers this
   double speed = 2.0;        ///< m/s
   double lift_time = 0.1;    ///< s
   std::string fail_lift;     ///< non-empty: the next lift fails with this reason
@@ -61,6 +62,8 @@ public:
       fail_lift.clear();
     }
   }
+
+  bool ready() const override { return is_ready; }
 
   void followPath(const std::vector<task_scheduler::GotoPoint>& points, double final_yaw, bool precise) override
   {

@@ -29,7 +29,8 @@ public:
   Bridge(const BridgeParams& params, VehicleInterface& vehicle, BridgeLog log = BridgeLog());
   ~Bridge() override;
 
-  /// Network work, then one execution step. now: seconds on a steady clock.
+  /// Network work, then one execution step. now: seconds on a steady clock. Nothing happens until
+  /// the vehicle is ready() for the first time.
   void poll(double now);
 
   bool connected() const;
@@ -95,6 +96,7 @@ private:
   std::uint64_t lift_seq_ = 0;
   double next_pose_ = 0.0;
   bool pose_now_ = false;
+  bool started_ = false;  ///< the vehicle has been ready: the link is up or being kept up
 };
 
 }  // namespace goto_bridge

@@ -24,6 +24,8 @@ class ActionVehicle : public VehicleInterface
 public:
   explicit ActionVehicle(ros::NodeHandle nh);
 
+  /// agv_controller's follow_path and lift servers are up and it has published a pose.
+  bool ready() const override;
   void followPath(const std::vector<task_scheduler::GotoPoint>& points, double final_yaw, bool precise) override;
   void stopPath() override;
   RequestState pathState() const override;

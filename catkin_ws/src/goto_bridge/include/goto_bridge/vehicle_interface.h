@@ -23,6 +23,10 @@ class VehicleInterface
 public:
   virtual ~VehicleInterface() = default;
 
+  /// The vehicle can take commands (its controller is up). The bridge connects to the scheduler
+  /// only once it is, so commands never meet a vehicle that cannot execute them.
+  virtual bool ready() const { return true; }
+
   /// Follows points (map frame, m) and stops at the last one; replaces the path being followed
   /// without stopping. final_yaw NaN: any heading. precise: a station stop.
   virtual void followPath(const std::vector<task_scheduler::GotoPoint>& points, double final_yaw, bool precise) = 0;
