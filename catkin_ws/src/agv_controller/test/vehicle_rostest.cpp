@@ -1,7 +1,11 @@
 // End to end under roslaunch: the scheduler's GotoServer (here) drives one vehicle through goto_bridge
 // and agv_controller over a kinematic driver: GOTOs along a corner to a station, a lift, and back.
+#include <actionlib/client/simple_action_client.h>
 #include <gtest/gtest.h>
+#include <move_base_msgs/MoveBaseAction.h>
 #include <ros/ros.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
 
 #include <chrono>
 #include <cmath>
@@ -100,6 +104,33 @@ TEST(VehicleRostest, DrivesGotosAndLiftsOverTheStack)
     std::cout << "[ figures  ] station stop under ROS: true position error "
               << std::hypot(truth[0] - 1.5, truth[1] - 1.0) << " m\n";
     EXPECT_LT(std::hypot(truth[0] - 1.5, truth[1] - 1.0), 0.05);
+  }
+}
+
+TEST(VehicleRostest, PublishesMapToOdomAndServesMoveBase)
+{
+  tf2_ros::Buffer buffer;
+  tf2_ros::TransformListener listener(buffer);
+  EXPECT_TRUE(buffer.canTransform("map", "agv_1/odom", ros::Time(0), ros::Duration(10.0)));
+
+  // A client written for the navigation stack drives the vehicle too.
+  actionlib::SimpleActionClient<move_base_msgs::MoveBaseAction> client("/agv_1/move_base", true);
+  ASSERT_TRUE(client.waitForServer(ros::Duration(30.0)));
+  move_base_msgs::MoveBaseGoal goal;
+  goal.target_pose.header.frame_id = "map";
+  goal.target_pose.pose.position.x = 1.0;
+  goal.target_pose.pose.position.y = 1.0;
+  goal.target_pose.pose.orientation.z = 1.0;  // yaw pi
+  goal.target_pose.pose.orientation.w = 0.0;
+  client.sendGoal(goal);
+  ASSERT_TRUE(client.waitForResult(ros::Duration(60.0)));
+  EXPECT_EQ(client.getState(), actionlib::SimpleClientGoalState::SUCCEEDED);
+  std::vector<double> truth;
+  ros::Duration(0.5).sleep();
+  if (ros::param::get("/agv_1/kinematic_driver/truth", truth) && truth.size() == 3)
+  {
+    EXPECT_LT(std::hypot(truth[0] - 1.0, truth[1] - 1.0), 0.05);
+    EXPECT_LT(std::abs(std::remainder(truth[2] - M_PI, 2 * M_PI)), 0.1);
   }
 }
 
