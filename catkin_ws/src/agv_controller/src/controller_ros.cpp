@@ -84,7 +84,9 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, const ControllerParams& params)
 void ControllerRos::onOdom(const nav_msgs::Odometry& msg)
 {
   odom_frame_ = msg.header.frame_id;
-  controller_.odometry(msg.header.stamp.toSec(), poseOf(msg.pose.pose));
+  // Reception time, not the stamp: the watchdogs ask whether messages still arrive, and a driver
+  // that stamps badly must not look dead.
+  controller_.odometry(ros::Time::now().toSec(), poseOf(msg.pose.pose));
 }
 
 void ControllerRos::onFix(const geometry_msgs::PoseWithCovarianceStamped& msg)
@@ -98,7 +100,7 @@ void ControllerRos::onFix(const geometry_msgs::PoseWithCovarianceStamped& msg)
   const auto& c = msg.pose.covariance;  // 6x6 row-major: x y z roll pitch yaw
   Eigen::Matrix3d cov;
   cov << c[0], c[1], c[5], c[6], c[7], c[11], c[30], c[31], c[35];
-  if (!controller_.poseFix(msg.header.stamp.toSec(), poseOf(msg.pose.pose), cov))
+  if (!controller_.poseFix(ros::Time::now().toSec(), poseOf(msg.pose.pose), cov))
     ROS_WARN_THROTTLE(10.0, "pose_fix with an unusable covariance or pose: ignored");
 }
 
