@@ -22,6 +22,8 @@ EkfNoise noiseOf(const ControllerParams& p)
   noise.rot_per_m = p.odom_rot_per_m_noise;
   noise.min_fix_sigma_m = p.min_fix_sigma;
   noise.min_fix_sigma_rad = p.min_fix_sigma;
+  noise.unknown_fix_sigma_m = p.unknown_fix_sigma;
+  noise.unknown_fix_sigma_rad = p.unknown_fix_sigma;
   return noise;
 }
 

@@ -38,6 +38,8 @@ std::string ControllerParams::validate() const
     return "odom_rot_per_m_noise: must be >= 0";
   if (!(min_fix_sigma > 0.0))
     return "min_fix_sigma: must be > 0";
+  if (!(unknown_fix_sigma >= min_fix_sigma))
+    return "unknown_fix_sigma: must be >= min_fix_sigma";
   if (!(odom_timeout_s > 0.0))
     return "odom_timeout_s: must be > 0";
   if (!(fix_timeout_s > 0.0))

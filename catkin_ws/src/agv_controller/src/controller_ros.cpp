@@ -43,6 +43,7 @@ ControllerParams loadControllerParams(const ros::NodeHandle& private_nh)
   private_nh.param("odom_rot_noise", p.odom_rot_noise, p.odom_rot_noise);
   private_nh.param("odom_rot_per_m_noise", p.odom_rot_per_m_noise, p.odom_rot_per_m_noise);
   private_nh.param("min_fix_sigma", p.min_fix_sigma, p.min_fix_sigma);
+  private_nh.param("unknown_fix_sigma", p.unknown_fix_sigma, p.unknown_fix_sigma);
   private_nh.param("odom_timeout_s", p.odom_timeout_s, p.odom_timeout_s);
   private_nh.param("fix_timeout_s", p.fix_timeout_s, p.fix_timeout_s);
   private_nh.param("lift_timeout_s", p.lift_timeout_s, p.lift_timeout_s);

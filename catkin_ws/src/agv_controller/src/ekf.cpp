@@ -49,9 +49,18 @@ bool Ekf::updateFix(const Pose2D& fix, const Eigen::Matrix3d& cov)
   Eigen::Matrix3d r = 0.5 * (cov + cov.transpose());
   const double min_xy = noise_.min_fix_sigma_m * noise_.min_fix_sigma_m;
   const double min_yaw = noise_.min_fix_sigma_rad * noise_.min_fix_sigma_rad;
-  r(0, 0) = std::max(r(0, 0), min_xy);
-  r(1, 1) = std::max(r(1, 1), min_xy);
-  r(2, 2) = std::max(r(2, 2), min_yaw);
+  const double unknown_xy = noise_.unknown_fix_sigma_m * noise_.unknown_fix_sigma_m;
+  const double unknown_yaw = noise_.unknown_fix_sigma_rad * noise_.unknown_fix_sigma_rad;
+  for (int i = 0; i < 3; ++i)
+  {
+    if (r(i, i) == 0.0)
+    {
+      r.row(i).setZero();
+      r.col(i).setZero();
+      r(i, i) = i < 2 ? unknown_xy : unknown_yaw;
+    }
+    r(i, i) = std::max(r(i, i), i < 2 ? min_xy : min_yaw);
+  }
   if (r.llt().info() != Eigen::Success)
     return false;
   if (!initialised_)

@@ -46,6 +46,7 @@ TEST(ControllerParamsTest, InvalidFieldsAreNamed)
   expectRejected([](auto& p) { p.odom_rot_noise = -1.0; }, "odom_rot_noise");
   expectRejected([](auto& p) { p.odom_rot_per_m_noise = -1.0; }, "odom_rot_per_m_noise");
   expectRejected([](auto& p) { p.min_fix_sigma = 0.0; }, "min_fix_sigma");
+  expectRejected([](auto& p) { p.unknown_fix_sigma = 0.001; }, "unknown_fix_sigma");
   expectRejected([](auto& p) { p.odom_timeout_s = 0.0; }, "odom_timeout_s");
   expectRejected([](auto& p) { p.fix_timeout_s = 0.0; }, "fix_timeout_s");
   expectRejected([](auto& p) { p.lift_timeout_s = 0.0; }, "lift_timeout_s");

@@ -114,6 +114,18 @@ TEST(EkfTest, YawAcrossThePiSeamDoesNotJump)
   EXPECT_LT(std::abs(wrapAngle(ekf.pose().yaw - M_PI)), 0.011);
 }
 
+TEST(EkfTest, AZeroCovarianceMeansUnknownNotExact)
+{
+  // A driver that leaves the covariance at zero: the fix is weighted with unknown_fix_sigma, so one
+  // fix moves a 5 cm-sure estimate about half-way, not all the way.
+  EkfNoise noise;
+  Ekf ekf(noise);
+  ekf.reset({0.0, 0.0, 0.0}, noise.unknown_fix_sigma_m, noise.unknown_fix_sigma_rad);
+  ASSERT_TRUE(ekf.updateFix({0.1, 0.0, 0.1}, Eigen::Matrix3d::Zero()));
+  EXPECT_NEAR(ekf.pose().x, 0.05, 1e-6);
+  EXPECT_NEAR(ekf.pose().yaw, 0.05, 1e-6);
+}
+
 TEST(EkfTest, UnusableFixesAreIgnored)
 {
   Ekf ekf;

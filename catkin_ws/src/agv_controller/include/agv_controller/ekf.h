@@ -17,6 +17,9 @@ struct EkfNoise
   double rot_per_m = 0.001;        ///< yaw sigma^2 (rad^2) added per metre driven
   double min_fix_sigma_m = 0.005;  ///< fixes claiming a smaller position sigma are taken as this
   double min_fix_sigma_rad = 0.005;
+  /// Fixes whose covariance leaves a variance at 0 (unknown, as many drivers send) get this sigma.
+  double unknown_fix_sigma_m = 0.05;
+  double unknown_fix_sigma_rad = 0.05;
 };
 
 class Ekf
