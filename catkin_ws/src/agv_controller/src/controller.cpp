@@ -24,6 +24,8 @@ EkfNoise noiseOf(const ControllerParams& p)
   noise.min_fix_sigma_rad = p.min_fix_sigma;
   noise.unknown_fix_sigma_m = p.unknown_fix_sigma;
   noise.unknown_fix_sigma_rad = p.unknown_fix_sigma;
+  noise.fix_gate = p.fix_gate;
+  noise.fix_gate_max_rejects = p.fix_gate_max_rejects;
   return noise;
 }
 
@@ -40,12 +42,14 @@ void Controller::odometry(double time, const Pose2D& odom_pose)
   last_odom_time_ = time;
 }
 
-bool Controller::poseFix(double time, const Pose2D& fix, const Eigen::Matrix3d& covariance)
+Ekf::FixResult Controller::poseFix(double time, const Pose2D& fix, const Eigen::Matrix3d& covariance)
 {
-  if (!ekf_.updateFix(fix, covariance))
-    return false;
-  last_fix_time_ = time;
-  return true;
+  const Ekf::FixResult result = ekf_.updateFix(fix, covariance);
+  // Outliers count as fixes for the watchdog: the positioning system is alive, and a run of them
+  // ends in a re-localisation.
+  if (result != Ekf::FixResult::Unusable)
+    last_fix_time_ = time;
+  return result;
 }
 
 std::string Controller::followPath(double time, const std::vector<Point2D>& points, double final_yaw, bool precise)

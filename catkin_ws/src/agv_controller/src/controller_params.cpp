@@ -38,6 +38,10 @@ std::string ControllerParams::validate() const
     return "odom_rot_per_m_noise: must be >= 0";
   if (!(min_fix_sigma > 0.0))
     return "min_fix_sigma: must be > 0";
+  if (!(fix_gate >= 0.0))
+    return "fix_gate: must be >= 0 (0: no gate)";
+  if (fix_gate_max_rejects < 0)
+    return "fix_gate_max_rejects: must be >= 0";
   if (!(unknown_fix_sigma >= min_fix_sigma))
     return "unknown_fix_sigma: must be >= min_fix_sigma";
   if (!(odom_timeout_s > 0.0))

@@ -44,6 +44,8 @@ ControllerParams loadControllerParams(const ros::NodeHandle& private_nh)
   private_nh.param("odom_rot_per_m_noise", p.odom_rot_per_m_noise, p.odom_rot_per_m_noise);
   private_nh.param("min_fix_sigma", p.min_fix_sigma, p.min_fix_sigma);
   private_nh.param("unknown_fix_sigma", p.unknown_fix_sigma, p.unknown_fix_sigma);
+  private_nh.param("fix_gate", p.fix_gate, p.fix_gate);
+  private_nh.param("fix_gate_max_rejects", p.fix_gate_max_rejects, p.fix_gate_max_rejects);
   private_nh.param("odom_timeout_s", p.odom_timeout_s, p.odom_timeout_s);
   private_nh.param("fix_timeout_s", p.fix_timeout_s, p.fix_timeout_s);
   private_nh.param("lift_timeout_s", p.lift_timeout_s, p.lift_timeout_s);
@@ -101,8 +103,20 @@ void ControllerRos::onFix(const geometry_msgs::PoseWithCovarianceStamped& msg)
   const auto& c = msg.pose.covariance;  // 6x6 row-major: x y z roll pitch yaw
   Eigen::Matrix3d cov;
   cov << c[0], c[1], c[5], c[6], c[7], c[11], c[30], c[31], c[35];
-  if (!controller_.poseFix(ros::Time::now().toSec(), poseOf(msg.pose.pose), cov))
-    ROS_WARN_THROTTLE(10.0, "pose_fix with an unusable covariance or pose: ignored");
+  switch (controller_.poseFix(ros::Time::now().toSec(), poseOf(msg.pose.pose), cov))
+  {
+    case Ekf::FixResult::Unusable:
+      ROS_WARN_THROTTLE(10.0, "pose_fix with an unusable covariance or pose: ignored");
+      break;
+    case Ekf::FixResult::Outlier:
+      ROS_WARN_THROTTLE(10.0, "pose_fix far from the estimate: ignored as an outlier");
+      break;
+    case Ekf::FixResult::Relocalised:
+      ROS_WARN("pose_fix: %d outliers in a row, re-localised at the fix", controller_.params().fix_gate_max_rejects);
+      break;
+    case Ekf::FixResult::Fused:
+      break;
+  }
 }
 
 void ControllerRos::onLiftState(const warehouse_msgs::LiftState& msg)

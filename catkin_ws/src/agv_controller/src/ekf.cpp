@@ -40,12 +40,12 @@ void Ekf::predictOdom(const Pose2D& odom_pose)
   p_ += Eigen::Vector3d(q_xy, q_xy, q_yaw).asDiagonal();
 }
 
-bool Ekf::updateFix(const Pose2D& fix, const Eigen::Matrix3d& cov)
+Ekf::FixResult Ekf::updateFix(const Pose2D& fix, const Eigen::Matrix3d& cov)
 {
   if (!cov.allFinite() || !std::isfinite(fix.x) || !std::isfinite(fix.y) || !std::isfinite(fix.yaw))
-    return false;
+    return FixResult::Unusable;
   if (cov(0, 0) < 0.0 || cov(1, 1) < 0.0 || cov(2, 2) < 0.0)
-    return false;
+    return FixResult::Unusable;
   Eigen::Matrix3d r = 0.5 * (cov + cov.transpose());
   const double min_xy = noise_.min_fix_sigma_m * noise_.min_fix_sigma_m;
   const double min_yaw = noise_.min_fix_sigma_rad * noise_.min_fix_sigma_rad;
@@ -62,23 +62,32 @@ bool Ekf::updateFix(const Pose2D& fix, const Eigen::Matrix3d& cov)
     r(i, i) = std::max(r(i, i), i < 2 ? min_xy : min_yaw);
   }
   if (r.llt().info() != Eigen::Success)
-    return false;
-  if (!initialised_)
+    return FixResult::Unusable;
+  const bool relocalise = rejects_ >= noise_.fix_gate_max_rejects;
+  if (!initialised_ || relocalise)
   {
     x_ << fix.x, fix.y, wrapAngle(fix.yaw);
     p_ = r;
     initialised_ = true;
-    return true;
+    rejects_ = 0;
+    return relocalise ? FixResult::Relocalised : FixResult::Fused;
   }
   Eigen::Vector3d innovation(fix.x - x_(0), fix.y - x_(1), wrapAngle(fix.yaw - x_(2)));
   const Eigen::Matrix3d s = p_ + r;
-  const Eigen::Matrix3d k = p_ * s.inverse();
+  const Eigen::Matrix3d s_inv = s.inverse();
+  if (noise_.fix_gate > 0.0 && innovation.dot(s_inv * innovation) > noise_.fix_gate)
+  {
+    ++rejects_;
+    return FixResult::Outlier;
+  }
+  rejects_ = 0;
+  const Eigen::Matrix3d k = p_ * s_inv;
   x_ += k * innovation;
   x_(2) = wrapAngle(x_(2));
   // Joseph form: stays symmetric positive definite with small covariances.
   const Eigen::Matrix3d ik = Eigen::Matrix3d::Identity() - k;
   p_ = ik * p_ * ik.transpose() + k * r * k.transpose();
-  return true;
+  return FixResult::Fused;
 }
 
 Pose2D Ekf::mapToOdom() const

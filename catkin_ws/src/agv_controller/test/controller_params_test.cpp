@@ -47,6 +47,8 @@ TEST(ControllerParamsTest, InvalidFieldsAreNamed)
   expectRejected([](auto& p) { p.odom_rot_per_m_noise = -1.0; }, "odom_rot_per_m_noise");
   expectRejected([](auto& p) { p.min_fix_sigma = 0.0; }, "min_fix_sigma");
   expectRejected([](auto& p) { p.unknown_fix_sigma = 0.001; }, "unknown_fix_sigma");
+  expectRejected([](auto& p) { p.fix_gate = -1.0; }, "fix_gate");
+  expectRejected([](auto& p) { p.fix_gate_max_rejects = -1; }, "fix_gate_max_rejects");
   expectRejected([](auto& p) { p.odom_timeout_s = 0.0; }, "odom_timeout_s");
   expectRejected([](auto& p) { p.fix_timeout_s = 0.0; }, "fix_timeout_s");
   expectRejected([](auto& p) { p.lift_timeout_s = 0.0; }, "lift_timeout_s");

@@ -87,7 +87,7 @@ TEST(EkfTest, FirstFixInitialises)
   Ekf ekf;
   EXPECT_FALSE(ekf.initialised());
   ekf.predictOdom({5.0, 5.0, 1.0});
-  ASSERT_TRUE(ekf.updateFix({1.0, 2.0, 0.5}, Eigen::Matrix3d::Identity() * 0.01));
+  ASSERT_EQ(ekf.updateFix({1.0, 2.0, 0.5}, Eigen::Matrix3d::Identity() * 0.01), Ekf::FixResult::Fused);
   EXPECT_TRUE(ekf.initialised());
   EXPECT_DOUBLE_EQ(ekf.pose().x, 1.0);
   EXPECT_DOUBLE_EQ(ekf.pose().y, 2.0);
@@ -121,9 +121,26 @@ TEST(EkfTest, AZeroCovarianceMeansUnknownNotExact)
   EkfNoise noise;
   Ekf ekf(noise);
   ekf.reset({0.0, 0.0, 0.0}, noise.unknown_fix_sigma_m, noise.unknown_fix_sigma_rad);
-  ASSERT_TRUE(ekf.updateFix({0.1, 0.0, 0.1}, Eigen::Matrix3d::Zero()));
+  ASSERT_EQ(ekf.updateFix({0.1, 0.0, 0.1}, Eigen::Matrix3d::Zero()), Ekf::FixResult::Fused);
   EXPECT_NEAR(ekf.pose().x, 0.05, 1e-6);
   EXPECT_NEAR(ekf.pose().yaw, 0.05, 1e-6);
+}
+
+TEST(EkfTest, AnOutlierIsIgnoredAndARunOfThemRelocalises)
+{
+  EkfNoise noise;
+  Ekf ekf(noise);
+  const Eigen::Matrix3d cov = Eigen::Matrix3d::Identity() * 0.02 * 0.02;
+  ekf.reset({1.0, 1.0, 0.0}, 0.02, 0.02);
+  // A glitch of the positioning system, 2 m off: ignored.
+  EXPECT_EQ(ekf.updateFix({3.0, 1.0, 0.0}, cov), Ekf::FixResult::Outlier);
+  EXPECT_DOUBLE_EQ(ekf.pose().x, 1.0);
+  EXPECT_EQ(ekf.updateFix({1.01, 1.0, 0.0}, cov), Ekf::FixResult::Fused);
+  // The vehicle was pushed 2 m: after a run of outliers the filter believes the fixes.
+  for (int i = 0; i < noise.fix_gate_max_rejects; ++i)
+    EXPECT_EQ(ekf.updateFix({3.0, 1.0, 0.0}, cov), Ekf::FixResult::Outlier);
+  EXPECT_EQ(ekf.updateFix({3.0, 1.0, 0.0}, cov), Ekf::FixResult::Relocalised);
+  EXPECT_DOUBLE_EQ(ekf.pose().x, 3.0);
 }
 
 TEST(EkfTest, UnusableFixesAreIgnored)
@@ -132,10 +149,10 @@ TEST(EkfTest, UnusableFixesAreIgnored)
   ekf.reset({1.0, 1.0, 0.0}, 0.1, 0.1);
   Eigen::Matrix3d bad = Eigen::Matrix3d::Identity();
   bad(0, 0) = std::nan("");
-  EXPECT_FALSE(ekf.updateFix({5.0, 5.0, 0.0}, bad));
+  EXPECT_EQ(ekf.updateFix({5.0, 5.0, 0.0}, bad), Ekf::FixResult::Unusable);
   bad = -Eigen::Matrix3d::Identity();
-  EXPECT_FALSE(ekf.updateFix({5.0, 5.0, 0.0}, bad));
-  EXPECT_FALSE(ekf.updateFix({std::nan(""), 5.0, 0.0}, Eigen::Matrix3d::Identity()));
+  EXPECT_EQ(ekf.updateFix({5.0, 5.0, 0.0}, bad), Ekf::FixResult::Unusable);
+  EXPECT_EQ(ekf.updateFix({std::nan(""), 5.0, 0.0}, Eigen::Matrix3d::Identity()), Ekf::FixResult::Unusable);
   EXPECT_DOUBLE_EQ(ekf.pose().x, 1.0);
 }
 

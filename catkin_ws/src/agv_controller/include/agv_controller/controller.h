@@ -19,8 +19,8 @@ public:
 
   /// Wheel odometry: the pose in the odom frame at time (s).
   void odometry(double time, const Pose2D& odom_pose);
-  /// An absolute pose fix in the map frame with its (x, y, yaw) covariance; false if unusable.
-  bool poseFix(double time, const Pose2D& fix, const Eigen::Matrix3d& covariance);
+  /// An absolute pose fix in the map frame with its (x, y, yaw) covariance (see Ekf::updateFix).
+  Ekf::FixResult poseFix(double time, const Pose2D& fix, const Eigen::Matrix3d& covariance);
 
   /// Follows points (map frame), replacing any path (see PathFollower::setPath). "" if accepted, else
   /// the reason, starting with a fault code ("lost: ...", "path: ...").

@@ -26,6 +26,8 @@ struct ControllerParams
   double odom_rot_noise = 0.002;        ///< rad^2 of yaw variance added per radian turned
   double odom_rot_per_m_noise = 0.001;  ///< rad^2 of yaw variance added per metre driven
   double unknown_fix_sigma = 0.05;      ///< m and rad: for fixes whose covariance says 0 (unknown)
+  double fix_gate = 16.27;              ///< squared Mahalanobis distance beyond which a fix is an outlier; 0: none
+  int fix_gate_max_rejects = 10;        ///< outliers in a row after which the next fix re-localises
   double min_fix_sigma = 0.005;         ///< m and rad: fixes claiming less are taken as this
   // Watchdogs and the node.
   double odom_timeout_s = 0.5;    ///< no odometry for this long: a path being followed fails ("lost")

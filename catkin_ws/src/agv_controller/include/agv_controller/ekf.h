@@ -20,6 +20,12 @@ struct EkfNoise
   /// Fixes whose covariance leaves a variance at 0 (unknown, as many drivers send) get this sigma.
   double unknown_fix_sigma_m = 0.05;
   double unknown_fix_sigma_rad = 0.05;
+  /// Fixes farther than this (squared Mahalanobis distance, 3 dof; 16.27: p = 0.001) from the
+  /// estimate are outliers and ignored; 0: no gate.
+  double fix_gate = 16.27;
+  /// This many outliers in a row: the estimate is what is wrong (the vehicle was moved, or started
+  /// overconfident): re-localise at the next fix.
+  int fix_gate_max_rejects = 10;
 };
 
 class Ekf
@@ -34,10 +40,17 @@ public:
 
   /// An odometry reading (odom frame). The first one after construction only sets the reference.
   void predictOdom(const Pose2D& odom_pose);
+  /// What updateFix did with a fix.
+  enum class FixResult
+  {
+    Fused,        ///< a measurement update (or the initialisation)
+    Relocalised,  ///< after fix_gate_max_rejects outliers: the estimate restarts at this fix
+    Outlier,      ///< outside the gate: ignored
+    Unusable      ///< NaN, or a covariance that is not one: ignored
+  };
   /// An absolute pose fix; cov: row-major 3x3 of (x, y, yaw) as in PoseWithCovariance's x, y, yaw
-  /// rows/columns. The first fix of an uninitialised filter initialises it. Returns false (and
-  /// ignores it) if the covariance is not usable.
-  bool updateFix(const Pose2D& fix, const Eigen::Matrix3d& cov);
+  /// rows/columns. The first fix of an uninitialised filter initialises it.
+  FixResult updateFix(const Pose2D& fix, const Eigen::Matrix3d& cov);
 
   /// The estimate in the map frame.
   Pose2D pose() const { return {x_(0), x_(1), x_(2)}; }
@@ -54,6 +67,7 @@ private:
   Pose2D last_odom_;
   bool have_odom_ = false;
   bool initialised_ = false;
+  int rejects_ = 0;
 };
 
 }  // namespace agv_controller
