@@ -13,7 +13,7 @@ CATKIN_ARGS := -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release
 CATKIN_MAKE := cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS)
 DEVEL := source $(WS)/devel/setup.bash
 
-.PHONY: setup build test run bench table lint format clean
+.PHONY: setup build test run bench table ode-table lint format clean
 
 setup:
 	@tools/setup.sh
@@ -33,6 +33,9 @@ bench: build
 
 table: build
 	@tools/table3.py
+
+ode-table: build
+	@$(DEVEL) && tools/ode_table.py
 
 lint: setup
 	@tools/lint.sh

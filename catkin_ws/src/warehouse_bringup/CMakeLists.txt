@@ -4,6 +4,7 @@ project(warehouse_bringup)
 find_package(catkin REQUIRED)
 catkin_package()
 
+catkin_install_python(PROGRAMS scripts/vehicle_fleet DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # System-level rostests and scenario checks live in the repository's top-level tests/, linked

@@ -7,9 +7,15 @@
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <exec_depend>agv_controller</exec_depend>
+  <exec_depend>goto_bridge</exec_depend>
   <exec_depend>map_processing</exec_depend>
   <exec_depend>mission_planner</exec_depend>
+  <exec_depend>ode_simulator</exec_depend>
+  <exec_depend>python3-rospkg</exec_depend>
+  <exec_depend>roslaunch</exec_depend>
   <exec_depend>rosbag</exec_depend>
+  <exec_depend>rospy</exec_depend>
   <exec_depend>rostopic</exec_depend>
   <exec_depend>rviz</exec_depend>
   <exec_depend>task_scheduler</exec_depend>

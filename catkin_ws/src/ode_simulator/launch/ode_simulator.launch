@@ -6,6 +6,10 @@
   <arg name="vehicles" default="0"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="laser" default="true"/>
+  <arg name="wait_for_controllers" default="false" doc="time starts once every vehicle's controller listens"/>
+  <arg name="max_control_lag_s" default="0" doc="> 0: time waits for controllers this far behind"/>
+  <arg name="clock_rate_hz" default="0" doc="/clock messages per simulated second (0: every step)"/>
+  <arg name="pallet_size_m" default="1.0" doc="side of the square pallets"/>
   <param name="/use_sim_time" value="true"/>
   <node pkg="ode_simulator" type="ode_simulator" name="ode_simulator" output="screen" required="true">
     <rosparam command="load" file="$(find ode_simulator)/config/default.yaml"/>
@@ -13,5 +17,9 @@
     <param name="vehicles" value="$(arg vehicles)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="laser" value="$(arg laser)"/>
+    <param name="wait_for_controllers" value="$(arg wait_for_controllers)"/>
+    <param name="max_control_lag_s" value="$(arg max_control_lag_s)"/>
+    <param name="clock_rate_hz" value="$(arg clock_rate_hz)"/>
+    <param name="pallet_size_m" value="$(arg pallet_size_m)"/>
   </node>
 </launch>

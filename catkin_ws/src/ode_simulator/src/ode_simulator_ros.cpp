@@ -12,6 +12,7 @@
 #include <warehouse_msgs/LiftState.h>
 #include <warehouse_msgs/PalletEvent.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -69,6 +70,12 @@ std::string NodeParams::validate() const
     return "vehicles: must be >= 0";
   if (!(max_time_s >= 0.0))
     return "max_time_s: must be >= 0";
+  if (!(max_control_lag_s >= 0.0))
+    return "max_control_lag_s: must be >= 0";
+  if (!(control_wait_timeout_s > 0.0))
+    return "control_wait_timeout_s: must be > 0";
+  if (!(clock_rate_hz >= 0.0))
+    return "clock_rate_hz: must be >= 0";
   return world.validate();
 }
 
@@ -78,6 +85,11 @@ NodeParams loadNodeParams(const ros::NodeHandle& private_nh)
   optional(private_nh, "map", p.map);
   optional(private_nh, "vehicles", p.vehicles);
   optional(private_nh, "max_time_s", p.max_time_s);
+  optional(private_nh, "wait_for_controllers", p.wait_for_controllers);
+  optional(private_nh, "max_control_lag_s", p.max_control_lag_s);
+  optional(private_nh, "controller_heartbeat", p.controller_heartbeat);
+  optional(private_nh, "clock_rate_hz", p.clock_rate_hz);
+  optional(private_nh, "control_wait_timeout_s", p.control_wait_timeout_s);
   WorldParams& w = p.world;
   optional(private_nh, "step_s", w.step_s);
   optional(private_nh, "real_time_factor", w.real_time_factor);
@@ -143,6 +155,11 @@ OdeSimulatorRos::OdeSimulatorRos(ros::NodeHandle& nh, ros::NodeHandle& private_n
       vehicle.scan = vnh.advertise<sensor_msgs::LaserScan>("scan", 5);
     vehicle.ground_truth = vnh.advertise<nav_msgs::Odometry>("ground_truth", 10);
     vehicle.lift_state = vnh.advertise<warehouse_msgs::LiftState>("lift_state", 10, true);
+    if (params.max_control_lag_s > 0.0 && !params.controller_heartbeat.empty())
+      vehicle.heartbeat_sub = vnh.subscribe<geometry_msgs::PoseWithCovarianceStamped>(
+        params.controller_heartbeat, 10,
+        [this, v](const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg)
+        { vehicles_[v].heartbeat = std::max(vehicles_[v].heartbeat, msg->header.stamp.toSec()); });
     vehicle.cmd_vel = vnh.subscribe<geometry_msgs::Twist>(
       "cmd_vel", 10, [this, v](const geometry_msgs::Twist::ConstPtr& msg) { onCmdVel(v, *msg); });
     vehicle.lift_cmd = vnh.subscribe<warehouse_msgs::LiftCommand>(
@@ -194,9 +211,6 @@ void OdeSimulatorRos::afterStep()
 {
   const double now = world_->time();
   const ros::Time stamp(now);
-  rosgraph_msgs::Clock clock;
-  clock.clock = stamp;
-  clock_.publish(clock);
 
   for (std::size_t v = 0; v < vehicles_.size(); ++v)
   {
@@ -278,6 +292,14 @@ void OdeSimulatorRos::afterStep()
     next_scan_ += 1.0 / params_.world.laser_rate_hz;
   if (odom || fix || scan)
     publishVehicles(odom, fix, scan);
+  // After the odometry of the instant, so a controller whose clock reads t has had t's odometry sent.
+  if (params_.clock_rate_hz <= 0.0 || now >= next_clock_ - eps)
+  {
+    next_clock_ += params_.clock_rate_hz > 0.0 ? 1.0 / params_.clock_rate_hz : 0.0;
+    rosgraph_msgs::Clock clock;
+    clock.clock = stamp;
+    clock_.publish(clock);
+  }
   if (now >= next_markers_ - eps)
   {
     next_markers_ += 1.0 / kMarkersRateHz;
@@ -422,15 +444,54 @@ void OdeSimulatorRos::publishMarkers()
   markers_.publish(array);
 }
 
+bool OdeSimulatorRos::controllerLags() const
+{
+  if (params_.max_control_lag_s <= 0.0)
+    return false;
+  for (const Vehicle& vehicle : vehicles_)
+    if (vehicle.heartbeat >= 0.0 && world_->time() - vehicle.heartbeat > params_.max_control_lag_s)
+      return true;
+  return false;
+}
+
 void OdeSimulatorRos::run()
 {
   const double step = params_.world.step_s;
   const double rtf = params_.world.real_time_factor;
-  const ros::WallTime start = ros::WallTime::now();
   afterStep();  // time 0: clock, initial odometry, the first pallets
+  if (params_.wait_for_controllers)
+  {
+    ROS_INFO("ode_simulator: time starts once every vehicle's controller listens");
+    const auto ready = [this]
+    {
+      return std::all_of(vehicles_.begin(), vehicles_.end(),
+                         [](const Vehicle& v) { return v.cmd_vel.getNumPublishers() > 0; });
+    };
+    while (ros::ok() && !ready())
+    {
+      ros::spinOnce();
+      ros::WallDuration(0.01).sleep();
+    }
+  }
+  const ros::WallTime start = ros::WallTime::now();
+  ros::WallTime lagging_since;
   while (ros::ok())
   {
     ros::spinOnce();
+    if (controllerLags())
+    {
+      const ros::WallTime wall = ros::WallTime::now();
+      if (lagging_since.isZero())
+        lagging_since = wall;
+      if ((wall - lagging_since).toSec() < params_.control_wait_timeout_s)
+      {
+        ros::WallDuration(0.0002).sleep();
+        continue;
+      }
+      ROS_WARN_THROTTLE(10.0, "ode_simulator: a controller has not answered for %.1f s of wall time; time goes on",
+                        params_.control_wait_timeout_s);
+    }
+    lagging_since = ros::WallTime();
     world_->step(step);
     afterStep();
     if (params_.max_time_s > 0.0 && world_->time() >= params_.max_time_s)

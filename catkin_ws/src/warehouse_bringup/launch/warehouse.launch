@@ -1,12 +1,13 @@
 <!-- The whole warehouse: map_processing, mission_planner, task_scheduler and a simulated fleet on the
      GoTo port. Ends by itself when the order is complete and prints the metrics row.
-     sim:=des is warehousim (discrete events, virtual time as fast as the machine allows);
-     the ODE physics world (sim:=ode) arrives with ode_simulator, agv_controller and goto_bridge.
+     sim:=ode (default) is the ODE physics world (ode_simulator) with one agv_controller and one
+     goto_bridge per vehicle; sim:=des is warehousim (discrete events, virtual time as fast as the
+     machine allows, the same figures as its batch runs).
      warehouse_status always runs (status, status_metrics, markers, report at completion);
      rviz:=true opens rviz/warehouse.rviz; record:=true records every topic (scans only with
      record_scans:=true) into warehouse_<map>_<scenario>_<start time>.bag in the current directory. -->
 <launch>
-  <arg name="sim" default="des"/>
+  <arg name="sim" default="ode"/>
   <arg name="map" default="$(find warehouse_bringup)/../../../maps/vmac2011.mif"/>
   <arg name="scenario" default="s1"/>
   <arg name="orders" default="$(find warehouse_bringup)/../../../orders/$(arg scenario)"/>
@@ -17,6 +18,12 @@
   <arg name="port" default="7373"/>
   <arg name="exit_when_done" default="true"/>
   <arg name="headless" default="true"/>
+  <arg name="real_time_factor" default="4" doc="ode: 1 = wall-clock pace, 0 = as fast as the simulator can (the
+       controllers of a 4-vehicle fleet on 2 cores keep up with about 4)"/>
+  <!-- No wider than the vehicle: task_scheduler keeps vehicles apart by the vehicle's footprint, loaded
+       or not, and vmac2011's loading stations stand 0.6 m from a wall. -->
+  <arg name="pallet_size_m" default="0.6" doc="ode: side of the square pallets"/>
+  <arg name="laser" default="false" doc="ode: simulate the laser scans"/>
   <arg name="record" default="false"/>
   <arg name="record_scans" default="false"/>
   <arg name="rviz" default="false"/>
@@ -31,6 +38,8 @@
     <arg name="report_dir" value="$(arg report_dir)"/>
     <arg name="report_name" value="$(arg map_name)_$(arg scenario)"/>
     <arg name="scenario" value="$(arg orders)"/>
+    <!-- With des, warehousim ends the run (its monitor has the last word); with ode, the status does. -->
+    <arg name="exit_when_done" value="$(eval exit_when_done and sim == 'ode')"/>
   </include>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find warehouse_bringup)/rviz/warehouse.rviz"/>
@@ -68,9 +77,28 @@
       <arg name="exit_when_done" value="$(arg exit_when_done)"/>
     </include>
   </group>
-  <group unless="$(eval sim == 'des')">
+  <!-- The ODE physics world: the simulator is the vehicles' driver, and every vehicle runs its
+       own stack (agv_controller and goto_bridge), as a real fleet would. -->
+  <group if="$(eval sim == 'ode')">
+    <include file="$(find ode_simulator)/launch/ode_simulator.launch">
+      <arg name="map" value="$(arg map)"/>
+      <arg name="vehicles" value="$(arg vehicles)"/>
+      <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+      <arg name="laser" value="$(arg laser)"/>
+      <!-- As fast as the controllers keep up: time waits for one three control periods behind. -->
+      <arg name="wait_for_controllers" value="true"/>
+      <arg name="max_control_lag_s" value="0.1"/>
+      <arg name="clock_rate_hz" value="50"/>
+      <arg name="pallet_size_m" value="$(arg pallet_size_m)"/>
+    </include>
+    <node pkg="warehouse_bringup" type="vehicle_fleet" name="vehicle_fleet" output="screen" required="true">
+      <param name="vehicles" value="$(arg vehicles)"/>
+      <param name="port" value="$(arg port)"/>
+    </node>
+  </group>
+  <group unless="$(eval sim in ('des', 'ode'))">
     <node pkg="rostopic" type="rostopic" name="no_such_simulator" required="true"
-          args="echo -n 1 /sim_$(arg sim)_is_not_available_yet__use_sim_des"/>
+          args="echo -n 1 /sim_must_be_des_or_ode__not_$(arg sim)"/>
   </group>
 
 </launch>

@@ -5,7 +5,10 @@
   <arg name="report_dir" default=""/>
   <arg name="report_name" default="report"/>
   <arg name="scenario" default=""/>
-  <node pkg="warehouse_status" type="warehouse_status_node" name="warehouse_status" output="screen">
+  <arg name="exit_when_done" default="false" doc="end the launch once every pallet is delivered"/>
+  <node pkg="warehouse_status" type="warehouse_status_node" name="warehouse_status" output="screen"
+        required="$(arg exit_when_done)">
+    <param name="exit_when_done" value="$(arg exit_when_done)"/>
     <rosparam command="load" file="$(find warehouse_status)/config/default.yaml"/>
     <param name="headless" value="$(arg headless)"/>
     <param name="report_dir" value="$(arg report_dir)"/>

@@ -41,6 +41,7 @@ StatusNodeParams loadStatusNodeParams(const ros::NodeHandle& private_nh)
   private_nh.param("production_delay_s", s.sim.production_delay_s, s.sim.production_delay_s);
   private_nh.param("deadlock_timeout_s", s.sim.deadlock_timeout_s, s.sim.deadlock_timeout_s);
   private_nh.param("headless", params.headless, params.headless);
+  private_nh.param("exit_when_done", params.exit_when_done, params.exit_when_done);
   private_nh.param("report_name", params.report_name, params.report_name);
   private_nh.param("scenario_dir", params.scenario_dir, params.scenario_dir);
   std::string invalid = s.validate();
@@ -67,6 +68,8 @@ warehouse_msgs::Metrics toMessage(const LiveMetrics& live, const ros::Time& stam
   message.order_violations = static_cast<std::uint32_t>(m.order_violations);
   message.lb_s = m.lb_s;
   message.complete = live.complete;
+  for (const auto& [truck, sequence] : m.loading)
+    message.loading.push_back(truck + ": " + sequence);
   return message;
 }
 
@@ -175,7 +178,7 @@ warehouse_msgs::WarehouseStatus toMessage(const WarehouseState& state, const ros
 }
 
 StatusRos::StatusRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
-  : params_(loadStatusNodeParams(private_nh)), state_(params_.status.sim)
+  : params_(loadStatusNodeParams(private_nh)), state_(params_.status.sim), nh_(nh)
 {
   status_pub_ = nh.advertise<warehouse_msgs::WarehouseStatus>("warehouse_status", 1, true);
   // Not "metrics": warehousim's fleet node publishes the run's final figures there.
@@ -220,8 +223,12 @@ StatusRos::StatusRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
 StatusRos::~StatusRos()
 {
   // roslaunch may stop us right after the last delivery: the report must not be lost.
-  if (state_.allDone())
-    report();
+  if (!state_.allDone())
+    return;
+  report();
+  if (params_.exit_when_done && !exit_timer_.isValid())  // a moment for the last figures to reach listeners
+    exit_timer_ = nh_.createWallTimer(
+      ros::WallDuration(1.0), [](const ros::WallTimerEvent&) { ros::shutdown(); }, true);
 }
 
 void StatusRos::warnIf(const std::string& warning)

@@ -23,6 +23,18 @@ struct NodeParams
   std::string map;          ///< MIF file of the floorplan (required)
   int vehicles = 0;         ///< 0 = one per dock; more than the docks: the extra ones start on free lane points
   double max_time_s = 0.0;  ///< simulated seconds after which the node exits; 0 = never
+  /// Simulated time starts only once every vehicle's cmd_vel has a publisher (its controller is up).
+  bool wait_for_controllers = false;
+  /// > 0: time waits while a vehicle's controller is this far (simulated s) behind, by the stamp of
+  /// its heartbeat topic, so a loaded machine slows the simulation instead of the controllers
+  /// going blind. The heartbeat: `<vehicle>/<controller_heartbeat>`, a PoseWithCovarianceStamped
+  /// the controller publishes every control period (agv_controller's `pose`).
+  double max_control_lag_s = 0.0;
+  std::string controller_heartbeat = "pose";
+  /// /clock messages per simulated second; 0: every step. Every node of the graph takes each one,
+  /// so a fast simulation with many nodes wants fewer.
+  double clock_rate_hz = 0.0;
+  double control_wait_timeout_s = 2.0;  ///< wall s a lagging controller may hold time, then time goes on
   WorldParams world;
 
   /// Empty if valid, else "field: what is wrong".
@@ -43,6 +55,8 @@ public:
 
   /// Steps until shutdown (or max_time_s), paced by real_time_factor, servicing callbacks between steps.
   void run();
+  /// Whether a controller driving its vehicle lags behind simulated time (see max_control_lag_s).
+  bool controllerLags() const;
 
 private:
   struct Vehicle
@@ -50,7 +64,9 @@ private:
     std::string name;
     ros::Subscriber cmd_vel, lift_cmd;
     ros::Publisher odom, pose_fix, scan, ground_truth, lift_state;
-    double last_cmd = -1.0;  ///< simulated time of the last cmd_vel; < 0: none, or timed out
+    double last_cmd = -1.0;   ///< simulated time of the last cmd_vel; < 0: none, or timed out
+    double heartbeat = -1.0;  ///< stamp of the controller's last heartbeat; < 0: none yet
+    ros::Subscriber heartbeat_sub;
     std::uint32_t received = 0;
     std::uint32_t answered = 0;
     std::map<std::uint32_t, LiftResult> results;  ///< answers not published yet (kept in command order)
@@ -72,7 +88,7 @@ private:
   ros::Publisher clock_, collisions_, pallet_events_, markers_;
   tf2_ros::TransformBroadcaster tf_;
   std::mt19937 rng_;
-  double next_odom_ = 0.0, next_fix_ = 0.0, next_scan_ = 0.0, next_markers_ = 0.0;
+  double next_odom_ = 0.0, next_fix_ = 0.0, next_scan_ = 0.0, next_markers_ = 0.0, next_clock_ = 0.0;
 };
 
 }  // namespace ode_simulator

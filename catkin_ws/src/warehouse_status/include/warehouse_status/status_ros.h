@@ -23,6 +23,7 @@ struct StatusNodeParams
 {
   StatusParams status;
   bool headless = true;                ///< print the progress line
+  bool exit_when_done = false;         ///< shut down (ending a roslaunch whose node is required) after the report
   std::string report_name = "report";  ///< <report_dir>/<report_name>.yaml and .md
   /// The truck orders (as mission_planner and warehousim read them); published latched on
   /// warehouse_status/missions. Empty: the missions come from that topic (another instance, a bag).
@@ -58,7 +59,8 @@ private:
   WarehouseState state_;
   ros::Publisher status_pub_, metrics_pub_, markers_pub_, missions_pub_;
   ros::Subscriber missions_sub_, graph_sub_, assignments_sub_, status_sub_, states_sub_, events_sub_, collisions_sub_;
-  ros::WallTimer publish_timer_, progress_timer_;
+  ros::NodeHandle nh_;
+  ros::WallTimer publish_timer_, progress_timer_, exit_timer_;
   double progress_sim_ = 0.0;
   double progress_wall_ = -1.0;
   std::string reported_;  ///< the metrics row last reported

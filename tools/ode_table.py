@@ -1,0 +1,66 @@
+#!/usr/bin/env python3
+"""Table III's ODE rows: S1, S2 and S3 in the ODE physics world (4 AGVs, each with its own
+agv_controller and goto_bridge, the whole ROS graph), beside the paper's USARSim rows, with the
+wall time each run took. Writes them into README.md between its ode-table markers.
+`make ode-table` runs it (about 6 minutes per scenario on 2 cores).
+"""
+import os
+import re
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+PAPER = {  # Table III, USARSim rows: distance m, time, waiting %
+    "s1": ("814", "20:40", "20.64"),
+    "s2": ("801", "21:35", "21.3"),
+    "s3": ("788", "18:12", "14.08"),
+}
+
+
+def mmss(seconds):
+    seconds = int(round(float(seconds)))
+    return "%d:%02d" % (seconds // 60, seconds % 60)
+
+
+def run(scenario, port):
+    start = time.time()
+    out = subprocess.run(["roslaunch", "--screen", "warehouse_bringup", "warehouse.launch", "sim:=ode",
+                          "scenario:=" + scenario, "port:=%d" % port],
+                         capture_output=True, text=True, check=False)
+    wall = time.time() - start
+    rows = [line for line in out.stdout.splitlines() if line.startswith("warehouse_status: distance_m=")]
+    if not rows:
+        sys.exit("the ODE run of %s did not finish:\n%s" % (scenario, out.stdout[-3000:]))
+    figures = dict(item.split("=") for item in rows[-1].split(": ", 1)[1].split())
+    trucks = [line.split(": ")[-1] for line in out.stdout.splitlines()
+              if line.startswith("warehouse_status: Truck-")]
+    figures["loading"] = trucks[-1] if trucks else ""
+    figures["wall"] = wall
+    return figures
+
+
+def main():
+    rows = ["| scenario | run | distance | time | time / lb | waiting | collisions | deadlocks | wall time |",
+            "|---|---|---|---|---|---|---|---|---|"]
+    for k, scenario in enumerate(["s1", "s2", "s3"]):
+        distance, t, waiting = PAPER[scenario]
+        rows.append("| %s | paper USARSim | %s m | %s | | %s%% | | | |" % (scenario.upper(), distance, t, waiting))
+        f = run(scenario, 7395 + k)
+        rows.append("| %s | ours, ODE | %.0f m | %s | %.2f | %s%% | %s | %s | %s |" % (
+            scenario.upper(), float(f["distance_m"]), mmss(f["time_s"]), float(f["time_s"]) / float(f["lb_s"]),
+            f["waiting_pct"], f["collisions"], f["deadlocks"], mmss(f["wall"])))
+        print(rows[-1], flush=True)
+    readme = os.path.join(ROOT, "README.md")
+    with open(readme) as f:
+        text = f.read()
+    updated, count = re.subn(r"(<!-- ode-table:begin -->\n).*?(\n<!-- ode-table:end -->)",
+                             lambda m: m.group(1) + "\n".join(rows) + m.group(2), text, flags=re.S)
+    if count != 1:
+        sys.exit("README.md: no <!-- ode-table:begin --> ... <!-- ode-table:end --> section")
+    with open(readme, "w") as f:
+        f.write(updated)
+
+
+if __name__ == "__main__":
+    main()
