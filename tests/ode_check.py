@@ -46,8 +46,9 @@ class OdeCheck(unittest.TestCase):
         self.assertEqual(sum(len(v) for v in delivered.values()), expected, "the trucks counted %s" % delivered)
         scheduler_view = {}
         for line in m.loading:
+            # Table II notation: the last pallet loaded first, stops separated by '-'.
             truck, sequence = line.split(": ")
-            scheduler_view[truck] = list(sequence.replace("-", ""))
+            scheduler_view[truck] = list(reversed(sequence.replace("-", "")))
         self.assertEqual(delivered, scheduler_view, "the trucks' own count differs from the scheduler's")
 
 
