@@ -223,12 +223,8 @@ StatusRos::StatusRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
 StatusRos::~StatusRos()
 {
   // roslaunch may stop us right after the last delivery: the report must not be lost.
-  if (!state_.allDone())
-    return;
-  report();
-  if (params_.exit_when_done && !exit_timer_.isValid())  // a moment for the last figures to reach listeners
-    exit_timer_ = nh_.createWallTimer(
-      ros::WallDuration(1.0), [](const ros::WallTimerEvent&) { ros::shutdown(); }, true);
+  if (state_.allDone())
+    report();
 }
 
 void StatusRos::warnIf(const std::string& warning)
@@ -332,8 +328,12 @@ void StatusRos::onPublish(const ros::WallTimerEvent&)
   status_pub_.publish(toMessage(state_, stamp));
   metrics_pub_.publish(toMessage(state_.metrics(), stamp));
   markers_pub_.publish(statusMarkers(state_, stamp));
-  if (state_.allDone())
-    report();
+  if (!state_.allDone())
+    return;
+  report();
+  if (params_.exit_when_done && !exit_timer_.isValid())  // a moment for the last figures to reach listeners
+    exit_timer_ = nh_.createWallTimer(
+      ros::WallDuration(1.0), [](const ros::WallTimerEvent&) { ros::shutdown(); }, true);
 }
 
 void StatusRos::onProgress(const ros::WallTimerEvent& event)
