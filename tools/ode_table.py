@@ -54,8 +54,8 @@ def main():
     readme = os.path.join(ROOT, "README.md")
     with open(readme) as f:
         text = f.read()
-    updated, count = re.subn(r"(<!-- ode-table:begin -->\n).*?(\n<!-- ode-table:end -->)",
-                             lambda m: m.group(1) + "\n".join(rows) + m.group(2), text, flags=re.S)
+    updated, count = re.subn(r"(<!-- ode-table:begin -->\n).*?(<!-- ode-table:end -->)",
+                             lambda m: m.group(1) + "\n".join(rows) + "\n" + m.group(2), text, flags=re.S)
     if count != 1:
         sys.exit("README.md: no <!-- ode-table:begin --> ... <!-- ode-table:end --> section")
     with open(readme, "w") as f:
