@@ -19,10 +19,14 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS})
 # ROS-free core: resources, fleet state, safety tests, supervisor, routing and the task scheduler.
 add_library(${PROJECT_NAME}_core
   src/banker_safety.cpp
+  src/branching.cpp
   src/fleet_state.cpp
+  src/grant_rule.cpp
   src/invariants.cpp
   src/lookahead_safety.cpp
   src/modified_banker_safety.cpp
+  src/motion_model.cpp
+  src/plan_graph.cpp
   src/request_decision.cpp
   src/resource_model.cpp
   src/route_geometry.cpp
@@ -31,6 +35,8 @@ add_library(${PROJECT_NAME}_core
   src/sequential_completion.cpp
   src/supervisor.cpp
   src/task_scheduler.cpp
+  src/timed_planner.cpp
+  src/tpg_rule.cpp
   src/vehicle_metrics.cpp
   src/verdict.cpp)
 target_link_libraries(${PROJECT_NAME}_core ${catkin_LIBRARIES})
@@ -64,15 +70,23 @@ if(CATKIN_ENABLE_TESTING)
     test/banker_safety_test.cpp
     test/exhaustive_verification_test.cpp
     test/fleet_state_test.cpp
+    test/plan_graph_test.cpp
     test/planner_sync_test.cpp
     test/resource_model_test.cpp
     test/scheduler_commands_test.cpp
     test/scheduler_params_test.cpp
     test/stress_test.cpp
-    test/supervisor_test.cpp)
+    test/supervisor_test.cpp
+    test/tpg_verification_test.cpp)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core GTest::gtest_main)
   target_compile_definitions(${PROJECT_NAME}_test PRIVATE
     TASK_SCHEDULER_MAPS="${CMAKE_CURRENT_SOURCE_DIR}/../../../maps" TASK_SCHEDULER_STRESS_SETS=10000)
+  # The whole exhaustive verification of tpg (minutes, gigabytes): a benchmark, run by `make bench`.
+  add_executable(tpg_verification_bench EXCLUDE_FROM_ALL test/tpg_verification_test.cpp)
+  target_include_directories(tpg_verification_bench PRIVATE test)
+  target_link_libraries(tpg_verification_bench ${PROJECT_NAME}_core GTest::gtest_main)
+  target_compile_definitions(tpg_verification_bench PRIVATE TPG_VERIFICATION_FULL=1)
+  add_dependencies(benchmarks tpg_verification_bench)
   catkin_add_gtest(${PROJECT_NAME}_goto_test
     test/goto_message_test.cpp
     test/goto_server_test.cpp
@@ -87,6 +101,6 @@ install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_goto
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(TARGETS ${PROJECT_NAME}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(TARGETS supervisor_bench supervisor_stress OPTIONAL RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS supervisor_bench supervisor_stress tpg_verification_bench OPTIONAL RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -7,7 +7,10 @@
 namespace mission_planner
 {
 MissionPlanner::MissionPlanner(const map_processing::LaneGraph& graph, MissionPlan plan, const PlannerParams& params)
-  : graph_(graph), book_(std::move(plan), parseReleasePolicy(params.release)), strategy_(makeStrategy(params))
+  : graph_(graph),
+    dispatch_busy_(params.dispatch_busy),
+    book_(std::move(plan), parseReleasePolicy(params.release)),
+    strategy_(makeStrategy(params))
 {
   const std::string invalid = params.validate();
   if (!invalid.empty())
@@ -39,6 +42,11 @@ bool MissionPlanner::holdsEarlyMission(const std::string& vehicle) const
     return false;
   const MissionState state = book_.state(it->second);
   return (state == MissionState::Assigned || state == MissionState::Picked) && !book_.mayDeliver(it->second);
+}
+
+bool MissionPlanner::dispatchable(const VehicleStatus& vehicle) const
+{
+  return vehicle.idle || (dispatch_busy_ && vehicle.takes_next);
 }
 
 std::size_t MissionPlanner::vehiclesHoldingEarlyMissions() const
@@ -87,7 +95,7 @@ std::vector<Dispatch> MissionPlanner::assignAmong(const std::vector<MissionId>& 
   for (std::size_t i = 0; i < decision.size() && dispatched.size() < max_pairs; ++i)
   {
     const int k = decision[i];
-    if (k < 0 || !candidates[i].idle || book_.state(missions[k]) != MissionState::Pending)
+    if (k < 0 || !dispatchable(candidates[i]) || book_.state(missions[k]) != MissionState::Pending)
       continue;
     const PairRoute& route = problem.route(i, static_cast<std::size_t>(k));
     book_.assign(missions[k]);
@@ -96,16 +104,17 @@ std::vector<Dispatch> MissionPlanner::assignAmong(const std::vector<MissionId>& 
     dispatched.push_back({candidates[i].name, missions[k], route.input, route.output, route.length});
     // Until the vehicle reports, it is busy and its next mission would start at the truck.
     VehicleStatus& vehicle = vehicles_[index[i]];
+    vehicle.remaining_m = route.length;  // it counts what a busy vehicle still had to do
     vehicle.idle = false;
+    vehicle.takes_next = false;
     vehicle.from = route.output;
-    vehicle.remaining_m = route.length;
   }
   return dispatched;
 }
 
 std::vector<Dispatch> MissionPlanner::dispatch()
 {
-  if (std::none_of(vehicles_.begin(), vehicles_.end(), [](const VehicleStatus& v) { return v.idle; }))
+  if (std::none_of(vehicles_.begin(), vehicles_.end(), [&](const VehicleStatus& v) { return dispatchable(v); }))
     return {};
   std::vector<MissionId> current, early;
   for (MissionId id : book_.assignable())

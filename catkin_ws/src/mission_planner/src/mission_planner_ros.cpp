@@ -21,6 +21,7 @@ PlannerNodeParams loadPlannerNodeParams(const ros::NodeHandle& private_nh)
   private_nh.param("sa_cooling", p.sa_cooling, p.sa_cooling);
   private_nh.param("sa_iterations", p.sa_iterations, p.sa_iterations);
   private_nh.param("seed", p.seed, p.seed);
+  private_nh.param("dispatch_busy", p.dispatch_busy, p.dispatch_busy);
   private_nh.param("fleet_wait_s", params.fleet_wait_s, params.fleet_wait_s);
   std::string invalid = p.validate();
   if (invalid.empty() && !(params.fleet_wait_s >= 0.0))
@@ -35,8 +36,10 @@ VehicleStatus fromMessage(const warehouse_msgs::VehicleState& state)
   VehicleStatus status;
   status.name = state.vehicle;
   status.from = state.last_node;
-  status.idle = state.mission_id < 0 && state.state != warehouse_msgs::VehicleState::FAULT &&
-                state.state != warehouse_msgs::VehicleState::OFFLINE;
+  const bool working =
+    state.state != warehouse_msgs::VehicleState::FAULT && state.state != warehouse_msgs::VehicleState::OFFLINE;
+  status.idle = state.mission_id < 0 && working;
+  status.takes_next = state.mission_id >= 0 && state.next_mission_id < 0 && working;
   return status;
 }
 

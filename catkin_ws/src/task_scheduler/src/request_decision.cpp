@@ -9,9 +9,14 @@ Verdict decideRequest(FleetState& state, SafetyTest* test, VehicleIndex v)
     return physical;
   if (state.blocked(v))
     return Verdict::Blocked;
+  return safetyVerdict(state, *test, v);
+}
+
+Verdict safetyVerdict(FleetState& state, SafetyTest& test, VehicleIndex v)
+{
   // The transition completes without needing anything new, so the state to judge is the one after it.
   state.step(v);
-  const bool safe = test->isSafe(state, v);
+  const bool safe = test.isSafe(state, v);
   state.unstep(v);
   return safe ? Verdict::Granted : Verdict::Unsafe;
 }

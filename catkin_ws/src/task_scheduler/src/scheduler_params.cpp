@@ -1,11 +1,33 @@
 #include "task_scheduler/scheduler_params.h"
 
+#include <cmath>
+
 namespace task_scheduler
 {
+std::string MotionParams::validate() const
+{
+  if (!(speed > 0.0) || !std::isfinite(speed))
+    return "speed: must be > 0 and finite";
+  if (!(yaw_rate > 0.0) || !std::isfinite(yaw_rate))
+    return "yaw_rate: must be > 0 and finite";
+  if (!(turn_threshold >= 0.0) || !std::isfinite(turn_threshold))
+    return "turn_threshold: must be >= 0 and finite";
+  if (!(lift_s >= 0.0) || !std::isfinite(lift_s))
+    return "lift_s: must be >= 0 and finite";
+  return "";
+}
+
 std::string SchedulerParams::validate() const
 {
-  if (supervisor != "banker" && supervisor != "modified_banker" && supervisor != "lookahead")
-    return "supervisor: unknown supervisor '" + supervisor + "' (banker, modified_banker, lookahead)";
+  if (supervisor != "tpg" && supervisor != "banker" && supervisor != "modified_banker" && supervisor != "lookahead")
+    return "supervisor: unknown supervisor '" + supervisor + "' (tpg, banker, modified_banker, lookahead)";
+  if (!(tpg_headway_s >= 0.0) || !std::isfinite(tpg_headway_s))
+    return "tpg_headway_s: must be >= 0 and finite";
+  if (!(tpg_slack_s >= 0.0) || !std::isfinite(tpg_slack_s))
+    return "tpg_slack_s: must be >= 0 and finite";
+  const std::string motion_error = motion.validate();
+  if (!motion_error.empty())
+    return "motion_" + motion_error;
   if (k_routes < 1)
     return "k_routes: must be >= 1";
   if (address.empty())

@@ -6,7 +6,6 @@
 #include <utility>
 
 #include "task_scheduler/invariants.h"
-#include "task_scheduler/request_decision.h"
 
 namespace task_scheduler
 {
@@ -14,14 +13,19 @@ using map_processing::GraphPath;
 using map_processing::NodeId;
 
 Supervisor::Supervisor(const ResourceModel& model, const SchedulerParams& params)
-  : Supervisor(model, makeSafetyTest(params.supervisor))
+  : Supervisor(model, makeGrantRule(params.supervisor, model, params))
 {
 }
 
 Supervisor::Supervisor(const ResourceModel& model, std::unique_ptr<SafetyTest> test)
-  : model_(&model), test_(std::move(test)), state_(model), now_(-std::numeric_limits<double>::infinity())
+  : Supervisor(model, test ? std::make_unique<SafetyRule>(std::move(test)) : std::unique_ptr<GrantRule>())
 {
-  if (!test_)
+}
+
+Supervisor::Supervisor(const ResourceModel& model, std::unique_ptr<GrantRule> rule)
+  : model_(&model), rule_(std::move(rule)), state_(model), now_(-std::numeric_limits<double>::infinity())
+{
+  if (!rule_)
     throw std::invalid_argument("Supervisor: no safety test");
 }
 
@@ -42,6 +46,7 @@ void Supervisor::addVehicle(const std::string& id, NodeId parking, double now)
                                   ids_[v] + "'");
   }
   const VehicleIndex v = state_.addVehicle(r);
+  rule_->addVehicle(state_, v, now);
   ids_.push_back(id);
   index_.emplace(id, v);
   exits_.push_back({parking});
@@ -63,12 +68,13 @@ NodeId Supervisor::position(const std::string& id) const
   return exits_[v][state_.stageIndex(v)];
 }
 
-bool Supervisor::setRoute(const std::string& id, const GraphPath& path, double now)
+bool Supervisor::setRoute(const std::string& id, const GraphPath& path, double now,
+                          const std::vector<PlannedStage>* plan)
 {
   tick(now);
   const VehicleIndex v = index(id);
   const StagedRoute staged = model_->stages(path);
-  return applyRoute(v, staged, path.nodes.front(), now);
+  return applyRoute(v, staged, path.nodes.front(), now, plan);
 }
 
 bool Supervisor::setRoute(const std::string& id, const std::vector<NodeId>& nodes, double now)
@@ -76,10 +82,11 @@ bool Supervisor::setRoute(const std::string& id, const std::vector<NodeId>& node
   tick(now);
   const VehicleIndex v = index(id);
   const StagedRoute staged = model_->stages(nodes);
-  return applyRoute(v, staged, nodes.front(), now);
+  return applyRoute(v, staged, nodes.front(), now, nullptr);
 }
 
-bool Supervisor::applyRoute(VehicleIndex v, const StagedRoute& staged, NodeId start, double now)
+bool Supervisor::applyRoute(VehicleIndex v, const StagedRoute& staged, NodeId start, double now,
+                            const std::vector<PlannedStage>* plan)
 {
   const Stage current = state_.currentStage(v);
   std::vector<Stage> stages;
@@ -120,7 +127,7 @@ bool Supervisor::applyRoute(VehicleIndex v, const StagedRoute& staged, NodeId st
   const bool was_blocked = state_.blocked(v);
   state_.setBlocked(v, false);
   state_.replaceRoute(v, std::move(stages));
-  if (!test_->isSafe(state_, v))
+  if (!rule_->acceptRoute(state_, v, plan, now))
   {
     state_.restoreRoute(v, old_route);
     state_.setBlocked(v, was_blocked);
@@ -148,11 +155,13 @@ Verdict Supervisor::request(const std::string& id, double now)
     granted_.erase(it);
     return Verdict::Granted;
   }
-  const Verdict verdict = decideRequest(state_, test_.get(), v);
+  const Verdict verdict = decide(v);
   if (verdict == Verdict::Granted)
   {
     stopWaiting(v);
     grant(v, now);
+    if (rule_->grantsOpenResources())
+      recheck(now, state_.currentStage(v).resource);
   }
   else if (isWait(verdict))
   {
@@ -170,6 +179,7 @@ void Supervisor::advance(const std::string& id, double now)
     throw std::logic_error("Supervisor::advance: '" + id + "' has no stage it is entering");
   const ResourceId released = state_.trailingStage(v).resource;
   state_.clearPrevious(v);
+  rule_->left(state_, v);
   settleActivity(v, now);
   refreshBlocked();
   // The grant that began this transition changed who stands where, so safety denials are worth another look too.
@@ -242,9 +252,20 @@ void Supervisor::tick(double now)
   now_ = now;
 }
 
+Verdict Supervisor::decide(VehicleIndex v)
+{
+  const Verdict physical = state_.physicalCheck(v);
+  if (physical != Verdict::Granted)
+    return physical;
+  if (state_.blocked(v))
+    return Verdict::Blocked;
+  return rule_->decide(state_, v);
+}
+
 void Supervisor::grant(VehicleIndex v, double now)
 {
   state_.enterNext(v);
+  rule_->entered(state_, v, now);
   moved_at_[v] = ++moves_;
   clocks_[v].countGrant();
   clocks_[v].enter(Activity::Moving, now);
@@ -293,7 +314,7 @@ void Supervisor::refreshBlocked()
     return;
   for (VehicleIndex v = 0; v < state_.vehicleCount(); ++v)
     state_.setBlocked(v, false);
-  test_->findFinishable(state_, finishable_);
+  rule_->findFinishable(state_, finishable_);
   invalidateWaits();
   degraded_ = false;
   blocked_count_ = 0;
@@ -313,6 +334,7 @@ ResourceId Supervisor::waitedOn(VehicleIndex v, Verdict reason) const
       return state_.currentStage(v).resource;
     case Verdict::Occupied:
     case Verdict::OppositeDirection:
+    case Verdict::OutOfOrder:
       return state_.route(v)[state_.stageIndex(v) + 1].resource;
     default:
       return kNoResource;
@@ -324,7 +346,7 @@ void Supervisor::note(WaitEntry& entry, Verdict verdict)
   entry.reason = verdict;
   entry.on = waitedOn(entry.vehicle, verdict);
   entry.checked = moves_;
-  const std::vector<VehicleIndex>* obstacles = verdict == Verdict::Unsafe ? test_->obstacles() : nullptr;
+  const std::vector<VehicleIndex>* obstacles = verdict == Verdict::Unsafe ? rule_->obstacles() : nullptr;
   entry.obstacles_known = obstacles != nullptr;
   if (obstacles)
     entry.obstacles = *obstacles;
@@ -348,31 +370,41 @@ void Supervisor::invalidateWaits()
 
 void Supervisor::recheck(double now, ResourceId released)
 {
-  // One pass suffices: a grant made here frees nothing physically, and its advance() re-checks again. Room,
-  // direction and order only change when a vehicle leaves a resource, so such waits are re-checked only then.
-  for (std::size_t i = 0; i < waiting_.size();)
+  // Under a safety test one pass suffices: a grant made here frees nothing physically, and its advance() re-checks
+  // again. Room, direction and order only change when a vehicle leaves a resource, so such waits are re-checked
+  // only then. Under a plan order a grant can also open a resource to the vehicle ordered next (it follows on the
+  // same arc): those are re-checked in further passes.
+  std::vector<ResourceId> opened{released};
+  while (!opened.empty())
   {
-    const VehicleIndex v = waiting_[i].vehicle;
-    if (!mayHaveChanged(waiting_[i], released))
+    const ResourceId resource = opened.back();
+    opened.pop_back();
+    for (std::size_t i = 0; i < waiting_.size();)
     {
+      const VehicleIndex v = waiting_[i].vehicle;
+      if (!mayHaveChanged(waiting_[i], resource))
+      {
+        ++i;
+        continue;
+      }
+      const Verdict verdict = decide(v);
+      if (verdict == Verdict::Granted)
+      {
+        waiting_.erase(waiting_.begin() + static_cast<std::ptrdiff_t>(i));
+        grant(v, now);
+        granted_.push_back(v);
+        if (rule_->grantsOpenResources())
+          opened.push_back(state_.currentStage(v).resource);
+        continue;
+      }
+      if (!isWait(verdict))
+      {
+        waiting_.erase(waiting_.begin() + static_cast<std::ptrdiff_t>(i));
+        continue;
+      }
+      note(waiting_[i], verdict);
       ++i;
-      continue;
     }
-    const Verdict verdict = decideRequest(state_, test_.get(), v);
-    if (verdict == Verdict::Granted)
-    {
-      waiting_.erase(waiting_.begin() + static_cast<std::ptrdiff_t>(i));
-      grant(v, now);
-      granted_.push_back(v);
-      continue;
-    }
-    if (!isWait(verdict))
-    {
-      waiting_.erase(waiting_.begin() + static_cast<std::ptrdiff_t>(i));
-      continue;
-    }
-    note(waiting_[i], verdict);
-    ++i;
   }
 }
 

@@ -1,6 +1,7 @@
 #include "task_scheduler/task_scheduler.h"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 namespace task_scheduler
@@ -11,6 +12,15 @@ using map_processing::GraphPath;
 using map_processing::NodeId;
 
 constexpr double kPhysicalGap = 0.3;  ///< m kept between vehicles, on top of their footprints
+
+/// The arc a path arrives at node by (its first visit), kNoNode-like max if it starts there.
+map_processing::ArcId arrivedBy(const GraphPath& path, NodeId node)
+{
+  for (std::size_t k = 1; k < path.nodes.size(); ++k)
+    if (path.nodes[k] == node)
+      return path.arcs[k - 1];
+  return std::numeric_limits<map_processing::ArcId>::max();
+}
 
 GraphPath concatenate(GraphPath a, const GraphPath& b)
 {
@@ -30,6 +40,9 @@ TaskScheduler::TaskScheduler(const map_processing::LaneGraph& graph, const Sched
     physical_(buildPhysicalModel(graph, spacing_)),
     model_(*physical_.model),
     holds_(*physical_.holds),
+    motion_(model_, &holds_, params.motion),
+    planner_(motion_, params.tpg_headway_s, params.tpg_slack_s),
+    branching_(model_.graph()),
     supervisor_(model_, params),
     params_(params),
     link_(link),
@@ -73,14 +86,28 @@ void TaskScheduler::addVehicle(const std::string& id, NodeId dock, double now)
   here.length = 0.0;
   v.stages = routeGeometry(model_, here);
   v.base = supervisor_.state().stageIndex(supervisor_.index(id));
+  const map_processing::LaneGraph& graph = model_.graph();
+  if (!graph.outArcs(dock).empty())  // facing along its first arc, as the simulators start it
+    v.heading =
+      headingOf(graph.node(dock).position, graph.node(graph.otherEnd(graph.outArcs(dock).front(), dock)).position);
   vehicles_.emplace(id, std::move(v));
 }
 
 void TaskScheduler::assign(const std::string& id, const MissionOrder& mission, double now)
 {
   Vehicle& v = vehicle(id);
+  if (v.next_mission)
+    throw std::logic_error("task_scheduler: " + id + " already has missions " + std::to_string(v.mission->id) +
+                           " and " + std::to_string(v.next_mission->id));
   if (v.mission)
-    throw std::logic_error("task_scheduler: " + id + " already has mission " + std::to_string(v.mission->id));
+  {
+    // Planned in time, the route runs on to the next station; otherwise it is routed at the truck.
+    v.next_mission = mission;
+    v.want_route = v.want_route || supervisor_.planGraph() != nullptr;
+    drive(v, now);
+    settle(now);
+    return;
+  }
   v.mission = mission;
   v.phase = VehiclePhase::ToPick;
   v.want_route = true;
@@ -100,6 +127,8 @@ bool TaskScheduler::stationAction(const Vehicle& v, NodeId node) const
 
 bool TaskScheduler::tryRoute(Vehicle& v, double now)
 {
+  if (supervisor_.planGraph() != nullptr)
+    return planRoute(v, now);
   const map_processing::LaneGraph& graph = model_.graph();
   const NodeId from = supervisor_.position(v.id);
   NodeId station = map_processing::kNoNode;
@@ -127,43 +156,129 @@ bool TaskScheduler::tryRoute(Vehicle& v, double now)
     const std::size_t offset = stageOffset(v);
     if (!supervisor_.setRoute(v.id, path, now))
     {
-      // A refused route leaves the supervisor on the rest of the old one, counted from its current stage.
-      v.stages.erase(v.stages.begin(), v.stages.begin() + static_cast<std::ptrdiff_t>(offset));
-      v.base = supervisor_.state().stageIndex(supervisor_.index(v.id));
+      keepRoute(v, offset);
       continue;
     }
-    // The vehicle may be inside a cluster stage, short of the node the new route starts from: keep
-    // the rest of the old stage in front of the new one.
-    std::vector<StageGeometry> stages = routeGeometry(model_, path);
-    StageGeometry first = stages.front();
-    if (v.at + 1 < old.nodes.size())
-    {
-      StageGeometry merged = old;
-      merged.nodes.erase(merged.nodes.begin(), merged.nodes.begin() + static_cast<std::ptrdiff_t>(v.at));
-      merged.points = slice(old.points, old.node_s[v.at], old.length);
-      const double shift = old.node_s[v.at];
-      merged.node_s.clear();
-      for (std::size_t k = v.at; k < old.node_s.size(); ++k)
-        merged.node_s.push_back(old.node_s[k] - shift);
-      merged.length = old.length - shift;
-      for (std::size_t k = 1; k < first.nodes.size(); ++k)
-      {
-        merged.nodes.push_back(first.nodes[k]);
-        merged.node_s.push_back(merged.length + first.node_s[k]);
-      }
-      merged.points.insert(merged.points.end(), first.points.begin() + 1, first.points.end());
-      merged.length += first.length;
-      merged.exit = first.exit;
-      first = merged;
-    }
-    stages.front() = first;
-    v.stages = std::move(stages);
-    // The re-check inside setRoute may already have granted the new route's next stage.
-    v.base = supervisor_.state().stageIndex(supervisor_.index(v.id)) - (supervisor_.inTransition(v.id) ? 1 : 0);
-    v.at = 0;
-    v.want_route = false;
+    adoptRoute(v, routeGeometry(model_, path), old);
     return true;
   }
+  return false;
+}
+
+bool TaskScheduler::planRoute(Vehicle& v, double now)
+{
+  // The whole mission at once, so that the station's visit is planned with its way out: to the station, to
+  // the truck if it may take the pallet, and on to the dock, where the vehicle parks unless its next mission
+  // replaces that last leg first.
+  std::vector<RouteGoal> goals;
+  std::map<NodeId, double> work;
+  const double lift = params_.motion.lift_s;
+  if (v.mission && v.phase == VehiclePhase::ToPick)
+  {
+    goals.push_back({v.mission->input, lift});
+    work[v.mission->input] = lift;
+  }
+  if (v.mission && (v.phase == VehiclePhase::ToPick || v.phase == VehiclePhase::Carrying) &&
+      may_deliver_(v.mission->id))
+  {
+    goals.push_back({v.mission->output, lift});
+    work[v.mission->output] = lift;
+    if (v.next_mission)
+    {
+      goals.push_back({v.next_mission->input, lift});
+      goals.push_back({v.next_mission->output, lift});
+      work[v.next_mission->input] = work[v.next_mission->output] = lift;
+    }
+  }
+  goals.push_back({v.dock, 0.0});
+
+  const FleetState& state = supervisor_.state();
+  const VehicleIndex index = supervisor_.index(v.id);
+  std::vector<char> avoid(model_.resources().size(), 0);
+  for (VehicleIndex u = 0; u < state.vehicleCount(); ++u)
+    if (u != index)
+      avoid[state.parking(u)] = 1;
+  const PlanGraph& graph = *supervisor_.planGraph();
+  const PlanGraph::Prediction predicted = graph.predict(now);
+  const std::optional<TimedRoute> timed =
+    planner_.plan(graph, predicted, index, {supervisor_.position(v.id), v.heading, now}, goals, avoid);
+  if (!timed)
+    return false;
+  std::vector<StageGeometry> stages = routeGeometry(model_, timed->path);
+  const std::vector<VisitTiming> timings = motion_.stageTimings(stages, v.heading, work);
+  // After the truck the way to the dock is speculative, for the next mission will most likely replace it;
+  // all but its forced start, out of the truck's dead end up to where the ways part: that is the way out,
+  // whatever comes next.
+  const NodeId truck = goals.size() > 1 ? goals[goals.size() - 2].node : map_processing::kNoNode;
+  bool after_truck = false, soft = false;
+  std::vector<PlannedStage> planned;
+  for (std::size_t i = 1; i < stages.size(); ++i)
+  {
+    planned.push_back({stages[i].stage, timings[i], timed->enter.at(i - 1), soft, true, timed->after.at(i - 1)});
+    for (std::size_t k = 0; k < stages[i].nodes.size() && !soft; ++k)
+    {
+      const NodeId node = stages[i].nodes[k];
+      if (after_truck && branching_.choicePoint(node, arrivedBy(timed->path, node)))
+        soft = true;
+      after_truck = after_truck || node == truck;
+    }
+  }
+  const StageGeometry old = current(v);
+  const std::size_t offset = stageOffset(v);
+  if (!supervisor_.setRoute(v.id, timed->path, now, &planned))
+  {
+    keepRoute(v, offset);
+    return false;
+  }
+  adoptRoute(v, std::move(stages), old);
+  v.soft_tail = soft;
+  return true;
+}
+
+void TaskScheduler::keepRoute(Vehicle& v, std::size_t offset)
+{
+  v.stages.erase(v.stages.begin(), v.stages.begin() + static_cast<std::ptrdiff_t>(offset));
+  v.base = supervisor_.state().stageIndex(supervisor_.index(v.id));
+}
+
+void TaskScheduler::adoptRoute(Vehicle& v, std::vector<StageGeometry> stages, const StageGeometry& old)
+{
+  // The vehicle may be inside a cluster stage, short of the node the new route starts from: keep
+  // the rest of the old stage in front of the new one.
+  StageGeometry first = stages.front();
+  if (v.at + 1 < old.nodes.size())
+  {
+    StageGeometry merged = old;
+    merged.nodes.erase(merged.nodes.begin(), merged.nodes.begin() + static_cast<std::ptrdiff_t>(v.at));
+    merged.points = slice(old.points, old.node_s[v.at], old.length);
+    const double shift = old.node_s[v.at];
+    merged.node_s.clear();
+    for (std::size_t k = v.at; k < old.node_s.size(); ++k)
+      merged.node_s.push_back(old.node_s[k] - shift);
+    merged.length = old.length - shift;
+    for (std::size_t k = 1; k < first.nodes.size(); ++k)
+    {
+      merged.nodes.push_back(first.nodes[k]);
+      merged.node_s.push_back(merged.length + first.node_s[k]);
+    }
+    merged.points.insert(merged.points.end(), first.points.begin() + 1, first.points.end());
+    merged.length += first.length;
+    merged.exit = first.exit;
+    first = merged;
+  }
+  stages.front() = first;
+  v.stages = std::move(stages);
+  // The re-check inside setRoute may already have granted the new route's next stage.
+  v.base = supervisor_.state().stageIndex(supervisor_.index(v.id)) - (supervisor_.inTransition(v.id) ? 1 : 0);
+  v.at = 0;
+  v.want_route = false;
+}
+
+bool TaskScheduler::routeLeadsTo(const Vehicle& v, NodeId node) const
+{
+  for (std::size_t k = stageOffset(v); k < v.stages.size(); ++k)
+    if (std::count(v.stages[k].nodes.begin(), v.stages[k].nodes.end(), node) > 0)
+      return true;
   return false;
 }
 
@@ -175,6 +290,12 @@ std::uint64_t TaskScheduler::sendGoto(Vehicle& v, NodeId node, map_processing::P
   command.node = node;
   command.path = std::move(path);
   command.stop = stop;
+  for (std::size_t k = command.path.size(); k-- > 1;)
+    if (map_processing::distance(command.path[k - 1], command.path[k]) > 1e-9)
+    {
+      v.heading = headingOf(command.path[k - 1], command.path[k]);
+      break;
+    }
   const std::uint64_t ref = link_.sendGoto(command);
   v.expected.push_back({ref, arrival, std::move(command)});
   return ref;
@@ -309,14 +430,9 @@ void TaskScheduler::settle(double now)
     }
     for (auto& [id, v] : vehicles_)
     {
+      // A pallet held back for the loading order may now go to its truck.
       if (v.phase == VehiclePhase::Carrying && v.mission && !v.want_route && may_deliver_(v.mission->id))
-      {
-        // A pallet held back for the loading order may now go to its truck.
-        bool leads_to_truck = false;
-        for (std::size_t k = stageOffset(v); k < v.stages.size() && !leads_to_truck; ++k)
-          leads_to_truck = std::count(v.stages[k].nodes.begin(), v.stages[k].nodes.end(), v.mission->output) > 0;
-        v.want_route = !leads_to_truck;
-      }
+        v.want_route = !routeLeadsTo(v, v.mission->output);
       if (v.want_route && v.expected.empty() && v.lift_ref == 0 && !supervisor_.inTransition(id) &&
           current(v).stage.direction == Direction::None && v.at + 1 >= current(v).nodes.size())
       {
@@ -377,17 +493,25 @@ void TaskScheduler::onLifted(const std::string& id, std::uint64_t ref, bool ok, 
   const int mission = v.mission->id;
   if (!ok)
   {
-    // Nothing is lost: the mission goes back to the planner with the reason, the vehicle home.
+    // Nothing is lost: the mission goes back to the planner with the reason, the vehicle home; so does the
+    // next one, planned from where this one would have ended.
     v.mission.reset();
     v.phase = VehiclePhase::Idle;
     v.want_route = !v.loaded;
     listener_.onMissionFailed(id, mission, reason, now);
+    if (v.next_mission)
+    {
+      const int next = v.next_mission->id;
+      v.next_mission.reset();
+      listener_.onMissionFailed(id, next, "the mission before it failed: " + reason, now);
+    }
   }
   else if (v.phase == VehiclePhase::Picking)
   {
     v.loaded = true;
     v.phase = VehiclePhase::Carrying;
-    v.want_route = true;
+    // A planned mission already leads on to the truck; a route home does not.
+    v.want_route = supervisor_.planGraph() == nullptr || !may_deliver_(mission) || !routeLeadsTo(v, v.mission->output);
     listener_.onPicked(id, mission, now);
   }
   else
@@ -395,7 +519,16 @@ void TaskScheduler::onLifted(const std::string& id, std::uint64_t ref, bool ok, 
     v.loaded = false;
     v.mission.reset();
     v.phase = VehiclePhase::Idle;
-    v.just_freed = true;  // the planner may give it its next mission right here, at the truck
+    if (v.next_mission)
+    {
+      // On to the next mission; a route planned in time already leads there.
+      v.mission = v.next_mission;
+      v.next_mission.reset();
+      v.phase = VehiclePhase::ToPick;
+      v.want_route = supervisor_.planGraph() == nullptr || !routeLeadsTo(v, v.mission->input);
+    }
+    else
+      v.just_freed = true;  // the planner may give it its next mission right here, at the truck
     listener_.onDelivered(id, mission, now);
   }
   drive(v, now);
@@ -428,6 +561,9 @@ void TaskScheduler::poke(double now)
 {
   for (auto& [id, v] : vehicles_)
   {
+    // Freed with no next mission: its way to the dock is for real now, planned with everyone else's.
+    if (v.just_freed && !v.mission && v.soft_tail)
+      v.want_route = true;
     v.just_freed = false;
     drive(v, now);
   }
@@ -472,6 +608,7 @@ std::vector<VehicleReport> TaskScheduler::reports(double now) const
                                                                           : Activity::Moving)
                         : Activity::Offline;
     report.mission = v.mission ? v.mission->id : -1;
+    report.next_mission = v.next_mission ? v.next_mission->id : -1;
     report.last_node = v.last_node;
     report.loaded = v.loaded;
     report.distance_m = v.distance_m;

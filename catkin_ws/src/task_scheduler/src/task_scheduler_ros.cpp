@@ -176,6 +176,7 @@ void TaskSchedulerRos::sendStates()
       state.pose.y = graph_->node(report.last_node).position.y;
     }
     state.mission_id = report.mission;
+    state.next_mission_id = report.next_mission;
     state.loaded = report.loaded;
     state.distance_m = report.distance_m;
     state.moving_s = report.metrics.moving_s;

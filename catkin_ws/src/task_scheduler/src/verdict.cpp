@@ -18,6 +18,8 @@ const char* toString(Verdict verdict)
       return "unsafe";
     case Verdict::Blocked:
       return "blocked";
+    case Verdict::OutOfOrder:
+      return "out_of_order";
     case Verdict::InTransition:
       return "in_transition";
     case Verdict::RouteDone:

@@ -13,8 +13,10 @@
 #include <vector>
 
 #include "task_scheduler/invariants.h"
+#include "task_scheduler/motion_model.h"
 #include "task_scheduler/request_decision.h"
 #include "task_scheduler/supervisor.h"
+#include "task_scheduler/timed_planner.h"
 #include "test_graphs.h"
 
 namespace task_scheduler
@@ -60,7 +62,12 @@ class MissionRun
 public:
   MissionRun(const StressLayout& layout, std::size_t vehicles, const std::string& test, bool faults, std::mt19937& rng,
              std::size_t missions_per_vehicle)
-    : layout_(layout), supervisor_(*layout.model, params(test)), faults_(faults), rng_(rng)
+    : layout_(layout),
+      supervisor_(*layout.model, params(test)),
+      motion_(*layout.model, nullptr, MotionParams()),
+      planner_(motion_, 0.5, 3.0),
+      faults_(faults),
+      rng_(rng)
   {
     std::uniform_int_distribution<std::size_t> in(0, layout.inputs.size() - 1), out(0, layout.outputs.size() - 1);
     std::uniform_int_distribution<std::size_t> count(1, missions_per_vehicle);
@@ -154,13 +161,20 @@ private:
         return true;
     ++stats.audits;
     FleetState copy = state;
-    const auto test = makeSafetyTest(supervisor_.safetyTestName());
+    const PlanGraph* order = supervisor_.planGraph();
+    const auto test = order ? nullptr : makeSafetyTest(supervisor_.safetyTestName());
     for (const std::string& id : supervisor_.waiting())
-      if (decideRequest(copy, test.get(), supervisor_.index(id)) == Verdict::Granted)
+    {
+      const VehicleIndex v = supervisor_.index(id);
+      const bool grantable = order
+                               ? state.physicalCheck(v) == Verdict::Granted && order->orderCheck(v) == Verdict::Granted
+                               : decideRequest(copy, test.get(), v) == Verdict::Granted;
+      if (grantable)
       {
         ++stats.missed_grants;
         return false;
       }
+    }
     return true;
   }
 
@@ -209,9 +223,46 @@ private:
     return false;
   }
 
+  /// Under tpg: the route planned in time via the station to the dock, placed among the others' plans.
+  bool planRoute(Agent& a, map_processing::NodeId via, StressStats& stats)
+  {
+    const VehicleIndex v = supervisor_.index(a.id);
+    const FleetState& state = supervisor_.state();
+    std::vector<char> avoid(layout_.model->resources().size(), 0);
+    for (VehicleIndex u = 0; u < state.vehicleCount(); ++u)
+      if (u != v)
+        avoid[state.parking(u)] = 1;
+    const PlanGraph& graph = *supervisor_.planGraph();
+    const std::optional<TimedRoute> timed = planner_.plan(
+      graph, graph.predict(now_), v, {supervisor_.position(a.id), 0.0, now_}, {{via, 1.0}, {a.dock, 0.0}}, avoid);
+    if (!timed)
+      return false;
+    const StagedRoute staged = layout_.model->stages(timed->path);
+    std::vector<PlannedStage> planned;
+    for (std::size_t i = 1; i < staged.stages.size(); ++i)
+      planned.push_back({staged.stages[i], {1.0, 0.5}, timed->enter.at(i - 1), false, true, timed->after.at(i - 1)});
+    if (!supervisor_.setRoute(a.id, timed->path, now_, &planned))
+    {
+      ++stats.routes_refused;
+      return false;
+    }
+    const std::size_t offset = state.route(v).size() - staged.stages.size();
+    for (std::size_t i = 0; i < staged.exits.size(); ++i)
+      if (staged.exits[i] == via)
+      {
+        a.target_stage = offset + i;
+        break;
+      }
+    return true;
+  }
+
   /// Tries routes from where the vehicle is, via the station, to its dock: the k shortest first legs.
   bool tryRoute(Agent& a, map_processing::NodeId via, StressStats& stats)
   {
+    // Planned in time from a node stage (as the task scheduler plans), mostly; else placed after everything.
+    const bool at_node = !layout_.model->isArc(supervisor_.state().currentStage(supervisor_.index(a.id)).resource);
+    if (supervisor_.planGraph() != nullptr && at_node && rng_() % 4 != 0 && planRoute(a, via, stats))
+      return true;
     const auto& graph = layout_.model->graph();
     const map_processing::NodeId from = supervisor_.position(a.id);
     const map_processing::GraphPath back = graph.shortestPath(via, a.dock);
@@ -310,6 +361,8 @@ private:
 
   const StressLayout& layout_;
   Supervisor supervisor_;
+  MotionModel motion_;
+  TimedPlanner planner_;
   bool faults_;
   bool audit_ = false;
   std::mt19937& rng_;
@@ -317,8 +370,11 @@ private:
   double now_ = 0.0;
 };
 
-/// Runs sets mission sets on one layout with its docks' vehicles (at most vehicles of them), alternating the safety
-/// tests; faults (a vehicle offline for a while) in about one set in ten.
+/// The supervisors the stress sets take turns with.
+constexpr const char* kStressTests[] = {"banker", "modified_banker", "tpg"};
+
+/// Runs sets mission sets on one layout with its docks' vehicles (at most vehicles of them), the supervisors taking
+/// turns; faults (a vehicle offline for a while) in about one set in ten.
 inline void runLayoutSets(const StressLayout& layout, std::size_t vehicles, std::size_t sets, std::uint32_t seed,
                           StressStats& stats)
 {
@@ -327,7 +383,7 @@ inline void runLayoutSets(const StressLayout& layout, std::size_t vehicles, std:
   std::bernoulli_distribution faults(0.1);
   for (std::size_t i = 0; i < sets; ++i)
   {
-    MissionRun run(layout, fleet(rng), i % 2 ? "banker" : "modified_banker", faults(rng), rng, 3);
+    MissionRun run(layout, fleet(rng), kStressTests[i % 3], faults(rng), rng, 3);
     run.setAudit(i % 20 < 2);
     run.run(stats);
   }
@@ -369,7 +425,7 @@ inline void runGeneratedSets(std::size_t sets, std::uint32_t seed, StressStats& 
     if (stress.outputs.empty())
       stress.outputs = stress.inputs;
     std::bernoulli_distribution faults(0.1);
-    MissionRun run(stress, layout.docks.size(), i % 2 ? "banker" : "modified_banker", faults(rng), rng, 3);
+    MissionRun run(stress, layout.docks.size(), kStressTests[i % 3], faults(rng), rng, 3);
     run.setAudit(i % 20 < 2);
     run.run(stats);
   }

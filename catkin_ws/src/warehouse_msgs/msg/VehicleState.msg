@@ -12,6 +12,7 @@ uint8 state
 geometry_msgs/Pose2D pose
 uint32 last_node
 int64 mission_id          # -1: none
+int64 next_mission_id     # the mission it takes up after this one, -1: none
 bool loaded
 string pallet_type
 uint32[] route_arcs       # the route still ahead

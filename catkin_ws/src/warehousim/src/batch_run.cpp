@@ -3,6 +3,7 @@
 #include <mission_planner/mission_planner.h>
 #include <task_scheduler/task_scheduler.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <utility>
@@ -75,7 +76,13 @@ RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner
     index[world.vehicleName(v)] = v;
   InProcessLink link(world, index);
   PlannerFeed feed(planner);
-  task_scheduler::TaskScheduler scheduler(graph, config.scheduler, link, feed,
+  // The scheduler plans with the motion the world simulates.
+  task_scheduler::SchedulerParams scheduler_params = config.scheduler;
+  scheduler_params.motion.speed = config.sim.speed;
+  scheduler_params.motion.yaw_rate = config.sim.yaw_rate;
+  scheduler_params.motion.turn_threshold = config.sim.turn_threshold;
+  scheduler_params.motion.lift_s = std::max(config.sim.lift_up_s, config.sim.lift_down_s);
+  task_scheduler::TaskScheduler scheduler(graph, scheduler_params, link, feed,
                                           [&](int mission) { return planner.book().mayDeliver(mission); });
   for (std::size_t v = 0; v < count; ++v)
     scheduler.addVehicle(world.vehicleName(v), world.dock(v), 0.0);
@@ -88,7 +95,8 @@ RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner
   const auto planAndAssign = [&](double now)
   {
     for (const task_scheduler::VehicleReport& report : scheduler.reports(now))
-      planner.updateVehicle({report.id, report.last_node, 0.0, report.mission < 0});
+      planner.updateVehicle(
+        {report.id, report.last_node, 0.0, report.mission < 0, report.mission >= 0 && report.next_mission < 0});
     const std::vector<mission_planner::Dispatch> dispatched = planner.dispatch();
     for (const mission_planner::Dispatch& d : dispatched)
       scheduler.assign(d.vehicle, {d.mission, d.input, d.output}, now);

@@ -69,16 +69,19 @@ int main(int argc, char** argv)
   std::string map, orders, json;
   RunConfig config;
   int runs = 1;
+  bool dispatch_busy = false;
   po::options_description options(
     "warehousim --map MAP.mif --orders DIR [--planner NAME] [--supervisor NAME] [--release NAME] [--vehicles N] "
-    "[--speed V] [--seed S] [--runs R] [--json OUT]");
+    "[--speed V] [--seed S] [--runs R] [--json OUT] [--dispatch-busy 0|1]");
   options.add_options()("help,h", "this help")("map", po::value(&map), "floorplan")("orders", po::value(&orders),
                                                                                     "scenario directory")(
     "planner", po::value(&config.planner.method)->default_value(config.planner.method),
     "munkres, munkres_sa, cyclic, max_demand, greedy")(
     "supervisor", po::value(&config.scheduler.supervisor)->default_value(config.scheduler.supervisor),
-    "banker, modified_banker, lookahead")(
+    "tpg, banker, modified_banker, lookahead")(
     "release", po::value(&config.planner.release)->default_value(config.planner.release), "on_group_done, on_pickup")(
+    "dispatch-busy", po::value(&dispatch_busy),
+    "give busy vehicles their next mission (default: 1 with tpg, 0 otherwise: the paper's)")(
     "vehicles", po::value(&config.vehicles)->default_value(0), "vehicles (0: one per dock)")(
     "speed", po::value(&config.sim.speed)->default_value(config.sim.speed), "m/s")(
     "seed", po::value(&config.sim.seed)->default_value(config.sim.seed), "first seed")(
@@ -94,6 +97,7 @@ int main(int argc, char** argv)
       std::cout << options << "\n";
       return 0;
     }
+    config.planner.dispatch_busy = vm.count("dispatch-busy") ? dispatch_busy : config.scheduler.supervisor == "tpg";
     if (map.empty() || orders.empty() || runs < 1)
     {
       std::cerr << "warehousim: need --map, --orders and --runs >= 1\n" << options << "\n";

@@ -19,6 +19,8 @@ struct VehicleStatus
   map_processing::NodeId from = map_processing::kNoNode;
   double remaining_m = 0.0;  ///< busy: distance still to drive to finish the current mission
   bool idle = true;          ///< idle vehicles are the only ones dispatched now (X_t)
+  /// Busy with no next mission: with PlannerParams::dispatch_busy it may be given one now, to start at from.
+  bool takes_next = false;
 };
 
 /// The route of one (vehicle, mission) pair: vehicle -> loading station -> truck.

@@ -52,9 +52,12 @@ private:
   /// holders_out: leave out the vehicles holding early pallets (see dispatch()).
   std::vector<Dispatch> assignAmong(const std::vector<MissionId>& missions, std::size_t max_pairs, bool holders_out);
   bool holdsEarlyMission(const std::string& vehicle) const;
+  /// Whether a vehicle may be given a mission now: idle, or (dispatch_busy) busy with no next mission.
+  bool dispatchable(const VehicleStatus& vehicle) const;
   std::size_t vehiclesHoldingEarlyMissions() const;
 
   const map_processing::LaneGraph& graph_;
+  bool dispatch_busy_;
   OrderBook book_;
   std::unique_ptr<AssignmentStrategy> strategy_;
   std::vector<VehicleStatus> vehicles_;

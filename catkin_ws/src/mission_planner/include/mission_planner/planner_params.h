@@ -12,6 +12,10 @@ struct PlannerParams
   double sa_cooling = 0.6;                ///< cooling constant alpha, in (0, 1)
   int sa_iterations = 10;                 ///< I_max, >= 0
   int seed = 1;                           ///< random seed, deterministic for a seed
+  /// Also dispatch a busy vehicle that has no next mission yet: its next one starts where the current one ends,
+  /// so it goes from truck to station with no trip towards its dock between (the paper dispatches idle vehicles
+  /// only, false).
+  bool dispatch_busy = false;
 
   /// Empty if valid, else "field: what is wrong".
   std::string validate() const;

@@ -11,5 +11,7 @@ namespace task_scheduler
 /// the "no supervisor" baseline, which is collision-free but not deadlock-free. Leaves the state as it found it;
 /// on Granted the caller commits with state.enterNext(v).
 Verdict decideRequest(FleetState& state, SafetyTest* test, VehicleIndex v);
+/// The safety half of it: Granted if the state after v's move is safe by test, else Unsafe.
+Verdict safetyVerdict(FleetState& state, SafetyTest& test, VehicleIndex v);
 
 }  // namespace task_scheduler

@@ -4,9 +4,24 @@
 
 namespace task_scheduler
 {
+/// How vehicles move, for planning in time (tpg): as warehousim moves them by default.
+struct MotionParams
+{
+  double speed = 0.5;            ///< m/s
+  double yaw_rate = 1.0;         ///< rad/s, turning in place
+  double turn_threshold = 0.05;  ///< rad of heading change below which a vehicle does not stop to turn
+  double lift_s = 2.0;           ///< s to lift or lower a pallet
+
+  /// Empty if valid, else "field: what is wrong".
+  std::string validate() const;
+};
+
 struct SchedulerParams
 {
-  std::string supervisor = "modified_banker";  ///< safety test: banker, modified_banker or lookahead
+  std::string supervisor = "modified_banker";  ///< tpg, or a safety test: banker, modified_banker or lookahead
+  double tpg_headway_s = 2.0;                  ///< tpg: predicted gap behind the vehicle ahead on an arc, s
+  double tpg_slack_s = 3.0;                    ///< tpg: how long a new plan may keep a planned visit waiting, s
+  MotionParams motion;                         ///< tpg: how vehicles move (parameters motion_speed, ...)
   int k_routes = 5;                            ///< alternative routes tried (k shortest), >= 1
   std::string address = "127.0.0.1";           ///< GoTo server address (loopback by default)
   int port = 7373;                             ///< GoTo server TCP port, 1..65535

@@ -36,6 +36,7 @@
 
 #include "map_processing/lane_graph.h"
 #include "task_scheduler/fleet_state.h"
+#include "task_scheduler/grant_rule.h"
 #include "task_scheduler/resource_model.h"
 #include "task_scheduler/safety_test.h"
 #include "task_scheduler/scheduler_params.h"
@@ -47,15 +48,19 @@ namespace task_scheduler
 class Supervisor
 {
 public:
-  /// Uses the safety test params.supervisor names. model must outlive the supervisor.
-  /// @throws std::invalid_argument if params.supervisor names no safety test
+  /// Uses the rule params.supervisor names (a safety test's, or "tpg"). model must outlive the supervisor.
+  /// @throws std::invalid_argument if params.supervisor names no rule
   Supervisor(const ResourceModel& model, const SchedulerParams& params);
   /// Uses the given safety test. model must outlive the supervisor.
   /// @throws std::invalid_argument if test is null
   Supervisor(const ResourceModel& model, std::unique_ptr<SafetyTest> test);
+  /// Uses the given rule. model must outlive the supervisor. @throws std::invalid_argument if rule is null
+  Supervisor(const ResourceModel& model, std::unique_ptr<GrantRule> rule);
 
-  /// Name of the safety test in use ("banker", "modified_banker").
-  std::string safetyTestName() const { return test_->name(); }
+  /// Name of the rule in use ("banker", "modified_banker", "lookahead", "tpg").
+  std::string safetyTestName() const { return rule_->name(); }
+  /// The temporal plan graph of a plan-executing rule (tpg), null for the safety tests.
+  const PlanGraph* planGraph() const { return rule_->planGraph(); }
 
   /// Adds an idle vehicle at its parking node, which becomes its own.
   /// @throws std::invalid_argument if the id exists, the node is unknown, or its resource is another vehicle's
@@ -68,9 +73,12 @@ public:
   /// Refused for an offline vehicle, and for an idle one while vehicles are blocked with no vehicle offline.
   /// The path starts at position(id), or any node of the node or cluster resource the vehicle is on, and ends at
   /// the vehicle's parking. A transition in progress is kept.
+  /// plan: for rules that execute plans (tpg), the route's stages after the current one with their timing and
+  /// planned entry times (null: placed after everything planned).
   /// @return whether the route was accepted (otherwise the old one stays)
   /// @throws std::invalid_argument if the path is malformed, starts elsewhere or ends elsewhere
-  bool setRoute(const std::string& id, const map_processing::GraphPath& path, double now);
+  bool setRoute(const std::string& id, const map_processing::GraphPath& path, double now,
+                const std::vector<PlannedStage>* plan = nullptr);
   /// As above, for a node path (the shortest allowed arc between consecutive nodes).
   bool setRoute(const std::string& id, const std::vector<map_processing::NodeId>& nodes, double now);
   /// The node a new route must start at: where the vehicle leaves its current stage.
@@ -123,7 +131,10 @@ private:
   };
 
   void tick(double now);
-  bool applyRoute(VehicleIndex v, const StagedRoute& staged, map_processing::NodeId start, double now);
+  bool applyRoute(VehicleIndex v, const StagedRoute& staged, map_processing::NodeId start, double now,
+                  const std::vector<PlannedStage>* plan);
+  /// The rule's verdict on v's request (physical check first).
+  Verdict decide(VehicleIndex v);
   void grant(VehicleIndex v, double now);
   void wait(VehicleIndex v, Verdict reason, double now);
   void stopWaiting(VehicleIndex v);
@@ -138,7 +149,7 @@ private:
   void recheck(double now, ResourceId released = kNoResource);
 
   const ResourceModel* model_;
-  std::unique_ptr<SafetyTest> test_;
+  std::unique_ptr<GrantRule> rule_;
   FleetState state_;
   std::vector<std::string> ids_;
   std::unordered_map<std::string, VehicleIndex> index_;

@@ -1,7 +1,9 @@
 #pragma once
-/// The task scheduler (paper Section VI): routes each assigned mission (shortest first, then longer
-/// alternatives, only if safe), drives every vehicle stage by stage under the Supervisor, and turns
-/// vehicle reports into pallet events. Event-driven and ROS-free: every call carries the time.
+/// The task scheduler (paper Section VI): routes each assigned mission, drives every vehicle stage by stage
+/// under the Supervisor, and turns vehicle reports into pallet events. Event-driven and ROS-free: every call
+/// carries the time. Under a safety test a route is the shortest safe one (then longer alternatives); under
+/// `tpg` each mission is planned in time as a whole (station, truck, then the dock as a parking the next
+/// mission replaces) against the others' committed plans.
 #include <functional>
 #include <map>
 #include <memory>
@@ -9,10 +11,13 @@
 #include <string>
 #include <vector>
 
+#include "task_scheduler/branching.h"
+#include "task_scheduler/motion_model.h"
 #include "task_scheduler/resource_model.h"
 #include "task_scheduler/route_geometry.h"
 #include "task_scheduler/scheduler_params.h"
 #include "task_scheduler/supervisor.h"
+#include "task_scheduler/timed_planner.h"
 #include "task_scheduler/vehicle_link.h"
 
 namespace task_scheduler
@@ -52,6 +57,7 @@ struct VehicleReport
   VehiclePhase phase = VehiclePhase::Idle;
   Activity activity = Activity::Idle;
   int mission = -1;
+  int next_mission = -1;  ///< the one it takes up after this one, -1: none
   map_processing::NodeId last_node = map_processing::kNoNode;
   bool loaded = false;
   double distance_m = 0.0;  ///< along the paths of the commands it has reported done
@@ -70,7 +76,8 @@ public:
 
   /// Adds a vehicle idle at its dock.
   void addVehicle(const std::string& id, map_processing::NodeId dock, double now);
-  /// A mission for an idle vehicle (it may still be driving home). @throws std::logic_error if it has one
+  /// A mission for a vehicle: for an idle one (it may still be driving home) its mission, for a busy one the next,
+  /// which it takes up at its truck. @throws std::logic_error if it has a next mission already
   void assign(const std::string& id, const MissionOrder& mission, double now);
 
   /// The vehicle reached the end of the GoTo command ref.
@@ -113,6 +120,7 @@ private:
     std::string id;
     map_processing::NodeId dock = map_processing::kNoNode;
     std::optional<MissionOrder> mission;
+    std::optional<MissionOrder> next_mission;  ///< taken up when the current one is delivered
     VehiclePhase phase = VehiclePhase::Idle;
     bool loaded = false;
     bool want_route = false;
@@ -130,6 +138,8 @@ private:
     bool exit_pending = false;
     map_processing::NodeId last_node = map_processing::kNoNode;
     double distance_m = 0.0;
+    double heading = 0.0;    ///< rad, at the end of the last command sent
+    bool soft_tail = false;  ///< tpg: its route ends with a speculative way to the dock (a mission's last leg)
   };
 
   Vehicle& vehicle(const std::string& id);
@@ -137,6 +147,13 @@ private:
   const StageGeometry& current(const Vehicle& v) const { return v.stages[stageOffset(v)]; }
   bool stationAction(const Vehicle& v, map_processing::NodeId node) const;
   bool tryRoute(Vehicle& v, double now);
+  /// tpg: plans the rest of the mission in time and commits it.
+  bool planRoute(Vehicle& v, double now);
+  /// Takes an accepted route's geometry, keeping the rest of a cluster stage the vehicle is inside.
+  void adoptRoute(Vehicle& v, std::vector<StageGeometry> stages, const StageGeometry& old);
+  /// A refused route leaves the supervisor on the rest of the old one, counted from its current stage.
+  void keepRoute(Vehicle& v, std::size_t offset);
+  bool routeLeadsTo(const Vehicle& v, map_processing::NodeId node) const;
   void drive(Vehicle& v, double now);
   void startTransition(Vehicle& v, double now);
   void sendExit(Vehicle& v);
@@ -149,6 +166,9 @@ private:
   PhysicalModel physical_;
   const ResourceModel& model_;
   const ArcHolds& holds_;
+  MotionModel motion_;
+  TimedPlanner planner_;
+  Branching branching_;
   Supervisor supervisor_;
   SchedulerParams params_;
   VehicleLink& link_;

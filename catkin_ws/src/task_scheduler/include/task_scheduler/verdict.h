@@ -12,6 +12,7 @@ enum class Verdict : std::uint8_t
   NotFront,           ///< another vehicle is ahead on the same arc
   Unsafe,             ///< the move would leave a state the safety test cannot show deadlock-free
   Blocked,            ///< the vehicle cannot finish its route while an offline vehicle is in the way: reroute it
+  OutOfOrder,         ///< a visit planned before the vehicle's own on the next resource has not passed yet (tpg)
   InTransition,       ///< the vehicle has not yet entered (advance()) the stage it was granted
   RouteDone,          ///< the vehicle is at the end of its route
   Offline             ///< the vehicle is offline
@@ -24,7 +25,7 @@ const char* toString(Verdict verdict);
 inline bool isWait(Verdict verdict)
 {
   return verdict == Verdict::Occupied || verdict == Verdict::OppositeDirection || verdict == Verdict::NotFront ||
-         verdict == Verdict::Unsafe || verdict == Verdict::Blocked;
+         verdict == Verdict::Unsafe || verdict == Verdict::Blocked || verdict == Verdict::OutOfOrder;
 }
 
 }  // namespace task_scheduler
