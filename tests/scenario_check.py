@@ -35,6 +35,7 @@ class ScenarioCheck(unittest.TestCase):
         self.assertEqual(m.order_violations, 0)
         self.assertTrue(m.complete)
         self.assertGreaterEqual(m.time_s, m.lb_s)
+        self.assertGreaterEqual(m.time_s, m.lb_tight_s)
         batch_args = rospy.get_param("~batch_args", "")
         if batch_args:
             self.assert_same_as_batch(m, shlex.split(batch_args))
@@ -54,6 +55,7 @@ class ScenarioCheck(unittest.TestCase):
         self.assertAlmostEqual(m.idle_pct, batch["idle_pct"], delta=1e-3)
         self.assertAlmostEqual(m.waiting_pct, batch["waiting_pct"], delta=1e-3)
         self.assertAlmostEqual(m.lb_s, batch["lb_s"], delta=0.01)
+        self.assertAlmostEqual(m.lb_tight_s, batch["lb_tight_s"], delta=0.01)
         self.assertEqual(sorted(m.loading), sorted("%s: %s" % kv for kv in batch["loading"].items()))
 
 

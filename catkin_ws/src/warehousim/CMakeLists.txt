@@ -16,6 +16,7 @@ add_library(${PROJECT_NAME}_core
   src/batch_run.cpp
   src/footprint.cpp
   src/monitor.cpp
+  src/lower_bound.cpp
   src/run_metrics.cpp
   src/sim_params.cpp
   src/sim_world.cpp)
@@ -43,6 +44,7 @@ add_dependencies(benchmarks batch_bench)
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test
     test/batch_run_test.cpp
+    test/lower_bound_test.cpp
     test/run_metrics_test.cpp
     test/sim_params_test.cpp
     test/sim_world_test.cpp)

@@ -274,7 +274,6 @@ void OdeSimulatorRos::afterStep()
     msg.pallet_type = e.pallet_type;
     msg.station = e.station;
     msg.mission_id = -1;  // the simulator knows no missions
-    msg.next_mission_id = -1;
     if (e.kind != PalletEvent::Kind::Produced)
       msg.vehicle = World::vehicleName(e.vehicle);
     if (e.kind == PalletEvent::Kind::Delivered)

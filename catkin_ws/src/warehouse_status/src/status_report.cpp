@@ -51,6 +51,7 @@ std::string reportYaml(const WarehouseState& state)
   out << YAML::Key << "collisions" << YAML::Value << m.collisions;
   out << YAML::Key << "order_violations" << YAML::Value << m.order_violations;
   out << YAML::Key << "lb_s" << YAML::Value << rounded(m.lb_s, 1);
+  out << YAML::Key << "lb_tight_s" << YAML::Value << rounded(m.lb_tight_s, 1);
   out << YAML::Key << "complete" << YAML::Value << live.complete;
   out << YAML::EndMap;
   out << YAML::Key << "trucks" << YAML::Value << YAML::BeginMap;
@@ -88,11 +89,11 @@ std::string reportMarkdown(const WarehouseState& state)
   char row[320];
   out << "# Run report: " << (state.mapName().empty() ? "(no map)" : state.mapName()) << "\n\n";
   out << "| distance (m) | time (s) | pallets | idle % | waiting % | deadlocks | collisions | order violations | "
-         "lb (s) |\n";
-  out << "|---|---|---|---|---|---|---|---|---|\n";
-  std::snprintf(row, sizeof row, "| %.1f | %.1f | %d/%d | %.2f | %.2f | %d | %d | %d | %.1f |\n", m.distance_m,
+         "lb (s) | lb tight (s) |\n";
+  out << "|---|---|---|---|---|---|---|---|---|---|\n";
+  std::snprintf(row, sizeof row, "| %.1f | %.1f | %d/%d | %.2f | %.2f | %d | %d | %d | %.1f | %.1f |\n", m.distance_m,
                 m.time_s, m.pallets, live.pallets_ordered, m.idle_pct, m.waiting_pct, m.deadlocks, m.collisions,
-                m.order_violations, m.lb_s);
+                m.order_violations, m.lb_s, m.lb_tight_s);
   out << row << "\n";
   out << "| truck | loading (from the door) |\n|---|---|\n";
   for (const auto& [truck, sequence] : m.loading)

@@ -67,6 +67,7 @@ warehouse_msgs::Metrics toMessage(const LiveMetrics& live, const ros::Time& stam
   message.collisions = static_cast<std::uint32_t>(m.collisions);
   message.order_violations = static_cast<std::uint32_t>(m.order_violations);
   message.lb_s = m.lb_s;
+  message.lb_tight_s = m.lb_tight_s;
   message.complete = live.complete;
   for (const auto& [truck, sequence] : m.loading)
     message.loading.push_back(truck + ": " + sequence);

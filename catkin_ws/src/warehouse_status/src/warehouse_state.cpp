@@ -1,5 +1,7 @@
 #include "warehouse_status/warehouse_state.h"
 
+#include <warehousim/lower_bound.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -438,7 +440,17 @@ LiveMetrics WarehouseState::metrics() const
   for (const auto& [truck, count] : orderViolations())
     m.order_violations += count;
   if (graph_ && !missions_.empty() && !vehicles_.empty())
+  {
     m.lb_s = warehousim::timeLowerBound(*graph_, plan(), sim_, vehicles_.size());
+    // Depends on the order and the fleet only: computed once for each.
+    const std::pair<std::size_t, std::size_t> key{missions_.size(), vehicles_.size()};
+    if (tight_for_ != key)
+    {
+      tight_ = warehousim::tightTimeLowerBound(*graph_, plan(), sim_, vehicles_.size()).value();
+      tight_for_ = key;
+    }
+    m.lb_tight_s = tight_;
+  }
   m.loading = loadingSequences();
   live.pallets_ordered = palletsOrdered();
   live.complete =

@@ -8,6 +8,7 @@
 #include <map>
 #include <utility>
 
+#include "warehousim/lower_bound.h"
 #include "warehousim/monitor.h"
 #include "warehousim/sim_world.h"
 
@@ -158,6 +159,7 @@ RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner
   m.order_violations = monitor.orderViolations();
   m.lost_or_duplicated = monitor.lostOrDuplicated();
   m.lb_s = timeLowerBound(graph, plan, config.sim, count);
+  m.lb_tight_s = tightTimeLowerBound(graph, plan, config.sim, count).value();
   m.loading = loadingSequences(world.deliveries(), plan);
   result.report = monitor.report();
   if (monitor.deadlocks() > 0)

@@ -1,5 +1,7 @@
 #include "warehousim/fleet_ros.h"
 
+#include "warehousim/lower_bound.h"
+
 #include <map_processing/graph_conversion.h>
 #include <rosgraph_msgs/Clock.h>
 #include <warehouse_msgs/Metrics.h>
@@ -244,6 +246,7 @@ void FleetRos::finish(const std::string& why)
   m.order_violations = monitor_->orderViolations();
   m.lost_or_duplicated = monitor_->lostOrDuplicated();
   m.lb_s = timeLowerBound(*graph_, orders_, params_.sim, world_->vehicleCount());
+  m.lb_tight_s = tightTimeLowerBound(*graph_, orders_, params_.sim, world_->vehicleCount()).value();
   m.loading = loadingSequences(world_->deliveries(), orders_);
   for (const std::string& line : monitor_->report())
     ROS_ERROR_STREAM("warehousim: " << line);
@@ -265,6 +268,7 @@ void FleetRos::finish(const std::string& why)
   metrics.collisions = static_cast<std::uint32_t>(m.collisions);
   metrics.order_violations = static_cast<std::uint32_t>(m.order_violations + m.lost_or_duplicated);
   metrics.lb_s = m.lb_s;
+  metrics.lb_tight_s = m.lb_tight_s;
   metrics.complete = m.pallets == static_cast<int>(orders_.missions.size()) && monitor_->clean();
   for (const auto& [truck, sequence] : m.loading)
     metrics.loading.push_back(truck + ": " + sequence);

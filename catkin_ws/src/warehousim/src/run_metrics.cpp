@@ -12,9 +12,9 @@ std::string metricsLine(const RunMetrics& m)
   char line[320];
   std::snprintf(line, sizeof line,
                 "distance_m=%.1f time_s=%.1f pallets=%d idle_pct=%.2f waiting_pct=%.2f deadlocks=%d collisions=%d "
-                "order_violations=%d lb_s=%.1f",
+                "order_violations=%d lb_s=%.1f lb_tight_s=%.1f",
                 m.distance_m, m.time_s, m.pallets, m.idle_pct, m.waiting_pct, m.deadlocks, m.collisions,
-                m.order_violations, m.lb_s);
+                m.order_violations, m.lb_s, m.lb_tight_s);
   return line;
 }
 

@@ -28,7 +28,7 @@ void writeJson(const std::string& path, const std::vector<RunResult>& runs)
         << ", \"idle_pct\": " << m.idle_pct << ", \"waiting_pct\": " << m.waiting_pct
         << ", \"deadlocks\": " << m.deadlocks << ", \"collisions\": " << m.collisions
         << ", \"order_violations\": " << m.order_violations << ", \"lost_or_duplicated\": " << m.lost_or_duplicated
-        << ", \"lb_s\": " << m.lb_s << ", \"complete\": " << (runs[r].complete ? "true" : "false")
+        << ", \"lb_s\": " << m.lb_s << ", \"lb_tight_s\": " << m.lb_tight_s << ", \"complete\": " << (runs[r].complete ? "true" : "false")
         << ", \"loading\": {";
     std::size_t k = 0;
     for (const auto& [truck, sequence] : m.loading)
@@ -56,6 +56,7 @@ RunMetrics mean(const std::vector<RunResult>& runs)
     m.collisions += r.collisions;
     m.order_violations += r.order_violations;
     m.lb_s = r.lb_s;
+    m.lb_tight_s = r.lb_tight_s;
   }
   m.pallets /= static_cast<int>(runs.size());
   m.loading = runs.front().metrics.loading;

@@ -32,7 +32,7 @@ TEST(RunMetricsTest, MetricsLineHasEveryField)
   m.pallets = 12;
   EXPECT_EQ(metricsLine(m),
             "distance_m=818.0 time_s=411.0 pallets=12 idle_pct=0.00 waiting_pct=0.00 deadlocks=0 collisions=0 "
-            "order_violations=0 lb_s=0.0");
+            "order_violations=0 lb_s=0.0 lb_tight_s=0.0");
 }
 
 TEST(RunMetricsTest, LowerBoundCoversLoadedWork)

@@ -151,6 +151,8 @@ private:
   void checkDeadlock(double time);
   int rejected_ = 0;
   double now_ = 0.0;
+  mutable std::pair<std::size_t, std::size_t> tight_for_{0, 0};  ///< missions and vehicles lb_tight_s is for
+  mutable double tight_ = 0.0;
 };
 
 const char* modeName(VehicleMode mode);

@@ -24,13 +24,14 @@ struct RunMetrics
   int collisions = 0;
   int order_violations = 0;
   int lost_or_duplicated = 0;
-  double lb_s = 0.0;  ///< lower bound on time_s
+  double lb_s = 0.0;        ///< lower bound on time_s (loaded driving, single missions, production)
+  double lb_tight_s = 0.0;  ///< a lower bound a schedule can approach (lower_bound.h)
   /// Per truck, the pallet types as Table II writes them ("BA-CCA-A"): see loadingSequences().
   std::map<std::string, std::string> loading;
 };
 
 /// "distance_m=<> time_s=<> pallets=<> idle_pct=<> waiting_pct=<> deadlocks=<> collisions=<> order_violations=<>
-/// lb_s=<>"
+/// lb_s=<> lb_tight_s=<>"
 std::string metricsLine(const RunMetrics& metrics);
 
 /// Table II's notation: each truck's pallet types from its door (stop 1 first, so the reverse of the
