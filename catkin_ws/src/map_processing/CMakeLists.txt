@@ -37,6 +37,7 @@ add_library(${PROJECT_NAME}_core
   src/network_cleanup.cpp
   src/polyline_simplify.cpp
   src/skeleton.cpp
+  src/spur.cpp
   src/station_attachment.cpp)
 target_link_libraries(${PROJECT_NAME}_core ${CAIRO_LIBRARIES} yaml-cpp)
 

@@ -19,7 +19,7 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS})
 # ROS-free core: resources, fleet state, safety tests, supervisor, routing and the task scheduler.
 add_library(${PROJECT_NAME}_core
   src/banker_safety.cpp
-  src/branching.cpp
+  src/fleet_planner.cpp
   src/fleet_state.cpp
   src/grant_rule.cpp
   src/invariants.cpp

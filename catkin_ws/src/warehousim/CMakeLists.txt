@@ -15,8 +15,8 @@ include_directories(include ${catkin_INCLUDE_DIRS})
 add_library(${PROJECT_NAME}_core
   src/batch_run.cpp
   src/footprint.cpp
-  src/monitor.cpp
   src/lower_bound.cpp
+  src/monitor.cpp
   src/run_metrics.cpp
   src/sim_params.cpp
   src/sim_world.cpp)

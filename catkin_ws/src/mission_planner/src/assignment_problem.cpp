@@ -17,7 +17,8 @@ void appendArcs(const map_processing::GraphPath& path, std::vector<map_processin
 }  // namespace
 
 AssignmentProblem::AssignmentProblem(const map_processing::LaneGraph& graph, const MissionPlan& plan,
-                                     std::vector<VehicleStatus> vehicles, std::vector<MissionId> missions)
+                                     std::vector<VehicleStatus> vehicles, std::vector<MissionId> missions,
+                                     const TimeCosts* time)
   : graph_(graph),
     plan_(plan),
     vehicles_(std::move(vehicles)),
@@ -25,6 +26,19 @@ AssignmentProblem::AssignmentProblem(const map_processing::LaneGraph& graph, con
     costs_(vehicles_.size(), missions_.size(), CostMatrix::kForbidden),
     routes_(vehicles_.size() * missions_.size())
 {
+  if (time)
+    time_ = *time;
+  // Time: drive at speed, wait for the station to be free, lift, drive on, lower.
+  const auto value = [&](double approach_m, double loaded_m, NodeId input, double& arrive_s)
+  {
+    if (!time)
+      return approach_m + loaded_m;
+    arrive_s = approach_m / time->speed;
+    const auto busy = time->busy_s.find(input);
+    if (busy != time->busy_s.end())
+      arrive_s = std::max(arrive_s, busy->second);
+    return arrive_s + time->lift_s + loaded_m / time->speed + time->lift_s;
+  };
   // One Dijkstra per vehicle start and per station involved, not per pair.
   std::map<std::string, std::vector<NodeId>> loadings;
   for (NodeId id : graph.stations(map_processing::NodeKind::Loading))
@@ -51,14 +65,19 @@ AssignmentProblem::AssignmentProblem(const map_processing::LaneGraph& graph, con
         continue;
       const std::vector<double>& to_all = distances(vehicles_[i].from);
       PairRoute& best = routes_[i * missions_.size() + k];
+      double best_cost = CostMatrix::kForbidden;
       for (NodeId input : candidates->second)
       {
-        const double length = vehicles_[i].remaining_m + to_all[input] + distances(input)[truck];
-        if (length < best.length)
+        double arrive_s = 0.0;
+        const double approach = vehicles_[i].remaining_m + to_all[input];
+        const double cost = value(approach, distances(input)[truck], input, arrive_s);
+        if (cost < best_cost)
         {
-          best.length = length;
+          best_cost = cost;
+          best.length = approach + distances(input)[truck];
           best.input = input;
           best.output = truck;
+          best.arrive_s = arrive_s;
         }
       }
       if (best.input == map_processing::kNoNode)
@@ -67,7 +86,7 @@ AssignmentProblem::AssignmentProblem(const map_processing::LaneGraph& graph, con
       appendArcs(graph.shortestPath(best.input, truck), best.arcs);
       std::sort(best.arcs.begin(), best.arcs.end());
       best.arcs.erase(std::unique(best.arcs.begin(), best.arcs.end()), best.arcs.end());
-      costs_(i, k) = best.length;
+      costs_(i, k) = best_cost;
     }
   }
 }

@@ -1,5 +1,8 @@
 #include "mission_planner/assignment_strategy.h"
 
+#include <algorithm>
+#include <limits>
+#include <map>
 #include <stdexcept>
 
 #include "mission_planner/strategies.h"
@@ -17,12 +20,38 @@ double totalCost(const AssignmentProblem& problem, const Decision& decision)
 
 double overlapCost(const AssignmentProblem& problem, const Decision& decision)
 {
+  const TimeCosts* time = problem.timeCosts();
+  const double per_metre = time ? 1.0 / time->speed : 1.0;
   double total = totalCost(problem, decision);
   for (std::size_t i = 0; i < decision.size(); ++i)
     for (std::size_t j = i + 1; j < decision.size(); ++j)
       if (decision[i] >= 0 && decision[j] >= 0)
-        total += 2.0 * problem.overlap(problem.route(i, static_cast<std::size_t>(decision[i])),
-                                       problem.route(j, static_cast<std::size_t>(decision[j])));
+        total += 2.0 * per_metre *
+                 problem.overlap(problem.route(i, static_cast<std::size_t>(decision[i])),
+                                 problem.route(j, static_cast<std::size_t>(decision[j])));
+  if (!time)
+    return total;
+  // In time, pairs sent to one station queue there: each starts when the one before it is served.
+  std::map<map_processing::NodeId, std::vector<double>> arrivals;
+  for (std::size_t i = 0; i < decision.size(); ++i)
+    if (decision[i] >= 0)
+    {
+      const PairRoute& route = problem.route(i, static_cast<std::size_t>(decision[i]));
+      arrivals[route.input].push_back(route.arrive_s);
+    }
+  for (auto& [station, times] : arrivals)
+  {
+    std::sort(times.begin(), times.end());
+    const auto service = time->service_s.find(station);
+    const double each = service == time->service_s.end() ? 0.0 : service->second;
+    double free_at = -std::numeric_limits<double>::infinity();
+    for (double arrive : times)
+    {
+      const double start = std::max(arrive, free_at);
+      total += start - arrive;
+      free_at = start + each;
+    }
+  }
   return total;
 }
 

@@ -1,5 +1,7 @@
 #include "mission_planner/mission_planner.h"
 
+#include <map_processing/spur.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -15,6 +17,29 @@ MissionPlanner::MissionPlanner(const map_processing::LaneGraph& graph, MissionPl
   const std::string invalid = params.validate();
   if (!invalid.empty())
     throw std::invalid_argument(invalid);
+  if (params.cost == "time")
+  {
+    // A station serves one pallet per production interval; one in a dead end also one vehicle at a time.
+    time_.emplace();
+    time_->speed = params.speed;
+    time_->lift_s = params.lift_s;
+    for (map_processing::NodeId s : graph.stations(map_processing::NodeKind::Loading))
+    {
+      double service = params.lift_s + params.production_delay_s;
+      if (const std::optional<map_processing::Spur> spur = map_processing::spurAt(graph, s))
+        service = std::max(service, 2.0 * spur->length / params.speed + params.lift_s + M_PI / params.yaw_rate);
+      time_->service_s[s] = service;
+    }
+  }
+}
+
+TimeCosts MissionPlanner::timeCosts() const
+{
+  TimeCosts costs = *time_;
+  for (const auto& [mission, input] : input_of_)
+    if (book_.state(mission) == MissionState::Assigned)
+      costs.busy_s[input] += costs.service_s[input];
+  return costs;
 }
 
 void MissionPlanner::updateVehicle(const VehicleStatus& status)
@@ -75,7 +100,8 @@ std::vector<Dispatch> MissionPlanner::assignAmong(const std::vector<MissionId>& 
     }
   if (candidates.empty())
     return dispatched;
-  const AssignmentProblem problem(graph_, book_.plan(), candidates, missions);
+  const std::optional<TimeCosts> time = time_ ? std::optional<TimeCosts>(timeCosts()) : std::nullopt;
+  const AssignmentProblem problem(graph_, book_.plan(), candidates, missions, time ? &*time : nullptr);
 
   // Nobody can ever do it: report rather than keep it pending forever.
   for (std::size_t k = 0; k < missions.size(); ++k)
@@ -99,6 +125,7 @@ std::vector<Dispatch> MissionPlanner::assignAmong(const std::vector<MissionId>& 
       continue;
     const PairRoute& route = problem.route(i, static_cast<std::size_t>(k));
     book_.assign(missions[k]);
+    input_of_[missions[k]] = route.input;
     mission_of_[candidates[i].name] = missions[k];
     ends_at_[candidates[i].name] = route.output;
     dispatched.push_back({candidates[i].name, missions[k], route.input, route.output, route.length});

@@ -22,6 +22,11 @@ PlannerNodeParams loadPlannerNodeParams(const ros::NodeHandle& private_nh)
   private_nh.param("sa_iterations", p.sa_iterations, p.sa_iterations);
   private_nh.param("seed", p.seed, p.seed);
   private_nh.param("dispatch_busy", p.dispatch_busy, p.dispatch_busy);
+  private_nh.param("cost", p.cost, p.cost);
+  private_nh.param("speed", p.speed, p.speed);
+  private_nh.param("yaw_rate", p.yaw_rate, p.yaw_rate);
+  private_nh.param("lift_s", p.lift_s, p.lift_s);
+  private_nh.param("production_delay_s", p.production_delay_s, p.production_delay_s);
   private_nh.param("fleet_wait_s", params.fleet_wait_s, params.fleet_wait_s);
   std::string invalid = p.validate();
   if (invalid.empty() && !(params.fleet_wait_s >= 0.0))

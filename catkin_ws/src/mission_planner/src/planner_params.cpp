@@ -1,5 +1,8 @@
 #include "mission_planner/planner_params.h"
 
+#include <cmath>
+#include <utility>
+
 namespace mission_planner
 {
 std::string PlannerParams::validate() const
@@ -15,6 +18,15 @@ std::string PlannerParams::validate() const
     return "sa_cooling: must be in (0, 1)";
   if (sa_iterations < 0)
     return "sa_iterations: must be >= 0";
+  if (cost != "distance" && cost != "time")
+    return "cost: unknown cost '" + cost + "' (distance, time)";
+  for (const auto& [name, value] : {std::pair<const char*, double>{"speed", speed}, {"yaw_rate", yaw_rate}})
+    if (!(value > 0.0) || !std::isfinite(value))
+      return std::string(name) + ": must be > 0 and finite";
+  for (const auto& [name, value] :
+       {std::pair<const char*, double>{"lift_s", lift_s}, {"production_delay_s", production_delay_s}})
+    if (!(value >= 0.0) || !std::isfinite(value))
+      return std::string(name) + ": must be >= 0 and finite";
   return "";
 }
 

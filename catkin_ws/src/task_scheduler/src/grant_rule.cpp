@@ -7,6 +7,11 @@
 
 namespace task_scheduler
 {
+void GrantRule::installPlans(PlanGraph)
+{
+  throw std::logic_error("GrantRule: " + name() + " executes no plans");
+}
+
 SafetyRule::SafetyRule(std::unique_ptr<SafetyTest> test) : test_(std::move(test))
 {
   if (!test_)

@@ -111,10 +111,18 @@ void PlanGraph::dropPlanned(VehicleIndex v)
     visits_[chain.back()].next = kNoVisit;
 }
 
-bool PlanGraph::commit(VehicleIndex v, const std::vector<PlannedStage>& stages, const Prediction& predicted)
+bool PlanGraph::commit(VehicleIndex v, const std::vector<PlannedStage>& stages, const Prediction& predicted,
+                       bool fallback)
 {
   const PlanGraph saved = *this;
   place(v, stages, &predicted);
+  if (!fallback)
+  {
+    if (findCycle().empty())
+      return true;
+    *this = saved;
+    return false;
+  }
   if (check().empty())
     return true;
   *this = saved;
@@ -130,7 +138,7 @@ bool PlanGraph::commitLast(VehicleIndex v, const std::vector<Stage>& stages)
   std::vector<PlannedStage> planned;
   planned.reserve(stages.size());
   for (const Stage& stage : stages)
-    planned.push_back({stage, {}, 0.0, false});
+    planned.push_back({stage, {}, 0.0, false, kNoVisit});
   const PlanGraph saved = *this;
   place(v, planned, nullptr);
   if (check().empty())
@@ -151,7 +159,6 @@ void PlanGraph::place(VehicleIndex v, const std::vector<PlannedStage>& stages, c
   for (const PlannedStage& planned : stages)
   {
     const VisitId x = allocate(v, planned.stage, planned.timing);
-    visits_[x].soft = planned.soft;
     appendToChain(v, x);
     std::vector<VisitId>& queue = queues_[planned.stage.resource];
     auto at = queue.end();
@@ -160,10 +167,10 @@ void PlanGraph::place(VehicleIndex v, const std::vector<PlannedStage>& stages, c
       if (planned_enter.size() < visits_.size())
         planned_enter.resize(visits_.size(), kInfinity);
       planned_enter[x] = planned.enter;
-      // After everything entered; a firm visit before the first planned one meant to enter later or speculative,
-      // a speculative one among the speculative ones by time.
+      // After everything entered: where the planner placed it, or before the first planned one meant to enter
+      // later.
       auto from = queue.begin();
-      if (planned.placed && !planned.soft && planned.after != kNoVisit)
+      if (planned.placed && planned.after != kNoVisit)
       {
         from = std::find(queue.begin(), queue.end(), planned.after);
         from = from == queue.end() ? queue.begin() : from + 1;
@@ -173,14 +180,8 @@ void PlanGraph::place(VehicleIndex v, const std::vector<PlannedStage>& stages, c
         if (visits_[*it].vehicle == v)
           from = it + 1;
       at = std::find_if(from, queue.end(),
-                        [&](VisitId other)
-                        {
-                          const Visit& o = visits_[other];
-                          if (o.entered)
-                            return false;
-                          if (planned.soft)
-                            return o.soft && planned_enter[other] > planned.enter;
-                          return o.soft || planned.placed || planned_enter[other] > planned.enter;
+                        [&](VisitId other) {
+                          return !visits_[other].entered && (planned.placed || planned_enter[other] > planned.enter);
                         });
     }
     queue.insert(at, x);
@@ -391,7 +392,7 @@ std::vector<char> PlanGraph::waitingFor(VehicleIndex v) const
   return out;
 }
 
-PlanGraph::Prediction PlanGraph::predict(double now) const
+PlanGraph::Prediction PlanGraph::predict(double now, const std::vector<double>* leave_at) const
 {
   Prediction out;
   const std::size_t events = 2 * visits_.size();
@@ -423,6 +424,22 @@ PlanGraph::Prediction PlanGraph::predict(double now) const
                          time[s] = std::max(time[s], visit.entered_at + delay);
                      });
   }
+  // Vehicles about to be re-planned leave their last stage when the caller says: those waiting for them follow.
+  if (leave_at != nullptr)
+    for (VehicleIndex v = 0; v < chains_.size() && v < leave_at->size(); ++v)
+    {
+      const VisitId last = chains_[v].back();
+      if (!std::isfinite((*leave_at)[v]) || !visits_[last].entered)
+        continue;
+      const double at = std::max(now, (*leave_at)[v]);
+      out.exit[last] = at;
+      forEachSuccessor(exitEvent(last),
+                       [&](std::uint32_t s, double delay)
+                       {
+                         if (pending(s))
+                           time[s] = std::max(time[s], at + delay);
+                       });
+    }
   for (std::uint32_t e = 0; e < events; ++e)
     if (pending(e) && indegree[e] == 0)
       ready.push_back(e);

@@ -25,6 +25,8 @@ std::string SchedulerParams::validate() const
     return "tpg_headway_s: must be >= 0 and finite";
   if (!(tpg_slack_s >= 0.0) || !std::isfinite(tpg_slack_s))
     return "tpg_slack_s: must be >= 0 and finite";
+  if (tpg_orders < 1)
+    return "tpg_orders: must be >= 1";
   const std::string motion_error = motion.validate();
   if (!motion_error.empty())
     return "motion_" + motion_error;

@@ -143,6 +143,42 @@ bool Supervisor::applyRoute(VehicleIndex v, const StagedRoute& staged, NodeId st
   return true;
 }
 
+void Supervisor::replaceRoutes(const std::vector<std::pair<std::string, GraphPath>>& routes, PlanGraph graph,
+                               double now)
+{
+  tick(now);
+  const std::string broken = graph.check();
+  if (!broken.empty())
+    throw std::logic_error("Supervisor::replaceRoutes: " + broken);
+  for (const auto& [id, path] : routes)
+  {
+    const VehicleIndex v = index(id);
+    const Stage current = state_.currentStage(v);
+    const StagedRoute staged = model_->stages(path);
+    std::vector<Stage> stages;
+    std::vector<NodeId> exits;
+    if (model_->isArc(current.resource))
+    {
+      stages.push_back(current);
+      exits.push_back(model_->exitNode(current));
+    }
+    stages.insert(stages.end(), staged.stages.begin(), staged.stages.end());
+    exits.insert(exits.end(), staged.exits.begin(), staged.exits.end());
+    if (stages.front() != current || stages.back() != Stage{state_.parking(v), Direction::None})
+      throw std::invalid_argument("Supervisor::replaceRoutes: the route of '" + id +
+                                  "' does not start where it is or "
+                                  "end at its parking");
+    state_.replaceRoute(v, std::move(stages));
+    exits_[v] = std::move(exits);
+    if (state_.done(v))
+      stopWaiting(v);
+    settleActivity(v, now);
+  }
+  rule_->installPlans(std::move(graph));
+  invalidateWaits();
+  recheck(now);
+}
+
 Verdict Supervisor::request(const std::string& id, double now)
 {
   tick(now);

@@ -13,15 +13,6 @@ using map_processing::NodeId;
 
 constexpr double kPhysicalGap = 0.3;  ///< m kept between vehicles, on top of their footprints
 
-/// The arc a path arrives at node by (its first visit), kNoNode-like max if it starts there.
-map_processing::ArcId arrivedBy(const GraphPath& path, NodeId node)
-{
-  for (std::size_t k = 1; k < path.nodes.size(); ++k)
-    if (path.nodes[k] == node)
-      return path.arcs[k - 1];
-  return std::numeric_limits<map_processing::ArcId>::max();
-}
-
 GraphPath concatenate(GraphPath a, const GraphPath& b)
 {
   if (a.empty())
@@ -42,7 +33,7 @@ TaskScheduler::TaskScheduler(const map_processing::LaneGraph& graph, const Sched
     holds_(*physical_.holds),
     motion_(model_, &holds_, params.motion),
     planner_(motion_, params.tpg_headway_s, params.tpg_slack_s),
-    branching_(model_.graph()),
+    fleet_planner_(motion_, planner_, static_cast<std::size_t>(params.tpg_orders), 1),
     supervisor_(model_, params),
     params_(params),
     link_(link),
@@ -165,73 +156,150 @@ bool TaskScheduler::tryRoute(Vehicle& v, double now)
   return false;
 }
 
-bool TaskScheduler::planRoute(Vehicle& v, double now)
+bool TaskScheduler::planRequest(const Vehicle& v, const PlanGraph::Prediction& predicted, double now,
+                                PlanRequest& request) const
+{
+  const VehicleIndex index = supervisor_.index(v.id);
+  const FleetState& state = supervisor_.state();
+  if (!state.online(index) || state.inTransition(index) || v.exit_pending || v.entering ||
+      (state.done(index) && !v.mission))
+    return false;
+  const Stage& held = state.currentStage(index);
+  request.vehicle = index;
+  request.start.node = supervisor_.position(v.id);
+  request.start.heading = v.heading;
+  request.start.ready = now;
+  if (model_.isArc(held.resource))
+  {
+    // On its way along an arc: from the node it is heading for, when it is expected to ask for it.
+    if (v.lift_ref != 0)
+      return false;
+    const map_processing::ArcId arc = model_.resource(held.resource).arc;
+    request.start.arc = arc;
+    request.start.heading = motion_.endHeading(arc, model_.graph().otherEnd(arc, request.start.node));
+    const VisitId next = supervisor_.planGraph()->nextOf(index);
+    if (next != kNoVisit && std::isfinite(predicted.enter[next]))
+      request.start.ready = std::max(now, predicted.enter[next]);
+  }
+  else
+  {
+    // At the last node of its stage (inside a cluster, or driving to it, it keeps its plan for now).
+    if (v.at + 1 < current(v).nodes.size() || !v.expected.empty())
+      return false;
+    if (v.lift_ref != 0)
+      request.start.ready = now + params_.motion.lift_s;
+  }
+  missionGoals(v, request);
+  static const int ranks[] = {3, 2, 0, 1, 0};  // idle, to pick, picking, carrying, dropping: who frees work first
+  request.rank = ranks[static_cast<int>(v.phase)];
+  return true;
+}
+
+void TaskScheduler::missionGoals(const Vehicle& v, PlanRequest& request) const
 {
   // The whole mission at once, so that the station's visit is planned with its way out: to the station, to
-  // the truck if it may take the pallet, and on to the dock, where the vehicle parks unless its next mission
-  // replaces that last leg first.
-  std::vector<RouteGoal> goals;
-  std::map<NodeId, double> work;
+  // the truck if it may take the pallet, then the next mission if there is one, and on to the dock, where the
+  // vehicle parks unless a next mission replaces that last leg first.
   const double lift = params_.motion.lift_s;
+  const auto work = [&](NodeId node)
+  {
+    request.goals.push_back({node, lift});
+    request.work[node] = lift;
+  };
+  request.goals.clear();
+  request.work.clear();
   if (v.mission && v.phase == VehiclePhase::ToPick)
+    work(v.mission->input);
+  const bool delivering = v.mission && (v.phase == VehiclePhase::ToPick || v.phase == VehiclePhase::Picking ||
+                                        v.phase == VehiclePhase::Carrying);
+  if (delivering && may_deliver_(v.mission->id))
+    work(v.mission->output);
+  if (v.next_mission && (v.phase == VehiclePhase::Dropping || (delivering && may_deliver_(v.mission->id))))
   {
-    goals.push_back({v.mission->input, lift});
-    work[v.mission->input] = lift;
+    work(v.next_mission->input);
+    work(v.next_mission->output);
   }
-  if (v.mission && (v.phase == VehiclePhase::ToPick || v.phase == VehiclePhase::Carrying) &&
-      may_deliver_(v.mission->id))
-  {
-    goals.push_back({v.mission->output, lift});
-    work[v.mission->output] = lift;
-    if (v.next_mission)
-    {
-      goals.push_back({v.next_mission->input, lift});
-      goals.push_back({v.next_mission->output, lift});
-      work[v.next_mission->input] = work[v.next_mission->output] = lift;
-    }
-  }
-  goals.push_back({v.dock, 0.0});
+  request.goals.push_back({v.dock, 0.0});
+}
 
-  const FleetState& state = supervisor_.state();
-  const VehicleIndex index = supervisor_.index(v.id);
-  std::vector<char> avoid(model_.resources().size(), 0);
-  for (VehicleIndex u = 0; u < state.vehicleCount(); ++u)
-    if (u != index)
-      avoid[state.parking(u)] = 1;
+bool TaskScheduler::planRoute(Vehicle& v, double now)
+{
+  // Everyone that can be is re-planned with it; if no order plans them all, it alone, around the others.
+  if (replanAll(now) && !v.want_route)
+    return true;
   const PlanGraph& graph = *supervisor_.planGraph();
   const PlanGraph::Prediction predicted = graph.predict(now);
+  PlanRequest request;
+  if (!planRequest(v, predicted, now, request))
+    return false;
+  const FleetState& state = supervisor_.state();
+  std::vector<char> avoid(model_.resources().size(), 0);
+  for (VehicleIndex u = 0; u < state.vehicleCount(); ++u)
+    if (u != request.vehicle)
+      avoid[state.parking(u)] = 1;
   const std::optional<TimedRoute> timed =
-    planner_.plan(graph, predicted, index, {supervisor_.position(v.id), v.heading, now}, goals, avoid);
+    planner_.plan(graph, predicted, request.vehicle, request.start, request.goals, avoid);
   if (!timed)
     return false;
-  std::vector<StageGeometry> stages = routeGeometry(model_, timed->path);
-  const std::vector<VisitTiming> timings = motion_.stageTimings(stages, v.heading, work);
-  // After the truck the way to the dock is speculative, for the next mission will most likely replace it;
-  // all but its forced start, out of the truck's dead end up to where the ways part: that is the way out,
-  // whatever comes next.
-  const NodeId truck = goals.size() > 1 ? goals[goals.size() - 2].node : map_processing::kNoNode;
-  bool after_truck = false, soft = false;
-  std::vector<PlannedStage> planned;
-  for (std::size_t i = 1; i < stages.size(); ++i)
-  {
-    planned.push_back({stages[i].stage, timings[i], timed->enter.at(i - 1), soft, true, timed->after.at(i - 1)});
-    for (std::size_t k = 0; k < stages[i].nodes.size() && !soft; ++k)
-    {
-      const NodeId node = stages[i].nodes[k];
-      if (after_truck && branching_.choicePoint(node, arrivedBy(timed->path, node)))
-        soft = true;
-      after_truck = after_truck || node == truck;
-    }
-  }
+  PlannedRoute route = fleet_planner_.route(request, *timed);
   const StageGeometry old = current(v);
   const std::size_t offset = stageOffset(v);
-  if (!supervisor_.setRoute(v.id, timed->path, now, &planned))
+  if (!supervisor_.setRoute(v.id, route.path, now, &route.planned))
   {
     keepRoute(v, offset);
     return false;
   }
-  adoptRoute(v, std::move(stages), old);
-  v.soft_tail = soft;
+  adoptRoute(v, std::move(route.stages), old);
+  return true;
+}
+
+bool TaskScheduler::replanAll(double now)
+{
+  const PlanGraph& graph = *supervisor_.planGraph();
+  const PlanGraph::Prediction predicted = graph.predict(now);
+  std::vector<PlanRequest> requests;
+  for (const auto& [id, v] : vehicles_)
+  {
+    PlanRequest request;
+    if (planRequest(v, predicted, now, request))
+      requests.push_back(std::move(request));
+  }
+  if (requests.empty())
+    return false;
+  const FleetState& state = supervisor_.state();
+  std::vector<ResourceId> parkings;
+  for (VehicleIndex u = 0; u < state.vehicleCount(); ++u)
+    parkings.push_back(state.parking(u));
+  std::optional<JointPlan> joint = fleet_planner_.plan(graph, requests, parkings, now);
+  if (!joint)
+    return false;
+  // What each vehicle drives now, before the supervisor moves it onto the new routes.
+  std::vector<std::pair<std::string, map_processing::GraphPath>> paths;
+  std::vector<StageGeometry> held;
+  for (const PlannedRoute& route : joint->routes)
+  {
+    paths.emplace_back(supervisor_.id(route.vehicle), route.path);
+    held.push_back(current(vehicle(supervisor_.id(route.vehicle))));
+  }
+  supervisor_.replaceRoutes(paths, std::move(joint->graph), now);
+  for (std::size_t k = 0; k < joint->routes.size(); ++k)
+  {
+    PlannedRoute& route = joint->routes[k];
+    Vehicle& v = vehicle(paths[k].first);
+    if (model_.isArc(held[k].stage.resource))
+    {
+      // It keeps the arc it is on in front of the new route.
+      route.stages.insert(route.stages.begin(), held[k]);
+      v.stages = std::move(route.stages);
+      // The re-check inside replaceRoutes may already have granted it the node.
+      v.base = supervisor_.state().stageIndex(route.vehicle) - (supervisor_.inTransition(v.id) ? 1 : 0);
+      v.want_route = false;
+    }
+    else
+      adoptRoute(v, std::move(route.stages), held[k]);
+  }
+  for (const PlannedRoute& route : joint->routes)
+    drive(vehicle(supervisor_.id(route.vehicle)), now);
   return true;
 }
 
@@ -418,6 +486,13 @@ void TaskScheduler::reslotQueues()
 
 void TaskScheduler::settle(double now)
 {
+  // Planned in time, every pallet picked or delivered (and every mission taken up) is a moment to plan the
+  // fleet anew: plans made before were made against predictions that have since gone stale.
+  if (replan_due_ && supervisor_.planGraph() != nullptr)
+  {
+    replan_due_ = false;
+    replanAll(now);
+  }
   // Grants made by the supervisor's re-checks, and routes that could not be given before, until
   // nothing changes (bounded: each pass either grants, routes, or stops).
   for (std::size_t pass = 0; pass < 4 * vehicles_.size() + 4; ++pass)
@@ -490,6 +565,7 @@ void TaskScheduler::onLifted(const std::string& id, std::uint64_t ref, bool ok, 
   if (ref != v.lift_ref || !v.mission)
     return;
   v.lift_ref = 0;
+  replan_due_ = true;
   const int mission = v.mission->id;
   if (!ok)
   {
@@ -561,9 +637,6 @@ void TaskScheduler::poke(double now)
 {
   for (auto& [id, v] : vehicles_)
   {
-    // Freed with no next mission: its way to the dock is for real now, planned with everyone else's.
-    if (v.just_freed && !v.mission && v.soft_tail)
-      v.want_route = true;
     v.just_freed = false;
     drive(v, now);
   }

@@ -85,15 +85,20 @@ public:
     return intervals_.emplace(key, std::move(out)).first->second;
   }
 
-  /// When the visit after v's own current one on r is predicted to enter: v must be gone by then.
+  /// When the visit after v's own current one on r that needs it gone is predicted to enter: v must be gone by
+  /// then. On an arc, one following it the same way does not.
   double leaveBy(ResourceId r) const
   {
     bool behind = false;
+    Direction own = Direction::None;
     for (VisitId x : graph_.queue(r))
     {
       if (graph_.vehicleOf(x) == v_)
+      {
         behind = graph_.enteredVisit(x);
-      else if (behind && !speculative(x))
+        own = graph_.stageOf(x).direction;
+      }
+      else if (behind && (own == Direction::None || graph_.stageOf(x).direction != own))
         return predicted_.enter[x] + slack_;
     }
     return kInfinity;
@@ -158,15 +163,12 @@ public:
   }
 
 private:
-  /// Others' speculative ways to their parkings: new plans go before them.
-  bool speculative(VisitId x) const { return graph_.softVisit(x) && !graph_.enteredVisit(x); }
-
   std::vector<Other> collect(ResourceId r) const
   {
     std::vector<Other> others;
     for (VisitId x : graph_.queue(r))
     {
-      if (graph_.vehicleOf(x) == v_ || speculative(x))
+      if (graph_.vehicleOf(x) == v_)
         continue;  // v's own plan is being replaced, and what it holds it leaves before coming back
       Other o;
       o.visit = x;
@@ -202,7 +204,8 @@ struct Label
   double heading = 0.0;
   double interval_end = kInfinity;  ///< it must have left the node's resource by then
   std::int32_t parent = -1;
-  double grants[2] = {0.0, 0.0};             ///< stages entered on the way from the parent: arc and node, or just one
+  bool leaving = true;            ///< still to leave the stage held: it cannot come behind visits that wait for that
+  double grants[2] = {0.0, 0.0};  ///< stages entered on the way from the parent: arc and node, or just one
   VisitId behind[2] = {kNoVisit, kNoVisit};  ///< and the visits they are placed behind
   std::uint8_t grant_count = 0;
 };
@@ -326,12 +329,41 @@ std::optional<TimedRoute> TimedPlanner::plan(const PlanGraph& graph, const PlanG
     open.push({l.time + estimate(l.node, l.goal), static_cast<std::int32_t>(labels.size() - 1)});
   };
 
-  Label first;
-  first.node = start.node;
-  first.time = start.ready;
-  first.heading = start.heading;
-  first.interval_end = reserved.leaveBy(model.nodeResource(start.node));
-  push(first);
+  if (!start.onArc())
+  {
+    Label first;
+    first.node = start.node;
+    first.time = start.ready;
+    first.heading = start.heading;
+    first.interval_end = reserved.leaveBy(model.nodeResource(start.node));
+    push(first);
+  }
+  else
+  {
+    // On its arc: the first stage to enter is the node's, and the arc must be left before the next on it needs it.
+    const NodeId from = lanes.otherEnd(start.arc, start.node);
+    const double hold = motion_.hold(start.arc, start.node) / speed;
+    const double off_by = reserved.leaveBy(model.arcResource(start.arc));
+    const std::vector<Interval>& at_node = reserved.intervals(model.nodeResource(start.node), true);
+    for (std::uint32_t q = 0; q < at_node.size(); ++q)
+    {
+      const double enter_node = std::max(start.ready, at_node[q].start);
+      if (enter_node + hold > off_by)
+        break;
+      Label first;
+      first.node = start.node;
+      first.in_arc = start.arc;
+      first.heading = motion_.endHeading(start.arc, from);
+      first.interval = q;
+      first.interval_end = at_node[q].end;
+      first.time = enter_node + hold;
+      first.leaving = false;
+      first.grants[0] = enter_node;
+      first.behind[0] = at_node[q].after;
+      first.grant_count = 1;
+      push(first);
+    }
+  }
 
   std::int32_t found = -1;
   while (!open.empty() && last_expansions_ < max_expansions_)
@@ -371,11 +403,13 @@ std::optional<TimedRoute> TimedPlanner::plan(const PlanGraph& graph, const PlanG
       next.goal = label.goal;
       next.heading = motion_.endHeading(a, n);
       next.parent = index;
+      next.leaving = false;
       if (arc_resource == here)
       {
         // Inside the cluster held: no new resource.
         next.interval = label.interval;
         next.interval_end = label.interval_end;
+        next.leaving = label.leaving;
         next.time = label.time + turning + motion_.driveTime(a, n);
         push(next);
         continue;
@@ -387,9 +421,8 @@ std::optional<TimedRoute> TimedPlanner::plan(const PlanGraph& graph, const PlanG
         const double leave_here = turning + motion_.hold(a, n) / speed;  // from the arc's grant to n released
         const double to_hold = turning + std::max(0.0, motion_.driveTime(a, n) - hold);
         const double deadline = label.interval_end - leave_here;
-        const bool leaving = label.parent < 0;
-        const std::vector<Interval>& at_m = reserved.intervals(there, leaving);
-        for (const Window& w : reserved.windows(arc_resource, d, leaving))
+        const std::vector<Interval>& at_m = reserved.intervals(there, label.leaving);
+        for (const Window& w : reserved.windows(arc_resource, d, label.leaving))
         {
           const double enter_arc = std::max(label.time, w.enter_lo);
           if (enter_arc > std::min(w.enter_hi, deadline))
@@ -417,7 +450,7 @@ std::optional<TimedRoute> TimedPlanner::plan(const PlanGraph& graph, const PlanG
       }
       // Straight into another cluster along one of its arcs.
       const double leave_here = turning + std::min(lanes.arc(a).length, model.mergeDistance()) / speed;
-      const std::vector<Interval>& at_m = reserved.intervals(there, label.parent < 0);
+      const std::vector<Interval>& at_m = reserved.intervals(there, label.leaving);
       for (std::uint32_t q = 0; q < at_m.size(); ++q)
       {
         const double enter_node = std::max(label.time, at_m[q].start);
@@ -442,10 +475,13 @@ std::optional<TimedRoute> TimedPlanner::plan(const PlanGraph& graph, const PlanG
   std::reverse(trail.begin(), trail.end());
   TimedRoute route;
   route.path.length = 0.0;
+  std::uint32_t goals_done = 0;
   for (const Label* l : trail)
   {
+    for (; goals_done < l->goal; ++goals_done)
+      route.goal_times.push_back(l->time);
     route.path.nodes.push_back(l->node);
-    if (l->in_arc != kNoArc)
+    if (l->in_arc != kNoArc && l != trail.front())
     {
       route.path.arcs.push_back(l->in_arc);
       route.path.length += lanes.arc(l->in_arc).length;

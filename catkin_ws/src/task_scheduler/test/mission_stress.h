@@ -240,7 +240,7 @@ private:
     const StagedRoute staged = layout_.model->stages(timed->path);
     std::vector<PlannedStage> planned;
     for (std::size_t i = 1; i < staged.stages.size(); ++i)
-      planned.push_back({staged.stages[i], {1.0, 0.5}, timed->enter.at(i - 1), false, true, timed->after.at(i - 1)});
+      planned.push_back({staged.stages[i], {1.0, 0.5}, timed->enter.at(i - 1), true, timed->after.at(i - 1)});
     if (!supervisor_.setRoute(a.id, timed->path, now_, &planned))
     {
       ++stats.routes_refused;

@@ -59,7 +59,7 @@ public:
   {
     std::vector<PlannedStage> planned;
     for (std::size_t i = 1; i < stages.size(); ++i)
-      planned.push_back({stages[i], {1.0, 0.0}, start + static_cast<double>(i), false, false, kNoVisit});
+      planned.push_back({stages[i], {1.0, 0.0}, start + static_cast<double>(i), false, kNoVisit});
     const PlanGraph::Prediction predicted = graph_.predict(0.0);
     const FleetState::RouteMark mark = state_.routeMark(v);
     state_.replaceRoute(v, stages);
@@ -221,13 +221,13 @@ TEST(PlanGraphTest, PredictionsAddDwellAndWaitForTheVisitBefore)
   const std::vector<Stage> ru = f.route({"D0", "A", "S", "A", "D0"});
   std::vector<PlannedStage> pu;
   for (std::size_t i = 1; i < ru.size(); ++i)
-    pu.push_back({ru[i], {10.0, 1.0}, 10.0 * static_cast<double>(i), false, false, kNoVisit});
+    pu.push_back({ru[i], {10.0, 1.0}, 10.0 * static_cast<double>(i), false, kNoVisit});
   f.state().replaceRoute(u, ru);
   ASSERT_TRUE(f.graph().commit(u, pu, f.graph().predict(0.0)));
   const std::vector<Stage> rw = f.route({"D1", "B", "A", "S", "A", "B", "D1"});
   std::vector<PlannedStage> pw;
   for (std::size_t i = 1; i < rw.size(); ++i)
-    pw.push_back({rw[i], {2.0, 1.0}, 200.0 + static_cast<double>(i), false, false, kNoVisit});
+    pw.push_back({rw[i], {2.0, 1.0}, 200.0 + static_cast<double>(i), false, kNoVisit});
   f.state().replaceRoute(w, rw);
   ASSERT_TRUE(f.graph().commit(w, pw, f.graph().predict(0.0)));
   const PlanGraph::Prediction p = f.graph().predict(0.0);

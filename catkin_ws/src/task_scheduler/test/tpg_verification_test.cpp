@@ -47,7 +47,7 @@ std::vector<PlannedStage> byTime(const std::vector<Stage>& stages, double start)
 {
   std::vector<PlannedStage> planned;
   for (std::size_t i = 1; i < stages.size(); ++i)
-    planned.push_back({stages[i], {1.0, 0.5}, start + static_cast<double>(i), false, false, kNoVisit});
+    planned.push_back({stages[i], {1.0, 0.5}, start + static_cast<double>(i), false, kNoVisit});
   return planned;
 }
 

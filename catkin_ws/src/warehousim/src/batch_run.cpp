@@ -71,6 +71,10 @@ RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner
   Monitor monitor(plan, config.sim.deadlock_timeout_s);
   mission_planner::PlannerParams planner_params = config.planner;
   planner_params.seed = config.sim.seed;
+  planner_params.speed = config.sim.speed;
+  planner_params.yaw_rate = config.sim.yaw_rate;
+  planner_params.lift_s = std::max(config.sim.lift_up_s, config.sim.lift_down_s);
+  planner_params.production_delay_s = config.sim.production_delay_s;
   mission_planner::MissionPlanner planner(graph, plan, planner_params);
   std::map<std::string, std::size_t> index;
   for (std::size_t v = 0; v < count; ++v)

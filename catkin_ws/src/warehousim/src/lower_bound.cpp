@@ -1,5 +1,6 @@
 #include "warehousim/lower_bound.h"
 
+#include <map_processing/spur.h>
 #include <mission_planner/linear_assignment.h>
 
 #include <algorithm>
@@ -41,8 +42,6 @@ public:
   }
   /// Seconds of turning round that a visit of node forces: a dead end is left the way it was entered.
   double turnRound(NodeId node) const { return degree_[node] == 1 ? M_PI / params_.yaw_rate : 0.0; }
-  std::size_t degree(NodeId node) const { return degree_[node]; }
-  bool endpoint(NodeId node) const { return graph_.node(node).kind != NodeKind::Intersection; }
 
 private:
   const map_processing::LaneGraph& graph_;
@@ -57,46 +56,6 @@ struct Job
   std::vector<NodeId> stations;
   NodeId truck = map_processing::kNoNode;
 };
-
-/// A single-lane cul-de-sac with one endpoint at its end: its mouth and its length.
-struct Spur
-{
-  NodeId mouth = map_processing::kNoNode;
-  double drive_s = 0.0;  ///< mouth to the end
-};
-
-/// The spur that ends at node, if node is a dead end reached by a lane without branches or other endpoints.
-bool spurOf(const map_processing::LaneGraph& graph, Map& map, NodeId end, Spur& spur)
-{
-  if (map.degree(end) != 1)
-    return false;
-  NodeId previous = end, here = end;
-  for (std::size_t guard = 0; guard <= graph.nodes().size(); ++guard)
-  {
-    NodeId next = map_processing::kNoNode;
-    for (map_processing::ArcId a : graph.outArcs(here))
-    {
-      const NodeId other = graph.otherEnd(a, here);
-      if (other != previous && graph.arc(a).oneway)
-        return false;  // a one-way lane is no single lane both ways
-      if (other != previous)
-        next = other;
-    }
-    if (next == map_processing::kNoNode)
-      return false;
-    previous = here;
-    here = next;
-    if (map.degree(here) >= 3)
-    {
-      spur.mouth = here;
-      spur.drive_s = map.drive(here, end);
-      return true;
-    }
-    if (map.endpoint(here) || map.degree(here) < 2)
-      return false;
-  }
-  return false;
-}
 
 }  // namespace
 
@@ -141,8 +100,8 @@ TightBound tightTimeLowerBound(const map_processing::LaneGraph& graph, const mis
   {
     double best = kInfinity;
     for (NodeId s : job.stations)
-      best = std::min(best, map.drive(from, s) + params.lift_up_s + map.turnRound(s) + map.drive(s, job.truck) +
-                              params.lift_down_s);
+      best = std::min(
+        best, map.drive(from, s) + params.lift_up_s + map.turnRound(s) + map.drive(s, job.truck) + params.lift_down_s);
     return best;
   };
 
@@ -201,15 +160,15 @@ TightBound tightTimeLowerBound(const map_processing::LaneGraph& graph, const mis
     double bound = kInfinity;
     for (NodeId s : stations)
     {
-      Spur spur;
-      if (!spurOf(graph, map, s, spur))
+      const std::optional<map_processing::Spur> spur = map_processing::spurAt(graph, s);
+      if (!spur)
       {
         bound = 0.0;  // that station can take them all without a spur's limit
         break;
       }
-      const double visit = 2.0 * spur.drive_s + params.lift_up_s + map.turnRound(s);
-      bound = std::min(bound, earliest(spur.mouth) + static_cast<double>(share) * visit +
-                                nearestTruck(spur.mouth, type) + params.lift_down_s);
+      const double visit = 2.0 * spur->length / params.speed + params.lift_up_s + map.turnRound(s);
+      bound = std::min(bound, earliest(spur->mouth) + static_cast<double>(share) * visit +
+                                nearestTruck(spur->mouth, type) + params.lift_down_s);
     }
     if (std::isfinite(bound))
       out.cul_de_sac_s = std::max(out.cul_de_sac_s, bound);
@@ -225,18 +184,18 @@ TightBound tightTimeLowerBound(const map_processing::LaneGraph& graph, const mis
   }
   for (const auto& [truck, count] : per_truck)
   {
-    Spur spur;
-    if (!spurOf(graph, map, truck, spur))
+    const std::optional<map_processing::Spur> spur = map_processing::spurAt(graph, truck);
+    if (!spur)
       continue;
     // The first pallet has to be fetched first; the last visit ends with its drop, not back at the mouth.
     double first = kInfinity;
     for (const Job& job : jobs)
       if (job.truck == truck)
         for (NodeId s : job.stations)
-          first = std::min(first, earliest(s) + params.lift_up_s + map.turnRound(s) + map.drive(s, spur.mouth));
-    const double visit = 2.0 * spur.drive_s + params.lift_down_s + map.turnRound(truck);
-    const double bound =
-      first + static_cast<double>(count) * visit - spur.drive_s - map.turnRound(truck);
+          first = std::min(first, earliest(s) + params.lift_up_s + map.turnRound(s) + map.drive(s, spur->mouth));
+    const double drive = spur->length / params.speed;
+    const double visit = 2.0 * drive + params.lift_down_s + map.turnRound(truck);
+    const double bound = first + static_cast<double>(count) * visit - drive - map.turnRound(truck);
     if (std::isfinite(bound))
       out.cul_de_sac_s = std::max(out.cul_de_sac_s, bound);
   }

@@ -28,8 +28,8 @@ void writeJson(const std::string& path, const std::vector<RunResult>& runs)
         << ", \"idle_pct\": " << m.idle_pct << ", \"waiting_pct\": " << m.waiting_pct
         << ", \"deadlocks\": " << m.deadlocks << ", \"collisions\": " << m.collisions
         << ", \"order_violations\": " << m.order_violations << ", \"lost_or_duplicated\": " << m.lost_or_duplicated
-        << ", \"lb_s\": " << m.lb_s << ", \"lb_tight_s\": " << m.lb_tight_s << ", \"complete\": " << (runs[r].complete ? "true" : "false")
-        << ", \"loading\": {";
+        << ", \"lb_s\": " << m.lb_s << ", \"lb_tight_s\": " << m.lb_tight_s
+        << ", \"complete\": " << (runs[r].complete ? "true" : "false") << ", \"loading\": {";
     std::size_t k = 0;
     for (const auto& [truck, sequence] : m.loading)
       out << (k++ ? ", " : "") << "\"" << truck << "\": \"" << sequence << "\"";
@@ -71,6 +71,7 @@ int main(int argc, char** argv)
   RunConfig config;
   int runs = 1;
   bool dispatch_busy = false;
+  std::string cost;
   po::options_description options(
     "warehousim --map MAP.mif --orders DIR [--planner NAME] [--supervisor NAME] [--release NAME] [--vehicles N] "
     "[--speed V] [--seed S] [--runs R] [--json OUT] [--dispatch-busy 0|1]");
@@ -81,6 +82,7 @@ int main(int argc, char** argv)
     "supervisor", po::value(&config.scheduler.supervisor)->default_value(config.scheduler.supervisor),
     "tpg, banker, modified_banker, lookahead")(
     "release", po::value(&config.planner.release)->default_value(config.planner.release), "on_group_done, on_pickup")(
+    "cost", po::value(&cost), "what a mission costs the planner: distance or time (default: time with tpg)")(
     "dispatch-busy", po::value(&dispatch_busy),
     "give busy vehicles their next mission (default: 1 with tpg, 0 otherwise: the paper's)")(
     "vehicles", po::value(&config.vehicles)->default_value(0), "vehicles (0: one per dock)")(
@@ -99,6 +101,7 @@ int main(int argc, char** argv)
       return 0;
     }
     config.planner.dispatch_busy = vm.count("dispatch-busy") ? dispatch_busy : config.scheduler.supervisor == "tpg";
+    config.planner.cost = vm.count("cost") ? cost : config.scheduler.supervisor == "tpg" ? "time" : "distance";
     if (map.empty() || orders.empty() || runs < 1)
     {
       std::cerr << "warehousim: need --map, --orders and --runs >= 1\n" << options << "\n";

@@ -3,6 +3,8 @@
 /// cost c_t(i, k) of each pair and the route behind it (for the overlap penalty of Section V.B).
 #include <map_processing/lane_graph.h>
 
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +32,19 @@ struct PairRoute
   map_processing::NodeId output = map_processing::kNoNode;
   std::vector<map_processing::ArcId> arcs;  ///< sorted, unique: for overlap
   double length = CostMatrix::kForbidden;
+  double arrive_s = 0.0;  ///< time costs: when it would start at the station (after those already queued)
+};
+
+/// Costs in time rather than distance (PlannerParams::cost "time"): seconds until the pallet is delivered, a
+/// station's queue counted, so that vehicles spread over the stations instead of waiting at the nearest.
+struct TimeCosts
+{
+  double speed = 0.5;   ///< m/s
+  double lift_s = 2.0;  ///< a lift or a drop
+  /// Per loading station: how long one visit keeps it busy (its production, or its dead end's round trip).
+  std::map<map_processing::NodeId, double> service_s;
+  /// Per loading station: how long the missions already on their way there keep it busy, from now.
+  std::map<map_processing::NodeId, double> busy_s;
 };
 
 class AssignmentProblem
@@ -38,8 +53,10 @@ public:
   /// Costs of every (vehicle, mission) pair: the shortest distance from the vehicle over the best
   /// loading station of the pallet's type to the truck (plus remaining_m for busy vehicles);
   /// CostMatrix::kForbidden where no route exists.
+  /// With time, costs are the seconds of TimeCosts instead.
   AssignmentProblem(const map_processing::LaneGraph& graph, const MissionPlan& plan,
-                    std::vector<VehicleStatus> vehicles, std::vector<MissionId> missions);
+                    std::vector<VehicleStatus> vehicles, std::vector<MissionId> missions,
+                    const TimeCosts* time = nullptr);
 
   const std::vector<VehicleStatus>& vehicles() const { return vehicles_; }
   const std::vector<MissionId>& missions() const { return missions_; }
@@ -53,6 +70,8 @@ public:
 
   /// Length of the arcs two pair routes share.
   double overlap(const PairRoute& a, const PairRoute& b) const;
+  /// The time costs the problem was made with, null for distances.
+  const TimeCosts* timeCosts() const { return time_ ? &*time_ : nullptr; }
 
 private:
   const map_processing::LaneGraph& graph_;
@@ -61,6 +80,7 @@ private:
   std::vector<MissionId> missions_;
   CostMatrix costs_;
   std::vector<PairRoute> routes_;  ///< row-major like costs_
+  std::optional<TimeCosts> time_;
 };
 
 /// A decision: vehicle index -> mission index of an AssignmentProblem (-1: none).

@@ -5,6 +5,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -56,8 +57,13 @@ private:
   bool dispatchable(const VehicleStatus& vehicle) const;
   std::size_t vehiclesHoldingEarlyMissions() const;
 
+  /// Time costs now: each station's service time and the queue already on its way there.
+  TimeCosts timeCosts() const;
+
   const map_processing::LaneGraph& graph_;
   bool dispatch_busy_;
+  std::optional<TimeCosts> time_;                         ///< cost "time": the service times
+  std::map<MissionId, map_processing::NodeId> input_of_;  ///< the station each dispatched mission goes to
   OrderBook book_;
   std::unique_ptr<AssignmentStrategy> strategy_;
   std::vector<VehicleStatus> vehicles_;

@@ -16,6 +16,13 @@ struct PlannerParams
   /// so it goes from truck to station with no trip towards its dock between (the paper dispatches idle vehicles
   /// only, false).
   bool dispatch_busy = false;
+  /// What a pair costs: "distance" (the paper's c_t(i, k), metres) or "time" (seconds until the pallet is
+  /// delivered, the queues at the loading stations counted, with the figures below).
+  std::string cost = "distance";
+  double speed = 0.5;               ///< m/s, for time costs
+  double yaw_rate = 1.0;            ///< rad/s turning in place, for time costs
+  double lift_s = 2.0;              ///< s per lift, for time costs
+  double production_delay_s = 5.0;  ///< s between a pallet taken and the next one, for time costs
 
   /// Empty if valid, else "field: what is wrong".
   std::string validate() const;

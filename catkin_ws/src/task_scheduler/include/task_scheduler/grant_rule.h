@@ -40,6 +40,9 @@ public:
   virtual bool grantsOpenResources() const { return false; }
   /// The plan graph, for rules that execute plans; null otherwise.
   virtual const PlanGraph* planGraph() const { return nullptr; }
+  /// Replaces the plan graph by graph (a joint re-plan of it; the state's routes already match it).
+  /// @throws std::logic_error for rules without one
+  virtual void installPlans(PlanGraph graph);
 };
 
 /// The Banker family: a route is accepted and a move granted only if the resulting state is safe by the test.

@@ -49,12 +49,8 @@ struct PlannedStage
   Stage stage;
   VisitTiming timing;
   double enter = 0.0;  ///< planned entry time: placement in the resource's order (earlier first)
-  /// Speculative: a way to the parking that the vehicle's next mission will most likely replace. Its visits go
-  /// after every other planned one, and later plans go before them (and plan as if they were not there) where
-  /// that keeps the graph acyclic.
-  bool soft = false;
-  /// Where the planner placed a firm visit: right behind this other visit (kNoVisit: at the front, behind what
-  /// has entered), if placed; else by time.
+  /// Where the planner placed the visit: right behind this other visit (kNoVisit: at the front, behind what has
+  /// entered), if placed; else by time.
   bool placed = false;
   VisitId after = kNoVisit;
 };
@@ -81,13 +77,17 @@ public:
   std::size_t vehicleCount() const { return chains_.size(); }
 
   /// Replaces the visits v has not entered by stages (its route after the stage it holds, as in the FleetState),
-  /// each placed in its resource's queue after every visit already entered there: a placed firm stage where the
-  /// planner put it, before any soft visit; another firm one before the first planned visit that predicted
-  /// (predict() of this graph, as the planner saw it) has entering later, or that is soft; soft stages after every
-  /// firm one, by time among the soft. If the result breaks acyclicity or puts a visit after another vehicle's
-  /// last one, it tries again with every new visit at the end of its queue; if that fails too, nothing changes.
+  /// each placed in its resource's queue after every visit already entered there: a placed stage where the planner
+  /// put it, another before the first planned visit that predicted (predict() of this graph, as the planner saw
+  /// it) has entering later. If the result breaks acyclicity or puts a visit after another vehicle's last one, it
+  /// tries again with every new visit at the end of its queue; if that fails too, nothing changes.
+  /// With fallback false, the planner's placement only, and only acyclicity checked (in a joint re-plan the
+  /// vehicles not planned yet will be: nothing may wait after their last visits only once the re-plan is done).
   /// @return whether the stages were committed
-  bool commit(VehicleIndex v, const std::vector<PlannedStage>& stages, const Prediction& predicted);
+  bool commit(VehicleIndex v, const std::vector<PlannedStage>& stages, const Prediction& predicted,
+              bool fallback = true);
+  /// Takes v's visits not entered out of the graph (its chain ends at the stage it holds), as a re-plan starts.
+  void dropPlanned(VehicleIndex v);
   /// As commit(), every new visit at the end of its queue (the placement that needs no timing).
   bool commitLast(VehicleIndex v, const std::vector<Stage>& stages);
 
@@ -108,8 +108,10 @@ public:
   /// flags indexed by VisitId. A new plan for v must put its visits before them, or v could never get out.
   std::vector<char> waitingFor(VehicleIndex v) const;
 
-  /// Predicted times, propagated from now through the graph with the visits' timings.
-  Prediction predict(double now) const;
+  /// Predicted times, propagated from now through the graph with the visits' timings. leave_at, if given, says
+  /// for vehicles whose chain is about to be re-planned when they will leave the stage they hold (infinity: never):
+  /// the visits waiting for them are predicted from then, not as if they vanished.
+  Prediction predict(double now, const std::vector<double>* leave_at = nullptr) const;
   /// Whether the two properties of deadlock freedom hold; empty if so, else what breaks.
   std::string check() const;
   /// The events of one cycle (2x: entry of visit x, 2x + 1: its exit), each with an edge to the next and the last
@@ -123,7 +125,6 @@ public:
   VehicleIndex vehicleOf(VisitId x) const { return visits_[x].vehicle; }
   const Stage& stageOf(VisitId x) const { return visits_[x].stage; }
   bool enteredVisit(VisitId x) const { return visits_[x].entered; }
-  bool softVisit(VisitId x) const { return visits_[x].soft; }
   double enteredAt(VisitId x) const { return visits_[x].entered_at; }
   const VisitTiming& timing(VisitId x) const { return visits_[x].timing; }
   /// The visit after x in its vehicle's chain, kNoVisit for the last.
@@ -141,7 +142,6 @@ private:
     Stage stage;
     VisitTiming timing;
     bool entered = false;
-    bool soft = false;
     double entered_at = 0.0;
     VisitId next = kNoVisit;
     VisitId prev = kNoVisit;
@@ -150,7 +150,6 @@ private:
 
   VisitId allocate(VehicleIndex v, const Stage& stage, const VisitTiming& timing);
   void release(VisitId x);
-  void dropPlanned(VehicleIndex v);
   void appendToChain(VehicleIndex v, VisitId x);
   std::size_t position(VisitId x) const;
   /// Events: 2x is the entry of visit x, 2x + 1 its exit. Calls f(successor, minimum delay) for every edge leaving

@@ -81,6 +81,13 @@ public:
                 const std::vector<PlannedStage>* plan = nullptr);
   /// As above, for a node path (the shortest allowed arc between consecutive nodes).
   bool setRoute(const std::string& id, const std::vector<map_processing::NodeId>& nodes, double now);
+  /// Plan-executing rules (tpg): gives several vehicles new routes at once with the plan graph they were planned in
+  /// (a joint re-plan, FleetPlanner: each vehicle's chain in graph is its current stage then the route's stages).
+  /// Each path starts at position(id); a vehicle on an arc keeps it in front of the path's stages.
+  /// @throws std::invalid_argument if a route does not fit where its vehicle is; std::logic_error if graph fails
+  ///         its check or the rule has no plans
+  void replaceRoutes(const std::vector<std::pair<std::string, map_processing::GraphPath>>& routes, PlanGraph graph,
+                     double now);
   /// The node a new route must start at: where the vehicle leaves its current stage.
   map_processing::NodeId position(const std::string& id) const;
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "task_scheduler/branching.h"
+#include "task_scheduler/fleet_planner.h"
 #include "task_scheduler/motion_model.h"
 #include "task_scheduler/resource_model.h"
 #include "task_scheduler/route_geometry.h"
@@ -138,8 +138,7 @@ private:
     bool exit_pending = false;
     map_processing::NodeId last_node = map_processing::kNoNode;
     double distance_m = 0.0;
-    double heading = 0.0;    ///< rad, at the end of the last command sent
-    bool soft_tail = false;  ///< tpg: its route ends with a speculative way to the dock (a mission's last leg)
+    double heading = 0.0;  ///< rad, at the end of the last command sent
   };
 
   Vehicle& vehicle(const std::string& id);
@@ -147,8 +146,15 @@ private:
   const StageGeometry& current(const Vehicle& v) const { return v.stages[stageOffset(v)]; }
   bool stationAction(const Vehicle& v, map_processing::NodeId node) const;
   bool tryRoute(Vehicle& v, double now);
-  /// tpg: plans the rest of the mission in time and commits it.
+  /// tpg: plans the rest of the mission in time and commits it, with everyone else that can be re-planned.
   bool planRoute(Vehicle& v, double now);
+  /// tpg: re-plans every vehicle that can be (FleetPlanner) and installs the plans; whether it did.
+  bool replanAll(double now);
+  /// tpg: what a vehicle is to be planned for now, if it can be re-planned now (not in transition, not inside a
+  /// cluster or driving to its node).
+  bool planRequest(const Vehicle& v, const PlanGraph::Prediction& predicted, double now, PlanRequest& request) const;
+  /// The goals of the vehicle's missions from its phase on, and its parking.
+  void missionGoals(const Vehicle& v, PlanRequest& request) const;
   /// Takes an accepted route's geometry, keeping the rest of a cluster stage the vehicle is inside.
   void adoptRoute(Vehicle& v, std::vector<StageGeometry> stages, const StageGeometry& old);
   /// A refused route leaves the supervisor on the rest of the old one, counted from its current stage.
@@ -168,13 +174,14 @@ private:
   const ArcHolds& holds_;
   MotionModel motion_;
   TimedPlanner planner_;
-  Branching branching_;
+  FleetPlanner fleet_planner_;
   Supervisor supervisor_;
   SchedulerParams params_;
   VehicleLink& link_;
   SchedulerListener& listener_;
   std::function<bool(int)> may_deliver_;
   std::map<std::string, Vehicle> vehicles_;
+  bool replan_due_ = false;  ///< tpg: re-plan the fleet at the next settle()
 };
 
 }  // namespace task_scheduler

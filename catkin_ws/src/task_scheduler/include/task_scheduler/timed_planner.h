@@ -8,6 +8,7 @@
 /// waiting where the vehicle stands (at a node, or at an arc's hold point). The result's entry times place its
 /// visits in the order (PlanGraph::commit), so that a plan that fits delays nobody.
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <optional>
 #include <vector>
@@ -26,12 +27,15 @@ struct RouteGoal
   double dwell = 0.0;
 };
 
-/// Where the vehicle starts: it stands on node (in the stage it holds) from time ready on, heading so.
+/// Where the vehicle starts: it stands on node (in the stage it holds) from time ready on, heading so; or, if arc
+/// is set, it holds that arc, on its way to node, whose resource it may ask for from time ready on.
 struct RouteStart
 {
   map_processing::NodeId node = map_processing::kNoNode;
   double heading = 0.0;
   double ready = 0.0;
+  map_processing::ArcId arc = std::numeric_limits<map_processing::ArcId>::max();
+  bool onArc() const { return arc != std::numeric_limits<map_processing::ArcId>::max(); }
 };
 
 struct TimedRoute
@@ -41,7 +45,8 @@ struct TimedRoute
   /// visit in its resource's order it is planned behind (kNoVisit: at the front).
   std::vector<double> enter;
   std::vector<VisitId> after;
-  double arrival = 0.0;  ///< at the last goal
+  std::vector<double> goal_times;  ///< when each goal's work is done (for the last: when the vehicle is there)
+  double arrival = 0.0;            ///< at the last goal
 };
 
 class TimedPlanner
@@ -52,8 +57,8 @@ public:
   /// search (then it gives up).
   TimedPlanner(const MotionModel& motion, double headway_s, double slack_s, std::size_t max_expansions = 50000);
 
-  /// v's route from start through goals, in time against the visits of every other vehicle as predicted (but
-  /// their speculative ones, which go after it). Resources marked in avoid (others' parkings) are never entered.
+  /// v's route from start through goals, in time against the visits of every other vehicle as predicted. Resources
+  /// marked in avoid (others' parkings) are never entered.
   /// @return nullopt if no route was found within the search bound
   std::optional<TimedRoute> plan(const PlanGraph& graph, const PlanGraph::Prediction& predicted, VehicleIndex v,
                                  const RouteStart& start, const std::vector<RouteGoal>& goals,

@@ -3,6 +3,7 @@
 /// granted when the order of visits allows it and the physical check passes. Safety needs no look at the future:
 /// the graph stays acyclic and nothing waits on a parked vehicle, so every wait ends (plan_graph.h).
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "task_scheduler/grant_rule.h"
@@ -27,6 +28,7 @@ public:
   void findFinishable(FleetState& state, std::vector<char>& finishable) override;
   bool grantsOpenResources() const override { return true; }
   const PlanGraph* planGraph() const override { return &graph_; }
+  void installPlans(PlanGraph graph) override { graph_ = std::move(graph); }
 
 private:
   PlanGraph graph_;

@@ -1,0 +1,72 @@
+#pragma once
+/// Re-planning several vehicles at once (prioritised planning with a search over priority orders, Bennewitz et
+/// al. 2002): their planned visits are taken out of the plan graph, then each is planned in time (TimedPlanner)
+/// against the visits already there, one after another; the order that gets the work done earliest (the sum of
+/// the times the vehicles finish their work) wins. A plan made earlier is thus not a fixed obstacle for ever: at
+/// every re-plan a vehicle that is late or in a dead end may come first. The result is a whole plan graph, checked
+/// like any commit (acyclic, nothing after a parked vehicle); the caller installs it or keeps the old one.
+#include <map>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "task_scheduler/motion_model.h"
+#include "task_scheduler/plan_graph.h"
+#include "task_scheduler/route_geometry.h"
+#include "task_scheduler/timed_planner.h"
+
+namespace task_scheduler
+{
+/// What one vehicle is to be planned for.
+struct PlanRequest
+{
+  VehicleIndex vehicle = kNoVehicle;
+  RouteStart start;
+  std::vector<RouteGoal> goals;                   ///< the last is its parking
+  std::map<map_processing::NodeId, double> work;  ///< seconds it works at these nodes (lifts)
+  int rank = 0;                                   ///< lower first in the first order tried
+};
+
+/// One vehicle's plan.
+struct PlannedRoute
+{
+  VehicleIndex vehicle = kNoVehicle;
+  map_processing::GraphPath path;     ///< from start.node
+  std::vector<StageGeometry> stages;  ///< routeGeometry(path)
+  /// The stages to commit: those of path after the one held (on an arc start: all of them).
+  std::vector<PlannedStage> planned;
+  double done_at = 0.0;  ///< its last work goal done (the parking reached, without work)
+};
+
+struct JointPlan
+{
+  std::vector<PlannedRoute> routes;
+  PlanGraph graph;
+  double score = 0.0;
+};
+
+class FleetPlanner
+{
+public:
+  /// orders: priority orders tried (the ranked one, then shuffles); seed for the shuffles.
+  FleetPlanner(const MotionModel& motion, const TimedPlanner& planner, std::size_t orders, unsigned seed);
+
+  /// Plans the requests together. parkings: every vehicle's parking (a vehicle never enters another's).
+  /// @return nullopt if no order planned everyone
+  std::optional<JointPlan> plan(const PlanGraph& graph, const std::vector<PlanRequest>& requests,
+                                const std::vector<ResourceId>& parkings, double now);
+
+  /// The stages of a timed route as they are committed, with their timing and placement.
+  PlannedRoute route(const PlanRequest& request, const TimedRoute& timed) const;
+
+private:
+  std::optional<JointPlan> planInOrder(const PlanGraph& graph, const std::vector<const PlanRequest*>& order,
+                                       const std::vector<ResourceId>& parkings, double now) const;
+
+  const MotionModel& motion_;
+  const TimedPlanner& planner_;
+  std::size_t orders_;
+  std::mt19937 rng_;
+};
+
+}  // namespace task_scheduler

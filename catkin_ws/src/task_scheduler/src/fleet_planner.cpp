@@ -1,0 +1,92 @@
+#include "task_scheduler/fleet_planner.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace task_scheduler
+{
+namespace
+{
+using map_processing::NodeId;
+
+}  // namespace
+
+FleetPlanner::FleetPlanner(const MotionModel& motion, const TimedPlanner& planner, std::size_t orders, unsigned seed)
+  : motion_(motion), planner_(planner), orders_(std::max<std::size_t>(1, orders)), rng_(seed)
+{
+}
+
+PlannedRoute FleetPlanner::route(const PlanRequest& request, const TimedRoute& timed) const
+{
+  PlannedRoute out;
+  out.vehicle = request.vehicle;
+  out.path = timed.path;
+  out.stages = routeGeometry(motion_.model(), timed.path);
+  const std::vector<VisitTiming> timings = motion_.stageTimings(out.stages, request.start.heading, request.work);
+  std::size_t enter = 0;
+  for (std::size_t i = request.start.onArc() ? 0 : 1; i < out.stages.size(); ++i, ++enter)
+    out.planned.push_back({out.stages[i].stage, timings[i], timed.enter.at(enter), true, timed.after.at(enter)});
+  // When its work is done; a vehicle only going to park has none to be done.
+  if (request.goals.size() > 1 && timed.goal_times.size() >= request.goals.size() - 1)
+    out.done_at = timed.goal_times[request.goals.size() - 2];
+  return out;
+}
+
+std::optional<JointPlan> FleetPlanner::planInOrder(const PlanGraph& graph, const std::vector<const PlanRequest*>& order,
+                                                   const std::vector<ResourceId>& parkings, double now) const
+{
+  JointPlan joint{{}, graph, 0.0};
+  // Until planned, each leaves what it holds when it is ready to: others waiting for it are predicted from then.
+  std::vector<double> leave_at(parkings.size(), std::numeric_limits<double>::infinity());
+  for (const PlanRequest* request : order)
+  {
+    joint.graph.dropPlanned(request->vehicle);
+    leave_at[request->vehicle] = request->start.ready;
+  }
+  std::vector<char> avoid(motion_.model().resources().size(), 0);
+  for (const PlanRequest* request : order)
+  {
+    for (VehicleIndex u = 0; u < parkings.size(); ++u)
+      avoid[parkings[u]] = u != request->vehicle ? 1 : 0;
+    const PlanGraph::Prediction predicted = joint.graph.predict(now, &leave_at);
+    const std::optional<TimedRoute> timed =
+      planner_.plan(joint.graph, predicted, request->vehicle, request->start, request->goals, avoid);
+    if (!timed)
+      return std::nullopt;
+    PlannedRoute planned = route(*request, *timed);
+    if (!joint.graph.commit(request->vehicle, planned.planned, predicted, false))
+      return std::nullopt;
+    joint.score += planned.done_at;
+    joint.routes.push_back(std::move(planned));
+    leave_at[request->vehicle] = std::numeric_limits<double>::infinity();  // its chain says from now on
+  }
+  if (!joint.graph.check().empty())
+    return std::nullopt;
+  return joint;
+}
+
+std::optional<JointPlan> FleetPlanner::plan(const PlanGraph& graph, const std::vector<PlanRequest>& requests,
+                                            const std::vector<ResourceId>& parkings, double now)
+{
+  std::vector<const PlanRequest*> order;
+  for (const PlanRequest& request : requests)
+    order.push_back(&request);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const PlanRequest* a, const PlanRequest* b) { return a->rank < b->rank; });
+  std::optional<JointPlan> best;
+  for (std::size_t k = 0; k < orders_; ++k)
+  {
+    if (k > 0)
+    {
+      if (order.size() < 2)
+        break;
+      std::shuffle(order.begin(), order.end(), rng_);
+    }
+    std::optional<JointPlan> joint = planInOrder(graph, order, parkings, now);
+    if (joint && (!best || joint->score < best->score))
+      best = std::move(joint);
+  }
+  return best;
+}
+
+}  // namespace task_scheduler
