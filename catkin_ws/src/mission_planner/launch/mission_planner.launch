@@ -3,10 +3,14 @@
   <arg name="scenario" default="$(find mission_planner)/../../../orders/s1"/>
   <arg name="method" default="munkres_sa"/>
   <arg name="release" default="on_group_done"/>
+  <arg name="dispatch_busy" default="true" doc="give a busy vehicle its next mission (false: the paper's, idle only)"/>
+  <arg name="cost" default="time" doc="what a pair costs: time, or distance (the paper's)"/>
   <node pkg="mission_planner" type="mission_planner_node" name="mission_planner" output="screen" required="true">
     <rosparam command="load" file="$(find mission_planner)/config/default.yaml"/>
     <param name="scenario_dir" value="$(arg scenario)"/>
     <param name="method" value="$(arg method)"/>
     <param name="release" value="$(arg release)"/>
+    <param name="dispatch_busy" value="$(arg dispatch_busy)"/>
+    <param name="cost" value="$(arg cost)"/>
   </node>
 </launch>

@@ -192,6 +192,7 @@ void MissionPlannerRos::publishAssignments(const std::vector<Dispatch>& dispatch
     assignment.mission = toMessage(planner_->book().plan().missions[d.mission]);
     assignment.mission.input_station = graph_->node(d.input).name;
     assignment.cost = d.cost;
+    assignment.deliverable = planner_->book().mayDeliver(d.mission);
     message.assignments.push_back(assignment);
   }
   assignments_pub_.publish(message);

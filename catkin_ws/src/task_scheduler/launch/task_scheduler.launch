@@ -1,6 +1,6 @@
 <!-- Routing and supervision behind the GoTo TCP port. -->
 <launch>
-  <arg name="supervisor" default="modified_banker"/>
+  <arg name="supervisor" default="tpg"/>
   <arg name="vehicles" default="0"/>
   <arg name="address" default="127.0.0.1"/>
   <arg name="port" default="7373"/>

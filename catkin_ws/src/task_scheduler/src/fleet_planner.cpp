@@ -1,6 +1,7 @@
 #include "task_scheduler/fleet_planner.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace task_scheduler
@@ -12,7 +13,7 @@ using map_processing::NodeId;
 }  // namespace
 
 FleetPlanner::FleetPlanner(const MotionModel& motion, const TimedPlanner& planner, std::size_t orders, unsigned seed)
-  : motion_(motion), planner_(planner), orders_(std::max<std::size_t>(1, orders)), rng_(seed)
+  : motion_(motion), planner_(planner), orders_(std::max<std::size_t>(1, orders)), seed_(seed)
 {
 }
 
@@ -66,13 +67,19 @@ std::optional<JointPlan> FleetPlanner::planInOrder(const PlanGraph& graph, const
 }
 
 std::optional<JointPlan> FleetPlanner::plan(const PlanGraph& graph, const std::vector<PlanRequest>& requests,
-                                            const std::vector<ResourceId>& parkings, double now)
+                                            const std::vector<ResourceId>& parkings, double now) const
 {
   std::vector<const PlanRequest*> order;
   for (const PlanRequest& request : requests)
     order.push_back(&request);
   std::stable_sort(order.begin(), order.end(),
                    [](const PlanRequest* a, const PlanRequest* b) { return a->rank < b->rank; });
+  // The shuffles depend on the moment and who is planned only, never on how often the planner ran before: the
+  // same situation gets the same plan (a run through ROS and TCP takes the batch run's decisions).
+  std::uint64_t seed = seed_ ^ static_cast<std::uint64_t>(std::llround(now * 1000.0));
+  for (const PlanRequest* request : order)
+    seed = seed * 1000003u + request->vehicle + 1;
+  std::mt19937 rng(static_cast<std::mt19937::result_type>(seed ^ (seed >> 32)));
   std::optional<JointPlan> best;
   for (std::size_t k = 0; k < orders_; ++k)
   {
@@ -80,7 +87,7 @@ std::optional<JointPlan> FleetPlanner::plan(const PlanGraph& graph, const std::v
     {
       if (order.size() < 2)
         break;
-      std::shuffle(order.begin(), order.end(), rng_);
+      std::shuffle(order.begin(), order.end(), rng);
     }
     std::optional<JointPlan> joint = planInOrder(graph, order, parkings, now);
     if (joint && (!best || joint->score < best->score))

@@ -39,6 +39,13 @@ SchedulerNodeParams loadSchedulerNodeParams(const ros::NodeHandle& private_nh)
   SchedulerParams& s = params.scheduler;
   private_nh.param("supervisor", s.supervisor, s.supervisor);
   private_nh.param("k_routes", s.k_routes, s.k_routes);
+  private_nh.param("tpg_headway_s", s.tpg_headway_s, s.tpg_headway_s);
+  private_nh.param("tpg_slack_s", s.tpg_slack_s, s.tpg_slack_s);
+  private_nh.param("tpg_orders", s.tpg_orders, s.tpg_orders);
+  private_nh.param("motion_speed", s.motion.speed, s.motion.speed);
+  private_nh.param("motion_yaw_rate", s.motion.yaw_rate, s.motion.yaw_rate);
+  private_nh.param("motion_turn_threshold", s.motion.turn_threshold, s.motion.turn_threshold);
+  private_nh.param("motion_lift_s", s.motion.lift_s, s.motion.lift_s);
   private_nh.param("address", s.address, s.address);
   private_nh.param("port", s.port, s.port);
   private_nh.param("heartbeat_timeout_s", s.heartbeat_timeout_s, s.heartbeat_timeout_s);
@@ -112,6 +119,9 @@ void TaskSchedulerRos::onAssignments(const warehouse_msgs::AssignmentArray& mess
       publishEvent(warehouse_msgs::PalletEvent::RETURNED, a.vehicle, order.id, "unknown station");
       continue;
     }
+    // The mission's status may come after its assignment: the assignment says whether it may be delivered.
+    if (a.deliverable)
+      deliverable_.insert(order.id);
     try
     {
       scheduler_->assign(a.vehicle, order, now());

@@ -13,7 +13,11 @@
   <arg name="orders" default="$(find warehouse_bringup)/../../../orders/$(arg scenario)"/>
   <arg name="vehicles" default="0"/>
   <arg name="planner" default="munkres_sa"/>
-  <arg name="supervisor" default="modified_banker"/>
+  <arg name="supervisor" default="tpg" doc="tpg, or the paper's family: modified_banker, banker, lookahead"/>
+  <!-- With tpg the planner gives busy vehicles their next mission and weighs time; the Banker family runs the
+       paper's planner (idle vehicles, distances). -->
+  <arg name="dispatch_busy" default="$(eval supervisor == 'tpg')"/>
+  <arg name="cost" default="$(eval 'time' if supervisor == 'tpg' else 'distance')"/>
   <arg name="release" default="on_group_done"/>
   <arg name="port" default="7373"/>
   <arg name="exit_when_done" default="true"/>
@@ -62,6 +66,8 @@
     <arg name="scenario" value="$(arg orders)"/>
     <arg name="method" value="$(arg planner)"/>
     <arg name="release" value="$(arg release)"/>
+    <arg name="dispatch_busy" value="$(arg dispatch_busy)"/>
+    <arg name="cost" value="$(arg cost)"/>
   </include>
   <include file="$(find task_scheduler)/launch/task_scheduler.launch">
     <arg name="supervisor" value="$(arg supervisor)"/>

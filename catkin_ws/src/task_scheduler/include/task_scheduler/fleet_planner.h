@@ -5,6 +5,7 @@
 /// the times the vehicles finish their work) wins. A plan made earlier is thus not a fixed obstacle for ever: at
 /// every re-plan a vehicle that is late or in a dead end may come first. The result is a whole plan graph, checked
 /// like any commit (acyclic, nothing after a parked vehicle); the caller installs it or keeps the old one.
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <random>
@@ -54,7 +55,7 @@ public:
   /// Plans the requests together. parkings: every vehicle's parking (a vehicle never enters another's).
   /// @return nullopt if no order planned everyone
   std::optional<JointPlan> plan(const PlanGraph& graph, const std::vector<PlanRequest>& requests,
-                                const std::vector<ResourceId>& parkings, double now);
+                                const std::vector<ResourceId>& parkings, double now) const;
 
   /// The stages of a timed route as they are committed, with their timing and placement.
   PlannedRoute route(const PlanRequest& request, const TimedRoute& timed) const;
@@ -66,7 +67,7 @@ private:
   const MotionModel& motion_;
   const TimedPlanner& planner_;
   std::size_t orders_;
-  std::mt19937 rng_;
+  std::uint64_t seed_;
 };
 
 }  // namespace task_scheduler

@@ -18,16 +18,16 @@ struct MotionParams
 
 struct SchedulerParams
 {
-  std::string supervisor = "modified_banker";  ///< tpg, or a safety test: banker, modified_banker or lookahead
-  double tpg_headway_s = 2.0;                  ///< tpg: predicted gap behind the vehicle ahead on an arc, s
-  double tpg_slack_s = 3.0;                    ///< tpg: how long a new plan may keep a planned visit waiting, s
-  int tpg_orders = 6;                          ///< tpg: priority orders a joint re-plan tries, >= 1
-  MotionParams motion;                         ///< tpg: how vehicles move (parameters motion_speed, ...)
-  int k_routes = 5;                            ///< alternative routes tried (k shortest), >= 1
-  std::string address = "127.0.0.1";           ///< GoTo server address (loopback by default)
-  int port = 7373;                             ///< GoTo server TCP port, 1..65535
-  double heartbeat_timeout_s = 3.0;            ///< a vehicle silent this long is treated as stopped
-  int max_line_bytes = 4096;                   ///< longest GoTo message accepted
+  std::string supervisor = "tpg";     ///< tpg, or a safety test: banker, modified_banker or lookahead
+  double tpg_headway_s = 2.0;         ///< tpg: predicted gap behind the vehicle ahead on an arc, s
+  double tpg_slack_s = 3.0;           ///< tpg: how long a new plan may keep a planned visit waiting, s
+  int tpg_orders = 6;                 ///< tpg: priority orders a joint re-plan tries, >= 1
+  MotionParams motion;                ///< tpg: how vehicles move (parameters motion_speed, ...)
+  int k_routes = 5;                   ///< alternative routes tried (k shortest), >= 1
+  std::string address = "127.0.0.1";  ///< GoTo server address (loopback by default)
+  int port = 7373;                    ///< GoTo server TCP port, 1..65535
+  double heartbeat_timeout_s = 3.0;   ///< a vehicle silent this long is treated as stopped
+  int max_line_bytes = 4096;          ///< longest GoTo message accepted
 
   /// Empty if valid, else "field: what is wrong".
   std::string validate() const;
