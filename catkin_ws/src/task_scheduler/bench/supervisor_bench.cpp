@@ -1,10 +1,11 @@
 // Decision time of the supervisor per request, for growing fleets on growing grids: every vehicle runs missions
 // dock -> station -> dock in a random order of events, and each request() is timed. As real vehicles do, a vehicle
-// asks once per stage; if denied it waits to be granted by a re-check (in advance(), timed separately). One line
-// per fleet size and safety test:
+// asks once per stage; if denied it waits to be granted by a re-check (in advance(), timed separately). Under tpg
+// each mission is planned in time (TimedPlanner against the plan graph's predictions) and committed: that is timed
+// too, per committed leg. One line per fleet size and supervisor:
 //   supervisor=modified_banker vehicles=N nodes=M median_us=.. p99_us=..
-// followed by a comment line with the counts and the time spent in advance() (which re-checks waiting vehicles).
-// Never fails on time. Usage: supervisor_bench [missions per vehicle, default 2]
+// followed by a comment line with the counts, the time spent in advance() (which re-checks waiting vehicles) and,
+// under tpg, planning per leg. Never fails on time. Usage: supervisor_bench [missions per vehicle, default 2]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -13,7 +14,9 @@
 #include <string>
 #include <vector>
 
+#include "task_scheduler/motion_model.h"
 #include "task_scheduler/supervisor.h"
+#include "task_scheduler/timed_planner.h"
 
 namespace
 {
@@ -90,15 +93,44 @@ void run(std::size_t vehicles, int side, const std::string& test, std::size_t mi
   Supervisor supervisor(model, params);
 
   std::vector<std::string> ids;
+  std::vector<double> request_us, advance_us;
   std::vector<std::size_t> missions_left(vehicles, missions_per_vehicle);
   double now = 0.0;
+  const task_scheduler::MotionModel motion(model, nullptr, params.motion);
+  const task_scheduler::TimedPlanner planner(motion, params.tpg_headway_s, params.tpg_slack_s);
+  std::vector<double> plan_us;
+  std::size_t unplanned = 0;
+  // Under tpg: the mission planned in time and committed with its placement; false if it could not be.
+  const auto planMission = [&](std::size_t v, NodeId s)
+  {
+    const auto t0 = Clock::now();
+    const task_scheduler::FleetState& state = supervisor.state();
+    std::vector<char> avoid(model.resources().size(), 0);
+    for (task_scheduler::VehicleIndex u = 0; u < state.vehicleCount(); ++u)
+      if (u != v)
+        avoid[state.parking(u)] = 1;
+    const task_scheduler::PlanGraph& graph = *supervisor.planGraph();
+    const auto timed = planner.plan(graph, graph.predict(now), static_cast<task_scheduler::VehicleIndex>(v),
+                                    {grid.docks[v], 0.0, now}, {{s, 2.0}, {grid.docks[v], 0.0}}, avoid);
+    bool committed = false;
+    if (timed)
+    {
+      const task_scheduler::StagedRoute staged = model.stages(timed->path);
+      std::vector<task_scheduler::PlannedStage> planned;
+      for (std::size_t i = 1; i < staged.stages.size(); ++i)
+        planned.push_back({staged.stages[i], {1.0, 0.5}, timed->enter.at(i - 1), true, timed->after.at(i - 1)});
+      committed = supervisor.setRoute(ids[v], timed->path, now, &planned);
+    }
+    plan_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+    unplanned += committed ? 0 : 1;
+    return committed;
+  };
   for (std::size_t v = 0; v < vehicles; ++v)
   {
     ids.push_back("agv_" + std::to_string(v + 1));
     supervisor.addVehicle(ids.back(), grid.docks[v], now);
   }
   std::uniform_int_distribution<std::size_t> station(0, grid.stations.size() - 1);
-  std::vector<double> request_us, advance_us;
   std::size_t grants = 0, denials = 0, stalls = 0;
 
   std::vector<char> waiting(vehicles, 0);
@@ -138,7 +170,15 @@ void run(std::size_t vehicles, int side, const std::string& test, std::size_t mi
     }
     else if (supervisor.routeDone(id))
     {
-      if (missions_left[v] > 0)
+      if (missions_left[v] > 0 && test == "tpg")
+      {
+        if (planMission(v, grid.stations[station(rng)]))
+        {
+          --missions_left[v];
+          acted = true;
+        }
+      }
+      else if (missions_left[v] > 0)
       {
         const NodeId s = grid.stations[station(rng)];
         map_processing::GraphPath path = model.graph().shortestPath(grid.docks[v], s);
@@ -180,6 +220,9 @@ void run(std::size_t vehicles, int side, const std::string& test, std::size_t mi
     "advance_p99_us=%.1f\n",
     side, side, model.resources().size(), request_us.size(), grants, denials, stalls, percentile(advance_us, 0.5),
     percentile(advance_us, 0.99));
+  if (test == "tpg")
+    std::printf("#   tpg planning per committed leg: legs=%zu median_us=%.1f p99_us=%.1f refused=%zu\n", plan_us.size(),
+                percentile(plan_us, 0.5), percentile(plan_us, 0.99), unplanned);
   std::fflush(stdout);
 }
 
@@ -190,7 +233,7 @@ int main(int argc, char** argv)
   const std::size_t missions = argc > 1 ? std::strtoul(argv[1], nullptr, 10) : 2;
   const std::pair<std::size_t, int> sizes[] = {{4, 10}, {16, 20}, {64, 30}, {256, 40}};
   for (const auto& [vehicles, side] : sizes)
-    for (const char* test : {"banker", "modified_banker"})
+    for (const char* test : {"banker", "modified_banker", "tpg"})
       run(vehicles, side, test, vehicles > 64 ? 1 : missions);  // 256 vehicles: one mission each keeps it minutes
   return 0;
 }

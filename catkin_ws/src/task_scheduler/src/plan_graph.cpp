@@ -114,23 +114,28 @@ void PlanGraph::dropPlanned(VehicleIndex v)
 bool PlanGraph::commit(VehicleIndex v, const std::vector<PlannedStage>& stages, const Prediction& predicted,
                        bool fallback)
 {
+  // The graph was acyclic: a cycle now must run through one of v's new visits.
   const PlanGraph saved = *this;
   place(v, stages, &predicted);
-  if (!fallback)
-  {
-    if (findCycle().empty())
-      return true;
-    *this = saved;
-    return false;
-  }
-  if (check().empty())
+  if (!cycleThrough(plannedOf(v)) && (!fallback || parkedCheck().empty()))
     return true;
   *this = saved;
+  if (!fallback)
+    return false;
   place(v, stages, nullptr);
-  if (check().empty())
+  if (!cycleThrough(plannedOf(v)) && parkedCheck().empty())
     return true;
   *this = saved;
   return false;
+}
+
+std::vector<VisitId> PlanGraph::plannedOf(VehicleIndex v) const
+{
+  std::vector<VisitId> out;
+  for (VisitId x : chains_[v])
+    if (!visits_[x].entered)
+      out.push_back(x);
+  return out;
 }
 
 bool PlanGraph::commitLast(VehicleIndex v, const std::vector<Stage>& stages)
@@ -141,7 +146,7 @@ bool PlanGraph::commitLast(VehicleIndex v, const std::vector<Stage>& stages)
     planned.push_back({stage, {}, 0.0, false, kNoVisit});
   const PlanGraph saved = *this;
   place(v, planned, nullptr);
-  if (check().empty())
+  if (!cycleThrough(plannedOf(v)) && parkedCheck().empty())
     return true;
   *this = saved;
   return false;
@@ -226,7 +231,13 @@ bool PlanGraph::promote(VehicleIndex v)
   // v goes before them from here on: on every resource, each of v's planned visits moves ahead of theirs. The
   // order between v and them changes as a whole, so that their later visits do not wait on v's nor v's on theirs
   // the other way round; the result must stay acyclic.
-  const PlanGraph saved = *this;
+  struct Move
+  {
+    VisitId visit;
+    std::size_t from, to;
+  };
+  std::vector<Move> moves;
+  std::vector<VisitId> moved;
   for (VisitId x : chains_[v])
   {
     if (visits_[x].entered)
@@ -241,10 +252,18 @@ bool PlanGraph::promote(VehicleIndex v)
       continue;
     q.erase(q.begin() + static_cast<std::ptrdiff_t>(at));
     q.insert(q.begin() + static_cast<std::ptrdiff_t>(to), x);
+    moves.push_back({x, at, to});
+    moved.push_back(x);
   }
-  if (findCycle().empty() && check().empty())
+  // The graph was acyclic and nobody's last visit moves: a cycle now must run through a moved visit.
+  if (!cycleThrough(moved))
     return true;
-  *this = saved;
+  for (auto it = moves.rbegin(); it != moves.rend(); ++it)
+  {
+    std::vector<VisitId>& q = queues_[visits_[it->visit].stage.resource];
+    q.erase(q.begin() + static_cast<std::ptrdiff_t>(it->to));
+    q.insert(q.begin() + static_cast<std::ptrdiff_t>(it->from), it->visit);
+  }
   return false;
 }
 
@@ -506,7 +525,45 @@ std::vector<std::uint32_t> PlanGraph::findCycle() const
   return {};
 }
 
-std::string PlanGraph::check() const
+bool PlanGraph::cycleThrough(const std::vector<VisitId>& visits) const
+{
+  // Depth-first search from their events; a grey event met again closes a cycle.
+  std::vector<char> colour(2 * visits_.size(), 0);  // 0 white, 1 grey (on the path), 2 black
+  std::vector<std::pair<std::uint32_t, std::vector<std::uint32_t>>> path;
+  for (VisitId x : visits)
+    for (const std::uint32_t root : {enterEvent(x), exitEvent(x)})
+    {
+      if (!pending(root) || colour[root] != 0)
+        continue;
+      path.clear();
+      const auto open = [&](std::uint32_t e)
+      {
+        colour[e] = 1;
+        path.emplace_back(e, std::vector<std::uint32_t>());
+        forEachSuccessor(e, [&](std::uint32_t s, double) { path.back().second.push_back(s); });
+      };
+      open(root);
+      while (!path.empty())
+      {
+        std::vector<std::uint32_t>& todo = path.back().second;
+        if (todo.empty())
+        {
+          colour[path.back().first] = 2;
+          path.pop_back();
+          continue;
+        }
+        const std::uint32_t next = todo.back();
+        todo.pop_back();
+        if (colour[next] == 1)
+          return true;
+        if (colour[next] == 0 && pending(next))
+          open(next);
+      }
+    }
+  return false;
+}
+
+std::string PlanGraph::parkedCheck() const
 {
   for (VehicleIndex v = 0; v < chains_.size(); ++v)
   {
@@ -518,6 +575,14 @@ std::string PlanGraph::check() const
       return "vehicle " + std::to_string(visits_[queue.back()].vehicle) + " is ordered on " +
              model_->describe(visits_[last].stage.resource) + " after the last visit of vehicle " + std::to_string(v);
   }
+  return "";
+}
+
+std::string PlanGraph::check() const
+{
+  const std::string parked = parkedCheck();
+  if (!parked.empty())
+    return parked;
   if (!predict(0.0).acyclic)
     return "the plan graph has a cycle";
   return "";

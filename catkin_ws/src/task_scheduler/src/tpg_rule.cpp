@@ -1,5 +1,6 @@
 #include "task_scheduler/tpg_rule.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace task_scheduler
@@ -23,7 +24,9 @@ bool TpgRule::acceptRoute(FleetState& state, VehicleIndex v, const std::vector<P
   for (std::size_t i = 0; i < stages.size(); ++i)
     if ((*plan)[i].stage != stages[i])
       throw std::invalid_argument("TpgRule: stage " + std::to_string(i + 1) + " of the plan is not the route's");
-  return graph_.commit(v, *plan, graph_.predict(now));
+  // Placed stages need no predictions; the others go by time among the predicted visits.
+  const bool placed = std::all_of(plan->begin(), plan->end(), [](const PlannedStage& p) { return p.placed; });
+  return graph_.commit(v, *plan, placed ? PlanGraph::Prediction() : graph_.predict(now));
 }
 
 Verdict TpgRule::decide(FleetState&, VehicleIndex v)

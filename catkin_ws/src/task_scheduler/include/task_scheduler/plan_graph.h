@@ -114,6 +114,11 @@ public:
   Prediction predict(double now, const std::vector<double>* leave_at = nullptr) const;
   /// Whether the two properties of deadlock freedom hold; empty if so, else what breaks.
   std::string check() const;
+  /// The second property alone: nothing is ordered after a chain's last visit.
+  std::string parkedCheck() const;
+  /// Whether a cycle runs through an event of one of these visits (after a change that touched only them, the
+  /// only place a new cycle can be).
+  bool cycleThrough(const std::vector<VisitId>& visits) const;
   /// The events of one cycle (2x: entry of visit x, 2x + 1: its exit), each with an edge to the next and the last
   /// to the first; empty if the graph is acyclic.
   std::vector<std::uint32_t> findCycle() const;
@@ -131,6 +136,8 @@ public:
   VisitId next(VisitId x) const { return visits_[x].next; }
   /// The visit v will enter next, kNoVisit if it is at its last.
   VisitId nextOf(VehicleIndex v) const;
+  /// v's visits not entered yet, in order.
+  std::vector<VisitId> plannedOf(VehicleIndex v) const;
 
   /// Canonical encoding of the queues and chains (with FleetState::key(), the whole state for exhaustive search).
   std::string key() const;
