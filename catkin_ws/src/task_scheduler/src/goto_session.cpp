@@ -146,6 +146,7 @@ GotoSession::GotoSession(const GotoSessionConfig& config, Acceptor acceptor, dou
     acceptor_(std::move(acceptor)),
     splitter_(config.max_line_bytes),
     state_(State::AwaitHello),
+    opened_(now),
     last_rx_(now),
     last_tx_(now),
     now_(now)
@@ -159,6 +160,7 @@ GotoSession::GotoSession(const GotoSessionConfig& config, const std::string& veh
     stream_(&stream),
     state_(State::AwaitWelcome),
     vehicle_(vehicle),
+    opened_(now),
     last_rx_(now),
     last_tx_(now),
     now_(now)
@@ -200,6 +202,18 @@ void GotoSession::tick(double now)
   if (now - last_rx_ >= config_.heartbeat_timeout_s)
   {
     close("nothing received for " + seconds(now - last_rx_) + " (heartbeat timeout)");
+    return;
+  }
+  // Blank lines count as received, so they keep an established session alive; the handshake
+  // itself must be done within the timeout of the opening whatever else arrives, or a peer that
+  // only sends blank lines would hold a connection slot for ever.
+  if (!established() && now - opened_ >= config_.heartbeat_timeout_s)
+  {
+    const std::string late = " within " + seconds(config_.heartbeat_timeout_s) + " of connecting";
+    if (role_ == GotoRole::Scheduler)
+      refuse("no HELLO" + late);
+    else
+      close("no answer to HELLO" + late);
     return;
   }
   if (established() && now - last_tx_ >= config_.heartbeat_period_s)

@@ -546,6 +546,57 @@ TEST_F(GotoServerTest, AClientSendingHeartbeatsStaysConnected)
   EXPECT_EQ(handler_.count("disconnected agv_1"), 0u);
 }
 
+TEST_F(GotoServerTest, BlankLinesBeforeHelloDoNotHoldTheConnectionSlots)
+{
+  // Section 6: a connection that never says HELLO is closed after the timeout, even if it sends
+  // blank lines (which count as received): otherwise max_connections of them lock every vehicle out.
+  params_.heartbeat_timeout_s = 0.3;
+  options_.heartbeat_period_s = 0.1;
+  options_.max_connections = 64;
+  start();
+  std::vector<std::unique_ptr<RawClient>> idlers;
+  std::vector<RawClient*> all;
+  for (std::size_t i = 0; i < options_.max_connections; ++i)
+  {
+    idlers.push_back(connect());
+    all.push_back(idlers.back().get());
+  }
+  ASSERT_TRUE(pumpUntil([&] { return server_->connectionCount() == options_.max_connections; }, all));
+  double next_blank = 0.0;
+  const auto keepSendingBlankLines = [&]
+  {
+    if (steadyNow() < next_blank)
+      return;
+    for (RawClient* idler : all)
+      if (!idler->closed())
+        idler->write("\n");
+    next_blank = steadyNow() + 0.05;
+  };
+  auto locked_out = connect();
+  all.push_back(locked_out.get());
+  EXPECT_EQ(waitForPrefix(*locked_out, "0 REFUSED"), "0 REFUSED reason=too%20many%20connections%20(64)");
+
+  const double start_time = steadyNow();
+  EXPECT_TRUE(pumpUntil(
+    [&]
+    {
+      keepSendingBlankLines();
+      return std::all_of(idlers.begin(), idlers.end(), [](const auto& idler) { return idler->closed(); });
+    },
+    all, 5.0))
+    << "connections sending blank lines before HELLO were never closed";
+  EXPECT_LT(steadyNow() - start_time, 2.0);
+  std::string first;
+  ASSERT_TRUE(idlers.front()->nextLine(first));
+  EXPECT_EQ(first, "0 REFUSED reason=no%20HELLO%20within%200.3%20s%20of%20connecting");
+  for (auto& idler : idlers)
+    idler->close();
+  locked_out->close();
+  EXPECT_TRUE(pumpUntil([&] { return server_->connectionCount() == 0; }));
+  auto vehicle = handshake("agv_1");
+  EXPECT_TRUE(server_->connected("agv_1"));
+}
+
 TEST_F(GotoServerTest, RefusesConnectionsBeyondTheLimit)
 {
   options_.max_connections = 2;

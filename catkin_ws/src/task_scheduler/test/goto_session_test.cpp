@@ -395,6 +395,45 @@ TEST(GotoSessionTest, HeartbeatsAndTimeoutFollowTheGivenTime)
   EXPECT_TRUE(silent->closed());
 }
 
+TEST(GotoSessionTest, BlankLinesDoNotHoldOffTheHandshakeDeadline)
+{
+  // Blank lines count as received (section 6), but only a HELLO completes the handshake: a peer
+  // that sends nothing else is refused once the timeout has passed since it connected.
+  Scheduler scheduler;
+  auto idler = scheduler.connect(10.0);
+  for (double t = 10.5; t < 12.9; t += 0.5)
+  {
+    idler->receive("\n  \r\n", t);
+    idler->tick(t);
+  }
+  EXPECT_FALSE(idler->closed());
+  idler->receive("\n", 12.9);
+  idler->tick(13.0);
+  ASSERT_TRUE(idler->closed());
+  EXPECT_NE(idler->takeOutput().find("0 REFUSED reason=no%20HELLO%20within%203%20s"), std::string::npos);
+  const auto closed = eventsOf(*idler, GotoEvent::Kind::Closed);
+  ASSERT_EQ(closed.size(), 1u);
+  EXPECT_FALSE(closed[0].was_established);
+
+  // The vehicle side alike: a scheduler that answers HELLO with blank lines only is given up.
+  GotoStream stream;
+  GotoSession vehicle(GotoSessionConfig(), "agv_1", stream, 0.0);
+  vehicle.receive("\n", 2.0);
+  vehicle.tick(3.0);
+  EXPECT_TRUE(vehicle.closed());
+  EXPECT_NE(vehicle.closeReason().find("no answer to HELLO"), std::string::npos);
+
+  // A session established in time is not affected: from then on blank lines keep it alive.
+  auto in_time = scheduler.connect(20.0);
+  in_time->receive("0 HELLO version=1 vehicle=agv_2\n", 22.0);
+  for (double t = 22.5; t < 30.0; t += 0.5)
+  {
+    in_time->receive("\n", t);
+    in_time->tick(t);
+  }
+  EXPECT_TRUE(in_time->established());
+}
+
 /// A vehicle and the scheduler connected in memory, both streams kept across "reconnects".
 class Link
 {

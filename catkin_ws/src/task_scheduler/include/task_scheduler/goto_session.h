@@ -218,6 +218,7 @@ private:
   std::string close_reason_;
   bool asked_resume_ = false;    ///< vehicle side: the HELLO asked to resume
   std::uint64_t sent_upto_ = 0;  ///< highest stream seq queued on this connection
+  double opened_;                ///< time the connection opened: the handshake's deadline runs from it
   double last_rx_;               ///< time of the last complete line received
   double last_tx_;               ///< time of the last line queued
   double now_;                   ///< time of the current call
