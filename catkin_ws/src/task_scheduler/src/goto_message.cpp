@@ -144,9 +144,10 @@ std::string flag(bool value)
 /// "" if message has the expected type, else the error.
 std::string expectType(const GotoMessage& message, const char* type)
 {
-  if (message.type == type)
-    return "";
-  return std::string("expected ") + type + ", got " + quote(message.type);
+  if (message.type != type)
+    return std::string("expected ") + type + ", got " + quote(message.type);
+  // "5 HELLO ..." is no HELLO: link messages are unnumbered, whatever else the line says.
+  return isLinkType(message.type) ? checkSeq(message) : "";
 }
 
 }  // namespace
@@ -296,6 +297,23 @@ ParseResult parseLine(const std::string& line, std::size_t max_bytes)
   }
   result.ok = true;
   return result;
+}
+
+bool isLinkType(const std::string& type)
+{
+  return type == "HELLO" || type == "WELCOME" || type == "REFUSED" || type == "ACK" || type == "HEARTBEAT" ||
+         type == "ERROR";
+}
+
+std::string checkSeq(const GotoMessage& message)
+{
+  if (message.type == "ERROR")
+    return "";
+  if (isLinkType(message.type) && message.seq != 0)
+    return message.type + " is a link message: its seq must be 0, not " + std::to_string(message.seq);
+  if (!isLinkType(message.type) && message.seq == 0)
+    return message.type + " needs a sequence number";
+  return "";
 }
 
 bool parseUnsigned(const std::string& text, std::uint64_t& value)

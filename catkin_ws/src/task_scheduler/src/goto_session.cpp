@@ -9,13 +9,6 @@ namespace task_scheduler
 {
 namespace
 {
-/// Types that carry seq 0 and are never acknowledged.
-bool isUnsequencedType(const std::string& type)
-{
-  return type == "ACK" || type == "HEARTBEAT" || type == "ERROR" || type == "HELLO" || type == "WELCOME" ||
-         type == "REFUSED";
-}
-
 bool isBlank(const std::string& text)
 {
   for (char c : text)
@@ -309,7 +302,7 @@ void GotoSession::handleLine(const GotoLine& line)
       const ParseResult prefix = parseLine(line.text, std::numeric_limits<std::size_t>::max());
       if (prefix.message.type == "ERROR")
         event(GotoEvent{GotoEvent::Kind::PeerError, 0, {}, "oversized ERROR", false, false});
-      else if (prefix.has_seq && prefix.message.seq > 0 && !isUnsequencedType(prefix.message.type))
+      else if (prefix.has_seq && prefix.message.seq > 0 && !isLinkType(prefix.message.type))
         handleSequenced(prefix.message.seq, nullptr, reason);
       else
         queueError(prefix.has_seq ? prefix.message.seq : 0, reason);
@@ -456,26 +449,19 @@ void GotoSession::handleEstablished(const ParseResult& parsed)
   {
     if (message.type == "ERROR")  // never answer an ERROR with an ERROR: no ping-pong
       event(GotoEvent{GotoEvent::Kind::PeerError, 0, {}, "malformed ERROR: " + parsed.error, false, false});
-    else if (parsed.has_seq && message.seq > 0 && !isUnsequencedType(message.type))
+    else if (parsed.has_seq && message.seq > 0 && !isLinkType(message.type))
       handleSequenced(message.seq, nullptr, parsed.error);
     else
       queueError(parsed.has_seq ? message.seq : 0, parsed.error);
     return;
   }
-  if (isUnsequencedType(message.type))
-  {
-    if (message.seq != 0 && message.type != "ERROR")
-      queueError(message.seq, message.type + " is unsequenced: its seq must be 0");
-    else
-      handleControl(message);
-    return;
-  }
-  if (message.seq == 0)
-  {
-    queueError(0, message.type + " needs a sequence number");
-    return;
-  }
-  handleSequenced(message.seq, &message, "");
+  const std::string wrong_seq = checkSeq(message);
+  if (!wrong_seq.empty())
+    queueError(message.seq, wrong_seq);
+  else if (isLinkType(message.type))
+    handleControl(message);
+  else
+    handleSequenced(message.seq, &message, "");
 }
 
 void GotoSession::handleControl(const GotoMessage& message)

@@ -236,6 +236,25 @@ TEST(GotoMessageTest, RejectsBadFieldValues)
   EXPECT_NE(decodeError<PoseReport>("1 GOTO x=1").find("expected POSE"), std::string::npos);
 }
 
+TEST(GotoMessageTest, LinkMessagesCarrySeqZero)
+{
+  // Section 3: link messages carry seq 0; "5 HELLO" is not a HELLO, nor "2 ACK" an ACK.
+  const std::string link = "is a link message: its seq must be 0, not 5";
+  EXPECT_NE(decodeError<HelloMessage>("5 HELLO version=1 vehicle=agv_1").find("HELLO " + link), std::string::npos);
+  EXPECT_NE(decodeError<WelcomeMessage>("5 WELCOME version=1 session=a").find(link), std::string::npos);
+  EXPECT_NE(decodeError<RefusedMessage>("5 REFUSED reason=x").find(link), std::string::npos);
+  EXPECT_NE(decodeError<AckMessage>("5 ACK ack=1").find(link), std::string::npos);
+  EXPECT_EQ(decodeError<HelloMessage>("0 HELLO version=1 vehicle=agv_1"), "");
+  // An ERROR is never faulted for its seq: it is never answered with an ERROR.
+  EXPECT_EQ(decodeError<ErrorMessage>("5 ERROR ref=1 reason=x"), "");
+  EXPECT_EQ(checkSeq(parseLine("5 ERROR ref=1 reason=x").message), "");
+  EXPECT_NE(checkSeq(parseLine("5 HEARTBEAT").message).find(link), std::string::npos);
+  EXPECT_EQ(checkSeq(parseLine("0 POSE x=1 y=2 yaw=0").message), "POSE needs a sequence number");
+  EXPECT_EQ(checkSeq(parseLine("1 POSE x=1 y=2 yaw=0").message), "");
+  EXPECT_TRUE(isLinkType("HEARTBEAT"));
+  EXPECT_FALSE(isLinkType("GOTO"));
+}
+
 TEST(GotoMessageTest, ReportTimesAreOptionalAndKeepMicroseconds)
 {
   EXPECT_EQ(roundTrip(ArrivedReport{1, 2}).time, kNoTime);

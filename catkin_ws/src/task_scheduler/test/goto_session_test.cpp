@@ -204,6 +204,7 @@ TEST(GotoSessionTest, RefusesBadFirstMessages)
     {"0 HELLO version=2 vehicle=agv_1\n", "unsupported version 2"},
     {"1 POSE x=1 y=2 yaw=0\n", "must be HELLO"},
     {"0 HELLO vehicle=agv_1\n", "missing key 'version'"},
+    {"5 HELLO version=1 vehicle=agv_1\n", "link message: its seq must be 0"},
     {"0 HELLO version=1 vehicle=a/b\n", "'vehicle'"},
     {"\x01\x02garbage\n", "malformed first message"},
     {std::string(5000, 'H') + "\n", "longer than"},
@@ -306,6 +307,8 @@ TEST(GotoSessionTest, UnsequencedRulesAndNoErrorPingPong)
   EXPECT_NE(session->takeOutput().find("unexpected%20HELLO"), std::string::npos);
   session->receive("0 HEARTBEAT\n\n   \r\n", 1.0);
   EXPECT_EQ(session->takeOutput(), "");
+  session->receive("3 ACK ack=0\n", 1.0);
+  EXPECT_NE(session->takeOutput().find("ACK%20is%20a%20link%20message"), std::string::npos);
 
   session->receive("0 ERROR ref=3 reason=what%3F\n0 ERROR\n7 ERROR ref=x\n", 1.0);
   EXPECT_EQ(session->takeOutput(), "") << "an ERROR is never answered with an ERROR";
@@ -588,7 +591,7 @@ TEST(GotoSessionTest, VehicleSideHandlesRefusalsAndBadAnswers)
 
   for (const std::string answer :
        {"1 GOTO node=1 x=0 y=0 yaw=0 path=0,0\n", "0 WELCOME version=1\n", "0 WELCOME version=3 session=a\n",
-        "0 WELCOME version=1 session=a resume=0\n", "\xff\n"})
+        "0 WELCOME version=1 session=a resume=0\n", "4 WELCOME version=1 session=a\n", "\xff\n"})
   {
     GotoStream fresh;
     GotoSession session(GotoSessionConfig(), "agv_1", fresh, 0.0);

@@ -51,6 +51,13 @@ std::string encode(const GotoMessage& message);
 /// Empty if message would encode to a line parseLine accepts, else what is wrong (size not checked).
 std::string checkMessage(const GotoMessage& message);
 
+/// Link messages (HELLO, WELCOME, REFUSED, ACK, HEARTBEAT, ERROR) carry seq 0 and are never
+/// acknowledged; every other type is a data message, seq >= 1.
+bool isLinkType(const std::string& type);
+/// Empty if message's seq fits its type (section 4 of the protocol), else what is wrong. An ERROR
+/// is never faulted for its seq: an ERROR is never answered with an ERROR.
+std::string checkSeq(const GotoMessage& message);
+
 /// What parseLine read.
 struct ParseResult
 {
@@ -233,7 +240,8 @@ GotoMessage makeHeartbeat();
 /// @}
 
 /// @name The typed value of a message: "" and the value set, or the error and the value untouched.
-/// The type and the keys are checked, not the seq; unknown keys are ignored.
+/// The type and the keys are checked, and the seq of link messages (0, see checkSeq); the seq of a
+/// data message is the session's business. Unknown keys are ignored.
 /// @{
 std::string fromMessage(const GotoMessage& message, HelloMessage& hello);
 std::string fromMessage(const GotoMessage& message, WelcomeMessage& welcome);
