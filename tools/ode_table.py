@@ -23,10 +23,10 @@ def mmss(seconds):
     return "%d:%02d" % (seconds // 60, seconds % 60)
 
 
-def run(scenario, port):
+def run(scenario):
     start = time.time()
     out = subprocess.run(["roslaunch", "--screen", "warehouse_bringup", "warehouse.launch", "sim:=ode",
-                          "scenario:=" + scenario, "port:=%d" % port],
+                          "scenario:=" + scenario, "port:=0"],
                          capture_output=True, text=True, check=False)
     wall = time.time() - start
     rows = [line for line in out.stdout.splitlines() if line.startswith("warehouse_status: distance_m=")]
@@ -43,10 +43,10 @@ def run(scenario, port):
 def main():
     rows = ["| scenario | run | distance | time | time / lb | waiting | collisions | deadlocks | wall time |",
             "|---|---|---|---|---|---|---|---|---|"]
-    for k, scenario in enumerate(["s1", "s2", "s3"]):
+    for scenario in ["s1", "s2", "s3"]:
         distance, t, waiting = PAPER[scenario]
         rows.append("| %s | paper USARSim | %s m | %s | | %s%% | | | |" % (scenario.upper(), distance, t, waiting))
-        f = run(scenario, 7395 + k)
+        f = run(scenario)
         rows.append("| %s | ours, ODE | %.0f m | %s | %.2f | %s%% | %s | %s | %s |" % (
             scenario.upper(), float(f["distance_m"]), mmss(f["time_s"]), float(f["time_s"]) / float(f["lb_s"]),
             f["waiting_pct"], f["collisions"], f["deadlocks"], mmss(f["wall"])))

@@ -5,7 +5,8 @@
 <launch>
   <arg name="vehicle" doc="the vehicle id the scheduler knows (agv_1, agv_2, ...); also the namespace"/>
   <arg name="host" default="127.0.0.1" doc="the scheduler's GoTo address"/>
-  <arg name="port" default="7373" doc="the scheduler's GoTo port"/>
+  <arg name="port" default="7373" doc="the scheduler's GoTo port; 0: read from port_param"/>
+  <arg name="port_param" default="/task_scheduler/bound_port" doc="with port 0: where the scheduler publishes its port"/>
   <arg name="controller_config" default="$(find agv_controller)/config/default.yaml"/>
   <arg name="bridge_config" default="$(find goto_bridge)/config/default.yaml"/>
   <arg name="output" default="log"/>
@@ -19,6 +20,7 @@
       <param name="vehicle_id" value="$(arg vehicle)"/>
       <param name="host" value="$(arg host)"/>
       <param name="port" value="$(arg port)"/>
+      <param name="port_param" value="$(arg port_param)"/>
     </node>
   </group>
 </launch>

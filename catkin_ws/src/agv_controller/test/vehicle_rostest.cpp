@@ -77,9 +77,11 @@ TEST(VehicleRostest, DrivesGotosAndLiftsOverTheStack)
 {
   ros::NodeHandle pnh("~");
   task_scheduler::SchedulerParams params;
-  pnh.param("port", params.port, 17383);
+  params.port = 0;  // a free port: this test may run beside another on the same host
   Scheduler scheduler;
   task_scheduler::GotoServer server(params, scheduler);
+  // Where the bridge (port 0) finds it, as task_scheduler publishes its own.
+  pnh.setParam("bound_port", static_cast<int>(server.port()));
   ASSERT_TRUE(runUntil(
     server, [&] { return server.connected("agv_1") && scheduler.poses > 0; }, 60.0))
     << "the bridge did not connect, or the controller never localised";

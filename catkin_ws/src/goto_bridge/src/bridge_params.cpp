@@ -8,8 +8,10 @@ std::string BridgeParams::validate() const
     return "vehicle_id: required";
   if (host.empty())
     return "host: must not be empty";
-  if (port < 1 || port > 65535)
-    return "port: must be in 1..65535";
+  if (port < 0 || port > 65535)
+    return "port: must be in 0..65535 (0: read from port_param)";
+  if (port == 0 && port_param.empty())
+    return "port_param: needed with port 0";
   if (!(heartbeat_period_s > 0.0))
     return "heartbeat_period_s: must be > 0";
   if (!(heartbeat_timeout_s > heartbeat_period_s))

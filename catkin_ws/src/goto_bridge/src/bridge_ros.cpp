@@ -43,6 +43,7 @@ BridgeParams loadBridgeParams(const ros::NodeHandle& private_nh)
     p.vehicle_id = lastName(ros::this_node::getNamespace());
   private_nh.param("host", p.host, p.host);
   private_nh.param("port", p.port, p.port);
+  private_nh.param("port_param", p.port_param, p.port_param);
   private_nh.param("heartbeat_period_s", p.heartbeat_period_s, p.heartbeat_period_s);
   private_nh.param("heartbeat_timeout_s", p.heartbeat_timeout_s, p.heartbeat_timeout_s);
   private_nh.param("reconnect_min_s", p.reconnect_min_s, p.reconnect_min_s);
@@ -187,16 +188,28 @@ bool ActionVehicle::pose(task_scheduler::PoseReport& pose) const
   return true;
 }
 
-BridgeRos::BridgeRos(ros::NodeHandle nh, const BridgeParams& params) : vehicle_(nh), bridge_(params, vehicle_, rosLog)
+BridgeRos::BridgeRos(ros::NodeHandle nh, const BridgeParams& params) : params_(params), vehicle_(nh)
 {
-  ROS_INFO_STREAM("goto_bridge: vehicle " << params.vehicle_id << ", scheduler at " << params.host << ":"
-                                          << params.port);
   timer_ = nh.createSteadyTimer(ros::WallDuration(1.0 / params.poll_rate_hz), &BridgeRos::onTimer, this);
 }
 
 void BridgeRos::onTimer(const ros::SteadyTimerEvent&)
 {
-  bridge_.poll(steadyNow());
+  if (!bridge_)
+  {
+    // Cached: asked of the master once, then updated by it, so polling it costs nothing.
+    if (params_.port == 0 &&
+        (!ros::param::getCached(params_.port_param, params_.port) || params_.port < 1 || params_.port > 65535))
+    {
+      params_.port = 0;
+      ROS_INFO_STREAM_THROTTLE(10.0, "goto_bridge: waiting for the scheduler's port in " << params_.port_param);
+      return;
+    }
+    ROS_INFO_STREAM("goto_bridge: vehicle " << params_.vehicle_id << ", scheduler at " << params_.host << ":"
+                                            << params_.port);
+    bridge_ = std::make_unique<Bridge>(params_, vehicle_, rosLog);
+  }
+  bridge_->poll(steadyNow());
 }
 
 }  // namespace goto_bridge

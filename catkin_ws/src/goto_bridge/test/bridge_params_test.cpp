@@ -25,13 +25,24 @@ void expectRejected(Change change, const std::string& field)
 TEST(BridgeParamsTest, DefaultsAreValid)
 {
   EXPECT_EQ(validParams().validate(), "");
+  BridgeParams any_port = validParams();
+  any_port.port = 0;  // the scheduler's, read from port_param
+  EXPECT_EQ(any_port.validate(), "");
 }
 
 TEST(BridgeParamsTest, InvalidFieldsAreNamed)
 {
   expectRejected([](auto& p) { p.vehicle_id = ""; }, "vehicle_id");
   expectRejected([](auto& p) { p.host = ""; }, "host");
-  expectRejected([](auto& p) { p.port = 0; }, "port");
+  expectRejected([](auto& p) { p.port = -1; }, "port");
+  expectRejected([](auto& p) { p.port = 65536; }, "port");
+  expectRejected(
+    [](auto& p)
+    {
+      p.port = 0;
+      p.port_param = "";
+    },
+    "port_param");
   expectRejected([](auto& p) { p.heartbeat_period_s = 0.0; }, "heartbeat_period_s");
   expectRejected([](auto& p) { p.reconnect_min_s = 0.0; }, "reconnect_min_s");
   expectRejected([](auto& p) { p.reconnect_max_s = 0.1; }, "reconnect_max_s");

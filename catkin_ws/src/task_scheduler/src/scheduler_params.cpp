@@ -10,8 +10,8 @@ std::string SchedulerParams::validate() const
     return "k_routes: must be >= 1";
   if (address.empty())
     return "address: must not be empty";
-  if (port < 1 || port > 65535)
-    return "port: must be in 1..65535";
+  if (port < 0 || port > 65535)
+    return "port: must be in 0..65535 (0: a free port the OS picks)";
   if (!(heartbeat_timeout_s > 0.0))
     return "heartbeat_timeout_s: must be > 0";
   if (max_line_bytes < 64)

@@ -59,8 +59,10 @@ SchedulerNodeParams loadSchedulerNodeParams(const ros::NodeHandle& private_nh)
 }
 
 TaskSchedulerRos::TaskSchedulerRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
-  : params_(loadSchedulerNodeParams(private_nh)), nh_(nh)
+  : params_(loadSchedulerNodeParams(private_nh)), nh_(nh), private_nh_(private_nh)
 {
+  // Set once the server listens: a client of a server on port 0 waits for it, never for a stale one.
+  private_nh_.deleteParam("bound_port");
   // Latched: a node that starts late (or restarts) gets the states it must answer at once.
   states_pub_ = nh.advertise<warehouse_msgs::VehicleStateArray>("vehicle_states", 16, true);
   events_pub_ = nh.advertise<warehouse_msgs::PalletEvent>("pallet_events", 64);
@@ -88,6 +90,8 @@ void TaskSchedulerRos::onGraph(const warehouse_msgs::WarehouseGraph& message)
     scheduler_->setOnline("agv_" + std::to_string(v + 1), false, now());  // until its GoTo session starts
   }
   server_ = std::make_unique<GotoServer>(params_.scheduler, *this);
+  // Where the vehicles find the port, the OS's choice when ~port is 0 (several systems on one host).
+  private_nh_.setParam("bound_port", static_cast<int>(server_->port()));
   ROS_INFO_STREAM("task_scheduler: " << count << " vehicles, supervisor " << scheduler_->supervisor().safetyTestName()
                                      << ", GoTo server on " << params_.scheduler.address << ":" << server_->port());
   poll_timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / params_.poll_rate_hz), &TaskSchedulerRos::onPoll, this);

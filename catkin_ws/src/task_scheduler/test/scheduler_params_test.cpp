@@ -25,6 +25,9 @@ void expectRejected(Change change, const std::string& field)
 TEST(SchedulerParamsTest, DefaultsAreValid)
 {
   EXPECT_EQ(validParams().validate(), "");
+  SchedulerParams any_port = validParams();
+  any_port.port = 0;  // the OS picks a free one: two systems on one host do not collide
+  EXPECT_EQ(any_port.validate(), "");
 }
 
 TEST(SchedulerParamsTest, InvalidFieldsAreNamed)
@@ -33,6 +36,7 @@ TEST(SchedulerParamsTest, InvalidFieldsAreNamed)
   expectRejected([](auto& p) { p.k_routes = 0; }, "k_routes");
   expectRejected([](auto& p) { p.address = ""; }, "address");
   expectRejected([](auto& p) { p.port = 70000; }, "port");
+  expectRejected([](auto& p) { p.port = -1; }, "port");
   expectRejected([](auto& p) { p.heartbeat_timeout_s = 0.0; }, "heartbeat_timeout_s");
   expectRejected([](auto& p) { p.max_line_bytes = 10; }, "max_line_bytes");
 }

@@ -15,7 +15,7 @@
   <arg name="planner" default="munkres_sa"/>
   <arg name="supervisor" default="modified_banker"/>
   <arg name="release" default="on_group_done"/>
-  <arg name="port" default="7373"/>
+  <arg name="port" default="0" doc="the GoTo port; 0: a free one, which the vehicles read from /task_scheduler/bound_port"/>
   <arg name="exit_when_done" default="true"/>
   <arg name="headless" default="true"/>
   <arg name="real_time_factor" default="4" doc="ode: 1 = wall-clock pace, 0 = as fast as the simulator can (the

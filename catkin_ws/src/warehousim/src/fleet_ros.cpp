@@ -23,12 +23,13 @@ double steadyNow()
 class FleetRos::VehicleSession : public task_scheduler::GotoClientHandler
 {
 public:
-  VehicleSession(SimWorld& world, std::size_t vehicle, const FleetNodeParams& params) : world_(world), vehicle_(vehicle)
+  VehicleSession(SimWorld& world, std::size_t vehicle, const FleetNodeParams& params, int port)
+    : world_(world), vehicle_(vehicle)
   {
     task_scheduler::GotoClientOptions options;
     options.vehicle_id = world.vehicleName(vehicle);
     options.host = params.host;
-    options.port = params.port;
+    options.port = port;
     client_ = std::make_unique<task_scheduler::GotoClient>(options, *this);
   }
   void onGoto(std::uint64_t seq, const task_scheduler::MoveCommand& command) override
@@ -67,6 +68,7 @@ FleetNodeParams loadFleetNodeParams(const ros::NodeHandle& private_nh)
   private_nh.param("vehicles", params.vehicles, params.vehicles);
   private_nh.param("host", params.host, params.host);
   private_nh.param("port", params.port, params.port);
+  private_nh.param("port_param", params.port_param, params.port_param);
   private_nh.param("sync_timeout_s", params.sync_timeout_s, params.sync_timeout_s);
   private_nh.param("max_time_s", params.max_time_s, params.max_time_s);
   private_nh.param("exit_when_done", params.exit_when_done, params.exit_when_done);
@@ -81,6 +83,10 @@ FleetNodeParams loadFleetNodeParams(const ros::NodeHandle& private_nh)
   std::string invalid = s.validate();
   if (invalid.empty() && params.vehicles < 0)
     invalid = "vehicles: must be >= 0";
+  if (invalid.empty() && (params.port < 0 || params.port > 65535))
+    invalid = "port: must be in 0..65535 (0: read from port_param)";
+  if (invalid.empty() && params.port == 0 && params.port_param.empty())
+    invalid = "port_param: needed with port 0";
   if (invalid.empty() && !(params.sync_timeout_s > 0.0))
     invalid = "sync_timeout_s: must be > 0";
   if (!invalid.empty())
@@ -110,11 +116,22 @@ void FleetRos::onGraph(const warehouse_msgs::WarehouseGraph& message)
                                                  : graph_->stations(map_processing::NodeKind::Dock).size();
   world_ = std::make_unique<SimWorld>(*graph_, params_.sim, count);
   monitor_ = std::make_unique<Monitor>(orders_, params_.sim.deadlock_timeout_s);
-  for (std::size_t v = 0; v < count; ++v)
-    sessions_.push_back(std::make_unique<VehicleSession>(*world_, v, params_));
   sent_.assign(count, 0);
   tick_ = nh_.createWallTimer(ros::WallDuration(0.001), &FleetRos::onTick, this);
-  ROS_INFO_STREAM("warehousim: " << count << " vehicles connecting to " << params_.host << ":" << params_.port);
+}
+
+bool FleetRos::connectFleet()
+{
+  if (!sessions_.empty())
+    return true;
+  int port = params_.port;
+  // Cached: asked of the master once, then updated by it, so polling it every tick costs nothing.
+  if (port == 0 && (!ros::param::getCached(params_.port_param, port) || port < 1 || port > 65535))
+    return false;
+  for (std::size_t v = 0; v < world_->vehicleCount(); ++v)
+    sessions_.push_back(std::make_unique<VehicleSession>(*world_, v, params_, port));
+  ROS_INFO_STREAM("warehousim: " << sessions_.size() << " vehicles connecting to " << params_.host << ":" << port);
+  return true;
 }
 
 void FleetRos::onVehicleStates(const warehouse_msgs::VehicleStateArray& message)
@@ -173,7 +190,7 @@ void FleetRos::send(const SimEvent& event)
 
 void FleetRos::onTick(const ros::WallTimerEvent&)
 {
-  if (done_)
+  if (done_ || !connectFleet())
     return;
   const double wall = steadyNow();
   // States received before this poll; the commands they follow were on the wire before them.

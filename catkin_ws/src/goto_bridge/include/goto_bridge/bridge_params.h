@@ -6,9 +6,12 @@ namespace goto_bridge
 {
 struct BridgeParams
 {
-  std::string vehicle_id = "";       ///< required: the id the scheduler knows this vehicle by
-  std::string host = "127.0.0.1";    ///< scheduler address
-  int port = 7373;                   ///< scheduler GoTo port
+  std::string vehicle_id = "";     ///< required: the id the scheduler knows this vehicle by
+  std::string host = "127.0.0.1";  ///< scheduler address
+  int port = 7373;                 ///< scheduler GoTo port; 0: the node reads it from port_param
+  /// With port 0: the ROS parameter where the scheduler publishes the port it bound (it set its own
+  /// port to 0, so several systems share a host); the node waits for it before connecting.
+  std::string port_param = "/task_scheduler/bound_port";
   double heartbeat_period_s = 1.0;   ///< s between heartbeats
   double heartbeat_timeout_s = 3.0;  ///< the link is lost after this long with nothing received
   double reconnect_min_s = 0.5;      ///< first reconnect back-off

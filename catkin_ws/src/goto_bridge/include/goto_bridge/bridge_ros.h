@@ -64,8 +64,9 @@ public:
 private:
   void onTimer(const ros::SteadyTimerEvent& event);
 
+  BridgeParams params_;
   ActionVehicle vehicle_;
-  Bridge bridge_;
+  std::unique_ptr<Bridge> bridge_;  ///< once the scheduler's port is known
   ros::SteadyTimer timer_;
 };
 

@@ -9,7 +9,7 @@ struct SchedulerParams
   std::string supervisor = "modified_banker";  ///< safety test: banker, modified_banker or lookahead
   int k_routes = 5;                            ///< alternative routes tried (k shortest), >= 1
   std::string address = "127.0.0.1";           ///< GoTo server address (loopback by default)
-  int port = 7373;                             ///< GoTo server TCP port, 1..65535
+  int port = 7373;                             ///< GoTo server TCP port, 1..65535; 0: a free one (~bound_port)
   double heartbeat_timeout_s = 3.0;            ///< a vehicle silent this long is treated as stopped
   int max_line_bytes = 4096;                   ///< longest GoTo message accepted
 

@@ -69,6 +69,7 @@ private:
 
   SchedulerNodeParams params_;
   ros::NodeHandle nh_;
+  ros::NodeHandle private_nh_;
   std::unique_ptr<map_processing::LaneGraph> graph_;
   std::unique_ptr<TaskScheduler> scheduler_;
   std::unique_ptr<GotoServer> server_;

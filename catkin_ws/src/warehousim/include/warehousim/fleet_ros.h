@@ -31,7 +31,8 @@ struct FleetNodeParams
   std::string scenario_dir;  ///< required: the orders, for the monitor (it trusts no planner)
   int vehicles = 0;          ///< 0: one per dock
   std::string host = "127.0.0.1";
-  int port = 7373;
+  int port = 7373;  ///< the scheduler's GoTo port; 0: read it from port_param once the scheduler has set it
+  std::string port_param = "/task_scheduler/bound_port";  ///< where a scheduler on port 0 publishes its port
   /// wall s the lock-step waits at most for the control side to answer before time goes on anyway
   /// (with a warning): a control side that stopped answering must not hang the simulation
   double sync_timeout_s = 10.0;
@@ -54,6 +55,8 @@ private:
   void onGraph(const warehouse_msgs::WarehouseGraph& message);
   void onVehicleStates(const warehouse_msgs::VehicleStateArray& message);
   void onTick(const ros::WallTimerEvent& event);
+  /// Opens one GoTo session per vehicle once the scheduler's port is known; whether they are open.
+  bool connectFleet();
   /// The last vehicle states count every report sent and the planner has answered them.
   bool statesCaughtUp() const;
   /// Every link is up and has nothing unacknowledged.
