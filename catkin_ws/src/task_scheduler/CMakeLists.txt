@@ -23,6 +23,7 @@ add_library(${PROJECT_NAME}_core
   src/invariants.cpp
   src/lookahead_safety.cpp
   src/modified_banker_safety.cpp
+  src/report_clock.cpp
   src/request_decision.cpp
   src/resource_model.cpp
   src/route_geometry.cpp
@@ -65,6 +66,7 @@ if(CATKIN_ENABLE_TESTING)
     test/exhaustive_verification_test.cpp
     test/fleet_state_test.cpp
     test/planner_sync_test.cpp
+    test/report_clock_test.cpp
     test/resource_model_test.cpp
     test/scheduler_commands_test.cpp
     test/scheduler_params_test.cpp

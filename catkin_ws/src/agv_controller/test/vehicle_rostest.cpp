@@ -25,13 +25,15 @@ class Scheduler : public task_scheduler::GotoServerHandler
 {
 public:
   bool knownVehicle(const std::string& vehicle) override { return vehicle == "agv_1"; }
-  void onArrived(const std::string&, const task_scheduler::ArrivedReport& r) override
+  std::string onArrived(const std::string&, const task_scheduler::ArrivedReport& r) override
   {
     reports.push_back("ARRIVED " + std::to_string(r.goto_seq));
+    return "";
   }
-  void onLifted(const std::string&, const task_scheduler::LiftedReport& r) override
+  std::string onLifted(const std::string&, const task_scheduler::LiftedReport& r) override
   {
     reports.push_back("LIFTED " + std::to_string(r.lift_seq) + (r.ok ? " ok" : " failed: " + r.reason));
+    return "";
   }
   void onFault(const std::string&, const task_scheduler::FaultReport& r) override
   {

@@ -43,13 +43,15 @@ public:
   bool knownVehicle(const std::string& vehicle) override { return vehicle == "agv_1"; }
   void onConnected(const std::string&, bool resumed) override { events.push_back(resumed ? "resumed" : "new"); }
   void onDisconnected(const std::string&, const std::string&) override { events.push_back("disconnected"); }
-  void onArrived(const std::string&, const task_scheduler::ArrivedReport& r) override
+  std::string onArrived(const std::string&, const task_scheduler::ArrivedReport& r) override
   {
     reports.push_back("ARRIVED " + std::to_string(r.goto_seq) + " node " + std::to_string(r.node));
+    return "";
   }
-  void onLifted(const std::string&, const task_scheduler::LiftedReport& r) override
+  std::string onLifted(const std::string&, const task_scheduler::LiftedReport& r) override
   {
     reports.push_back("LIFTED " + std::to_string(r.lift_seq) + (r.ok ? " ok" : " failed: " + r.reason));
+    return "";
   }
   void onPose(const std::string&, const task_scheduler::PoseReport&) override { ++poses; }
   void onFault(const std::string&, const task_scheduler::FaultReport& r) override

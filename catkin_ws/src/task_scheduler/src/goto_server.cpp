@@ -418,22 +418,29 @@ private:
           handler_.onNotice(next.who, event.text);
           break;
         case GotoEvent::Kind::Data:
-          dispatchData(next.who, event.payload);
+          dispatchData(next.who, event.seq, event.payload);
           break;
       }
     }
   }
 
-  void dispatchData(const std::string& vehicle, const GotoPayload& payload)
+  void dispatchData(const std::string& vehicle, std::uint64_t seq, const GotoPayload& payload)
   {
+    std::string refusal;
     if (const auto* arrived = std::get_if<ArrivedReport>(&payload))
-      handler_.onArrived(vehicle, *arrived);
+      refusal = handler_.onArrived(vehicle, *arrived);
     else if (const auto* lifted = std::get_if<LiftedReport>(&payload))
-      handler_.onLifted(vehicle, *lifted);
+      refusal = handler_.onLifted(vehicle, *lifted);
     else if (const auto* pose = std::get_if<PoseReport>(&payload))
       handler_.onPose(vehicle, *pose);
     else if (const auto* fault = std::get_if<FaultReport>(&payload))
       handler_.onFault(vehicle, *fault);
+    const auto live = live_.find(vehicle);
+    if (refusal.empty() || live == live_.end())
+      return;  // a vehicle gone since its report was read gets no answer: the report was processed
+    Connection& connection = *connections_.at(live->second);
+    connection.session->reject(seq, refusal);
+    afterActivity(connection);
   }
 
   GotoServerHandler& handler_;

@@ -247,6 +247,12 @@ void GotoSession::pump(double now)
   }
 }
 
+void GotoSession::reject(std::uint64_t seq, const std::string& reason)
+{
+  if (established())
+    queueError(seq, reason);
+}
+
 void GotoSession::refuse(const std::string& reason)
 {
   if (closed())

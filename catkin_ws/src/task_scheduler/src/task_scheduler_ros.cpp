@@ -46,6 +46,7 @@ SchedulerNodeParams loadSchedulerNodeParams(const ros::NodeHandle& private_nh)
   private_nh.param("vehicles", params.vehicles, params.vehicles);
   private_nh.param("poll_rate_hz", params.poll_rate_hz, params.poll_rate_hz);
   private_nh.param("status_period_s", params.status_period_s, params.status_period_s);
+  private_nh.param("report_time_tolerance_s", params.report_time_tolerance_s, params.report_time_tolerance_s);
   std::string invalid = s.validate();
   if (invalid.empty() && params.vehicles < 0)
     invalid = "vehicles: must be >= 0";
@@ -53,13 +54,19 @@ SchedulerNodeParams loadSchedulerNodeParams(const ros::NodeHandle& private_nh)
     invalid = "poll_rate_hz: must be > 0";
   if (invalid.empty() && !(params.status_period_s > 0.0))
     invalid = "status_period_s: must be > 0";
+  if (invalid.empty() &&
+      !(params.report_time_tolerance_s > 0.0 && params.report_time_tolerance_s <= ReportClock::kMaxToleranceS))
+    invalid = "report_time_tolerance_s: must be in (0, " + std::to_string(ReportClock::kMaxToleranceS) + "]";
   if (!invalid.empty())
     throw std::invalid_argument(private_nh.getNamespace() + "/" + invalid);
   return params;
 }
 
 TaskSchedulerRos::TaskSchedulerRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
-  : params_(loadSchedulerNodeParams(private_nh)), nh_(nh), private_nh_(private_nh)
+  : params_(loadSchedulerNodeParams(private_nh)),
+    nh_(nh),
+    private_nh_(private_nh),
+    clock_(params_.report_time_tolerance_s)
 {
   // Set once the server listens: a client of a server on port 0 waits for it, never for a stale one.
   private_nh_.deleteParam("bound_port");
@@ -236,6 +243,8 @@ void TaskSchedulerRos::onConnected(const std::string& vehicle, bool resumed)
 {
   ROS_INFO_STREAM("task_scheduler: " << vehicle << (resumed ? " resumed its session" : " connected"));
   sync_.changed();
+  if (!resumed)
+    clock_.forget(vehicle);  // it may have restarted, and its clock with it
   guarded("connect of " + vehicle,
           [&]
           {
@@ -255,25 +264,42 @@ void TaskSchedulerRos::onDisconnected(const std::string& vehicle, const std::str
   publishStates();
 }
 
-void TaskSchedulerRos::takeReportTime(const std::string& vehicle, double time)
+std::string TaskSchedulerRos::checkReport(const std::string& vehicle, double time) const
+{
+  // Against the node's own clock, not the reports': they must not drag it along.
+  const std::string refusal = clock_.check(vehicle, time, ros::Time::now().toSec());
+  if (!refusal.empty())
+    ROS_WARN_STREAM("task_scheduler: report of " << vehicle << " refused: " << refusal);
+  return refusal;
+}
+
+void TaskSchedulerRos::takeReport(const std::string& vehicle, double time)
 {
   ++reports_[vehicle];
-  report_time_ = std::max(report_time_, time);
+  clock_.take(vehicle, time);
   publishStates();
 }
 
-void TaskSchedulerRos::onArrived(const std::string& vehicle, const ArrivedReport& report)
+std::string TaskSchedulerRos::onArrived(const std::string& vehicle, const ArrivedReport& report)
 {
-  takeReportTime(vehicle, report.time);
+  const std::string refusal = checkReport(vehicle, report.time);
+  if (!refusal.empty())
+    return refusal;
+  takeReport(vehicle, report.time);
   guarded("arrival report of " + vehicle, [&] { scheduler_->onArrived(vehicle, report.goto_seq, now()); });
+  return "";
 }
 
-void TaskSchedulerRos::onLifted(const std::string& vehicle, const LiftedReport& report)
+std::string TaskSchedulerRos::onLifted(const std::string& vehicle, const LiftedReport& report)
 {
-  takeReportTime(vehicle, report.time);
+  const std::string refusal = checkReport(vehicle, report.time);
+  if (!refusal.empty())
+    return refusal;
+  takeReport(vehicle, report.time);
   guarded("lift report of " + vehicle,
           [&] { scheduler_->onLifted(vehicle, report.lift_seq, report.ok, report.reason, now()); });
   publishStates();
+  return "";
 }
 
 void TaskSchedulerRos::onFault(const std::string& vehicle, const FaultReport& report)

@@ -136,6 +136,7 @@ public:
   std::vector<LiftedReport> lifted;
   std::vector<FaultReport> faults;
   std::map<std::string, std::string> disconnect_reason;
+  std::uint64_t refused_goto = 0;  ///< ARRIVED for this goto is answered with a refusal
 
   bool knownVehicle(const std::string& vehicle) override { return known.count(vehicle) > 0; }
   void onConnected(const std::string& vehicle, bool resumed) override
@@ -147,8 +148,16 @@ public:
     log.push_back("disconnected " + vehicle);
     disconnect_reason[vehicle] = reason;
   }
-  void onArrived(const std::string& /*vehicle*/, const ArrivedReport& report) override { arrived.push_back(report); }
-  void onLifted(const std::string& /*vehicle*/, const LiftedReport& report) override { lifted.push_back(report); }
+  std::string onArrived(const std::string& /*vehicle*/, const ArrivedReport& report) override
+  {
+    arrived.push_back(report);
+    return report.goto_seq == refused_goto ? "no such GOTO" : "";
+  }
+  std::string onLifted(const std::string& /*vehicle*/, const LiftedReport& report) override
+  {
+    lifted.push_back(report);
+    return "";
+  }
   void onPose(const std::string& /*vehicle*/, const PoseReport& report) override { poses.push_back(report); }
   void onFault(const std::string& /*vehicle*/, const FaultReport& report) override { faults.push_back(report); }
   void onNotice(const std::string& peer, const std::string& text) override { notices.push_back(peer + ": " + text); }
@@ -331,6 +340,24 @@ TEST_F(GotoServerTest, GarbageAfterHandshakeGetsErrorsAndTheSessionGoesOn)
   ASSERT_EQ(handler_.poses.size(), 1u);
   EXPECT_DOUBLE_EQ(handler_.poses[0].x, 7.0);
   EXPECT_TRUE(server_->connected("agv_1"));
+}
+
+TEST_F(GotoServerTest, AReportTheHandlerRefusesIsAnsweredWithError)
+{
+  handler_.refused_goto = 999;
+  start();
+  auto client = handshake("agv_1");
+  client->write("1 ARRIVED goto=999 node=0\n");
+  std::vector<std::string> lines;
+  EXPECT_EQ(waitForPrefix(*client, "0 ERROR", &lines), "0 ERROR ref=1 reason=no%20such%20GOTO");
+  EXPECT_NE(std::find(lines.begin(), lines.end(), "0 ACK ack=1"), lines.end()) << "processed all the same";
+  client->write("2 ARRIVED goto=1 node=0\n");
+  lines.clear();
+  EXPECT_EQ(waitForPrefix(*client, "0 ACK ack=2", &lines), "0 ACK ack=2");
+  EXPECT_EQ(std::count_if(lines.begin(), lines.end(), [](const std::string& l) { return l.rfind("0 ERROR", 0) == 0; }),
+            0);
+  EXPECT_TRUE(server_->connected("agv_1"));
+  EXPECT_EQ(handler_.arrived.size(), 2u);
 }
 
 TEST_F(GotoServerTest, PartialLinesAcrossWrites)

@@ -23,8 +23,9 @@ double steadyNow()
 class FleetRos::VehicleSession : public task_scheduler::GotoClientHandler
 {
 public:
-  VehicleSession(SimWorld& world, std::size_t vehicle, const FleetNodeParams& params, int port)
-    : world_(world), vehicle_(vehicle)
+  VehicleSession(SimWorld& world, const map_processing::LaneGraph& graph, std::size_t vehicle,
+                 const FleetNodeParams& params, int port)
+    : world_(world), graph_(graph), vehicle_(vehicle)
   {
     task_scheduler::GotoClientOptions options;
     options.vehicle_id = world.vehicleName(vehicle);
@@ -35,6 +36,13 @@ public:
   void onGoto(std::uint64_t seq, const task_scheduler::MoveCommand& command) override
   {
     ++commands_;
+    if (command.node >= graph_.nodes().size())
+    {
+      // A scheduler's number must not crash the fleet: the command is not done, and never reported.
+      ROS_ERROR_STREAM("warehousim: " << world_.vehicleName(vehicle_) << ": GOTO " << seq << " names node "
+                                      << command.node << ", not a node of the lane graph: ignored");
+      return;
+    }
     PathCommand path;
     path.target = static_cast<NodeId>(command.node);
     for (const task_scheduler::GotoPoint& p : command.path)
@@ -55,6 +63,7 @@ public:
 
 private:
   SimWorld& world_;
+  const map_processing::LaneGraph& graph_;
   std::size_t vehicle_;
   std::size_t commands_ = 0;
   std::unique_ptr<task_scheduler::GotoClient> client_;
@@ -129,7 +138,7 @@ bool FleetRos::connectFleet()
   if (port == 0 && (!ros::param::getCached(params_.port_param, port) || port < 1 || port > 65535))
     return false;
   for (std::size_t v = 0; v < world_->vehicleCount(); ++v)
-    sessions_.push_back(std::make_unique<VehicleSession>(*world_, v, params_, port));
+    sessions_.push_back(std::make_unique<VehicleSession>(*world_, *graph_, v, params_, port));
   ROS_INFO_STREAM("warehousim: " << sessions_.size() << " vehicles connecting to " << params_.host << ":" << port);
   return true;
 }

@@ -27,8 +27,11 @@ public:
   /// The session ended (closed, dropped, heartbeat timeout, vehicle not reading). The vehicle is to be
   /// treated as stopped where it is, holding its resources; it may reconnect and resume.
   virtual void onDisconnected(const std::string& /*vehicle*/, const std::string& /*reason*/) {}
-  virtual void onArrived(const std::string& /*vehicle*/, const ArrivedReport& /*report*/) {}
-  virtual void onLifted(const std::string& /*vehicle*/, const LiftedReport& /*report*/) {}
+  /// A report: "" if the handler takes it in, else why not, which goes back to the vehicle as
+  /// `ERROR ref=<the report's seq>` (e.g. an ARRIVED for a GOTO never sent, a time far off).
+  virtual std::string onArrived(const std::string& /*vehicle*/, const ArrivedReport& /*report*/) { return ""; }
+  /// As onArrived.
+  virtual std::string onLifted(const std::string& /*vehicle*/, const LiftedReport& /*report*/) { return ""; }
   virtual void onPose(const std::string& /*vehicle*/, const PoseReport& /*report*/) {}
   virtual void onFault(const std::string& /*vehicle*/, const FaultReport& /*report*/) {}
   /// The vehicle sent ERROR about a message of ours (ref: its seq, 0 if unknown).

@@ -168,6 +168,9 @@ public:
   std::uint64_t send(const GotoMessage& message, double now, std::string* error = nullptr);
   /// Queues stream messages not yet sent on this connection (after the owner pushed to the stream).
   void pump(double now);
+  /// The owner refused data message seq that this session handed it (e.g. a report for a command
+  /// never sent): queues `ERROR ref=seq` (and a Rejected event). It stays processed and acknowledged.
+  void reject(std::uint64_t seq, const std::string& reason);
   /// Scheduler side, before HELLO: queues REFUSED and closes (e.g. too many connections).
   void refuse(const std::string& reason);
   /// Ends the session (the connection is gone, or the owner gives up). Idempotent.

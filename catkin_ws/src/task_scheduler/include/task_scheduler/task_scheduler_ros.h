@@ -14,6 +14,7 @@
 
 #include "task_scheduler/goto_server.h"
 #include "task_scheduler/planner_sync.h"
+#include "task_scheduler/report_clock.h"
 #include "task_scheduler/scheduler_params.h"
 #include "task_scheduler/task_scheduler.h"
 
@@ -26,6 +27,9 @@ struct SchedulerNodeParams
   int vehicles = 0;              ///< agv_1..agv_N at docks 1..N; 0: one per dock
   double poll_rate_hz = 200.0;   ///< GoTo server polling
   double status_period_s = 0.5;  ///< vehicle_states at least this often (wall time)
+  /// s a report's time (a simulator's virtual time) may be off the node's ROS time; beyond, or
+  /// earlier than the vehicle's previous report, the report is refused with an ERROR
+  double report_time_tolerance_s = 600.0;
 };
 
 /// Reads the SchedulerParams fields (same names) and the node's own from the private node handle.
@@ -41,8 +45,8 @@ public:
   bool knownVehicle(const std::string& vehicle) override;
   void onConnected(const std::string& vehicle, bool resumed) override;
   void onDisconnected(const std::string& vehicle, const std::string& reason) override;
-  void onArrived(const std::string& vehicle, const ArrivedReport& report) override;
-  void onLifted(const std::string& vehicle, const LiftedReport& report) override;
+  std::string onArrived(const std::string& vehicle, const ArrivedReport& report) override;
+  std::string onLifted(const std::string& vehicle, const LiftedReport& report) override;
   void onFault(const std::string& vehicle, const FaultReport& report) override;
   void onNotice(const std::string& peer, const std::string& text) override;
   // VehicleLink
@@ -63,9 +67,12 @@ private:
   void publishStates() { states_due_ = true; }
   void sendStates();
   void publishEvent(std::uint8_t kind, const std::string& vehicle, int mission, const std::string& reason);
+  /// "" if a report with this time may be taken in, else why not. Checked before the report counts.
+  std::string checkReport(const std::string& vehicle, double time) const;
+  /// Counts a checked report (vehicle_states' `reports`) and takes its time.
+  void takeReport(const std::string& vehicle, double time);
   /// A report's own time (a simulator's virtual time) if it is later than the clock we have heard.
-  void takeReportTime(const std::string& vehicle, double time);
-  double now() const { return std::max(ros::Time::now().toSec(), report_time_); }
+  double now() const { return std::max(ros::Time::now().toSec(), clock_.latest()); }
 
   SchedulerNodeParams params_;
   ros::NodeHandle nh_;
@@ -76,7 +83,7 @@ private:
   std::set<int> deliverable_;
   PlannerSync sync_;
   std::map<std::string, std::uint64_t> reports_;  ///< per vehicle, reports taken in
-  double report_time_ = 0.0;
+  ReportClock clock_;                             ///< the reports' times
   bool states_due_ = false;
   ros::WallTime last_states_;
   ros::Subscriber graph_sub_, assignments_sub_, status_sub_;
