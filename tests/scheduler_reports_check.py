@@ -3,8 +3,8 @@
 this test acting as vehicle agv_1 (which drives instantly) and on ROS as the mission planner (issue
 13):
 - reports the scheduler must not take in are answered with ERROR and do not count in the
-  lock-step's `reports`: a time of 1e10 s (which used to kill the node in ros::Time), a time going
-  back.
+  lock-step's `reports`: an ARRIVED for a GOTO never sent, a LIFTED for a LIFT never sent, a time
+  of 1e10 s (which used to kill the node in ros::Time), a time going back.
 """
 import threading
 import time
@@ -96,6 +96,8 @@ class SchedulerReportsCheck(unittest.TestCase):
 
     def test_1_reports_the_scheduler_cannot_take_are_refused_and_not_counted(self):
         goto, node = self.next_goto()
+        self.expect_refused("ARRIVED goto=999 node=0", "GOTO 999 is not under way for agv_1")
+        self.expect_refused("LIFTED lift=998 ok=1", "LIFT 998 is not under way for agv_1")
         self.expect_refused("ARRIVED goto=%d node=%s time=1e10" % (goto, node), "report_time_tolerance_s")
         self.assertEqual(self.reports_counted(), 0, "refused reports must not count in the lock-step")
         # The node is alive and takes a good report; then one whose time goes back is refused.

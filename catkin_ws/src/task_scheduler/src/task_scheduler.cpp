@@ -402,6 +402,17 @@ void TaskScheduler::onLifted(const std::string& id, std::uint64_t ref, bool ok, 
   settle(now);
 }
 
+bool TaskScheduler::awaitsReport(const std::string& id, std::uint64_t ref, bool lift) const
+{
+  const auto it = vehicles_.find(id);
+  if (it == vehicles_.end() || ref == 0)
+    return false;
+  const Vehicle& v = it->second;
+  if (lift)
+    return ref == v.lift_ref && v.mission.has_value();
+  return std::any_of(v.expected.begin(), v.expected.end(), [&](const Expected& e) { return e.ref == ref; });
+}
+
 void TaskScheduler::setOnline(const std::string& id, bool online, double now)
 {
   vehicle(id);

@@ -264,10 +264,15 @@ void TaskSchedulerRos::onDisconnected(const std::string& vehicle, const std::str
   publishStates();
 }
 
-std::string TaskSchedulerRos::checkReport(const std::string& vehicle, double time) const
+std::string TaskSchedulerRos::checkReport(const std::string& vehicle, const std::string& what, std::uint64_t ref,
+                                          bool lift, double time) const
 {
-  // Against the node's own clock, not the reports': they must not drag it along.
-  const std::string refusal = clock_.check(vehicle, time, ros::Time::now().toSec());
+  std::string refusal;
+  if (!scheduler_->awaitsReport(vehicle, ref, lift))
+    refusal =
+      what + " " + std::to_string(ref) + " is not under way for " + vehicle + " (never sent, or reported already)";
+  else
+    refusal = clock_.check(vehicle, time, ros::Time::now().toSec());
   if (!refusal.empty())
     ROS_WARN_STREAM("task_scheduler: report of " << vehicle << " refused: " << refusal);
   return refusal;
@@ -282,7 +287,7 @@ void TaskSchedulerRos::takeReport(const std::string& vehicle, double time)
 
 std::string TaskSchedulerRos::onArrived(const std::string& vehicle, const ArrivedReport& report)
 {
-  const std::string refusal = checkReport(vehicle, report.time);
+  const std::string refusal = checkReport(vehicle, "ARRIVED: GOTO", report.goto_seq, false, report.time);
   if (!refusal.empty())
     return refusal;
   takeReport(vehicle, report.time);
@@ -292,7 +297,7 @@ std::string TaskSchedulerRos::onArrived(const std::string& vehicle, const Arrive
 
 std::string TaskSchedulerRos::onLifted(const std::string& vehicle, const LiftedReport& report)
 {
-  const std::string refusal = checkReport(vehicle, report.time);
+  const std::string refusal = checkReport(vehicle, "LIFTED: LIFT", report.lift_seq, true, report.time);
   if (!refusal.empty())
     return refusal;
   takeReport(vehicle, report.time);

@@ -16,6 +16,8 @@
   <arg name="supervisor" default="modified_banker"/>
   <arg name="release" default="on_group_done"/>
   <arg name="port" default="0" doc="the GoTo port; 0: a free one, which the vehicles read from /task_scheduler/bound_port"/>
+  <arg name="des_port_param" default="/task_scheduler/bound_port" doc="des with port 0: where the fleet reads the
+       GoTo port (a test may publish it there itself once it is ready for the fleet)"/>
   <arg name="exit_when_done" default="true"/>
   <arg name="headless" default="true"/>
   <arg name="real_time_factor" default="4" doc="ode: 1 = wall-clock pace, 0 = as fast as the simulator can (the
@@ -74,6 +76,7 @@
       <arg name="scenario" value="$(arg orders)"/>
       <arg name="vehicles" value="$(arg vehicles)"/>
       <arg name="port" value="$(arg port)"/>
+      <arg name="port_param" value="$(arg des_port_param)"/>
       <arg name="exit_when_done" value="$(arg exit_when_done)"/>
     </include>
   </group>

@@ -2,13 +2,15 @@
 <launch>
   <arg name="scenario" default="$(find warehousim)/../../../orders/s1"/>
   <arg name="vehicles" default="0"/>
-  <arg name="port" default="7373"/>
+  <arg name="port" default="7373" doc="the scheduler's GoTo port; 0: read from port_param"/>
+  <arg name="port_param" default="/task_scheduler/bound_port" doc="with port 0: where the scheduler publishes its port"/>
   <arg name="exit_when_done" default="true"/>
   <node pkg="warehousim" type="warehousim_node" name="warehousim" output="screen" required="true">
     <rosparam command="load" file="$(find warehousim)/config/default.yaml"/>
     <param name="scenario_dir" value="$(arg scenario)"/>
     <param name="vehicles" value="$(arg vehicles)"/>
     <param name="port" value="$(arg port)"/>
+    <param name="port_param" value="$(arg port_param)"/>
     <param name="exit_when_done" value="$(arg exit_when_done)"/>
   </node>
 </launch>

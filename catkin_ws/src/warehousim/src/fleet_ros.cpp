@@ -5,6 +5,7 @@
 #include <warehouse_msgs/Metrics.h>
 
 #include <chrono>
+#include <set>
 #include <stdexcept>
 #include <utility>
 
@@ -56,16 +57,37 @@ public:
     ++commands_;
     world_.lift(vehicle_, command.up, seq);
   }
+  void onPeerError(std::uint64_t ref, const std::string& reason) override
+  {
+    if (reports_.erase(ref) == 0)
+      return;
+    // The scheduler did not take the report in, so its states will never count it. Once the ERROR
+    // is in, the lock-step waits no longer for it; the run is no longer the batch run, hence loud.
+    ++refused_;
+    ROS_ERROR_STREAM("warehousim: " << world_.vehicleName(vehicle_) << ": the scheduler refused report " << ref << ": "
+                                    << reason);
+  }
+  void onConnected(bool resumed) override
+  {
+    if (!resumed)
+      reports_.clear();  // a new session numbers afresh; the old one's reports were dropped
+  }
   void onNotice(const std::string& text) override { ROS_DEBUG_STREAM(world_.vehicleName(vehicle_) << ": " << text); }
   task_scheduler::GotoClient& client() { return *client_; }
+  /// Notes the seq of a report sent, for a refusal to name it.
+  void sent(std::uint64_t seq) { reports_.insert(seq); }
   /// Commands received since the last call.
   std::size_t takeCommands() { return std::exchange(commands_, 0); }
+  /// Reports the scheduler refused since the last call.
+  std::size_t takeRefused() { return std::exchange(refused_, 0); }
 
 private:
   SimWorld& world_;
   const map_processing::LaneGraph& graph_;
   std::size_t vehicle_;
   std::size_t commands_ = 0;
+  std::size_t refused_ = 0;
+  std::set<std::uint64_t> reports_;  ///< seqs of the reports sent in this session
   std::unique_ptr<task_scheduler::GotoClient> client_;
 };
 
@@ -189,12 +211,12 @@ bool FleetRos::answered(bool caught_up, double wall)
 
 void FleetRos::send(const SimEvent& event)
 {
-  task_scheduler::GotoClient& client = sessions_[event.vehicle]->client();
+  VehicleSession& session = *sessions_[event.vehicle];
   ++sent_[event.vehicle];
   if (event.kind == SimEvent::Kind::Arrived)
-    client.sendArrived({event.ref, event.node, world_->now()});
+    session.sent(session.client().sendArrived({event.ref, event.node, world_->now()}));
   else
-    client.sendLifted({event.ref, event.ok, event.reason, world_->now()});
+    session.sent(session.client().sendLifted({event.ref, event.ok, event.reason, world_->now()}));
 }
 
 void FleetRos::onTick(const ros::WallTimerEvent&)
@@ -205,10 +227,11 @@ void FleetRos::onTick(const ros::WallTimerEvent&)
   // States received before this poll; the commands they follow were on the wire before them.
   const bool caught_up = statesCaughtUp();
   std::size_t commands = 0;
-  for (const auto& session : sessions_)
+  for (std::size_t v = 0; v < sessions_.size(); ++v)
   {
-    session->client().poll(wall);
-    commands += session->takeCommands();
+    sessions_[v]->client().poll(wall);
+    commands += sessions_[v]->takeCommands();
+    sent_[v] -= sessions_[v]->takeRefused();
   }
   if (!linksIdle() || commands > 0 || !answered(caught_up, wall))
     return;

@@ -77,6 +77,10 @@ public:
   void onArrived(const std::string& id, std::uint64_t ref, double now);
   /// The vehicle's lift command ref finished (ok) or was refused (reason).
   void onLifted(const std::string& id, std::uint64_t ref, bool ok, const std::string& reason, double now);
+  /// Whether onArrived (lift = false) or onLifted (lift = true) would take in a report for command ref:
+  /// a GoTo command resp. the lift under way. Reports of anything else (never sent, already
+  /// reported) are ignored there; a caller that counts reports asks first. False for unknown ids.
+  bool awaitsReport(const std::string& id, std::uint64_t ref, bool lift) const;
   /// The vehicle's link went down (it stops and keeps what it holds) or came back.
   void setOnline(const std::string& id, bool online, double now);
   /// The vehicle's link started a new session: it dropped every command it had not finished, so the

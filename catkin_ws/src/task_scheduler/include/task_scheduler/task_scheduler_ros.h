@@ -67,8 +67,11 @@ private:
   void publishStates() { states_due_ = true; }
   void sendStates();
   void publishEvent(std::uint8_t kind, const std::string& vehicle, int mission, const std::string& reason);
-  /// "" if a report with this time may be taken in, else why not. Checked before the report counts.
-  std::string checkReport(const std::string& vehicle, double time) const;
+  /// "" if a report for command ref (the lift, or a GOTO) with this time may be taken in, else why
+  /// not. Checked before the report counts: a lock-stepped simulator counts on `reports` meaning
+  /// reports taken in, so a bogus one (a GOTO never sent, a clock far off) must not count.
+  std::string checkReport(const std::string& vehicle, const std::string& what, std::uint64_t ref, bool lift,
+                          double time) const;
   /// Counts a checked report (vehicle_states' `reports`) and takes its time.
   void takeReport(const std::string& vehicle, double time);
   /// A report's own time (a simulator's virtual time) if it is later than the clock we have heard.

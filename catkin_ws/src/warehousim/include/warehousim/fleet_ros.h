@@ -77,7 +77,7 @@ private:
   std::vector<std::unique_ptr<VehicleSession>> sessions_;
   warehouse_msgs::VehicleStateArray last_states_;
   std::deque<SimEvent> outbox_;      ///< reports of the current instant not yet sent
-  std::vector<std::uint64_t> sent_;  ///< per vehicle, reports sent
+  std::vector<std::uint64_t> sent_;  ///< per vehicle, reports sent and not refused by the scheduler
   double waiting_since_ = -1.0;      ///< wall time since when the lock-step waits; -1: it does not
   std::string over_;                 ///< why the run is over, once it is (finished when the outbox is sent)
   bool done_ = false;
