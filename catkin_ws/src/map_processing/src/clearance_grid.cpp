@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -18,8 +19,48 @@ constexpr double kFar = 1e20;
 constexpr int kBorderCells = 2;
 /// Float rounding of stored clearances, metres; segmentClear() asks for this much more.
 constexpr double kSlack = 1e-6;
-/// Grids beyond this many cells are refused rather than allocated.
-constexpr double kMaxCells = 4e9;
+
+/// floor(value) as a cell index clamped to [lo, hi]: any double (1e300, NaN) gives a valid int,
+/// where a plain cast would be undefined behaviour.
+int clampedIndex(double value, int lo, int hi)
+{
+  if (!(value >= lo))
+    return lo;
+  if (value > hi)
+    return hi;
+  return static_cast<int>(value);
+}
+
+/// Clips segment [a, b] to the box [lo, hi] (Cohen-Sutherland); false if nothing of it is inside.
+/// An end outside is moved onto the box edge it lies beyond, the edge's coordinate set exactly, so
+/// that a segment from 1e300 to -1e300 keeps its place on the floor.
+bool clipSegment(Point2& a, Point2& b, Point2 lo, Point2 hi)
+{
+  const auto outcode = [&](Point2 p)
+  { return (p.x < lo.x ? 1 : 0) | (p.x > hi.x ? 2 : 0) | (p.y < lo.y ? 4 : 0) | (p.y > hi.y ? 8 : 0); };
+  // Each pass moves one end onto one edge: at most four passes per end.
+  for (int pass = 0; pass < 8; ++pass)
+  {
+    const int code_a = outcode(a);
+    const int code_b = outcode(b);
+    if ((code_a | code_b) == 0)
+      return true;
+    if ((code_a & code_b) != 0)
+      return false;
+    Point2& p = code_a != 0 ? a : b;
+    const Point2 q = code_a != 0 ? b : a;
+    const int code = code_a != 0 ? code_a : code_b;
+    if (code & 1)
+      p = {lo.x, p.y + (q.y - p.y) * ((lo.x - p.x) / (q.x - p.x))};
+    else if (code & 2)
+      p = {hi.x, p.y + (q.y - p.y) * ((hi.x - p.x) / (q.x - p.x))};
+    else if (code & 4)
+      p = {p.x + (q.x - p.x) * ((lo.y - p.y) / (q.y - p.y)), lo.y};
+    else
+      p = {p.x + (q.x - p.x) * ((hi.y - p.y) / (q.y - p.y)), hi.y};
+  }
+  return outcode(a) == 0 && outcode(b) == 0;
+}
 
 /// Felzenszwalb-Huttenlocher: d[q] = min_p (q - p)^2 + f[p], the lower envelope of parabolas
 /// rooted at every p, in O(n). v and z are scratch of size n and n + 1.
@@ -57,7 +98,7 @@ void distanceTransform1d(const double* f, int n, double* d, int* v, double* z)
 
 }  // namespace
 
-ClearanceGrid::ClearanceGrid(const Floorplan& plan, double resolution) : resolution_(resolution)
+ClearanceGrid::ClearanceGrid(const Floorplan& plan, double resolution, std::size_t max_cells) : resolution_(resolution)
 {
   if (!(resolution > 0.0))
     throw std::invalid_argument("ClearanceGrid: resolution must be positive");
@@ -78,8 +119,13 @@ ClearanceGrid::ClearanceGrid(const Floorplan& plan, double resolution) : resolut
 
   const double cols = std::ceil((max_x - min_x) / resolution) + 2 * kBorderCells;
   const double rows = std::ceil((max_y - min_y) / resolution) + 2 * kBorderCells;
-  if (cols * rows > kMaxCells)
-    throw std::invalid_argument("ClearanceGrid: " + std::to_string(cols * rows) + " cells are too many");
+  if (!(cols * rows <= static_cast<double>(max_cells)))
+  {
+    char needs[96];
+    std::snprintf(needs, sizeof needs, "%.6g cells at %.6g m", cols * rows, resolution);
+    throw std::invalid_argument("ClearanceGrid: floorplan " + plan.source + " needs " + needs +
+                                ", more than the limit of " + std::to_string(max_cells));
+  }
   width_ = static_cast<int>(cols);
   height_ = static_cast<int>(rows);
   origin_ = {min_x - kBorderCells * resolution, min_y - kBorderCells * resolution};
@@ -116,8 +162,8 @@ void ClearanceGrid::rasterise(const Floorplan& plan)
       lo = std::min(lo, p.y);
       hi = std::max(hi, p.y);
     }
-    const int j0 = std::max(0, static_cast<int>(std::floor((lo - origin_.y) / resolution_ - 0.5)));
-    const int j1 = std::min(height_ - 1, static_cast<int>(std::ceil((hi - origin_.y) / resolution_ - 0.5)));
+    const int j0 = clampedIndex(std::floor((lo - origin_.y) / resolution_ - 0.5), 0, height_);
+    const int j1 = clampedIndex(std::ceil((hi - origin_.y) / resolution_ - 0.5), -1, height_ - 1);
     for (int j = j0; j <= j1; ++j)
     {
       const double yc = origin_.y + (j + 0.5) * resolution_;
@@ -133,9 +179,8 @@ void ClearanceGrid::rasterise(const Floorplan& plan)
       for (std::size_t c = 0; c + 1 < crossings.size(); c += 2)
       {
         // cells whose centre x lies in [crossings[c], crossings[c + 1])
-        const int i0 = std::max(0, static_cast<int>(std::ceil((crossings[c] - origin_.x) / resolution_ - 0.5)));
-        const int i1 =
-          std::min(width_ - 1, static_cast<int>(std::ceil((crossings[c + 1] - origin_.x) / resolution_ - 0.5)) - 1);
+        const int i0 = clampedIndex(std::ceil((crossings[c] - origin_.x) / resolution_ - 0.5), 0, width_);
+        const int i1 = clampedIndex(std::ceil((crossings[c + 1] - origin_.x) / resolution_ - 0.5) - 1, -1, width_ - 1);
         for (int i = i0; i <= i1; ++i)
           blocked_[index(i, j)] = value;
       }
@@ -144,8 +189,13 @@ void ClearanceGrid::rasterise(const Floorplan& plan)
 
   // Samples a quarter cell apart hit every cell the segment crosses except slivers of corners,
   // which keeps every point of the line within a few hundredths of a cell of a blocked cell.
+  // Clipped to the grid first: a segment's samples are then bounded by the grid's size.
+  const Point2 grid_lo = origin_;
+  const Point2 grid_hi{origin_.x + width_ * resolution_, origin_.y + height_ * resolution_};
   auto markSegment = [&](Point2 a, Point2 b)
   {
+    if (!clipSegment(a, b, grid_lo, grid_hi))
+      return;
     const double length = distance(a, b);
     const int steps = std::max(1, static_cast<int>(std::ceil(length / (0.25 * resolution_))));
     for (int s = 0; s <= steps; ++s)

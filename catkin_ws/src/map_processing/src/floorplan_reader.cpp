@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <map>
+#include <stdexcept>
 
 #include "map_processing/mif_lexer.h"
 #include "map_processing/parse_error.h"
@@ -28,11 +31,44 @@ bool samePoint(Point2 a, Point2 b)
   return a.x == b.x && a.y == b.y;
 }
 
+std::string number(double value)
+{
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
+}
+
+std::string pointText(Point2 p)
+{
+  return "(" + number(p.x) + ", " + number(p.y) + ")";
+}
+
+/// An axis-aligned box, grown point by point.
+struct Box
+{
+  Point2 min{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  Point2 max{-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+
+  void add(Point2 p)
+  {
+    min = {std::min(min.x, p.x), std::min(min.y, p.y)};
+    max = {std::max(max.x, p.x), std::max(max.y, p.y)};
+  }
+  bool contains(Point2 p) const { return p.x >= min.x && p.x <= max.x && p.y >= min.y && p.y <= max.y; }
+  std::string text() const
+  {
+    return "x in [" + number(min.x) + ", " + number(max.x) + "], y in [" + number(min.y) + ", " + number(max.y) + "]";
+  }
+};
+
 /// Builds a floorplan object by object; errors name the MIF file.
 class FloorplanBuilder
 {
 public:
-  explicit FloorplanBuilder(const MifFile& mif) : mif_(mif) { plan_.source = mif.mif_path; }
+  FloorplanBuilder(const MifFile& mif, const FloorplanLimits& limits) : mif_(mif), limits_(limits)
+  {
+    plan_.source = mif.mif_path;
+  }
 
   Floorplan build()
   {
@@ -47,6 +83,9 @@ public:
       addObject(object);
     if (plan_.rooms.empty())
       fail(0, "no Room");
+    checkRooms();
+    for (const MifObject& object : mif_.objects)
+      checkInsideRooms(object);
     for (const Station& station : plan_.stations)
       checkPosition(station);
     if (std::none_of(plan_.stations.begin(), plan_.stations.end(),
@@ -76,6 +115,7 @@ private:
       if (kind != MifKind::Region && kind != MifKind::Rect)
         wrongKind("a region or a rect");
       addPolygons(object, plan_.rooms);
+      room_lines_.resize(plan_.rooms.size(), object.line);
     }
     else if (role == "wall" || role == "obstacle")
     {
@@ -152,21 +192,87 @@ private:
       fail(station.line, "station '" + station.name + "' is inside an obstacle");
   }
 
+  /// The Rooms within limits_: what the raster covers, so how much memory it takes.
+  void checkRooms()
+  {
+    for (std::size_t r = 0; r < plan_.rooms.size(); ++r)
+      for (const Point2& p : plan_.rooms[r])
+      {
+        if (!(std::fabs(p.x) <= limits_.max_coordinate_m && std::fabs(p.y) <= limits_.max_coordinate_m))
+          fail(room_lines_[r], "Room vertex " + pointText(p) + " is beyond max_coordinate_m (" +
+                                 number(limits_.max_coordinate_m) + " m)");
+        rooms_box_.add(p);
+      }
+    const double size = std::max(rooms_box_.max.x - rooms_box_.min.x, rooms_box_.max.y - rooms_box_.min.y);
+    if (!(size <= limits_.max_room_size_m))
+    {
+      // Name the Room that stretches the box most.
+      std::size_t widest = 0;
+      double widest_size = -1.0;
+      for (std::size_t r = 0; r < plan_.rooms.size(); ++r)
+      {
+        Box box;
+        for (const Point2& p : plan_.rooms[r])
+          box.add(p);
+        const double room_size = std::max(box.max.x - box.min.x, box.max.y - box.min.y);
+        if (room_size > widest_size)
+        {
+          widest = r;
+          widest_size = room_size;
+        }
+      }
+      fail(room_lines_[widest], "the Rooms span " + number(size) + " m (" + rooms_box_.text() +
+                                  "), more than max_room_size_m (" + number(limits_.max_room_size_m) + " m)");
+    }
+  }
+
+  /// Walls, obstacles and lanes lie where the floor is: outside the Rooms' bounding box nothing is
+  /// free space, and a number there (1e300) would only overflow the raster's indices. (Stations
+  /// must even lie inside a Room: checkPosition.)
+  void checkInsideRooms(const MifObject& object) const
+  {
+    if (object.kind == MifKind::None || object.kind == MifKind::Text)
+      return;
+    const std::string role = toLower(trim(object.fields[0]));
+    if (role != "wall" && role != "obstacle" && role != "lane")
+      return;
+    for (const Polyline& part : object.parts)
+      for (const Point2& p : part)
+        if (!rooms_box_.contains(p))
+          fail(object.line, trim(object.fields[0]) + " '" + trim(object.fields[1]) + "': vertex " + pointText(p) +
+                              " lies outside the Rooms (" + rooms_box_.text() + ")");
+  }
+
   const MifFile& mif_;
+  FloorplanLimits limits_;
   Floorplan plan_;
+  std::vector<int> room_lines_;  ///< MIF line of each room
+  Box rooms_box_;
   std::map<std::string, int> names_;  ///< lower-case station name -> MIF line
 };
 
 }  // namespace
 
-Floorplan floorplanFromMif(const MifFile& mif)
+std::string FloorplanLimits::validate() const
 {
-  return FloorplanBuilder(mif).build();
+  if (!(max_room_size_m > 0.0) || !std::isfinite(max_room_size_m))
+    return "max_room_size_m: must be a positive finite number of metres";
+  if (!(max_coordinate_m > 0.0) || !std::isfinite(max_coordinate_m))
+    return "max_coordinate_m: must be a positive finite number of metres";
+  return "";
 }
 
-Floorplan readFloorplan(const std::string& mif_path)
+Floorplan floorplanFromMif(const MifFile& mif, const FloorplanLimits& limits)
 {
-  return floorplanFromMif(readMif(mif_path));
+  const std::string invalid = limits.validate();
+  if (!invalid.empty())
+    throw std::invalid_argument("floorplan limits: " + invalid);
+  return FloorplanBuilder(mif, limits).build();
+}
+
+Floorplan readFloorplan(const std::string& mif_path, const FloorplanLimits& limits)
+{
+  return floorplanFromMif(readMif(mif_path), limits);
 }
 
 }  // namespace map_processing

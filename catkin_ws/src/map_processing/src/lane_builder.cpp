@@ -51,13 +51,16 @@ double chooseResolution(const Floorplan& plan, const GraphParams& params, std::v
     return resolution;
   resolution = std::max(resolution, std::sqrt((max_x - min_x) * (max_y - min_y) / limit));
   resolution = std::ceil(resolution * 1000.0) / 1000.0;
-  while (cells(resolution) > limit)
+  // Coarsening stops at half the clearance, so this takes at most about clearance / 2 mm steps,
+  // whatever the map's size (a 1e300 m room used to make it spin for ever: 1e296 + 0.001 == 1e296).
+  while (resolution <= 0.5 * params.clearance() && cells(resolution) > limit)
     resolution += 0.001;
   if (resolution > 0.5 * params.clearance())
     throw GraphBuildError(plan.source, "floorplan",
                           "is too large: " + fixed(max_x - min_x, 0) + " x " + fixed(max_y - min_y, 0) +
-                            " m needs a resolution of " + fixed(resolution, 3) + " m to stay within max_grid_cells (" +
-                            std::to_string(params.max_grid_cells) + "), coarser than half the clearance");
+                            " m would need a resolution coarser than half the clearance (" +
+                            fixed(0.5 * params.clearance(), 3) + " m) to stay within max_grid_cells (" +
+                            std::to_string(params.max_grid_cells) + ")");
   warnings.push_back("resolution coarsened from " + fixed(params.resolution, 3) + " m to " + fixed(resolution, 3) +
                      " m: the map would need " + fixed(cells(params.resolution), 0) + " cells, max_grid_cells is " +
                      std::to_string(params.max_grid_cells));
@@ -121,7 +124,7 @@ LaneBuildResult buildLaneGraphWithGrid(const Floorplan& plan, const GraphParams&
   result.resolution = effective.resolution;
   try
   {
-    result.grid = ClearanceGrid(plan, effective.resolution);
+    result.grid = ClearanceGrid(plan, effective.resolution, params.max_grid_cells);
   }
   catch (const std::invalid_argument& error)
   {

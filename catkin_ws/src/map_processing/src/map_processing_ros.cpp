@@ -17,6 +17,9 @@ MapNodeParams loadMapNodeParams(const ros::NodeHandle& private_nh)
   MapNodeParams params;
   if (!private_nh.getParam("map_file", params.map_file) || params.map_file.empty())
     throw std::invalid_argument(private_nh.resolveName("map_file") + ": required parameter missing");
+  FloorplanLimits& f = params.floorplan;
+  private_nh.param("max_room_size_m", f.max_room_size_m, f.max_room_size_m);
+  private_nh.param("max_coordinate_m", f.max_coordinate_m, f.max_coordinate_m);
   GraphParams& g = params.graph;
   private_nh.param("vehicle_length", g.vehicle_length, g.vehicle_length);
   private_nh.param("vehicle_width", g.vehicle_width, g.vehicle_width);
@@ -25,7 +28,9 @@ MapNodeParams loadMapNodeParams(const ros::NodeHandle& private_nh)
   private_nh.param("vehicle_gap", g.vehicle_gap, g.vehicle_gap);
   private_nh.param("min_spur_length", g.min_spur_length, g.min_spur_length);
   private_nh.param("simplify_tolerance", g.simplify_tolerance, g.simplify_tolerance);
-  const std::string invalid = g.validate();
+  std::string invalid = f.validate();
+  if (invalid.empty())
+    invalid = g.validate();
   if (!invalid.empty())
     throw std::invalid_argument(private_nh.getNamespace() + "/" + invalid);
   return params;
@@ -34,7 +39,7 @@ MapNodeParams loadMapNodeParams(const ros::NodeHandle& private_nh)
 MapProcessingRos::MapProcessingRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
 {
   const MapNodeParams params = loadMapNodeParams(private_nh);
-  const Floorplan plan = readFloorplan(params.map_file);
+  const Floorplan plan = readFloorplan(params.map_file, params.floorplan);
   const LaneBuildResult built = buildLaneGraphWithGrid(plan, params.graph);
   for (const std::string& warning : built.warnings)
     ROS_WARN_STREAM("map_processing: " << warning);

@@ -58,6 +58,7 @@ void printCosts(const LaneGraph& graph, const std::string& truck_name)
 int main(int argc, char** argv)
 {
   GraphParams params;
+  FloorplanLimits limits;
   std::string map, yaml, dot, png, objects, costs;
   po::options_description options("map_tool MAP.mif [--yaml OUT] [--dot OUT] [--png OUT] | --objects FILE.mif");
   options.add_options()("help,h", "this help")("map", po::value(&map), "floorplan (.mif with its .mid)")(
@@ -66,7 +67,9 @@ int main(int argc, char** argv)
     "objects", po::value(&objects), "list every object of any MIF/MID file and exit")(
     "costs", po::value(&costs), "print dock -> loading -> this truck distances (the paper's C0)")(
     "margin", po::value(&params.safety_margin)->default_value(params.safety_margin), "safety margin (m)")(
-    "resolution", po::value(&params.resolution)->default_value(params.resolution), "clearance grid cell (m)");
+    "resolution", po::value(&params.resolution)->default_value(params.resolution), "clearance grid cell (m)")(
+    "max-room-size", po::value(&limits.max_room_size_m)->default_value(limits.max_room_size_m),
+    "largest width or height of the Rooms (m)");
   po::positional_options_description positional;
   positional.add("map", 1);
   try
@@ -89,11 +92,13 @@ int main(int argc, char** argv)
       std::cerr << "map_tool: no map given\n" << options << "\n";
       return kBadInput;
     }
-    const std::string invalid = params.validate();
+    std::string invalid = params.validate();
+    if (invalid.empty())
+      invalid = limits.validate();
     if (!invalid.empty())
       throw std::invalid_argument("parameter " + invalid);
 
-    const Floorplan plan = readFloorplan(map);
+    const Floorplan plan = readFloorplan(map, limits);
     const LaneBuildResult built = buildLaneGraphWithGrid(plan, params);
     for (const std::string& warning : built.warnings)
       std::cerr << "map_tool: warning: " << warning << "\n";

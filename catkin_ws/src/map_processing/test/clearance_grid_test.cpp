@@ -150,6 +150,51 @@ TEST(ClearanceGrid, Occupancy)
   EXPECT_EQ(grid.occupancy()[j * grid.width() + i], 0);
 }
 
+TEST(ClearanceGrid, HugeCoordinatesAreClippedNotIndexed)
+{
+  // Issue 13, finding 3: an obstacle "Rect 36 5 1e300 7" segfaulted the rasterisation (a cast of
+  // 1e300 to int). The floorplan reader refuses it now; the grid copes with it on its own too.
+  Floorplan plan;
+  plan.source = "huge.mif";
+  plan.rooms = {rectangle(0, 0, 40, 10)};
+  plan.obstacles = {rectangle(36, 5, 1e300, 7), rectangle(-1e300, -1e300, 2, 2)};
+  plan.wall_lines = {{{20, -1e300}, {20, 1e300}}};
+  const ClearanceGrid grid(plan, 0.1);
+  const auto blockedAt = [&](double x, double y)
+  {
+    int i = 0;
+    int j = 0;
+    EXPECT_TRUE(grid.cellOf({x, y}, i, j));
+    return grid.blocked(i, j);
+  };
+  EXPECT_TRUE(blockedAt(37.0, 6.0)) << "the part of the obstacle on the floor";
+  EXPECT_FALSE(blockedAt(34.0, 6.0));
+  EXPECT_TRUE(blockedAt(1.0, 1.0));
+  EXPECT_TRUE(blockedAt(20.0, 4.85)) << "the wall line, clipped to the grid";
+  EXPECT_FALSE(blockedAt(10.0, 5.0));
+}
+
+TEST(ClearanceGrid, TheCellCountIsBoundedWithAnErrorNamingTheMap)
+{
+  Floorplan plan;
+  plan.source = "big.mif";
+  plan.rooms = {rectangle(0, 0, 1000, 1000)};
+  try
+  {
+    ClearanceGrid(plan, 0.05, 1000000);
+    FAIL() << "a grid of 400 million cells was allocated";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("floorplan big.mif needs"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("more than the limit of 1000000"), std::string::npos) << e.what();
+  }
+  plan.rooms = {rectangle(0, 0, 1e300, 10)};
+  EXPECT_THROW(ClearanceGrid(plan, 0.05), std::invalid_argument);
+  plan.rooms = {rectangle(0, 0, 10, 10)};
+  EXPECT_EQ(ClearanceGrid(plan, 0.5, 1000).cells(), 24u * 24u);
+}
+
 TEST(ClearanceGrid, RejectsBadInput)
 {
   Floorplan empty;

@@ -211,6 +211,32 @@ TEST(FloorplanReaderErrors, StationOutsideRoomsOrInsideObstacles)
   EXPECT_EQ(plan(kBase + "Rect 20 0 30 10\nPoint 25 5\n", kBaseMid + "Room,Annex\nUnloading,T\n").stations.size(), 2u);
 }
 
+TEST(FloorplanReaderErrors, CoordinatesAreBoundedByTheRooms)
+{
+  // Issue 13, finding 3: "Rect 36 5 1e300 7" as an obstacle segfaulted the rasterisation, a Room
+  // corner of 1e300 hung the choice of resolution. Both are errors where they are written.
+  expectError(errorOf(kBase + "Rect 6 5 1e300 7\n", kBaseMid + "Obstacle,Rack\n"), "w.mif:9",
+              "Obstacle 'Rack': vertex (1e+300, 5) lies outside the Rooms (x in [0, 10], y in [0, 10])");
+  expectError(errorOf(kBase + "Line 1 1 1 -20\n", kBaseMid + "Wall,W\n"), "w.mif:9", "vertex (1, -20) lies outside");
+  expectError(errorOf(kBase + "Pline 3\n1 1\n5 5\n12 5\n", kBaseMid + "Lane,L\n"), "w.mif:9",
+              "Lane 'L': vertex (12, 5) lies outside");
+  expectError(errorOf(kHead + "Rect 0 0 1e300 10\nPoint 1 1\n", kBaseMid), "w.mif:7",
+              "Room vertex (1e+300, 0) is beyond max_coordinate_m (1e+08 m)");
+  expectError(errorOf(kHead + "Rect 0 0 10 10\nPoint 1 1\nRect 0 0 20000 10\n", kBaseMid + "Room,Far\n"), "w.mif:9",
+              "the Rooms span 20000 m (x in [0, 20000], y in [0, 10]), more than max_room_size_m (10000 m)");
+  // On the Rooms' edge is inside; a second Room widens the box; limits are parameters.
+  EXPECT_EQ(plan(kBase + "Rect 0 0 10 0.5\nLine 0 10 10 10\n", kBaseMid + "Wall,W1\nWall,W2\n").wall_lines.size(), 1u);
+  EXPECT_EQ(plan(kBase + "Rect 20 0 30 10\nRect 12 2 14 4\n", kBaseMid + "Room,Annex\nObstacle,O\n").obstacles.size(),
+            1u);
+  std::istringstream mif_in(kHead + "Rect 0 0 20000 10\nPoint 1 1\n");
+  std::istringstream mid_in(kBaseMid);
+  FloorplanLimits wide;
+  wide.max_room_size_m = 30000.0;
+  EXPECT_EQ(floorplanFromMif(parseMif(mif_in, "w.mif", &mid_in, "w.mid"), wide).rooms.size(), 1u);
+  wide.max_room_size_m = 0.0;
+  EXPECT_NE(wide.validate(), "");
+}
+
 TEST(FloorplanReaderErrors, NoRoomOrNoDock)
 {
   expectError(errorOf(kHead + "Point 1 1\n", "Dock,D\n"), "w.mif:0", "no Room");

@@ -412,6 +412,26 @@ TEST(LaneBuilder, LargeMapsAreCoarsenedWithAWarning)
   EXPECT_THROW(buildLaneGraph(plan, params), GraphBuildError);
 }
 
+TEST(LaneBuilder, AHugeRoomIsAnErrorNotAHang)
+{
+  // Issue 13, finding 3: a Room corner of 1e300 made the choice of resolution loop for ever
+  // (1e296 + 0.001 == 1e296). The reader refuses such a Room; the builder ends on its own too.
+  Floorplan plan = rackHall();
+  plan.rooms = {rectangle(0, 0, 1e300, 20)};
+  try
+  {
+    buildLaneGraph(plan, GraphParams());
+    FAIL() << "a 1e300 m room was accepted";
+  }
+  catch (const GraphBuildError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("racks.mif"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("is too large"), std::string::npos) << e.what();
+  }
+  plan.rooms = {rectangle(0, 0, 1e6, 20)};
+  EXPECT_THROW(buildLaneGraph(plan, GraphParams()), GraphBuildError);
+}
+
 TEST(LaneBuilder, DeadEndsAreKeptWhenAskedTo)
 {
   Floorplan plan;

@@ -8,6 +8,7 @@
 
 #include "map_processing/floorplan.h"
 #include "map_processing/geometry.h"
+#include "map_processing/graph_params.h"
 
 namespace map_processing
 {
@@ -26,9 +27,11 @@ public:
   /// An empty 0 x 0 grid.
   ClearanceGrid() = default;
 
-  /// Rasterises a floorplan over its rooms' bounding box plus a blocked border of two cells.
-  /// @throws std::invalid_argument if the plan has no room or resolution is not positive.
-  ClearanceGrid(const Floorplan& plan, double resolution);
+  /// Rasterises a floorplan over its rooms' bounding box plus a blocked border of two cells. Any
+  /// coordinates are safe: geometry beyond the grid is clipped, never indexed.
+  /// @throws std::invalid_argument if the plan has no room, resolution is not positive, or the grid
+  /// would have more than max_cells cells (the message names the floorplan).
+  ClearanceGrid(const Floorplan& plan, double resolution, std::size_t max_cells = GraphParams().max_grid_cells);
 
   /// A grid from given blocked flags (row-major, width * height, non-zero = blocked).
   /// Cells outside the grid count as blocked, so clearances never exceed the distance to the border.

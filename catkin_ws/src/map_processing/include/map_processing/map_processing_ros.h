@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "map_processing/floorplan_reader.h"
 #include "map_processing/graph_params.h"
 
 namespace map_processing
@@ -14,10 +15,12 @@ namespace map_processing
 struct MapNodeParams
 {
   std::string map_file;  ///< required: the .mif (its .mid beside it)
+  FloorplanLimits floorplan;
   GraphParams graph;
 };
 
-/// Reads ~map_file and the GraphParams fields (same names) from the private node handle.
+/// Reads ~map_file, the FloorplanLimits and the GraphParams fields (same names) from the private
+/// node handle.
 /// @throws std::invalid_argument naming the parameter that is missing or invalid.
 MapNodeParams loadMapNodeParams(const ros::NodeHandle& private_nh);
 
