@@ -6,4 +6,5 @@ sa_temperature: 5800.0  # simulated annealing start temperature T
 sa_cooling: 0.6  # cooling constant alpha, in (0, 1)
 sa_iterations: 10  # I_max, >= 0
 seed: 1  # random seed, deterministic for a seed
+max_pallets_per_order: 1000  # most pallets one truck order may ask for: each is a mission to keep and plan; more is an error at its line
 fleet_wait_s: 5.0  # at start, s (ROS time) to wait for the whole fleet online before dispatching to part of it

@@ -21,6 +21,7 @@ PlannerNodeParams loadPlannerNodeParams(const ros::NodeHandle& private_nh)
   private_nh.param("sa_cooling", p.sa_cooling, p.sa_cooling);
   private_nh.param("sa_iterations", p.sa_iterations, p.sa_iterations);
   private_nh.param("seed", p.seed, p.seed);
+  private_nh.param("max_pallets_per_order", p.max_pallets_per_order, p.max_pallets_per_order);
   private_nh.param("fleet_wait_s", params.fleet_wait_s, params.fleet_wait_s);
   std::string invalid = p.validate();
   if (invalid.empty() && !(params.fleet_wait_s >= 0.0))
@@ -57,7 +58,8 @@ warehouse_msgs::Mission toMessage(const Mission& mission)
 }  // namespace
 
 MissionPlannerRos::MissionPlannerRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
-  : params_(loadPlannerNodeParams(private_nh)), orders_(readScenario(params_.scenario_dir))
+  : params_(loadPlannerNodeParams(private_nh)),
+    orders_(readScenario(params_.scenario_dir, params_.planner.max_pallets_per_order))
 {
   makeStrategy(params_.planner);  // an unknown method fails now, not when the graph arrives
   assignments_pub_ = nh.advertise<warehouse_msgs::AssignmentArray>("assignments", 16);

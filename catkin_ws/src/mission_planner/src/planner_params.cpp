@@ -15,6 +15,8 @@ std::string PlannerParams::validate() const
     return "sa_cooling: must be in (0, 1)";
   if (sa_iterations < 0)
     return "sa_iterations: must be >= 0";
+  if (max_pallets_per_order < 1)
+    return "max_pallets_per_order: must be >= 1";
   return "";
 }
 

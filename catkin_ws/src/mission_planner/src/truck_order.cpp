@@ -78,7 +78,7 @@ TruckStop parseStop(const tinyxml2::XMLElement& element, const std::string& file
 
 }  // namespace
 
-TruckOrder parseTruckOrder(const std::string& xml, const std::string& file)
+TruckOrder parseTruckOrder(const std::string& xml, const std::string& file, int max_pallets_per_order)
 {
   tinyxml2::XMLDocument document;
   if (document.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS)
@@ -100,6 +100,19 @@ TruckOrder parseTruckOrder(const std::string& xml, const std::string& file)
   }
   if (order.stops.empty())
     throw OrderError(file, order.line, "truck " + order.truck + " has no stops");
+  long long pallets = 0;
+  for (const TruckStop& stop : order.stops)
+    for (const PalletRequest& pallet : stop.pallets)
+    {
+      pallets += pallet.quantity;
+      if (pallets > max_pallets_per_order)
+        throw OrderError(file, pallet.line,
+                         "quantity " + std::to_string(pallet.quantity) + " exceeds max_pallets_per_order (" +
+                           std::to_string(max_pallets_per_order) + "): " + order.truck +
+                           "'s order would have at least " + std::to_string(pallets) +
+                           " pallets, each a mission the planner keeps and plans (raise the parameter if the order "
+                           "is real)");
+    }
 
   std::map<int, int> line_of_stop;
   for (const TruckStop& stop : order.stops)
@@ -116,7 +129,7 @@ TruckOrder parseTruckOrder(const std::string& xml, const std::string& file)
   return order;
 }
 
-std::vector<TruckOrder> readScenario(const std::string& directory)
+std::vector<TruckOrder> readScenario(const std::string& directory, int max_pallets_per_order)
 {
   namespace fs = std::filesystem;
   std::error_code error;
@@ -141,7 +154,7 @@ std::vector<TruckOrder> readScenario(const std::string& directory)
       throw OrderError(path.string(), 0, "cannot open");
     std::ostringstream text;
     text << in.rdbuf();
-    TruckOrder order = parseTruckOrder(text.str(), path.string());
+    TruckOrder order = parseTruckOrder(text.str(), path.string(), max_pallets_per_order);
     const auto [it, inserted] = file_of_truck.emplace(order.truck, path.string());
     if (!inserted)
       throw OrderError(path.string(), order.line,

@@ -34,6 +34,7 @@ TEST(PlannerParamsTest, InvalidFieldsAreNamed)
   expectRejected([](auto& p) { p.sa_temperature = 0.0; }, "sa_temperature");
   expectRejected([](auto& p) { p.sa_cooling = 1.0; }, "sa_cooling");
   expectRejected([](auto& p) { p.sa_iterations = -1; }, "sa_iterations");
+  expectRejected([](auto& p) { p.max_pallets_per_order = 0; }, "max_pallets_per_order");
 }
 
 }  // namespace

@@ -74,6 +74,26 @@ TEST(TruckOrderTest, EveryErrorNamesFileAndLine)
             "t.xml:3: stop ids must run 1..2 without gaps; stop 2 is missing");
 }
 
+TEST(TruckOrderTest, QuantitiesAreBoundedByMaxPalletsPerOrder)
+{
+  // Issue 13, finding 4: quantity="1000000000" was accepted, then ended in std::bad_alloc
+  // (1.5 GB of missions first) without file or line.
+  const std::string head = "<truckOrder truck=\"Truck-1\">\n<stop id=\"1\">\n";
+  const std::string tail = "</stop>\n</truckOrder>\n";
+  const std::string huge = errorOf(head + "<pallet type=\"A\" quantity=\"1000000000\"/>\n" + tail);
+  EXPECT_EQ(huge.rfind("t.xml:3: quantity 1000000000 exceeds max_pallets_per_order (1000): ", 0), 0u) << huge;
+  EXPECT_NE(huge.find("each a mission the planner keeps and plans"), std::string::npos) << huge;
+  // The bound is on the whole order: the pallet that crosses it is named.
+  const std::string many = head + "<pallet type=\"A\" quantity=\"600\"/>\n<pallet type=\"B\" quantity=\"400\"/>\n";
+  EXPECT_EQ(parseTruckOrder(many + tail, "t.xml").stops[0].pallets.size(), 2u);
+  EXPECT_EQ(errorOf(many + "<pallet type=\"C\" quantity=\"1\"/>\n" + tail)
+              .rfind("t.xml:5: quantity 1 exceeds max_pallets_per_order (1000): Truck-1's order would have at least "
+                     "1001 pallets",
+                     0),
+            0u);
+  EXPECT_NO_THROW(parseTruckOrder(head + "<pallet type=\"A\" quantity=\"5000\"/>\n" + tail, "t.xml", 5000));
+}
+
 class ScenarioDirTest : public ::testing::Test
 {
 protected:

@@ -2,6 +2,8 @@
 /// Parameters of mission_planner, with their defaults (config/default.yaml mirrors them).
 #include <string>
 
+#include "mission_planner/truck_order.h"
+
 namespace mission_planner
 {
 struct PlannerParams
@@ -12,6 +14,8 @@ struct PlannerParams
   double sa_cooling = 0.6;                ///< cooling constant alpha, in (0, 1)
   int sa_iterations = 10;                 ///< I_max, >= 0
   int seed = 1;                           ///< random seed, deterministic for a seed
+  /// Most pallets one truck's order may ask for (each is a mission the planner keeps and plans)
+  int max_pallets_per_order = kDefaultMaxPalletsPerOrder;
 
   /// Empty if valid, else "field: what is wrong".
   std::string validate() const;

@@ -17,6 +17,10 @@ public:
   }
 };
 
+/// PlannerParams::max_pallets_per_order's default: every pallet becomes a mission the planner keeps
+/// and plans, so a mistyped quantity must be an error at its line, not exhausted memory.
+constexpr int kDefaultMaxPalletsPerOrder = 1000;
+
 struct PalletRequest
 {
   std::string type;
@@ -40,12 +44,14 @@ struct TruckOrder
 };
 
 /// Parses one order file's text. @throws OrderError (file:line) on malformed XML, a missing or
-/// bad attribute, an unknown element, a quantity that is not a positive integer, or stop ids that
-/// do not run 1..n without gap or duplicate.
-TruckOrder parseTruckOrder(const std::string& xml, const std::string& file);
+/// bad attribute, an unknown element, a quantity that is not a positive integer, more than
+/// max_pallets_per_order pallets in all, or stop ids that do not run 1..n without gap or duplicate.
+TruckOrder parseTruckOrder(const std::string& xml, const std::string& file,
+                           int max_pallets_per_order = kDefaultMaxPalletsPerOrder);
 
 /// Reads every *.xml file of a scenario directory, in file-name order.
 /// @throws OrderError on any file's error, an empty or unreadable directory, or two files for one truck.
-std::vector<TruckOrder> readScenario(const std::string& directory);
+std::vector<TruckOrder> readScenario(const std::string& directory,
+                                     int max_pallets_per_order = kDefaultMaxPalletsPerOrder);
 
 }  // namespace mission_planner
