@@ -14,15 +14,16 @@ include_directories(include ${catkin_INCLUDE_DIRS})
 
 add_library(${PROJECT_NAME}_core
   src/batch_run.cpp
+  src/command_line.cpp
   src/footprint.cpp
   src/monitor.cpp
   src/run_metrics.cpp
   src/sim_params.cpp
   src/sim_world.cpp)
-target_link_libraries(${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_core ${catkin_LIBRARIES} ${Boost_LIBRARIES})
 
 add_executable(${PROJECT_NAME} src/warehousim_main.cpp)
-target_link_libraries(${PROJECT_NAME} ${PROJECT_NAME}_core ${Boost_LIBRARIES})
+target_link_libraries(${PROJECT_NAME} ${PROJECT_NAME}_core)
 
 # The fleet behind the GoTo port, under roslaunch.
 add_executable(${PROJECT_NAME}_node src/fleet_node.cpp src/fleet_ros.cpp)
@@ -43,6 +44,7 @@ add_dependencies(benchmarks batch_bench)
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test
     test/batch_run_test.cpp
+    test/command_line_test.cpp
     test/run_metrics_test.cpp
     test/sim_params_test.cpp
     test/sim_world_test.cpp)

@@ -92,6 +92,11 @@ std::optional<MifKind> objectKind(const MifToken& token)
   return std::nullopt;
 }
 
+bool headerKeyword(const MifToken& token)
+{
+  return headerKey(token) != HeaderKey::Unknown;
+}
+
 bool isClauseKeyword(const std::string& text)
 {
   constexpr const char* clauses[] = {"pen",  "brush",   "symbol",  "center", "smooth",
@@ -423,8 +428,17 @@ private:
       const std::optional<double> x = readNumber();
       const std::optional<double> y = x ? readNumber() : std::nullopt;
       if (!y)
+      {
+        // A word where a coordinate should be ('nan', 'inf' at the start of a line) is no keyword:
+        // it is named at its own line, not taken for the end of the points.
+        const MifToken* next = lexer_.peek();
+        if (next && startsWithLetter(*next) && !objectKind(*next) && !isClauseKeyword(next->text) &&
+            !headerKeyword(*next))
+          fail(next->line, "unparsable number '" + next->text + "' (point " + std::to_string(i + 1) + " of the " +
+                             kindOf(object) + " at line " + std::to_string(object.line) + ")");
         fail(count_token.line, kindOf(object) + " declares " + std::to_string(count) + " points but only " +
                                  std::to_string(i) + " follow");
+      }
       points.push_back(mapPoint(*x, *y, count_token.line));
     }
     return points;
@@ -729,6 +743,11 @@ MifFile parseMif(std::istream& mif, const std::string& mif_name, std::istream* m
                      "object without a row in " + mid_name + " (" + counts + ")");
   for (std::size_t i = 0; i < rows.size(); ++i)
   {
+    // A row wider or narrower than the table: its fields would be read under the wrong columns.
+    if (file.columns_line != 0 && rows[i].fields.size() != file.columns.size())
+      throw ParseError(mid_name, rows[i].line,
+                       "row has " + std::to_string(rows[i].fields.size()) + " fields, but Columns (" + mif_name + ":" +
+                         std::to_string(file.columns_line) + ") declares " + std::to_string(file.columns.size()));
     file.objects[i].fields = std::move(rows[i].fields);
     file.objects[i].mid_line = rows[i].line;
   }

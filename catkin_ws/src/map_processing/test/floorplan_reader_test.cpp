@@ -156,7 +156,8 @@ TEST(FloorplanReaderErrors, NoMidOrTooFewColumns)
   expectError(errorOf("Version 300\nColumns 1\n  Role Char(9)\nData\nPoint 1 1\n", "Dock\n"), "w.mif:2",
               "at least 2 columns");
   expectError(errorOf("Version 300\nData\nPoint 1 1\n", "Dock\n"), "w.mif:0", "at least 2 columns");
-  expectError(errorOf(kBase + "Point 2 2\n", kBaseMid + "Dock\n"), "w.mif:9", "needs a role and a name");
+  expectError(errorOf(kBase + "Point 2 2\n", kBaseMid + "Dock\n"), "w.mid:3",
+              "row has 1 fields, but Columns (w.mif:3) declares 2");
 }
 
 TEST(FloorplanReaderErrors, UnknownRole)

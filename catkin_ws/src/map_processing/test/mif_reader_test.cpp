@@ -509,7 +509,7 @@ TEST(MifReader, MidQuotedDelimitersEscapesAndTrimming)
     "\"a,b\",  plain  , \" kept \"\n"  // 1
     "\"say \"\"hi\"\"\",\"\",3\n"      // 2
     "\"two\nlines\",x,\"\"\"\"\n"      // 3-4
-    "\n"                               // 5: one empty field
+    ",,\n"                             // 5: empty fields
     "last,,";                          // 6: no final line break
   const MifFile file = parse(mif, mid);
   ASSERT_EQ(file.objects.size(), 5u);
@@ -517,7 +517,7 @@ TEST(MifReader, MidQuotedDelimitersEscapesAndTrimming)
   EXPECT_EQ(file.objects[0].fields, (std::vector<std::string>{"a,b", "plain", " kept "}));
   EXPECT_EQ(file.objects[1].fields, (std::vector<std::string>{"say \"hi\"", "", "3"}));
   EXPECT_EQ(file.objects[2].fields, (std::vector<std::string>{"two\nlines", "x", "\""}));
-  EXPECT_EQ(file.objects[3].fields, (std::vector<std::string>{""}));
+  EXPECT_EQ(file.objects[3].fields, (std::vector<std::string>{"", "", ""}));
   EXPECT_EQ(file.objects[4].fields, (std::vector<std::string>{"last", "", ""}));
   EXPECT_EQ(file.objects[0].mid_line, 1);
   EXPECT_EQ(file.objects[1].mid_line, 2);
@@ -547,8 +547,8 @@ TEST(MifReader, DescribeObjects)
   const MifFile file = parse(
     "Version 300\nDelimiter \",\"\nColumns 2\n a Char(9)\n b Char(9)\nData\n"
     "Point 1 2\nPline 3\n0 0\n1 1\n2 2\nNone\n",
-    "Dock,\"Dock\n1\"\nLane,\"a\tb\"\n\n");
-  EXPECT_EQ(describeObjects(file), "0 point 1 Dock\tDock\\n1\n1 pline 3 Lane\ta\\tb\n2 none 0 \n");
+    "Dock,\"Dock\n1\"\nLane,\"a\tb\"\n,x\n");
+  EXPECT_EQ(describeObjects(file), "0 point 1 Dock\tDock\\n1\n1 pline 3 Lane\ta\\tb\n2 none 0 \tx\n");
   EXPECT_EQ(describeObjects(parse(kHead + "Rect 0 0 1 1\n")), "0 rect 4\n");
 }
 
@@ -663,6 +663,34 @@ TEST(MifReaderErrors, MidRowCountMismatch)
               "object without a row in t.mid (1 MID rows for 2 MIF objects)");
   expectError(errorOf(mif, ""), "t.mif:6", "0 MID rows for 2 MIF objects");
   expectError(errorOf(mif, "a\n\"b\n\nc\n"), "t.mid:2", "unterminated quoted field");
+}
+
+TEST(MifReaderErrors, MidRowsHaveTheDeclaredColumns)
+{
+  // Issue 13, finding 6: an extra MID column was accepted silently (its fields would be read under
+  // the wrong columns); a short row alike. A blank line is one empty field, right for one column.
+  const std::string mif =
+    "Version 300\nDelimiter \",\"\nColumns 2\n a Char(9)\n b Char(9)\nData\nPoint 1 1\nPoint 2 2\n";
+  expectError(errorOf(mif, "Dock,D1\nDock,D2,extra\n"), "t.mid:2",
+              "row has 3 fields, but Columns (t.mif:3) declares 2");
+  expectError(errorOf(mif, "Dock\nDock,D2\n"), "t.mid:1", "row has 1 fields, but Columns (t.mif:3) declares 2");
+  EXPECT_EQ(parse(mif, "Dock,D1\n\"D,2\",x\n").objects[1].fields, (std::vector<std::string>{"D,2", "x"}));
+  const std::string one = "Version 300\nColumns 1\n a Char(9)\nData\nNone\n";
+  EXPECT_EQ(parse(one, "\n").objects[0].fields, (std::vector<std::string>{""}));
+}
+
+TEST(MifReaderErrors, ANonNumberAmongPointsIsNamedAtItsLine)
+{
+  // Issue 13, finding 6: a nan vertex at the start of a line was taken for the end of the points
+  // and reported at the count's line; it is named at its own.
+  expectError(errorOf(kHead + "Region 1\n  4\n0 0\nnan 0\n1 1\n0 1\n"), "t.mif:6",
+              "unparsable number 'nan' (point 2 of the region at line 3)");
+  expectError(errorOf(kHead + "Pline 3\n0 0\n1 1\ninf 2\n"), "t.mif:6",
+              "unparsable number 'inf' (point 3 of the pline");
+  expectError(errorOf(kHead + "Region 1\n  4\n0 0\n1 nan\n1 1\n0 1\n"), "t.mif:6", "unparsable number 'nan'");
+  // A keyword there still ends the points: too few of them, at the count's line.
+  expectError(errorOf(kHead + "Region 1\n 4\n0 0\n1 0\n1 1\n  Pen (1,2,3)\n"), "t.mif:4",
+              "region declares 4 points but only 3 follow");
 }
 
 TEST(MifReaderErrors, HugeDeclaredCountsFailFastWithoutAllocating)

@@ -3,13 +3,12 @@
 #include <map_processing/lane_builder.h>
 #include <mission_planner/mission.h>
 
-#include <boost/program_options.hpp>
 #include <fstream>
 #include <iostream>
 
 #include "warehousim/batch_run.h"
+#include "warehousim/command_line.h"
 
-namespace po = boost::program_options;
 using namespace warehousim;
 
 namespace
@@ -66,39 +65,28 @@ RunMetrics mean(const std::vector<RunResult>& runs)
 
 int main(int argc, char** argv)
 {
-  std::string map, orders, json;
-  RunConfig config;
-  int runs = 1;
-  po::options_description options(
-    "warehousim --map MAP.mif --orders DIR [--planner NAME] [--supervisor NAME] [--release NAME] [--vehicles N] "
-    "[--speed V] [--seed S] [--runs R] [--json OUT]");
-  options.add_options()("help,h", "this help")("map", po::value(&map), "floorplan")("orders", po::value(&orders),
-                                                                                    "scenario directory")(
-    "planner", po::value(&config.planner.method)->default_value(config.planner.method),
-    "munkres, munkres_sa, cyclic, max_demand, greedy")(
-    "supervisor", po::value(&config.scheduler.supervisor)->default_value(config.scheduler.supervisor),
-    "banker, modified_banker, lookahead")(
-    "release", po::value(&config.planner.release)->default_value(config.planner.release), "on_group_done, on_pickup")(
-    "vehicles", po::value(&config.vehicles)->default_value(0), "vehicles (0: one per dock)")(
-    "speed", po::value(&config.sim.speed)->default_value(config.sim.speed), "m/s")(
-    "seed", po::value(&config.sim.seed)->default_value(config.sim.seed), "first seed")(
-    "runs", po::value(&runs)->default_value(1), "runs, seeds seed..seed+runs-1; prints their mean")(
-    "json", po::value(&json), "write every run's figures as JSON")("vehicle-stats", "print each vehicle's times too");
+  CommandLine cli;
   try
   {
-    po::variables_map vm;
-    po::store(po::parse_command_line(argc, argv, options), vm);
-    po::notify(vm);
-    if (vm.count("help"))
-    {
-      std::cout << options << "\n";
-      return 0;
-    }
-    if (map.empty() || orders.empty() || runs < 1)
-    {
-      std::cerr << "warehousim: need --map, --orders and --runs >= 1\n" << options << "\n";
-      return 2;
-    }
+    cli = parseCommandLine(argc, argv);
+  }
+  catch (const std::invalid_argument& e)  // bad options: the message names the option
+  {
+    std::cerr << e.what() << "\n" << usage() << "\n";
+    return 2;
+  }
+  if (cli.help)
+  {
+    std::cout << usage() << "\n";
+    return 0;
+  }
+  try
+  {
+    RunConfig config = cli.config;
+    const std::string& map = cli.map;
+    const std::string& orders = cli.orders;
+    const std::string& json = cli.json;
+    const int runs = cli.runs;
     const map_processing::LaneGraph graph =
       map_processing::buildLaneGraph(map_processing::readFloorplan(map), map_processing::GraphParams());
     const std::vector<mission_planner::TruckOrder> truck_orders = mission_planner::readScenario(orders);
@@ -117,7 +105,7 @@ int main(int argc, char** argv)
       for (const std::string& line : results.back().undeliverable)
         std::cerr << "warehousim: not deliverable: " << line << "\n";
       clean = clean && results.back().complete && results.back().report.empty();
-      if (vm.count("vehicle-stats"))
+      if (cli.vehicle_stats)
         for (const std::string& line : results.back().vehicles)
           std::cout << "seed " << config.sim.seed << ": " << line << "\n";
     }
@@ -129,7 +117,7 @@ int main(int argc, char** argv)
       writeJson(json, results);
     return clean ? 0 : 1;
   }
-  catch (const std::exception& e)  // bad options, maps or orders: the message names file and line
+  catch (const std::exception& e)  // bad maps or orders: the message names file and line
   {
     std::cerr << e.what() << "\n";
   }

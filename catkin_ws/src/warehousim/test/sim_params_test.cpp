@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "warehousim/sim_params.h"
 
 namespace warehousim
@@ -30,6 +33,9 @@ TEST(SimParamsTest, DefaultsAreValid)
 TEST(SimParamsTest, InvalidFieldsAreNamed)
 {
   expectRejected([](auto& p) { p.speed = 0.0; }, "speed");
+  expectRejected([](auto& p) { p.speed = std::numeric_limits<double>::infinity(); }, "speed");
+  expectRejected([](auto& p) { p.speed = std::nan(""); }, "speed");
+  expectRejected([](auto& p) { p.lift_up_s = std::numeric_limits<double>::infinity(); }, "lift_up_s");
   expectRejected([](auto& p) { p.yaw_rate = 0.0; }, "yaw_rate");
   expectRejected([](auto& p) { p.lift_up_s = -1.0; }, "lift_up_s");
   expectRejected([](auto& p) { p.lift_down_s = -1.0; }, "lift_down_s");

@@ -1,0 +1,80 @@
+#include "warehousim/command_line.h"
+
+#include <boost/program_options.hpp>
+#include <sstream>
+#include <stdexcept>
+
+namespace warehousim
+{
+namespace po = boost::program_options;
+
+namespace
+{
+po::options_description describe(CommandLine& line, int& vehicles)
+{
+  RunConfig& config = line.config;
+  po::options_description options(
+    "warehousim --map MAP.mif --orders DIR [--planner NAME] [--supervisor NAME] [--release NAME] [--vehicles N] "
+    "[--speed V] [--seed S] [--runs R] [--json OUT]");
+  // --vehicles is read as a signed number: a size_t would take "-1" as 18446744073709551615.
+  options.add_options()("help,h", "this help")("map", po::value(&line.map), "floorplan")(
+    "orders", po::value(&line.orders), "scenario directory")(
+    "planner", po::value(&config.planner.method)->default_value(config.planner.method),
+    "munkres, munkres_sa, cyclic, max_demand, greedy")(
+    "supervisor", po::value(&config.scheduler.supervisor)->default_value(config.scheduler.supervisor),
+    "banker, modified_banker, lookahead")(
+    "release", po::value(&config.planner.release)->default_value(config.planner.release), "on_group_done, on_pickup")(
+    "vehicles", po::value(&vehicles)->default_value(0), "vehicles (0: one per dock)")(
+    "speed", po::value(&config.sim.speed)->default_value(config.sim.speed), "m/s")(
+    "seed", po::value(&config.sim.seed)->default_value(config.sim.seed), "first seed")(
+    "runs", po::value(&line.runs)->default_value(1), "runs, seeds seed..seed+runs-1; prints their mean")(
+    "json", po::value(&line.json), "write every run's figures as JSON")("vehicle-stats",
+                                                                        "print each vehicle's times too");
+  return options;
+}
+
+}  // namespace
+
+std::string usage()
+{
+  CommandLine line;
+  int vehicles = 0;
+  std::ostringstream out;
+  out << describe(line, vehicles);
+  return out.str();
+}
+
+CommandLine parseCommandLine(int argc, const char* const argv[])
+{
+  CommandLine line;
+  int vehicles = 0;
+  const po::options_description options = describe(line, vehicles);
+  po::variables_map vm;
+  try
+  {
+    po::store(po::parse_command_line(argc, argv, options), vm);
+    po::notify(vm);
+  }
+  catch (const po::error& e)
+  {
+    throw std::invalid_argument(std::string("warehousim: ") + e.what());
+  }
+  line.help = vm.count("help") > 0;
+  line.vehicle_stats = vm.count("vehicle-stats") > 0;
+  if (line.help)
+    return line;
+  if (line.map.empty() || line.orders.empty())
+    throw std::invalid_argument("warehousim: --map and --orders are required");
+  if (vehicles < 0)
+    throw std::invalid_argument("warehousim: --vehicles must be >= 0 (0: one per dock), not " +
+                                std::to_string(vehicles));
+  if (line.runs < 1)
+    throw std::invalid_argument("warehousim: --runs must be >= 1, not " + std::to_string(line.runs));
+  line.config.vehicles = static_cast<std::size_t>(vehicles);
+  const std::string invalid = line.config.sim.validate();
+  if (!invalid.empty())
+    throw std::invalid_argument("warehousim: --" + invalid);
+  return line;
+}
+
+}  // namespace warehousim
