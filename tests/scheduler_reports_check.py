@@ -4,7 +4,10 @@ this test acting as vehicle agv_1 (which drives instantly) and on ROS as the mis
 13):
 - reports the scheduler must not take in are answered with ERROR and do not count in the
   lock-step's `reports`: an ARRIVED for a GOTO never sent, a LIFTED for a LIFT never sent, a time
-  of 1e10 s (which used to kill the node in ros::Time), a time going back.
+  of 1e10 s (which used to kill the node in ros::Time), a time going back;
+- the two halves of the planner's answer (mission_status, assignments) may arrive in either order:
+  with the status first, the vehicle freed by a delivery is still sent home (it used to wait for a
+  poke that never came).
 """
 import threading
 import time
@@ -111,6 +114,30 @@ class SchedulerReportsCheck(unittest.TestCase):
         self.expect_refused("ARRIVED goto=%d node=%s time=%.6f" % (goto, node, now - 5.0), "must not go back")
         self.assertEqual(self.reports_counted(), 1)
         self.vehicle.send_data("ARRIVED goto=%d node=%s time=%.6f" % (goto, node, now + 0.1))
+
+    def test_2_a_delivery_sends_the_vehicle_home_whichever_half_of_the_answer_comes_first(self):
+        # Teleport through the mission: every GOTO arrived, every LIFT done, every revision answered
+        # with the status first.
+        delivered_at = None
+        deadline = time.time() + 60.0
+        while time.time() < deadline:
+            line = self.vehicle.next_command(timeout_s=0.2)
+            if line is not None and " GOTO " in line:
+                if delivered_at is not None:
+                    return  # sent home after the delivery: the planner's answer poked the scheduler
+                self.vehicle.send_data("ARRIVED goto=%s node=%s" % (line.split()[0], fields(line)["node"]))
+            elif line is not None:
+                self.vehicle.send_data("LIFTED lift=%s ok=1" % line.split()[0])
+            with self.lock:
+                states = self.states
+                if delivered_at is None and any(e.kind == PalletEvent.DELIVERED for e in self.events):
+                    delivered_at = time.time()
+            if states is not None and states.revision > self.answered:
+                self.answer(states.revision, [])
+            if delivered_at is not None and time.time() - delivered_at > 10.0:
+                break
+        self.assertIsNotNone(delivered_at, "the mission was not delivered")
+        self.fail("after the delivery and the planner's answer (status first) agv_1 was not sent home")
 
 
 if __name__ == "__main__":

@@ -12,9 +12,18 @@ for bench in catkin_ws/devel/lib/*/*_bench; do
   (cd "$(pwd)" && "$bench") || echo "   (exited with status $?)"
 done
 [ $found -eq 1 ] || echo "no benchmark programs built yet"
-# The same S1 through the whole ROS graph and the GoTo TCP interface: its wall time.
+# The same S1 through the whole ROS graph and the GoTo TCP interface: its wall time, on a master of
+# its own (port 0 for GoTo), so it collides with nothing else on the host.
 echo "== warehouse_bringup/warehouse.launch sim:=des scenario:=s1 (full ROS graph, TCP)"
+master=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 start=$(date +%s.%N)
-line=$(ROS_HOME=$PWD/catkin_ws/build/ros_home roslaunch --screen warehouse_bringup warehouse.launch port:=7399 2>&1 \
+line=$(ROS_HOME=$PWD/catkin_ws/build/ros_home ROS_MASTER_URI=http://127.0.0.1:$master \
+  roslaunch -p "$master" --screen warehouse_bringup warehouse.launch sim:=des scenario:=s1 2>&1 \
   | grep -E "^distance_m=" | head -1)
 echo "tcp_run_wall_s=$(echo "$(date +%s.%N) - $start" | bc) $line"
+# Whether the TCP run is always the batch run: DES_REPEAT_RUNS launches, idle and under load.
+runs=${DES_REPEAT_RUNS:-20}
+echo "== tools/des_repeat.sh $runs (DES S1 through TCP against the batch run)"
+tools/des_repeat.sh "$runs" | grep -v ": match ("
+echo "== tools/des_repeat.sh $runs --load"
+tools/des_repeat.sh "$runs" --load | grep -v ": match ("

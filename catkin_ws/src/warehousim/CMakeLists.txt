@@ -16,6 +16,7 @@ add_library(${PROJECT_NAME}_core
   src/batch_run.cpp
   src/command_line.cpp
   src/footprint.cpp
+  src/lock_step.cpp
   src/monitor.cpp
   src/run_metrics.cpp
   src/sim_params.cpp
@@ -45,6 +46,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test
     test/batch_run_test.cpp
     test/command_line_test.cpp
+    test/lock_step_test.cpp
     test/run_metrics_test.cpp
     test/sim_params_test.cpp
     test/sim_world_test.cpp)

@@ -159,6 +159,7 @@ public:
 
   bool connected() const { return session_ && session_->established(); }
   std::size_t unacknowledged() const { return stream_.unacked().size(); }
+  std::uint64_t commandsReceived() const { return stream_.lastProcessed(); }
   double reconnectDelay() const { return backoff_; }
 
 private:
@@ -408,6 +409,11 @@ bool GotoClient::connected() const
 std::size_t GotoClient::unacknowledged() const
 {
   return impl_->unacknowledged();
+}
+
+std::uint64_t GotoClient::commandsReceived() const
+{
+  return impl_->commandsReceived();
 }
 
 double GotoClient::reconnectDelay() const

@@ -192,6 +192,12 @@ public:
     return it == streams_.end() ? 0 : it->second.unacked().size();
   }
 
+  std::uint64_t commandsSent(const std::string& vehicle) const
+  {
+    const auto it = streams_.find(vehicle);
+    return it == streams_.end() ? 0 : it->second.lastSent();
+  }
+
   bool outputPending() const
   {
     for (const auto& entry : connections_)
@@ -497,6 +503,11 @@ bool GotoServer::connected(const std::string& vehicle) const
 std::size_t GotoServer::unacknowledged(const std::string& vehicle) const
 {
   return impl_->unacknowledged(vehicle);
+}
+
+std::uint64_t GotoServer::commandsSent(const std::string& vehicle) const
+{
+  return impl_->commandsSent(vehicle);
 }
 
 bool GotoServer::outputPending() const

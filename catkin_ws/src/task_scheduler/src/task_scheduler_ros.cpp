@@ -109,6 +109,22 @@ void TaskSchedulerRos::onAssignments(const warehouse_msgs::AssignmentArray& mess
 {
   if (!scheduler_)
     return;
+  // The two halves of the planner's answer come on two topics, in either order; they are taken in
+  // in the batch run's order, whatever the transport did: the status (which pallets the trucks
+  // take now) before the assignments, then the poke.
+  if (message.answers > sync_.statusRevision())
+  {
+    held_assignments_.push_back(message);
+    return;
+  }
+  const bool poke = takeAssignments(message);
+  if (poke)
+    scheduler_->poke(now());
+  publishStates();
+}
+
+bool TaskSchedulerRos::takeAssignments(const warehouse_msgs::AssignmentArray& message)
+{
   for (const warehouse_msgs::Assignment& a : message.assignments)
   {
     MissionOrder order;
@@ -135,10 +151,7 @@ void TaskSchedulerRos::onAssignments(const warehouse_msgs::AssignmentArray& mess
   }
   if (!message.assignments.empty())
     sync_.changed();
-  if (sync_.assignmentsAnswered(message.answers))
-    if (sync_.statusAnswered(message.answers))
-      scheduler_->poke(now());
-  publishStates();
+  return sync_.assignmentsAnswered(message.answers);
 }
 
 void TaskSchedulerRos::onMissionStatus(const warehouse_msgs::MissionStatus& message)
@@ -149,7 +162,13 @@ void TaskSchedulerRos::onMissionStatus(const warehouse_msgs::MissionStatus& mess
     return;
   // The planner has had its say on the last deliveries: vehicles it gave nothing may head home,
   // and pallets now allowed may go to their trucks.
-  if (sync_.statusAnswered(message.answers))
+  bool poke = sync_.statusAnswered(message.answers);
+  while (!held_assignments_.empty() && held_assignments_.front().answers <= sync_.statusRevision())
+  {
+    poke = takeAssignments(held_assignments_.front()) || poke;
+    held_assignments_.pop_front();
+  }
+  if (poke)
     scheduler_->poke(now());
   publishStates();
 }
@@ -195,6 +214,7 @@ void TaskSchedulerRos::sendStates()
     state.route_arcs.assign(report.route_arcs.begin(), report.route_arcs.end());
     state.granted_arcs.assign(report.granted_arcs.begin(), report.granted_arcs.end());
     state.reports = reports_[report.id];
+    state.commands = server_->commandsSent(report.id);
     states.vehicles.push_back(state);
   }
   states_pub_.publish(states);

@@ -724,6 +724,10 @@ TEST_F(GotoClientServerTest, EndToEnd)
   EXPECT_EQ(handler_.lifted[0].lift_seq, lift_seq);
   EXPECT_EQ(handler_.faults[0].text, "box in the aisle");
   EXPECT_TRUE(pumpBoth(client, [&] { return server_->unacknowledged("agv_3") == 0; }));
+  // Both ends count the commands of the session alike (the lock-step compares them).
+  EXPECT_EQ(server_->commandsSent("agv_3"), 2u);
+  EXPECT_EQ(client.commandsReceived(), 2u);
+  EXPECT_EQ(server_->commandsSent("agv_1"), 0u);
 }
 
 TEST_F(GotoClientServerTest, ResumesAfterADroppedConnection)

@@ -21,3 +21,4 @@ float64 moving_s          # time moving so far
 float64 waiting_s         # time waiting on the supervisor so far
 float64 idle_s            # time idle at the dock so far
 uint64 reports            # reports (ARRIVED, LIFTED) the scheduler has taken in from this vehicle
+uint64 commands           # GoTo commands (GOTO, LIFT) it has numbered for this vehicle in the current session

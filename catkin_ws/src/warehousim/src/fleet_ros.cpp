@@ -1,5 +1,7 @@
 #include "warehousim/fleet_ros.h"
 
+#include "warehousim/lock_step.h"
+
 #include <map_processing/graph_conversion.h>
 #include <rosgraph_msgs/Clock.h>
 #include <warehouse_msgs/Metrics.h>
@@ -172,16 +174,17 @@ void FleetRos::onVehicleStates(const warehouse_msgs::VehicleStateArray& message)
 
 bool FleetRos::statesCaughtUp() const
 {
-  if (last_states_.revision == 0 || last_states_.answered < last_states_.revision ||
-      last_states_.vehicles.size() != sessions_.size())
-    return false;
+  StatesView states{last_states_.revision, last_states_.answered, {}};
   for (const warehouse_msgs::VehicleState& state : last_states_.vehicles)
+    states.vehicles.push_back(
+      {state.vehicle, state.reports, state.commands, state.state != warehouse_msgs::VehicleState::OFFLINE});
+  std::vector<LinkView> links;
+  for (std::size_t v = 0; v < sessions_.size(); ++v)
   {
-    const auto v = world_->vehicleIndex(state.vehicle);
-    if (!v || state.reports != sent_[*v])
-      return false;
+    const task_scheduler::GotoClient& client = sessions_[v]->client();
+    links.push_back({world_->vehicleName(v), sent_[v], client.commandsReceived(), client.connected()});
   }
-  return true;
+  return warehousim::statesCaughtUp(states, links);
 }
 
 bool FleetRos::linksIdle() const
@@ -224,8 +227,8 @@ void FleetRos::onTick(const ros::WallTimerEvent&)
   if (done_ || !connectFleet())
     return;
   const double wall = steadyNow();
-  // States received before this poll; the commands they follow were on the wire before them.
-  const bool caught_up = statesCaughtUp();
+  // The states are compared with the links as this poll left them: the commands they count must
+  // all be in, and a connection the poll completed must show in them too.
   std::size_t commands = 0;
   for (std::size_t v = 0; v < sessions_.size(); ++v)
   {
@@ -233,7 +236,7 @@ void FleetRos::onTick(const ros::WallTimerEvent&)
     commands += sessions_[v]->takeCommands();
     sent_[v] -= sessions_[v]->takeRefused();
   }
-  if (!linksIdle() || commands > 0 || !answered(caught_up, wall))
+  if (!linksIdle() || commands > 0 || !answered(statesCaughtUp(), wall))
     return;
   if (!outbox_.empty())
   {

@@ -87,6 +87,8 @@ public:
   bool connected() const;
   /// Reports sent and not yet acknowledged.
   std::size_t unacknowledged() const;
+  /// Commands processed in the current session: the seq of the last (0: none).
+  std::uint64_t commandsReceived() const;
   /// The back-off before the next attempt after a failure, s.
   double reconnectDelay() const;
 

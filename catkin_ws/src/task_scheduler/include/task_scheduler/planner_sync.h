@@ -34,6 +34,8 @@ public:
   std::uint64_t revision() const { return revision_; }
   std::uint64_t events() const { return events_; }
   std::uint64_t answered() const { return std::min(assignments_, status_); }
+  /// The revision the mission status has answered so far.
+  std::uint64_t statusRevision() const { return status_; }
 
 private:
   bool answer(std::uint64_t& half, std::uint64_t revision)

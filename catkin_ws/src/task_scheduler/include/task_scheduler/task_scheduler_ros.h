@@ -7,6 +7,7 @@
 #include <warehouse_msgs/WarehouseGraph.h>
 
 #include <algorithm>
+#include <deque>
 #include <map>
 #include <memory>
 #include <set>
@@ -60,6 +61,8 @@ public:
 private:
   void onGraph(const warehouse_msgs::WarehouseGraph& message);
   void onAssignments(const warehouse_msgs::AssignmentArray& message);
+  /// Assigns the missions of message; whether a poke is due now (its answer completed one).
+  bool takeAssignments(const warehouse_msgs::AssignmentArray& message);
   void onMissionStatus(const warehouse_msgs::MissionStatus& message);
   void onPoll(const ros::WallTimerEvent& event);
   /// States go out from the poll loop, after the GoTo commands they imply are on the wire, so a
@@ -85,6 +88,8 @@ private:
   std::unique_ptr<GotoServer> server_;
   std::set<int> deliverable_;
   PlannerSync sync_;
+  /// Assignments that came before the mission status of the same answer (held until it comes).
+  std::deque<warehouse_msgs::AssignmentArray> held_assignments_;
   std::map<std::string, std::uint64_t> reports_;  ///< per vehicle, reports taken in
   ReportClock clock_;                             ///< the reports' times
   bool states_due_ = false;

@@ -5,10 +5,10 @@
 ///
 /// Lock-step: the reports of an instant go out one at a time, in the order a batch run handles
 /// them, each only once the control side has answered the one before: the scheduler's vehicle
-/// states count it as taken in, the planner has answered the states' revision (PlannerSync), and a
-/// poll of every link has brought nothing new (the scheduler sends its commands before the states
-/// that follow them). Time moves on only then, so decisions land on the instant that caused them
-/// and the run takes the same decisions as the batch run for the same seed.
+/// states count it as taken in and count the commands this fleet has received, the planner has
+/// answered the states' revision (PlannerSync), and a poll of every link has brought nothing new
+/// (statesCaughtUp, lock_step.h). Time moves on only then, so decisions land on the instant that
+/// caused them and the run takes the same decisions as the batch run for the same seed.
 #include <ros/ros.h>
 #include <task_scheduler/goto_client.h>
 #include <warehouse_msgs/VehicleStateArray.h>

@@ -1,0 +1,22 @@
+#include "warehousim/lock_step.h"
+
+#include <algorithm>
+
+namespace warehousim
+{
+bool statesCaughtUp(const StatesView& states, const std::vector<LinkView>& links)
+{
+  if (states.revision == 0 || states.answered < states.revision || states.vehicles.size() != links.size())
+    return false;
+  for (const LinkView& link : links)
+  {
+    const auto state = std::find_if(states.vehicles.begin(), states.vehicles.end(),
+                                    [&](const StateView& s) { return s.vehicle == link.vehicle; });
+    if (state == states.vehicles.end() || state->reports != link.reports || state->commands != link.commands ||
+        (link.connected && !state->online))
+      return false;
+  }
+  return true;
+}
+
+}  // namespace warehousim
