@@ -27,6 +27,7 @@ add_library(${PROJECT_NAME}_core
   src/modified_banker_safety.cpp
   src/motion_model.cpp
   src/plan_graph.cpp
+  src/report_clock.cpp
   src/request_decision.cpp
   src/resource_model.cpp
   src/route_geometry.cpp
@@ -72,6 +73,7 @@ if(CATKIN_ENABLE_TESTING)
     test/fleet_state_test.cpp
     test/plan_graph_test.cpp
     test/planner_sync_test.cpp
+    test/report_clock_test.cpp
     test/resource_model_test.cpp
     test/scheduler_commands_test.cpp
     test/scheduler_params_test.cpp

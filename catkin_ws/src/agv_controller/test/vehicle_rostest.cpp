@@ -25,13 +25,15 @@ class Scheduler : public task_scheduler::GotoServerHandler
 {
 public:
   bool knownVehicle(const std::string& vehicle) override { return vehicle == "agv_1"; }
-  void onArrived(const std::string&, const task_scheduler::ArrivedReport& r) override
+  std::string onArrived(const std::string&, const task_scheduler::ArrivedReport& r) override
   {
     reports.push_back("ARRIVED " + std::to_string(r.goto_seq));
+    return "";
   }
-  void onLifted(const std::string&, const task_scheduler::LiftedReport& r) override
+  std::string onLifted(const std::string&, const task_scheduler::LiftedReport& r) override
   {
     reports.push_back("LIFTED " + std::to_string(r.lift_seq) + (r.ok ? " ok" : " failed: " + r.reason));
+    return "";
   }
   void onFault(const std::string&, const task_scheduler::FaultReport& r) override
   {
@@ -77,9 +79,11 @@ TEST(VehicleRostest, DrivesGotosAndLiftsOverTheStack)
 {
   ros::NodeHandle pnh("~");
   task_scheduler::SchedulerParams params;
-  pnh.param("port", params.port, 17383);
+  params.port = 0;  // a free port: this test may run beside another on the same host
   Scheduler scheduler;
   task_scheduler::GotoServer server(params, scheduler);
+  // Where the bridge (port 0) finds it, as task_scheduler publishes its own.
+  pnh.setParam("bound_port", static_cast<int>(server.port()));
   ASSERT_TRUE(runUntil(
     server, [&] { return server.connected("agv_1") && scheduler.poses > 0; }, 60.0))
     << "the bridge did not connect, or the controller never localised";

@@ -27,6 +27,8 @@ std::string PlannerParams::validate() const
        {std::pair<const char*, double>{"lift_s", lift_s}, {"production_delay_s", production_delay_s}})
     if (!(value >= 0.0) || !std::isfinite(value))
       return std::string(name) + ": must be >= 0 and finite";
+  if (max_pallets_per_order < 1)
+    return "max_pallets_per_order: must be >= 1";
   return "";
 }
 

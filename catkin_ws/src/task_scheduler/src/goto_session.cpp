@@ -9,13 +9,6 @@ namespace task_scheduler
 {
 namespace
 {
-/// Types that carry seq 0 and are never acknowledged.
-bool isUnsequencedType(const std::string& type)
-{
-  return type == "ACK" || type == "HEARTBEAT" || type == "ERROR" || type == "HELLO" || type == "WELCOME" ||
-         type == "REFUSED";
-}
-
 bool isBlank(const std::string& text)
 {
   for (char c : text)
@@ -146,6 +139,7 @@ GotoSession::GotoSession(const GotoSessionConfig& config, Acceptor acceptor, dou
     acceptor_(std::move(acceptor)),
     splitter_(config.max_line_bytes),
     state_(State::AwaitHello),
+    opened_(now),
     last_rx_(now),
     last_tx_(now),
     now_(now)
@@ -159,6 +153,7 @@ GotoSession::GotoSession(const GotoSessionConfig& config, const std::string& veh
     stream_(&stream),
     state_(State::AwaitWelcome),
     vehicle_(vehicle),
+    opened_(now),
     last_rx_(now),
     last_tx_(now),
     now_(now)
@@ -202,6 +197,18 @@ void GotoSession::tick(double now)
     close("nothing received for " + seconds(now - last_rx_) + " (heartbeat timeout)");
     return;
   }
+  // Blank lines count as received, so they keep an established session alive; the handshake
+  // itself must be done within the timeout of the opening whatever else arrives, or a peer that
+  // only sends blank lines would hold a connection slot for ever.
+  if (!established() && now - opened_ >= config_.heartbeat_timeout_s)
+  {
+    const std::string late = " within " + seconds(config_.heartbeat_timeout_s) + " of connecting";
+    if (role_ == GotoRole::Scheduler)
+      refuse("no HELLO" + late);
+    else
+      close("no answer to HELLO" + late);
+    return;
+  }
   if (established() && now - last_tx_ >= config_.heartbeat_period_s)
     queue(makeHeartbeat());
 }
@@ -238,6 +245,12 @@ void GotoSession::pump(double now)
     sent_upto_ = unacked[index].seq;
     last_tx_ = now;
   }
+}
+
+void GotoSession::reject(std::uint64_t seq, const std::string& reason)
+{
+  if (established())
+    queueError(seq, reason);
 }
 
 void GotoSession::refuse(const std::string& reason)
@@ -295,7 +308,7 @@ void GotoSession::handleLine(const GotoLine& line)
       const ParseResult prefix = parseLine(line.text, std::numeric_limits<std::size_t>::max());
       if (prefix.message.type == "ERROR")
         event(GotoEvent{GotoEvent::Kind::PeerError, 0, {}, "oversized ERROR", false, false});
-      else if (prefix.has_seq && prefix.message.seq > 0 && !isUnsequencedType(prefix.message.type))
+      else if (prefix.has_seq && prefix.message.seq > 0 && !isLinkType(prefix.message.type))
         handleSequenced(prefix.message.seq, nullptr, reason);
       else
         queueError(prefix.has_seq ? prefix.message.seq : 0, reason);
@@ -442,26 +455,19 @@ void GotoSession::handleEstablished(const ParseResult& parsed)
   {
     if (message.type == "ERROR")  // never answer an ERROR with an ERROR: no ping-pong
       event(GotoEvent{GotoEvent::Kind::PeerError, 0, {}, "malformed ERROR: " + parsed.error, false, false});
-    else if (parsed.has_seq && message.seq > 0 && !isUnsequencedType(message.type))
+    else if (parsed.has_seq && message.seq > 0 && !isLinkType(message.type))
       handleSequenced(message.seq, nullptr, parsed.error);
     else
       queueError(parsed.has_seq ? message.seq : 0, parsed.error);
     return;
   }
-  if (isUnsequencedType(message.type))
-  {
-    if (message.seq != 0 && message.type != "ERROR")
-      queueError(message.seq, message.type + " is unsequenced: its seq must be 0");
-    else
-      handleControl(message);
-    return;
-  }
-  if (message.seq == 0)
-  {
-    queueError(0, message.type + " needs a sequence number");
-    return;
-  }
-  handleSequenced(message.seq, &message, "");
+  const std::string wrong_seq = checkSeq(message);
+  if (!wrong_seq.empty())
+    queueError(message.seq, wrong_seq);
+  else if (isLinkType(message.type))
+    handleControl(message);
+  else
+    handleSequenced(message.seq, &message, "");
 }
 
 void GotoSession::handleControl(const GotoMessage& message)

@@ -53,6 +53,7 @@ SchedulerNodeParams loadSchedulerNodeParams(const ros::NodeHandle& private_nh)
   private_nh.param("vehicles", params.vehicles, params.vehicles);
   private_nh.param("poll_rate_hz", params.poll_rate_hz, params.poll_rate_hz);
   private_nh.param("status_period_s", params.status_period_s, params.status_period_s);
+  private_nh.param("report_time_tolerance_s", params.report_time_tolerance_s, params.report_time_tolerance_s);
   std::string invalid = s.validate();
   if (invalid.empty() && params.vehicles < 0)
     invalid = "vehicles: must be >= 0";
@@ -60,14 +61,22 @@ SchedulerNodeParams loadSchedulerNodeParams(const ros::NodeHandle& private_nh)
     invalid = "poll_rate_hz: must be > 0";
   if (invalid.empty() && !(params.status_period_s > 0.0))
     invalid = "status_period_s: must be > 0";
+  if (invalid.empty() &&
+      !(params.report_time_tolerance_s > 0.0 && params.report_time_tolerance_s <= ReportClock::kMaxToleranceS))
+    invalid = "report_time_tolerance_s: must be in (0, " + std::to_string(ReportClock::kMaxToleranceS) + "]";
   if (!invalid.empty())
     throw std::invalid_argument(private_nh.getNamespace() + "/" + invalid);
   return params;
 }
 
 TaskSchedulerRos::TaskSchedulerRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
-  : params_(loadSchedulerNodeParams(private_nh)), nh_(nh)
+  : params_(loadSchedulerNodeParams(private_nh)),
+    nh_(nh),
+    private_nh_(private_nh),
+    clock_(params_.report_time_tolerance_s)
 {
+  // Set once the server listens: a client of a server on port 0 waits for it, never for a stale one.
+  private_nh_.deleteParam("bound_port");
   // Latched: a node that starts late (or restarts) gets the states it must answer at once.
   states_pub_ = nh.advertise<warehouse_msgs::VehicleStateArray>("vehicle_states", 16, true);
   events_pub_ = nh.advertise<warehouse_msgs::PalletEvent>("pallet_events", 64);
@@ -95,6 +104,8 @@ void TaskSchedulerRos::onGraph(const warehouse_msgs::WarehouseGraph& message)
     scheduler_->setOnline("agv_" + std::to_string(v + 1), false, now());  // until its GoTo session starts
   }
   server_ = std::make_unique<GotoServer>(params_.scheduler, *this);
+  // Where the vehicles find the port, the OS's choice when ~port is 0 (several systems on one host).
+  private_nh_.setParam("bound_port", static_cast<int>(server_->port()));
   ROS_INFO_STREAM("task_scheduler: " << count << " vehicles, supervisor " << scheduler_->supervisor().safetyTestName()
                                      << ", GoTo server on " << params_.scheduler.address << ":" << server_->port());
   poll_timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / params_.poll_rate_hz), &TaskSchedulerRos::onPoll, this);
@@ -105,6 +116,22 @@ void TaskSchedulerRos::onAssignments(const warehouse_msgs::AssignmentArray& mess
 {
   if (!scheduler_)
     return;
+  // The two halves of the planner's answer come on two topics, in either order; they are taken in
+  // in the batch run's order, whatever the transport did: the status (which pallets the trucks
+  // take now) before the assignments, then the poke.
+  if (message.answers > sync_.statusRevision())
+  {
+    held_assignments_.push_back(message);
+    return;
+  }
+  const bool poke = takeAssignments(message);
+  if (poke)
+    scheduler_->poke(now());
+  publishStates();
+}
+
+bool TaskSchedulerRos::takeAssignments(const warehouse_msgs::AssignmentArray& message)
+{
   for (const warehouse_msgs::Assignment& a : message.assignments)
   {
     MissionOrder order;
@@ -134,10 +161,7 @@ void TaskSchedulerRos::onAssignments(const warehouse_msgs::AssignmentArray& mess
   }
   if (!message.assignments.empty())
     sync_.changed();
-  if (sync_.assignmentsAnswered(message.answers))
-    if (sync_.statusAnswered(message.answers))
-      scheduler_->poke(now());
-  publishStates();
+  return sync_.assignmentsAnswered(message.answers);
 }
 
 void TaskSchedulerRos::onMissionStatus(const warehouse_msgs::MissionStatus& message)
@@ -148,7 +172,13 @@ void TaskSchedulerRos::onMissionStatus(const warehouse_msgs::MissionStatus& mess
     return;
   // The planner has had its say on the last deliveries: vehicles it gave nothing may head home,
   // and pallets now allowed may go to their trucks.
-  if (sync_.statusAnswered(message.answers))
+  bool poke = sync_.statusAnswered(message.answers);
+  while (!held_assignments_.empty() && held_assignments_.front().answers <= sync_.statusRevision())
+  {
+    poke = takeAssignments(held_assignments_.front()) || poke;
+    held_assignments_.pop_front();
+  }
+  if (poke)
     scheduler_->poke(now());
   publishStates();
 }
@@ -195,6 +225,7 @@ void TaskSchedulerRos::sendStates()
     state.route_arcs.assign(report.route_arcs.begin(), report.route_arcs.end());
     state.granted_arcs.assign(report.granted_arcs.begin(), report.granted_arcs.end());
     state.reports = reports_[report.id];
+    state.commands = server_->commandsSent(report.id);
     states.vehicles.push_back(state);
   }
   states_pub_.publish(states);
@@ -243,6 +274,8 @@ void TaskSchedulerRos::onConnected(const std::string& vehicle, bool resumed)
 {
   ROS_INFO_STREAM("task_scheduler: " << vehicle << (resumed ? " resumed its session" : " connected"));
   sync_.changed();
+  if (!resumed)
+    clock_.forget(vehicle);  // it may have restarted, and its clock with it
   guarded("connect of " + vehicle,
           [&]
           {
@@ -262,25 +295,47 @@ void TaskSchedulerRos::onDisconnected(const std::string& vehicle, const std::str
   publishStates();
 }
 
-void TaskSchedulerRos::takeReportTime(const std::string& vehicle, double time)
+std::string TaskSchedulerRos::checkReport(const std::string& vehicle, const std::string& what, std::uint64_t ref,
+                                          bool lift, double time) const
+{
+  std::string refusal;
+  if (!scheduler_->awaitsReport(vehicle, ref, lift))
+    refusal =
+      what + " " + std::to_string(ref) + " is not under way for " + vehicle + " (never sent, or reported already)";
+  else
+    refusal = clock_.check(vehicle, time, ros::Time::now().toSec());
+  if (!refusal.empty())
+    ROS_WARN_STREAM("task_scheduler: report of " << vehicle << " refused: " << refusal);
+  return refusal;
+}
+
+void TaskSchedulerRos::takeReport(const std::string& vehicle, double time)
 {
   ++reports_[vehicle];
-  report_time_ = std::max(report_time_, time);
+  clock_.take(vehicle, time);
   publishStates();
 }
 
-void TaskSchedulerRos::onArrived(const std::string& vehicle, const ArrivedReport& report)
+std::string TaskSchedulerRos::onArrived(const std::string& vehicle, const ArrivedReport& report)
 {
-  takeReportTime(vehicle, report.time);
+  const std::string refusal = checkReport(vehicle, "ARRIVED: GOTO", report.goto_seq, false, report.time);
+  if (!refusal.empty())
+    return refusal;
+  takeReport(vehicle, report.time);
   guarded("arrival report of " + vehicle, [&] { scheduler_->onArrived(vehicle, report.goto_seq, now()); });
+  return "";
 }
 
-void TaskSchedulerRos::onLifted(const std::string& vehicle, const LiftedReport& report)
+std::string TaskSchedulerRos::onLifted(const std::string& vehicle, const LiftedReport& report)
 {
-  takeReportTime(vehicle, report.time);
+  const std::string refusal = checkReport(vehicle, "LIFTED: LIFT", report.lift_seq, true, report.time);
+  if (!refusal.empty())
+    return refusal;
+  takeReport(vehicle, report.time);
   guarded("lift report of " + vehicle,
           [&] { scheduler_->onLifted(vehicle, report.lift_seq, report.ok, report.reason, now()); });
   publishStates();
+  return "";
 }
 
 void TaskSchedulerRos::onFault(const std::string& vehicle, const FaultReport& report)

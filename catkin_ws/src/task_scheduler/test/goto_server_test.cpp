@@ -136,6 +136,7 @@ public:
   std::vector<LiftedReport> lifted;
   std::vector<FaultReport> faults;
   std::map<std::string, std::string> disconnect_reason;
+  std::uint64_t refused_goto = 0;  ///< ARRIVED for this goto is answered with a refusal
 
   bool knownVehicle(const std::string& vehicle) override { return known.count(vehicle) > 0; }
   void onConnected(const std::string& vehicle, bool resumed) override
@@ -147,8 +148,16 @@ public:
     log.push_back("disconnected " + vehicle);
     disconnect_reason[vehicle] = reason;
   }
-  void onArrived(const std::string& /*vehicle*/, const ArrivedReport& report) override { arrived.push_back(report); }
-  void onLifted(const std::string& /*vehicle*/, const LiftedReport& report) override { lifted.push_back(report); }
+  std::string onArrived(const std::string& /*vehicle*/, const ArrivedReport& report) override
+  {
+    arrived.push_back(report);
+    return report.goto_seq == refused_goto ? "no such GOTO" : "";
+  }
+  std::string onLifted(const std::string& /*vehicle*/, const LiftedReport& report) override
+  {
+    lifted.push_back(report);
+    return "";
+  }
   void onPose(const std::string& /*vehicle*/, const PoseReport& report) override { poses.push_back(report); }
   void onFault(const std::string& /*vehicle*/, const FaultReport& report) override { faults.push_back(report); }
   void onNotice(const std::string& peer, const std::string& text) override { notices.push_back(peer + ": " + text); }
@@ -331,6 +340,24 @@ TEST_F(GotoServerTest, GarbageAfterHandshakeGetsErrorsAndTheSessionGoesOn)
   ASSERT_EQ(handler_.poses.size(), 1u);
   EXPECT_DOUBLE_EQ(handler_.poses[0].x, 7.0);
   EXPECT_TRUE(server_->connected("agv_1"));
+}
+
+TEST_F(GotoServerTest, AReportTheHandlerRefusesIsAnsweredWithError)
+{
+  handler_.refused_goto = 999;
+  start();
+  auto client = handshake("agv_1");
+  client->write("1 ARRIVED goto=999 node=0\n");
+  std::vector<std::string> lines;
+  EXPECT_EQ(waitForPrefix(*client, "0 ERROR", &lines), "0 ERROR ref=1 reason=no%20such%20GOTO");
+  EXPECT_NE(std::find(lines.begin(), lines.end(), "0 ACK ack=1"), lines.end()) << "processed all the same";
+  client->write("2 ARRIVED goto=1 node=0\n");
+  lines.clear();
+  EXPECT_EQ(waitForPrefix(*client, "0 ACK ack=2", &lines), "0 ACK ack=2");
+  EXPECT_EQ(std::count_if(lines.begin(), lines.end(), [](const std::string& l) { return l.rfind("0 ERROR", 0) == 0; }),
+            0);
+  EXPECT_TRUE(server_->connected("agv_1"));
+  EXPECT_EQ(handler_.arrived.size(), 2u);
 }
 
 TEST_F(GotoServerTest, PartialLinesAcrossWrites)
@@ -546,6 +573,57 @@ TEST_F(GotoServerTest, AClientSendingHeartbeatsStaysConnected)
   EXPECT_EQ(handler_.count("disconnected agv_1"), 0u);
 }
 
+TEST_F(GotoServerTest, BlankLinesBeforeHelloDoNotHoldTheConnectionSlots)
+{
+  // Section 6: a connection that never says HELLO is closed after the timeout, even if it sends
+  // blank lines (which count as received): otherwise max_connections of them lock every vehicle out.
+  params_.heartbeat_timeout_s = 0.3;
+  options_.heartbeat_period_s = 0.1;
+  options_.max_connections = 64;
+  start();
+  std::vector<std::unique_ptr<RawClient>> idlers;
+  std::vector<RawClient*> all;
+  for (std::size_t i = 0; i < options_.max_connections; ++i)
+  {
+    idlers.push_back(connect());
+    all.push_back(idlers.back().get());
+  }
+  ASSERT_TRUE(pumpUntil([&] { return server_->connectionCount() == options_.max_connections; }, all));
+  double next_blank = 0.0;
+  const auto keepSendingBlankLines = [&]
+  {
+    if (steadyNow() < next_blank)
+      return;
+    for (RawClient* idler : all)
+      if (!idler->closed())
+        idler->write("\n");
+    next_blank = steadyNow() + 0.05;
+  };
+  auto locked_out = connect();
+  all.push_back(locked_out.get());
+  EXPECT_EQ(waitForPrefix(*locked_out, "0 REFUSED"), "0 REFUSED reason=too%20many%20connections%20(64)");
+
+  const double start_time = steadyNow();
+  EXPECT_TRUE(pumpUntil(
+    [&]
+    {
+      keepSendingBlankLines();
+      return std::all_of(idlers.begin(), idlers.end(), [](const auto& idler) { return idler->closed(); });
+    },
+    all, 5.0))
+    << "connections sending blank lines before HELLO were never closed";
+  EXPECT_LT(steadyNow() - start_time, 2.0);
+  std::string first;
+  ASSERT_TRUE(idlers.front()->nextLine(first));
+  EXPECT_EQ(first, "0 REFUSED reason=no%20HELLO%20within%200.3%20s%20of%20connecting");
+  for (auto& idler : idlers)
+    idler->close();
+  locked_out->close();
+  EXPECT_TRUE(pumpUntil([&] { return server_->connectionCount() == 0; }));
+  auto vehicle = handshake("agv_1");
+  EXPECT_TRUE(server_->connected("agv_1"));
+}
+
 TEST_F(GotoServerTest, RefusesConnectionsBeyondTheLimit)
 {
   options_.max_connections = 2;
@@ -646,6 +724,10 @@ TEST_F(GotoClientServerTest, EndToEnd)
   EXPECT_EQ(handler_.lifted[0].lift_seq, lift_seq);
   EXPECT_EQ(handler_.faults[0].text, "box in the aisle");
   EXPECT_TRUE(pumpBoth(client, [&] { return server_->unacknowledged("agv_3") == 0; }));
+  // Both ends count the commands of the session alike (the lock-step compares them).
+  EXPECT_EQ(server_->commandsSent("agv_3"), 2u);
+  EXPECT_EQ(client.commandsReceived(), 2u);
+  EXPECT_EQ(server_->commandsSent("agv_1"), 0u);
 }
 
 TEST_F(GotoClientServerTest, ResumesAfterADroppedConnection)

@@ -204,6 +204,7 @@ TEST(GotoSessionTest, RefusesBadFirstMessages)
     {"0 HELLO version=2 vehicle=agv_1\n", "unsupported version 2"},
     {"1 POSE x=1 y=2 yaw=0\n", "must be HELLO"},
     {"0 HELLO vehicle=agv_1\n", "missing key 'version'"},
+    {"5 HELLO version=1 vehicle=agv_1\n", "link message: its seq must be 0"},
     {"0 HELLO version=1 vehicle=a/b\n", "'vehicle'"},
     {"\x01\x02garbage\n", "malformed first message"},
     {std::string(5000, 'H') + "\n", "longer than"},
@@ -306,6 +307,8 @@ TEST(GotoSessionTest, UnsequencedRulesAndNoErrorPingPong)
   EXPECT_NE(session->takeOutput().find("unexpected%20HELLO"), std::string::npos);
   session->receive("0 HEARTBEAT\n\n   \r\n", 1.0);
   EXPECT_EQ(session->takeOutput(), "");
+  session->receive("3 ACK ack=0\n", 1.0);
+  EXPECT_NE(session->takeOutput().find("ACK%20is%20a%20link%20message"), std::string::npos);
 
   session->receive("0 ERROR ref=3 reason=what%3F\n0 ERROR\n7 ERROR ref=x\n", 1.0);
   EXPECT_EQ(session->takeOutput(), "") << "an ERROR is never answered with an ERROR";
@@ -393,6 +396,45 @@ TEST(GotoSessionTest, HeartbeatsAndTimeoutFollowTheGivenTime)
   silent->receive("0 HEL", 2.9);
   silent->tick(3.0);
   EXPECT_TRUE(silent->closed());
+}
+
+TEST(GotoSessionTest, BlankLinesDoNotHoldOffTheHandshakeDeadline)
+{
+  // Blank lines count as received (section 6), but only a HELLO completes the handshake: a peer
+  // that sends nothing else is refused once the timeout has passed since it connected.
+  Scheduler scheduler;
+  auto idler = scheduler.connect(10.0);
+  for (double t = 10.5; t < 12.9; t += 0.5)
+  {
+    idler->receive("\n  \r\n", t);
+    idler->tick(t);
+  }
+  EXPECT_FALSE(idler->closed());
+  idler->receive("\n", 12.9);
+  idler->tick(13.0);
+  ASSERT_TRUE(idler->closed());
+  EXPECT_NE(idler->takeOutput().find("0 REFUSED reason=no%20HELLO%20within%203%20s"), std::string::npos);
+  const auto closed = eventsOf(*idler, GotoEvent::Kind::Closed);
+  ASSERT_EQ(closed.size(), 1u);
+  EXPECT_FALSE(closed[0].was_established);
+
+  // The vehicle side alike: a scheduler that answers HELLO with blank lines only is given up.
+  GotoStream stream;
+  GotoSession vehicle(GotoSessionConfig(), "agv_1", stream, 0.0);
+  vehicle.receive("\n", 2.0);
+  vehicle.tick(3.0);
+  EXPECT_TRUE(vehicle.closed());
+  EXPECT_NE(vehicle.closeReason().find("no answer to HELLO"), std::string::npos);
+
+  // A session established in time is not affected: from then on blank lines keep it alive.
+  auto in_time = scheduler.connect(20.0);
+  in_time->receive("0 HELLO version=1 vehicle=agv_2\n", 22.0);
+  for (double t = 22.5; t < 30.0; t += 0.5)
+  {
+    in_time->receive("\n", t);
+    in_time->tick(t);
+  }
+  EXPECT_TRUE(in_time->established());
 }
 
 /// A vehicle and the scheduler connected in memory, both streams kept across "reconnects".
@@ -549,7 +591,7 @@ TEST(GotoSessionTest, VehicleSideHandlesRefusalsAndBadAnswers)
 
   for (const std::string answer :
        {"1 GOTO node=1 x=0 y=0 yaw=0 path=0,0\n", "0 WELCOME version=1\n", "0 WELCOME version=3 session=a\n",
-        "0 WELCOME version=1 session=a resume=0\n", "\xff\n"})
+        "0 WELCOME version=1 session=a resume=0\n", "4 WELCOME version=1 session=a\n", "\xff\n"})
   {
     GotoStream fresh;
     GotoSession session(GotoSessionConfig(), "agv_1", fresh, 0.0);

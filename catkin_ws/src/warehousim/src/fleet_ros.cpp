@@ -1,12 +1,14 @@
 #include "warehousim/fleet_ros.h"
 
 #include "warehousim/lower_bound.h"
+#include "warehousim/lock_step.h"
 
 #include <map_processing/graph_conversion.h>
 #include <rosgraph_msgs/Clock.h>
 #include <warehouse_msgs/Metrics.h>
 
 #include <chrono>
+#include <set>
 #include <stdexcept>
 #include <utility>
 
@@ -25,17 +27,26 @@ double steadyNow()
 class FleetRos::VehicleSession : public task_scheduler::GotoClientHandler
 {
 public:
-  VehicleSession(SimWorld& world, std::size_t vehicle, const FleetNodeParams& params) : world_(world), vehicle_(vehicle)
+  VehicleSession(SimWorld& world, const map_processing::LaneGraph& graph, std::size_t vehicle,
+                 const FleetNodeParams& params, int port)
+    : world_(world), graph_(graph), vehicle_(vehicle)
   {
     task_scheduler::GotoClientOptions options;
     options.vehicle_id = world.vehicleName(vehicle);
     options.host = params.host;
-    options.port = params.port;
+    options.port = port;
     client_ = std::make_unique<task_scheduler::GotoClient>(options, *this);
   }
   void onGoto(std::uint64_t seq, const task_scheduler::MoveCommand& command) override
   {
     ++commands_;
+    if (command.node >= graph_.nodes().size())
+    {
+      // A scheduler's number must not crash the fleet: the command is not done, and never reported.
+      ROS_ERROR_STREAM("warehousim: " << world_.vehicleName(vehicle_) << ": GOTO " << seq << " names node "
+                                      << command.node << ", not a node of the lane graph: ignored");
+      return;
+    }
     PathCommand path;
     path.target = static_cast<NodeId>(command.node);
     for (const task_scheduler::GotoPoint& p : command.path)
@@ -49,15 +60,37 @@ public:
     ++commands_;
     world_.lift(vehicle_, command.up, seq);
   }
+  void onPeerError(std::uint64_t ref, const std::string& reason) override
+  {
+    if (reports_.erase(ref) == 0)
+      return;
+    // The scheduler did not take the report in, so its states will never count it. Once the ERROR
+    // is in, the lock-step waits no longer for it; the run is no longer the batch run, hence loud.
+    ++refused_;
+    ROS_ERROR_STREAM("warehousim: " << world_.vehicleName(vehicle_) << ": the scheduler refused report " << ref << ": "
+                                    << reason);
+  }
+  void onConnected(bool resumed) override
+  {
+    if (!resumed)
+      reports_.clear();  // a new session numbers afresh; the old one's reports were dropped
+  }
   void onNotice(const std::string& text) override { ROS_DEBUG_STREAM(world_.vehicleName(vehicle_) << ": " << text); }
   task_scheduler::GotoClient& client() { return *client_; }
+  /// Notes the seq of a report sent, for a refusal to name it.
+  void sent(std::uint64_t seq) { reports_.insert(seq); }
   /// Commands received since the last call.
   std::size_t takeCommands() { return std::exchange(commands_, 0); }
+  /// Reports the scheduler refused since the last call.
+  std::size_t takeRefused() { return std::exchange(refused_, 0); }
 
 private:
   SimWorld& world_;
+  const map_processing::LaneGraph& graph_;
   std::size_t vehicle_;
   std::size_t commands_ = 0;
+  std::size_t refused_ = 0;
+  std::set<std::uint64_t> reports_;  ///< seqs of the reports sent in this session
   std::unique_ptr<task_scheduler::GotoClient> client_;
 };
 
@@ -69,6 +102,7 @@ FleetNodeParams loadFleetNodeParams(const ros::NodeHandle& private_nh)
   private_nh.param("vehicles", params.vehicles, params.vehicles);
   private_nh.param("host", params.host, params.host);
   private_nh.param("port", params.port, params.port);
+  private_nh.param("port_param", params.port_param, params.port_param);
   private_nh.param("sync_timeout_s", params.sync_timeout_s, params.sync_timeout_s);
   private_nh.param("max_time_s", params.max_time_s, params.max_time_s);
   private_nh.param("exit_when_done", params.exit_when_done, params.exit_when_done);
@@ -83,6 +117,10 @@ FleetNodeParams loadFleetNodeParams(const ros::NodeHandle& private_nh)
   std::string invalid = s.validate();
   if (invalid.empty() && params.vehicles < 0)
     invalid = "vehicles: must be >= 0";
+  if (invalid.empty() && (params.port < 0 || params.port > 65535))
+    invalid = "port: must be in 0..65535 (0: read from port_param)";
+  if (invalid.empty() && params.port == 0 && params.port_param.empty())
+    invalid = "port_param: needed with port 0";
   if (invalid.empty() && !(params.sync_timeout_s > 0.0))
     invalid = "sync_timeout_s: must be > 0";
   if (!invalid.empty())
@@ -112,11 +150,22 @@ void FleetRos::onGraph(const warehouse_msgs::WarehouseGraph& message)
                                                  : graph_->stations(map_processing::NodeKind::Dock).size();
   world_ = std::make_unique<SimWorld>(*graph_, params_.sim, count);
   monitor_ = std::make_unique<Monitor>(orders_, params_.sim.deadlock_timeout_s);
-  for (std::size_t v = 0; v < count; ++v)
-    sessions_.push_back(std::make_unique<VehicleSession>(*world_, v, params_));
   sent_.assign(count, 0);
   tick_ = nh_.createWallTimer(ros::WallDuration(0.001), &FleetRos::onTick, this);
-  ROS_INFO_STREAM("warehousim: " << count << " vehicles connecting to " << params_.host << ":" << params_.port);
+}
+
+bool FleetRos::connectFleet()
+{
+  if (!sessions_.empty())
+    return true;
+  int port = params_.port;
+  // Cached: asked of the master once, then updated by it, so polling it every tick costs nothing.
+  if (port == 0 && (!ros::param::getCached(params_.port_param, port) || port < 1 || port > 65535))
+    return false;
+  for (std::size_t v = 0; v < world_->vehicleCount(); ++v)
+    sessions_.push_back(std::make_unique<VehicleSession>(*world_, *graph_, v, params_, port));
+  ROS_INFO_STREAM("warehousim: " << sessions_.size() << " vehicles connecting to " << params_.host << ":" << port);
+  return true;
 }
 
 void FleetRos::onVehicleStates(const warehouse_msgs::VehicleStateArray& message)
@@ -126,16 +175,17 @@ void FleetRos::onVehicleStates(const warehouse_msgs::VehicleStateArray& message)
 
 bool FleetRos::statesCaughtUp() const
 {
-  if (last_states_.revision == 0 || last_states_.answered < last_states_.revision ||
-      last_states_.vehicles.size() != sessions_.size())
-    return false;
+  StatesView states{last_states_.revision, last_states_.answered, {}};
   for (const warehouse_msgs::VehicleState& state : last_states_.vehicles)
+    states.vehicles.push_back(
+      {state.vehicle, state.reports, state.commands, state.state != warehouse_msgs::VehicleState::OFFLINE});
+  std::vector<LinkView> links;
+  for (std::size_t v = 0; v < sessions_.size(); ++v)
   {
-    const auto v = world_->vehicleIndex(state.vehicle);
-    if (!v || state.reports != sent_[*v])
-      return false;
+    const task_scheduler::GotoClient& client = sessions_[v]->client();
+    links.push_back({world_->vehicleName(v), sent_[v], client.commandsReceived(), client.connected()});
   }
-  return true;
+  return warehousim::statesCaughtUp(states, links);
 }
 
 bool FleetRos::linksIdle() const
@@ -165,28 +215,29 @@ bool FleetRos::answered(bool caught_up, double wall)
 
 void FleetRos::send(const SimEvent& event)
 {
-  task_scheduler::GotoClient& client = sessions_[event.vehicle]->client();
+  VehicleSession& session = *sessions_[event.vehicle];
   ++sent_[event.vehicle];
   if (event.kind == SimEvent::Kind::Arrived)
-    client.sendArrived({event.ref, event.node, world_->now()});
+    session.sent(session.client().sendArrived({event.ref, event.node, world_->now()}));
   else
-    client.sendLifted({event.ref, event.ok, event.reason, world_->now()});
+    session.sent(session.client().sendLifted({event.ref, event.ok, event.reason, world_->now()}));
 }
 
 void FleetRos::onTick(const ros::WallTimerEvent&)
 {
-  if (done_)
+  if (done_ || !connectFleet())
     return;
   const double wall = steadyNow();
-  // States received before this poll; the commands they follow were on the wire before them.
-  const bool caught_up = statesCaughtUp();
+  // The states are compared with the links as this poll left them: the commands they count must
+  // all be in, and a connection the poll completed must show in them too.
   std::size_t commands = 0;
-  for (const auto& session : sessions_)
+  for (std::size_t v = 0; v < sessions_.size(); ++v)
   {
-    session->client().poll(wall);
-    commands += session->takeCommands();
+    sessions_[v]->client().poll(wall);
+    commands += sessions_[v]->takeCommands();
+    sent_[v] -= sessions_[v]->takeRefused();
   }
-  if (!linksIdle() || commands > 0 || !answered(caught_up, wall))
+  if (!linksIdle() || commands > 0 || !answered(statesCaughtUp(), wall))
     return;
   if (!outbox_.empty())
   {

@@ -2,6 +2,8 @@
 /// Parameters of mission_planner, with their defaults (config/default.yaml mirrors them).
 #include <string>
 
+#include "mission_planner/truck_order.h"
+
 namespace mission_planner
 {
 struct PlannerParams
@@ -23,6 +25,8 @@ struct PlannerParams
   double yaw_rate = 1.0;            ///< rad/s turning in place, for time costs
   double lift_s = 2.0;              ///< s per lift, for time costs
   double production_delay_s = 5.0;  ///< s between a pallet taken and the next one, for time costs
+  /// Most pallets one truck's order may ask for (each is a mission the planner keeps and plans)
+  int max_pallets_per_order = kDefaultMaxPalletsPerOrder;
 
   /// Empty if valid, else "field: what is wrong".
   std::string validate() const;

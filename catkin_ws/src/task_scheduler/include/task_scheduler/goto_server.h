@@ -27,8 +27,11 @@ public:
   /// The session ended (closed, dropped, heartbeat timeout, vehicle not reading). The vehicle is to be
   /// treated as stopped where it is, holding its resources; it may reconnect and resume.
   virtual void onDisconnected(const std::string& /*vehicle*/, const std::string& /*reason*/) {}
-  virtual void onArrived(const std::string& /*vehicle*/, const ArrivedReport& /*report*/) {}
-  virtual void onLifted(const std::string& /*vehicle*/, const LiftedReport& /*report*/) {}
+  /// A report: "" if the handler takes it in, else why not, which goes back to the vehicle as
+  /// `ERROR ref=<the report's seq>` (e.g. an ARRIVED for a GOTO never sent, a time far off).
+  virtual std::string onArrived(const std::string& /*vehicle*/, const ArrivedReport& /*report*/) { return ""; }
+  /// As onArrived.
+  virtual std::string onLifted(const std::string& /*vehicle*/, const LiftedReport& /*report*/) { return ""; }
   virtual void onPose(const std::string& /*vehicle*/, const PoseReport& /*report*/) {}
   virtual void onFault(const std::string& /*vehicle*/, const FaultReport& /*report*/) {}
   /// The vehicle sent ERROR about a message of ours (ref: its seq, 0 if unknown).
@@ -80,6 +83,9 @@ public:
   bool connected(const std::string& vehicle) const;
   /// Messages sent to vehicle and not yet acknowledged.
   std::size_t unacknowledged(const std::string& vehicle) const;
+  /// Commands numbered for vehicle in its current session (the seq of the last; 0: none), sent or
+  /// queued: a vehicle that has processed that many has every one.
+  std::uint64_t commandsSent(const std::string& vehicle) const;
   /// Open connections, with or without a session yet.
   std::size_t connectionCount() const;
   /// Some output is not yet handed to the operating system (a write under way, or queued behind one).

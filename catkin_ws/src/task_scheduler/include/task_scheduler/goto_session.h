@@ -168,6 +168,9 @@ public:
   std::uint64_t send(const GotoMessage& message, double now, std::string* error = nullptr);
   /// Queues stream messages not yet sent on this connection (after the owner pushed to the stream).
   void pump(double now);
+  /// The owner refused data message seq that this session handed it (e.g. a report for a command
+  /// never sent): queues `ERROR ref=seq` (and a Rejected event). It stays processed and acknowledged.
+  void reject(std::uint64_t seq, const std::string& reason);
   /// Scheduler side, before HELLO: queues REFUSED and closes (e.g. too many connections).
   void refuse(const std::string& reason);
   /// Ends the session (the connection is gone, or the owner gives up). Idempotent.
@@ -218,6 +221,7 @@ private:
   std::string close_reason_;
   bool asked_resume_ = false;    ///< vehicle side: the HELLO asked to resume
   std::uint64_t sent_upto_ = 0;  ///< highest stream seq queued on this connection
+  double opened_;                ///< time the connection opened: the handshake's deadline runs from it
   double last_rx_;               ///< time of the last complete line received
   double last_tx_;               ///< time of the last line queued
   double now_;                   ///< time of the current call

@@ -7,6 +7,7 @@
 #include <warehouse_msgs/WarehouseGraph.h>
 
 #include <algorithm>
+#include <deque>
 #include <map>
 #include <memory>
 #include <set>
@@ -14,6 +15,7 @@
 
 #include "task_scheduler/goto_server.h"
 #include "task_scheduler/planner_sync.h"
+#include "task_scheduler/report_clock.h"
 #include "task_scheduler/scheduler_params.h"
 #include "task_scheduler/task_scheduler.h"
 
@@ -26,6 +28,9 @@ struct SchedulerNodeParams
   int vehicles = 0;              ///< agv_1..agv_N at docks 1..N; 0: one per dock
   double poll_rate_hz = 200.0;   ///< GoTo server polling
   double status_period_s = 0.5;  ///< vehicle_states at least this often (wall time)
+  /// s a report's time (a simulator's virtual time) may be off the node's ROS time; beyond, or
+  /// earlier than the vehicle's previous report, the report is refused with an ERROR
+  double report_time_tolerance_s = 600.0;
 };
 
 /// Reads the SchedulerParams fields (same names) and the node's own from the private node handle.
@@ -41,8 +46,8 @@ public:
   bool knownVehicle(const std::string& vehicle) override;
   void onConnected(const std::string& vehicle, bool resumed) override;
   void onDisconnected(const std::string& vehicle, const std::string& reason) override;
-  void onArrived(const std::string& vehicle, const ArrivedReport& report) override;
-  void onLifted(const std::string& vehicle, const LiftedReport& report) override;
+  std::string onArrived(const std::string& vehicle, const ArrivedReport& report) override;
+  std::string onLifted(const std::string& vehicle, const LiftedReport& report) override;
   void onFault(const std::string& vehicle, const FaultReport& report) override;
   void onNotice(const std::string& peer, const std::string& text) override;
   // VehicleLink
@@ -56,6 +61,8 @@ public:
 private:
   void onGraph(const warehouse_msgs::WarehouseGraph& message);
   void onAssignments(const warehouse_msgs::AssignmentArray& message);
+  /// Assigns the missions of message; whether a poke is due now (its answer completed one).
+  bool takeAssignments(const warehouse_msgs::AssignmentArray& message);
   void onMissionStatus(const warehouse_msgs::MissionStatus& message);
   void onPoll(const ros::WallTimerEvent& event);
   /// States go out from the poll loop, after the GoTo commands they imply are on the wire, so a
@@ -63,19 +70,28 @@ private:
   void publishStates() { states_due_ = true; }
   void sendStates();
   void publishEvent(std::uint8_t kind, const std::string& vehicle, int mission, const std::string& reason);
+  /// "" if a report for command ref (the lift, or a GOTO) with this time may be taken in, else why
+  /// not. Checked before the report counts: a lock-stepped simulator counts on `reports` meaning
+  /// reports taken in, so a bogus one (a GOTO never sent, a clock far off) must not count.
+  std::string checkReport(const std::string& vehicle, const std::string& what, std::uint64_t ref, bool lift,
+                          double time) const;
+  /// Counts a checked report (vehicle_states' `reports`) and takes its time.
+  void takeReport(const std::string& vehicle, double time);
   /// A report's own time (a simulator's virtual time) if it is later than the clock we have heard.
-  void takeReportTime(const std::string& vehicle, double time);
-  double now() const { return std::max(ros::Time::now().toSec(), report_time_); }
+  double now() const { return std::max(ros::Time::now().toSec(), clock_.latest()); }
 
   SchedulerNodeParams params_;
   ros::NodeHandle nh_;
+  ros::NodeHandle private_nh_;
   std::unique_ptr<map_processing::LaneGraph> graph_;
   std::unique_ptr<TaskScheduler> scheduler_;
   std::unique_ptr<GotoServer> server_;
   std::set<int> deliverable_;
   PlannerSync sync_;
+  /// Assignments that came before the mission status of the same answer (held until it comes).
+  std::deque<warehouse_msgs::AssignmentArray> held_assignments_;
   std::map<std::string, std::uint64_t> reports_;  ///< per vehicle, reports taken in
-  double report_time_ = 0.0;
+  ReportClock clock_;                             ///< the reports' times
   bool states_due_ = false;
   ros::WallTime last_states_;
   ros::Subscriber graph_sub_, assignments_sub_, status_sub_;

@@ -5,10 +5,10 @@
 ///
 /// Lock-step: the reports of an instant go out one at a time, in the order a batch run handles
 /// them, each only once the control side has answered the one before: the scheduler's vehicle
-/// states count it as taken in, the planner has answered the states' revision (PlannerSync), and a
-/// poll of every link has brought nothing new (the scheduler sends its commands before the states
-/// that follow them). Time moves on only then, so decisions land on the instant that caused them
-/// and the run takes the same decisions as the batch run for the same seed.
+/// states count it as taken in and count the commands this fleet has received, the planner has
+/// answered the states' revision (PlannerSync), and a poll of every link has brought nothing new
+/// (statesCaughtUp, lock_step.h). Time moves on only then, so decisions land on the instant that
+/// caused them and the run takes the same decisions as the batch run for the same seed.
 #include <ros/ros.h>
 #include <task_scheduler/goto_client.h>
 #include <warehouse_msgs/VehicleStateArray.h>
@@ -31,7 +31,8 @@ struct FleetNodeParams
   std::string scenario_dir;  ///< required: the orders, for the monitor (it trusts no planner)
   int vehicles = 0;          ///< 0: one per dock
   std::string host = "127.0.0.1";
-  int port = 7373;
+  int port = 7373;  ///< the scheduler's GoTo port; 0: read it from port_param once the scheduler has set it
+  std::string port_param = "/task_scheduler/bound_port";  ///< where a scheduler on port 0 publishes its port
   /// wall s the lock-step waits at most for the control side to answer before time goes on anyway
   /// (with a warning): a control side that stopped answering must not hang the simulation
   double sync_timeout_s = 10.0;
@@ -54,6 +55,8 @@ private:
   void onGraph(const warehouse_msgs::WarehouseGraph& message);
   void onVehicleStates(const warehouse_msgs::VehicleStateArray& message);
   void onTick(const ros::WallTimerEvent& event);
+  /// Opens one GoTo session per vehicle once the scheduler's port is known; whether they are open.
+  bool connectFleet();
   /// The last vehicle states count every report sent and the planner has answered them.
   bool statesCaughtUp() const;
   /// Every link is up and has nothing unacknowledged.
@@ -74,7 +77,7 @@ private:
   std::vector<std::unique_ptr<VehicleSession>> sessions_;
   warehouse_msgs::VehicleStateArray last_states_;
   std::deque<SimEvent> outbox_;      ///< reports of the current instant not yet sent
-  std::vector<std::uint64_t> sent_;  ///< per vehicle, reports sent
+  std::vector<std::uint64_t> sent_;  ///< per vehicle, reports sent and not refused by the scheduler
   double waiting_since_ = -1.0;      ///< wall time since when the lock-step waits; -1: it does not
   std::string over_;                 ///< why the run is over, once it is (finished when the outbox is sent)
   bool done_ = false;
