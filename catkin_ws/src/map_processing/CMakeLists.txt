@@ -37,7 +37,8 @@ add_library(${PROJECT_NAME}_core
   src/network_cleanup.cpp
   src/polyline_simplify.cpp
   src/skeleton.cpp
-  src/station_attachment.cpp)
+  src/station_attachment.cpp
+  src/well_formed.cpp)
 target_link_libraries(${PROJECT_NAME}_core ${CAIRO_LIBRARIES} yaml-cpp)
 
 # Message conversions and the node wrapper; other packages link the conversions.
@@ -73,7 +74,8 @@ if(CATKIN_ENABLE_TESTING)
     test/lane_graph_test.cpp
     test/map_test.cpp
     test/mif_reader_test.cpp
-    test/random_floorplan_test.cpp)
+    test/random_floorplan_test.cpp
+    test/well_formed_test.cpp)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_ros GTest::gtest_main)
   target_compile_definitions(${PROJECT_NAME}_test PRIVATE
     MAP_PROCESSING_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"

@@ -11,6 +11,7 @@
 #include "map_processing/map_render.h"
 #include "map_processing/mif_reader.h"
 #include "map_processing/parse_error.h"
+#include "map_processing/well_formed.h"
 
 namespace po = boost::program_options;
 using namespace map_processing;
@@ -98,6 +99,10 @@ int main(int argc, char** argv)
     for (const std::string& warning : built.warnings)
       std::cerr << "map_tool: warning: " << warning << "\n";
     std::cout << summaryLine(built.graph) << "\n";
+    const WellFormedReport well_formed = wellFormedReport(built.graph);
+    std::cout << well_formed.line << "\n";
+    for (const std::string& detail : well_formed.details)
+      std::cout << "  " << detail << "\n";
     if (!yaml.empty())
       writeFile(yaml, [&](std::ostream& out) { writeYaml(built.graph, out); });
     if (!dot.empty())
