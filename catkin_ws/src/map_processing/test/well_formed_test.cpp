@@ -72,8 +72,8 @@ TEST(WellFormedTest, OneWayArcsAreFollowedInTheirDirectionOnly)
   g.addArc(loading, j, {}, 1, true);
   const WellFormedReport report = wellFormedReport(g);
   EXPECT_EQ(report.line, "well_formed=no offenders=Truck-1,Loading-A");
-  EXPECT_EQ(report.details, (std::vector<std::string>{"Dock-1 -> Loading-A passes Truck-1",
-                                                      "Truck-1 -> Dock-1 passes Loading-A"}));
+  EXPECT_EQ(report.details,
+            (std::vector<std::string>{"Dock-1 -> Loading-A passes Truck-1", "Truck-1 -> Dock-1 passes Loading-A"}));
 }
 
 TEST(WellFormedTest, UnreachableEndpointsBreakIt)
