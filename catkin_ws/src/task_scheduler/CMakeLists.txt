@@ -19,12 +19,15 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS})
 # ROS-free core: resources, fleet state, safety tests, supervisor, routing and the task scheduler.
 add_library(${PROJECT_NAME}_core
   src/banker_safety.cpp
+  src/conflict_zones.cpp
   src/fleet_state.cpp
+  src/footprint_shapes.cpp
   src/invariants.cpp
   src/lookahead_safety.cpp
   src/modified_banker_safety.cpp
   src/request_decision.cpp
   src/resource_model.cpp
+  src/resource_well_formed.cpp
   src/route_geometry.cpp
   src/safety_test.cpp
   src/scheduler_params.cpp
@@ -42,6 +45,10 @@ add_library(${PROJECT_NAME}_goto
   src/goto_server.cpp
   src/goto_session.cpp)
 target_link_libraries(${PROJECT_NAME}_goto ${PROJECT_NAME}_core ${Boost_LIBRARIES} Threads::Threads)
+
+# The resources of a floorplan from the command line: counts, well-formedness, endpoints without room of their own.
+add_executable(resource_tool src/resource_tool.cpp)
+target_link_libraries(resource_tool ${PROJECT_NAME}_core)
 
 add_executable(${PROJECT_NAME}_node src/route_markers.cpp src/task_scheduler_node.cpp src/task_scheduler_ros.cpp)
 target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_goto ${catkin_LIBRARIES})
@@ -62,6 +69,7 @@ endforeach()
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test
     test/banker_safety_test.cpp
+    test/conflict_zones_test.cpp
     test/exhaustive_verification_test.cpp
     test/fleet_state_test.cpp
     test/planner_sync_test.cpp
@@ -86,7 +94,7 @@ endif()
 install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_goto
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS ${PROJECT_NAME}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS ${PROJECT_NAME}_node resource_tool RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS supervisor_bench supervisor_stress OPTIONAL RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

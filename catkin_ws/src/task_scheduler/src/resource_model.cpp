@@ -89,6 +89,41 @@ ResourceModel::ResourceModel(LaneGraph graph, double vehicle_length, double vehi
   for (const auto& [a, b] : merge_nodes)
     sets.join(a, b);
 
+  ResourcePartition partition;
+  for (NodeId n = 0; n < nodes.size(); ++n)
+    partition.group.push_back(static_cast<NodeId>(sets.find(n)));
+  for (const LaneArc& arc : graph_.arcs())
+    partition.arc_owner.push_back(merged(arc) ? arc.from : map_processing::kNoNode);
+  build(partition);
+}
+
+ResourceModel::ResourceModel(LaneGraph graph, const ResourcePartition& partition)
+  : graph_(std::move(graph)), merge_distance_(0.0)
+{
+  if (partition.group.size() != graph_.nodes().size() || partition.arc_owner.size() != graph_.arcs().size())
+    throw std::invalid_argument("ResourceModel: the partition has " + std::to_string(partition.group.size()) +
+                                " nodes and " + std::to_string(partition.arc_owner.size()) + " arcs, the graph " +
+                                std::to_string(graph_.nodes().size()) + " and " + std::to_string(graph_.arcs().size()));
+  for (NodeId g : partition.group)
+    if (g >= graph_.nodes().size())
+      throw std::invalid_argument("ResourceModel: partition group " + std::to_string(g) + " is no node");
+  for (const LaneArc& arc : graph_.arcs())
+  {
+    const NodeId owner = partition.arc_owner[arc.id];
+    if (owner != map_processing::kNoNode && owner != arc.from && owner != arc.to)
+      throw std::invalid_argument("ResourceModel: arc " + std::to_string(arc.id) + " is owned by node " +
+                                  std::to_string(owner) + ", not one of its ends");
+  }
+  build(partition);
+}
+
+void ResourceModel::build(const ResourcePartition& partition)
+{
+  const auto& nodes = graph_.nodes();
+  // Groups may name any node of theirs: resolve them through each other, so that equal groups are one set.
+  DisjointSets sets(nodes.size());
+  for (NodeId n = 0; n < nodes.size(); ++n)
+    sets.join(n, partition.group[n]);
   node_resource_.assign(nodes.size(), kNoResource);
   std::vector<ResourceId> root_resource(nodes.size(), kNoResource);
   for (NodeId n = 0; n < nodes.size(); ++n)
@@ -104,15 +139,14 @@ ResourceModel::ResourceModel(LaneGraph graph, double vehicle_length, double vehi
     node_resource_[n] = root_resource[root];
     resources_[node_resource_[n]].nodes.push_back(n);
   }
-  for (Resource& r : resources_)
-    r.kind = r.nodes.size() > 1 ? ResourceKind::Cluster : ResourceKind::Node;
 
   arc_resource_.assign(graph_.arcs().size(), kNoResource);
   for (const LaneArc& arc : graph_.arcs())
   {
-    if (merged(arc))
+    const NodeId owner = partition.arc_owner[arc.id];
+    if (owner != map_processing::kNoNode)
     {
-      arc_resource_[arc.id] = node_resource_[arc.from];
+      arc_resource_[arc.id] = node_resource_[owner];
       resources_[arc_resource_[arc.id]].arcs.push_back(arc.id);
       continue;
     }
@@ -125,6 +159,9 @@ ResourceModel::ResourceModel(LaneGraph graph, double vehicle_length, double vehi
     arc_resource_[arc.id] = r.id;
     resources_.push_back(std::move(r));
   }
+  for (Resource& r : resources_)
+    if (r.kind != ResourceKind::Arc)
+      r.kind = r.nodes.size() > 1 || !r.arcs.empty() ? ResourceKind::Cluster : ResourceKind::Node;
 }
 
 Stage ResourceModel::arcStage(ArcId arc_id, NodeId from) const
@@ -172,7 +209,10 @@ StagedRoute ResourceModel::stages(const GraphPath& path) const
     if (!((arc.from == from && arc.to == to) || (arc.from == to && arc.to == from)))
       throw std::invalid_argument("ResourceModel: arc " + std::to_string(a) + " does not join nodes " +
                                   std::to_string(from) + " and " + std::to_string(to));
-    appendStage(route, arcStage(a, from), to);
+    const Stage along = arcStage(a, from);
+    // An endpoint's spur belongs to the endpoint only: its stage is left at the endpoint's node.
+    const bool spur = along.direction == Direction::None && along.resource != node_resource_[to];
+    appendStage(route, along, spur ? from : to);
     appendStage(route, {node_resource_[to], Direction::None}, to);
   }
   return route;
@@ -202,6 +242,19 @@ StagedRoute ResourceModel::stages(const std::vector<NodeId>& nodes) const
   return stages(path);
 }
 
+ResourcePartition ResourceModel::partition() const
+{
+  ResourcePartition out;
+  for (NodeId n = 0; n < graph_.nodes().size(); ++n)
+    out.group.push_back(resources_[node_resource_[n]].nodes.front());
+  for (const LaneArc& arc : graph_.arcs())
+  {
+    const ResourceId r = arc_resource_[arc.id];
+    out.arc_owner.push_back(isArc(r) ? map_processing::kNoNode : node_resource_[arc.from] == r ? arc.from : arc.to);
+  }
+  return out;
+}
+
 std::string ResourceModel::describe(ResourceId id) const
 {
   const Resource& r = resources_.at(id);
@@ -212,6 +265,13 @@ std::string ResourceModel::describe(ResourceId id) const
   }
   if (r.kind == ResourceKind::Node)
     return "node " + std::to_string(r.nodes.front());
+  if (r.nodes.size() == 1)
+  {
+    std::string text = "node " + std::to_string(r.nodes.front()) + " with arc";
+    for (std::size_t i = 0; i < r.arcs.size(); ++i)
+      text += (i ? ", " : " ") + std::to_string(r.arcs[i]);
+    return text;
+  }
   std::string text = "cluster {";
   for (std::size_t i = 0; i < r.nodes.size(); ++i)
     text += (i ? ", " : "") + std::to_string(r.nodes[i]);

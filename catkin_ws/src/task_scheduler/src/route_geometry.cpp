@@ -74,17 +74,6 @@ double ArcSpacing::separation() const
 
 namespace
 {
-/// Shortest distance from p to a polyline.
-double distanceTo(Point2 p, const Polyline& line)
-{
-  if (line.size() == 1)
-    return map_processing::distance(p, line.front());
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 1; k < line.size(); ++k)
-    best = std::min(best, map_processing::distanceToSegment(p, line[k - 1], line[k]));
-  return best;
-}
-
 Point2 pointAt(const Polyline& line, double s)
 {
   const Polyline piece = slice(line, s, s);
@@ -95,66 +84,30 @@ Point2 pointAt(const Polyline& line, double s)
 
 ArcHolds::ArcHolds(const ResourceModel& model, const ArcSpacing& spacing) : model_(model), spacing_(spacing)
 {
-  const map_processing::LaneGraph& graph = model.graph();
-  const double separation = spacing.separation();
-  hold_from_.assign(graph.arcs().size(), separation);
-  hold_to_.assign(graph.arcs().size(), separation);
-  const auto holdRef = [&](map_processing::ArcId arc, map_processing::NodeId end) -> double&
-  { return graph.arc(arc).from == end ? hold_from_[arc] : hold_to_[arc]; };
-  // Grows every hold until a vehicle there is clear of the end's nodes, of the arcs inside its
-  // cluster, and of the stretch of every other arc of the cluster up to that arc's own hold.
-  for (int pass = 0; pass < 50; ++pass)
-  {
-    bool changed = false;
-    for (const map_processing::LaneArc& arc : graph.arcs())
-    {
-      if (!model.isArc(model.arcResource(arc.id)))
-        continue;
-      for (map_processing::NodeId end : {arc.from, arc.to})
-      {
-        const Resource& zone = model.resource(model.nodeResource(end));
-        std::vector<Polyline> others;
-        for (map_processing::NodeId n : zone.nodes)
-        {
-          others.push_back({graph.node(n).position});
-          for (map_processing::ArcId b : graph.outArcs(n))
-          {
-            if (b == arc.id)
-              continue;
-            const Polyline points = oriented(graph.arc(b), n);
-            const bool inside = !model.isArc(model.arcResource(b));
-            others.push_back(inside ? points : slice(points, 0.0, holdRef(b, n)));
-          }
-        }
-        const Polyline along = oriented(arc, end);
-        double& h = holdRef(arc.id, end);
-        double s = h;
-        const double step = 0.05;
-        while (s < arc.length)
-        {
-          const Point2 p = pointAt(along, s);
-          bool clear = true;
-          for (const Polyline& other : others)
-            clear = clear && distanceTo(p, other) >= separation;
-          if (clear)
-            break;
-          s += step;
-        }
-        s = std::min(s, arc.length);
-        if (s > h + 1e-9)
-        {
-          h = s;
-          changed = true;
-        }
-      }
-    }
-    if (!changed)
-      break;
-  }
+  const ResourcePartition partition = model.partition();
+  ZoneLayout layout = layoutZones(model.graph(), spacing, &partition);
+  hold_from_ = std::move(layout.hold_from);
+  hold_to_ = std::move(layout.hold_to);
+  placeQueues();
+}
+
+ArcHolds::ArcHolds(const ResourceModel& model, const ArcSpacing& spacing, std::vector<double> hold_from,
+                   std::vector<double> hold_to)
+  : model_(model), spacing_(spacing), hold_from_(std::move(hold_from)), hold_to_(std::move(hold_to))
+{
+  if (hold_from_.size() != model.graph().arcs().size() || hold_to_.size() != model.graph().arcs().size())
+    throw std::invalid_argument("ArcHolds: need one hold per arc at each end");
+  placeQueues();
+}
+
+void ArcHolds::placeQueues()
+{
+  const map_processing::LaneGraph& graph = model_.graph();
+  const double separation = spacing_.separation();
   // Queue places, front first: each a separation (straight-line, so also around bends) behind the
   // one ahead, none inside either end's hold.
-  queue_forward_.resize(graph.arcs().size());
-  queue_backward_.resize(graph.arcs().size());
+  queue_forward_.assign(graph.arcs().size(), {});
+  queue_backward_.assign(graph.arcs().size(), {});
   for (const map_processing::LaneArc& arc : graph.arcs())
   {
     for (const map_processing::NodeId from : {arc.from, arc.to})
@@ -162,7 +115,7 @@ ArcHolds::ArcHolds(const ResourceModel& model, const ArcSpacing& spacing) : mode
       const map_processing::NodeId to = from == arc.from ? arc.to : arc.from;
       const Polyline along = oriented(arc, from);
       std::vector<double>& places = from == arc.from ? queue_forward_[arc.id] : queue_backward_[arc.id];
-      const double first = holdRef(arc.id, from), last = arc.length - holdRef(arc.id, to);
+      const double first = hold(arc.id, from), last = arc.length - hold(arc.id, to);
       for (double s = last; s >= first - 1e-9;)
       {
         places.push_back(s);
@@ -202,81 +155,23 @@ double ArcHolds::holdPoint(map_processing::ArcId arc, map_processing::NodeId fro
   return places[std::min(k, places.size() - 1)];
 }
 
-namespace
-{
-/// Nodes that must share a resource because lanes come too close away from their nodes: an arc
-/// passing a node that is not its end, or two arcs without a common node passing each other,
-/// closer than a separation. Their ends become one cluster, whose holds then keep queues clear.
-/// The arcs concerned are marked in merge: they lie inside the cluster.
-std::vector<std::pair<map_processing::NodeId, map_processing::NodeId>> nearPairs(const map_processing::LaneGraph& graph,
-                                                                                 const ArcSpacing& spacing,
-                                                                                 std::vector<bool>& merge)
-{
-  const double separation = spacing.separation();
-  std::vector<std::pair<map_processing::NodeId, map_processing::NodeId>> pairs;
-  const auto& arcs = graph.arcs();
-  for (const map_processing::LaneArc& arc : arcs)
-    for (const map_processing::LaneNode& node : graph.nodes())
-      if (node.id != arc.from && node.id != arc.to && distanceTo(node.position, arc.points) < separation)
-      {
-        pairs.emplace_back(arc.from, node.id);
-        pairs.emplace_back(arc.to, node.id);
-        merge[arc.id] = true;
-      }
-  for (std::size_t i = 0; i < arcs.size(); ++i)
-    for (std::size_t j = i + 1; j < arcs.size(); ++j)
-    {
-      const map_processing::LaneArc& a = arcs[i];
-      const map_processing::LaneArc& b = arcs[j];
-      if (a.from == b.from || a.from == b.to || a.to == b.from || a.to == b.to)
-        continue;  // meeting at a node: the holds keep them apart
-      bool near = false;
-      for (std::size_t k = 0; k < a.points.size() && !near; ++k)
-        near = distanceTo(a.points[k], b.points) < separation;
-      for (std::size_t k = 0; k < b.points.size() && !near; ++k)
-        near = distanceTo(b.points[k], a.points) < separation;
-      if (near)
-      {
-        pairs.emplace_back(a.from, b.from);
-        pairs.emplace_back(a.from, b.to);
-        pairs.emplace_back(a.from, a.to);
-        merge[a.id] = merge[b.id] = true;
-      }
-    }
-  return pairs;
-}
-
-}  // namespace
-
 PhysicalModel buildPhysicalModel(const map_processing::LaneGraph& graph, const ArcSpacing& spacing)
 {
-  // Nodes closer than a separation are one resource: vehicles on both would touch. Arcs on which
-  // no vehicle can stop clear of both ends join their ends' cluster below.
-  const double merge_gap = spacing.separation() - spacing.vehicle_length;
-  std::vector<bool> merge(graph.arcs().size(), false);
-  const auto merged = [&](const map_processing::LaneArc& arc) { return static_cast<bool>(merge[arc.id]); };
-  const std::vector<std::pair<map_processing::NodeId, map_processing::NodeId>> near = nearPairs(graph, spacing, merge);
-  PhysicalModel out;
-  for (int round = 0; round < 10; ++round)
-  {
-    out.model = std::make_unique<ResourceModel>(graph, spacing.vehicle_length, merge_gap, merged, near);
-    out.holds = std::make_unique<ArcHolds>(*out.model, spacing);
-    bool more = false;
-    for (const map_processing::LaneArc& arc : graph.arcs())
-      if (out.model->isArc(out.model->arcResource(arc.id)) && out.holds->tooShort(arc.id))
-        more = merge[arc.id] = true;
-    if (!more)
-      break;
-  }
-  // Capacities as room on the floor, resources and holds as computed.
+  ZoneLayout layout = layoutZones(graph, spacing);
+  // Capacities as room on the floor between the holds.
+  const ResourceModel unsized(graph, layout.partition);
+  const ArcHolds room(unsized, spacing, layout.hold_from, layout.hold_to);
   map_processing::LaneGraph sized;
   for (const map_processing::LaneNode& node : graph.nodes())
     sized.addNode(node.position, node.kind, node.name, node.pallet_type);
   for (const map_processing::LaneArc& arc : graph.arcs())
     sized.addArc(arc.from, arc.to, arc.points,
-                 static_cast<std::uint32_t>(std::min<std::size_t>(arc.capacity, out.holds->slots(arc.id))), arc.oneway);
-  out.model = std::make_unique<ResourceModel>(std::move(sized), spacing.vehicle_length, merge_gap, merged, near);
-  out.holds = std::make_unique<ArcHolds>(*out.model, spacing);
+                 static_cast<std::uint32_t>(std::min<std::size_t>(arc.capacity, room.slots(arc.id))), arc.oneway);
+  PhysicalModel out;
+  out.model = std::make_unique<ResourceModel>(std::move(sized), layout.partition);
+  out.holds = std::make_unique<ArcHolds>(*out.model, spacing, std::move(layout.hold_from), std::move(layout.hold_to));
+  out.turn_back = std::move(layout.turn_back);
+  out.cramped = std::move(layout.cramped);
   return out;
 }
 
@@ -293,7 +188,9 @@ std::vector<StageGeometry> routeGeometry(const ResourceModel& model, const map_p
     StageGeometry& g = out.back();
     g.exit = exit;
     append(g.points, pts);
-    if (s.direction == Direction::None && (g.nodes.empty() || g.nodes.back() != exit))
+    // An endpoint's spur stage runs on to its junction, which is not one of its nodes.
+    if (s.direction == Direction::None && (g.nodes.empty() || g.nodes.back() != exit) &&
+        model.nodeResource(exit) == s.resource)
     {
       g.nodes.push_back(exit);
       g.node_s.push_back(map_processing::polylineLength(g.points));

@@ -1,6 +1,7 @@
 #include "task_scheduler/task_scheduler.h"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 namespace task_scheduler
@@ -120,9 +121,14 @@ bool TaskScheduler::tryRoute(Vehicle& v, double now)
         candidates.push_back(concatenate(leg, home));
   }
   const StageGeometry old = current(v);
+  // Where turning in place would sweep a neighbour's footprint, the route must not leave by the arc the vehicle
+  // comes by (it goes on and turns further on).
+  const map_processing::ArcId came_by =
+    v.at + 1 < old.nodes.size() ? arcBetween(old.nodes[old.nodes.size() - 2], old.nodes.back()) : v.arrived_by;
+  const bool may_turn_back = physical_.mayTurnBack(from);
   for (const GraphPath& path : candidates)
   {
-    if (path.empty())
+    if (path.empty() || (!may_turn_back && !path.arcs.empty() && path.arcs.front() == came_by))
       continue;
     const std::size_t offset = stageOffset(v);
     if (!supervisor_.setRoute(v.id, path, now))
@@ -211,12 +217,50 @@ void TaskScheduler::startTransition(Vehicle& v, double now)
       sendExit(v);
     return;
   }
-  // From the arc into the node (then the arc is released); stop there if something happens there.
-  const StageGeometry& arc = v.stages.at(offset - 1);
+  const StageGeometry& here = v.stages.at(offset - 1);
+  if (here.stage.direction == Direction::None &&
+      (v.at + 1 < here.nodes.size() || stationAction(v, here.nodes[v.at]) || v.lift_ref != 0 || !v.expected.empty()))
+  {
+    // Straight from a node stage into the next (an endpoint and its junction), once done here.
+    v.exit_pending = true;
+    drive(v, now);
+    return;
+  }
+  sendEntry(v);
+}
+
+void TaskScheduler::sendEntry(Vehicle& v)
+{
+  // Into the next node (then the stage before is released); stop there if something happens there.
+  const std::size_t offset = stageOffset(v);
+  const StageGeometry& next = v.stages.at(offset);
+  const StageGeometry& here = v.stages.at(offset - 1);
   const NodeId node = next.nodes.front();
   const bool stop = stationAction(v, node) || offset + 1 == v.stages.size() || next.nodes.size() > 1;
+  map_processing::Polyline path;
+  if (here.stage.direction != Direction::None)
+  {
+    path = slice(here.points, v.arc_s, here.length);
+    v.arrived_by = model_.resource(here.stage.resource).arc;
+  }
+  else
+  {
+    // From its node along the rest of this stage, then the next one's up to its first node.
+    path = slice(here.points, here.node_s[v.at], here.length);
+    const map_processing::Polyline rest = slice(next.points, 0.0, next.node_s.front());
+    path.insert(path.end(), rest.begin() + (path.empty() ? 0 : 1), rest.end());
+    v.arrived_by = arcBetween(here.nodes[v.at], node);
+  }
   v.entering = true;
-  sendGoto(v, node, slice(arc.points, v.arc_s, arc.length), stop, Arrival::EnteredNode);
+  sendGoto(v, node, std::move(path), stop, Arrival::EnteredNode);
+}
+
+map_processing::ArcId TaskScheduler::arcBetween(NodeId a, NodeId b) const
+{
+  for (map_processing::ArcId arc : model_.graph().outArcs(a))
+    if (model_.graph().otherEnd(arc, a) == b)
+      return arc;
+  return std::numeric_limits<map_processing::ArcId>::max();
 }
 
 void TaskScheduler::drive(Vehicle& v, double now)
@@ -245,6 +289,7 @@ void TaskScheduler::drive(Vehicle& v, double now)
   {
     // On through the cluster to its next lane node.
     const NodeId to = stage.nodes[v.at + 1];
+    v.arrived_by = arcBetween(node, to);
     sendGoto(v, to, slice(stage.points, stage.node_s[v.at], stage.node_s[v.at + 1]),
              stationAction(v, to) || v.at + 2 == stage.nodes.size(), Arrival::AtNode);
     return;
@@ -252,7 +297,10 @@ void TaskScheduler::drive(Vehicle& v, double now)
   if (v.exit_pending)
   {
     v.exit_pending = false;
-    sendExit(v);
+    if (current(v).stage.direction != Direction::None)
+      sendExit(v);
+    else
+      sendEntry(v);
     return;
   }
   if (v.want_route)

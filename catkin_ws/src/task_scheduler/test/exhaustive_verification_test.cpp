@@ -19,6 +19,7 @@
 #include "task_scheduler/modified_banker_safety.h"
 #include "task_scheduler/request_decision.h"
 #include "task_scheduler/resource_model.h"
+#include "task_scheduler/route_geometry.h"
 #include "test_graphs.h"
 
 namespace task_scheduler
@@ -41,6 +42,9 @@ struct Instance
   std::vector<std::vector<NamePath>> fixed_tours;  ///< per vehicle, instead of generated tours
   std::size_t max_route_sets = 64;
   bool deadlocks_without_supervisor = true;
+  /// Resources from the footprints (buildPhysicalModel) instead of merging by distance: endpoints' spurs, and
+  /// stages from a junction straight into an endpoint.
+  bool physical = false;
 };
 
 struct Exploration
@@ -213,7 +217,14 @@ struct Totals
 
 Totals verify(const Instance& instance)
 {
-  const ResourceModel model(instance.builder.graph(), testing::kVehicleLength, testing::kVehicleGap);
+  PhysicalModel physical;
+  std::unique_ptr<ResourceModel> by_distance;
+  if (instance.physical)
+    physical = buildPhysicalModel(instance.builder.graph(), ArcSpacing());
+  else
+    by_distance =
+      std::make_unique<ResourceModel>(instance.builder.graph(), testing::kVehicleLength, testing::kVehicleGap);
+  const ResourceModel& model = instance.physical ? *physical.model : *by_distance;
   const auto options = tourOptions(instance);
   std::size_t combinations = 1;
   for (const auto& o : options)
@@ -432,6 +443,29 @@ Instance square()
     {{"DW", "X", "Y", "S", "Y", "X", "DW"}, {"DW", "X", "Z", "Y", "S", "Y", "X", "DW"}},
   };
   return in;
+}
+
+/// A row of docks on 0.8 m spurs (each dock with its spur one resource, entered straight from its junction), a
+/// station and a truck at the lane's two ends; junctions pitch apart (2 m: one resource, 2.2 m: each its own).
+Instance dockRow(std::size_t vehicles, double pitch)
+{
+  Instance in;
+  in.name = "dock_row" + std::to_string(vehicles) + (pitch < 2.1 ? "_tight" : "");
+  in.builder = testing::dockRowLayout(static_cast<int>(vehicles), pitch, 0.8);
+  in.physical = true;
+  for (std::size_t k = 1; k <= vehicles; ++k)
+    in.docks.push_back("D" + std::to_string(k));
+  in.stations = {"S", "T"};
+  in.two_station_tours = vehicles <= 2;
+  in.max_route_sets = vehicles >= 3 ? 8 : 16;
+  return in;
+}
+
+TEST(ExhaustiveVerificationTest, RowOfDocksOnShortSpurs)
+{
+  verify(dockRow(2, 2.2));
+  verify(dockRow(3, 2.2));
+  verify(dockRow(3, 2.0));
 }
 
 TEST(ExhaustiveVerificationTest, SingleLaneCorridorWithDocksAtBothEnds)

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "task_scheduler/task_scheduler.h"
+#include "test_graphs.h"
 
 namespace task_scheduler
 {
@@ -159,6 +160,41 @@ TEST_F(SchedulerCommands, NewSessionDuringALiftSendsTheLiftAgain)
   serveAll(scheduler, link, answered, now);
   EXPECT_EQ(listener.picked, 1);
   EXPECT_EQ(listener.delivered, 1);
+}
+
+TEST(SchedulerSpurs, DrivesOutOfADockOnAShortSpurAndBackIn)
+{
+  // Docks on 0.8 m spurs: each dock and its spur one resource, entered straight from its junction.
+  const testing::GraphBuilder row = testing::dockRowLayout(3, 2.2, 0.8);
+  RecordingLink link;
+  CountingListener listener;
+  TaskScheduler scheduler(row.graph(), SchedulerParams{}, link, listener, [](int) { return true; });
+  const map_processing::NodeId dock = row.id("D2");
+  scheduler.addVehicle("agv_1", dock, 0.0);
+  scheduler.assign("agv_1", {3, row.id("S"), row.id("T")}, 0.0);
+  ASSERT_FALSE(link.sent.empty());
+  // Out of the dock: along its spur to its junction, in one command.
+  const GotoCommand& out = link.sent.front().command;
+  EXPECT_EQ(out.node, row.id("J2"));
+  ASSERT_GE(out.path.size(), 2u);
+  EXPECT_NEAR(map_processing::distance(out.path.front(), row.graph().node(dock).position), 0.0, 1e-9);
+  EXPECT_NEAR(map_processing::distance(out.path.back(), row.graph().node(row.id("J2")).position), 0.0, 1e-9);
+  double now = 0.0;
+  std::size_t answered = 0;
+  serveAll(scheduler, link, answered, now);
+  EXPECT_EQ(listener.picked, 1);
+  EXPECT_EQ(listener.delivered, 1);
+  // Home again (no new mission came): the last command drives from the junction along the spur into the
+  // dock and stops there.
+  scheduler.poke(now);
+  serveAll(scheduler, link, answered, now);
+  ASSERT_FALSE(link.sent.back().lift);
+  const GotoCommand& in = link.sent.back().command;
+  EXPECT_EQ(in.node, dock);
+  EXPECT_TRUE(in.stop);
+  EXPECT_NEAR(map_processing::distance(in.path.front(), row.graph().node(row.id("J2")).position), 0.0, 1e-9);
+  EXPECT_NEAR(map_processing::distance(in.path.back(), row.graph().node(dock).position), 0.0, 1e-9);
+  EXPECT_TRUE(scheduler.supervisor().routeDone("agv_1"));
 }
 
 }  // namespace

@@ -235,5 +235,32 @@ inline GraphBuilder squareLayout()
   return b;
 }
 
+/// A row of docks side by side: junctions J1..Jn `pitch` apart along a lane on y = 0, dock Di `spur` metres
+/// north of Ji; the lane goes on 3 m west to W and 3 m east to E, with a loading station S 2.5 m north of W
+/// and a truck T 2.5 m north of E. Arc polylines are straight.
+inline GraphBuilder dockRowLayout(int docks, double pitch, double spur)
+{
+  GraphBuilder b;
+  const double east = (docks - 1) * pitch + 3.0;
+  b.node("W", -3.0, 0.0);
+  b.node("E", east, 0.0);
+  b.node("S", -3.0, 2.5, NodeKind::Loading);
+  b.node("T", east, 2.5, NodeKind::Unloading);
+  std::string previous = "W";
+  for (int k = 1; k <= docks; ++k)
+  {
+    const std::string j = "J" + std::to_string(k), d = "D" + std::to_string(k);
+    b.node(j, (k - 1) * pitch, 0.0);
+    b.node(d, (k - 1) * pitch, spur, NodeKind::Dock);
+    b.arc(previous, j, capacityOf(k == 1 ? 3.0 : pitch));
+    b.arc(j, d);
+    previous = j;
+  }
+  b.arc(previous, "E", capacityOf(3.0));
+  b.arc("W", "S", capacityOf(2.5));
+  b.arc("E", "T", capacityOf(2.5));
+  return b;
+}
+
 }  // namespace testing
 }  // namespace task_scheduler

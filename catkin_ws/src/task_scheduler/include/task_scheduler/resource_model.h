@@ -14,6 +14,11 @@
 ///   and acquires the next one before releasing it.
 /// Two vehicles whose lanes cross without a common node, or a vehicle stopped on a node lying close to another
 /// arc's middle, are not modelled: the lane builder splits crossings into nodes.
+///
+/// The model can also be given its grouping outright (ResourcePartition), as buildPhysicalModel() derives it from
+/// the vehicles' footprints. There an arc may belong to the resource of one of its ends only: the spur of an
+/// endpoint (station, truck, dock) too short to stop on joins the endpoint, not the junction it leaves from. A
+/// route then goes from the junction's stage straight to the endpoint's, with no arc stage between.
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -68,8 +73,19 @@ struct Stage
 struct StagedRoute
 {
   std::vector<Stage> stages;
-  /// exits[i]: the route's node at which stage i is left (for the last stage, the route's last node).
+  /// exits[i]: the route's node at which stage i is left (for the last stage, the route's last node); for a node
+  /// or cluster stage, its last node on the route.
   std::vector<map_processing::NodeId> exits;
+};
+
+/// Which lane nodes and arcs make one resource.
+struct ResourcePartition
+{
+  /// Per node: a node standing for its resource; nodes with the same one are one resource (a cluster if several).
+  std::vector<map_processing::NodeId> group;
+  /// Per arc: kNoNode for an arc resource of its own (even between two nodes of one cluster, a loop), else an end
+  /// of the arc whose resource the arc belongs to.
+  std::vector<map_processing::NodeId> arc_owner;
 };
 
 /// Resources of one lane graph for one vehicle size.
@@ -86,10 +102,14 @@ public:
   ResourceModel(map_processing::LaneGraph graph, double vehicle_length, double vehicle_gap,
                 std::function<bool(const map_processing::LaneArc&)> merge_arc = {},
                 const std::vector<std::pair<map_processing::NodeId, map_processing::NodeId>>& merge_nodes = {});
+  /// Resources as partition groups them; mergeDistance() is then 0.
+  /// @throws std::invalid_argument if the partition's sizes do not match the graph, a group names no node of it,
+  ///         or an arc owner is not an end of its arc
+  ResourceModel(map_processing::LaneGraph graph, const ResourcePartition& partition);
 
   /// The lane graph the resources were built from.
   const map_processing::LaneGraph& graph() const { return graph_; }
-  /// Distance below which nodes are one resource.
+  /// Distance below which nodes are one resource (0 if the model was given its partition).
   double mergeDistance() const { return merge_distance_; }
 
   /// All resources; resource i is resources()[i].
@@ -116,10 +136,16 @@ public:
   /// @throws std::invalid_argument if it is empty or two consecutive nodes are not joined
   StagedRoute stages(const std::vector<map_processing::NodeId>& nodes) const;
 
-  /// Human-readable name for messages: "node 3", "cluster {3, 4}", "arc 5 (3-4)".
+  /// The grouping of nodes and arcs into resources (each group named by its resource's first node).
+  ResourcePartition partition() const;
+
+  /// Human-readable name for messages: "node 3", "cluster {3, 4}", "arc 5 (3-4)", and for an endpoint with its
+  /// spur "node 3 with arc 7".
   std::string describe(ResourceId id) const;
 
 private:
+  void build(const ResourcePartition& partition);
+
   map_processing::LaneGraph graph_;
   double merge_distance_;
   std::vector<Resource> resources_;

@@ -5,6 +5,8 @@
 #include <vector>
 
 #include "map_processing/lane_graph.h"
+#include "task_scheduler/arc_spacing.h"
+#include "task_scheduler/conflict_zones.h"
 #include "task_scheduler/resource_model.h"
 
 namespace task_scheduler
@@ -30,26 +32,20 @@ std::vector<StageGeometry> routeGeometry(const ResourceModel& model, const map_p
 /// The part of a polyline between arc lengths from and to (clamped to [0, length]).
 map_processing::Polyline slice(const map_processing::Polyline& line, double from, double to);
 
-/// Vehicle dimensions for stopping places.
-struct ArcSpacing
-{
-  double vehicle_length = 0.762;
-  double vehicle_width = 0.635;
-  double gap = 0.3;
-  /// Centre distance at which two vehicles are clear of each other whatever their headings.
-  double separation() const;
-  /// Centre distance between vehicles queued one behind the other on an arc.
-  double spacing() const { return vehicle_length + gap; }
-};
-
 /// Where vehicles may stop on arcs. Each arc end gets a hold distance: a vehicle stopped that far
 /// from the node (or cluster) is clear of anything on it and of vehicles entering or leaving it by
-/// its other arcs, however sharply the arcs meet. Arcs too short to stop on clear of both ends
-/// must belong to the cluster of their ends (buildPhysicalModel does that).
+/// its other arcs, however sharply the arcs meet (conflict_zones.h works them out from the
+/// footprints). Arcs too short to stop on clear of both ends must belong to the cluster of their
+/// ends or to an endpoint (buildPhysicalModel does that).
 class ArcHolds
 {
 public:
+  /// Holds grown for the model's resources as they are.
   ArcHolds(const ResourceModel& model, const ArcSpacing& spacing);
+  /// Holds given per arc (hold_from at arc.from, hold_to at arc.to), e.g. a ZoneLayout's.
+  /// @throws std::invalid_argument if there is not one of each per arc
+  ArcHolds(const ResourceModel& model, const ArcSpacing& spacing, std::vector<double> hold_from,
+           std::vector<double> hold_to);
 
   /// Distance from end along arc within which a stopped vehicle would be in end's way.
   double hold(map_processing::ArcId arc, map_processing::NodeId end) const;
@@ -65,6 +61,7 @@ public:
 private:
   /// Queue places of vehicles travelling the arc from `from`, front first, as arc length from `from`.
   const std::vector<double>& queue(map_processing::ArcId arc, map_processing::NodeId from) const;
+  void placeQueues();
 
   const ResourceModel& model_;
   ArcSpacing spacing_;
@@ -72,13 +69,20 @@ private:
   std::vector<std::vector<double>> queue_forward_, queue_backward_;  ///< per arc
 };
 
-/// The resources for vehicles of this size on graph: nodes closer than a separation are one
-/// resource, arcs too short to stop on join their ends' cluster, and arc capacities never exceed
-/// the vehicles that fit between the hold points.
+/// The resources for vehicles of this size on graph, from their footprints (conflict_zones.h): what
+/// vehicles in two resources could cover at once keeps the clearance apart, an endpoint's short spur
+/// belongs to the endpoint, and arc capacities never exceed the vehicles that fit between the holds.
 struct PhysicalModel
 {
   std::unique_ptr<ResourceModel> model;
   std::unique_ptr<ArcHolds> holds;
+  /// Per node: whether a vehicle may leave by the arc it came by. Routes must not turn back where it may
+  /// not (a through node whose turn would sweep a neighbour's footprint, e.g. a dock on a short spur).
+  std::vector<char> turn_back;
+  /// Endpoints that share a resource with a through node or another endpoint, with the room missing.
+  std::vector<CrampedEndpoint> cramped;
+
+  bool mayTurnBack(map_processing::NodeId node) const { return turn_back.empty() || turn_back.at(node) != 0; }
 };
 PhysicalModel buildPhysicalModel(const map_processing::LaneGraph& graph, const ArcSpacing& spacing);
 

@@ -3,6 +3,7 @@
 /// alternatives, only if safe), drives every vehicle stage by stage under the Supervisor, and turns
 /// vehicle reports into pallet events. Event-driven and ROS-free: every call carries the time.
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -91,6 +92,8 @@ public:
   std::vector<std::string> describe() const;
   const Supervisor& supervisor() const { return supervisor_; }
   const ResourceModel& model() const { return model_; }
+  /// The resources with their holds, turning rules and endpoints short of room.
+  const PhysicalModel& physical() const { return physical_; }
   std::vector<std::string> vehicles() const;
 
 private:
@@ -125,9 +128,12 @@ private:
     std::size_t slot = 0;            ///< arc stages: its place in the queue when last sent to a hold point
     bool entering = false;           ///< an entry into the next node has been sent
     bool just_freed = false;         ///< delivered and stays put until the next poke(): a new mission may come
-    /// Granted its next arc while still busy inside its node stage (a station to serve, nodes of a
-    /// cluster to pass): it holds both and leaves for the arc once done.
+    /// Granted its next stage (an arc, or the node stage of an endpoint's spur or of its junction) while
+    /// still busy inside its node stage (a station to serve, nodes of a cluster to pass): it holds both
+    /// and leaves once done.
     bool exit_pending = false;
+    /// The arc by which it reached (or is reaching) its node: routes must not turn back where the model forbids it.
+    map_processing::ArcId arrived_by = std::numeric_limits<map_processing::ArcId>::max();
     map_processing::NodeId last_node = map_processing::kNoNode;
     double distance_m = 0.0;
   };
@@ -140,6 +146,8 @@ private:
   void drive(Vehicle& v, double now);
   void startTransition(Vehicle& v, double now);
   void sendExit(Vehicle& v);
+  void sendEntry(Vehicle& v);
+  map_processing::ArcId arcBetween(map_processing::NodeId a, map_processing::NodeId b) const;
   std::uint64_t sendGoto(Vehicle& v, map_processing::NodeId node, map_processing::Polyline path, bool stop,
                          Arrival arrival);
   void reslotQueues();
