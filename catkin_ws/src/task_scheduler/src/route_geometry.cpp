@@ -123,8 +123,32 @@ void ArcHolds::placeQueues()
         while (s >= first - 1e-9 && map_processing::distance(pointAt(along, s), ahead) < separation)
           s -= 0.05;
       }
+      // A follower's bumper looks straight ahead for a vehicle heading its way: around a sharp bend it
+      // does not see the one ahead (turning in place there, or gone round), so such an arc holds one.
+      if (sharpBend(arc) && places.size() > 1)
+        places.resize(1);
     }
   }
+}
+
+bool ArcHolds::sharpBend(const map_processing::LaneArc& arc)
+{
+  constexpr double kWindow = 2.0;                    // m of arc within which headings are compared
+  const double limit = std::cos(M_PI / 4.0) - 1e-9;  // the simulators' bumper: within 45 degrees
+  std::vector<std::pair<double, Point2>> segments;   // start arc length, unit direction
+  double walked = 0.0;
+  for (std::size_t k = 1; k < arc.points.size(); ++k)
+  {
+    const double length = map_processing::distance(arc.points[k - 1], arc.points[k]);
+    if (length > 1e-9)
+      segments.emplace_back(walked, (1.0 / length) * (arc.points[k] - arc.points[k - 1]));
+    walked += length;
+  }
+  for (std::size_t i = 0; i < segments.size(); ++i)
+    for (std::size_t j = i + 1; j < segments.size() && segments[j].first - segments[i].first <= kWindow + 1e-9; ++j)
+      if (map_processing::dot(segments[i].second, segments[j].second) < limit)
+        return true;
+  return false;
 }
 
 const std::vector<double>& ArcHolds::queue(map_processing::ArcId arc, map_processing::NodeId from) const

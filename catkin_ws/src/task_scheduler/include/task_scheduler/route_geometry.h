@@ -51,8 +51,12 @@ public:
   double hold(map_processing::ArcId arc, map_processing::NodeId end) const;
   /// Whether no vehicle can stop on the arc clear of both ends.
   bool tooShort(map_processing::ArcId arc) const;
-  /// Vehicles that can queue on the arc, one behind the other, clear of both ends (>= 1).
+  /// Vehicles that can queue on the arc, one behind the other, clear of both ends (>= 1); one on an arc
+  /// with a sharp bend.
   std::size_t slots(map_processing::ArcId arc) const;
+  /// Whether the arc's heading turns by more than 45 degrees within 2 m: vehicles following each other
+  /// round it cannot see each other.
+  static bool sharpBend(const map_processing::LaneArc& arc);
   /// Arc length from `from` at which the vehicle k-th in the queue (0 = front) waits for the other end.
   double holdPoint(map_processing::ArcId arc, map_processing::NodeId from, std::size_t k) const;
   /// Arc length from `from` at which a vehicle leaving `from` is out of its way.
