@@ -823,10 +823,11 @@ private:
       {
         Element moved = elements_[e];
         moved.coarse.centre = moved.coarse.centre + shift;
+        moved.bumper.centre = moved.bumper.centre + shift;
         for (Shape& s : moved.fine)
           s.centre = s.centre + shift;
         for (std::uint32_t f : piece_elements_[other])
-          clear = clear && distance(moved, elements_[f]) >= spacing_.clearance;
+          clear = clear && pairDistance(moved, elements_[f]) >= spacing_.clearance;
       }
       if (clear)
         return 0.01 * step;

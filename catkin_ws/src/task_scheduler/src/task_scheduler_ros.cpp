@@ -1,5 +1,6 @@
 #include "task_scheduler/task_scheduler_ros.h"
 
+#include "task_scheduler/resource_well_formed.h"
 #include "task_scheduler/route_markers.h"
 
 #include <map_processing/graph_conversion.h>
@@ -77,6 +78,16 @@ void TaskSchedulerRos::onGraph(const warehouse_msgs::WarehouseGraph& message)
   graph_ = std::make_unique<map_processing::LaneGraph>(map_processing::fromMessage(message));
   scheduler_ = std::make_unique<TaskScheduler>(*graph_, params_.scheduler, *this, *this,
                                                [this](int mission) { return deliverable_.count(mission) > 0; });
+  // Where the resources are not well-formed, a vehicle waiting at some endpoint holds others up: say which.
+  const ResourceWellFormedness well_formed = wellFormed(scheduler_->model());
+  if (well_formed.well_formed)
+    ROS_INFO_STREAM("task_scheduler: resources " << well_formed.line);
+  else
+    ROS_WARN_STREAM("task_scheduler: resources " << well_formed.line);
+  for (const std::string& detail : well_formed.details)
+    ROS_WARN_STREAM("task_scheduler:   " << detail);
+  for (const CrampedEndpoint& cramped : scheduler_->physical().cramped)
+    ROS_WARN_STREAM("task_scheduler: " << cramped.text);
   const std::vector<map_processing::NodeId> docks = graph_->stations(map_processing::NodeKind::Dock);
   const std::size_t count = params_.vehicles > 0 ? static_cast<std::size_t>(params_.vehicles) : docks.size();
   if (count > docks.size())

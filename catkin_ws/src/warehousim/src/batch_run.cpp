@@ -1,10 +1,12 @@
 #include "warehousim/batch_run.h"
 
 #include <mission_planner/mission_planner.h>
+#include <task_scheduler/resource_well_formed.h>
 #include <task_scheduler/task_scheduler.h>
 
 #include <cstdio>
 #include <map>
+#include <stdexcept>
 #include <utility>
 
 #include "warehousim/monitor.h"
@@ -77,8 +79,28 @@ RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner
   PlannerFeed feed(planner);
   task_scheduler::TaskScheduler scheduler(graph, config.scheduler, link, feed,
                                           [&](int mission) { return planner.book().mayDeliver(mission); });
-  for (std::size_t v = 0; v < count; ++v)
-    scheduler.addVehicle(world.vehicleName(v), world.dock(v), 0.0);
+  RunResult result;
+  const task_scheduler::ResourceWellFormedness well_formed = task_scheduler::wellFormed(scheduler.model());
+  if (!well_formed.well_formed)
+  {
+    result.notes.push_back("resources " + well_formed.line);
+    for (const std::string& detail : well_formed.details)
+      result.notes.push_back("  " + detail);
+  }
+  for (const task_scheduler::CrampedEndpoint& cramped : scheduler.physical().cramped)
+    result.notes.push_back(cramped.text);
+  try
+  {
+    for (std::size_t v = 0; v < count; ++v)
+      scheduler.addVehicle(world.vehicleName(v), world.dock(v), 0.0);
+  }
+  catch (const std::invalid_argument& e)  // a dock without room of its own is in another's way: say why
+  {
+    std::string why = e.what();
+    for (const task_scheduler::CrampedEndpoint& cramped : scheduler.physical().cramped)
+      why += "; " + cramped.text;
+    throw std::invalid_argument(why);
+  }
 
   // The planner sees every vehicle and dispatches the idle ones; what it decides goes straight to
   // the scheduler. Its inputs change only with lifts (a pallet picked or delivered, a vehicle
@@ -104,7 +126,6 @@ RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner
       more = planAndAssign(now);
   };
 
-  RunResult result;
   answer(0.0, false);
   while (!planner.book().complete() && world.now() < config.max_time_s && monitor.deadlocks() == 0)
   {

@@ -112,6 +112,9 @@ int main(int argc, char** argv)
     {
       config.sim.seed = first_seed + r;
       results.push_back(runBatch(graph, plan, config));
+      if (r == 0)
+        for (const std::string& line : results.back().notes)
+          std::cerr << "warehousim: note: " << line << "\n";
       for (const std::string& line : results.back().report)
         std::cerr << "warehousim: seed " << config.sim.seed << ": " << line << "\n";
       for (const std::string& line : results.back().undeliverable)

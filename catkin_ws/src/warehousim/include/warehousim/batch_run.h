@@ -29,6 +29,8 @@ struct RunResult
   bool complete = false;                   ///< every pallet delivered
   std::vector<std::string> report;         ///< the monitor's findings, and why a run stopped early
   std::vector<std::string> undeliverable;  ///< missions reported not deliverable, with the reason
+  /// What the scheduler's resources say of the map: not well-formed (which endpoints), endpoints short of room.
+  std::vector<std::string> notes;
   /// Per vehicle: "agv_1 moving_s=.. waiting_s=.. idle_s=.. grants=.. denials=.. longest_wait_s=.. distance_m=.."
   std::vector<std::string> vehicles;
 };
