@@ -15,6 +15,7 @@ include_directories(include ${catkin_INCLUDE_DIRS})
 add_library(${PROJECT_NAME}_core
   src/batch_run.cpp
   src/footprint.cpp
+  src/hall_check.cpp
   src/monitor.cpp
   src/run_metrics.cpp
   src/sim_params.cpp
@@ -33,12 +34,15 @@ add_dependencies(${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
 if(NOT TARGET benchmarks)
   add_custom_target(benchmarks)
 endif()
-add_executable(batch_bench EXCLUDE_FROM_ALL bench/batch_bench.cpp)
-target_link_libraries(batch_bench ${PROJECT_NAME}_core)
-target_compile_definitions(batch_bench PRIVATE
-  WAREHOUSIM_MAPS="${CMAKE_CURRENT_SOURCE_DIR}/../../../maps"
-  WAREHOUSIM_ORDERS="${CMAKE_CURRENT_SOURCE_DIR}/../../../orders")
-add_dependencies(benchmarks batch_bench)
+foreach(bench batch_bench hall_bench)
+  add_executable(${bench} EXCLUDE_FROM_ALL bench/${bench}.cpp)
+  target_include_directories(${bench} PRIVATE test)
+  target_link_libraries(${bench} ${PROJECT_NAME}_core)
+  target_compile_definitions(${bench} PRIVATE
+    WAREHOUSIM_MAPS="${CMAKE_CURRENT_SOURCE_DIR}/../../../maps"
+    WAREHOUSIM_ORDERS="${CMAKE_CURRENT_SOURCE_DIR}/../../../orders")
+  add_dependencies(benchmarks ${bench})
+endforeach()
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test
@@ -50,10 +54,16 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(${PROJECT_NAME}_test PRIVATE
     WAREHOUSIM_MAPS="${CMAKE_CURRENT_SOURCE_DIR}/../../../maps"
     WAREHOUSIM_ORDERS="${CMAKE_CURRENT_SOURCE_DIR}/../../../orders")
+  # The generated-hall suite: maps/generate.py's halls for fixed seeds, and the sample halls.
+  catkin_add_gtest(${PROJECT_NAME}_halls_test test/hall_suite_test.cpp)
+  target_link_libraries(${PROJECT_NAME}_halls_test ${PROJECT_NAME}_core GTest::gtest_main)
+  target_compile_definitions(${PROJECT_NAME}_halls_test PRIVATE
+    WAREHOUSIM_MAPS="${CMAKE_CURRENT_SOURCE_DIR}/../../../maps"
+    WAREHOUSIM_ORDERS="${CMAKE_CURRENT_SOURCE_DIR}/../../../orders")
 endif()
 
 install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(TARGETS batch_bench OPTIONAL RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS batch_bench hall_bench OPTIONAL RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS ${PROJECT_NAME}_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})

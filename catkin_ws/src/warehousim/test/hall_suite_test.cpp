@@ -1,0 +1,120 @@
+// The generated-hall suite (issue 15): the halls maps/generate.py makes for a fixed list of seeds, and the
+// sample halls in maps/, each with every property of warehousim/hall_check.h: the lanes build, connect and
+// keep clear of walls, every station is reachable, and batch runs of the hall's orders deliver every pallet
+// in loading order with no deadlock and no collision, with every supervisor and several fleet sizes.
+// `make bench` runs 300 halls (bench/hall_bench.cpp).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+
+#include "generated_halls.h"
+
+#ifndef WAREHOUSIM_ORDERS
+#define WAREHOUSIM_ORDERS "orders"
+#endif
+
+namespace warehousim
+{
+namespace
+{
+std::string allProblems(const HallCheck& check)
+{
+  std::string text;
+  for (const std::string& problem : check.problems)
+    text += "\n  " + problem;
+  return text;
+}
+
+HallCheckOptions everySupervisor()
+{
+  HallCheckOptions options;
+  options.supervisors = testing::hallSupervisors();
+  return options;
+}
+
+TEST(HallSuiteTest, GeneratedHallsHaveEveryProperty)
+{
+  testing::ScratchDir scratch("hall_suite");
+  int cross_docks = 0;
+  for (int seed = 1; seed <= 32; ++seed)
+  {
+    const std::filesystem::path dir = scratch.path() / std::to_string(seed);
+    testing::generateHall(seed, dir);
+    const HallCheck check = checkHall((dir / "hall.mif").string(), (dir / "orders").string(), everySupervisor());
+    EXPECT_TRUE(check.built) << "seed " << seed << allProblems(check);
+    EXPECT_TRUE(check.delivered()) << "seed " << seed << allProblems(check);
+    EXPECT_TRUE(check.problems.empty()) << "seed " << seed << allProblems(check);
+    // One vehicle and one per dock, with each supervisor.
+    for (std::size_t n : {std::size_t{1}, check.docks})
+      EXPECT_EQ(std::count_if(check.runs.begin(), check.runs.end(), [n](const HallRun& r) { return r.vehicles == n; }),
+                static_cast<std::ptrdiff_t>(testing::hallSupervisors().size()))
+        << "seed " << seed << " with " << n;
+    // Reported, and with docks and stations on spurs of their own, yes at both levels.
+    EXPECT_EQ(check.well_formed, "well_formed=yes") << "seed " << seed;
+    EXPECT_EQ(check.resources_well_formed, "well_formed=yes") << "seed " << seed;
+    std::ifstream mid(dir / "hall.mid");
+    const std::string text((std::istreambuf_iterator<char>(mid)), std::istreambuf_iterator<char>());
+    cross_docks += text.find("\"Obstacle\",\"rack") == std::string::npos ? 1 : 0;
+  }
+  EXPECT_GT(cross_docks, 0) << "no cross-dock among the seeds";
+}
+
+TEST(HallSuiteTest, TheDockRowOfIssue15StartsAndDeliversWithAnyFleet)
+{
+  // 48 x 30 m of rack rows with 4 m aisles, six docks 2 m apart along a wall on 0.8 m spurs.
+  HallCheckOptions options = everySupervisor();
+  options.vehicles = {1, 2, 3, 4, 5, 6};
+  const HallCheck check = checkHall(WAREHOUSIM_MAPS "/dock_row.mif", WAREHOUSIM_ORDERS "/dock_row", options);
+  ASSERT_TRUE(check.built) << allProblems(check);
+  EXPECT_EQ(check.docks, 6u);
+  EXPECT_TRUE(check.delivered()) << allProblems(check);
+  EXPECT_TRUE(check.problems.empty()) << allProblems(check);
+  EXPECT_EQ(check.runs.size(), 18u);
+  EXPECT_TRUE(check.notes.empty()) << check.notes.front();
+  EXPECT_EQ(check.resources_well_formed, "well_formed=yes");
+}
+
+TEST(HallSuiteTest, TheCrossDockDelivers)
+{
+  const HallCheck check =
+    checkHall(WAREHOUSIM_MAPS "/cross_dock.mif", WAREHOUSIM_ORDERS "/cross_dock", everySupervisor());
+  EXPECT_TRUE(check.delivered()) << allProblems(check);
+  EXPECT_TRUE(check.problems.empty()) << allProblems(check);
+}
+
+TEST(HallSuiteTest, TheCheckFindsAHallThatCannotWork)
+{
+  // Two docks 0.5 m apart beside a short lane: they share a resource, so the second vehicle cannot even
+  // start; the check says so rather than pass.
+  testing::ScratchDir scratch("hall_suite_bad");
+  const std::filesystem::path dir = scratch.path();
+  std::ofstream(dir / "bad.mif") << "Version 300\nCharset \"Neutral\"\nDelimiter \",\"\n"
+                                    "CoordSys NonEarth Units \"m\" Bounds (-1, -1) (21, 11)\nColumns 2\n"
+                                    "  Role Char(16)\n  Name Char(32)\nData\n"
+                                    "Region 1\n  4\n0 0\n20 0\n20 3\n0 3\n"
+                                    "Point 2 0.8\nPoint 2.5 0.8\nPoint 18 1.5\nPoint 10 2.4\n";
+  std::ofstream(dir / "bad.mid") << "\"Room\",\"Hall\"\n\"Dock\",\"Dock-1\"\n\"Dock\",\"Dock-2\"\n"
+                                    "\"Unloading\",\"Truck-1\"\n\"Loading\",\"Loading-A\"\n";
+  std::filesystem::create_directories(dir / "orders");
+  std::ofstream(dir / "orders" / "truck1.xml")
+    << "<?xml version=\"1.0\"?>\n<truckOrder truck=\"Truck-1\"><stop id=\"1\"><pallet type=\"A\" quantity=\"2\"/>"
+       "</stop></truckOrder>\n";
+  HallCheckOptions options;
+  options.supervisors = {"banker"};
+  options.vehicles = {2};
+  const HallCheck check = checkHall((dir / "bad.mif").string(), (dir / "orders").string(), options);
+  ASSERT_TRUE(check.built) << allProblems(check);
+  EXPECT_FALSE(check.delivered());
+  EXPECT_FALSE(check.problems.empty());
+  EXPECT_FALSE(check.notes.empty());
+  EXPECT_NE(check.resources_well_formed, "well_formed=yes");
+  // A hall that does not build is a problem too, not an exception.
+  const HallCheck missing = checkHall((dir / "none.mif").string(), (dir / "orders").string(), options);
+  EXPECT_FALSE(missing.built);
+  ASSERT_EQ(missing.problems.size(), 1u);
+  EXPECT_NE(missing.problems.front().find("does not build"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace warehousim
