@@ -145,13 +145,14 @@ def dock_row(hall, corridor, y_from, pitch, count, spur, in_alcoves):
     return names
 
 
-def clutter(hall, rng, box, count, gap):
-    """Pallet stacks, pillars and partitions in box (x0, y0, x1, y1), each at least gap from the others and
-    from the box's edges, so that lanes pass between them."""
-    placed = []
+def clutter(hall, rng, box, count, gap, taken=()):
+    """Pallet stacks, pillars and partitions in box (x0, y0, x1, y1), each at least gap from the others, from
+    the taken boxes and from the box's edges, so that lanes pass between them."""
+    placed = list(taken)
+    first = len(placed)
     x0, y0, x1, y1 = box
     for attempt in range(60 * count):
-        if len(placed) == count:
+        if len(placed) - first == count:
             break
         kind = rng.choice(["stack", "stack", "pillar", "partition"])
         if kind == "stack":
@@ -174,7 +175,7 @@ def clutter(hall, rng, box, count, gap):
             hall.ellipse("Obstacle", "pillar", *r)
         else:
             hall.pline("Wall", "partition", [(r[0], r[1]), (r[2], r[3])] if w > h else [(cx, r[1]), (cx, r[3])])
-    return placed
+    return placed[first:]
 
 
 def spread(rng, lo, hi, count, min_gap):
@@ -294,22 +295,22 @@ def cross_dock(rng, width=None, height=None, docks=None, types=None, trucks=None
         band_with_gaps(0, W, gaps, lambda a, b, y0=y0, y1=y1: hall.rect("Wall", "wall", a, y0, b, y1))
         for x, kind, name in wall:
             hall.point(kind, name, x, 0.6 if side == 0 else H - 0.6)
-    # Pillars on a grid, pallet stacks between them, the doors' fronts kept clear.
+    # Pillars on a grid, pallet stacks between them, the doors' fronts kept clear: lanes branch there
+    # otherwise, where a station right at the door leaves no room.
     pitch = pillar_pitch or rng.uniform(8.0, 12.0)
-    placed = []
-    y = 3.0 + pitch / 2
-    while y < H - 3.0:
+    pillars = []
+    y = 4.5
+    while y <= H - 4.5:
         x = corridor + pitch / 2
         while x < W - 2.0:
-            d = 0.6
-            hall.ellipse("Obstacle", "pillar", x - d / 2, y - d / 2, x + d / 2, y + d / 2)
-            placed.append((x, y))
+            pillars.append((x - 0.3, y - 0.3, x + 0.3, y + 0.3))
+            hall.ellipse("Obstacle", "pillar", *pillars[-1])
             x += pitch
         y += pitch
     if stacks is None:
         stacks = rng.randint(0, 5)
     if stacks:
-        clutter(hall, rng, (corridor + 1.0, 3.4, W - 1.0, H - 3.4), stacks, 2.6)
+        clutter(hall, rng, (corridor + 1.0, 4.0, W - 1.0, H - 4.0), stacks, 2.6, pillars)
     pitch = rng.uniform(2.2, 3.0)
     count = docks or rng.randint(2, 6)
     count = max(1, min(count, int((H - 10.0) // pitch) + 1))
