@@ -2,14 +2,16 @@
 """Table III: our warehousim rows beside the paper's WHSim rows, written by one command.
 
 Runs `warehousim` (the batch simulator) for every scenario, planner, supervisor and release
-policy on maps/vmac2011 with 4 vehicles, writes the whole table to docs/table3.md and the
-summary (the paper's method: munkres_sa, on_group_done, both supervisors of the paper and ours)
-into README.md between its table3 markers. `make table` runs it.
+policy on maps/vmac2011 with 4 vehicles, and each supervisor on the sample halls (maps/dock_row,
+maps/cross_dock, one vehicle per dock); writes the whole table to docs/table3.md, and into README.md
+the summary (the paper's method: munkres_sa, on_group_done, both supervisors of the paper and ours)
+between its table3 markers and the halls between its halls markers. `make table` runs it.
 """
 import os
 import re
 import subprocess
 import sys
+import xml.etree.ElementTree as ET
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 WAREHOUSIM = os.path.join(ROOT, "catkin_ws", "devel", "lib", "warehousim", "warehousim")
@@ -23,9 +25,16 @@ SUPERVISORS = ["modified_banker", "banker", "lookahead"]
 RELEASES = ["on_group_done", "on_pickup"]
 
 
-def run(scenario, planner, supervisor, release):
+# The sample halls beside vmac2011 (maps/make_samples.py): map and orders, run with one vehicle per dock.
+HALLS = [
+    ("dock_row", 6, "rack rows, six docks 2 m apart on 0.8 m spurs (issue 15)"),
+    ("cross_dock", 5, "cross-dock, doors on two sides"),
+]
+
+
+def run(scenario, planner, supervisor, release, hall="vmac2011"):
     out = subprocess.run(
-        [WAREHOUSIM, "--map", os.path.join(ROOT, "maps", "vmac2011.mif"),
+        [WAREHOUSIM, "--map", os.path.join(ROOT, "maps", hall + ".mif"),
          "--orders", os.path.join(ROOT, "orders", scenario), "--planner", planner,
          "--supervisor", supervisor, "--release", release],
         capture_output=True, text=True, check=False)
@@ -77,6 +86,37 @@ def summary_table(results):
     return rows
 
 
+def pallets_ordered(scenario):
+    total = 0
+    directory = os.path.join(ROOT, "orders", scenario)
+    for name in os.listdir(directory):
+        if name.endswith(".xml"):
+            for pallet in ET.parse(os.path.join(directory, name)).getroot().iter("pallet"):
+                total += int(pallet.get("quantity"))
+    return total
+
+
+def halls_table(results):
+    rows = ["| hall | supervisor | vehicles | pallets | distance | time | time / lb | idle | waiting | incidents |",
+            "|---|---|---|---|---|---|---|---|---|---|"]
+    for hall, docks, _ in HALLS:
+        for supervisor in SUPERVISORS:
+            f = results[(hall, "munkres_sa", supervisor, "on_group_done")]
+            rows.append("| %s | %s | %d | %s | %.0f m | %s | %.2f | %s%% | %s%% | %d%s |" % (
+                hall, supervisor, docks, f["pallets"], float(f["distance_m"]),
+                mmss(f["time_s"]), float(f["time_s"]) / float(f["lb_s"]), f["idle_pct"], f["waiting_pct"],
+                incidents(f), "" if f["clean"] else " (failed)"))
+    return rows
+
+
+def replace_section(text, marker, body):
+    updated, count = re.subn(r"(<!-- %s:begin -->\n)(?:.*?\n)?(<!-- %s:end -->)" % (marker, marker),
+                             lambda m: m.group(1) + body + "\n" + m.group(2), text, flags=re.S)
+    if count != 1:
+        sys.exit("README.md: no <!-- %s:begin --> ... <!-- %s:end --> section" % (marker, marker))
+    return updated
+
+
 def incidents(f):
     return int(f["deadlocks"]) + int(f["collisions"]) + int(f["order_violations"])
 
@@ -88,22 +128,27 @@ def main():
             for supervisor in SUPERVISORS:
                 for release in RELEASES:
                     results[(scenario, planner, supervisor, release)] = run(scenario, planner, supervisor, release)
+    for hall, _, _ in HALLS:
+        for supervisor in SUPERVISORS:
+            results[(hall, "munkres_sa", supervisor, "on_group_done")] = run(
+                hall, "munkres_sa", supervisor, "on_group_done", hall=hall)
     full = "\n".join(full_table(results)) + "\n"
+    halls = "\n".join(halls_table(results))
     with open(os.path.join(ROOT, "docs", "table3.md"), "w") as f:
         f.write("# Table III, every configuration\n\nWritten by `make table` (tools/table3.py): batch runs of "
-                "warehousim on maps/vmac2011, 4 vehicles at 0.5 m/s, seed 1.\n\n" + full)
+                "warehousim on maps/vmac2011, 4 vehicles at 0.5 m/s, seed 1.\n\n" + full +
+                "\n## The sample halls\n\nmaps/dock_row and maps/cross_dock (maps/make_samples.py) with their "
+                "orders, one vehicle per dock, munkres_sa, on_group_done, seed 1.\n\n" + halls + "\n")
     readme = os.path.join(ROOT, "README.md")
     with open(readme) as f:
         text = f.read()
-    summary = "\n".join(summary_table(results))
-    updated, count = re.subn(r"(<!-- table3:begin -->\n).*?(\n<!-- table3:end -->)",
-                             lambda m: m.group(1) + summary + m.group(2), text, flags=re.S)
-    if count != 1:
-        sys.exit("README.md: no <!-- table3:begin --> ... <!-- table3:end --> section")
+    text = replace_section(text, "table3", "\n".join(summary_table(results)))
+    text = replace_section(text, "halls", halls)
     with open(readme, "w") as f:
-        f.write(updated)
-    print(full, end="")
-    failed = [key for key, f in results.items() if not f["clean"] or int(f["pallets"]) != 12]
+        f.write(text)
+    print(full + "\n" + halls)
+    ordered = {scenario: pallets_ordered(scenario) for scenario in {key[0] for key in results}}
+    failed = [key for key, f in results.items() if not f["clean"] or int(f["pallets"]) != ordered[key[0]]]
     if failed:
         sys.exit("runs that did not deliver everything cleanly: %s" % failed)
 
