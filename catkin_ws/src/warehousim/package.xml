@@ -14,5 +14,7 @@
   <depend>rosgraph_msgs</depend>
   <depend>task_scheduler</depend>
   <depend>warehouse_msgs</depend>
+  <!-- maps/generate.py writes the generated-hall suite's halls (standard library only) -->
+  <test_depend>python3</test_depend>
   <test_depend>rosunit</test_depend>
 </package>
