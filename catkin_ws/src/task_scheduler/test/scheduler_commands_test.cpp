@@ -197,5 +197,54 @@ TEST(SchedulerSpurs, DrivesOutOfADockOnAShortSpurAndBackIn)
   EXPECT_TRUE(scheduler.supervisor().routeDone("agv_1"));
 }
 
+TEST(SchedulerSpurs, DoesNotTurnBackBesideAParkedDock)
+{
+  // Docks 0.8 m off the lane: turning back at their junctions would sweep a parked vehicle. A vehicle
+  // driving home westwards past them gets a mission to a station behind it, in the east.
+  testing::GraphBuilder row = testing::dockRowLayout(3, 2.2, 0.8);
+  row.node("S2", 7.4, -2.5, map_processing::NodeKind::Loading);
+  row.arc("E", "S2");
+  RecordingLink link;
+  CountingListener listener;
+  TaskScheduler scheduler(row.graph(), SchedulerParams{}, link, listener, [](int) { return true; });
+  ASSERT_FALSE(scheduler.physical().mayTurnBack(row.id("J2")));
+  scheduler.addVehicle("agv_1", row.id("D1"), 0.0);
+  scheduler.assign("agv_1", {1, row.id("S"), row.id("T")}, 0.0);
+  double now = 0.0;
+  std::size_t answered = 0;
+  serveAll(scheduler, link, answered, now);
+  ASSERT_EQ(listener.delivered, 1);
+  scheduler.poke(now);
+  // Homewards: answer until it waits on the lane just east of J2, then give it the new mission.
+  const map_processing::Point2 j2 = row.graph().node(row.id("J2")).position;
+  bool before_j2 = false;
+  while (answered < link.sent.size() && !before_j2)
+  {
+    const RecordingLink::Sent sent = link.sent[answered++];
+    now += 1.0;
+    scheduler.onArrived("agv_1", sent.ref, now);
+    before_j2 = sent.command.node == row.id("J2") && !sent.command.path.empty() &&
+                map_processing::distance(sent.command.path.back(), j2) > 0.5 && sent.command.path.back().x > j2.x;
+  }
+  ASSERT_TRUE(before_j2);
+  scheduler.assign("agv_1", {2, row.id("S2"), row.id("T")}, now);
+  // It enters J2 and leaves it westwards, on its way home, though the station lies east.
+  bool entered = false;
+  while (answered < link.sent.size() && !entered)
+  {
+    const RecordingLink::Sent sent = link.sent[answered++];
+    now += 1.0;
+    scheduler.onArrived("agv_1", sent.ref, now);
+    entered = !sent.lift && map_processing::distance(sent.command.path.back(), j2) < 1e-9;
+  }
+  ASSERT_TRUE(entered);
+  ASSERT_LT(answered, link.sent.size());
+  EXPECT_LT(link.sent[answered].command.path.back().x, j2.x - 0.5);
+  // And still delivers the new mission.
+  serveAll(scheduler, link, answered, now);
+  EXPECT_EQ(listener.picked, 2);
+  EXPECT_EQ(listener.delivered, 2);
+}
+
 }  // namespace
 }  // namespace task_scheduler
