@@ -1,6 +1,7 @@
 #include "warehousim/batch_run.h"
 
 #include <mission_planner/mission_planner.h>
+#include <task_scheduler/goto_message.h>
 #include <task_scheduler/resource_well_formed.h>
 #include <task_scheduler/task_scheduler.h>
 
@@ -16,14 +17,23 @@ namespace warehousim
 {
 namespace
 {
-/// The scheduler's commands, straight into the simulated vehicles.
+constexpr int kWireDecimals = 3;  ///< metres on the GoTo wire (docs/goto_protocol.md; GotoServer sends paths so)
+
+/// The scheduler's commands, straight into the simulated vehicles: their paths as the GoTo wire carries them
+/// (to the millimetre), so that a batch run takes the same decisions as a run through TCP and the ROS graph.
 class InProcessLink : public task_scheduler::VehicleLink
 {
 public:
   InProcessLink(SimWorld& world, const std::map<std::string, std::size_t>& index) : world_(world), index_(index) {}
   std::uint64_t sendGoto(const task_scheduler::GotoCommand& command) override
   {
-    world_.goTo(index_.at(command.vehicle), {command.node, command.path, command.stop, ++seq_});
+    map_processing::Polyline path = command.path;
+    for (map_processing::Point2& p : path)
+    {
+      task_scheduler::parseNumber(task_scheduler::formatNumber(p.x, kWireDecimals), p.x);
+      task_scheduler::parseNumber(task_scheduler::formatNumber(p.y, kWireDecimals), p.y);
+    }
+    world_.goTo(index_.at(command.vehicle), {command.node, std::move(path), command.stop, ++seq_});
     return seq_;
   }
   std::uint64_t sendLift(const std::string& vehicle, bool up) override
