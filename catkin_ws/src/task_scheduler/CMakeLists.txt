@@ -19,8 +19,10 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS})
 # ROS-free core: resources, fleet state, safety tests, supervisor, routing and the task scheduler.
 add_library(${PROJECT_NAME}_core
   src/banker_safety.cpp
+  src/conflict_zones.cpp
   src/fleet_planner.cpp
   src/fleet_state.cpp
+  src/footprint_shapes.cpp
   src/grant_rule.cpp
   src/invariants.cpp
   src/lookahead_safety.cpp
@@ -30,6 +32,7 @@ add_library(${PROJECT_NAME}_core
   src/report_clock.cpp
   src/request_decision.cpp
   src/resource_model.cpp
+  src/resource_well_formed.cpp
   src/route_geometry.cpp
   src/safety_test.cpp
   src/scheduler_params.cpp
@@ -50,6 +53,10 @@ add_library(${PROJECT_NAME}_goto
   src/goto_session.cpp)
 target_link_libraries(${PROJECT_NAME}_goto ${PROJECT_NAME}_core ${Boost_LIBRARIES} Threads::Threads)
 
+# The resources of a floorplan from the command line: counts, well-formedness, endpoints without room of their own.
+add_executable(resource_tool src/resource_tool.cpp)
+target_link_libraries(resource_tool ${PROJECT_NAME}_core)
+
 add_executable(${PROJECT_NAME}_node src/route_markers.cpp src/task_scheduler_node.cpp src/task_scheduler_ros.cpp)
 target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_goto ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
@@ -69,6 +76,7 @@ endforeach()
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test
     test/banker_safety_test.cpp
+    test/conflict_zones_test.cpp
     test/exhaustive_verification_test.cpp
     test/fleet_state_test.cpp
     test/plan_graph_test.cpp
@@ -102,7 +110,7 @@ endif()
 install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_goto
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS ${PROJECT_NAME}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS resource_tool ${PROJECT_NAME}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS supervisor_bench supervisor_stress tpg_verification_bench OPTIONAL RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -335,6 +335,7 @@ std::optional<TimedRoute> TimedPlanner::plan(const PlanGraph& graph, const PlanG
     first.node = start.node;
     first.time = start.ready;
     first.heading = start.heading;
+    first.in_arc = start.came_by;
     first.interval_end = reserved.leaveBy(model.nodeResource(start.node));
     push(first);
   }
@@ -385,8 +386,11 @@ std::optional<TimedRoute> TimedPlanner::plan(const PlanGraph& graph, const PlanG
     }
     const NodeId n = label.node;
     const ResourceId here = model.nodeResource(n);
+    const bool may_turn_back = turn_back_.empty() || turn_back_.at(n) != 0;
     for (ArcId a : lanes.outArcs(n))
     {
+      if (!may_turn_back && a == label.in_arc)
+        continue;
       const NodeId m = lanes.otherEnd(a, n);
       const ResourceId arc_resource = model.arcResource(a);
       const ResourceId there = model.nodeResource(m);
@@ -405,7 +409,7 @@ std::optional<TimedRoute> TimedPlanner::plan(const PlanGraph& graph, const PlanG
       next.heading = motion_.endHeading(a, n);
       next.parent = index;
       next.leaving = false;
-      if (arc_resource == here)
+      if (arc_resource == here && there == here)
       {
         // Inside the cluster held: no new resource.
         next.interval = label.interval;
@@ -449,7 +453,7 @@ std::optional<TimedRoute> TimedPlanner::plan(const PlanGraph& graph, const PlanG
         }
         continue;
       }
-      // Straight into another cluster along one of its arcs.
+      // Straight into another cluster along one of its arcs, or out of an endpoint along the spur it owns.
       const double leave_here = turning + std::min(lanes.arc(a).length, model.mergeDistance()) / speed;
       const std::vector<Interval>& at_m = reserved.intervals(there, label.leaving);
       for (std::uint32_t q = 0; q < at_m.size(); ++q)

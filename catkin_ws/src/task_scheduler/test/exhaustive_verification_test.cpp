@@ -166,7 +166,8 @@ struct Totals
 
 Totals verify(const Instance& instance)
 {
-  const ResourceModel model(instance.builder.graph(), testing::kVehicleLength, testing::kVehicleGap);
+  const testing::InstanceModel models = testing::modelOf(instance);
+  const ResourceModel& model = models.model();
   const auto options = tourOptions(instance);
   std::size_t combinations = 1;
   for (const auto& o : options)
@@ -238,6 +239,13 @@ Totals verify(const Instance& instance)
       << instance.name << ": expected deadlocks without the supervisor";
   }
   return totals;
+}
+
+TEST(ExhaustiveVerificationTest, RowOfDocksOnShortSpurs)
+{
+  verify(testing::dockRow(2, 2.2));
+  verify(testing::dockRow(3, 2.2));
+  verify(testing::dockRow(3, 2.0));
 }
 
 TEST(ExhaustiveVerificationTest, SingleLaneCorridorWithDocksAtBothEnds)

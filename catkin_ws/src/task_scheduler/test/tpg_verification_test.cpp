@@ -201,7 +201,8 @@ Exploration explore(const ResourceModel& model, const std::vector<ResourceId>& p
 /// Explores sampled route sets of an instance, each vehicle driving `rounds` tours (the same one again).
 void verify(const Instance& instance, std::size_t rounds, std::size_t max_route_sets)
 {
-  const ResourceModel model(instance.builder.graph(), testing::kVehicleLength, testing::kVehicleGap);
+  const testing::InstanceModel models = testing::modelOf(instance);
+  const ResourceModel& model = models.model();
   const auto options = testing::tourOptions(instance);
   std::size_t combinations = 1;
   for (const auto& o : options)
@@ -280,6 +281,12 @@ TEST(TpgVerificationTest, CrossingCorridors)
 TEST(TpgVerificationTest, Square)
 {
   verify(testing::square(), 2, 4);
+}
+
+TEST(TpgVerificationTest, RowOfDocksOnShortSpurs)
+{
+  verify(testing::dockRow(3, 2.2), 1, 4);
+  verify(testing::dockRow(3, 2.0), 1, 4);
 }
 
 TEST(TpgVerificationTest, WithoutThePlanOrderTheSameInstancesDeadlock)

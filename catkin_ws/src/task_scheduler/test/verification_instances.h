@@ -3,9 +3,12 @@
 // safety tests, tpg_verification_test.cpp for the plan graph): layouts, docks, and the tours vehicles drive.
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "task_scheduler/resource_model.h"
+#include "task_scheduler/route_geometry.h"
 #include "test_graphs.h"
 
 namespace task_scheduler
@@ -27,7 +30,28 @@ struct Instance
   std::vector<std::vector<NamePath>> fixed_tours;  ///< per vehicle, instead of generated tours
   std::size_t max_route_sets = 64;
   bool deadlocks_without_supervisor = true;
+  /// Resources from the footprints (buildPhysicalModel) instead of merging by distance: endpoints' spurs, and
+  /// stages from a junction straight into an endpoint.
+  bool physical = false;
 };
+
+/// The resource model an instance is verified on.
+struct InstanceModel
+{
+  PhysicalModel physical;
+  std::unique_ptr<ResourceModel> by_distance;
+  const ResourceModel& model() const { return physical.model ? *physical.model : *by_distance; }
+};
+
+inline InstanceModel modelOf(const Instance& instance)
+{
+  InstanceModel m;
+  if (instance.physical)
+    m.physical = buildPhysicalModel(instance.builder.graph(), ArcSpacing());
+  else
+    m.by_distance = std::make_unique<ResourceModel>(instance.builder.graph(), kVehicleLength, kVehicleGap);
+  return m;
+}
 
 inline std::vector<NodeId> shortestTour(const map_processing::LaneGraph& graph, const std::vector<NodeId>& stops)
 {
@@ -215,6 +239,22 @@ inline Instance square()
     {{"DV", "U", "X", "Z", "Y", "U", "DV"}, {"DV", "U", "Y", "Z", "X", "U", "DV"}},
     {{"DW", "X", "Y", "S", "Y", "X", "DW"}, {"DW", "X", "Z", "Y", "S", "Y", "X", "DW"}},
   };
+  return in;
+}
+
+/// A row of docks on 0.8 m spurs (each dock with its spur one resource, entered straight from its junction), a
+/// station and a truck at the lane's two ends; junctions pitch apart (2 m: one resource, 2.2 m: each its own).
+inline Instance dockRow(std::size_t vehicles, double pitch)
+{
+  Instance in;
+  in.name = "dock_row" + std::to_string(vehicles) + (pitch < 2.1 ? "_tight" : "");
+  in.builder = dockRowLayout(static_cast<int>(vehicles), pitch, 0.8);
+  in.physical = true;
+  for (std::size_t k = 1; k <= vehicles; ++k)
+    in.docks.push_back("D" + std::to_string(k));
+  in.stations = {"S", "T"};
+  in.two_station_tours = vehicles <= 2;
+  in.max_route_sets = vehicles >= 3 ? 8 : 16;
   return in;
 }
 

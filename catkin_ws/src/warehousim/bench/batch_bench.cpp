@@ -21,10 +21,10 @@ int main()
     map_processing::readFloorplan(WAREHOUSIM_MAPS "/vmac2011.mif"), map_processing::GraphParams());
   const mission_planner::MissionPlan plan =
     mission_planner::makeMissions(mission_planner::readScenario(WAREHOUSIM_ORDERS "/s1"));
-  for (const char* supervisor : {"banker", "modified_banker", "lookahead"})
+  for (const char* supervisor : {"tpg", "banker", "modified_banker", "lookahead"})
   {
     warehousim::RunConfig config;
-    config.scheduler.supervisor = supervisor;
+    warehousim::selectSupervisor(config, supervisor);
     const int runs = 20;
     double simulated = 0.0;
     bool clean = true;

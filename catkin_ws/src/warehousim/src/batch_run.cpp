@@ -1,11 +1,14 @@
 #include "warehousim/batch_run.h"
 
 #include <mission_planner/mission_planner.h>
+#include <task_scheduler/goto_message.h>
+#include <task_scheduler/resource_well_formed.h>
 #include <task_scheduler/task_scheduler.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <stdexcept>
 #include <utility>
 
 #include "warehousim/lower_bound.h"
@@ -16,14 +19,23 @@ namespace warehousim
 {
 namespace
 {
-/// The scheduler's commands, straight into the simulated vehicles.
+constexpr int kWireDecimals = 3;  ///< metres on the GoTo wire (docs/goto_protocol.md; GotoServer sends paths so)
+
+/// The scheduler's commands, straight into the simulated vehicles: their paths as the GoTo wire carries them
+/// (to the millimetre), so that a batch run takes the same decisions as a run through TCP and the ROS graph.
 class InProcessLink : public task_scheduler::VehicleLink
 {
 public:
   InProcessLink(SimWorld& world, const std::map<std::string, std::size_t>& index) : world_(world), index_(index) {}
   std::uint64_t sendGoto(const task_scheduler::GotoCommand& command) override
   {
-    world_.goTo(index_.at(command.vehicle), {command.node, command.path, command.stop, ++seq_});
+    map_processing::Polyline path = command.path;
+    for (map_processing::Point2& p : path)
+    {
+      task_scheduler::parseNumber(task_scheduler::formatNumber(p.x, kWireDecimals), p.x);
+      task_scheduler::parseNumber(task_scheduler::formatNumber(p.y, kWireDecimals), p.y);
+    }
+    world_.goTo(index_.at(command.vehicle), {command.node, std::move(path), command.stop, ++seq_});
     return seq_;
   }
   std::uint64_t sendLift(const std::string& vehicle, bool up) override
@@ -63,6 +75,14 @@ private:
 
 }  // namespace
 
+void selectSupervisor(RunConfig& config, const std::string& supervisor)
+{
+  config.scheduler.supervisor = supervisor;
+  const bool tpg = supervisor == "tpg";
+  config.planner.dispatch_busy = tpg;
+  config.planner.cost = tpg ? "time" : "distance";
+}
+
 RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner::MissionPlan& plan,
                    const RunConfig& config)
 {
@@ -89,8 +109,28 @@ RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner
   scheduler_params.motion.lift_s = std::max(config.sim.lift_up_s, config.sim.lift_down_s);
   task_scheduler::TaskScheduler scheduler(graph, scheduler_params, link, feed,
                                           [&](int mission) { return planner.book().mayDeliver(mission); });
-  for (std::size_t v = 0; v < count; ++v)
-    scheduler.addVehicle(world.vehicleName(v), world.dock(v), 0.0);
+  RunResult result;
+  const task_scheduler::ResourceWellFormedness well_formed = task_scheduler::wellFormed(scheduler.model());
+  if (!well_formed.well_formed)
+  {
+    result.notes.push_back("resources " + well_formed.line);
+    for (const std::string& detail : well_formed.details)
+      result.notes.push_back("  " + detail);
+  }
+  for (const task_scheduler::CrampedEndpoint& cramped : scheduler.physical().cramped)
+    result.notes.push_back(cramped.text);
+  try
+  {
+    for (std::size_t v = 0; v < count; ++v)
+      scheduler.addVehicle(world.vehicleName(v), world.dock(v), 0.0);
+  }
+  catch (const std::invalid_argument& e)  // a dock without room of its own is in another's way: say why
+  {
+    std::string why = e.what();
+    for (const task_scheduler::CrampedEndpoint& cramped : scheduler.physical().cramped)
+      why += "; " + cramped.text;
+    throw std::invalid_argument(why);
+  }
 
   // The planner sees every vehicle and dispatches the idle ones; what it decides goes straight to
   // the scheduler. Its inputs change only with lifts (a pallet picked or delivered, a vehicle
@@ -117,7 +157,6 @@ RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner
       more = planAndAssign(now);
   };
 
-  RunResult result;
   answer(0.0, false);
   while (!planner.book().complete() && world.now() < config.max_time_s && monitor.deadlocks() == 0)
   {

@@ -78,10 +78,11 @@ CommandLine parseCommandLine(int argc, const char* const argv[])
   if (line.runs < 1)
     throw std::invalid_argument("warehousim: --runs must be >= 1, not " + std::to_string(line.runs));
   line.config.vehicles = static_cast<std::size_t>(vehicles);
-  // The planned supervisor wants the planner's help: next missions for busy vehicles, costs in time.
-  const bool tpg = line.config.scheduler.supervisor == "tpg";
-  line.config.planner.dispatch_busy = vm.count("dispatch-busy") ? dispatch_busy : tpg;
-  line.config.planner.cost = vm.count("cost") ? cost : tpg ? "time" : "distance";
+  selectSupervisor(line.config, line.config.scheduler.supervisor);
+  if (vm.count("dispatch-busy"))
+    line.config.planner.dispatch_busy = dispatch_busy;
+  if (vm.count("cost"))
+    line.config.planner.cost = cost;
   const std::string invalid = line.config.sim.validate();
   if (!invalid.empty())
     throw std::invalid_argument("warehousim: --" + invalid);

@@ -1,7 +1,7 @@
 #include "warehousim/fleet_ros.h"
 
-#include "warehousim/lower_bound.h"
 #include "warehousim/lock_step.h"
+#include "warehousim/lower_bound.h"
 
 #include <map_processing/graph_conversion.h>
 #include <rosgraph_msgs/Clock.h>

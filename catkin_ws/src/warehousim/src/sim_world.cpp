@@ -32,7 +32,7 @@ SimWorld::SimWorld(const map_processing::LaneGraph& graph, const SimParams& para
   {
     Vehicle vehicle;
     vehicle.dock = vehicle.last_node = docks[v];
-    vehicle.pose.position = graph.node(docks[v]).position;
+    vehicle.pose.position = vehicle.passed = graph.node(docks[v]).position;
     if (!graph.outArcs(docks[v]).empty())
     {
       const map_processing::ArcId arc = graph.outArcs(docks[v]).front();
@@ -80,26 +80,40 @@ Footprint SimWorld::footprint(std::size_t v) const
   return {vehicles_.at(v).pose, params_.vehicle_length, params_.vehicle_width};
 }
 
-bool SimWorld::blocked(std::size_t v, Point2 direction) const
+std::size_t SimWorld::blocker(std::size_t v, Point2 direction) const
 {
-  // Following traffic only: someone within a vehicle length plus the gap straight ahead, heading
-  // our way. Crossing and head-on traffic is the supervisor's to prevent; the monitor must see it.
-  const Point2 p = vehicles_[v].pose.position;
+  // Following traffic only: someone within a vehicle length plus the gap straight ahead, heading our way, or
+  // turning in place there, or the one we stopped behind last, until it has left the space ahead; or one ahead
+  // on our lane (on the segment we drive, or past its end: round a bend, its footprint still reaches across
+  // ours while it drives off) that the gap's advance would touch. Crossing and head-on traffic is the
+  // supervisor's to prevent; the monitor must see it. Waiting for a turn cannot deadlock: a turn in place waits
+  // for nobody, and the one ahead drives away from us.
+  const Vehicle& vehicle = vehicles_[v];
+  const Point2 p = vehicle.pose.position;
+  const double heading = std::atan2(direction.y, direction.x);
+  const Point2 goal = vehicle.queue.front().path[vehicle.next_point];
+  const Footprint advanced{
+    {p + params_.following_gap * direction, heading}, params_.vehicle_length, params_.vehicle_width};
   for (std::size_t u = 0; u < vehicles_.size(); ++u)
   {
     if (u == v)
       continue;
-    const Point2 rel = vehicles_[u].pose.position - p;
+    const Vehicle& other = vehicles_[u];
+    const double alignment = std::cos(other.pose.yaw - heading);
+    const bool on_our_lane = map_processing::distance(other.passed, goal) < 1e-3 ||
+                             (!other.queue.empty() && other.next_point < other.queue.front().path.size() &&
+                              map_processing::distance(other.queue.front().path[other.next_point], goal) < 1e-3);
+    if (on_our_lane && alignment > -std::cos(M_PI / 4) && overlap(advanced, footprint(u)))
+      return u;
+    const Point2 rel = other.pose.position - p;
     const double ahead = map_processing::dot(rel, direction);
     if (ahead <= 1e-6 || ahead >= params_.vehicle_length + params_.following_gap ||
         std::fabs(map_processing::cross(direction, rel)) >= params_.vehicle_width)
       continue;
-    // Close ahead: blocking only if it heads our way (within 45 degrees).
-    const double heading = std::atan2(direction.y, direction.x);
-    if (std::cos(vehicles_[u].pose.yaw - heading) >= std::cos(M_PI / 4))
-      return true;
+    if (alignment >= std::cos(M_PI / 4) || other.turning || (vehicle.following == u && alignment > -std::cos(M_PI / 4)))
+      return u;
   }
-  return false;
+  return SIZE_MAX;
 }
 
 void SimWorld::finishLift(std::size_t v, std::vector<SimEvent>& events)
@@ -158,6 +172,7 @@ void SimWorld::move(std::size_t v, std::vector<SimEvent>& events)
 {
   Vehicle& vehicle = vehicles_[v];
   double budget = params_.step_s;  // seconds of motion left in this step
+  vehicle.turning = false;
   while (budget > 1e-12 && !vehicle.queue.empty())
   {
     PathCommand& command = vehicle.queue.front();
@@ -174,6 +189,7 @@ void SimWorld::move(std::size_t v, std::vector<SimEvent>& events)
     const double gap = map_processing::norm(to_goal);
     if (gap < 1e-9)
     {
+      vehicle.passed = goal;
       ++vehicle.next_point;
       continue;
     }
@@ -183,12 +199,14 @@ void SimWorld::move(std::size_t v, std::vector<SimEvent>& events)
     {
       const double turn = std::min(std::fabs(error), params_.yaw_rate * budget);
       vehicle.pose.yaw = wrap(vehicle.pose.yaw + std::copysign(turn, error));
+      vehicle.turning = true;
       budget -= turn / params_.yaw_rate;
       last_activity_ = now_;
       continue;
     }
     const Point2 direction = (1.0 / gap) * to_goal;
-    if (blocked(v, direction))
+    vehicle.following = blocker(v, direction);
+    if (vehicle.following != SIZE_MAX)
       return;
     const double advance = std::min(gap, params_.speed * budget);
     vehicle.pose.position = vehicle.pose.position + advance * direction;
@@ -199,6 +217,7 @@ void SimWorld::move(std::size_t v, std::vector<SimEvent>& events)
     if (advance >= gap - 1e-12)
     {
       vehicle.pose.position = goal;
+      vehicle.passed = goal;
       ++vehicle.next_point;
     }
   }

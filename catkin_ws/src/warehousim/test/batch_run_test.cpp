@@ -47,11 +47,11 @@ void expectClean(const RunResult& result, std::size_t pallets)
 TEST(BatchRunTest, TableTwoScenariosWithBothSupervisors)
 {
   for (const char* name : {"s1", "s2", "s3"})
-    for (const char* supervisor : {"banker", "modified_banker", "lookahead"})
+    for (const char* supervisor : {"tpg", "banker", "modified_banker", "lookahead"})
     {
       SCOPED_TRACE(std::string(name) + " " + supervisor);
       RunConfig config;
-      config.scheduler.supervisor = supervisor;
+      selectSupervisor(config, supervisor);
       const mission_planner::MissionPlan plan = scenario(name);
       const RunResult result = runBatch(vmac2011(), plan, config);
       expectClean(result, plan.missions.size());

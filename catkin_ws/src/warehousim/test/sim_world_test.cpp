@@ -144,6 +144,31 @@ TEST(SimWorldTest, AVehicleStopsBehindTheOneAhead)
   EXPECT_FALSE(overlap(world.footprint(0), world.footprint(1)));
 }
 
+TEST(SimWorldTest, AFollowerKeepsClearOfTheOneAheadRoundABend)
+{
+  // agv_1 stops at the crossing; agv_2 closes up behind it; then agv_1 turns left there towards the station and
+  // drives off, agv_2 after it on the same lane: while the one ahead turns and its rear swings across the lane,
+  // and while it still reaches across it, the follower waits.
+  Line line;
+  SimParams params;
+  SimWorld world(line.graph, params, 2);
+  world.goTo(0, {line.cross, {{0, 0}, {10, 0}}, false, 1});
+  runUntilEvent(world);
+  world.goTo(1, {line.cross, {{0, -2}, {0, 0}, {10, 0}}, false, 2});
+  for (int k = 0; k < 2000; ++k)
+    world.step();
+  ASSERT_LT(map_processing::distance(world.footprint(0).pose.position, world.footprint(1).pose.position),
+            params.vehicle_length + params.following_gap + 0.1);
+  world.goTo(0, {line.loading, {{10, 0}, {10, 5}}, false, 3});
+  world.goTo(1, {line.loading, {{10, 0}, {10, 5}}, false, 4});
+  for (int k = 0; k < 4000; ++k)
+  {
+    world.step();
+    ASSERT_FALSE(overlap(world.footprint(0), world.footprint(1))) << "at t=" << world.now();
+  }
+  EXPECT_NEAR(world.footprint(1).pose.position.y, 5.0 - params.vehicle_length - params.following_gap, 0.1);
+}
+
 TEST(SimWorldTest, MoreVehiclesThanDocksIsAnError)
 {
   Line line;

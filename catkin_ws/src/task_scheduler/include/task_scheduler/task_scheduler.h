@@ -5,6 +5,7 @@
 /// `tpg` each mission is planned in time as a whole (station, truck, then the dock as a parking the next
 /// mission replaces) against the others' committed plans.
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -102,6 +103,8 @@ public:
   std::vector<std::string> describe() const;
   const Supervisor& supervisor() const { return supervisor_; }
   const ResourceModel& model() const { return model_; }
+  /// The resources with their holds, turning rules and endpoints short of room.
+  const PhysicalModel& physical() const { return physical_; }
   std::vector<std::string> vehicles() const;
 
 private:
@@ -137,9 +140,12 @@ private:
     std::size_t slot = 0;            ///< arc stages: its place in the queue when last sent to a hold point
     bool entering = false;           ///< an entry into the next node has been sent
     bool just_freed = false;         ///< delivered and stays put until the next poke(): a new mission may come
-    /// Granted its next arc while still busy inside its node stage (a station to serve, nodes of a
-    /// cluster to pass): it holds both and leaves for the arc once done.
+    /// Granted its next stage (an arc, or the node stage of an endpoint's spur or of its junction) while
+    /// still busy inside its node stage (a station to serve, nodes of a cluster to pass): it holds both
+    /// and leaves once done.
     bool exit_pending = false;
+    /// The arc by which it reached (or is reaching) its node: routes must not turn back where the model forbids it.
+    map_processing::ArcId arrived_by = std::numeric_limits<map_processing::ArcId>::max();
     map_processing::NodeId last_node = map_processing::kNoNode;
     double distance_m = 0.0;
     double heading = 0.0;  ///< rad, at the end of the last command sent
@@ -167,6 +173,8 @@ private:
   void drive(Vehicle& v, double now);
   void startTransition(Vehicle& v, double now);
   void sendExit(Vehicle& v);
+  void sendEntry(Vehicle& v);
+  map_processing::ArcId arcBetween(map_processing::NodeId a, map_processing::NodeId b) const;
   std::uint64_t sendGoto(Vehicle& v, map_processing::NodeId node, map_processing::Polyline path, bool stop,
                          Arrival arrival);
   void reslotQueues();

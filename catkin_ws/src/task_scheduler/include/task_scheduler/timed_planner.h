@@ -35,6 +35,8 @@ struct RouteStart
   double heading = 0.0;
   double ready = 0.0;
   map_processing::ArcId arc = std::numeric_limits<map_processing::ArcId>::max();
+  /// Standing on node: the arc it came by (not left by again where it may not turn back), or none.
+  map_processing::ArcId came_by = std::numeric_limits<map_processing::ArcId>::max();
   bool onArc() const { return arc != std::numeric_limits<map_processing::ArcId>::max(); }
 };
 
@@ -57,6 +59,10 @@ public:
   /// search (then it gives up).
   TimedPlanner(const MotionModel& motion, double headway_s, double slack_s, std::size_t max_expansions = 50000);
 
+  /// Per node: whether a vehicle may leave by the arc it came by (PhysicalModel::turn_back; empty: everywhere).
+  /// Where turning in place would sweep a neighbour's footprint, routes go on and turn further on.
+  void setTurnBack(std::vector<char> may_turn_back) { turn_back_ = std::move(may_turn_back); }
+
   /// v's route from start through goals, in time against the visits of every other vehicle as predicted. Resources
   /// marked in avoid (others' parkings) are never entered.
   /// @return nullopt if no route was found within the search bound
@@ -75,6 +81,7 @@ private:
   double headway_s_;
   double slack_s_;
   std::size_t max_expansions_;
+  std::vector<char> turn_back_;
   mutable std::map<map_processing::NodeId, std::vector<double>> to_;
   mutable std::size_t last_expansions_ = 0;
 };

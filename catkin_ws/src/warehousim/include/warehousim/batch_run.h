@@ -23,12 +23,18 @@ struct RunConfig
   double max_time_s = 36000;  ///< virtual time after which an unfinished run stops
 };
 
+/// Sets the supervisor and the planner's settings that go with it, as the launch files do: with tpg the planner
+/// gives busy vehicles their next mission and costs pairs in time; with the others it works as the paper's.
+void selectSupervisor(RunConfig& config, const std::string& supervisor);
+
 struct RunResult
 {
   RunMetrics metrics;
   bool complete = false;                   ///< every pallet delivered
   std::vector<std::string> report;         ///< the monitor's findings, and why a run stopped early
   std::vector<std::string> undeliverable;  ///< missions reported not deliverable, with the reason
+  /// What the scheduler's resources say of the map: not well-formed (which endpoints), endpoints short of room.
+  std::vector<std::string> notes;
   /// Per vehicle: "agv_1 moving_s=.. waiting_s=.. idle_s=.. grants=.. denials=.. longest_wait_s=.. distance_m=.."
   std::vector<std::string> vehicles;
 };

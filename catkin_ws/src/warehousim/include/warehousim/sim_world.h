@@ -103,6 +103,11 @@ private:
     int pallet = -1;
     std::string pallet_type;
     double distance = 0.0;
+    bool turning = false;  ///< turned in place in its last step (at a bend or a node)
+    /// The vehicle it last stopped behind (SIZE_MAX: none): it keeps following it round a bend.
+    std::size_t following = SIZE_MAX;
+    /// The last point of its path it reached: the start of the segment it drives (its lane).
+    map_processing::Point2 passed;
   };
   struct Station
   {
@@ -113,7 +118,8 @@ private:
 
   void move(std::size_t v, std::vector<SimEvent>& events);
   void finishLift(std::size_t v, std::vector<SimEvent>& events);
-  bool blocked(std::size_t v, map_processing::Point2 direction) const;
+  /// The vehicle v must stop behind to move in direction, SIZE_MAX if none.
+  std::size_t blocker(std::size_t v, map_processing::Point2 direction) const;
   Station* stationAt(std::size_t v);
 
   const map_processing::LaneGraph& graph_;
