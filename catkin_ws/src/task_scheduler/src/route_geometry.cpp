@@ -104,8 +104,12 @@ void ArcHolds::placeQueues()
 {
   const map_processing::LaneGraph& graph = model_.graph();
   const double separation = spacing_.separation();
-  // Queue places, front first: each a separation (straight-line, so also around bends) behind the
-  // one ahead, none inside either end's hold.
+  // Queue places, front first: each a separation (straight-line, so also around bends) behind the one ahead,
+  // none inside either end's hold. A vehicle turns in place at a sharp bend of the lane, where a follower
+  // neither sees it (the bumper looks straight ahead) nor, on the ODE vehicles, has a bumper at all: no place
+  // is within a separation of a bend, and beyond a bend (between it and the front) there is one place only, so
+  // that no two vehicles are sent round the same bend together. The section the vehicles enter by holds a
+  // queue as a straight arc does; when the front one leaves, each moves up by one section at most.
   queue_forward_.assign(graph.arcs().size(), {});
   queue_backward_.assign(graph.arcs().size(), {});
   for (const map_processing::LaneArc& arc : graph.arcs())
@@ -114,41 +118,51 @@ void ArcHolds::placeQueues()
     {
       const map_processing::NodeId to = from == arc.from ? arc.to : arc.from;
       const Polyline along = oriented(arc, from);
+      const std::vector<double> bends = sharpBends(along);
       std::vector<double>& places = from == arc.from ? queue_forward_[arc.id] : queue_backward_[arc.id];
       const double first = hold(arc.id, from), last = arc.length - hold(arc.id, to);
+      std::size_t section_taken = bends.size() + 1;  // the section of the last place kept
       for (double s = last; s >= first - 1e-9;)
       {
+        const Point2 here = pointAt(along, s);
+        const bool near_bend = std::any_of(bends.begin(), bends.end(), [&](double b)
+                                           { return map_processing::distance(pointAt(along, b), here) < separation; });
+        const auto section = static_cast<std::size_t>(std::count_if(bends.begin(), bends.end(),
+                                                                    [&](double b) { return b < s; }));
+        if (near_bend || (section > 0 && section == section_taken))
+        {
+          s -= 0.05;
+          continue;
+        }
         places.push_back(s);
-        const Point2 ahead = pointAt(along, s);
-        while (s >= first - 1e-9 && map_processing::distance(pointAt(along, s), ahead) < separation)
+        section_taken = section;
+        while (s >= first - 1e-9 && map_processing::distance(pointAt(along, s), here) < separation)
           s -= 0.05;
       }
-      // A follower's bumper looks straight ahead for a vehicle heading its way: around a sharp bend it
-      // does not see the one ahead (turning in place there, or gone round), so such an arc holds one.
-      if (sharpBend(arc) && places.size() > 1)
-        places.resize(1);
     }
   }
 }
 
-bool ArcHolds::sharpBend(const map_processing::LaneArc& arc)
+std::vector<double> ArcHolds::sharpBends(const Polyline& line)
 {
-  constexpr double kWindow = 2.0;                    // m of arc within which headings are compared
   const double limit = std::cos(M_PI / 4.0) - 1e-9;  // the simulators' bumper: within 45 degrees
-  std::vector<std::pair<double, Point2>> segments;   // start arc length, unit direction
+  std::vector<double> out;
   double walked = 0.0;
-  for (std::size_t k = 1; k < arc.points.size(); ++k)
+  Point2 previous{0.0, 0.0};
+  bool have_previous = false;
+  for (std::size_t k = 1; k < line.size(); ++k)
   {
-    const double length = map_processing::distance(arc.points[k - 1], arc.points[k]);
-    if (length > 1e-9)
-      segments.emplace_back(walked, (1.0 / length) * (arc.points[k] - arc.points[k - 1]));
+    const double length = map_processing::distance(line[k - 1], line[k]);
+    if (length <= 1e-9)
+      continue;
+    const Point2 direction = (1.0 / length) * (line[k] - line[k - 1]);
+    if (have_previous && map_processing::dot(previous, direction) < limit)
+      out.push_back(walked);
+    previous = direction;
+    have_previous = true;
     walked += length;
   }
-  for (std::size_t i = 0; i < segments.size(); ++i)
-    for (std::size_t j = i + 1; j < segments.size() && segments[j].first - segments[i].first <= kWindow + 1e-9; ++j)
-      if (map_processing::dot(segments[i].second, segments[j].second) < limit)
-        return true;
-  return false;
+  return out;
 }
 
 const std::vector<double>& ArcHolds::queue(map_processing::ArcId arc, map_processing::NodeId from) const

@@ -154,6 +154,43 @@ TEST(ConflictZonesTest, ParallelLanesAMetreApartStaySeparate)
   EXPECT_GE(physical.holds->slots(1), 5u);
 }
 
+TEST(ConflictZonesTest, QueuesRoundABendKeepOnePlaceBeyondItAndNoneAtIt)
+{
+  // An L-shaped lane, 8 m up and 6 m across (vmac2011's lane from Loading-B's aisle to the trucks' corridor):
+  // vehicles turn in place at its corner, so nobody waits within a separation of it, and only one is sent
+  // round it at a time (one place beyond it); the section vehicles enter by queues as a straight lane does.
+  GraphBuilder b;
+  b.node("n0", 0, 0);
+  b.node("n1", 6, 8);
+  b.curvedArc("n0", "n1", {0, 8}, 20);
+  const PhysicalModel physical = buildPhysicalModel(b.graph(), ArcSpacing());
+  const ArcSpacing spacing;
+  const map_processing::Point2 corner{0, 8};
+  const map_processing::LaneArc& arc = physical.model->graph().arc(0);
+  for (const map_processing::NodeId from : {arc.from, arc.to})
+  {
+    const map_processing::Polyline along =
+      from == arc.from ? arc.points : map_processing::Polyline(arc.points.rbegin(), arc.points.rend());
+    ASSERT_EQ(ArcHolds::sharpBends(along).size(), 1u);
+    std::vector<double> places;
+    for (std::size_t k = 0;; ++k)
+    {
+      const double s = physical.holds->holdPoint(0, from, k);
+      if (!places.empty() && s == places.back())
+        break;
+      places.push_back(s);
+    }
+    const double bend = ArcHolds::sharpBends(along).front();
+    ASSERT_GE(places.size(), 3u);
+    EXPECT_GT(places[0], bend);  // the front, beyond the corner
+    for (std::size_t k = 1; k < places.size(); ++k)
+      EXPECT_LT(places[k], bend) << "place " << k;  // the rest before it
+    for (double s : places)
+      EXPECT_GE(map_processing::distance(slice(along, s, s).front(), corner), spacing.separation() - 1e-9);
+  }
+  EXPECT_EQ(physical.holds->slots(0), 4u);
+}
+
 TEST(ConflictZonesTest, HoldsKeepAWaitingVehicleClearOfATurningOne)
 {
   // A plain crossing: a vehicle waiting on an arm must be clear of one turning at the centre, and of the

@@ -51,12 +51,12 @@ public:
   double hold(map_processing::ArcId arc, map_processing::NodeId end) const;
   /// Whether no vehicle can stop on the arc clear of both ends.
   bool tooShort(map_processing::ArcId arc) const;
-  /// Vehicles that can queue on the arc, one behind the other, clear of both ends (>= 1); one on an arc
-  /// with a sharp bend.
+  /// Vehicles that can queue on the arc, one behind the other, clear of both ends and of its sharp bends
+  /// (>= 1); beyond a sharp bend one only.
   std::size_t slots(map_processing::ArcId arc) const;
-  /// Whether the arc's heading turns by more than 45 degrees within 2 m: vehicles following each other
-  /// round it cannot see each other.
-  static bool sharpBend(const map_processing::LaneArc& arc);
+  /// Arc lengths along line of its sharp bends: where its heading turns by more than 45 degrees (vehicles turn
+  /// in place there; a follower's bumper does not see round it).
+  static std::vector<double> sharpBends(const map_processing::Polyline& line);
   /// Arc length from `from` at which the vehicle k-th in the queue (0 = front) waits for the other end.
   double holdPoint(map_processing::ArcId arc, map_processing::NodeId from, std::size_t k) const;
   /// Arc length from `from` at which a vehicle leaving `from` is out of its way.
