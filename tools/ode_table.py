@@ -2,7 +2,9 @@
 """Table III's ODE rows: S1, S2 and S3 in the ODE physics world (4 AGVs, each with its own
 agv_controller and goto_bridge, the whole ROS graph), beside the paper's USARSim rows, with the
 wall time each run took. Writes them into README.md between its ode-table markers.
-`make ode-table` runs it (about 6 minutes per scenario on 2 cores).
+`make ode-table` runs it (about 5 minutes per scenario on 2 cores). It fails (after writing the table)
+unless every run delivered its 12 pallets with zero contacts, deadlocks and loading-order violations:
+S2 and S3 in ODE are checked here, S1 also by `make test` (tests/ode_s1.test).
 """
 import os
 import re
@@ -43,6 +45,7 @@ def run(scenario):
 def main():
     rows = ["| scenario | run | distance | time | time / lb | waiting | collisions | deadlocks | wall time |",
             "|---|---|---|---|---|---|---|---|---|"]
+    failed = []
     for scenario in ["s1", "s2", "s3"]:
         distance, t, waiting = PAPER[scenario]
         rows.append("| %s | paper USARSim | %s m | %s | | %s%% | | | |" % (scenario.upper(), distance, t, waiting))
@@ -51,6 +54,9 @@ def main():
             scenario.upper(), float(f["distance_m"]), mmss(f["time_s"]), float(f["time_s"]) / float(f["lb_s"]),
             f["waiting_pct"], f["collisions"], f["deadlocks"], mmss(f["wall"])))
         print(rows[-1], flush=True)
+        if (int(f["pallets"]) != 12 or int(f["collisions"]) or int(f["deadlocks"]) or
+                int(f["order_violations"])):
+            failed.append("%s: %s" % (scenario, " ".join("%s=%s" % kv for kv in sorted(f.items()))))
     readme = os.path.join(ROOT, "README.md")
     with open(readme) as f:
         text = f.read()
@@ -60,6 +66,8 @@ def main():
         sys.exit("README.md: no <!-- ode-table:begin --> ... <!-- ode-table:end --> section")
     with open(readme, "w") as f:
         f.write(updated)
+    if failed:
+        sys.exit("ODE runs short of the outcome:\n" + "\n".join(failed))
 
 
 if __name__ == "__main__":

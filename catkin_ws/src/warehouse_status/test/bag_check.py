@@ -14,7 +14,7 @@ import rostest
 import yaml
 from warehouse_msgs.msg import Metrics, WarehouseStatus
 
-FIELDS = [("distance_m", 1), ("time_s", 1), ("idle_pct", 2), ("waiting_pct", 2), ("lb_s", 1)]
+FIELDS = [("distance_m", 1), ("time_s", 1), ("idle_pct", 2), ("waiting_pct", 2), ("lb_s", 1), ("lb_tight_s", 1)]
 COUNTS = ["pallets", "pallets_ordered", "deadlocks", "collisions", "order_violations"]
 
 

@@ -386,6 +386,9 @@ class RunAnalysis:
         return dict(distance_m=distance, time_s=time_s, pallets=pallets, pallets_ordered=ordered, idle_pct=idle,
                     waiting_pct=waiting, deadlocks=self.deadlocks, collisions=self.collisions, order_violations=violations,
                     lb_s=self.lower_bound(),
+                    # The tight bound (a matching of the work, warehousim/lower_bound.h) is C++ only: as the
+                    # run's warehouse_status computed it, if the bag has its figures.
+                    lb_tight_s=getattr(getattr(self, "live_metrics", None), "lb_tight_s", float("nan")),
                     complete=(self.all_done() and pallets == ordered and self.collisions == 0 and violations == 0
                               and self.deadlocks == 0))
 
@@ -393,9 +396,10 @@ class RunAnalysis:
 def metrics_line(m):
     """warehousim::metricsLine."""
     return ("distance_m=%.1f time_s=%.1f pallets=%d idle_pct=%.2f waiting_pct=%.2f deadlocks=%d collisions=%d "
-            "order_violations=%d lb_s=%.1f" % (m["distance_m"], m["time_s"], m["pallets"], m["idle_pct"],
-                                                m["waiting_pct"], m["deadlocks"], m["collisions"],
-                                                m["order_violations"], m["lb_s"]))
+            "order_violations=%d lb_s=%.1f lb_tight_s=%.1f" % (m["distance_m"], m["time_s"], m["pallets"],
+                                                                m["idle_pct"], m["waiting_pct"], m["deadlocks"],
+                                                                m["collisions"], m["order_violations"], m["lb_s"],
+                                                                m.get("lb_tight_s", float("nan"))))
 
 
 def read_bag(path, **sim):
