@@ -21,7 +21,7 @@ PAPER = {  # Table III, WHSim rows: distance m, time, waiting %, idle %, Truck-2
     "s3": ("814", "7:33", "15.33", "3.43", "ABC-CA-A"),
 }
 PLANNERS = ["munkres_sa", "munkres", "greedy", "cyclic", "max_demand"]
-SUPERVISORS = ["modified_banker", "banker", "lookahead"]
+SUPERVISORS = ["tpg", "modified_banker", "banker", "lookahead"]
 RELEASES = ["on_group_done", "on_pickup"]
 
 
@@ -32,11 +32,11 @@ HALLS = [
 ]
 
 
-def run(scenario, planner, supervisor, release, hall="vmac2011"):
+def run(scenario, planner, supervisor, release, hall="vmac2011", runs=1):
     out = subprocess.run(
         [WAREHOUSIM, "--map", os.path.join(ROOT, "maps", hall + ".mif"),
          "--orders", os.path.join(ROOT, "orders", scenario), "--planner", planner,
-         "--supervisor", supervisor, "--release", release],
+         "--supervisor", supervisor, "--release", release, "--runs", str(runs)],
         capture_output=True, text=True, check=False)
     lines = out.stdout.strip().splitlines()
     if not lines:
@@ -53,35 +53,42 @@ def mmss(seconds):
 
 
 def full_table(results):
-    rows = ["| scenario | planner | supervisor | release | distance | time | time / lb | pallets | idle | waiting "
-            "| incidents | loading (T1 T2) |",
-            "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    rows = ["| scenario | planner | supervisor | release | distance | time | time / lb | time / lb_tight | pallets "
+            "| idle | waiting | incidents | loading (T1 T2) |",
+            "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for scenario in ["s1", "s2", "s3"]:
         distance, time, waiting = PAPER[scenario][:3]
-        rows.append("| %s | paper WHSim | modified banker | on group done | %s m | %s | | 12 | | %s%% | | |"
+        rows.append("| %s | paper WHSim | modified banker | on group done | %s m | %s | | | 12 | | %s%% | | |"
                     % (scenario.upper(), distance, time, waiting))
         for (sc, planner, supervisor, release), f in results.items():
             if sc != scenario:
                 continue
-            rows.append("| %s | %s | %s | %s | %.0f m | %s | %.2f | %s | %s%% | %s%% | %d%s | %s |" % (
+            rows.append("| %s | %s | %s | %s | %.0f m | %s | %.2f | %.2f | %s | %s%% | %s%% | %d%s | %s |" % (
                 scenario.upper(), planner, supervisor, release, float(f["distance_m"]), mmss(f["time_s"]),
-                float(f["time_s"]) / float(f["lb_s"]), f["pallets"], f["idle_pct"], f["waiting_pct"],
+                float(f["time_s"]) / float(f["lb_s"]), float(f["time_s"]) / float(f["lb_tight_s"]), f["pallets"],
+                f["idle_pct"], f["waiting_pct"],
                 incidents(f), "" if f["clean"] else " (failed)", f["loading"]))
     return rows
 
 
-def summary_table(results):
-    rows = ["| scenario | run | distance | time | time / lb | idle | waiting | incidents | loading T2 |",
-            "|---|---|---|---|---|---|---|---|---|"]
+SUMMARY = [("tpg", "ours, tpg (default)"), ("modified_banker", "ours, modified Banker"),
+           ("lookahead", "ours, lookahead")]
+
+
+def summary_table(results, means):
+    rows = ["| scenario | run | distance | time | 10-seed mean time | time / lb_tight | idle | waiting | incidents "
+            "| loading T2 |",
+            "|---|---|---|---|---|---|---|---|---|---|"]
     for scenario in ["s1", "s2", "s3"]:
         distance, time, waiting, idle, loading = PAPER[scenario]
-        rows.append("| %s | paper WHSim | %s m | %s | | %s%% | %s%% | | %s |"
+        rows.append("| %s | paper WHSim | %s m | %s | | | %s%% | %s%% | | %s |"
                     % (scenario.upper(), distance, time, idle, waiting, loading))
-        for supervisor, label in [("modified_banker", "ours, modified Banker"), ("lookahead", "ours, lookahead")]:
+        for supervisor, label in SUMMARY:
             f = results[(scenario, "munkres_sa", supervisor, "on_group_done")]
-            rows.append("| %s | %s | %.0f m | %s | %.2f | %s%% | %s%% | %d | %s |" % (
-                scenario.upper(), label, float(f["distance_m"]), mmss(f["time_s"]),
-                float(f["time_s"]) / float(f["lb_s"]), f["idle_pct"], f["waiting_pct"], incidents(f),
+            mean = means[(scenario, supervisor)]
+            rows.append("| %s | %s | %.0f m | %s | %s | %.2f | %s%% | %s%% | %d | %s |" % (
+                scenario.upper(), label, float(f["distance_m"]), mmss(f["time_s"]), mmss(mean["time_s"]),
+                float(f["time_s"]) / float(f["lb_tight_s"]), f["idle_pct"], f["waiting_pct"], incidents(f),
                 f["loading"].split(" ")[-1]))
     return rows
 
@@ -97,14 +104,14 @@ def pallets_ordered(scenario):
 
 
 def halls_table(results):
-    rows = ["| hall | supervisor | vehicles | pallets | distance | time | time / lb | idle | waiting | incidents |",
+    rows = ["| hall | supervisor | vehicles | pallets | distance | time | time / lb_tight | idle | waiting | incidents |",
             "|---|---|---|---|---|---|---|---|---|---|"]
     for hall, docks, _ in HALLS:
         for supervisor in SUPERVISORS:
             f = results[(hall, "munkres_sa", supervisor, "on_group_done")]
             rows.append("| %s | %s | %d | %s | %.0f m | %s | %.2f | %s%% | %s%% | %d%s |" % (
                 hall, supervisor, docks, f["pallets"], float(f["distance_m"]),
-                mmss(f["time_s"]), float(f["time_s"]) / float(f["lb_s"]), f["idle_pct"], f["waiting_pct"],
+                mmss(f["time_s"]), float(f["time_s"]) / float(f["lb_tight_s"]), f["idle_pct"], f["waiting_pct"],
                 incidents(f), "" if f["clean"] else " (failed)"))
     return rows
 
@@ -132,6 +139,8 @@ def main():
         for supervisor in SUPERVISORS:
             results[(hall, "munkres_sa", supervisor, "on_group_done")] = run(
                 hall, "munkres_sa", supervisor, "on_group_done", hall=hall)
+    means = {(scenario, supervisor): run(scenario, "munkres_sa", supervisor, "on_group_done", runs=10)
+             for scenario in ["s1", "s2", "s3"] for supervisor, _ in SUMMARY}
     full = "\n".join(full_table(results)) + "\n"
     halls = "\n".join(halls_table(results))
     with open(os.path.join(ROOT, "docs", "table3.md"), "w") as f:
@@ -142,7 +151,7 @@ def main():
     readme = os.path.join(ROOT, "README.md")
     with open(readme) as f:
         text = f.read()
-    text = replace_section(text, "table3", "\n".join(summary_table(results)))
+    text = replace_section(text, "table3", "\n".join(summary_table(results, means)))
     text = replace_section(text, "halls", halls)
     with open(readme, "w") as f:
         f.write(text)

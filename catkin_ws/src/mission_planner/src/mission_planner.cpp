@@ -71,7 +71,9 @@ bool MissionPlanner::holdsEarlyMission(const std::string& vehicle) const
 
 bool MissionPlanner::dispatchable(const VehicleStatus& vehicle) const
 {
-  return vehicle.idle || (dispatch_busy_ && vehicle.takes_next);
+  // A busy vehicle takes its next mission only if its current one can finish: one carrying a pallet of a later
+  // stop waits for the earlier pallets, and if it had one of them as its next mission nobody would ever bring it.
+  return vehicle.idle || (dispatch_busy_ && vehicle.takes_next && !holdsEarlyMission(vehicle.name));
 }
 
 std::size_t MissionPlanner::vehiclesHoldingEarlyMissions() const

@@ -105,6 +105,90 @@ TEST(MissionPlannerTest, OnPickupFetchesLaterGroupsEarly)
   EXPECT_LE(with_early.rounds, with_paper.rounds);
 }
 
+/// With dispatch_busy: a vehicle carrying a pallet is busy and may be given its next mission, which it starts
+/// once it has delivered. The fleet must still finish: a vehicle holding a pallet of a later stop waits at the
+/// truck, so the earlier pallets must go to others.
+Outcome runWithNextMissions(const std::string& scenario, PlannerParams params)
+{
+  const auto& graph = vmac2011();
+  params.dispatch_busy = true;
+  MissionPlanner planner(graph, scenarioPlan(scenario), params);
+  std::vector<std::string> fleet;
+  for (NodeId d : graph.stations(map_processing::NodeKind::Dock))
+  {
+    fleet.push_back(graph.node(d).name);
+    planner.updateVehicle({graph.node(d).name, d, 0.0, true});
+  }
+  std::map<std::string, Dispatch> carrying, next;
+  Outcome outcome;
+  while (!planner.book().complete() && outcome.rounds < 1000)
+  {
+    ++outcome.rounds;
+    for (const Dispatch& d : planner.dispatch())
+    {
+      if (carrying.count(d.vehicle))
+      {
+        EXPECT_FALSE(next.count(d.vehicle)) << d.vehicle << " got two next missions";
+        // Its pallet must be deliverable now: else it waits, maybe for the very mission it was given next.
+        EXPECT_TRUE(planner.book().mayDeliver(carrying[d.vehicle].mission))
+          << d.vehicle << " carries mission " << carrying[d.vehicle].mission << " (not yet deliverable) and got "
+          << d.mission << " next";
+        next[d.vehicle] = d;
+        continue;
+      }
+      carrying[d.vehicle] = d;
+      planner.picked(d.mission);
+    }
+    for (const std::string& v : fleet)
+    {
+      const auto it = carrying.find(v);
+      if (it == carrying.end())
+        continue;
+      // Every other round only, so that vehicles carry pallets of later stops while others are still pending.
+      if (planner.book().mayDeliver(it->second.mission) && outcome.rounds % 2 == 0)
+      {
+        planner.delivered(it->second.mission);
+        outcome.loaded[planner.book().plan().missions[it->second.mission].truck].push_back(it->second.mission);
+        const NodeId at = it->second.output;
+        carrying.erase(it);
+        const auto n = next.find(v);
+        if (n != next.end())
+        {
+          carrying[v] = n->second;
+          planner.picked(n->second.mission);
+          next.erase(n);
+        }
+        else
+        {
+          planner.updateVehicle({v, at, 0.0, true});
+          continue;
+        }
+      }
+      VehicleStatus busy{v, carrying[v].output, 10.0, false};
+      busy.takes_next = !next.count(v);
+      planner.updateVehicle(busy);
+    }
+  }
+  EXPECT_TRUE(planner.book().complete()) << "stalled after " << outcome.rounds << " rounds";
+  return outcome;
+}
+
+TEST(MissionPlannerTest, NextMissionsForBusyVehiclesNeverStallTheOrder)
+{
+  // A vehicle fetching early (on_pickup) may hold a pallet that has to wait for earlier ones; given one of those
+  // as its next mission, nobody would bring it (S3, munkres_sa: every vehicle ended parked).
+  for (const char* scenario : {"s1", "s2", "s3"})
+    for (const char* method : {"munkres", "munkres_sa", "cyclic", "max_demand", "greedy"})
+      for (const char* release : {"on_group_done", "on_pickup"})
+      {
+        SCOPED_TRACE(std::string(scenario) + " " + method + " " + release);
+        PlannerParams params;
+        params.method = method;
+        params.release = release;
+        expectLoadingOrder(runWithNextMissions(scenario, params), scenarioPlan(scenario));
+      }
+}
+
 TEST(MissionPlannerTest, OnlyIdleVehiclesAreDispatched)
 {
   const auto& graph = vmac2011();
