@@ -7,6 +7,7 @@ add_compile_options(-Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS map_processing roscpp visualization_msgs warehouse_msgs)
 find_package(Boost REQUIRED COMPONENTS system)
+find_package(OpenSSL REQUIRED)
 find_package(Threads REQUIRED)
 
 catkin_package(
@@ -45,13 +46,15 @@ add_library(${PROJECT_NAME}_core
   src/verdict.cpp)
 target_link_libraries(${PROJECT_NAME}_core ${catkin_LIBRARIES})
 
-# The GoTo protocol (docs/goto_protocol.md): codec, sessions, Boost.Asio server and client.
+# The GoTo protocol (docs/goto_protocol.md): codec, sessions, Boost.Asio server and client, and the
+# vehicles' authentication (HMAC-SHA256 and a CSPRNG from OpenSSL's libcrypto).
 add_library(${PROJECT_NAME}_goto
+  src/goto_auth.cpp
   src/goto_client.cpp
   src/goto_message.cpp
   src/goto_server.cpp
   src/goto_session.cpp)
-target_link_libraries(${PROJECT_NAME}_goto ${PROJECT_NAME}_core ${Boost_LIBRARIES} Threads::Threads)
+target_link_libraries(${PROJECT_NAME}_goto ${PROJECT_NAME}_core ${Boost_LIBRARIES} OpenSSL::Crypto Threads::Threads)
 
 # The resources of a floorplan from the command line: counts, well-formedness, endpoints without room of their own.
 add_executable(resource_tool src/resource_tool.cpp)
@@ -98,6 +101,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(tpg_verification_bench PRIVATE TPG_VERIFICATION_FULL=1)
   add_dependencies(benchmarks tpg_verification_bench)
   catkin_add_gtest(${PROJECT_NAME}_goto_test
+    test/goto_auth_test.cpp
     test/goto_message_test.cpp
     test/goto_server_test.cpp
     test/goto_session_test.cpp)
@@ -107,6 +111,7 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(${PROJECT_NAME}_markers_test ${catkin_EXPORTED_TARGETS})
 endif()
 
+catkin_install_python(PROGRAMS scripts/goto_key DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_goto
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})

@@ -9,6 +9,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>boost</depend>
   <depend>map_processing</depend>
+  <depend>openssl</depend>
   <depend>roscpp</depend>
   <depend>visualization_msgs</depend>
   <depend>warehouse_msgs</depend>
