@@ -16,6 +16,7 @@
   <depend>tf2_ros</depend>
   <depend>warehouse_msgs</depend>
   <exec_depend>goto_bridge</exec_depend>
+  <exec_depend>task_scheduler</exec_depend>
   <test_depend>rospy</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>

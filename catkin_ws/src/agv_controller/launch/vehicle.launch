@@ -10,6 +10,9 @@
   <arg name="controller_config" default="$(find agv_controller)/config/default.yaml"/>
   <arg name="bridge_config" default="$(find goto_bridge)/config/default.yaml"/>
   <arg name="output" default="log"/>
+  <arg name="key_file" default="" doc="this vehicle's own GoTo key file (goto_key derive); a real robot holds this one"/>
+  <arg name="fleet_key_file" default="" doc="or the fleet key file; both empty: the local fleet key, $ROS_HOME/goto_fleet.key, created if absent"/>
+  <arg name="local_key" value="$(eval key_file == '' and fleet_key_file == '')"/>
 
   <group ns="$(arg vehicle)">
     <node pkg="agv_controller" type="agv_controller_node" name="agv_controller" output="$(arg output)" required="false">
@@ -21,6 +24,9 @@
       <param name="host" value="$(arg host)"/>
       <param name="port" value="$(arg port)"/>
       <param name="port_param" value="$(arg port_param)"/>
+      <param name="key_file" value="$(arg key_file)"/>
+      <param if="$(arg local_key)" name="fleet_key_file" command="$(find task_scheduler)/scripts/goto_key local"/>
+      <param unless="$(arg local_key)" name="fleet_key_file" value="$(arg fleet_key_file)"/>
     </node>
   </group>
 </launch>

@@ -81,7 +81,10 @@ TEST(VehicleRostest, DrivesGotosAndLiftsOverTheStack)
   task_scheduler::SchedulerParams params;
   params.port = 0;  // a free port: this test may run beside another on the same host
   Scheduler scheduler;
-  task_scheduler::GotoServer server(params, scheduler);
+  // The fleet key the bridge's launch file gave it (the local one, created under $ROS_HOME).
+  std::string fleet_key_file;
+  ASSERT_TRUE(ros::param::get("/agv_1/goto_bridge/fleet_key_file", fleet_key_file));
+  task_scheduler::GotoServer server(params, task_scheduler::loadKeyFile(fleet_key_file), scheduler);
   // Where the bridge (port 0) finds it, as task_scheduler publishes its own.
   pnh.setParam("bound_port", static_cast<int>(server.port()));
   ASSERT_TRUE(runUntil(

@@ -27,6 +27,15 @@ task_scheduler::GotoClientOptions clientOptions(const BridgeParams& params)
   options.heartbeat_timeout_s = params.heartbeat_timeout_s;
   options.reconnect_min_s = params.reconnect_min_s;
   options.reconnect_max_s = params.reconnect_max_s;
+  try
+  {
+    options.key = task_scheduler::loadVehicleKey(params.key_file, params.fleet_key_file, params.vehicle_id);
+  }
+  catch (const std::exception& e)
+  {
+    throw std::invalid_argument("goto_bridge: " + std::string(params.key_file.empty() ? "fleet_key_file" : "key_file") +
+                                ": " + e.what());
+  }
   return options;
 }
 

@@ -12,6 +12,10 @@ std::string BridgeParams::validate() const
     return "port: must be in 0..65535 (0: read from port_param)";
   if (port == 0 && port_param.empty())
     return "port_param: needed with port 0";
+  if (key_file.empty() && fleet_key_file.empty())
+    return "key_file: required, or fleet_key_file (the GoTo key that proves this vehicle)";
+  if (!key_file.empty() && !fleet_key_file.empty())
+    return "key_file: give key_file or fleet_key_file, not both";
   if (!(heartbeat_period_s > 0.0))
     return "heartbeat_period_s: must be > 0";
   if (!(heartbeat_timeout_s > heartbeat_period_s))

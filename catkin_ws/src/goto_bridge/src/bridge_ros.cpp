@@ -44,6 +44,8 @@ BridgeParams loadBridgeParams(const ros::NodeHandle& private_nh)
   private_nh.param("host", p.host, p.host);
   private_nh.param("port", p.port, p.port);
   private_nh.param("port_param", p.port_param, p.port_param);
+  private_nh.param("key_file", p.key_file, p.key_file);
+  private_nh.param("fleet_key_file", p.fleet_key_file, p.fleet_key_file);
   private_nh.param("heartbeat_period_s", p.heartbeat_period_s, p.heartbeat_period_s);
   private_nh.param("heartbeat_timeout_s", p.heartbeat_timeout_s, p.heartbeat_timeout_s);
   private_nh.param("reconnect_min_s", p.reconnect_min_s, p.reconnect_min_s);

@@ -10,6 +10,7 @@ BridgeParams validParams()
 {
   BridgeParams p;
   p.vehicle_id = "agv_1";
+  p.fleet_key_file = "/etc/goto/fleet.key";  // read by the Bridge, not by validate()
   return p;
 }
 
@@ -28,6 +29,10 @@ TEST(BridgeParamsTest, DefaultsAreValid)
   BridgeParams any_port = validParams();
   any_port.port = 0;  // the scheduler's, read from port_param
   EXPECT_EQ(any_port.validate(), "");
+  BridgeParams own_key = validParams();
+  own_key.fleet_key_file = "";
+  own_key.key_file = "/etc/goto/agv_1.key";  // what a real robot holds
+  EXPECT_EQ(own_key.validate(), "");
 }
 
 TEST(BridgeParamsTest, InvalidFieldsAreNamed)
@@ -43,6 +48,8 @@ TEST(BridgeParamsTest, InvalidFieldsAreNamed)
       p.port_param = "";
     },
     "port_param");
+  expectRejected([](auto& p) { p.fleet_key_file = ""; }, "key_file");
+  expectRejected([](auto& p) { p.key_file = "/etc/goto/agv_1.key"; }, "key_file");
   expectRejected([](auto& p) { p.heartbeat_period_s = 0.0; }, "heartbeat_period_s");
   expectRejected([](auto& p) { p.reconnect_min_s = 0.0; }, "reconnect_min_s");
   expectRejected([](auto& p) { p.reconnect_max_s = 0.1; }, "reconnect_max_s");

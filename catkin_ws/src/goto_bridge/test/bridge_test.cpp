@@ -4,6 +4,8 @@
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/write.hpp>
 #include <chrono>
+#include <cstdio>
+#include <fstream>
 #include <functional>
 #include <memory>
 #include <string>
@@ -24,6 +26,18 @@ using asio::ip::tcp;
 using boost::system::error_code;
 using task_scheduler::GotoPoint;
 
+/// The fleet key of these tests, and a key file holding it.
+const task_scheduler::GotoKey kFleetKey = {1,  2,  3,  4,  5,  6,  7,  8,  9,  10, 11, 12, 13, 14, 15, 16,
+                                           17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32};
+
+/// A key file with key in the test's temporary directory; its path.
+std::string writeKeyFile(const std::string& name, const task_scheduler::GotoKey& key)
+{
+  const std::string path = ::testing::TempDir() + "goto_bridge_test_" + name + ".key";
+  std::ofstream(path) << task_scheduler::keyHex(key) << "\n";
+  return path;
+}
+
 double steadyNow()
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -37,7 +51,7 @@ public:
   {
     task_scheduler::SchedulerParams params;
     params.port = port;
-    server = std::make_unique<task_scheduler::GotoServer>(params, *this);
+    server = std::make_unique<task_scheduler::GotoServer>(params, kFleetKey, *this);
   }
 
   bool knownVehicle(const std::string& vehicle) override { return vehicle == "agv_1"; }
@@ -91,6 +105,7 @@ BridgeParams bridgeParams(unsigned short port)
 {
   BridgeParams p;
   p.vehicle_id = "agv_1";
+  p.fleet_key_file = writeKeyFile("fleet", kFleetKey);
   p.port = port;
   p.reconnect_min_s = 0.1;
   p.reconnect_max_s = 0.4;
@@ -142,6 +157,51 @@ TEST(BridgeTest, ExecutesGotosAndLiftsInOrder)
   EXPECT_NEAR(vehicle.paths.back().final_yaw, 1.5708, 1e-9);
   EXPECT_GT(scheduler.poses, 0);
   EXPECT_NEAR(vehicle.driven, 4.0, 1e-6);
+}
+
+TEST(BridgeTest, ConnectsWithItsOwnKeyFile)
+{
+  Scheduler scheduler;
+  FakeVehicle vehicle;
+  BridgeParams params = bridgeParams(scheduler.server->port());
+  params.fleet_key_file = "";
+  params.key_file = writeKeyFile("agv_1", task_scheduler::deriveVehicleKey(kFleetKey, "agv_1"));
+  Bridge bridge(params, vehicle);
+  ASSERT_TRUE(runUntil(&scheduler, bridge, vehicle, [&] { return scheduler.server->connected("agv_1"); }));
+  scheduler.go(12, {{0, 0}, {1, 0}}, true);
+  ASSERT_TRUE(runUntil(&scheduler, bridge, vehicle, [&] { return !scheduler.reports.empty(); }));
+  EXPECT_EQ(scheduler.reports, (std::vector<std::string>{"ARRIVED 1 node 12"}));
+}
+
+TEST(BridgeTest, AnotherVehiclesKeyIsRefused)
+{
+  Scheduler scheduler;
+  FakeVehicle vehicle;
+  BridgeParams params = bridgeParams(scheduler.server->port());
+  params.fleet_key_file = "";
+  params.key_file = writeKeyFile("agv_2", task_scheduler::deriveVehicleKey(kFleetKey, "agv_2"));
+  Bridge bridge(params, vehicle);
+  EXPECT_FALSE(runUntil(
+    &scheduler, bridge, vehicle, [&] { return scheduler.server->connected("agv_1"); }, 1.0));
+  EXPECT_TRUE(scheduler.events.empty());
+}
+
+TEST(BridgeTest, KeyFileErrorsNameTheFile)
+{
+  FakeVehicle vehicle;
+  BridgeParams params = bridgeParams(7373);
+  params.fleet_key_file = ::testing::TempDir() + "goto_bridge_test_no_such.key";
+  std::remove(params.fleet_key_file.c_str());
+  try
+  {
+    Bridge bridge(params, vehicle);
+    FAIL() << "a missing key file was accepted";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("fleet_key_file"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(params.fleet_key_file), std::string::npos) << e.what();
+  }
 }
 
 TEST(BridgeTest, AGotoArrivingOnTheMoveExtendsThePathWithoutStopping)
@@ -347,10 +407,14 @@ TEST(BridgeTest, ASilentSchedulerTimesOutAndTheSessionResumes)
                       return false;
                     });
   };
+  const std::string nonce = "00112233445566778899aabbccddeeff";
+  const task_scheduler::GotoKey key = task_scheduler::deriveVehicleKey(kFleetKey, "agv_1");
   ASSERT_TRUE(runUntil(nullptr, bridge, vehicle, [&] { return raw.accept(); }));
+  raw.write("0 CHALLENGE version=2 nonce=" + nonce);
   ASSERT_TRUE(collect("0 HELLO"));
-  EXPECT_EQ(lines.front(), "0 HELLO version=1 vehicle=agv_1");
-  raw.write("0 WELCOME version=1 session=s1");
+  EXPECT_EQ(lines.front(),
+            "0 HELLO version=2 vehicle=agv_1 proof=" + task_scheduler::helloProof(key, nonce, "agv_1", "", ""));
+  raw.write("0 WELCOME version=2 session=s1");
   raw.write("1 GOTO node=9 x=0.5 y=0 yaw=nan path=0,0;0.5,0 stop=1");
   raw.write("2 GOTO node=10 x=1 y=0 yaw=nan path=0.5,0;1,0 stop=1");
   ASSERT_TRUE(collect("3 ARRIVED"));
@@ -359,11 +423,13 @@ TEST(BridgeTest, ASilentSchedulerTimesOutAndTheSessionResumes)
   // asking to resume with the last command it processed.
   lines.clear();
   ASSERT_TRUE(runUntil(nullptr, bridge, vehicle, [&] { return raw.accept(); }));
+  raw.write("0 CHALLENGE version=2 nonce=" + nonce);
   ASSERT_TRUE(collect("0 HELLO"));
-  EXPECT_EQ(lines.front(), "0 HELLO version=1 vehicle=agv_1 session=s1 last_seq=2");
+  EXPECT_EQ(lines.front(), "0 HELLO version=2 vehicle=agv_1 session=s1 last_seq=2 proof=" +
+                             task_scheduler::helloProof(key, nonce, "agv_1", "s1", "2"));
   // Resuming: the scheduler had processed the POSE (vehicle seq 1) only; the rest is resent, in order.
   lines.clear();
-  raw.write("0 WELCOME version=1 session=s1 resume=1");
+  raw.write("0 WELCOME version=2 session=s1 resume=1");
   ASSERT_TRUE(collect("3 ARRIVED"));
   std::vector<std::string> data;
   for (const std::string& line : lines)

@@ -61,6 +61,8 @@ std::string GotoClientOptions::validate() const
 {
   if (!isGotoToken(vehicle_id))
     return "vehicle_id: must be 1..64 letters, digits, '_', '.', '-'";
+  if (isZeroKey(key))
+    return "key: not set (load it with loadVehicleKey)";
   if (host.empty())
     return "host: must not be empty";
   if (port < 1 || port > 65535)
@@ -208,7 +210,7 @@ private:
   {
     error_code ec;
     link_->socket.set_option(tcp::no_delay(true), ec);
-    session_ = std::make_unique<GotoSession>(config_, options_.vehicle_id, stream_, now_);
+    session_ = std::make_unique<GotoSession>(config_, options_.vehicle_id, options_.key, stream_, now_);
     afterActivity();
     startRead();
   }

@@ -1,5 +1,7 @@
 #include "task_scheduler/goto_message.h"
 
+#include "task_scheduler/goto_auth.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -301,8 +303,8 @@ ParseResult parseLine(const std::string& line, std::size_t max_bytes)
 
 bool isLinkType(const std::string& type)
 {
-  return type == "HELLO" || type == "WELCOME" || type == "REFUSED" || type == "ACK" || type == "HEARTBEAT" ||
-         type == "ERROR";
+  return type == "CHALLENGE" || type == "HELLO" || type == "WELCOME" || type == "REFUSED" || type == "ACK" ||
+         type == "HEARTBEAT" || type == "ERROR";
 }
 
 std::string checkSeq(const GotoMessage& message)
@@ -532,6 +534,17 @@ bool GotoFieldReader::readText(const std::string& key, std::string& value, bool 
   return true;
 }
 
+bool GotoFieldReader::readHex(const std::string& key, std::string& value, std::size_t digits, bool required)
+{
+  const std::string* text = get(key, required);
+  if (text == nullptr)
+    return ok();
+  if (!isHexDigits(*text, digits))
+    return fail(key, *text, std::to_string(digits) + " hex digits");
+  value = *text;
+  return true;
+}
+
 bool GotoFieldReader::readPolyline(const std::string& key, std::vector<GotoPoint>& points, bool required)
 {
   const std::string* text = get(key, required);
@@ -541,6 +554,13 @@ bool GotoFieldReader::readPolyline(const std::string& key, std::vector<GotoPoint
 }
 
 // ---- Typed messages
+
+GotoMessage toMessage(const ChallengeMessage& challenge)
+{
+  GotoMessage message{0, "CHALLENGE", {}};
+  message.set("version", std::to_string(challenge.version)).set("nonce", challenge.nonce);
+  return message;
+}
 
 GotoMessage toMessage(const HelloMessage& hello)
 {
@@ -552,6 +572,8 @@ GotoMessage toMessage(const HelloMessage& hello)
       message.set("session", hello.session);
     message.set("last_seq", std::to_string(hello.last_seq));
   }
+  if (!hello.proof.empty())
+    message.set("proof", hello.proof);
   return message;
 }
 
@@ -644,6 +666,20 @@ GotoMessage makeHeartbeat()
   return GotoMessage{0, "HEARTBEAT", {}};
 }
 
+std::string fromMessage(const GotoMessage& message, ChallengeMessage& challenge)
+{
+  const std::string wrong = expectType(message, "CHALLENGE");
+  if (!wrong.empty())
+    return wrong;
+  ChallengeMessage parsed;
+  GotoFieldReader reader(message);
+  reader.readUnsigned("version", parsed.version);
+  reader.readHex("nonce", parsed.nonce, 2 * kGotoNonceBytes);
+  if (reader.ok())
+    challenge = parsed;
+  return reader.error();
+}
+
 std::string fromMessage(const GotoMessage& message, HelloMessage& hello)
 {
   const std::string wrong = expectType(message, "HELLO");
@@ -656,6 +692,8 @@ std::string fromMessage(const GotoMessage& message, HelloMessage& hello)
   reader.readToken("session", parsed.session, false);
   parsed.resume = message.find("last_seq") != nullptr;
   reader.readUnsigned("last_seq", parsed.last_seq, false);
+  // Optional here, so that a HELLO without one is refused for what it is, not as malformed.
+  reader.readHex("proof", parsed.proof, kGotoProofDigits, false);
   if (reader.ok())
     hello = parsed;
   return reader.error();

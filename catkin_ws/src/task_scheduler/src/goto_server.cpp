@@ -91,14 +91,18 @@ std::string randomEpoch()
 class GotoServer::Impl
 {
 public:
-  Impl(const SchedulerParams& params, GotoServerHandler& handler, const GotoServerOptions& options)
+  Impl(const SchedulerParams& params, const GotoKey& fleet_key, GotoServerHandler& handler,
+       const GotoServerOptions& options)
     : handler_(handler),
+      fleet_key_(fleet_key),
       options_(options),
       max_line_bytes_(static_cast<std::size_t>(params.max_line_bytes)),
       epoch_(options.session_epoch.empty() ? randomEpoch() : options.session_epoch),
       acceptor_(io_)
   {
-    const std::string problem = checkSetup(params, options);
+    std::string problem = checkSetup(params, options);
+    if (problem.empty() && isZeroKey(fleet_key))
+      problem = "fleet_key: not set (all zero)";
     if (!problem.empty())
       throw std::invalid_argument("GoTo server: " + problem);
     session_config_.max_line_bytes = max_line_bytes_;
@@ -251,8 +255,20 @@ private:
     const tcp::endpoint remote = connection->socket.remote_endpoint(ec);
     connection->peer = ec ? "unknown peer" : remote.address().to_string() + ":" + std::to_string(remote.port());
     connection->socket.set_option(tcp::no_delay(true), ec);
+    // One nonce per connection, so that a HELLO recorded on one connection proves nothing on another.
+    std::string nonce;
+    std::string no_nonce;
+    try
+    {
+      nonce = makeGotoNonce();
+    }
+    catch (const std::exception& e)
+    {
+      nonce.assign(2 * kGotoNonceBytes, '0');  // never checked: the connection is refused at once
+      no_nonce = e.what();
+    }
     connection->session = std::make_unique<GotoSession>(
-      session_config_,
+      session_config_, fleet_key_, nonce,
       [this](const HelloMessage& hello, std::string& refusal) -> GotoStream*
       {
         if (!handler_.knownVehicle(hello.vehicle))
@@ -264,7 +280,9 @@ private:
       },
       now_);
     connections_[connection->id] = connection;
-    if (connectionCount() > options_.max_connections)
+    if (!no_nonce.empty())
+      connection->session->refuse("no challenge: " + no_nonce);
+    else if (connectionCount() > options_.max_connections)
       connection->session->refuse("too many connections (" + std::to_string(options_.max_connections) + ")");
     afterActivity(*connection);
     startRead(connection);
@@ -450,6 +468,7 @@ private:
   }
 
   GotoServerHandler& handler_;
+  GotoKey fleet_key_;
   GotoServerOptions options_;
   std::size_t max_line_bytes_;
   std::string epoch_;
@@ -468,8 +487,9 @@ private:
   std::deque<ServerEvent> events_;
 };
 
-GotoServer::GotoServer(const SchedulerParams& params, GotoServerHandler& handler, const GotoServerOptions& options)
-  : impl_(std::make_unique<Impl>(params, handler, options))
+GotoServer::GotoServer(const SchedulerParams& params, const GotoKey& fleet_key, GotoServerHandler& handler,
+                       const GotoServerOptions& options)
+  : impl_(std::make_unique<Impl>(params, fleet_key, handler, options))
 {
 }
 

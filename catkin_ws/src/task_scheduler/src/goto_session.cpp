@@ -133,42 +133,38 @@ void GotoStream::adoptSession(const std::string& session_id)
 
 // ---- GotoSession
 
-GotoSession::GotoSession(const GotoSessionConfig& config, Acceptor acceptor, double now)
+GotoSession::GotoSession(const GotoSessionConfig& config, const GotoKey& fleet_key, const std::string& nonce,
+                         Acceptor acceptor, double now)
   : role_(GotoRole::Scheduler),
     config_(config),
     acceptor_(std::move(acceptor)),
     splitter_(config.max_line_bytes),
     state_(State::AwaitHello),
+    key_(fleet_key),
+    nonce_(nonce),
     opened_(now),
     last_rx_(now),
     last_tx_(now),
     now_(now)
 {
+  queue(toMessage(ChallengeMessage{kGotoVersion, nonce}));
 }
 
-GotoSession::GotoSession(const GotoSessionConfig& config, const std::string& vehicle, GotoStream& stream, double now)
+GotoSession::GotoSession(const GotoSessionConfig& config, const std::string& vehicle, const GotoKey& vehicle_key,
+                         GotoStream& stream, double now)
   : role_(GotoRole::Vehicle),
     config_(config),
     splitter_(config.max_line_bytes),
     stream_(&stream),
-    state_(State::AwaitWelcome),
+    state_(State::AwaitChallenge),
     vehicle_(vehicle),
+    key_(vehicle_key),
     opened_(now),
     last_rx_(now),
     last_tx_(now),
     now_(now)
 {
   stream.setAttached(true);
-  HelloMessage hello;
-  hello.vehicle = vehicle;
-  hello.resume = stream.welcomed();
-  if (hello.resume)
-  {
-    hello.session = stream.sessionId();
-    hello.last_seq = stream.lastProcessed();
-  }
-  asked_resume_ = hello.resume;
-  queue(toMessage(hello));
 }
 
 void GotoSession::receive(const char* data, std::size_t size, double now)
@@ -205,6 +201,8 @@ void GotoSession::tick(double now)
     const std::string late = " within " + seconds(config_.heartbeat_timeout_s) + " of connecting";
     if (role_ == GotoRole::Scheduler)
       refuse("no HELLO" + late);
+    else if (state_ == State::AwaitChallenge)
+      close("no CHALLENGE" + late + " (a scheduler older than protocol version 2 sends none)");
     else
       close("no answer to HELLO" + late);
     return;
@@ -300,7 +298,7 @@ void GotoSession::handleLine(const GotoLine& line)
     const std::string reason = "line longer than " + std::to_string(config_.max_line_bytes) + " bytes";
     if (state_ == State::AwaitHello)
       refuse(reason);
-    else if (state_ == State::AwaitWelcome)
+    else if (state_ == State::AwaitChallenge || state_ == State::AwaitWelcome)
       close("the scheduler sent a " + reason);
     else
     {
@@ -320,6 +318,8 @@ void GotoSession::handleLine(const GotoLine& line)
   const ParseResult parsed = parseLine(line.text, config_.max_line_bytes);
   if (state_ == State::AwaitHello)
     handleHello(parsed);
+  else if (state_ == State::AwaitChallenge)
+    handleChallenge(parsed);
   else if (state_ == State::AwaitWelcome)
     handleWelcome(parsed);
   else
@@ -349,6 +349,14 @@ void GotoSession::handleHello(const ParseResult& parsed)
   {
     refuse("unsupported version " + std::to_string(hello.version) + " (this scheduler speaks " +
            std::to_string(kGotoVersion) + ")");
+    return;
+  }
+  // Authentication comes before anything about the vehicle (known? connected already?): a peer
+  // without the key learns nothing, and no session, open or not, is touched by its HELLO.
+  const std::string impostor = checkProof(hello, parsed.message);
+  if (!impostor.empty())
+  {
+    refuse("authentication failed for vehicle " + hello.vehicle + ": " + impostor);
     return;
   }
   std::string refusal;
@@ -388,6 +396,68 @@ void GotoSession::handleHello(const ParseResult& parsed)
   }
   queue(toMessage(welcome));
   establish(resume);
+}
+
+std::string GotoSession::checkProof(const HelloMessage& hello, const GotoMessage& message) const
+{
+  if (hello.proof.empty())
+    return "no proof (version " + std::to_string(kGotoVersion) + " requires proof=, see docs/goto_protocol.md)";
+  // The proof covers the resume request as it is on the wire, so that it cannot be altered.
+  const std::string* session = message.find("session");
+  const std::string* last_seq = message.find("last_seq");
+  const std::string expected = helloProof(deriveVehicleKey(key_, hello.vehicle), nonce_, hello.vehicle,
+                                          session != nullptr ? *session : "", last_seq != nullptr ? *last_seq : "");
+  if (!proofMatches(expected, hello.proof))
+    return "wrong proof (another key, or not for this connection's nonce)";
+  return "";
+}
+
+void GotoSession::handleChallenge(const ParseResult& parsed)
+{
+  if (!parsed.ok)
+  {
+    close("malformed first message from the scheduler: " + parsed.error);
+    return;
+  }
+  if (parsed.message.type == "REFUSED")
+  {
+    handleWelcome(parsed);  // refused before the handshake began (e.g. too many connections)
+    return;
+  }
+  if (parsed.message.type != "CHALLENGE")
+  {
+    close("expected CHALLENGE, got " + parsed.message.type);
+    return;
+  }
+  ChallengeMessage challenge;
+  const std::string error = fromMessage(parsed.message, challenge);
+  if (!error.empty())
+  {
+    close("malformed CHALLENGE: " + error);
+    return;
+  }
+  if (challenge.version != kGotoVersion)
+  {
+    close("the scheduler speaks version " + std::to_string(challenge.version));
+    return;
+  }
+  HelloMessage hello;
+  hello.vehicle = vehicle_;
+  hello.resume = stream_->welcomed();
+  if (hello.resume)
+  {
+    hello.session = stream_->sessionId();
+    hello.last_seq = stream_->lastProcessed();
+  }
+  asked_resume_ = hello.resume;
+  // Proven over exactly the values the HELLO carries, as the scheduler will read them.
+  GotoMessage message = toMessage(hello);
+  const std::string* session = message.find("session");
+  const std::string* last_seq = message.find("last_seq");
+  message.set("proof", helloProof(key_, challenge.nonce, vehicle_, session != nullptr ? *session : "",
+                                  last_seq != nullptr ? *last_seq : ""));
+  queue(message);
+  state_ = State::AwaitWelcome;
 }
 
 void GotoSession::handleWelcome(const ParseResult& parsed)

@@ -55,6 +55,7 @@ SchedulerNodeParams loadSchedulerNodeParams(const ros::NodeHandle& private_nh)
   private_nh.param("poll_rate_hz", params.poll_rate_hz, params.poll_rate_hz);
   private_nh.param("status_period_s", params.status_period_s, params.status_period_s);
   private_nh.param("report_time_tolerance_s", params.report_time_tolerance_s, params.report_time_tolerance_s);
+  private_nh.param("fleet_key_file", params.fleet_key_file, params.fleet_key_file);
   std::string invalid = s.validate();
   if (invalid.empty() && params.vehicles < 0)
     invalid = "vehicles: must be >= 0";
@@ -65,6 +66,19 @@ SchedulerNodeParams loadSchedulerNodeParams(const ros::NodeHandle& private_nh)
   if (invalid.empty() &&
       !(params.report_time_tolerance_s > 0.0 && params.report_time_tolerance_s <= ReportClock::kMaxToleranceS))
     invalid = "report_time_tolerance_s: must be in (0, " + std::to_string(ReportClock::kMaxToleranceS) + "]";
+  if (invalid.empty() && params.fleet_key_file.empty())
+    invalid = "fleet_key_file: required (the GoTo fleet key; `rosrun task_scheduler goto_key new <file>` makes one)";
+  if (invalid.empty())
+  {
+    try
+    {
+      params.fleet_key = loadKeyFile(params.fleet_key_file);
+    }
+    catch (const std::exception& e)
+    {
+      invalid = std::string("fleet_key_file: ") + e.what();
+    }
+  }
   if (!invalid.empty())
     throw std::invalid_argument(private_nh.getNamespace() + "/" + invalid);
   return params;
@@ -114,7 +128,7 @@ void TaskSchedulerRos::onGraph(const warehouse_msgs::WarehouseGraph& message)
     scheduler_->addVehicle("agv_" + std::to_string(v + 1), docks[v], now());
     scheduler_->setOnline("agv_" + std::to_string(v + 1), false, now());  // until its GoTo session starts
   }
-  server_ = std::make_unique<GotoServer>(params_.scheduler, *this);
+  server_ = std::make_unique<GotoServer>(params_.scheduler, params_.fleet_key, *this);
   // Where the vehicles find the port, the OS's choice when ~port is 0 (several systems on one host).
   private_nh_.setParam("bound_port", static_cast<int>(server_->port()));
   ROS_INFO_STREAM("task_scheduler: " << count << " vehicles, supervisor " << scheduler_->supervisor().safetyTestName()
@@ -356,6 +370,12 @@ void TaskSchedulerRos::onFault(const std::string& vehicle, const FaultReport& re
 
 void TaskSchedulerRos::onNotice(const std::string& peer, const std::string& text)
 {
+  // An impostor, or a vehicle with the wrong key: worth an operator's attention (peer: its address).
+  if (text.find("authentication failed") != std::string::npos)
+  {
+    ROS_WARN_STREAM("task_scheduler: GoTo HELLO from " << peer << " refused: " << text);
+    return;
+  }
   ROS_INFO_STREAM("task_scheduler: " << peer << ": " << text);
 }
 

@@ -234,6 +234,25 @@ TEST(GotoMessageTest, RejectsBadFieldValues)
   EXPECT_NE(decodeError<WelcomeMessage>("0 WELCOME version=1").find("'session'"), std::string::npos);
   EXPECT_NE(decodeError<AckMessage>("0 ACK").find("'ack'"), std::string::npos);
   EXPECT_NE(decodeError<PoseReport>("1 GOTO x=1").find("expected POSE"), std::string::npos);
+  // Version 2's handshake: a nonce of 32 hex digits, a proof of 64.
+  const std::string nonce(32, 'a');
+  EXPECT_EQ(decodeError<ChallengeMessage>("0 CHALLENGE version=2 nonce=" + nonce), "");
+  EXPECT_NE(decodeError<ChallengeMessage>("0 CHALLENGE version=2").find("'nonce'"), std::string::npos);
+  EXPECT_NE(decodeError<ChallengeMessage>("0 CHALLENGE version=2 nonce=" + nonce + "0").find("'nonce'"),
+            std::string::npos);
+  EXPECT_NE(decodeError<ChallengeMessage>("0 CHALLENGE version=2 nonce=" + std::string(32, 'x')).find("'nonce'"),
+            std::string::npos);
+  EXPECT_NE(decodeError<ChallengeMessage>("5 CHALLENGE version=2 nonce=" + nonce).find("link message"),
+            std::string::npos);
+  EXPECT_EQ(decodeError<HelloMessage>("0 HELLO version=2 vehicle=a proof=" + std::string(64, 'F')), "");
+  EXPECT_NE(decodeError<HelloMessage>("0 HELLO version=2 vehicle=a proof=" + std::string(63, 'f')).find("'proof'"),
+            std::string::npos);
+  HelloMessage hello;
+  hello.vehicle = "agv_1";
+  hello.proof = std::string(64, 'c');
+  EXPECT_EQ(encode(toMessage(hello)), "0 HELLO version=2 vehicle=agv_1 proof=" + hello.proof + "\n");
+  EXPECT_EQ(roundTrip(hello).proof, hello.proof);
+  EXPECT_TRUE(isLinkType("CHALLENGE"));
 }
 
 TEST(GotoMessageTest, LinkMessagesCarrySeqZero)

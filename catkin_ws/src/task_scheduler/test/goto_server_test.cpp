@@ -24,6 +24,11 @@ namespace asio = boost::asio;
 using boost::asio::ip::tcp;
 using boost::system::error_code;
 
+/// The fleet key of these tests.
+const GotoKey kFleetKey = {0x5a, 0x01, 0x02, 0x03, 0x04, 0x05, 0x06, 0x07, 0x08, 0x09, 0x0a,
+                           0x0b, 0x0c, 0x0d, 0x0e, 0x0f, 0x10, 0x11, 0x12, 0x13, 0x14, 0x15,
+                           0x16, 0x17, 0x18, 0x19, 0x1a, 0x1b, 0x1c, 0x1d, 0x1e, 0xa5};
+
 double steadyNow()
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -177,7 +182,7 @@ protected:
 
   void start()
   {
-    server_ = std::make_unique<GotoServer>(params_, handler_, options_);
+    server_ = std::make_unique<GotoServer>(params_, kFleetKey, handler_, options_);
     ASSERT_NE(server_->port(), 0);
   }
 
@@ -235,17 +240,47 @@ protected:
       client, [&](const std::string& line) { return line.rfind(prefix, 0) == 0; }, all);
   }
 
+  /// The reason of the REFUSED client receives (decoded), "" if none comes.
+  std::string refusal(RawClient& client)
+  {
+    RefusedMessage refused;
+    const std::string line = waitForPrefix(client, "0 REFUSED ");
+    return line.empty() || !fromMessage(parseLine(line).message, refused).empty() ? "" : refused.reason;
+  }
+
   bool waitClosed(RawClient& client)
   {
     return pumpUntil([&] { return client.closed(); }, {&client});
   }
 
+  /// The nonce of the CHALLENGE client received (taken from its lines), "" if none came.
+  std::string challengeNonce(RawClient& client)
+  {
+    const std::string challenge = waitForPrefix(client, "0 CHALLENGE ");
+    const std::size_t at = challenge.find(" nonce=");
+    EXPECT_NE(at, std::string::npos) << "no CHALLENGE";
+    return at == std::string::npos ? "" : challenge.substr(at + 7, 2 * kGotoNonceBytes);
+  }
+
+  /// The HELLO line a vehicle with fleet_key's key for vehicle answers client's CHALLENGE with.
+  std::string provenHello(RawClient& client, const std::string& vehicle, const std::string& session = "",
+                          const std::string& last_seq = "", const GotoKey& fleet_key = kFleetKey)
+  {
+    const std::string nonce = challengeNonce(client);
+    std::string line = "0 HELLO version=2 vehicle=" + vehicle;
+    if (!session.empty())
+      line += " session=" + session;
+    if (!last_seq.empty())
+      line += " last_seq=" + last_seq;
+    return line + " proof=" + helloProof(deriveVehicleKey(fleet_key, vehicle), nonce, vehicle, session, last_seq) +
+           "\n";
+  }
+
   /// A raw client with a session for vehicle (fresh HELLO); the WELCOME line in *welcome.
-  std::unique_ptr<RawClient> handshake(const std::string& vehicle, std::string* welcome = nullptr,
-                                       const std::string& hello_extra = "")
+  std::unique_ptr<RawClient> handshake(const std::string& vehicle, std::string* welcome = nullptr)
   {
     auto client = connect();
-    client->write("0 HELLO version=1 vehicle=" + vehicle + hello_extra + "\n");
+    client->write(provenHello(*client, vehicle));
     const std::string line = waitForPrefix(*client, "0 WELCOME ");
     EXPECT_FALSE(line.empty()) << "no WELCOME for " << vehicle;
     if (welcome != nullptr)
@@ -275,7 +310,7 @@ TEST_F(GotoServerTest, HandshakeWelcomesAKnownVehicle)
   start();
   std::string welcome;
   auto client = handshake("agv_1", &welcome);
-  EXPECT_EQ(welcome, "0 WELCOME version=1 session=test-1");
+  EXPECT_EQ(welcome, "0 WELCOME version=2 session=test-1");
   EXPECT_TRUE(pumpUntil([&] { return handler_.count("connected agv_1 fresh") == 1; }));
   EXPECT_TRUE(server_->connected("agv_1"));
   EXPECT_EQ(server_->connectionCount(), 1u);
@@ -285,7 +320,7 @@ TEST_F(GotoServerTest, RefusesAnUnknownVehicleAndCloses)
 {
   start();
   auto client = connect();
-  client->write("0 HELLO version=1 vehicle=ghost\n");
+  client->write(provenHello(*client, "ghost"));
   EXPECT_EQ(waitForPrefix(*client, "0 REFUSED"), "0 REFUSED reason=unknown%20vehicle%20ghost");
   EXPECT_TRUE(waitClosed(*client));
   EXPECT_FALSE(server_->connected("ghost"));
@@ -299,7 +334,7 @@ TEST_F(GotoServerTest, RefusesASecondSessionAndKeepsTheFirst)
   start();
   auto first = handshake("agv_1");
   auto second = connect();
-  second->write("0 HELLO version=1 vehicle=agv_1\n");
+  second->write(provenHello(*second, "agv_1"));
   EXPECT_EQ(waitForPrefix(*second, "0 REFUSED"), "0 REFUSED reason=vehicle%20agv_1%20already%20has%20a%20session");
   EXPECT_TRUE(waitClosed(*second));
   first->write("1 POSE x=1 y=2 yaw=3\n");
@@ -364,7 +399,7 @@ TEST_F(GotoServerTest, PartialLinesAcrossWrites)
 {
   start();
   auto client = connect();
-  const std::string hello = "0 HELLO version=1 vehicle=agv_2\n";
+  const std::string hello = provenHello(*client, "agv_2");
   for (char c : hello)
   {
     client->write(std::string(1, c));
@@ -424,8 +459,8 @@ TEST_F(GotoServerTest, AbruptDisconnectMidLineThenResume)
   EXPECT_TRUE(handler_.arrived.empty());
 
   auto again = connect();
-  again->write("0 HELLO version=1 vehicle=agv_1 session=test-1 last_seq=0\n1 ARRIVED goto=1 node=7\n");
-  EXPECT_EQ(waitForPrefix(*again, "0 WELCOME"), "0 WELCOME version=1 session=test-1 resume=0");
+  again->write(provenHello(*again, "agv_1", "test-1", "0") + "1 ARRIVED goto=1 node=7\n");
+  EXPECT_EQ(waitForPrefix(*again, "0 WELCOME"), "0 WELCOME version=2 session=test-1 resume=0");
   EXPECT_FALSE(waitForPrefix(*again, "0 ACK ack=1").empty());
   ASSERT_EQ(handler_.arrived.size(), 1u);
   EXPECT_EQ(handler_.arrived[0].node, 7u);
@@ -448,11 +483,11 @@ TEST_F(GotoServerTest, ReconnectResendsUnackedGotosAndDuplicatesNothing)
 
   // The vehicle had not processed GOTO 1: both are resent, in order.
   auto second = connect();
-  second->write("0 HELLO version=1 vehicle=agv_1 session=test-1 last_seq=0\n");
+  second->write(provenHello(*second, "agv_1", "test-1", "0"));
   std::vector<std::string> lines;
   EXPECT_FALSE(waitForPrefix(*second, "2 GOTO", &lines).empty());
   ASSERT_EQ(lines.size(), 3u);
-  EXPECT_EQ(lines[0], "0 WELCOME version=1 session=test-1 resume=1");
+  EXPECT_EQ(lines[0], "0 WELCOME version=2 session=test-1 resume=1");
   EXPECT_EQ(lines[1].rfind("1 GOTO node=21 ", 0), 0u);
   EXPECT_EQ(lines[2].rfind("2 GOTO node=22 ", 0), 0u);
   // The vehicle resends its ARRIVED too (it missed the ACK): acknowledged, not reported again.
@@ -465,8 +500,8 @@ TEST_F(GotoServerTest, ReconnectResendsUnackedGotosAndDuplicatesNothing)
 
   // It processed GOTO 2 but the ACK was lost: nothing is resent.
   auto third = connect();
-  third->write("0 HELLO version=1 vehicle=agv_1 session=test-1 last_seq=2\n");
-  EXPECT_EQ(waitForPrefix(*third, "0 WELCOME"), "0 WELCOME version=1 session=test-1 resume=1");
+  third->write(provenHello(*third, "agv_1", "test-1", "2"));
+  EXPECT_EQ(waitForPrefix(*third, "0 WELCOME"), "0 WELCOME version=2 session=test-1 resume=1");
   EXPECT_EQ(server_->unacknowledged("agv_1"), 0u);
   third->write("2 POSE x=0 y=0 yaw=0\n");
   lines.clear();
@@ -494,7 +529,7 @@ TEST_F(GotoServerTest, AClientThatNeverReadsIsDroppedAndOthersAreServed)
   params_.heartbeat_timeout_s = 30.0;
   start();
   auto stuck = connect(4096);
-  stuck->write("0 HELLO version=1 vehicle=agv_1\n");
+  stuck->write(provenHello(*stuck, "agv_1"));
   ASSERT_TRUE(pumpUntil([&] { return server_->connected("agv_1"); }, {stuck.get()}));
   auto other = handshake("agv_2");
 
@@ -615,6 +650,8 @@ TEST_F(GotoServerTest, BlankLinesBeforeHelloDoNotHoldTheConnectionSlots)
   EXPECT_LT(steadyNow() - start_time, 2.0);
   std::string first;
   ASSERT_TRUE(idlers.front()->nextLine(first));
+  EXPECT_EQ(first.rfind("0 CHALLENGE version=2 nonce=", 0), 0u) << first;
+  ASSERT_TRUE(idlers.front()->nextLine(first));
   EXPECT_EQ(first, "0 REFUSED reason=no%20HELLO%20within%200.3%20s%20of%20connecting");
   for (auto& idler : idlers)
     idler->close();
@@ -648,6 +685,87 @@ TEST_F(GotoServerTest, SendRejectsInvalidCommands)
   EXPECT_EQ(server_->send("agv_1", LiftCommand()), 1u);
 }
 
+TEST_F(GotoServerTest, AWrongKeyIsRefusedAndLoggedWithTheVehicleAndAddress)
+{
+  start();
+  GotoKey other_fleet = kFleetKey;
+  other_fleet[5] ^= 0x40;
+  auto client = connect();
+  client->write(provenHello(*client, "agv_1", "", "", other_fleet));
+  EXPECT_EQ(refusal(*client),
+            "authentication failed for vehicle agv_1: wrong proof (another key, or not for this "
+            "connection's nonce)");
+  EXPECT_TRUE(waitClosed(*client));
+  EXPECT_FALSE(server_->connected("agv_1"));
+  EXPECT_EQ(handler_.count("connected agv_1 fresh"), 0u);
+  // The log line names the vehicle claimed and the address the claim came from.
+  EXPECT_TRUE(pumpUntil(
+    [&]
+    {
+      for (const std::string& notice : handler_.notices)
+        if (notice.rfind("127.0.0.1:", 0) == 0 &&
+            notice.find("authentication failed for vehicle agv_1") != std::string::npos)
+          return true;
+      return false;
+    }))
+    << "no notice naming the peer and the vehicle";
+  // Another vehicle's own key does not open agv_1's session either.
+  auto lender = connect();
+  const std::string nonce = challengeNonce(*lender);
+  lender->write("0 HELLO version=2 vehicle=agv_1 proof=" +
+                helloProof(deriveVehicleKey(kFleetKey, "agv_2"), nonce, "agv_1", "", "") + "\n");
+  EXPECT_NE(refusal(*lender).find("wrong proof"), std::string::npos);
+  EXPECT_FALSE(server_->connected("agv_1"));
+}
+
+TEST_F(GotoServerTest, AHelloWithoutProofIsRefused)
+{
+  start();
+  auto client = connect();
+  challengeNonce(*client);
+  client->write("0 HELLO version=2 vehicle=agv_1\n");
+  EXPECT_EQ(refusal(*client).rfind("authentication failed for vehicle agv_1: no proof", 0), 0u);
+  EXPECT_TRUE(waitClosed(*client));
+  // A version-1 vehicle (which never proves anything) is told why.
+  auto old = connect();
+  old->write("0 HELLO version=1 vehicle=agv_1\n");
+  EXPECT_EQ(refusal(*old).rfind("unsupported version 1", 0), 0u);
+  EXPECT_FALSE(server_->connected("agv_1"));
+}
+
+TEST_F(GotoServerTest, AHelloReplayedOnAnotherConnectionIsRefused)
+{
+  start();
+  auto first = connect();
+  const std::string recorded = provenHello(*first, "agv_1");
+  first->write(recorded);
+  ASSERT_FALSE(waitForPrefix(*first, "0 WELCOME ").empty());
+  first->close();
+  ASSERT_TRUE(pumpUntil([&] { return handler_.count("disconnected agv_1") == 1; }));
+  // An eavesdropper replays the vehicle's HELLO: the new connection's nonce makes it worthless.
+  auto replay = connect();
+  EXPECT_FALSE(challengeNonce(*replay).empty());
+  replay->write(recorded);
+  EXPECT_NE(refusal(*replay).find("wrong proof"), std::string::npos);
+  EXPECT_TRUE(waitClosed(*replay));
+  EXPECT_FALSE(server_->connected("agv_1"));
+  EXPECT_EQ(handler_.count("connected agv_1 fresh"), 1u);
+}
+
+TEST_F(GotoServerTest, EveryConnectionGetsAFreshNonce)
+{
+  start();
+  std::set<std::string> nonces;
+  for (int i = 0; i < 20; ++i)
+  {
+    auto client = connect();
+    const std::string nonce = challengeNonce(*client);
+    EXPECT_TRUE(isHexDigits(nonce, 2 * kGotoNonceBytes)) << nonce;
+    nonces.insert(nonce);
+  }
+  EXPECT_EQ(nonces.size(), 20u);
+}
+
 /// A vehicle built on GotoClient, recording what it hears.
 class Vehicle : public GotoClientHandler
 {
@@ -659,7 +777,12 @@ public:
 
   void onConnected(bool resumed) override { log.push_back(resumed ? "connected resumed" : "connected fresh"); }
   void onDisconnected(const std::string& /*reason*/) override { log.push_back("disconnected"); }
-  void onRefused(const std::string& /*reason*/) override { ++refusals; }
+  std::string refusal;  ///< the last refusal's reason
+  void onRefused(const std::string& reason) override
+  {
+    ++refusals;
+    refusal = reason;
+  }
   void onGoto(std::uint64_t seq, const MoveCommand& command) override { gotos.emplace_back(seq, command); }
   void onLift(std::uint64_t seq, const LiftCommand& command) override { lifts.emplace_back(seq, command); }
 };
@@ -671,6 +794,7 @@ protected:
   {
     GotoClientOptions options;
     options.vehicle_id = vehicle;
+    options.key = deriveVehicleKey(kFleetKey, vehicle);
     options.port = server_->port();
     options.reconnect_min_s = 0.02;
     options.reconnect_max_s = 0.1;
@@ -830,11 +954,89 @@ TEST_F(GotoClientServerTest, ManyVehiclesAtOnce)
   EXPECT_EQ(nodes.size(), 12u);
 }
 
+TEST_F(GotoClientServerTest, AVehicleWithTheWrongKeyIsRefused)
+{
+  start();
+  Vehicle vehicle;
+  GotoClientOptions options = clientOptions("agv_1");
+  options.key[0] ^= 1;
+  GotoClient client(options, vehicle);
+  pumpBoth(client, [&] { return vehicle.refusals >= 2; });
+  EXPECT_GE(vehicle.refusals, 2u);
+  EXPECT_EQ(vehicle.refusal.rfind("authentication failed for vehicle agv_1", 0), 0u) << vehicle.refusal;
+  EXPECT_FALSE(client.connected());
+  EXPECT_FALSE(server_->connected("agv_1"));
+}
+
+TEST_F(GotoClientServerTest, AHijackerNeitherTakesNorStallsTheSession)
+{
+  start();
+  Vehicle vehicle;
+  GotoClient client(clientOptions("agv_1"), vehicle);
+  ASSERT_TRUE(pumpBoth(client, [&] { return client.connected() && server_->connected("agv_1"); }));
+  GotoKey stolen_guess = kFleetKey;
+  stolen_guess[31] ^= 0x80;
+  const std::size_t kGotos = 30;
+  for (std::size_t i = 0; i < kGotos; ++i)
+  {
+    ASSERT_EQ(server_->send("agv_1", command(static_cast<GotoNodeId>(100 + i))), i + 1);
+    // Meanwhile a hijacker claims agv_1, in turn without a proof, with a wrong key, and asking to
+    // resume the real session (whose id it may have seen on the wire).
+    auto hijacker = connect();
+    std::string nonce;
+    ASSERT_TRUE(pumpUntil(
+      [&]
+      {
+        client.poll(steadyNow());
+        std::string line;
+        while (nonce.empty() && hijacker->nextLine(line))
+          if (line.rfind("0 CHALLENGE ", 0) == 0)
+            nonce = line.substr(line.find(" nonce=") + 7);
+        return !nonce.empty();
+      },
+      {hijacker.get()}));
+    std::string hello = "0 HELLO version=2 vehicle=agv_1";
+    if (i % 3 == 1)
+      hello += " proof=" + helloProof(deriveVehicleKey(stolen_guess, "agv_1"), nonce, "agv_1", "", "");
+    if (i % 3 == 2)
+      hello += " session=test-1 last_seq=" + std::to_string(i + 1) + " proof=" +
+               helloProof(deriveVehicleKey(stolen_guess, "agv_1"), nonce, "agv_1", "test-1", std::to_string(i + 1));
+    hijacker->write(hello + "\n");
+    // The real vehicle gets this GOTO while the hijacker is being refused.
+    ASSERT_TRUE(pumpUntil(
+      [&]
+      {
+        client.poll(steadyNow());
+        return vehicle.gotos.size() == i + 1 && hijacker->closed();
+      },
+      {hijacker.get()}))
+      << "GOTO " << i + 1;
+    std::string line;
+    bool refused = false;
+    while (hijacker->nextLine(line))
+      refused = refused || line.rfind("0 REFUSED reason=authentication%20failed%20for%20vehicle%20agv_1", 0) == 0;
+    EXPECT_TRUE(refused) << hello;
+  }
+  for (std::size_t i = 0; i < kGotos; ++i)
+  {
+    EXPECT_EQ(vehicle.gotos[i].first, i + 1);
+    EXPECT_EQ(vehicle.gotos[i].second.node, 100 + i);
+  }
+  // One session all along: never dropped, never taken over, everything acknowledged.
+  EXPECT_EQ(vehicle.log, std::vector<std::string>{"connected fresh"});
+  EXPECT_EQ(handler_.log, std::vector<std::string>{"connected agv_1 fresh"});
+  EXPECT_TRUE(pumpBoth(client, [&] { return server_->unacknowledged("agv_1") == 0; }));
+  client.sendArrived(ArrivedReport{kGotos, static_cast<GotoNodeId>(100 + kGotos - 1)});
+  EXPECT_TRUE(pumpBoth(client, [&] { return handler_.arrived.size() == 1; }));
+}
+
 TEST(GotoClientOptionsTest, InvalidOptionsAreNamed)
 {
   GotoClientOptions options;
   EXPECT_EQ(options.validate().rfind("vehicle_id:", 0), 0u);
   options.vehicle_id = "agv_1";
+  EXPECT_EQ(options.validate().rfind("key:", 0), 0u) << "no key, no HELLO";
+  options.key = deriveVehicleKey(kFleetKey, "agv_1");
   EXPECT_EQ(options.validate(), "");
   options.reconnect_max_s = 0.1;
   EXPECT_EQ(options.validate().rfind("reconnect_max_s:", 0), 0u);
@@ -847,11 +1049,11 @@ TEST(GotoServerSetupTest, ABusyPortThrows)
   SchedulerParams params;
   params.port = 0;
   Recorder handler;
-  GotoServer first(params, handler);
+  GotoServer first(params, kFleetKey, handler);
   params.port = first.port();
-  EXPECT_THROW(GotoServer(params, handler), std::runtime_error);
+  EXPECT_THROW(GotoServer(params, kFleetKey, handler), std::runtime_error);
   params.address = "not an address";
-  EXPECT_THROW(GotoServer(params, handler), std::runtime_error);
+  EXPECT_THROW(GotoServer(params, kFleetKey, handler), std::runtime_error);
 }
 
 TEST(GotoServerSetupTest, InvalidSettingsThrow)
@@ -861,12 +1063,13 @@ TEST(GotoServerSetupTest, InvalidSettingsThrow)
   Recorder handler;
   GotoServerOptions options;
   options.heartbeat_period_s = params.heartbeat_timeout_s;
-  EXPECT_THROW(GotoServer(params, handler, options), std::invalid_argument);
+  EXPECT_THROW(GotoServer(params, kFleetKey, handler, options), std::invalid_argument);
+  EXPECT_THROW(GotoServer(params, GotoKey{}, handler), std::invalid_argument) << "a zero fleet key";
   params.max_line_bytes = 10;
-  EXPECT_THROW(GotoServer(params, handler), std::invalid_argument);
+  EXPECT_THROW(GotoServer(params, kFleetKey, handler), std::invalid_argument);
   params.max_line_bytes = 4096;
   params.heartbeat_timeout_s = 0.0;
-  EXPECT_THROW(GotoServer(params, handler), std::invalid_argument);
+  EXPECT_THROW(GotoServer(params, kFleetKey, handler), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <map>
 #include <memory>
 #include <random>
@@ -31,6 +32,35 @@ std::vector<std::string> splitLines(const std::string& bytes)
   return lines;
 }
 
+/// The fleet key of these tests; the scheduler sessions challenge with kNonce.
+const GotoKey kFleetKey = {0x10, 0x21, 0x32, 0x43, 0x54, 0x65, 0x76, 0x87, 0x98, 0xa9, 0xba,
+                           0xcb, 0xdc, 0xed, 0xfe, 0x0f, 0x01, 0x12, 0x23, 0x34, 0x45, 0x56,
+                           0x67, 0x78, 0x89, 0x9a, 0xab, 0xbc, 0xcd, 0xde, 0xef, 0xf0};
+const std::string kNonce = "0123456789abcdef0123456789abcdef";
+const std::string kChallenge = "0 CHALLENGE version=2 nonce=" + kNonce + "\n";
+
+/// A HELLO line for vehicle, proven with the key of vehicle derived from fleet_key for nonce.
+std::string hello(const std::string& vehicle, const std::string& session = "", const std::string& last_seq = "",
+                  const std::string& nonce = kNonce, const GotoKey& fleet_key = kFleetKey)
+{
+  std::string line = "0 HELLO version=2 vehicle=" + vehicle;
+  if (!session.empty())
+    line += " session=" + session;
+  if (!last_seq.empty())
+    line += " last_seq=" + last_seq;
+  return line + " proof=" + helloProof(deriveVehicleKey(fleet_key, vehicle), nonce, vehicle, session, last_seq) + "\n";
+}
+
+/// A vehicle side session for agv_1 that has received kChallenge: its HELLO is in its output.
+std::unique_ptr<GotoSession> challengedVehicle(GotoStream& stream, double now)
+{
+  auto session =
+    std::make_unique<GotoSession>(GotoSessionConfig(), "agv_1", deriveVehicleKey(kFleetKey, "agv_1"), stream, now);
+  EXPECT_EQ(session->takeOutput(), "") << "a vehicle speaks only once challenged";
+  session->receive(kChallenge, now);
+  return session;
+}
+
 std::vector<GotoEvent> eventsOf(GotoSession& session, GotoEvent::Kind kind)
 {
   std::vector<GotoEvent> found;
@@ -58,10 +88,11 @@ public:
   std::map<std::string, GotoStream> streams;
   std::set<std::string> known = {"agv_1", "agv_2"};
 
-  std::unique_ptr<GotoSession> connect(double now)
+  /// A new connection; its CHALLENGE (with nonce) is taken from the output.
+  std::unique_ptr<GotoSession> connect(double now, const std::string& nonce = kNonce)
   {
-    return std::make_unique<GotoSession>(
-      config,
+    auto session = std::make_unique<GotoSession>(
+      config, kFleetKey, nonce,
       [this](const HelloMessage& hello, std::string& refusal) -> GotoStream*
       {
         if (known.count(hello.vehicle) == 0)
@@ -72,6 +103,8 @@ public:
         return &streams.try_emplace(hello.vehicle, 256, config.max_line_bytes, "t").first->second;
       },
       now);
+    EXPECT_EQ(session->takeOutput(), "0 CHALLENGE version=2 nonce=" + nonce + "\n");
+    return session;
   }
 };
 
@@ -79,7 +112,7 @@ public:
 std::unique_ptr<GotoSession> established(Scheduler& scheduler, double now = 0.0)
 {
   auto session = scheduler.connect(now);
-  session->receive("0 HELLO version=1 vehicle=agv_1\n", now);
+  session->receive(hello("agv_1"), now);
   EXPECT_TRUE(session->established());
   session->takeOutput();
   session->takeEvents();
@@ -187,10 +220,11 @@ TEST(GotoSessionTest, HandshakeWelcomesAKnownVehicle)
   Scheduler scheduler;
   auto session = scheduler.connect(0.0);
   EXPECT_EQ(session->state(), GotoSession::State::AwaitHello);
-  session->receive("0 HELLO version=1 vehicle=agv_1 future=1\r\n", 0.1);
+  const std::string line = hello("agv_1");
+  session->receive(line.substr(0, line.size() - 1) + " future=1\r\n", 0.1);  // unknown keys are ignored
   EXPECT_TRUE(session->established());
   EXPECT_EQ(session->vehicle(), "agv_1");
-  EXPECT_EQ(session->takeOutput(), "0 WELCOME version=1 session=t-1\n");
+  EXPECT_EQ(session->takeOutput(), "0 WELCOME version=2 session=t-1\n");
   const auto established = eventsOf(*session, GotoEvent::Kind::Established);
   ASSERT_EQ(established.size(), 1u);
   EXPECT_FALSE(established[0].resumed);
@@ -200,12 +234,14 @@ TEST(GotoSessionTest, HandshakeWelcomesAKnownVehicle)
 TEST(GotoSessionTest, RefusesBadFirstMessages)
 {
   const std::vector<std::pair<std::string, std::string>> cases = {
-    {"0 HELLO version=1 vehicle=ghost\n", "unknown vehicle ghost"},
-    {"0 HELLO version=2 vehicle=agv_1\n", "unsupported version 2"},
+    {hello("ghost"), "unknown vehicle ghost"},
+    {"0 HELLO version=1 vehicle=agv_1\n", "unsupported version 1"},
+    {"0 HELLO version=3 vehicle=agv_1\n", "unsupported version 3"},
     {"1 POSE x=1 y=2 yaw=0\n", "must be HELLO"},
     {"0 HELLO vehicle=agv_1\n", "missing key 'version'"},
-    {"5 HELLO version=1 vehicle=agv_1\n", "link message: its seq must be 0"},
-    {"0 HELLO version=1 vehicle=a/b\n", "'vehicle'"},
+    {"5 HELLO version=2 vehicle=agv_1\n", "link message: its seq must be 0"},
+    {"0 HELLO version=2 vehicle=a/b\n", "'vehicle'"},
+    {"0 HELLO version=2 vehicle=agv_1 proof=abc\n", "'proof'"},
     {"\x01\x02garbage\n", "malformed first message"},
     {std::string(5000, 'H') + "\n", "longer than"},
   };
@@ -213,7 +249,7 @@ TEST(GotoSessionTest, RefusesBadFirstMessages)
   {
     Scheduler scheduler;
     auto session = scheduler.connect(0.0);
-    session->receive(bytes + "0 HELLO version=1 vehicle=agv_1\n", 0.0);
+    session->receive(bytes + hello("agv_1"), 0.0);
     EXPECT_TRUE(session->closed()) << reason;
     const std::vector<std::string> lines = splitLines(session->takeOutput());
     ASSERT_EQ(lines.size(), 1u) << reason;
@@ -232,15 +268,98 @@ TEST(GotoSessionTest, RefusesASecondSessionUntilTheFirstCloses)
   Scheduler scheduler;
   auto first = established(scheduler);
   auto second = scheduler.connect(0.0);
-  second->receive("0 HELLO version=1 vehicle=agv_1\n", 0.0);
+  second->receive(hello("agv_1"), 0.0);
   EXPECT_TRUE(second->closed());
   EXPECT_NE(second->takeOutput().find("already%20has%20a%20session"), std::string::npos);
   EXPECT_TRUE(first->established());
 
   first->close("gone");
   auto third = scheduler.connect(0.0);
-  third->receive("0 HELLO version=1 vehicle=agv_1 session=t-1 last_seq=0\n", 0.0);
+  third->receive(hello("agv_1", "t-1", "0"), 0.0);
   EXPECT_TRUE(third->established());
+}
+
+/// The reason of the REFUSED that session sent, "" if none.
+std::string refusalOf(GotoSession& session)
+{
+  for (const std::string& line : splitLines(session.takeOutput()))
+  {
+    RefusedMessage refused;
+    if (fromMessage(parseLine(line).message, refused).empty())
+      return refused.reason;
+  }
+  return "";
+}
+
+TEST(GotoSessionTest, OnlyAProvenHelloGetsASession)
+{
+  GotoKey other_key = kFleetKey;
+  other_key[0] ^= 1;
+  const std::string agv_2_proof = helloProof(deriveVehicleKey(kFleetKey, "agv_2"), kNonce, "agv_1", "", "");
+  const std::vector<std::pair<std::string, std::string>> impostors = {
+    {"0 HELLO version=2 vehicle=agv_1\n", "authentication failed for vehicle agv_1: no proof"},
+    {hello("agv_1", "", "", kNonce, other_key), "authentication failed for vehicle agv_1: wrong proof"},
+    {"0 HELLO version=2 vehicle=agv_1 proof=" + agv_2_proof + "\n", "wrong proof"},    // agv_2's key
+    {hello("agv_1", "", "", "ffffffffffffffffffffffffffffffff"), "wrong proof"},       // another nonce: a replay
+    {"0 HELLO version=2 vehicle=ghost\n", "authentication failed for vehicle ghost"},  // before "unknown"
+  };
+  for (const auto& [line, reason] : impostors)
+  {
+    Scheduler scheduler;
+    auto session = scheduler.connect(0.0);
+    session->receive(line, 0.0);
+    EXPECT_TRUE(session->closed()) << line;
+    EXPECT_NE(refusalOf(*session).find(reason), std::string::npos) << line;
+    EXPECT_TRUE(scheduler.streams.empty()) << "no stream is even created for " << line;
+  }
+  // The resume request is covered too: a proven fresh HELLO turned into a resume is refused.
+  Scheduler scheduler;
+  auto session = scheduler.connect(0.0);
+  const std::string fresh = hello("agv_1");
+  session->receive("0 HELLO version=2 vehicle=agv_1 session=t-1 last_seq=0" + fresh.substr(fresh.find(" proof=")), 0.0);
+  EXPECT_NE(refusalOf(*session).find("wrong proof"), std::string::npos);
+  // Upper-case hex is the same proof.
+  auto upper = scheduler.connect(0.0);
+  std::string shouted = hello("agv_1");
+  for (std::size_t i = shouted.find("proof=") + 6; i < shouted.size(); ++i)
+    shouted[i] = static_cast<char>(std::toupper(static_cast<unsigned char>(shouted[i])));
+  upper->receive(shouted, 0.0);
+  EXPECT_TRUE(upper->established());
+}
+
+TEST(GotoSessionTest, ARecordedHelloIsRefusedOnAnotherConnection)
+{
+  Scheduler scheduler;
+  auto first = scheduler.connect(0.0, kNonce);
+  const std::string recorded = hello("agv_1");
+  first->receive(recorded, 0.0);
+  ASSERT_TRUE(first->established());
+  first->close("gone");
+  auto replay = scheduler.connect(1.0, "fedcba9876543210fedcba9876543210");
+  replay->receive(recorded, 1.0);
+  EXPECT_TRUE(replay->closed());
+  EXPECT_NE(refusalOf(*replay).find("wrong proof"), std::string::npos);
+  EXPECT_FALSE(scheduler.streams.at("agv_1").attached());
+}
+
+TEST(GotoSessionTest, AnImpostorNeitherTakesNorDisturbsTheSession)
+{
+  Scheduler scheduler;
+  auto real = established(scheduler);
+  GotoStream& stream = scheduler.streams.at("agv_1");
+  ASSERT_NE(real->send(parseLine(gotoLine(0, 3)).message, 0.5), 0u);
+  real->takeOutput();
+  auto impostor = scheduler.connect(1.0);
+  impostor->receive("0 HELLO version=2 vehicle=agv_1 session=t-1 last_seq=1\n", 1.0);
+  // Refused for the proof, not for the session it would take: it learns nothing about agv_1.
+  EXPECT_EQ(refusalOf(*impostor).find("already has a session"), std::string::npos);
+  EXPECT_TRUE(impostor->closed());
+  EXPECT_EQ(impostor->stream(), nullptr);
+  EXPECT_TRUE(real->established());
+  EXPECT_TRUE(stream.attached());
+  EXPECT_EQ(stream.unacked().size(), 1u) << "the impostor's last_seq acknowledged nothing";
+  EXPECT_EQ(real->send(parseLine(gotoLine(0, 4)).message, 1.5), 2u);
+  EXPECT_EQ(real->takeOutput(), gotoLine(2, 4));
 }
 
 TEST(GotoSessionTest, AcknowledgesDataAndDropsDuplicates)
@@ -303,7 +422,7 @@ TEST(GotoSessionTest, UnsequencedRulesAndNoErrorPingPong)
   EXPECT_NE(session->takeOutput().find("ERROR ref=5"), std::string::npos);
   session->receive("0 POSE x=1 y=2 yaw=0\n", 1.0);
   EXPECT_NE(session->takeOutput().find("needs%20a%20sequence%20number"), std::string::npos);
-  session->receive("0 HELLO version=1 vehicle=agv_1\n", 1.0);
+  session->receive(hello("agv_1"), 1.0);
   EXPECT_NE(session->takeOutput().find("unexpected%20HELLO"), std::string::npos);
   session->receive("0 HEARTBEAT\n\n   \r\n", 1.0);
   EXPECT_EQ(session->takeOutput(), "");
@@ -361,10 +480,10 @@ TEST(GotoSessionTest, PartialLinesAcrossReceives)
 {
   Scheduler scheduler;
   auto session = scheduler.connect(0.0);
-  const std::string bytes = "0 HELLO version=1 vehicle=agv_2\n1 POSE x=1 y=2 yaw=0\n2 LIFTED lift=4 ok=0 reason=jam\n";
+  const std::string bytes = hello("agv_2") + "1 POSE x=1 y=2 yaw=0\n2 LIFTED lift=4 ok=0 reason=jam\n";
   for (char c : bytes)
     session->receive(&c, 1, 0.5);
-  EXPECT_EQ(session->takeOutput(), "0 WELCOME version=1 session=t-1\n0 ACK ack=1\n0 ACK ack=2\n");
+  EXPECT_EQ(session->takeOutput(), "0 WELCOME version=2 session=t-1\n0 ACK ack=1\n0 ACK ack=2\n");
   const auto data = eventsOf(*session, GotoEvent::Kind::Data);
   ASSERT_EQ(data.size(), 2u);
   EXPECT_EQ(std::get<LiftedReport>(data[1].payload).reason, "jam");
@@ -418,17 +537,24 @@ TEST(GotoSessionTest, BlankLinesDoNotHoldOffTheHandshakeDeadline)
   ASSERT_EQ(closed.size(), 1u);
   EXPECT_FALSE(closed[0].was_established);
 
-  // The vehicle side alike: a scheduler that answers HELLO with blank lines only is given up.
+  // The vehicle side alike: a scheduler that sends blank lines only, before or after its
+  // CHALLENGE, is given up (one that sends none at all is older than version 2).
   GotoStream stream;
-  GotoSession vehicle(GotoSessionConfig(), "agv_1", stream, 0.0);
+  GotoSession vehicle(GotoSessionConfig(), "agv_1", deriveVehicleKey(kFleetKey, "agv_1"), stream, 0.0);
   vehicle.receive("\n", 2.0);
   vehicle.tick(3.0);
   EXPECT_TRUE(vehicle.closed());
-  EXPECT_NE(vehicle.closeReason().find("no answer to HELLO"), std::string::npos);
+  EXPECT_NE(vehicle.closeReason().find("no CHALLENGE"), std::string::npos);
+  GotoStream challenged_stream;
+  auto challenged = challengedVehicle(challenged_stream, 0.0);
+  challenged->receive("\n", 2.0);
+  challenged->tick(3.0);
+  EXPECT_TRUE(challenged->closed());
+  EXPECT_NE(challenged->closeReason().find("no answer to HELLO"), std::string::npos);
 
   // A session established in time is not affected: from then on blank lines keep it alive.
   auto in_time = scheduler.connect(20.0);
-  in_time->receive("0 HELLO version=1 vehicle=agv_2\n", 22.0);
+  in_time->receive(hello("agv_2"), 22.0);
   for (double t = 22.5; t < 30.0; t += 0.5)
   {
     in_time->receive("\n", t);
@@ -450,7 +576,7 @@ public:
   void connect(double now)
   {
     to_vehicle = scheduler.connect(now);
-    to_scheduler = std::make_unique<GotoSession>(GotoSessionConfig(), "agv_1", vehicle_stream, now);
+    to_scheduler = challengedVehicle(vehicle_stream, now);
     exchange(*to_scheduler, *to_vehicle, now);
   }
   void drop()
@@ -485,17 +611,17 @@ TEST(GotoSessionTest, ResumeResendsUnackedInOrderAndNothingTwice)
   link.drop();
 
   link.to_vehicle = link.scheduler.connect(2.0);
-  link.to_scheduler = std::make_unique<GotoSession>(GotoSessionConfig(), "agv_1", link.vehicle_stream, 2.0);
-  const std::string hello = link.to_scheduler->takeOutput();
-  EXPECT_EQ(hello, "0 HELLO version=1 vehicle=agv_1 session=" + session_id + " last_seq=1\n");
-  link.to_vehicle->receive(hello, 2.0);
+  link.to_scheduler = challengedVehicle(link.vehicle_stream, 2.0);
+  const std::string resume = link.to_scheduler->takeOutput();
+  EXPECT_EQ(resume, hello("agv_1", session_id, "1"));
+  link.to_vehicle->receive(resume, 2.0);
   EXPECT_EQ(link.to_vehicle->takeOutput(),
-            "0 WELCOME version=1 session=" + session_id + " resume=1\n" + gotoLine(2, 12));
+            "0 WELCOME version=2 session=" + session_id + " resume=1\n" + gotoLine(2, 12));
   const auto established = eventsOf(*link.to_vehicle, GotoEvent::Kind::Established);
   ASSERT_EQ(established.size(), 1u);
   EXPECT_TRUE(established[0].resumed);
 
-  link.to_scheduler->receive("0 WELCOME version=1 session=" + session_id + " resume=1\n" + gotoLine(2, 12), 2.0);
+  link.to_scheduler->receive("0 WELCOME version=2 session=" + session_id + " resume=1\n" + gotoLine(2, 12), 2.0);
   const std::vector<std::string> from_vehicle = splitLines(link.to_scheduler->takeOutput());
   ASSERT_EQ(from_vehicle.size(), 2u);
   EXPECT_EQ(from_vehicle[0], "2 ARRIVED goto=2 node=12") << "only the unprocessed report is resent";
@@ -533,9 +659,9 @@ TEST(GotoSessionTest, AFreshHelloStartsANewSession)
   // The vehicle restarted: it remembers nothing and numbers from 1 again.
   GotoStream restarted(256, kGotoMaxLineBytes, "");
   link.to_vehicle = link.scheduler.connect(2.0);
-  GotoSession vehicle(GotoSessionConfig(), "agv_1", restarted, 2.0);
-  link.to_vehicle->receive(vehicle.takeOutput(), 2.0);
-  EXPECT_EQ(link.to_vehicle->takeOutput(), "0 WELCOME version=1 session=t-2\n");
+  auto vehicle = challengedVehicle(restarted, 2.0);
+  link.to_vehicle->receive(vehicle->takeOutput(), 2.0);
+  EXPECT_EQ(link.to_vehicle->takeOutput(), "0 WELCOME version=2 session=t-2\n");
   const auto established = eventsOf(*link.to_vehicle, GotoEvent::Kind::Established);
   ASSERT_EQ(established.size(), 1u);
   EXPECT_FALSE(established[0].resumed);
@@ -547,15 +673,14 @@ TEST(GotoSessionTest, AFreshHelloStartsANewSession)
 
 TEST(GotoSessionTest, InconsistentResumeRequestsStartAfresh)
 {
-  for (const std::string& hello : {std::string("0 HELLO version=1 vehicle=agv_1 session=t-1 last_seq=7\n"),
-                                   std::string("0 HELLO version=1 vehicle=agv_1 session=other last_seq=0\n")})
+  for (const std::string& resume : {hello("agv_1", "t-1", "7"), hello("agv_1", "other", "0")})
   {
     Link link;
     link.connect(0.0);
     link.drop();
     link.to_vehicle = link.scheduler.connect(1.0);
-    link.to_vehicle->receive(hello, 1.0);
-    EXPECT_EQ(link.to_vehicle->takeOutput(), "0 WELCOME version=1 session=t-2\n") << hello;
+    link.to_vehicle->receive(resume, 1.0);
+    EXPECT_EQ(link.to_vehicle->takeOutput(), "0 WELCOME version=2 session=t-2\n") << resume;
   }
 }
 
@@ -569,7 +694,7 @@ TEST(GotoSessionTest, VehicleForgetsWhenTheSchedulerRestarted)
 
   Scheduler fresh;  // a restarted scheduler: no streams
   auto to_vehicle = fresh.connect(2.0);
-  link.to_scheduler = std::make_unique<GotoSession>(GotoSessionConfig(), "agv_1", link.vehicle_stream, 2.0);
+  link.to_scheduler = challengedVehicle(link.vehicle_stream, 2.0);
   exchange(*link.to_scheduler, *to_vehicle, 2.0);
   const auto established = eventsOf(*link.to_scheduler, GotoEvent::Kind::Established);
   ASSERT_EQ(established.size(), 1u);
@@ -581,23 +706,40 @@ TEST(GotoSessionTest, VehicleForgetsWhenTheSchedulerRestarted)
 TEST(GotoSessionTest, VehicleSideHandlesRefusalsAndBadAnswers)
 {
   GotoStream stream;
-  GotoSession refused(GotoSessionConfig(), "agv_1", stream, 0.0);
-  EXPECT_EQ(refused.takeOutput(), "0 HELLO version=1 vehicle=agv_1\n");
-  refused.receive("0 REFUSED reason=unknown%20vehicle\n", 0.1);
-  EXPECT_TRUE(refused.closed());
-  const auto refusals = eventsOf(refused, GotoEvent::Kind::Refused);
+  auto refused = challengedVehicle(stream, 0.0);
+  EXPECT_EQ(refused->takeOutput(), hello("agv_1"));
+  refused->receive("0 REFUSED reason=unknown%20vehicle\n", 0.1);
+  EXPECT_TRUE(refused->closed());
+  const auto refusals = eventsOf(*refused, GotoEvent::Kind::Refused);
   ASSERT_EQ(refusals.size(), 1u);
   EXPECT_EQ(refusals[0].text, "unknown vehicle");
 
   for (const std::string answer :
-       {"1 GOTO node=1 x=0 y=0 yaw=0 path=0,0\n", "0 WELCOME version=1\n", "0 WELCOME version=3 session=a\n",
-        "0 WELCOME version=1 session=a resume=0\n", "4 WELCOME version=1 session=a\n", "\xff\n"})
+       {"1 GOTO node=1 x=0 y=0 yaw=0 path=0,0\n", "0 WELCOME version=2\n", "0 WELCOME version=3 session=a\n",
+        "0 WELCOME version=2 session=a resume=0\n", "4 WELCOME version=2 session=a\n", "\xff\n"})
   {
     GotoStream fresh;
-    GotoSession session(GotoSessionConfig(), "agv_1", fresh, 0.0);
-    session.receive(answer, 0.1);
-    EXPECT_TRUE(session.closed()) << answer;
+    auto session = challengedVehicle(fresh, 0.0);
+    session->receive(answer, 0.1);
+    EXPECT_TRUE(session->closed()) << answer;
   }
+  // Before the CHALLENGE: anything else, or a CHALLENGE it cannot answer, ends the attempt unanswered.
+  for (const std::string& first : std::vector<std::string>{
+         "0 WELCOME version=2 session=a\n", "0 CHALLENGE version=1 nonce=" + kNonce + "\n", "0 CHALLENGE version=2\n",
+         "0 CHALLENGE version=2 nonce=xyz\n", "3 CHALLENGE version=2 nonce=" + kNonce + "\n", "\xff\n"})
+  {
+    GotoStream fresh;
+    GotoSession session(GotoSessionConfig(), "agv_1", deriveVehicleKey(kFleetKey, "agv_1"), fresh, 0.0);
+    session.receive(first, 0.1);
+    EXPECT_TRUE(session.closed()) << first;
+    EXPECT_EQ(session.takeOutput(), "") << first;
+  }
+  // Refused before the handshake began (too many connections): heard as a refusal.
+  GotoStream crowded_stream;
+  GotoSession crowded(GotoSessionConfig(), "agv_1", deriveVehicleKey(kFleetKey, "agv_1"), crowded_stream, 0.0);
+  crowded.receive(kChallenge + "0 REFUSED reason=too%20many%20connections\n", 0.1);
+  EXPECT_TRUE(crowded.closed());
+  EXPECT_EQ(eventsOf(crowded, GotoEvent::Kind::Refused).size(), 1u);
 }
 
 TEST(GotoSessionTest, RandomBytesKeepAnEstablishedSessionAlive)

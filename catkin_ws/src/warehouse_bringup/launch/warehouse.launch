@@ -23,6 +23,8 @@
   <arg name="des_port_param" default="/task_scheduler/bound_port" doc="des with port 0: where the fleet reads the
        GoTo port (a test may publish it there itself once it is ready for the fleet)"/>
   <arg name="exit_when_done" default="true"/>
+  <arg name="fleet_key_file" default="" doc="the GoTo fleet key file, for the scheduler and the simulated vehicles;
+       empty: a local one, $ROS_HOME/goto_fleet.key, created if absent (task_scheduler/scripts/goto_key)"/>
   <arg name="headless" default="true"/>
   <arg name="real_time_factor" default="4" doc="ode: 1 = wall-clock pace, 0 = as fast as the simulator can (the
        controllers of a 4-vehicle fleet on 2 cores keep up with about 4)"/>
@@ -75,6 +77,7 @@
     <arg name="supervisor" value="$(arg supervisor)"/>
     <arg name="vehicles" value="$(arg vehicles)"/>
     <arg name="port" value="$(arg port)"/>
+    <arg name="fleet_key_file" value="$(arg fleet_key_file)"/>
   </include>
 
   <group if="$(eval sim == 'des')">
@@ -84,6 +87,7 @@
       <arg name="port" value="$(arg port)"/>
       <arg name="port_param" value="$(arg des_port_param)"/>
       <arg name="exit_when_done" value="$(arg exit_when_done)"/>
+      <arg name="fleet_key_file" value="$(arg fleet_key_file)"/>
     </include>
   </group>
   <!-- The ODE physics world: the simulator is the vehicles' driver, and every vehicle runs its
@@ -103,6 +107,7 @@
     <node pkg="warehouse_bringup" type="vehicle_fleet" name="vehicle_fleet" output="screen" required="true">
       <param name="vehicles" value="$(arg vehicles)"/>
       <param name="port" value="$(arg port)"/>
+      <param name="fleet_key_file" value="$(arg fleet_key_file)"/>
     </node>
   </group>
   <group unless="$(eval sim in ('des', 'ode'))">

@@ -5,6 +5,7 @@
   <arg name="port" default="7373" doc="the scheduler's GoTo port; 0: read from port_param"/>
   <arg name="port_param" default="/task_scheduler/bound_port" doc="with port 0: where the scheduler publishes its port"/>
   <arg name="exit_when_done" default="true"/>
+  <arg name="fleet_key_file" default="" doc="the GoTo fleet key file (64 hex digits); empty: a local one, $ROS_HOME/goto_fleet.key, created if absent"/>
   <node pkg="warehousim" type="warehousim_node" name="warehousim" output="screen" required="true">
     <rosparam command="load" file="$(find warehousim)/config/default.yaml"/>
     <param name="scenario_dir" value="$(arg scenario)"/>
@@ -12,5 +13,7 @@
     <param name="port" value="$(arg port)"/>
     <param name="port_param" value="$(arg port_param)"/>
     <param name="exit_when_done" value="$(arg exit_when_done)"/>
+    <param if="$(eval fleet_key_file == '')" name="fleet_key_file" command="$(find task_scheduler)/scripts/goto_key local"/>
+    <param unless="$(eval fleet_key_file == '')" name="fleet_key_file" value="$(arg fleet_key_file)"/>
   </node>
 </launch>

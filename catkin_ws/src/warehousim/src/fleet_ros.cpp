@@ -35,6 +35,7 @@ public:
     options.vehicle_id = world.vehicleName(vehicle);
     options.host = params.host;
     options.port = port;
+    options.key = task_scheduler::deriveVehicleKey(params.fleet_key, options.vehicle_id);
     client_ = std::make_unique<task_scheduler::GotoClient>(options, *this);
   }
   void onGoto(std::uint64_t seq, const task_scheduler::MoveCommand& command) override
@@ -103,6 +104,7 @@ FleetNodeParams loadFleetNodeParams(const ros::NodeHandle& private_nh)
   private_nh.param("host", params.host, params.host);
   private_nh.param("port", params.port, params.port);
   private_nh.param("port_param", params.port_param, params.port_param);
+  private_nh.param("fleet_key_file", params.fleet_key_file, params.fleet_key_file);
   private_nh.param("sync_timeout_s", params.sync_timeout_s, params.sync_timeout_s);
   private_nh.param("max_time_s", params.max_time_s, params.max_time_s);
   private_nh.param("exit_when_done", params.exit_when_done, params.exit_when_done);
@@ -123,6 +125,19 @@ FleetNodeParams loadFleetNodeParams(const ros::NodeHandle& private_nh)
     invalid = "port_param: needed with port 0";
   if (invalid.empty() && !(params.sync_timeout_s > 0.0))
     invalid = "sync_timeout_s: must be > 0";
+  if (invalid.empty() && params.fleet_key_file.empty())
+    invalid = "fleet_key_file: required (the GoTo fleet key the scheduler holds)";
+  if (invalid.empty())
+  {
+    try
+    {
+      params.fleet_key = task_scheduler::loadKeyFile(params.fleet_key_file);
+    }
+    catch (const std::exception& e)
+    {
+      invalid = std::string("fleet_key_file: ") + e.what();
+    }
+  }
   if (!invalid.empty())
     throw std::invalid_argument(private_nh.getNamespace() + "/" + invalid);
   return params;

@@ -12,6 +12,11 @@ struct BridgeParams
   /// With port 0: the ROS parameter where the scheduler publishes the port it bound (it set its own
   /// port to 0, so several systems share a host); the node waits for it before connecting.
   std::string port_param = "/task_scheduler/bound_port";
+  /// The GoTo key that proves this vehicle's HELLO: exactly one of the two. key_file: this vehicle's
+  /// own key (`goto_key derive`), what a real robot should hold; fleet_key_file: the fleet key, from
+  /// which the vehicle's is derived (a simulation on the scheduler's host).
+  std::string key_file = "";
+  std::string fleet_key_file = "";
   double heartbeat_period_s = 1.0;   ///< s between heartbeats
   double heartbeat_timeout_s = 3.0;  ///< the link is lost after this long with nothing received
   double reconnect_min_s = 0.5;      ///< first reconnect back-off

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "task_scheduler/goto_auth.h"
 #include "task_scheduler/goto_message.h"
 
 namespace task_scheduler
@@ -40,7 +41,10 @@ public:
 /// Where to connect, and the link's timing and limits.
 struct GotoClientOptions
 {
-  std::string vehicle_id;            ///< required: the id the scheduler knows this vehicle by
+  std::string vehicle_id;  ///< required: the id the scheduler knows this vehicle by
+  /// required: this vehicle's key, which proves its HELLO (loadVehicleKey: its own key file, or
+  /// derived from the fleet key file); all zero: not set
+  GotoKey key{};
   std::string host = "127.0.0.1";    ///< scheduler address or host name
   int port = 7373;                   ///< scheduler GoTo port
   double heartbeat_period_s = 1.0;   ///< HEARTBEAT after this long with nothing sent

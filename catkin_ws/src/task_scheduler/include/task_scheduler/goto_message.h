@@ -12,14 +12,17 @@
 
 namespace task_scheduler
 {
-/// The protocol version this code speaks (HELLO and WELCOME `version=`).
-constexpr std::uint64_t kGotoVersion = 1;
+/// The protocol version this code speaks (CHALLENGE, HELLO and WELCOME `version=`). 2: the vehicle
+/// proves its key in HELLO; a version-1 peer is refused.
+constexpr std::uint64_t kGotoVersion = 2;
 /// The protocol's line limit, newline included; receivers may be configured for more, never senders.
 constexpr std::size_t kGotoMaxLineBytes = 4096;
 /// Free texts (reasons, fault texts) are cut to this many bytes before percent-encoding.
 constexpr std::size_t kGotoMaxTextBytes = 512;
 /// Longest vehicle id, session id or fault code.
 constexpr std::size_t kGotoMaxTokenBytes = 64;
+/// Hex digits of a HELLO proof (an HMAC-SHA256).
+constexpr std::size_t kGotoProofDigits = 64;
 
 /// A lane-graph node id as carried on the wire (unsigned decimal).
 using GotoNodeId = std::uint32_t;
@@ -34,7 +37,7 @@ struct GotoPoint
 /// One message, untyped: what a line holds.
 struct GotoMessage
 {
-  std::uint64_t seq = 0;  ///< 0: unsequenced (HELLO, WELCOME, REFUSED, ACK, HEARTBEAT, ERROR)
+  std::uint64_t seq = 0;  ///< 0: unsequenced (CHALLENGE, HELLO, WELCOME, REFUSED, ACK, HEARTBEAT, ERROR)
   std::string type;       ///< upper case, e.g. "GOTO"
   /// key=value pairs in line order; values as on the wire (texts percent-encoded).
   std::vector<std::pair<std::string, std::string>> fields;
@@ -51,7 +54,7 @@ std::string encode(const GotoMessage& message);
 /// Empty if message would encode to a line parseLine accepts, else what is wrong (size not checked).
 std::string checkMessage(const GotoMessage& message);
 
-/// Link messages (HELLO, WELCOME, REFUSED, ACK, HEARTBEAT, ERROR) carry seq 0 and are never
+/// Link messages (CHALLENGE, HELLO, WELCOME, REFUSED, ACK, HEARTBEAT, ERROR) carry seq 0 and are never
 /// acknowledged; every other type is a data message, seq >= 1.
 bool isLinkType(const std::string& type);
 /// Empty if message's seq fits its type (section 4 of the protocol), else what is wrong. An ERROR
@@ -111,6 +114,8 @@ public:
   bool readToken(const std::string& key, std::string& value, bool required = true);
   /// A percent-encoded free text, decoded.
   bool readText(const std::string& key, std::string& value, bool required = false);
+  /// Exactly `digits` hex digits (nonces, proofs), as on the wire.
+  bool readHex(const std::string& key, std::string& value, std::size_t digits, bool required = true);
   /// A polyline of at least one point.
   bool readPolyline(const std::string& key, std::vector<GotoPoint>& points, bool required = true);
 
@@ -130,7 +135,14 @@ private:
 
 // Typed messages, one struct per message type (docs/goto_protocol.md section 3).
 
-/// Vehicle -> scheduler, the first message of a connection.
+/// Scheduler -> vehicle, the first message of a connection: the nonce the HELLO's proof must cover.
+struct ChallengeMessage
+{
+  std::uint64_t version = kGotoVersion;
+  std::string nonce;  ///< 2 * kGotoNonceBytes hex digits, fresh for every connection
+};
+
+/// Vehicle -> scheduler, the answer to CHALLENGE.
 struct HelloMessage
 {
   std::uint64_t version = kGotoVersion;
@@ -138,6 +150,7 @@ struct HelloMessage
   std::string session;         ///< when resuming: the session id of the last WELCOME; else empty
   bool resume = false;         ///< last_seq present: the vehicle asks to resume its session
   std::uint64_t last_seq = 0;  ///< resume: the last scheduler seq the vehicle processed
+  std::string proof;           ///< 64 hex digits: helloProof (goto_auth.h); empty: none (refused)
 };
 
 /// Scheduler -> vehicle, the answer to an accepted HELLO.
@@ -224,6 +237,7 @@ struct ErrorMessage
 /// @name The message of a typed value (seq 0: GotoStream numbers data messages). Values are not
 /// checked: see validateMessage.
 /// @{
+GotoMessage toMessage(const ChallengeMessage& challenge);
 GotoMessage toMessage(const HelloMessage& hello);
 GotoMessage toMessage(const WelcomeMessage& welcome);
 GotoMessage toMessage(const RefusedMessage& refused);
@@ -243,6 +257,7 @@ GotoMessage makeHeartbeat();
 /// The type and the keys are checked, and the seq of link messages (0, see checkSeq); the seq of a
 /// data message is the session's business. Unknown keys are ignored.
 /// @{
+std::string fromMessage(const GotoMessage& message, ChallengeMessage& challenge);
 std::string fromMessage(const GotoMessage& message, HelloMessage& hello);
 std::string fromMessage(const GotoMessage& message, WelcomeMessage& welcome);
 std::string fromMessage(const GotoMessage& message, RefusedMessage& refused);

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "task_scheduler/goto_auth.h"
 #include "task_scheduler/goto_message.h"
 #include "task_scheduler/scheduler_params.h"
 
@@ -36,7 +37,8 @@ public:
   virtual void onFault(const std::string& /*vehicle*/, const FaultReport& /*report*/) {}
   /// The vehicle sent ERROR about a message of ours (ref: its seq, 0 if unknown).
   virtual void onPeerError(const std::string& /*vehicle*/, std::uint64_t /*ref*/, const std::string& /*reason*/) {}
-  /// Worth a log line: refused connections, lines answered with ERROR. peer: vehicle id or address.
+  /// Worth a log line: refused connections (a failed authentication names the vehicle claimed, and
+  /// peer is then the address), lines answered with ERROR. peer: vehicle id or address.
   virtual void onNotice(const std::string& /*peer*/, const std::string& /*text*/) {}
 };
 
@@ -56,10 +58,12 @@ struct GotoServerOptions
 class GotoServer
 {
 public:
-  /// Listens on params.address:params.port; port 0 picks an ephemeral port (see port()).
-  /// @throws std::invalid_argument on invalid params or options (naming the field)
+  /// Listens on params.address:params.port; port 0 picks an ephemeral port (see port()). Every
+  /// connection is challenged; only a HELLO proven with the vehicle's key derived from fleet_key
+  /// (goto_auth.h) gets a session, any other is REFUSED without touching that vehicle's session.
+  /// @throws std::invalid_argument on invalid params or options, or a zero fleet_key (naming the field)
   /// @throws std::runtime_error if it cannot listen (bad address, port in use)
-  GotoServer(const SchedulerParams& params, GotoServerHandler& handler,
+  GotoServer(const SchedulerParams& params, const GotoKey& fleet_key, GotoServerHandler& handler,
              const GotoServerOptions& options = GotoServerOptions());
   ~GotoServer();
   GotoServer(const GotoServer&) = delete;

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "task_scheduler/goto_auth.h"
 #include "task_scheduler/goto_message.h"
 
 namespace task_scheduler
@@ -142,21 +143,27 @@ class GotoSession
 public:
   enum class State
   {
-    AwaitHello,    ///< scheduler side, before the vehicle's HELLO
-    AwaitWelcome,  ///< vehicle side, HELLO sent
-    Established,   ///< WELCOME exchanged: data flows
-    Closed         ///< for good; a reconnect is a new GotoSession
+    AwaitHello,      ///< scheduler side, CHALLENGE sent, before the vehicle's HELLO
+    AwaitChallenge,  ///< vehicle side, connected, before the scheduler's CHALLENGE
+    AwaitWelcome,    ///< vehicle side, HELLO sent
+    Established,     ///< WELCOME exchanged: data flows
+    Closed           ///< for good; a reconnect is a new GotoSession
   };
 
-  /// Scheduler side: binds a HELLO to the vehicle's stream, or returns nullptr and sets the refusal
-  /// reason. Version, malformed HELLOs and a second session are checked by the session itself.
+  /// Scheduler side: binds an authenticated HELLO to the vehicle's stream, or returns nullptr and sets
+  /// the refusal reason. Version, proof, malformed HELLOs and a second session are checked by the
+  /// session itself; the acceptor is only asked once the proof is good.
   using Acceptor = std::function<GotoStream*(const HelloMessage& hello, std::string& refusal)>;
 
-  /// Scheduler side of a new connection.
-  GotoSession(const GotoSessionConfig& config, Acceptor acceptor, double now);
-  /// Vehicle side of a new connection: queues HELLO, asking to resume if stream was welcomed.
-  /// stream must outlive the session's use (close() detaches; the destructor does not touch it).
-  GotoSession(const GotoSessionConfig& config, const std::string& vehicle, GotoStream& stream, double now);
+  /// Scheduler side of a new connection: queues `CHALLENGE nonce=<nonce>`. nonce: fresh for this
+  /// connection (makeGotoNonce), never used for another; fleet_key: what the vehicles' keys derive from.
+  GotoSession(const GotoSessionConfig& config, const GotoKey& fleet_key, const std::string& nonce, Acceptor acceptor,
+              double now);
+  /// Vehicle side of a new connection: answers the CHALLENGE with a HELLO proven with vehicle_key,
+  /// asking to resume if stream was welcomed. stream must outlive the session's use (close()
+  /// detaches; the destructor does not touch it).
+  GotoSession(const GotoSessionConfig& config, const std::string& vehicle, const GotoKey& vehicle_key,
+              GotoStream& stream, double now);
 
   /// Handles received bytes: cuts lines (partial lines wait for the next call), replies, queues events.
   void receive(const char* data, std::size_t size, double now);
@@ -200,7 +207,10 @@ public:
 
 private:
   void handleLine(const GotoLine& line);
+  void handleChallenge(const ParseResult& parsed);
   void handleHello(const ParseResult& parsed);
+  /// Scheduler side: "" if hello's proof is this connection's, else why not.
+  std::string checkProof(const HelloMessage& hello, const GotoMessage& message) const;
   void handleWelcome(const ParseResult& parsed);
   void handleEstablished(const ParseResult& parsed);
   void handleControl(const GotoMessage& message);
@@ -219,6 +229,8 @@ private:
   State state_;
   std::string vehicle_;
   std::string close_reason_;
+  GotoKey key_{};                ///< scheduler side: the fleet key; vehicle side: this vehicle's key
+  std::string nonce_;            ///< scheduler side: this connection's CHALLENGE nonce
   bool asked_resume_ = false;    ///< vehicle side: the HELLO asked to resume
   std::uint64_t sent_upto_ = 0;  ///< highest stream seq queued on this connection
   double opened_;                ///< time the connection opened: the handshake's deadline runs from it

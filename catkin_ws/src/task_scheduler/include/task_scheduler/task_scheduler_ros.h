@@ -13,6 +13,7 @@
 #include <set>
 #include <string>
 
+#include "task_scheduler/goto_auth.h"
 #include "task_scheduler/goto_server.h"
 #include "task_scheduler/planner_sync.h"
 #include "task_scheduler/report_clock.h"
@@ -31,10 +32,15 @@ struct SchedulerNodeParams
   /// s a report's time (a simulator's virtual time) may be off the node's ROS time; beyond, or
   /// earlier than the vehicle's previous report, the report is refused with an ERROR
   double report_time_tolerance_s = 600.0;
+  /// required: the fleet key file (64 hex digits); the vehicles' keys derive from it (goto_auth.h).
+  /// The launch files create a local one under $ROS_HOME when none is given.
+  std::string fleet_key_file;
+  GotoKey fleet_key{};  ///< read from fleet_key_file by loadSchedulerNodeParams
 };
 
-/// Reads the SchedulerParams fields (same names) and the node's own from the private node handle.
-/// @throws std::invalid_argument naming the parameter that is invalid
+/// Reads the SchedulerParams fields (same names) and the node's own from the private node handle,
+/// and the fleet key from its file.
+/// @throws std::invalid_argument naming the parameter that is invalid (and the file, for the key)
 SchedulerNodeParams loadSchedulerNodeParams(const ros::NodeHandle& private_nh);
 
 class TaskSchedulerRos : public GotoServerHandler, public VehicleLink, public SchedulerListener

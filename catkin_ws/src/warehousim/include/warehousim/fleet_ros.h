@@ -33,6 +33,10 @@ struct FleetNodeParams
   std::string host = "127.0.0.1";
   int port = 7373;  ///< the scheduler's GoTo port; 0: read it from port_param once the scheduler has set it
   std::string port_param = "/task_scheduler/bound_port";  ///< where a scheduler on port 0 publishes its port
+  /// required: the GoTo fleet key file; each simulated vehicle proves its HELLO with the key derived
+  /// from it for its id (the simulator plays every vehicle, so it holds the fleet key)
+  std::string fleet_key_file;
+  task_scheduler::GotoKey fleet_key{};  ///< read from fleet_key_file by loadFleetNodeParams
   /// wall s the lock-step waits at most for the control side to answer before time goes on anyway
   /// (with a warning): a control side that stopped answering must not hang the simulation
   double sync_timeout_s = 10.0;
@@ -41,7 +45,7 @@ struct FleetNodeParams
   SimParams sim;
 };
 
-/// @throws std::invalid_argument naming the parameter that is missing or invalid
+/// @throws std::invalid_argument naming the parameter that is missing or invalid (and the file, for the key)
 FleetNodeParams loadFleetNodeParams(const ros::NodeHandle& private_nh);
 
 class FleetRos
