@@ -1,5 +1,8 @@
 """A raw GoTo client for system tests (docs/goto_protocol.md): lines as they go on the wire, so a test
 can send what no well-behaved vehicle would. Blocking, with timeouts, on wall time."""
+import hashlib
+import hmac
+import re
 import socket
 import threading
 import time
@@ -15,6 +18,31 @@ def scheduler_port(param="/task_scheduler/bound_port", timeout_s=60.0):
             return int(rospy.get_param(param))
         time.sleep(0.05)  # wall time: the scheduler sets it once it has its graph
     raise RuntimeError("no %s after %.0f s: the scheduler is not listening" % (param, timeout_s))
+
+
+def load_key(path):
+    """The 32 bytes of a key file (64 hex digits)."""
+    with open(path) as f:
+        text = f.read().strip()
+    if not re.fullmatch(r"[0-9a-fA-F]{64}", text):
+        raise ValueError("key file '%s': not a key" % path)
+    return bytes.fromhex(text)
+
+
+def fleet_key(param="/task_scheduler/fleet_key_file"):
+    """The scheduler's fleet key, read from the file its parameter names."""
+    return load_key(rospy.get_param(param))
+
+
+def vehicle_key(fleet, vehicle):
+    """A vehicle's key: HMAC-SHA256(fleet key, vehicle id)."""
+    return hmac.new(fleet, vehicle.encode("ascii"), hashlib.sha256).digest()
+
+
+def hello_proof(key, nonce, vehicle, session="", last_seq=""):
+    """The proof= of a HELLO (docs/goto_protocol.md section 5)."""
+    text = "GOTO2 HELLO nonce=%s vehicle=%s session=%s last_seq=%s" % (nonce, vehicle, session, last_seq)
+    return hmac.new(key, text.encode("ascii"), hashlib.sha256).hexdigest()
 
 
 class GotoLineClient:
@@ -93,8 +121,21 @@ class GotoLineClient:
             self.wait_for(lambda line: bool(self.commands), timeout_s=timeout_s)
         return self.commands.pop(0) if self.commands else None
 
-    def hello(self, vehicle):
-        self.send("0 HELLO version=1 vehicle=%s" % vehicle)
+    def challenge(self, timeout_s=5.0):
+        """The nonce of the scheduler's CHALLENGE (its first line), or None."""
+        line = self.wait_for(lambda line: line.startswith("0 CHALLENGE "), timeout_s=timeout_s)
+        return fields(line).get("nonce") if line else None
+
+    def hello(self, vehicle, key=None, proof=None):
+        """Answers the CHALLENGE with a HELLO: proven with key (a vehicle key), or carrying the given
+        proof, or none; the WELCOME or REFUSED line (None if neither came)."""
+        nonce = self.challenge()
+        line = "0 HELLO version=2 vehicle=%s" % vehicle
+        if key is not None and nonce is not None:
+            proof = hello_proof(key, nonce, vehicle)
+        if proof is not None:
+            line += " proof=%s" % proof
+        self.send(line)
         return self.wait_for(lambda line: line.startswith("0 WELCOME") or line.startswith("0 REFUSED"))
 
     def close(self):

@@ -3,7 +3,9 @@
 
 Parameters (private): pallets (expected count), timeout_s (wall), and optionally batch_args: the
 arguments of a batch run (`rosrun warehousim warehousim ...`) that must give the same figures, in
-one process without ROS or sockets, as this run through the ROS graph and the GoTo TCP interface.
+one process without ROS or sockets, as this run through the ROS graph and the GoTo TCP interface;
+and hostile_param, hostile_attempts: a hostile client's list of answers (tests/hostile_vehicle.py),
+which must hold that many, every one a REFUSED for a failed authentication.
 """
 import json
 import os
@@ -39,6 +41,21 @@ class ScenarioCheck(unittest.TestCase):
         batch_args = rospy.get_param("~batch_args", "")
         if batch_args:
             self.assert_same_as_batch(m, shlex.split(batch_args))
+        hostile_param = rospy.get_param("~hostile_param", "")
+        if hostile_param:
+            self.assert_hostile_refused(hostile_param, rospy.get_param("~hostile_attempts"))
+
+    def assert_hostile_refused(self, param, attempts):
+        deadline = time.time() + 30.0
+        outcomes = []
+        while time.time() < deadline and len(outcomes) < attempts:
+            outcomes = rospy.get_param(param, [])
+            time.sleep(0.1)
+        rospy.loginfo("scenario_check: the hostile client's answers: %s", outcomes)
+        self.assertEqual(len(outcomes), attempts, outcomes)
+        for outcome in outcomes:
+            self.assertTrue(outcome.startswith("0 REFUSED reason=authentication%20failed%20for%20vehicle%20agv_1"),
+                            outcome)
 
     def assert_same_as_batch(self, m, args):
         with tempfile.TemporaryDirectory() as tmp:

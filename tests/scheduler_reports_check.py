@@ -18,7 +18,7 @@ import rostest
 from warehouse_msgs.msg import (Assignment, AssignmentArray, Mission, MissionStatus, PalletEvent, VehicleState,
                                 VehicleStateArray)
 
-from goto_line_client import GotoLineClient, fields, scheduler_port
+from goto_line_client import GotoLineClient, fields, fleet_key, scheduler_port, vehicle_key
 
 
 def is_error_for(seq):
@@ -36,7 +36,7 @@ class SchedulerReportsCheck(unittest.TestCase):
         rospy.Subscriber("vehicle_states", VehicleStateArray, cls.on_states)
         rospy.Subscriber("pallet_events", PalletEvent, cls.on_event)
         cls.vehicle = GotoLineClient(scheduler_port())
-        welcome = cls.vehicle.hello("agv_1")
+        welcome = cls.vehicle.hello("agv_1", key=vehicle_key(fleet_key(), "agv_1"))
         assert welcome and welcome.startswith("0 WELCOME"), welcome
         cls.answered = 0
         # The first answer: mission 0 for agv_1, deliverable at once.

@@ -371,9 +371,10 @@ void TaskSchedulerRos::onFault(const std::string& vehicle, const FaultReport& re
 void TaskSchedulerRos::onNotice(const std::string& peer, const std::string& text)
 {
   // An impostor, or a vehicle with the wrong key: worth an operator's attention (peer: its address).
-  if (text.find("authentication failed") != std::string::npos)
+  const std::size_t failed = text.find("authentication failed");
+  if (failed != std::string::npos)
   {
-    ROS_WARN_STREAM("task_scheduler: GoTo HELLO from " << peer << " refused: " << text);
+    ROS_WARN_STREAM("task_scheduler: GoTo HELLO from " << peer << " refused, " << text.substr(failed));
     return;
   }
   ROS_INFO_STREAM("task_scheduler: " << peer << ": " << text);
