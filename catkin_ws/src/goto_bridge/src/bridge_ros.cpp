@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <task_scheduler/goto_auth.h>
+
 namespace goto_bridge
 {
 namespace
@@ -57,6 +59,16 @@ BridgeParams loadBridgeParams(const ros::NodeHandle& private_nh)
   if (!problem.empty())
     throw std::invalid_argument(private_nh.resolveName(problem.substr(0, problem.find(':'))) +
                                 problem.substr(problem.find(':')));
+  // Read now, so that a bad key file stops the node at once rather than once the scheduler is up.
+  const std::string key_param = p.key_file.empty() ? "fleet_key_file" : "key_file";
+  try
+  {
+    task_scheduler::loadVehicleKey(p.key_file, p.fleet_key_file, p.vehicle_id);
+  }
+  catch (const std::exception& e)
+  {
+    throw std::invalid_argument(private_nh.resolveName(key_param) + ": " + e.what());
+  }
   return p;
 }
 

@@ -7,10 +7,14 @@
 int main(int argc, char** argv)
 {
   ros::init(argc, argv, "goto_bridge");
+  // Outside the try: the last NodeHandle's end shuts ROS down, and the FATAL below would be lost.
+  ros::NodeHandle nh;
+  ros::NodeHandle private_nh("~");
   try
   {
-    ros::NodeHandle private_nh("~");
-    goto_bridge::BridgeRos node(ros::NodeHandle(), goto_bridge::loadBridgeParams(private_nh));
+    // A bad key file throws from the first timer callback (the Bridge is made once the port is
+    // known), through ros::spin().
+    goto_bridge::BridgeRos node(nh, goto_bridge::loadBridgeParams(private_nh));
     ros::spin();
   }
   catch (const std::exception& e)
