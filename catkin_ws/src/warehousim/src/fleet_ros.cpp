@@ -76,6 +76,11 @@ public:
     if (!resumed)
       reports_.clear();  // a new session numbers afresh; the old one's reports were dropped
   }
+  void onRefused(const std::string& reason) override
+  {
+    // E.g. a fleet key other than the scheduler's: the client retries, but the run cannot go on.
+    ROS_ERROR_STREAM_THROTTLE(5.0, "warehousim: " << world_.vehicleName(vehicle_) << ": HELLO refused: " << reason);
+  }
   void onNotice(const std::string& text) override { ROS_DEBUG_STREAM(world_.vehicleName(vehicle_) << ": " << text); }
   task_scheduler::GotoClient& client() { return *client_; }
   /// Notes the seq of a report sent, for a refusal to name it.
