@@ -28,14 +28,14 @@ class FleetRos::VehicleSession : public task_scheduler::GotoClientHandler
 {
 public:
   VehicleSession(SimWorld& world, const map_processing::LaneGraph& graph, std::size_t vehicle,
-                 const FleetNodeParams& params, int port)
+                 const FleetNodeParams& params, const task_scheduler::GotoKey& key, int port)
     : world_(world), graph_(graph), vehicle_(vehicle)
   {
     task_scheduler::GotoClientOptions options;
     options.vehicle_id = world.vehicleName(vehicle);
     options.host = params.host;
     options.port = port;
-    options.key = task_scheduler::deriveVehicleKey(params.fleet_key, options.vehicle_id);
+    options.key = key;
     client_ = std::make_unique<task_scheduler::GotoClient>(options, *this);
   }
   void onGoto(std::uint64_t seq, const task_scheduler::MoveCommand& command) override
@@ -78,8 +78,9 @@ public:
   }
   void onRefused(const std::string& reason) override
   {
-    // E.g. a fleet key other than the scheduler's: the client retries, but the run cannot go on.
-    ROS_ERROR_STREAM_THROTTLE(5.0, "warehousim: " << world_.vehicleName(vehicle_) << ": HELLO refused: " << reason);
+    // E.g. a key other than the scheduler's: the client retries with back-off (one line per
+    // attempt), but the run cannot start. Not throttled: ROS time stands still until it does.
+    ROS_ERROR_STREAM("warehousim: " << world_.vehicleName(vehicle_) << ": HELLO refused: " << reason);
   }
   void onNotice(const std::string& text) override { ROS_DEBUG_STREAM(world_.vehicleName(vehicle_) << ": " << text); }
   task_scheduler::GotoClient& client() { return *client_; }
@@ -110,6 +111,7 @@ FleetNodeParams loadFleetNodeParams(const ros::NodeHandle& private_nh)
   private_nh.param("port", params.port, params.port);
   private_nh.param("port_param", params.port_param, params.port_param);
   private_nh.param("fleet_key_file", params.fleet_key_file, params.fleet_key_file);
+  private_nh.param("key_dir", params.key_dir, params.key_dir);
   private_nh.param("sync_timeout_s", params.sync_timeout_s, params.sync_timeout_s);
   private_nh.param("max_time_s", params.max_time_s, params.max_time_s);
   private_nh.param("exit_when_done", params.exit_when_done, params.exit_when_done);
@@ -130,9 +132,10 @@ FleetNodeParams loadFleetNodeParams(const ros::NodeHandle& private_nh)
     invalid = "port_param: needed with port 0";
   if (invalid.empty() && !(params.sync_timeout_s > 0.0))
     invalid = "sync_timeout_s: must be > 0";
-  if (invalid.empty() && params.fleet_key_file.empty())
-    invalid = "fleet_key_file: required (the GoTo fleet key the scheduler holds)";
-  if (invalid.empty())
+  if (invalid.empty() && params.fleet_key_file.empty() == params.key_dir.empty())
+    invalid = params.key_dir.empty() ? "fleet_key_file: required (the GoTo fleet key the scheduler holds), or key_dir"
+                                     : "fleet_key_file: give fleet_key_file or key_dir, not both";
+  if (invalid.empty() && !params.fleet_key_file.empty())
   {
     try
     {
@@ -169,6 +172,23 @@ void FleetRos::onGraph(const warehouse_msgs::WarehouseGraph& message)
   const std::size_t count = params_.vehicles > 0 ? static_cast<std::size_t>(params_.vehicles)
                                                  : graph_->stations(map_processing::NodeKind::Dock).size();
   world_ = std::make_unique<SimWorld>(*graph_, params_.sim, count);
+  for (std::size_t v = 0; v < count; ++v)
+  {
+    const std::string name = world_->vehicleName(v);
+    if (params_.key_dir.empty())
+    {
+      keys_.push_back(task_scheduler::deriveVehicleKey(params_.fleet_key, name));
+      continue;
+    }
+    try
+    {
+      keys_.push_back(task_scheduler::loadKeyFile(params_.key_dir + "/" + name + ".key"));
+    }
+    catch (const std::exception& e)  // out of ros::spin(): the node stops with this
+    {
+      throw std::invalid_argument(ros::this_node::getName() + "/key_dir: " + e.what());
+    }
+  }
   monitor_ = std::make_unique<Monitor>(orders_, params_.sim.deadlock_timeout_s);
   sent_.assign(count, 0);
   tick_ = nh_.createWallTimer(ros::WallDuration(0.001), &FleetRos::onTick, this);
@@ -183,7 +203,7 @@ bool FleetRos::connectFleet()
   if (port == 0 && (!ros::param::getCached(params_.port_param, port) || port < 1 || port > 65535))
     return false;
   for (std::size_t v = 0; v < world_->vehicleCount(); ++v)
-    sessions_.push_back(std::make_unique<VehicleSession>(*world_, *graph_, v, params_, port));
+    sessions_.push_back(std::make_unique<VehicleSession>(*world_, *graph_, v, params_, keys_[v], port));
   ROS_INFO_STREAM("warehousim: " << sessions_.size() << " vehicles connecting to " << params_.host << ":" << port);
   return true;
 }

@@ -33,9 +33,12 @@ struct FleetNodeParams
   std::string host = "127.0.0.1";
   int port = 7373;  ///< the scheduler's GoTo port; 0: read it from port_param once the scheduler has set it
   std::string port_param = "/task_scheduler/bound_port";  ///< where a scheduler on port 0 publishes its port
-  /// required: the GoTo fleet key file; each simulated vehicle proves its HELLO with the key derived
-  /// from it for its id (the simulator plays every vehicle, so it holds the fleet key)
+  /// The GoTo keys the simulated vehicles prove their HELLOs with: exactly one of the two.
+  /// fleet_key_file: the fleet key, each vehicle's derived from it for its id (the simulator plays
+  /// every vehicle on the scheduler's host); key_dir: a directory of the vehicles' own keys,
+  /// `<vehicle id>.key` each (`goto_key derive`), for a simulator that must not hold the fleet key.
   std::string fleet_key_file;
+  std::string key_dir;
   task_scheduler::GotoKey fleet_key{};  ///< read from fleet_key_file by loadFleetNodeParams
   /// wall s the lock-step waits at most for the control side to answer before time goes on anyway
   /// (with a warning): a control side that stopped answering must not hang the simulation
@@ -78,6 +81,7 @@ private:
   std::unique_ptr<map_processing::LaneGraph> graph_;
   std::unique_ptr<SimWorld> world_;
   std::unique_ptr<Monitor> monitor_;
+  std::vector<task_scheduler::GotoKey> keys_;  ///< per vehicle, read once the fleet's size is known
   std::vector<std::unique_ptr<VehicleSession>> sessions_;
   warehouse_msgs::VehicleStateArray last_states_;
   std::deque<SimEvent> outbox_;      ///< reports of the current instant not yet sent
