@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <task_scheduler/goto_auth.h>
+
 namespace goto_bridge
 {
 namespace
@@ -44,6 +46,8 @@ BridgeParams loadBridgeParams(const ros::NodeHandle& private_nh)
   private_nh.param("host", p.host, p.host);
   private_nh.param("port", p.port, p.port);
   private_nh.param("port_param", p.port_param, p.port_param);
+  private_nh.param("key_file", p.key_file, p.key_file);
+  private_nh.param("fleet_key_file", p.fleet_key_file, p.fleet_key_file);
   private_nh.param("heartbeat_period_s", p.heartbeat_period_s, p.heartbeat_period_s);
   private_nh.param("heartbeat_timeout_s", p.heartbeat_timeout_s, p.heartbeat_timeout_s);
   private_nh.param("reconnect_min_s", p.reconnect_min_s, p.reconnect_min_s);
@@ -55,6 +59,16 @@ BridgeParams loadBridgeParams(const ros::NodeHandle& private_nh)
   if (!problem.empty())
     throw std::invalid_argument(private_nh.resolveName(problem.substr(0, problem.find(':'))) +
                                 problem.substr(problem.find(':')));
+  // Read now, so that a bad key file stops the node at once rather than once the scheduler is up.
+  const std::string key_param = p.key_file.empty() ? "fleet_key_file" : "key_file";
+  try
+  {
+    task_scheduler::loadVehicleKey(p.key_file, p.fleet_key_file, p.vehicle_id);
+  }
+  catch (const std::exception& e)
+  {
+    throw std::invalid_argument(private_nh.resolveName(key_param) + ": " + e.what());
+  }
   return p;
 }
 
