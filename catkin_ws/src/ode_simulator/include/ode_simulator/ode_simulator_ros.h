@@ -34,7 +34,9 @@ struct NodeParams
   /// /clock messages per simulated second; 0: every step. Every node of the graph takes each one,
   /// so a fast simulation with many nodes wants fewer.
   double clock_rate_hz = 0.0;
-  double control_wait_timeout_s = 2.0;  ///< wall s a lagging controller may hold time, then time goes on
+  /// Wall s a lagging controller may hold time, then time goes on (it may have died). Long: a shared machine
+  /// can starve a controller for seconds, and going on then blinds all of them at once (odometry timeouts).
+  double control_wait_timeout_s = 30.0;
   WorldParams world;
 
   /// Empty if valid, else "field: what is wrong".
