@@ -80,7 +80,8 @@ void expectLoadingOrder(const Outcome& outcome, const MissionPlan& plan)
   }
 }
 
-TEST(MissionPlannerTest, EveryMethodAndPolicyDeliversEverythingInOrder)
+/// Runs run(scenario, params) for S1-S3 with every method and release policy, and checks the loading order.
+void expectOrderWithEveryMethod(Outcome (*run)(const std::string&, PlannerParams))
 {
   for (const char* scenario : {"s1", "s2", "s3"})
     for (const char* method : {"munkres", "munkres_sa", "cyclic", "max_demand", "greedy"})
@@ -90,8 +91,13 @@ TEST(MissionPlannerTest, EveryMethodAndPolicyDeliversEverythingInOrder)
         PlannerParams params;
         params.method = method;
         params.release = release;
-        expectLoadingOrder(runToCompletion(scenario, params), scenarioPlan(scenario));
+        expectLoadingOrder(run(scenario, params), scenarioPlan(scenario));
       }
+}
+
+TEST(MissionPlannerTest, EveryMethodAndPolicyDeliversEverythingInOrder)
+{
+  expectOrderWithEveryMethod(runToCompletion);
 }
 
 TEST(MissionPlannerTest, OnPickupFetchesLaterGroupsEarly)
@@ -177,16 +183,7 @@ TEST(MissionPlannerTest, NextMissionsForBusyVehiclesNeverStallTheOrder)
 {
   // A vehicle fetching early (on_pickup) may hold a pallet that has to wait for earlier ones; given one of those
   // as its next mission, nobody would bring it (S3, munkres_sa: every vehicle ended parked).
-  for (const char* scenario : {"s1", "s2", "s3"})
-    for (const char* method : {"munkres", "munkres_sa", "cyclic", "max_demand", "greedy"})
-      for (const char* release : {"on_group_done", "on_pickup"})
-      {
-        SCOPED_TRACE(std::string(scenario) + " " + method + " " + release);
-        PlannerParams params;
-        params.method = method;
-        params.release = release;
-        expectLoadingOrder(runWithNextMissions(scenario, params), scenarioPlan(scenario));
-      }
+  expectOrderWithEveryMethod(runWithNextMissions);
 }
 
 TEST(MissionPlannerTest, OnlyIdleVehiclesAreDispatched)
