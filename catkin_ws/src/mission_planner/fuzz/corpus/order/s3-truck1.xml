@@ -1,0 +1,16 @@
+<?xml version="1.0"?>
+<!-- Table II, S3: Truck-1 makes three stops; loading is last-in first-out (stop 3 first). -->
+<truckOrder truck="Truck-1">
+  <stop id="1">
+    <pallet type="A" quantity="1"/>
+    <pallet type="B" quantity="1"/>
+    <pallet type="C" quantity="1"/>
+  </stop>
+  <stop id="2">
+    <pallet type="A" quantity="1"/>
+    <pallet type="B" quantity="1"/>
+  </stop>
+  <stop id="3">
+    <pallet type="B" quantity="1"/>
+  </stop>
+</truckOrder>

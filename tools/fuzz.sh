@@ -1,0 +1,149 @@
+#!/usr/bin/env bash
+# libFuzzer harnesses of the ROS-free cores, built outside catkin (clang++, ASan + UBSan).
+#   tools/fuzz.sh build          compile the fuzzers into catkin_ws/build_fuzz/
+#   tools/fuzz.sh run [NAME...]  run each for FUZZ_SECONDS (default 300); fails on a crash, a leak or a hang
+#   tools/fuzz.sh merge [NAME...] minimise what the runs found into the committed corpus (-merge=1)
+# Names: mif order goto_codec goto_session. Each corpus lives in <package>/fuzz/corpus/<name>/.
+# Runs write new inputs to catkin_ws/build_fuzz/corpus/<name>/ only: the committed corpus changes
+# by `merge`, deliberately. Crash inputs land in catkin_ws/build_fuzz/artifacts/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
+src=catkin_ws/src
+out=catkin_ws/build_fuzz
+CXX=${CXX:-clang++}
+JOBS=${JOBS:-2}
+FUZZ_SECONDS=${FUZZ_SECONDS:-300}
+# Leaks fail too; UBSan reports abort (no recovery) so they count as crashes.
+SAN=(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+CXXFLAGS=(-std=c++17 -O1 -g -Wall -Wextra "${SAN[@]}")
+all=(mif order goto_codec goto_session)
+
+package_of() {
+  case $1 in
+    mif) echo map_processing ;;
+    order) echo mission_planner ;;
+    goto_codec | goto_session) echo task_scheduler ;;
+    *) echo "fuzz.sh: unknown fuzzer '$1'" >&2; exit 2 ;;
+  esac
+}
+
+# The sources of map_processing_core, as its CMakeLists.txt lists them (one place to keep).
+core_sources() {
+  sed -n '/^add_library(${PROJECT_NAME}_core/,/)/p' "$src/$1/CMakeLists.txt" | grep -o 'src/[a-z_]*\.cpp' |
+    sed "s|^|$src/$1/|"
+}
+
+sources_of() {
+  case $1 in
+    mif) core_sources map_processing ;;
+    order) echo "$src/mission_planner/src/truck_order.cpp" ;;
+    # Only the codec and the session: the rest of the goto library is Boost.Asio transport.
+    goto_codec) echo "$src/task_scheduler/src/goto_message.cpp" ;;
+    goto_session) printf '%s\n' "$src/task_scheduler/src/goto_message.cpp" "$src/task_scheduler/src/goto_session.cpp" ;;
+  esac
+}
+
+flags_of() {
+  case $1 in
+    mif) echo "-I$src/map_processing/include $(pkg-config --cflags cairo) -I/usr/include/eigen3" ;;
+    order) echo "-I$src/mission_planner/include $(pkg-config --cflags tinyxml2)" ;;
+    goto_*) echo "-I$src/task_scheduler/include" ;;
+  esac
+}
+
+libs_of() {
+  case $1 in
+    mif) echo "$(pkg-config --libs cairo) -lyaml-cpp" ;;
+    order) pkg-config --libs tinyxml2 ;;
+  esac
+}
+
+# Compiles one source to an object with -fsanitize=fuzzer-no-link, unless it is newer than the
+# source and every header of its package (a header change rebuilds the package).
+compile() {
+  local name=$1 source=$2 object
+  object=$out/obj/$name/$(basename "${source%.cpp}").o
+  local newest
+  newest=$(find "$source" "$(dirname "$(dirname "$source")")/include" -newer "$object" 2>/dev/null | head -1 || true)
+  if [ -f "$object" ] && [ -z "$newest" ]; then return 0; fi
+  mkdir -p "$(dirname "$object")"
+  # shellcheck disable=SC2046
+  nice "$CXX" "${CXXFLAGS[@]}" -fsanitize=fuzzer-no-link $(flags_of "$name") -c "$source" -o "$object"
+}
+
+build() {
+  local name package
+  for name in "$@"; do
+    package=$(package_of "$name")
+    local harness=$src/$package/fuzz/${name}_fuzzer.cpp
+    mapfile -t sources < <(sources_of "$name")
+    # At most JOBS compilers at a time (the machine is shared); any failure fails the build.
+    local pids=() s
+    for s in "${sources[@]}" "$harness"; do
+      while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do wait -n; done
+      compile "$name" "$s" &
+      pids+=($!)
+    done
+    for s in "${pids[@]}"; do wait "$s"; done
+    local objects=()
+    for s in "${sources[@]}" "$harness"; do objects+=("$out/obj/$name/$(basename "${s%.cpp}").o"); done
+    # shellcheck disable=SC2046
+    nice "$CXX" "${CXXFLAGS[@]}" -fsanitize=fuzzer "${objects[@]}" $(libs_of "$name") -o "$out/${name}_fuzzer"
+    echo "fuzz.sh: built $out/${name}_fuzzer"
+  done
+}
+
+corpus_of() { echo "$src/$(package_of "$1")/fuzz/corpus/$1"; }
+dict_args() {
+  local dict
+  dict=$src/$(package_of "$1")/fuzz/$1.dict
+  if [ -f "$dict" ]; then echo "-dict=$dict"; fi
+}
+
+run() {
+  local name status=0
+  mkdir -p "$out/artifacts"
+  for name in "$@"; do
+    local work=$out/corpus/$name
+    mkdir -p "$work"
+    echo "fuzz.sh: $name for ${FUZZ_SECONDS}s"
+    # -timeout: one input taking seconds is a hang; -rss_limit_mb: a blow-up is a bug too.
+    # shellcheck disable=SC2046
+    if ! nice "$out/${name}_fuzzer" -max_total_time="$FUZZ_SECONDS" -timeout=10 -rss_limit_mb=2048 \
+      -max_len=8192 -print_final_stats=1 -artifact_prefix="$out/artifacts/$name-" $(dict_args "$name") \
+      "$work" "$(corpus_of "$name")" >"$out/$name.log" 2>&1; then
+      echo "fuzz.sh: $name FAILED, see $out/$name.log and $out/artifacts/"
+      grep -E 'ERROR|SUMMARY|==[0-9]+==' "$out/$name.log" | head -5 || true
+      status=1
+    fi
+    grep -E '^stat::number_of_executed_units|^#[0-9]+.*DONE|cov:' "$out/$name.log" | tail -2 || true
+  done
+  return $status
+}
+
+merge() {
+  local name
+  for name in "$@"; do
+    local corpus tmp
+    corpus=$(corpus_of "$name")
+    tmp=$out/merge/$name
+    rm -rf "$tmp" && mkdir -p "$tmp" "$corpus" "$out/corpus/$name"
+    # The committed corpus and the runs' finds, minimised to what adds coverage.
+    nice "$out/${name}_fuzzer" -merge=1 -max_len=8192 "$tmp" "$corpus" "$out/corpus/$name" >"$out/$name-merge.log" 2>&1
+    rm -rf "$corpus" && mv "$tmp" "$corpus"
+    echo "fuzz.sh: $name corpus: $(find "$corpus" -type f | wc -l) files"
+  done
+}
+
+command=${1:-run}
+shift || true
+names=("$@")
+if [ ${#names[@]} -eq 0 ]; then names=("${all[@]}"); fi
+mkdir -p "$out"
+case $command in
+  build) build "${names[@]}" ;;
+  run) build "${names[@]}" && run "${names[@]}" ;;
+  merge) merge "${names[@]}" ;;
+  *) echo "usage: tools/fuzz.sh build|run|merge [mif order goto_codec goto_session]" >&2; exit 2 ;;
+esac
