@@ -125,10 +125,11 @@ void ArcHolds::placeQueues()
       for (double s = last; s >= first - 1e-9;)
       {
         const Point2 here = pointAt(along, s);
-        const bool near_bend = std::any_of(bends.begin(), bends.end(), [&](double b)
-                                           { return map_processing::distance(pointAt(along, b), here) < separation; });
-        const auto section = static_cast<std::size_t>(std::count_if(bends.begin(), bends.end(),
-                                                                    [&](double b) { return b < s; }));
+        const bool near_bend =
+          std::any_of(bends.begin(), bends.end(),
+                      [&](double b) { return map_processing::distance(pointAt(along, b), here) < separation; });
+        const auto section =
+          static_cast<std::size_t>(std::count_if(bends.begin(), bends.end(), [&](double b) { return b < s; }));
         if (near_bend || (section > 0 && section == section_taken))
         {
           s -= 0.05;
