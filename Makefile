@@ -13,7 +13,7 @@ CATKIN_ARGS := -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release
 CATKIN_MAKE := cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS)
 DEVEL := source $(WS)/devel/setup.bash
 
-.PHONY: setup build test run bench table ode-table lint format clean
+.PHONY: setup build test run bench table ode-table lint format clean fuzz fuzz-merge sanitize
 
 setup:
 	@tools/setup.sh
@@ -37,6 +37,18 @@ table: build
 ode-table: build
 	@$(DEVEL) && tools/ode_table.py
 
+# libFuzzer harnesses of the cores, FUZZ_SECONDS (300) each, two at a time; see README.md.
+fuzz: setup
+	@tools/fuzz.sh run
+
+# Minimises what fuzz runs found into the committed corpora (fuzz/corpus/ of each package).
+fuzz-merge: setup
+	@tools/fuzz.sh build && tools/fuzz.sh merge
+
+# The cores' unit tests under ASan and UBSan, in catkin_ws/build_sanitize (long: not in make test).
+sanitize: setup
+	@tools/sanitize.sh
+
 lint: setup
 	@tools/lint.sh
 
@@ -44,4 +56,4 @@ format: setup
 	@find $(WS)/src \( -name '*.cpp' -o -name '*.h' \) -print0 | xargs -0 clang-format -i
 
 clean:
-	rm -rf $(WS)/build $(WS)/devel $(WS)/install
+	rm -rf $(WS)/build $(WS)/devel $(WS)/install $(WS)/build_fuzz $(WS)/build_sanitize

@@ -101,24 +101,36 @@ dict_args() {
   if [ -f "$dict" ]; then echo "-dict=$dict"; fi
 }
 
+# One fuzzer for FUZZ_SECONDS; its log in $out/<name>.log; the last status line echoed.
+run_one() {
+  local name=$1 work=$out/corpus/$1 status=0
+  mkdir -p "$work" "$out/artifacts"
+  # -timeout: one input taking seconds is a hang; -rss_limit_mb: a blow-up is a bug too.
+  # shellcheck disable=SC2046
+  nice "$out/${name}_fuzzer" -max_total_time="$FUZZ_SECONDS" -timeout=10 -rss_limit_mb=2048 \
+    -max_len=8192 -print_final_stats=1 -artifact_prefix="$out/artifacts/$name-" $(dict_args "$name") \
+    "$work" "$(corpus_of "$name")" >"$out/$name.log" 2>&1 || status=$?
+  local done_line
+  done_line=$(grep -E '^#[0-9]+.*(DONE|cov:)' "$out/$name.log" | tail -1 || true)
+  if [ $status -ne 0 ]; then
+    echo "fuzz.sh: $name FAILED (exit $status): see $out/$name.log and $out/artifacts/"
+    grep -E 'ERROR|SUMMARY|terminate' "$out/$name.log" | head -5 || true
+  else
+    echo "fuzz.sh: $name ok: $done_line"
+  fi
+  return $status
+}
+
+# JOBS fuzzers at a time, FUZZ_SECONDS each; fails if any failed.
 run() {
-  local name status=0
-  mkdir -p "$out/artifacts"
+  echo "fuzz.sh: ${FUZZ_SECONDS}s each, $JOBS at a time: $*"
+  local name pids=() status=0 pid
   for name in "$@"; do
-    local work=$out/corpus/$name
-    mkdir -p "$work"
-    echo "fuzz.sh: $name for ${FUZZ_SECONDS}s"
-    # -timeout: one input taking seconds is a hang; -rss_limit_mb: a blow-up is a bug too.
-    # shellcheck disable=SC2046
-    if ! nice "$out/${name}_fuzzer" -max_total_time="$FUZZ_SECONDS" -timeout=10 -rss_limit_mb=2048 \
-      -max_len=8192 -print_final_stats=1 -artifact_prefix="$out/artifacts/$name-" $(dict_args "$name") \
-      "$work" "$(corpus_of "$name")" >"$out/$name.log" 2>&1; then
-      echo "fuzz.sh: $name FAILED, see $out/$name.log and $out/artifacts/"
-      grep -E 'ERROR|SUMMARY|==[0-9]+==' "$out/$name.log" | head -5 || true
-      status=1
-    fi
-    grep -E '^stat::number_of_executed_units|^#[0-9]+.*DONE|cov:' "$out/$name.log" | tail -2 || true
+    while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do wait -n || true; done
+    run_one "$name" &
+    pids+=($!)
   done
+  for pid in "${pids[@]}"; do wait "$pid" || status=1; done
   return $status
 }
 
