@@ -12,6 +12,8 @@ namespace
 constexpr std::size_t kMaxTypeBytes = 32;
 constexpr std::size_t kMaxKeyBytes = 32;
 constexpr std::size_t kMaxQuotedBytes = 32;
+/// The protocol's longest number (docs/goto_protocol.md section 2), what parseNumber reads.
+constexpr std::size_t kMaxNumberBytes = 64;
 
 bool isUpper(char c)
 {
@@ -79,7 +81,7 @@ bool parseUnsignedView(std::string_view text, std::uint64_t& value)
 bool parseNumberView(std::string_view text, double& value)
 {
   // from_chars, unlike strtod, ignores the locale and reads no leading whitespace or hex.
-  if (text.empty() || text.size() > 64)
+  if (text.empty() || text.size() > kMaxNumberBytes)
     return false;
   double parsed = 0.0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), parsed);
@@ -337,6 +339,15 @@ std::string formatNumber(double value, int decimals)
   if (ec != std::errc())
     return "nan";
   std::string text(buffer, end);
+  if (text.size() > kMaxNumberBytes)
+  {
+    // From about 1e61 on, the fixed form is longer than any receiver reads (found by the GoTo codec
+    // fuzzer: x=-9.99e63 was accepted but re-encoded to 65 characters). The shortest exponent form
+    // reads back exactly; decimals mean nothing at that size.
+    const auto [short_end, short_ec] =
+      std::to_chars(buffer, buffer + sizeof(buffer), value, std::chars_format::scientific);
+    return short_ec == std::errc() ? std::string(buffer, short_end) : "nan";
+  }
   if (text.find('.') != std::string::npos)
   {
     while (text.back() == '0')

@@ -304,7 +304,12 @@ TEST(GotoMessageTest, FormatsAndParsesNumbers)
   EXPECT_EQ(formatNumber(-0.0001, 3), "0");
   EXPECT_EQ(formatNumber(1.23456, 4), "1.2346");
   EXPECT_EQ(formatNumber(std::nan(""), 3), "nan");
-  EXPECT_EQ(formatNumber(1e300, 3).size(), 301u);
+  // Fixed notation up to the protocol's 64 characters, then the exponent form (fuzzer finding).
+  EXPECT_EQ(formatNumber(1e59, 3).find('e'), std::string::npos);
+  EXPECT_LE(formatNumber(-1e62, 3).size(), 64u);
+  EXPECT_EQ(formatNumber(1e300, 3), "1e+300");
+  EXPECT_EQ(formatNumber(-9.99e63, 3), "-9.99e+63");
+  EXPECT_EQ(formatNumber(-1.7976931348623157e308, 3), "-1.7976931348623157e+308");
   double value = 0.0;
   EXPECT_TRUE(parseNumber("1e3", value));
   EXPECT_DOUBLE_EQ(value, 1000.0);
@@ -319,6 +324,25 @@ TEST(GotoMessageTest, FormatsAndParsesNumbers)
   EXPECT_FALSE(parseUnsigned("18446744073709551616", count));
   EXPECT_FALSE(parseUnsigned("", count));
   EXPECT_FALSE(parseUnsigned("1a", count));
+}
+
+// Found by goto_codec_fuzzer: a number the codec reads (at most 64 characters, any exponent) must
+// encode to one it reads again, else a decoded message cannot be sent on.
+TEST(GotoMessageTest, HugeNumbersReadAreWrittenReadably)
+{
+  for (const std::string text : {"-9.99e63", "1e300", "-1.7976931348623157e308", "123456789e60"})
+  {
+    const ParseResult parsed = parseLine("1 POSE x=" + text + " y=0 yaw=" + text);
+    ASSERT_TRUE(parsed.ok) << text;
+    PoseReport pose;
+    ASSERT_EQ(fromMessage(parsed.message, pose), "") << text;
+    EXPECT_EQ(validateMessage(pose), "") << text;
+    const ParseResult again = parseLine(encode(toMessage(pose)));
+    ASSERT_TRUE(again.ok) << again.error;
+    PoseReport decoded;
+    ASSERT_EQ(fromMessage(again.message, decoded), "") << text;
+    EXPECT_EQ(decoded.x, pose.x) << text;
+  }
 }
 
 TEST(GotoMessageTest, ChecksMessagesBeforeSending)

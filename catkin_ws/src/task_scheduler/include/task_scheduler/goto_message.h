@@ -76,7 +76,8 @@ ParseResult parseLine(const std::string& line, std::size_t max_bytes = kGotoMaxL
 bool parseUnsigned(const std::string& text, std::uint64_t& value);
 /// A decimal number as strtod reads it in the C locale (no leading '+'); finite, or NaN for "nan".
 bool parseNumber(const std::string& text, double& value);
-/// value with at most `decimals` decimals, trailing zeros dropped ("1.5", "-2", "nan").
+/// value with at most `decimals` decimals, trailing zeros dropped ("1.5", "-2", "nan"); a value whose
+/// fixed form would be longer than the protocol's 64 characters in the shortest exponent form ("1e+300").
 std::string formatNumber(double value, int decimals);
 /// `x1,y1;x2,y2;...`: at least one point, finite coordinates.
 bool parsePolyline(const std::string& text, std::vector<GotoPoint>& points);
