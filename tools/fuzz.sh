@@ -134,6 +134,8 @@ run() {
   return $status
 }
 
+# Edge coverage only (-use_counters=0): hit counts would keep several hundred near-duplicates.
+# Inputs named regression-* (what found a bug) stay whatever their coverage.
 merge() {
   local name
   for name in "$@"; do
@@ -141,10 +143,11 @@ merge() {
     corpus=$(corpus_of "$name")
     tmp=$out/merge/$name
     rm -rf "$tmp" && mkdir -p "$tmp" "$corpus" "$out/corpus/$name"
-    # The committed corpus and the runs' finds, minimised to what adds coverage.
-    nice "$out/${name}_fuzzer" -merge=1 -max_len=8192 "$tmp" "$corpus" "$out/corpus/$name" >"$out/$name-merge.log" 2>&1
+    nice "$out/${name}_fuzzer" -merge=1 -use_counters=0 -max_len=8192 "$tmp" "$corpus" "$out/corpus/$name" \
+      >"$out/$name-merge.log" 2>&1
+    find "$corpus" -name 'regression-*' -exec cp {} "$tmp/" \;
     rm -rf "$corpus" && mv "$tmp" "$corpus"
-    echo "fuzz.sh: $name corpus: $(find "$corpus" -type f | wc -l) files"
+    echo "fuzz.sh: $name corpus: $(find "$corpus" -type f | wc -l) files, $(du -sb "$corpus" | cut -f1) bytes"
   done
 }
 

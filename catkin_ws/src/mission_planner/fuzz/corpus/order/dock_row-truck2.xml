@@ -1,9 +1,0 @@
-<?xml version="1.0"?>
-<!-- maps/make_samples.py: dock_row -->
-<truckOrder truck="Truck-2">
-  <stop id="1">
-    <pallet type="A" quantity="2"/>
-    <pallet type="B" quantity="2"/>
-    <pallet type="C" quantity="2"/>
-  </stop>
-</truckOrder>
