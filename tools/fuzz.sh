@@ -3,6 +3,7 @@
 #   tools/fuzz.sh build          compile the fuzzers into catkin_ws/build_fuzz/
 #   tools/fuzz.sh run [NAME...]  run each for FUZZ_SECONDS (default 300); fails on a crash, a leak or a hang
 #   tools/fuzz.sh merge [NAME...] minimise what the runs found into the committed corpus (-merge=1)
+# FUZZ_SECONDS, JOBS (2) and FUZZ_BUILD_DIR (catkin_ws/build_fuzz) may be set in the environment.
 # Names: mif order goto_codec goto_session. Each corpus lives in <package>/fuzz/corpus/<name>/.
 # Runs write new inputs to catkin_ws/build_fuzz/corpus/<name>/ only: the committed corpus changes
 # by `merge`, deliberately. Crash inputs land in catkin_ws/build_fuzz/artifacts/.
@@ -10,7 +11,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
 src=catkin_ws/src
-out=catkin_ws/build_fuzz
+out=${FUZZ_BUILD_DIR:-catkin_ws/build_fuzz}  # another directory for a build from scratch
 CXX=${CXX:-clang++}
 JOBS=${JOBS:-2}
 FUZZ_SECONDS=${FUZZ_SECONDS:-300}
