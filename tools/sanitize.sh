@@ -2,7 +2,8 @@
 # Builds the gtest binaries with -fsanitize=address,undefined in catkin_ws/build_sanitize (its own
 # build and devel spaces: catkin_ws/build and catkin_ws/devel are not touched) and runs them.
 #   tools/sanitize.sh [TARGET...]   default: the unit tests of the ROS-free cores
-# Prints per binary the tests passed/failed and the sanitizer reports; fails on either.
+# Prints per binary the tests passed/failed and the sanitizer reports; fails on either. Long: the
+# exhaustive verifications of task_scheduler_test take tens of minutes under ASan on 2 cores.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
@@ -16,13 +17,13 @@ fi
 # -O1 keeps the tests' run time sane under ASan; frame pointers give readable stacks.
 # UBSan keeps going after a report (GCC's default) so that one run lists them all.
 san="-fsanitize=address,undefined -fno-omit-frame-pointer"
+mkdir -p "$out/results"
 (cd "$ws" && nice catkin_make --source src --build "$out" -DCATKIN_DEVEL_PREFIX="$out/devel" \
   -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_FLAGS_SANITIZE="-O1 -g $san" \
   -DCMAKE_C_FLAGS_SANITIZE="-O1 -g $san" -DCMAKE_EXE_LINKER_FLAGS="$san" -DCMAKE_SHARED_LINKER_FLAGS="$san" \
-  -j"$JOBS" "${targets[@]}") >"$out.log" 2>&1 || { tail -30 "$out.log"; echo "sanitize: build failed, see $out.log"; exit 1; }
+  -j"$JOBS" "${targets[@]}") >"$out/build.log" 2>&1 || { tail -30 "$out/build.log"; echo "sanitize: build failed, see $out/build.log"; exit 1; }
 
 status=0
-mkdir -p "$out/results"
 export ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1
 export UBSAN_OPTIONS=print_stacktrace=1
 for target in "${targets[@]}"; do
