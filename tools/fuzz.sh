@@ -40,8 +40,11 @@ sources_of() {
     mif) core_sources map_processing ;;
     order) echo "$src/mission_planner/src/truck_order.cpp" ;;
     # Only the codec and the session: the rest of the goto library is Boost.Asio transport.
-    goto_codec) echo "$src/task_scheduler/src/goto_message.cpp" ;;
-    goto_session) printf '%s\n' "$src/task_scheduler/src/goto_message.cpp" "$src/task_scheduler/src/goto_session.cpp" ;;
+    goto_codec) printf '%s\n' "$src/task_scheduler/src/goto_auth.cpp" "$src/task_scheduler/src/goto_message.cpp" ;;
+    goto_session)
+      printf '%s\n' "$src/task_scheduler/src/goto_auth.cpp" "$src/task_scheduler/src/goto_message.cpp" \
+        "$src/task_scheduler/src/goto_session.cpp"
+      ;;
   esac
 }
 
@@ -57,6 +60,7 @@ libs_of() {
   case $1 in
     mif) echo "$(pkg-config --libs cairo) -lyaml-cpp" ;;
     order) pkg-config --libs tinyxml2 ;;
+    goto_*) echo "-lcrypto" ;;  # goto_auth: HMAC-SHA256 (OpenSSL's libcrypto)
   esac
 }
 

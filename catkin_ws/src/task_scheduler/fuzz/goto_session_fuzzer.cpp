@@ -1,7 +1,9 @@
 /// libFuzzer harness of the scheduler side of a GoTo session (docs/goto_protocol.md).
 /// Input: lines; the first byte of each is a command, the rest its bytes:
-///   byte % 8 = 0..3 receive the rest and a '\n', 4 receive the rest without '\n' (a partial
-///   line), 5 tick, 6 the scheduler sends a GOTO, 7 the connection drops and a new one opens;
+///   byte % 8 = 0..2 receive the rest and a '\n', 3 a HELLO proven with the vehicle's key (agv_1 or
+///   agv_2 by the rest's length; resuming its session if the rest starts with an odd byte), 4 receive
+///   the rest without '\n' (a partial line), 5 tick, 6 the scheduler sends a GOTO, 7 the connection
+///   drops and a new one opens (each with its own nonce);
 ///   (byte / 8) % 4 picks the time step taken first: 0, 0.2, 1 or 4 s (' ' is "receive, now").
 /// The session must never crash or throw, and everything it writes must be a valid line.
 #include <cstddef>
@@ -11,6 +13,7 @@
 #include <memory>
 #include <string>
 
+#include "task_scheduler/goto_auth.h"
 #include "task_scheduler/goto_session.h"
 
 namespace ts = task_scheduler;
@@ -24,14 +27,21 @@ struct Harness
   std::map<std::string, std::uint64_t> last_data;  // highest data seq handed over, per vehicle
   std::unique_ptr<ts::GotoSession> session;
   double now = 0.0;
+  ts::GotoKey fleet_key{};  // all zero bytes but one: any fixed key will do
+  std::string nonce;
+  int connections = 0;
 
   void connect()
   {
     if (session)
       session->close("fuzz: connection dropped");
+    fleet_key[0] = 1;
+    // Deterministic nonces (the fuzzer must replay an input exactly), one per connection.
+    const std::string count = std::to_string(++connections);
+    nonce = std::string(32 - count.size(), '0') + count;
     // A small unacknowledged window so that the limit is reached within a short input.
     session = std::make_unique<ts::GotoSession>(
-      config,
+      config, fleet_key, nonce,
       [this](const ts::HelloMessage& hello, std::string& refusal) -> ts::GotoStream*
       {
         if (hello.vehicle != "agv_1" && hello.vehicle != "agv_2")
@@ -79,6 +89,27 @@ struct Harness
     }
   }
 
+  /// What a vehicle with its key would answer to this connection's CHALLENGE.
+  std::string provenHello(const std::string& rest) const
+  {
+    ts::HelloMessage hello;
+    hello.vehicle = rest.size() % 2 == 0 ? "agv_1" : "agv_2";
+    hello.resume = !rest.empty() && (static_cast<unsigned char>(rest[0]) & 1) != 0;
+    if (hello.resume)
+    {
+      const auto it = streams.find(hello.vehicle);
+      hello.session = it != streams.end() && !it->second.sessionId().empty() ? it->second.sessionId() : "f-1";
+      hello.last_seq = rest.size();
+    }
+    ts::GotoMessage message = ts::toMessage(hello);
+    const std::string* session_id = message.find("session");
+    const std::string* last_seq = message.find("last_seq");
+    message.set("proof",
+                ts::helloProof(ts::deriveVehicleKey(fleet_key, hello.vehicle), nonce, hello.vehicle,
+                               session_id != nullptr ? *session_id : "", last_seq != nullptr ? *last_seq : ""));
+    return ts::encode(message);
+  }
+
   void command(const std::string& line)
   {
     static const double kSteps[4] = {0.0, 0.2, 1.0, 4.0};
@@ -87,6 +118,9 @@ struct Harness
     const std::string rest = line.substr(1);
     switch (c % 8)
     {
+      case 3:
+        session->receive(provenHello(rest), now);
+        break;
       case 4:
         session->receive(rest, now);
         break;
