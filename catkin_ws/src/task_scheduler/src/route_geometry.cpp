@@ -119,6 +119,9 @@ void ArcHolds::placeQueues()
       const map_processing::NodeId to = from == arc.from ? arc.to : arc.from;
       const Polyline along = oriented(arc, from);
       const std::vector<double> bends = sharpBends(along);
+      std::vector<Point2> corners;  // where the bends are, found once per arc and direction
+      for (double b : bends)
+        corners.push_back(pointAt(along, b));
       std::vector<double>& places = from == arc.from ? queue_forward_[arc.id] : queue_backward_[arc.id];
       const double first = hold(arc.id, from), last = arc.length - hold(arc.id, to);
       std::size_t section_taken = bends.size() + 1;  // the section of the last place kept
@@ -126,8 +129,8 @@ void ArcHolds::placeQueues()
       {
         const Point2 here = pointAt(along, s);
         const bool near_bend =
-          std::any_of(bends.begin(), bends.end(),
-                      [&](double b) { return map_processing::distance(pointAt(along, b), here) < separation; });
+          std::any_of(corners.begin(), corners.end(),
+                      [&](Point2 corner) { return map_processing::distance(corner, here) < separation; });
         const auto section =
           static_cast<std::size_t>(std::count_if(bends.begin(), bends.end(), [&](double b) { return b < s; }));
         if (near_bend || (section > 0 && section == section_taken))
