@@ -39,6 +39,7 @@ add_library(${PROJECT_NAME}_core
   src/skeleton.cpp
   src/spur.cpp
   src/station_attachment.cpp
+  src/two_lane_aisles.cpp
   src/well_formed.cpp)
 target_link_libraries(${PROJECT_NAME}_core ${CAIRO_LIBRARIES} yaml-cpp)
 
@@ -75,6 +76,7 @@ if(CATKIN_ENABLE_TESTING)
     test/lane_graph_test.cpp
     test/map_test.cpp
     test/mif_reader_test.cpp
+    test/two_lane_aisles_test.cpp
     test/random_floorplan_test.cpp
     test/well_formed_test.cpp)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_ros GTest::gtest_main)

@@ -9,3 +9,5 @@ resolution: 0.05         # m per cell of the clearance grid
 vehicle_gap: 0.5         # m between queued vehicles, for arc capacity
 min_spur_length: 1.0     # m; dead-end skeleton branches shorter than this are pruned
 simplify_tolerance: 0.05 # m, Douglas-Peucker tolerance for arc polylines
+two_lane_aisles: true    # aisles at least two_lane_min_width wide get two one-way lanes; false: one two-way lane each (the paper's network)
+two_lane_min_width: 0.0  # m; 0 = derived: 2 * vehicle_width + 4 * safety_margin (1.67 m)

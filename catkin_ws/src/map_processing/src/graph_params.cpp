@@ -61,8 +61,11 @@ std::string GraphParams::validate() const
   if (simplify_tolerance > clearance())
     return "simplify_tolerance: " + number(simplify_tolerance) + " m exceeds the clearance (" + number(clearance()) +
            " m)";
-  if (two_lane_min_width > 0.0)
-    return "two_lane_min_width: two one-way lanes per aisle are not implemented yet; must be 0";
+  // Closer lanes would let vehicles passing side by side touch, or come closer than the margin.
+  if (two_lane_min_width > 0.0 && laneSeparation() < vehicle_width + safety_margin)
+    return "two_lane_min_width: " + number(two_lane_min_width) + " m leaves lanes " + number(laneSeparation()) +
+           " m apart, closer than vehicle_width + safety_margin (" + number(vehicle_width + safety_margin) +
+           "); it must be at least " + number(vehicle_width + safety_margin + 2.0 * clearance()) + " m, or 0 (derived)";
   if (station_on_lane_distance > attachSnapDistance())
     return "station_on_lane_distance: " + number(station_on_lane_distance) +
            " m must not exceed the attach snap distance (" + number(attachSnapDistance()) + " m)";

@@ -13,6 +13,7 @@
 #include "map_processing/lane_network.h"
 #include "map_processing/network_cleanup.h"
 #include "map_processing/station_attachment.h"
+#include "map_processing/two_lane_aisles.h"
 
 namespace map_processing
 {
@@ -147,6 +148,10 @@ LaneBuildResult buildLaneGraphWithGrid(const Floorplan& plan, const GraphParams&
       dropComponentsWithoutStations(net);
   }
   splitLoops(net);
+  // Last, on the finished network: the lanes that stay single (dead ends, narrow or short ones) and
+  // the junctions where the two lanes of an aisle meet are already where they will be.
+  if (generated && effective.two_lane_aisles)
+    splitTwoLaneAisles(net, grid, effective);
 
   result.graph = net.toLaneGraph(effective);
   verifyClearance(result.graph, grid, effective.clearance());

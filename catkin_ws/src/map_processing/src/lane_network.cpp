@@ -116,8 +116,8 @@ int LaneNetwork::splitEdge(int e, std::size_t segment, Point2 q, int at)
   for (std::size_t k = segment + 1; k < original.points.size(); ++k)
     append(second, original.points[k]);
   removeEdge(e);
-  addEdge(original.a, at, std::move(first), original.approach);
-  addEdge(at, original.b, std::move(second), original.approach);
+  edges_[addEdge(original.a, at, std::move(first), original.approach)].oneway = original.oneway;
+  edges_[addEdge(at, original.b, std::move(second), original.approach)].oneway = original.oneway;
   return at;
 }
 
@@ -132,6 +132,8 @@ bool LaneNetwork::suppressNode(int n, bool allow_loop)
   const int o2 = otherEnd(e2, n);
   if (o1 == o2 && !allow_loop)
     return false;
+  if (edges_[e1].oneway || edges_[e2].oneway)
+    return false;  // joining one-way lanes would have to keep their directions consistent: not needed
   Polyline points = pointsFrom(e1, n);
   std::reverse(points.begin(), points.end());
   const Polyline rest = pointsFrom(e2, n);
@@ -201,7 +203,7 @@ LaneGraph LaneNetwork::toLaneGraph(const GraphParams& params) const
       continue;
     if (edge.a == edge.b)
       throw std::logic_error("LaneNetwork::toLaneGraph: loop left at node " + std::to_string(edge.a));
-    graph.addArc(id[edge.a], id[edge.b], edge.points, arcCapacity(polylineLength(edge.points), params), false);
+    graph.addArc(id[edge.a], id[edge.b], edge.points, arcCapacity(polylineLength(edge.points), params), edge.oneway);
   }
   return graph;
 }

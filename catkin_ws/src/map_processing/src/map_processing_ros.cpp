@@ -28,6 +28,8 @@ MapNodeParams loadMapNodeParams(const ros::NodeHandle& private_nh)
   private_nh.param("vehicle_gap", g.vehicle_gap, g.vehicle_gap);
   private_nh.param("min_spur_length", g.min_spur_length, g.min_spur_length);
   private_nh.param("simplify_tolerance", g.simplify_tolerance, g.simplify_tolerance);
+  private_nh.param("two_lane_aisles", g.two_lane_aisles, g.two_lane_aisles);
+  private_nh.param("two_lane_min_width", g.two_lane_min_width, g.two_lane_min_width);
   std::string invalid = f.validate();
   if (invalid.empty())
     invalid = g.validate();

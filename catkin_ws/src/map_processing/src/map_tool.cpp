@@ -61,6 +61,7 @@ int main(int argc, char** argv)
   GraphParams params;
   FloorplanLimits limits;
   std::string map, yaml, dot, png, objects, costs;
+  bool single_lane = false;
   po::options_description options("map_tool MAP.mif [--yaml OUT] [--dot OUT] [--png OUT] | --objects FILE.mif");
   options.add_options()("help,h", "this help")("map", po::value(&map), "floorplan (.mif with its .mid)")(
     "yaml", po::value(&yaml), "write the graph as YAML")("dot", po::value(&dot), "write the graph as Graphviz DOT")(
@@ -69,6 +70,7 @@ int main(int argc, char** argv)
     "costs", po::value(&costs), "print dock -> loading -> this truck distances (the paper's C0)")(
     "margin", po::value(&params.safety_margin)->default_value(params.safety_margin), "safety margin (m)")(
     "resolution", po::value(&params.resolution)->default_value(params.resolution), "clearance grid cell (m)")(
+    "single-lane", po::bool_switch(&single_lane), "one two-way lane per aisle, however wide (the paper's network)")(
     "max-room-size", po::value(&limits.max_room_size_m)->default_value(limits.max_room_size_m),
     "largest width or height of the Rooms (m)");
   po::positional_options_description positional;
@@ -93,6 +95,7 @@ int main(int argc, char** argv)
       std::cerr << "map_tool: no map given\n" << options << "\n";
       return kBadInput;
     }
+    params.two_lane_aisles = !single_lane;
     std::string invalid = params.validate();
     if (invalid.empty())
       invalid = limits.validate();

@@ -68,8 +68,18 @@ inline void expectNoCrossings(const LaneGraph& graph)
         }
 }
 
+/// Lanes as a single-lane network would count them: a wide aisle's two one-way arcs are one lane.
+inline std::size_t laneCount(const LaneGraph& graph)
+{
+  std::size_t lanes = 0;
+  for (const LaneArc& arc : graph.arcs())
+    lanes += arc.oneway ? 1 : 2;
+  return lanes / 2;
+}
+
 /// Every point of every arc (sampled every 1 cm) keeps the clearance; arcs run node to node,
-/// carry the capacity formula and cross no other arc.
+/// carry the capacity formula and cross no other arc; a one-way arc has its twin running back
+/// between the same nodes (a wide aisle's other direction).
 inline void expectSoundArcs(const LaneBuildResult& result, const GraphParams& params)
 {
   for (const LaneArc& arc : result.graph.arcs())
@@ -78,7 +88,13 @@ inline void expectSoundArcs(const LaneBuildResult& result, const GraphParams& pa
     EXPECT_NEAR(distance(arc.points.front(), result.graph.node(arc.from).position), 0.0, 1e-9);
     EXPECT_NEAR(distance(arc.points.back(), result.graph.node(arc.to).position), 0.0, 1e-9);
     EXPECT_NE(arc.from, arc.to);
-    EXPECT_FALSE(arc.oneway);
+    if (arc.oneway)
+    {
+      EXPECT_TRUE(std::any_of(result.graph.arcs().begin(), result.graph.arcs().end(),
+                              [&](const LaneArc& twin)
+                              { return twin.oneway && twin.from == arc.to && twin.to == arc.from; }))
+        << "one-way arc " << arc.id << " has no twin";
+    }
     EXPECT_NEAR(arc.length, polylineLength(arc.points), 1e-9);
     EXPECT_EQ(arc.capacity, arcCapacity(arc.length, params));
     for (std::size_t k = 1; k < arc.points.size(); ++k)

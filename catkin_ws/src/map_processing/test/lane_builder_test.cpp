@@ -117,12 +117,14 @@ TEST(LaneBuilder, RingAroundAnObstacleGivesACycle)
   const LaneGraph& graph = result.graph;
   EXPECT_EQ(result.components, 1);
   // A connected graph with as many arcs as nodes has exactly one cycle.
-  EXPECT_EQ(graph.arcs().size(), graph.nodes().size());
+  EXPECT_EQ(laneCount(graph), graph.nodes().size());
   const NodeId a = graph.findStation("Dock-1");
   const NodeId b = graph.findStation("Dock-2");
   const std::vector<GraphPath> paths = graph.kShortestPaths(a, b, 3);
   ASSERT_EQ(paths.size(), 2u);  // round either side
-  EXPECT_NEAR(paths[0].length, paths[1].length, 1.0);
+  // On one-way lanes (right-hand traffic) one way round runs on the outer lanes of two corners, the other on
+  // the inner ones: 4 x the lane's offset (0.55 m) longer per corner.
+  EXPECT_NEAR(paths[0].length, paths[1].length, 1.0 + 2 * 4 * 0.5 * params.defaultLaneSeparation());
   expectSoundArcs(result, params);
 }
 
@@ -136,7 +138,7 @@ TEST(LaneBuilder, RingWithoutJunctionIsSplitIntoArcs)
   const GraphParams params;
   const LaneBuildResult result = buildLaneGraphWithGrid(plan, params);
   EXPECT_EQ(result.components, 1);
-  EXPECT_EQ(result.graph.arcs().size(), result.graph.nodes().size());
+  EXPECT_EQ(laneCount(result.graph), result.graph.nodes().size());
   expectSoundArcs(result, params);
 }
 
@@ -534,7 +536,9 @@ TEST(GraphParams, ValidateAcceptsDefaultsAndRejectsBadValues)
   EXPECT_EQ(field(problem([](GraphParams& p) { p.min_spur_length = -1; })), "min_spur_length");
   EXPECT_EQ(field(problem([](GraphParams& p) { p.simplify_tolerance = -0.01; })), "simplify_tolerance");
   EXPECT_EQ(field(problem([](GraphParams& p) { p.simplify_tolerance = 1.0; })), "simplify_tolerance");
-  EXPECT_EQ(field(problem([](GraphParams& p) { p.two_lane_min_width = 3.0; })), "two_lane_min_width");
+  EXPECT_EQ(field(problem([](GraphParams& p) { p.two_lane_min_width = 1.5; })), "two_lane_min_width");  // < 1.67
+  EXPECT_EQ(field(problem([](GraphParams& p) { p.two_lane_min_width = -1.0; })), "two_lane_min_width");
+  EXPECT_EQ(problem([](GraphParams& p) { p.two_lane_min_width = 3.0; }), "");
   EXPECT_EQ(field(problem([](GraphParams& p) { p.node_merge_distance = -1; })), "node_merge_distance");
   EXPECT_EQ(field(problem([](GraphParams& p) { p.lane_snap_tolerance = std::numeric_limits<double>::infinity(); })),
             "lane_snap_tolerance");

@@ -22,9 +22,9 @@ Floorplan readMap(const std::string& name)
   return readFloorplan(std::string(MAP_PROCESSING_MAPS) + "/" + name);
 }
 
-LaneBuildResult buildMap(const std::string& name)
+LaneBuildResult buildMap(const std::string& name, const GraphParams& params = GraphParams())
 {
-  return buildLaneGraphWithGrid(readMap(name), GraphParams());
+  return buildLaneGraphWithGrid(readMap(name), params);
 }
 
 double cost(const LaneGraph& graph, const std::string& dock, const std::string& loading, const std::string& truck)
@@ -48,7 +48,11 @@ TEST(Vmac2011MapTest, OneConnectedGraphWithEveryStation)
 TEST(Vmac2011MapTest, GoldenGraph)
 {
   // Changes to lane generation show here first: look at `map_tool --png` before updating.
-  EXPECT_EQ(summaryLine(buildMap("vmac2011.mif").graph), "nodes=24 arcs=28 loading=3 unloading=2 docks=4 components=1");
+  EXPECT_EQ(summaryLine(buildMap("vmac2011.mif").graph), "nodes=24 arcs=40 loading=3 unloading=2 docks=4 components=1");
+  GraphParams single;
+  single.two_lane_aisles = false;
+  EXPECT_EQ(summaryLine(buildMap("vmac2011.mif", single).graph),
+            "nodes=24 arcs=28 loading=3 unloading=2 docks=4 components=1");
 }
 
 TEST(Vmac2011MapTest, CostsMatchThePapersC0)

@@ -597,6 +597,45 @@ private:
     const Piece& piece = pieces_[m.piece];
     const Piece& o = pieces_[other.piece];
     const LaneArc& arc = graph_.arc(piece.arc);
+    // Whether driving the part of m between fractions t0 and t1 comes too close.
+    const auto close = [&](double t0, double t1)
+    {
+      Element part;
+      part.piece = m.piece;
+      part.coarse =
+        travelShape(m.a + t0 * (m.b - m.a), m.a + t1 * (m.b - m.a), spacing_.vehicle_length, spacing_.vehicle_width);
+      part.bumper = withBumper(part.coarse);
+      return pairDistance(part, other) < spacing_.clearance;
+    };
+    // The hold at an end that takes in the part of m too close to other: all of it when `all`, else (growing from
+    // arc.to) up to the conflict nearest that end; a later round grows it on if the rest is still too close.
+    const auto needAt = [&](int end, bool all)
+    {
+      if (m.vertex)
+        return (end == 0 ? m.s_hi : arc.length - m.s_lo) + 1e-6;
+      // The conflicting chunk farthest from the end, then its edge to the millimetre.
+      const double span = m.s_hi - m.s_lo;
+      const int chunks = std::max(1, static_cast<int>(std::ceil(span / kChunk - 1e-9)));
+      int far = -1;
+      for (int k = 0; k < chunks && (end == 0 || all || far < 0); ++k)
+      {
+        const int at = end == 0 ? k : chunks - 1 - k;
+        if (close(static_cast<double>(at) / chunks, static_cast<double>(at + 1) / chunks))
+          far = at;
+      }
+      if (far < 0)  // missed by rounding: all of it
+        far = end == 0 ? chunks - 1 : 0;
+      double lo = static_cast<double>(far) / chunks, hi = static_cast<double>(far + 1) / chunks;
+      for (int i = 0; i < 6; ++i)
+      {
+        const double mid = 0.5 * (lo + hi);
+        if (end == 0)
+          (close(mid, hi) ? lo : hi) = mid;
+        else
+          (close(lo, mid) ? hi : lo) = mid;
+      }
+      return (end == 0 ? m.s_lo + hi * span : arc.length - (m.s_lo + lo * span)) + 1e-6;
+    };
     // The end to grow: the one the other holds, or shares an arc with, else the nearer.
     const bool at_from = o.held.has(find(arc.from)), at_to = o.held.has(find(arc.to));
     int end = at_from ? 0 : 1;
@@ -614,48 +653,15 @@ private:
         const bool shares_to = next.from == arc.to || next.to == arc.to;
         if (shares_from != shares_to)
           end = shares_from ? 0 : 1;
+        else if (shares_from)
+          // Parallel lanes (a wide aisle's two directions) meet at both ends, and a long straight piece's centre
+          // says nothing about where: grow the end that needs less, the end they come together at. The other
+          // lane grows the same end, and the two then share its node.
+          end = needAt(0, true) <= needAt(1, true) ? 0 : 1;
       }
-    }
-    // Whether driving the part of m between fractions t0 and t1 comes too close.
-    const auto close = [&](double t0, double t1)
-    {
-      Element part;
-      part.piece = m.piece;
-      part.coarse =
-        travelShape(m.a + t0 * (m.b - m.a), m.a + t1 * (m.b - m.a), spacing_.vehicle_length, spacing_.vehicle_width);
-      part.bumper = withBumper(part.coarse);
-      return pairDistance(part, other) < spacing_.clearance;
-    };
-    const double span = m.s_hi - m.s_lo;
-    double need = 0.0;
-    if (m.vertex)
-      need = (end == 0 ? m.s_hi : arc.length - m.s_lo) + 1e-6;
-    else
-    {
-      // The conflicting chunk farthest from the end, then its edge to the millimetre.
-      const int chunks = std::max(1, static_cast<int>(std::ceil(span / kChunk - 1e-9)));
-      int far = -1;
-      for (int k = 0; k < chunks && (end == 0 || far < 0); ++k)
-      {
-        const int at = end == 0 ? k : chunks - 1 - k;
-        if (close(static_cast<double>(at) / chunks, static_cast<double>(at + 1) / chunks))
-          far = at;
-      }
-      if (far < 0)  // missed by rounding: all of it
-        far = end == 0 ? chunks - 1 : 0;
-      double lo = static_cast<double>(far) / chunks, hi = static_cast<double>(far + 1) / chunks;
-      for (int i = 0; i < 6; ++i)
-      {
-        const double mid = 0.5 * (lo + hi);
-        if (end == 0)
-          (close(mid, hi) ? lo : hi) = mid;
-        else
-          (close(lo, mid) ? hi : lo) = mid;
-      }
-      need = (end == 0 ? m.s_lo + hi * span : arc.length - (m.s_lo + lo * span)) + 1e-6;
     }
     double& hold = hold_[end][arc.id];
-    const double wanted = std::min(need, arc.length);
+    const double wanted = std::min(needAt(end, false), arc.length);
     if (wanted > hold + 1e-9)
     {
       hold = wanted;

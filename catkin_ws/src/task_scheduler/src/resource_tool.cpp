@@ -42,15 +42,19 @@ int main(int argc, char** argv)
 {
   std::string map;
   bool verbose = false;
+  map_processing::GraphParams lanes;
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
     if (arg == "--verbose")
       verbose = true;
+    else if (arg == "--single-lane")
+      lanes.two_lane_aisles = false;
     else if (arg == "-h" || arg == "--help")
     {
-      std::cout << "resource_tool MAP.mif [--verbose]: resource counts, well-formedness, endpoints without room of "
-                   "their own, nodes where vehicles may not turn back; --verbose lists every resource\n";
+      std::cout << "resource_tool MAP.mif [--verbose] [--single-lane]: resource counts, well-formedness, endpoints "
+                   "without room of their own, nodes where vehicles may not turn back; --verbose lists every resource; "
+                   "--single-lane: one two-way lane per aisle\n";
       return 0;
     }
     else if (map.empty())
@@ -63,13 +67,12 @@ int main(int argc, char** argv)
   }
   if (map.empty())
   {
-    std::cerr << "resource_tool: no map given (resource_tool MAP.mif [--verbose])\n";
+    std::cerr << "resource_tool: no map given (resource_tool MAP.mif [--verbose] [--single-lane])\n";
     return kBadInput;
   }
   try
   {
-    const map_processing::LaneGraph graph =
-      map_processing::buildLaneGraph(map_processing::readFloorplan(map), map_processing::GraphParams());
+    const map_processing::LaneGraph graph = map_processing::buildLaneGraph(map_processing::readFloorplan(map), lanes);
     const PhysicalModel physical = buildPhysicalModel(graph, ArcSpacing());
     const ResourceModel& model = *physical.model;
     std::size_t nodes = 0, clusters = 0, arcs = 0;

@@ -154,6 +154,32 @@ TEST(ConflictZonesTest, ParallelLanesAMetreApartStaySeparate)
   EXPECT_GE(physical.holds->slots(1), 5u);
 }
 
+TEST(ConflictZonesTest, AWideAislesTwoLanesMeetingAtBothEndsStaySeparateArcs)
+{
+  // map_processing's two one-way lanes of a 24 m aisle: both leave the junctions at 30 degrees and run 1.1 m apart.
+  // They meet at both ends, so where they come close says which end's hold must grow: not the long middle
+  // segment's centre, which is as near one end as the other (growing the far end took the whole arc, and the
+  // aisle became one cluster).
+  GraphBuilder b;
+  b.node("w0", -4, 0);
+  b.node("w", 0, 0);
+  b.node("e", 24, 0);
+  b.node("e0", 28, 0);
+  b.arc("w0", "w", 4);
+  b.arc("e", "e0", 4);
+  const map_processing::ArcId east = b.polyArc("w", "e", {{0.95, -0.55}, {23.05, -0.55}}, 16, true);
+  const map_processing::ArcId west = b.polyArc("e", "w", {{23.05, 0.55}, {0.95, 0.55}}, 16, true);
+  const PhysicalModel physical = buildPhysicalModel(b.graph(), ArcSpacing());
+  const ResourceModel& model = *physical.model;
+  EXPECT_TRUE(model.isArc(model.arcResource(east)));
+  EXPECT_TRUE(model.isArc(model.arcResource(west)));
+  EXPECT_NE(model.arcResource(east), model.arcResource(west));
+  EXPECT_NE(model.nodeResource(b.id("w")), model.nodeResource(b.id("e")));
+  // Vehicles queue on both lanes side by side, over most of the aisle.
+  EXPECT_GE(physical.holds->slots(east), 14u);
+  EXPECT_GE(physical.holds->slots(west), 14u);
+}
+
 TEST(ConflictZonesTest, QueuesRoundABendKeepOnePlaceBeyondItAndNoneAtIt)
 {
   // An L-shaped lane, 8 m up and 6 m across (vmac2011's lane from Loading-B's aisle to the trucks' corridor):

@@ -46,6 +46,14 @@ public:
     return graph_.addArc(id(a), id(b), {graph_.node(id(a)).position, via, graph_.node(id(b)).position}, capacity,
                          oneway);
   }
+  /// An arc along the given points between its nodes.
+  ArcId polyArc(const std::string& a, const std::string& b, std::vector<Point2> via, std::uint32_t capacity = 1,
+                bool oneway = false)
+  {
+    via.insert(via.begin(), graph_.node(id(a)).position);
+    via.push_back(graph_.node(id(b)).position);
+    return graph_.addArc(id(a), id(b), std::move(via), capacity, oneway);
+  }
   NodeId id(const std::string& name) const
   {
     const auto it = ids_.find(name);

@@ -15,7 +15,7 @@ po::options_description describe(CommandLine& line, int& vehicles, bool& dispatc
   RunConfig& config = line.config;
   po::options_description options(
     "warehousim --map MAP.mif --orders DIR [--planner NAME] [--supervisor NAME] [--release NAME] [--vehicles N] "
-    "[--speed V] [--seed S] [--runs R] [--json OUT] [--cost NAME] [--dispatch-busy 0|1]");
+    "[--speed V] [--seed S] [--runs R] [--json OUT] [--cost NAME] [--dispatch-busy 0|1] [--single-lane]");
   // --vehicles is read as a signed number: a size_t would take "-1" as 18446744073709551615.
   options.add_options()("help,h", "this help")("map", po::value(&line.map), "floorplan")(
     "orders", po::value(&line.orders), "scenario directory")(
@@ -31,8 +31,9 @@ po::options_description describe(CommandLine& line, int& vehicles, bool& dispatc
     "speed", po::value(&config.sim.speed)->default_value(config.sim.speed), "m/s")(
     "seed", po::value(&config.sim.seed)->default_value(config.sim.seed), "first seed")(
     "runs", po::value(&line.runs)->default_value(1), "runs, seeds seed..seed+runs-1; prints their mean")(
-    "json", po::value(&line.json), "write every run's figures as JSON")("vehicle-stats",
-                                                                        "print each vehicle's times too");
+    "json", po::value(&line.json), "write every run's figures as JSON")(
+    "single-lane", "one two-way lane per aisle, however wide (the paper's network)")("vehicle-stats",
+                                                                                     "print each vehicle's times too");
   return options;
 }
 
@@ -68,6 +69,7 @@ CommandLine parseCommandLine(int argc, const char* const argv[])
   }
   line.help = vm.count("help") > 0;
   line.vehicle_stats = vm.count("vehicle-stats") > 0;
+  line.single_lane = vm.count("single-lane") > 0;
   if (line.help)
     return line;
   if (line.map.empty() || line.orders.empty())

@@ -88,8 +88,9 @@ int main(int argc, char** argv)
     const std::string& orders = cli.orders;
     const std::string& json = cli.json;
     const int runs = cli.runs;
-    const map_processing::LaneGraph graph =
-      map_processing::buildLaneGraph(map_processing::readFloorplan(map), map_processing::GraphParams());
+    map_processing::GraphParams lanes;
+    lanes.two_lane_aisles = !cli.single_lane;
+    const map_processing::LaneGraph graph = map_processing::buildLaneGraph(map_processing::readFloorplan(map), lanes);
     const std::vector<mission_planner::TruckOrder> truck_orders = mission_planner::readScenario(orders);
     mission_planner::validateAgainstMap(truck_orders, graph);
     const mission_planner::MissionPlan plan = mission_planner::makeMissions(truck_orders);

@@ -1,5 +1,6 @@
 #pragma once
 /// Parameters of lane-graph generation, with defaults (Table I vehicle).
+#include <cmath>
 #include <cstddef>
 #include <string>
 
@@ -14,7 +15,12 @@ struct GraphParams
   double vehicle_gap = 0.5;          ///< m between queued vehicles, for arc capacity
   double min_spur_length = 1.0;      ///< m; dead-end skeleton branches shorter than this are pruned
   double simplify_tolerance = 0.05;  ///< m, Douglas-Peucker tolerance for arc polylines
-  double two_lane_min_width = 0.0;   ///< m of free aisle width from which two one-way lanes are made; 0 = never
+  /// Generated lanes: aisles wide enough get two one-way lanes (two_lane_aisles.h). false keeps one
+  /// two-way lane per aisle, as the paper's system had.
+  bool two_lane_aisles = true;
+  /// m of free aisle width from which two one-way lanes are made; 0 = derived from the vehicle:
+  /// 2 * vehicle_width + 4 * safety_margin (twoLaneMinWidth()).
+  double two_lane_min_width = 0.0;
 
   // Added for lane generation (lane_builder.cpp); the defaults suit the Table I vehicle.
   double node_merge_distance = 0.0;  ///< m; junctions closer than this become one node; 0 = vehicle_length
@@ -35,6 +41,17 @@ struct GraphParams
 
   /// Clearance every lane point keeps from walls and obstacles.
   double clearance() const { return 0.5 * vehicle_width + safety_margin; }
+  /// Centre distance wide aisles' two lanes get where there is room: two vehicles side by side may
+  /// both turn in place (each sweeps a circle of its half-diagonal) and keep the safety margin apart.
+  double defaultLaneSeparation() const { return std::hypot(vehicle_length, vehicle_width) + safety_margin; }
+  /// Free width from which an aisle gets two one-way lanes: by default, room for two vehicles side
+  /// by side with a safety margin on each side of each.
+  double twoLaneMinWidth() const
+  {
+    return two_lane_min_width > 0.0 ? two_lane_min_width : 2.0 * vehicle_width + 4.0 * safety_margin;
+  }
+  /// The least centre distance of a wide aisle's two lanes: each keeps the clearance from the sides.
+  double laneSeparation() const { return twoLaneMinWidth() - 2.0 * clearance(); }
   /// Empty if valid, else "field: what is wrong".
   std::string validate() const;
 };

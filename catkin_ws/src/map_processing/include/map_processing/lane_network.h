@@ -32,6 +32,7 @@ struct NetEdge
   Polyline points;  ///< from a's position to b's position
   bool alive = true;
   bool approach = false;  ///< a station's approach arc, not part of the lane network proper
+  bool oneway = false;    ///< travelled from a to b only (one of a wide aisle's two lanes)
 };
 
 /// Editable lane multigraph.
@@ -80,14 +81,16 @@ public:
   int splitEdge(int e, std::size_t segment, Point2 q, int at = -1);
 
   /// Replaces a degree-2 intersection by one edge joining its two edges; refuses (false) when
-  /// the node is not such, or when the result would be a loop and allow_loop is false.
+  /// the node is not such, when either edge is one-way, or when the result would be a loop and
+  /// allow_loop is false.
   bool suppressNode(int n, bool allow_loop);
 
   /// Component label per node id (-1 for dead nodes), labels 0..count-1.
   std::vector<int> componentLabels(int* count = nullptr) const;
 
   /// The network as a LaneGraph: stations first (in file order), then intersections; every edge
-  /// becomes a two-way arc with capacity arcCapacity() (lane_builder.h). Loops are not allowed.
+  /// becomes an arc (one-way where the edge is) with capacity arcCapacity() (lane_builder.h).
+  /// Loops are not allowed.
   LaneGraph toLaneGraph(const GraphParams& params) const;
 
 private:

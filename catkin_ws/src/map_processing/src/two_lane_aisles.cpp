@@ -1,0 +1,224 @@
+#include "map_processing/two_lane_aisles.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace map_processing
+{
+namespace
+{
+/// Left unit normal of the direction a -> b (a != b).
+Point2 leftNormal(Point2 a, Point2 b)
+{
+  const Point2 d = b - a;
+  const double length = norm(d);
+  return {-d.y / length, d.x / length};
+}
+
+/// The point at arclength s along line (clamped to its ends).
+Point2 pointAt(const Polyline& line, double s)
+{
+  double walked = 0.0;
+  for (std::size_t k = 1; k < line.size(); ++k)
+  {
+    const double step = distance(line[k - 1], line[k]);
+    if (walked + step >= s && step > 0.0)
+      return line[k - 1] + ((s - walked) / step) * (line[k] - line[k - 1]);
+    walked += step;
+  }
+  return line.back();
+}
+
+/// The piece of line between arclengths from and to (0 <= from < to <= length), ends included.
+Polyline slice(const Polyline& line, double from, double to)
+{
+  Polyline piece{pointAt(line, from)};
+  double walked = 0.0;
+  for (std::size_t k = 1; k < line.size(); ++k)
+  {
+    walked += distance(line[k - 1], line[k]);
+    if (walked > from && walked < to)
+      piece.push_back(line[k]);
+  }
+  piece.push_back(pointAt(line, to));
+  return piece;
+}
+
+/// Consecutive points closer than a millimetre are one (a skeleton lane can have such).
+Polyline withoutRepeats(const Polyline& line)
+{
+  Polyline out;
+  for (const Point2& p : line)
+    if (out.empty() || distance(out.back(), p) > 1e-3)
+      out.push_back(p);
+  if (out.size() == 1 && line.size() > 1)
+    out.push_back(line.back());
+  return out;
+}
+
+/// Whether segments [a, b] and [c, d] cross at a point inside both (touching ends do not count).
+bool segmentsCross(Point2 a, Point2 b, Point2 c, Point2 d)
+{
+  const Point2 r = b - a, q = d - c;
+  const double denominator = cross(r, q);
+  if (std::fabs(denominator) < 1e-12)
+    return false;
+  const double t = cross(c - a, q) / denominator, u = cross(c - a, r) / denominator;
+  return t > 1e-6 && t < 1.0 - 1e-6 && u > 1e-6 && u < 1.0 - 1e-6;
+}
+
+/// Whether line crosses an edge of the network other than `except` between nodes: vehicles on the two could
+/// meet there without a node to order them (a station's approach leaving a junction at a shallow angle, the
+/// lanes of a neighbouring aisle at an acute corner).
+bool crossesNetwork(const LaneNetwork& net, const Polyline& line, int except)
+{
+  for (int e = 0; e < net.edgeCount(); ++e)
+  {
+    const NetEdge& other = net.edge(e);
+    if (!other.alive || e == except)
+      continue;
+    for (std::size_t i = 1; i < line.size(); ++i)
+      for (std::size_t j = 1; j < other.points.size(); ++j)
+        if (segmentsCross(line[i - 1], line[i], other.points[j - 1], other.points[j]))
+          return true;
+  }
+  return false;
+}
+
+double distanceToLine(Point2 p, const Polyline& line)
+{
+  double best = distance(p, line.front());
+  for (std::size_t k = 1; k < line.size(); ++k)
+    best = std::min(best, distanceToSegment(p, line[k - 1], line[k]));
+  return best;
+}
+
+/// Whether the lane keeps away from the stations it does not lead to at least as far as the centre line
+/// does, or else a vehicle's clearance whatever the headings (hypot(length, width) + margin). A vehicle
+/// parked at a dock of a row along the aisle must stay clear of one passing, as on the single lane, or the
+/// dock would have to share the junction's resource.
+bool clearOfStations(const LaneNetwork& net, const Polyline& lane, const Polyline& centre, int a, int b,
+                     const GraphParams& params)
+{
+  for (int n = 0; n < net.nodeCount(); ++n)
+  {
+    const NetNode& node = net.node(n);
+    if (!node.alive || node.kind == NodeKind::Intersection || n == a || n == b)
+      continue;
+    const double needed = std::min(distanceToLine(node.position, centre), params.defaultLaneSeparation());
+    if (distanceToLine(node.position, lane) < needed - 1e-9)
+      return false;
+  }
+  return true;
+}
+
+bool clearAlong(const Polyline& line, const ClearanceGrid& grid, double clearance)
+{
+  for (std::size_t k = 1; k < line.size(); ++k)
+    if (!grid.segmentClear(line[k - 1], line[k], clearance))
+      return false;
+  return true;
+}
+
+/// A lane is a dead end when one of its ends has no other lane: the vehicle that drives in turns
+/// back there, so both directions must use the same lane.
+bool deadEnd(const LaneNetwork& net, const NetEdge& edge)
+{
+  return net.degree(edge.a) < 2 || net.degree(edge.b) < 2;
+}
+
+}  // namespace
+
+Polyline offsetPolyline(const Polyline& raw, double offset)
+{
+  Polyline line = withoutRepeats(raw);
+  if (line.size() < 2 || distance(line[0], line[1]) < 1e-9)
+    return {};
+  for (;;)
+  {
+    Polyline out;
+    out.push_back(line.front() + offset * leftNormal(line[0], line[1]));
+    for (std::size_t k = 1; k + 1 < line.size(); ++k)
+    {
+      const Point2 n1 = leftNormal(line[k - 1], line[k]);
+      const Point2 n2 = leftNormal(line[k], line[k + 1]);
+      const double cosine = dot(n1, n2);
+      if (cosine < -1e-9)
+        return {};  // a corner of more than 90 degrees: its mitre would reach too far
+      // The mitre: where the two shifted segments meet.
+      out.push_back(line[k] + (offset / (1.0 + cosine)) * (n1 + n2));
+    }
+    const std::size_t last = line.size() - 1;
+    out.push_back(line[last] + offset * leftNormal(line[last - 1], line[last]));
+    // A segment shorter than the mitres at its ends comes out reversed on the inner side of a bend (a
+    // skeleton's rounded corner, shifted by more than its radius): cut the corner there and try again.
+    std::size_t reversed = 0;
+    for (std::size_t k = 1; k < out.size() && reversed == 0; ++k)
+      if (dot(out[k] - out[k - 1], line[k] - line[k - 1]) <= 0.0)
+        reversed = k;
+    if (reversed == 0)
+      return out;
+    if (line.size() <= 2)
+      return {};
+    line.erase(line.begin() + static_cast<std::ptrdiff_t>(reversed + 1 < line.size() ? reversed : reversed - 1));
+  }
+}
+
+namespace
+{
+/// The lane leaving `from` by edge e, `half` to the right of the centre line, or empty if it does not
+/// keep the clearance or is too short.
+Polyline shiftedLane(const LaneNetwork& net, int e, int from, double half, const ClearanceGrid& grid,
+                     const GraphParams& params)
+{
+  // Leaving the centre line at 30 degrees: a gentle swerve that needs no turn in place.
+  const double transition = half * std::sqrt(3.0);
+  const Polyline centre = net.pointsFrom(e, from);
+  const Polyline shifted = offsetPolyline(centre, -half);
+  const double length = polylineLength(shifted);
+  // Between the transitions, room for two vehicles one behind the other: a shorter pair of lanes
+  // would be all transition, and the junctions' holds would cover it.
+  if (shifted.empty() || length < 2.0 * (transition + params.vehicle_length + params.vehicle_gap))
+    return {};
+  Polyline lane{net.node(from).position};
+  const Polyline middle = slice(shifted, transition, length - transition);
+  lane.insert(lane.end(), middle.begin(), middle.end());
+  lane.push_back(net.node(net.otherEnd(e, from)).position);
+  const int to = net.otherEnd(e, from);
+  const bool fits = clearAlong(lane, grid, params.clearance()) && !crossesNetwork(net, lane, e) &&
+                    clearOfStations(net, lane, centre, from, to, params);
+  return fits ? lane : Polyline{};
+}
+
+}  // namespace
+
+int splitTwoLaneAisles(LaneNetwork& net, const ClearanceGrid& grid, const GraphParams& params)
+{
+  // Each lane as far out as fits, up to half the comfortable separation, in centimetre steps: a
+  // skeleton lane is rarely on the exact centre of its aisle, nor the raster on the exact walls.
+  const double widest = 0.5 * std::max(params.laneSeparation(), params.defaultLaneSeparation());
+  const double narrowest = 0.5 * params.laneSeparation();
+  int split = 0;
+  const int count = net.edgeCount();
+  for (int e = 0; e < count; ++e)
+  {
+    const NetEdge edge = net.edge(e);
+    if (!edge.alive || edge.oneway || edge.a == edge.b || deadEnd(net, edge))
+      continue;
+    Polyline lanes[2];
+    const int from[2] = {edge.a, edge.b};
+    for (int side = 0; side < 2; ++side)
+      for (double half = widest; half >= narrowest - 1e-9 && lanes[side].empty(); half -= 0.01)
+        lanes[side] = shiftedLane(net, e, from[side], half, grid, params);
+    if (lanes[0].empty() || lanes[1].empty())
+      continue;
+    net.removeEdge(e);
+    net.edge(net.addEdge(edge.a, edge.b, std::move(lanes[0]))).oneway = true;
+    net.edge(net.addEdge(edge.b, edge.a, std::move(lanes[1]))).oneway = true;
+    ++split;
+  }
+  return split;
+}
+
+}  // namespace map_processing
