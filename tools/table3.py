@@ -7,6 +7,7 @@ maps/cross_dock, one vehicle per dock); writes the whole table to docs/table3.md
 the summary (the paper's method: munkres_sa, on_group_done, both supervisors of the paper and ours)
 between its table3 markers and the halls between its halls markers. `make table` runs it.
 """
+import concurrent.futures
 import os
 import re
 import subprocess
@@ -32,11 +33,12 @@ HALLS = [
 ]
 
 
-def run(scenario, planner, supervisor, release, hall="vmac2011", runs=1):
+def run(scenario, planner, supervisor, release, hall="vmac2011", runs=1, single_lane=False):
     out = subprocess.run(
         [WAREHOUSIM, "--map", os.path.join(ROOT, "maps", hall + ".mif"),
          "--orders", os.path.join(ROOT, "orders", scenario), "--planner", planner,
-         "--supervisor", supervisor, "--release", release, "--runs", str(runs)],
+         "--supervisor", supervisor, "--release", release, "--runs", str(runs)] +
+        (["--single-lane"] if single_lane else []),
         capture_output=True, text=True, check=False)
     lines = out.stdout.strip().splitlines()
     if not lines:
@@ -71,11 +73,15 @@ def full_table(results):
     return rows
 
 
-SUMMARY = [("tpg", "ours, tpg (default)"), ("modified_banker", "ours, modified Banker"),
-           ("lookahead", "ours, lookahead")]
+# (supervisor, single-lane aisles, label): the default two one-way lanes in vmac2011's 2.2 m aisles, and the
+# single two-way lane per aisle of the paper's network, to show what the lanes change.
+SUMMARY = [("tpg", False, "ours, tpg (default)"), ("tpg", True, "ours, tpg, single-lane aisles"),
+           ("modified_banker", False, "ours, modified Banker"),
+           ("modified_banker", True, "ours, modified Banker, single-lane aisles (the paper's network)"),
+           ("lookahead", False, "ours, lookahead")]
 
 
-def summary_table(results, means):
+def summary_table(results, single, means):
     rows = ["| scenario | run | distance | time | 10-seed mean time | time / lb_tight | idle | waiting | incidents "
             "| loading T2 |",
             "|---|---|---|---|---|---|---|---|---|---|"]
@@ -83,9 +89,10 @@ def summary_table(results, means):
         distance, time, waiting, idle, loading = PAPER[scenario]
         rows.append("| %s | paper WHSim | %s m | %s | | | %s%% | %s%% | | %s |"
                     % (scenario.upper(), distance, time, idle, waiting, loading))
-        for supervisor, label in SUMMARY:
-            f = results[(scenario, "munkres_sa", supervisor, "on_group_done")]
-            mean = means[(scenario, supervisor)]
+        for supervisor, single_lane, label in SUMMARY:
+            f = single[(scenario, supervisor)] if single_lane else results[
+                (scenario, "munkres_sa", supervisor, "on_group_done")]
+            mean = means[(scenario, supervisor, single_lane)]
             rows.append("| %s | %s | %.0f m | %s | %s | %.2f | %s%% | %s%% | %d | %s |" % (
                 scenario.upper(), label, float(f["distance_m"]), mmss(f["time_s"]), mmss(mean["time_s"]),
                 float(f["time_s"]) / float(f["lb_tight_s"]), f["idle_pct"], f["waiting_pct"], incidents(f),
@@ -128,36 +135,55 @@ def incidents(f):
     return int(f["deadlocks"]) + int(f["collisions"]) + int(f["order_violations"])
 
 
+def run_all(jobs):
+    """Runs {key: run() arguments} a process per core at a time; {key: figures}."""
+    with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
+        futures = {key: pool.submit(run, *args, **kwargs) for key, (args, kwargs) in jobs.items()}
+        return {key: future.result() for key, future in futures.items()}
+
+
 def main():
-    results = {}
+    jobs = {}
     for scenario in ["s1", "s2", "s3"]:
         for planner in PLANNERS:
             for supervisor in SUPERVISORS:
                 for release in RELEASES:
-                    results[(scenario, planner, supervisor, release)] = run(scenario, planner, supervisor, release)
+                    jobs[("all", scenario, planner, supervisor, release)] = (
+                        (scenario, planner, supervisor, release), {})
     for hall, _, _ in HALLS:
         for supervisor in SUPERVISORS:
-            results[(hall, "munkres_sa", supervisor, "on_group_done")] = run(
-                hall, "munkres_sa", supervisor, "on_group_done", hall=hall)
-    means = {(scenario, supervisor): run(scenario, "munkres_sa", supervisor, "on_group_done", runs=10)
-             for scenario in ["s1", "s2", "s3"] for supervisor, _ in SUMMARY}
+            jobs[("all", hall, "munkres_sa", supervisor, "on_group_done")] = (
+                (hall, "munkres_sa", supervisor, "on_group_done"), {"hall": hall})
+    for scenario in ["s1", "s2", "s3"]:
+        for supervisor, single_lane, _ in SUMMARY:
+            if single_lane:
+                jobs[("single", scenario, supervisor)] = (
+                    (scenario, "munkres_sa", supervisor, "on_group_done"), {"single_lane": True})
+            jobs[("mean", scenario, supervisor, single_lane)] = (
+                (scenario, "munkres_sa", supervisor, "on_group_done"), {"runs": 10, "single_lane": single_lane})
+    done = run_all(jobs)
+    results = {key[1:]: f for key, f in done.items() if key[0] == "all"}
+    single = {key[1:]: f for key, f in done.items() if key[0] == "single"}
+    means = {key[1:]: f for key, f in done.items() if key[0] == "mean"}
     full = "\n".join(full_table(results)) + "\n"
     halls = "\n".join(halls_table(results))
     with open(os.path.join(ROOT, "docs", "table3.md"), "w") as f:
         f.write("# Table III, every configuration\n\nWritten by `make table` (tools/table3.py): batch runs of "
-                "warehousim on maps/vmac2011, 4 vehicles at 0.5 m/s, seed 1.\n\n" + full +
+                "warehousim on maps/vmac2011 (two one-way lanes in its 2.2 m aisles, the default), 4 vehicles at "
+                "0.5 m/s, seed 1.\n\n" + full +
                 "\n## The sample halls\n\nmaps/dock_row and maps/cross_dock (maps/make_samples.py) with their "
                 "orders, one vehicle per dock, munkres_sa, on_group_done, seed 1.\n\n" + halls + "\n")
     readme = os.path.join(ROOT, "README.md")
     with open(readme) as f:
         text = f.read()
-    text = replace_section(text, "table3", "\n".join(summary_table(results, means)))
+    text = replace_section(text, "table3", "\n".join(summary_table(results, single, means)))
     text = replace_section(text, "halls", halls)
     with open(readme, "w") as f:
         f.write(text)
     print(full + "\n" + halls)
     ordered = {scenario: pallets_ordered(scenario) for scenario in {key[0] for key in results}}
-    failed = [key for key, f in results.items() if not f["clean"] or int(f["pallets"]) != ordered[key[0]]]
+    failed = [key for key, f in list(results.items()) + list(single.items())
+              if not f["clean"] or int(f["pallets"]) != ordered[key[0]]]
     if failed:
         sys.exit("runs that did not deliver everything cleanly: %s" % failed)
 

@@ -35,6 +35,7 @@ add_library(${PROJECT_NAME}_core
   src/mif_lexer.cpp
   src/mif_reader.cpp
   src/network_cleanup.cpp
+  src/open_area_roadmap.cpp
   src/polyline_simplify.cpp
   src/skeleton.cpp
   src/spur.cpp
@@ -76,6 +77,7 @@ if(CATKIN_ENABLE_TESTING)
     test/lane_graph_test.cpp
     test/map_test.cpp
     test/mif_reader_test.cpp
+    test/open_area_roadmap_test.cpp
     test/two_lane_aisles_test.cpp
     test/random_floorplan_test.cpp
     test/well_formed_test.cpp)

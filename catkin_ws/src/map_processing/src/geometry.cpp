@@ -46,4 +46,24 @@ double distanceToPolygonBoundary(Point2 p, const Polygon& polygon)
   return best;
 }
 
+bool segmentsCross(Point2 a, Point2 b, Point2 c, Point2 d)
+{
+  const Point2 r = b - a, q = d - c;
+  const double denominator = cross(r, q);
+  if (std::fabs(denominator) < 1e-12)
+    return false;
+  const double t = cross(c - a, q) / denominator, u = cross(c - a, r) / denominator;
+  return t > 1e-6 && t < 1.0 - 1e-6 && u > 1e-6 && u < 1.0 - 1e-6;
+}
+
+double distanceToPolyline(Point2 p, const Polyline& line)
+{
+  if (line.empty())
+    return std::numeric_limits<double>::infinity();
+  double best = distance(p, line.front());
+  for (std::size_t k = 1; k < line.size(); ++k)
+    best = std::min(best, distanceToSegment(p, line[k - 1], line[k]));
+  return best;
+}
+
 }  // namespace map_processing

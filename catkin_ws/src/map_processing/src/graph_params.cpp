@@ -42,6 +42,8 @@ std::string GraphParams::validate() const
     mustBeNonNegative("min_spur_length", min_spur_length),
     mustBeNonNegative("simplify_tolerance", simplify_tolerance),
     mustBeNonNegative("two_lane_min_width", two_lane_min_width),
+    mustBePositive("open_area_clearance", open_area_clearance),
+    mustBePositive("roadmap_pitch", roadmap_pitch),
     mustBeNonNegative("node_merge_distance", node_merge_distance),
     mustBeNonNegative("attach_snap_distance", attach_snap_distance),
     mustBeNonNegative("station_on_lane_distance", station_on_lane_distance),
@@ -66,6 +68,13 @@ std::string GraphParams::validate() const
     return "two_lane_min_width: " + number(two_lane_min_width) + " m leaves lanes " + number(laneSeparation()) +
            " m apart, closer than vehicle_width + safety_margin (" + number(vehicle_width + safety_margin) +
            "); it must be at least " + number(vehicle_width + safety_margin + 2.0 * clearance()) + " m, or 0 (derived)";
+  // Closer lattice nodes would be one resource with their neighbours (their footprints overlap when turning).
+  if (roadmap_pitch < 2.0 * defaultLaneSeparation())
+    return "roadmap_pitch: " + number(roadmap_pitch) + " m is less than twice a vehicle's turning clearance (" +
+           number(2.0 * defaultLaneSeparation()) + " m)";
+  if (open_area_clearance < clearance())
+    return "open_area_clearance: " + number(open_area_clearance) + " m is less than the clearance (" +
+           number(clearance()) + " m)";
   if (station_on_lane_distance > attachSnapDistance())
     return "station_on_lane_distance: " + number(station_on_lane_distance) +
            " m must not exceed the attach snap distance (" + number(attachSnapDistance()) + " m)";

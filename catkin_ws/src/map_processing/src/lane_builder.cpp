@@ -12,6 +12,7 @@
 #include "map_processing/lane_extraction.h"
 #include "map_processing/lane_network.h"
 #include "map_processing/network_cleanup.h"
+#include "map_processing/open_area_roadmap.h"
 #include "map_processing/station_attachment.h"
 #include "map_processing/two_lane_aisles.h"
 
@@ -134,7 +135,13 @@ LaneBuildResult buildLaneGraphWithGrid(const Floorplan& plan, const GraphParams&
   const ClearanceGrid& grid = result.grid;
 
   const bool generated = plan.lanes.empty();
-  LaneNetwork net = generated ? extractLanes(grid, effective) : networkFromLanes(plan, grid, effective);
+  // Open areas get a lattice of lanes; the skeleton keeps to the rest (aisles, corridors) and its dead ends
+  // at an open area are joined to the lattice.
+  const std::vector<std::uint8_t> open =
+    generated && effective.open_area_roadmaps ? openAreaCells(grid, effective) : std::vector<std::uint8_t>();
+  LaneNetwork net = generated ? extractLanes(grid, effective, open) : networkFromLanes(plan, grid, effective);
+  if (!open.empty())
+    addOpenAreaRoadmap(net, grid, open, effective);
   attachStations(net, plan, grid, effective);
   if (generated && effective.prune_dead_ends)
     removeDeadEnds(net);

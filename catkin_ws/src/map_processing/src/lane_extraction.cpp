@@ -8,7 +8,8 @@
 
 namespace map_processing
 {
-LaneNetwork extractLanes(const ClearanceGrid& grid, const GraphParams& params)
+LaneNetwork extractLanes(const ClearanceGrid& grid, const GraphParams& params,
+                         const std::vector<std::uint8_t>& excluded)
 {
   const double clearance = params.clearance();
   const double merge_distance = params.mergeDistance();
@@ -20,7 +21,7 @@ LaneNetwork extractLanes(const ClearanceGrid& grid, const GraphParams& params)
   const float inner = static_cast<float>(clearance + grid.resolution());
   std::vector<std::uint8_t> free_space(cells.size());
   for (std::size_t c = 0; c < cells.size(); ++c)
-    free_space[c] = cells[c] >= inner;
+    free_space[c] = cells[c] >= inner && (excluded.empty() || excluded[c] == 0);
   const std::vector<std::uint8_t> skeleton = thinSkeleton(std::move(free_space), grid.width(), grid.height());
   const SkeletonGraph traced = traceSkeleton(skeleton, grid.width(), grid.height(), cells);
 

@@ -177,6 +177,21 @@ std::vector<int> LaneNetwork::componentLabels(int* count) const
   return label;
 }
 
+bool LaneNetwork::crosses(const Polyline& line, int except) const
+{
+  for (std::size_t e = 0; e < edges_.size(); ++e)
+  {
+    const NetEdge& other = edges_[e];
+    if (!other.alive || static_cast<int>(e) == except)
+      continue;
+    for (std::size_t i = 1; i < line.size(); ++i)
+      for (std::size_t j = 1; j < other.points.size(); ++j)
+        if (segmentsCross(line[i - 1], line[i], other.points[j - 1], other.points[j]))
+          return true;
+  }
+  return false;
+}
+
 LaneGraph LaneNetwork::toLaneGraph(const GraphParams& params) const
 {
   std::vector<int> order;

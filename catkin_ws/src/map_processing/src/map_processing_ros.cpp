@@ -30,6 +30,9 @@ MapNodeParams loadMapNodeParams(const ros::NodeHandle& private_nh)
   private_nh.param("simplify_tolerance", g.simplify_tolerance, g.simplify_tolerance);
   private_nh.param("two_lane_aisles", g.two_lane_aisles, g.two_lane_aisles);
   private_nh.param("two_lane_min_width", g.two_lane_min_width, g.two_lane_min_width);
+  private_nh.param("open_area_roadmaps", g.open_area_roadmaps, g.open_area_roadmaps);
+  private_nh.param("open_area_clearance", g.open_area_clearance, g.open_area_clearance);
+  private_nh.param("roadmap_pitch", g.roadmap_pitch, g.roadmap_pitch);
   std::string invalid = f.validate();
   if (invalid.empty())
     invalid = g.validate();

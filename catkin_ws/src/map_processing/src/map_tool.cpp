@@ -70,7 +70,8 @@ int main(int argc, char** argv)
     "costs", po::value(&costs), "print dock -> loading -> this truck distances (the paper's C0)")(
     "margin", po::value(&params.safety_margin)->default_value(params.safety_margin), "safety margin (m)")(
     "resolution", po::value(&params.resolution)->default_value(params.resolution), "clearance grid cell (m)")(
-    "single-lane", po::bool_switch(&single_lane), "one two-way lane per aisle, however wide (the paper's network)")(
+    "single-lane", po::bool_switch(&single_lane),
+    "the paper's network: one two-way lane per aisle, however wide, no roadmap in open areas")(
     "max-room-size", po::value(&limits.max_room_size_m)->default_value(limits.max_room_size_m),
     "largest width or height of the Rooms (m)");
   po::positional_options_description positional;
@@ -95,7 +96,8 @@ int main(int argc, char** argv)
       std::cerr << "map_tool: no map given\n" << options << "\n";
       return kBadInput;
     }
-    params.two_lane_aisles = !single_lane;
+    if (single_lane)
+      params.useSingleLanes();
     std::string invalid = params.validate();
     if (invalid.empty())
       invalid = limits.validate();

@@ -23,15 +23,6 @@ bool isIntersection(const LaneNetwork& net, int n)
   return net.node(n).alive && net.node(n).kind == NodeKind::Intersection;
 }
 
-/// Distance from p to a polyline.
-double distanceToPolyline(Point2 p, const Polyline& line)
-{
-  double best = line.empty() ? std::numeric_limits<double>::infinity() : distance(p, line[0]);
-  for (std::size_t k = 1; k < line.size(); ++k)
-    best = std::min(best, distanceToSegment(p, line[k - 1], line[k]));
-  return best;
-}
-
 /// Whether every point of `line` (sampled every step) lies within tolerance of `other`.
 bool within(const Polyline& line, const Polyline& other, double tolerance, double step)
 {

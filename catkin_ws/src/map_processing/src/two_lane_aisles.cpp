@@ -57,58 +57,34 @@ Polyline withoutRepeats(const Polyline& line)
   return out;
 }
 
-/// Whether segments [a, b] and [c, d] cross at a point inside both (touching ends do not count).
-bool segmentsCross(Point2 a, Point2 b, Point2 c, Point2 d)
-{
-  const Point2 r = b - a, q = d - c;
-  const double denominator = cross(r, q);
-  if (std::fabs(denominator) < 1e-12)
-    return false;
-  const double t = cross(c - a, q) / denominator, u = cross(c - a, r) / denominator;
-  return t > 1e-6 && t < 1.0 - 1e-6 && u > 1e-6 && u < 1.0 - 1e-6;
-}
-
-/// Whether line crosses an edge of the network other than `except` between nodes: vehicles on the two could
-/// meet there without a node to order them (a station's approach leaving a junction at a shallow angle, the
-/// lanes of a neighbouring aisle at an acute corner).
-bool crossesNetwork(const LaneNetwork& net, const Polyline& line, int except)
-{
-  for (int e = 0; e < net.edgeCount(); ++e)
-  {
-    const NetEdge& other = net.edge(e);
-    if (!other.alive || e == except)
-      continue;
-    for (std::size_t i = 1; i < line.size(); ++i)
-      for (std::size_t j = 1; j < other.points.size(); ++j)
-        if (segmentsCross(line[i - 1], line[i], other.points[j - 1], other.points[j]))
-          return true;
-  }
-  return false;
-}
-
-double distanceToLine(Point2 p, const Polyline& line)
-{
-  double best = distance(p, line.front());
-  for (std::size_t k = 1; k < line.size(); ++k)
-    best = std::min(best, distanceToSegment(p, line[k - 1], line[k]));
-  return best;
-}
-
-/// Whether the lane keeps away from the stations it does not lead to at least as far as the centre line
-/// does, or else a vehicle's clearance whatever the headings (hypot(length, width) + margin). A vehicle
-/// parked at a dock of a row along the aisle must stay clear of one passing, as on the single lane, or the
-/// dock would have to share the junction's resource.
+/// Whether, where the lane leaves the centre line, it keeps a vehicle's clearance whatever the headings
+/// (hypot(length, width) + margin) and half a vehicle's length from every station it does not lead to. On
+/// the centre line it is the single lane, which the stations were attached to; off it, a vehicle swerving
+/// towards a dock of a row along the aisle (0.8 m off the lane) would sweep the footprint of one parked
+/// there, and the dock would have to share the junction's resource.
 bool clearOfStations(const LaneNetwork& net, const Polyline& lane, const Polyline& centre, int a, int b,
                      const GraphParams& params)
 {
+  const double needed = params.defaultLaneSeparation() + 0.5 * params.vehicle_length;
+  std::vector<Point2> stations;
   for (int n = 0; n < net.nodeCount(); ++n)
   {
     const NetNode& node = net.node(n);
-    if (!node.alive || node.kind == NodeKind::Intersection || n == a || n == b)
-      continue;
-    const double needed = std::min(distanceToLine(node.position, centre), params.defaultLaneSeparation());
-    if (distanceToLine(node.position, lane) < needed - 1e-9)
-      return false;
+    if (node.alive && node.kind != NodeKind::Intersection && n != a && n != b)
+      stations.push_back(node.position);
+  }
+  for (std::size_t k = 1; k < lane.size(); ++k)
+  {
+    const int samples = std::max(1, static_cast<int>(std::ceil(distance(lane[k - 1], lane[k]) / 0.05)));
+    for (int i = 0; i <= samples; ++i)
+    {
+      const Point2 p = lane[k - 1] + (static_cast<double>(i) / samples) * (lane[k] - lane[k - 1]);
+      if (distanceToPolyline(p, centre) < 0.01)
+        continue;
+      for (const Point2& station : stations)
+        if (distance(p, station) < needed)
+          return false;
+    }
   }
   return true;
 }
@@ -172,21 +148,27 @@ namespace
 Polyline shiftedLane(const LaneNetwork& net, int e, int from, double half, const ClearanceGrid& grid,
                      const GraphParams& params)
 {
-  // Leaving the centre line at 30 degrees: a gentle swerve that needs no turn in place.
+  // A vehicle's length straight along the centre line at each end: vehicles enter and leave the junction
+  // as on a single lane. A path follower cuts corners, and coming in from the side of the aisle it would cut
+  // into the alcove of a dock or station whose spur leaves the junction on that side.
+  const double straight = params.vehicle_length;
+  // Then away from the centre line at 30 degrees: a gentle swerve that needs no turn in place.
   const double transition = half * std::sqrt(3.0);
   const Polyline centre = net.pointsFrom(e, from);
   const Polyline shifted = offsetPolyline(centre, -half);
-  const double length = polylineLength(shifted);
+  const double length = polylineLength(shifted), centre_length = polylineLength(centre);
   // Between the transitions, room for two vehicles one behind the other: a shorter pair of lanes
   // would be all transition, and the junctions' holds would cover it.
-  if (shifted.empty() || length < 2.0 * (transition + params.vehicle_length + params.vehicle_gap))
+  const double ends = straight + transition;
+  if (shifted.empty() || std::min(length, centre_length) < 2.0 * (ends + params.vehicle_length + params.vehicle_gap))
     return {};
-  Polyline lane{net.node(from).position};
-  const Polyline middle = slice(shifted, transition, length - transition);
+  Polyline lane{net.node(from).position, pointAt(centre, straight)};
+  const Polyline middle = slice(shifted, ends, length - ends);
   lane.insert(lane.end(), middle.begin(), middle.end());
+  lane.push_back(pointAt(centre, centre_length - straight));
   lane.push_back(net.node(net.otherEnd(e, from)).position);
   const int to = net.otherEnd(e, from);
-  const bool fits = clearAlong(lane, grid, params.clearance()) && !crossesNetwork(net, lane, e) &&
+  const bool fits = clearAlong(lane, grid, params.clearance()) && !net.crosses(lane, e) &&
                     clearOfStations(net, lane, centre, from, to, params);
   return fits ? lane : Polyline{};
 }

@@ -50,7 +50,7 @@ TEST(Vmac2011MapTest, GoldenGraph)
   // Changes to lane generation show here first: look at `map_tool --png` before updating.
   EXPECT_EQ(summaryLine(buildMap("vmac2011.mif").graph), "nodes=24 arcs=40 loading=3 unloading=2 docks=4 components=1");
   GraphParams single;
-  single.two_lane_aisles = false;
+  single.useSingleLanes();
   EXPECT_EQ(summaryLine(buildMap("vmac2011.mif", single).graph),
             "nodes=24 arcs=28 loading=3 unloading=2 docks=4 components=1");
 }

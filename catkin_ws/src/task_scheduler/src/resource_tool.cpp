@@ -49,12 +49,12 @@ int main(int argc, char** argv)
     if (arg == "--verbose")
       verbose = true;
     else if (arg == "--single-lane")
-      lanes.two_lane_aisles = false;
+      lanes.useSingleLanes();
     else if (arg == "-h" || arg == "--help")
     {
       std::cout << "resource_tool MAP.mif [--verbose] [--single-lane]: resource counts, well-formedness, endpoints "
                    "without room of their own, nodes where vehicles may not turn back; --verbose lists every resource; "
-                   "--single-lane: one two-way lane per aisle\n";
+                   "--single-lane: the paper's network (one two-way lane per aisle, no roadmap in open areas)\n";
       return 0;
     }
     else if (map.empty())

@@ -32,8 +32,8 @@ po::options_description describe(CommandLine& line, int& vehicles, bool& dispatc
     "seed", po::value(&config.sim.seed)->default_value(config.sim.seed), "first seed")(
     "runs", po::value(&line.runs)->default_value(1), "runs, seeds seed..seed+runs-1; prints their mean")(
     "json", po::value(&line.json), "write every run's figures as JSON")(
-    "single-lane", "one two-way lane per aisle, however wide (the paper's network)")("vehicle-stats",
-                                                                                     "print each vehicle's times too");
+    "single-lane", "the paper's network: one two-way lane per aisle, however wide, no roadmap in open areas")(
+    "vehicle-stats", "print each vehicle's times too");
   return options;
 }
 

@@ -89,7 +89,8 @@ int main(int argc, char** argv)
     const std::string& json = cli.json;
     const int runs = cli.runs;
     map_processing::GraphParams lanes;
-    lanes.two_lane_aisles = !cli.single_lane;
+    if (cli.single_lane)
+      lanes.useSingleLanes();
     const map_processing::LaneGraph graph = map_processing::buildLaneGraph(map_processing::readFloorplan(map), lanes);
     const std::vector<mission_planner::TruckOrder> truck_orders = mission_planner::readScenario(orders);
     mission_planner::validateAgainstMap(truck_orders, graph);

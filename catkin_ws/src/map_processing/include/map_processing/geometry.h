@@ -50,6 +50,11 @@ using Polygon = std::vector<Point2>;
 double polylineLength(const Polyline& line);
 /// Shortest distance from p to segment [a, b].
 double distanceToSegment(Point2 p, Point2 a, Point2 b);
+/// Whether segments [a, b] and [c, d] cross at a point inside both (touching at an end does not count,
+/// nor do parallel segments).
+bool segmentsCross(Point2 a, Point2 b, Point2 c, Point2 d);
+/// Shortest distance from p to a polyline (its first point if it has one only).
+double distanceToPolyline(Point2 p, const Polyline& line);
 /// Even-odd point-in-polygon test (points on the boundary may go either way).
 bool insidePolygon(Point2 p, const Polygon& polygon);
 /// Shortest distance from p to the boundary of a polygon.

@@ -21,6 +21,14 @@ struct GraphParams
   /// m of free aisle width from which two one-way lanes are made; 0 = derived from the vehicle:
   /// 2 * vehicle_width + 4 * safety_margin (twoLaneMinWidth()).
   double two_lane_min_width = 0.0;
+  /// Generated lanes: open areas get a lattice of lanes (open_area_roadmap.h) instead of the skeleton's ring.
+  /// Off by default: the lattice takes an open area from the skeleton but leaves out its edges (door recesses,
+  /// pillars, a corridor's mouth), where stations then find no lane (see the README's known limits).
+  bool open_area_roadmaps = false;
+  /// m: a cell is in an open area when it lies within this of a cell this far from every wall and
+  /// obstacle (free space at least twice as wide, a few vehicles across).
+  double open_area_clearance = 2.5;
+  double roadmap_pitch = 3.0;  ///< m between the lattice's lanes in open areas
 
   // Added for lane generation (lane_builder.cpp); the defaults suit the Table I vehicle.
   double node_merge_distance = 0.0;  ///< m; junctions closer than this become one node; 0 = vehicle_length
@@ -52,6 +60,13 @@ struct GraphParams
   }
   /// The least centre distance of a wide aisle's two lanes: each keeps the clearance from the sides.
   double laneSeparation() const { return twoLaneMinWidth() - 2.0 * clearance(); }
+  /// The paper's lane network, as the skeleton gives it: one two-way lane per aisle however wide, open
+  /// areas as the skeleton's ring (map_tool, warehousim and resource_tool --single-lane).
+  void useSingleLanes()
+  {
+    two_lane_aisles = false;
+    open_area_roadmaps = false;
+  }
   /// Empty if valid, else "field: what is wrong".
   std::string validate() const;
 };

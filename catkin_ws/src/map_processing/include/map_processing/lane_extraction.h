@@ -1,5 +1,8 @@
 #pragma once
 /// Lanes generated from free space: the skeleton of the clearance grid, traced and cleaned.
+#include <cstdint>
+#include <vector>
+
 #include "map_processing/clearance_grid.h"
 #include "map_processing/graph_params.h"
 #include "map_processing/lane_network.h"
@@ -15,6 +18,9 @@ namespace map_processing
 /// The extra cell of clearance on the skeleton is what lets every chain, even a diagonal
 /// staircase of cells, keep params.clearance() between its cell centres under bilinear
 /// interpolation; it costs one cell of usable aisle width on each side.
-LaneNetwork extractLanes(const ClearanceGrid& grid, const GraphParams& params);
+/// @param excluded if not empty, cells (row-major) left out of the skeleton's free space: the open
+/// areas a roadmap covers (open_area_roadmap.h)
+LaneNetwork extractLanes(const ClearanceGrid& grid, const GraphParams& params,
+                         const std::vector<std::uint8_t>& excluded = {});
 
 }  // namespace map_processing

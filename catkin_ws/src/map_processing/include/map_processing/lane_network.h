@@ -85,6 +85,10 @@ public:
   /// allow_loop is false.
   bool suppressNode(int n, bool allow_loop);
 
+  /// Whether line crosses an alive edge other than `except` between points of both (touching an edge's
+  /// point does not count): vehicles on the two could meet there without a node to order them.
+  bool crosses(const Polyline& line, int except = -1) const;
+
   /// Component label per node id (-1 for dead nodes), labels 0..count-1.
   std::vector<int> componentLabels(int* count = nullptr) const;
 

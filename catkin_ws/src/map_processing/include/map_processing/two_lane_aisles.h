@@ -11,12 +11,13 @@ namespace map_processing
 /// has room for it by two one-way lanes, offset to either side of the centre line, each keeping
 /// params.clearance() everywhere: the aisles at least params.twoLaneMinWidth() wide (up to how well
 /// the skeleton lane is centred). Each lane goes as far out as fits, up to half of
-/// params.defaultLaneSeparation(), and at least half of params.laneSeparation(). The two lanes leave the centre line's
-/// nodes at an angle of at most 30 degrees, so they meet at the junctions, which are the crossovers: every turn the
-/// single lane allowed stays possible. One two-way lane stays where two would not do: dead ends (a vehicle turns back
+/// params.defaultLaneSeparation(), and at least half of params.laneSeparation(). Both lanes run a vehicle's length
+/// along the centre line from each node (vehicles enter and leave junctions as on the single lane) and swerve out at
+/// 30 degrees, so they meet at the junctions, which are the crossovers: every turn the single lane allowed stays
+/// possible. One two-way lane stays where two would not do: dead ends (a vehicle turns back
 /// at their end), lanes too short for the two transitions and two vehicles, lanes too narrow anywhere along them, and
-/// lanes whose shifted ones would cross another lane or come closer to a station they do not lead to (a dock in a row
-/// along the aisle) than the centre line does and than a vehicle's turning clearance.
+/// lanes whose shifted ones would cross another lane or, off the centre line, come within a vehicle's clearance
+/// whatever the headings plus half its length of a station they do not lead to (a dock in a row along the aisle).
 /// @return the number of lanes split.
 int splitTwoLaneAisles(LaneNetwork& net, const ClearanceGrid& grid, const GraphParams& params);
 

@@ -15,7 +15,7 @@ struct CommandLine
   RunConfig config;
   int runs = 1;                ///< --runs: seeds seed..seed+runs-1
   bool vehicle_stats = false;  ///< --vehicle-stats
-  bool single_lane = false;    ///< --single-lane: one two-way lane per aisle (the paper's network)
+  bool single_lane = false;    ///< --single-lane: the paper's lane network (GraphParams::useSingleLanes)
   bool help = false;           ///< --help: print usage() and stop
 };
 
