@@ -1,9 +1,11 @@
-<!-- The whole warehouse: map_processing, mission_planner, task_scheduler and a simulated fleet on the
-     GoTo port. Ends by itself when the order is complete and prints the metrics row.
+<!-- The whole warehouse on one host: the control system (control.launch: map_processing,
+     mission_planner, task_scheduler, warehouse_status) and a simulated fleet on the GoTo port.
+     Ends by itself when the order is complete and prints the metrics row.
      sim:=ode (default) is the ODE physics world (ode_simulator) with one agv_controller and one
      goto_bridge per vehicle; sim:=des is warehousim (discrete events, virtual time as fast as the
      machine allows, the same figures as its batch runs).
      warehouse_status always runs (status, status_metrics, markers, report at completion);
+     on several hosts, run control.launch, the simulator and the vehicles each on their own (README.md);
      rviz:=true opens rviz/warehouse.rviz; record:=true records every topic (scans only with
      record_scans:=true) into warehouse_<map>_<scenario>_<start time>.bag in the current directory. -->
 <launch>
@@ -38,23 +40,12 @@
   <arg name="map_name" default="$(eval arg('map').split('/')[-1].rsplit('.', 1)[0])"/>
   <arg name="report_dir" default="$(optenv ROS_HOME /tmp)/warehouse_status"/>
 
-  <param name="/use_sim_time" value="true"/>
-
-  <!-- First, so they are listening when the others start: roslaunch starts nodes in this order. -->
-  <include file="$(find warehouse_status)/launch/warehouse_status.launch">
-    <arg name="headless" value="$(arg headless)"/>
-    <arg name="report_dir" value="$(arg report_dir)"/>
-    <arg name="report_name" value="$(arg map_name)_$(arg scenario)"/>
-    <arg name="scenario" value="$(arg orders)"/>
-    <!-- With des, warehousim ends the run (its monitor has the last word); with ode, the status does. -->
-    <arg name="exit_when_done" value="$(eval exit_when_done and sim == 'ode')"/>
-  </include>
-
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find warehouse_bringup)/rviz/warehouse.rviz"/>
 
   <!-- rosbag names the bag <prefix>_<start time>.bag. The warehouse topics are named, not found
        with -a: rosbag subscribes to named topics at once but looks for others only after a second,
-       by when virtual time has run on and the first (unlatched) assignments are gone. -->
+       by when virtual time has run on and the first (unlatched) assignments are gone. Before the
+       control system, so it is listening when the others start: roslaunch starts nodes in order. -->
   <arg name="record_topics" default="/clock /rosout /warehouse_graph /map /lane_markers /assignments /mission_status
        /vehicle_states /pallet_events /collisions /sim_pallet_events /metrics /status_metrics /warehouse_status
        /warehouse_status/markers /warehouse_status/missions"/>
@@ -63,21 +54,24 @@
   <node if="$(eval record and record_scans)" pkg="rosbag" type="record" name="record"
         args="-o $(env PWD)/warehouse_$(arg map_name)_$(arg scenario) -a"/>
 
-  <include file="$(find map_processing)/launch/map_processing.launch">
+  <!-- Sets /use_sim_time: both simulators publish /clock. -->
+  <include file="$(find warehouse_bringup)/launch/control.launch">
     <arg name="map" value="$(arg map)"/>
-  </include>
-  <include file="$(find mission_planner)/launch/mission_planner.launch">
-    <arg name="scenario" value="$(arg orders)"/>
-    <arg name="method" value="$(arg planner)"/>
-    <arg name="release" value="$(arg release)"/>
+    <arg name="scenario" value="$(arg scenario)"/>
+    <arg name="orders" value="$(arg orders)"/>
+    <arg name="vehicles" value="$(arg vehicles)"/>
+    <arg name="planner" value="$(arg planner)"/>
+    <arg name="supervisor" value="$(arg supervisor)"/>
     <arg name="dispatch_busy" value="$(arg dispatch_busy)"/>
     <arg name="cost" value="$(arg cost)"/>
-  </include>
-  <include file="$(find task_scheduler)/launch/task_scheduler.launch">
-    <arg name="supervisor" value="$(arg supervisor)"/>
-    <arg name="vehicles" value="$(arg vehicles)"/>
+    <arg name="release" value="$(arg release)"/>
     <arg name="port" value="$(arg port)"/>
     <arg name="fleet_key_file" value="$(arg fleet_key_file)"/>
+    <!-- With des, warehousim ends the run (its monitor has the last word); with ode, the status does. -->
+    <arg name="exit_when_done" value="$(eval exit_when_done and sim == 'ode')"/>
+    <arg name="headless" value="$(arg headless)"/>
+    <arg name="map_name" value="$(arg map_name)"/>
+    <arg name="report_dir" value="$(arg report_dir)"/>
   </include>
 
   <group if="$(eval sim == 'des')">

@@ -2,6 +2,7 @@
 <launch>
   <arg name="scenario" default="$(find warehousim)/../../../orders/s1"/>
   <arg name="vehicles" default="0"/>
+  <arg name="host" default="127.0.0.1" doc="the scheduler's GoTo address (control.launch's goto_address, as this host reaches it)"/>
   <arg name="port" default="7373" doc="the scheduler's GoTo port; 0: read from port_param"/>
   <arg name="port_param" default="/task_scheduler/bound_port" doc="with port 0: where the scheduler publishes its port"/>
   <arg name="exit_when_done" default="true"/>
@@ -12,6 +13,7 @@
     <rosparam command="load" file="$(find warehousim)/config/default.yaml"/>
     <param name="scenario_dir" value="$(arg scenario)"/>
     <param name="vehicles" value="$(arg vehicles)"/>
+    <param name="host" value="$(arg host)"/>
     <param name="port" value="$(arg port)"/>
     <param name="port_param" value="$(arg port_param)"/>
     <param name="exit_when_done" value="$(arg exit_when_done)"/>

@@ -1,0 +1,59 @@
+<!-- The control system on its own: map_processing, mission_planner, task_scheduler (the GoTo server)
+     and warehouse_status, for a host of its own; the fleet (warehousim's fleet.launch, or
+     ode_simulator.launch and one agv_controller/launch/vehicle.launch per vehicle, or real robots)
+     connects to the GoTo port from wherever it runs. warehouse.launch is this plus a simulator.
+     Across hosts: goto_address:= an address the vehicles reach (0.0.0.0: every interface; the
+     default stays loopback only), and fleet_key_file:= the fleet key file every GoTo client's key
+     comes from (the simulator's copy, or each robot's derived key, `goto_key derive`): the local
+     default, $ROS_HOME/goto_fleet.key, is another key on every host. -->
+<launch>
+  <arg name="map" default="$(find warehouse_bringup)/../../../maps/vmac2011.mif"/>
+  <arg name="scenario" default="s1"/>
+  <arg name="orders" default="$(find warehouse_bringup)/../../../orders/$(arg scenario)"/>
+  <arg name="vehicles" default="0"/>
+  <arg name="planner" default="munkres_sa"/>
+  <arg name="supervisor" default="tpg" doc="tpg, or the paper's family: modified_banker, banker, lookahead"/>
+  <!-- With tpg the planner gives busy vehicles their next mission and weighs time; the Banker family runs the
+       paper's planner (idle vehicles, distances). -->
+  <arg name="dispatch_busy" default="$(eval supervisor == 'tpg')"/>
+  <arg name="cost" default="$(eval 'time' if supervisor == 'tpg' else 'distance')"/>
+  <arg name="release" default="on_group_done"/>
+  <arg name="goto_address" default="127.0.0.1" doc="the address the GoTo server listens on; 0.0.0.0: every interface"/>
+  <arg name="port" default="0" doc="the GoTo port; 0: a free one, which the vehicles read from /task_scheduler/bound_port"/>
+  <arg name="fleet_key_file" default="" doc="the GoTo fleet key file; empty: a local one, $ROS_HOME/goto_fleet.key,
+       created if absent (task_scheduler/scripts/goto_key): give the path whenever the fleet runs elsewhere"/>
+  <arg name="exit_when_done" default="true" doc="warehouse_status ends the launch once every pallet is delivered"/>
+  <arg name="use_sim_time" default="true" doc="both simulators publish /clock; a real fleet: false"/>
+  <arg name="headless" default="true"/>
+  <arg name="map_name" default="$(eval arg('map').split('/')[-1].rsplit('.', 1)[0])"/>
+  <arg name="report_dir" default="$(optenv ROS_HOME /tmp)/warehouse_status"/>
+
+  <param name="/use_sim_time" value="$(arg use_sim_time)"/>
+
+  <!-- First, so it is listening when the others start: roslaunch starts nodes in this order. -->
+  <include file="$(find warehouse_status)/launch/warehouse_status.launch">
+    <arg name="headless" value="$(arg headless)"/>
+    <arg name="report_dir" value="$(arg report_dir)"/>
+    <arg name="report_name" value="$(arg map_name)_$(arg scenario)"/>
+    <arg name="scenario" value="$(arg orders)"/>
+    <arg name="exit_when_done" value="$(arg exit_when_done)"/>
+  </include>
+
+  <include file="$(find map_processing)/launch/map_processing.launch">
+    <arg name="map" value="$(arg map)"/>
+  </include>
+  <include file="$(find mission_planner)/launch/mission_planner.launch">
+    <arg name="scenario" value="$(arg orders)"/>
+    <arg name="method" value="$(arg planner)"/>
+    <arg name="release" value="$(arg release)"/>
+    <arg name="dispatch_busy" value="$(arg dispatch_busy)"/>
+    <arg name="cost" value="$(arg cost)"/>
+  </include>
+  <include file="$(find task_scheduler)/launch/task_scheduler.launch">
+    <arg name="supervisor" value="$(arg supervisor)"/>
+    <arg name="vehicles" value="$(arg vehicles)"/>
+    <arg name="address" value="$(arg goto_address)"/>
+    <arg name="port" value="$(arg port)"/>
+    <arg name="fleet_key_file" value="$(arg fleet_key_file)"/>
+  </include>
+</launch>
