@@ -16,5 +16,11 @@ if(CATKIN_ENABLE_TESTING)
   foreach(system_test ${SYSTEM_TESTS})
     add_rostest(${system_test})
   endforeach()
+  # S1 across hosts made of network namespaces (tests/netns_s1.py, root only, else skipped): not a
+  # rostest, as it starts the master itself, on a host of its own. run_tests_warehouse_bringup_netns_s1.
+  set(NETNS_RESULT ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/netns-s1.xml)
+  # One string: run_tests.py hands each command to the shell.
+  catkin_run_tests_target(netns s1 netns-s1.xml
+    COMMAND "${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/netns_s1.py --xunit ${NETNS_RESULT}")
 endif()
 
