@@ -117,21 +117,21 @@ class HostNetwork:
         self.processes.append(("%s: %s" % (role, " ".join(argv)), process))
         return process
 
-    def stop(self, process, grace_s=15.0):
-        """SIGINT to the process group (roslaunch then stops its nodes), SIGKILL after grace_s.
-        Signalled only while its leader lives: a group whose leader is gone may be empty, and its
-        number another's; what is left of it is swept from the namespaces by stop_all()."""
-        if process.poll() is None:
+    def stop_all(self, grace_s=15.0):
+        """SIGINT to every process group (roslaunch then stops its nodes), all at once; SIGKILL to
+        the groups still there after grace_s. A group is signalled only while its leader lives: one
+        whose leader is gone may be empty, and its number another's; what is left of it is swept
+        from the namespaces, as is anything else still inside them."""
+        running = [p for _, p in self.processes if p.poll() is None]
+        for process in running:
             _signal_group(process, signal.SIGINT)
+        deadline = time.time() + grace_s
+        for process in running:
             try:
-                process.wait(grace_s)
+                process.wait(max(0.0, deadline - time.time()))
             except subprocess.TimeoutExpired:
                 _signal_group(process, signal.SIGKILL)
                 process.wait()
-
-    def stop_all(self):
-        for _, process in reversed(self.processes):
-            self.stop(process)
         self.processes = []
         for netns in self.namespaces:
             _kill_inside(netns)

@@ -10,6 +10,9 @@ over the network and tells the test what it sees, one JSON object a line on stdo
   {"event": "offline" | "online", "vehicle": V}  a vehicle_states change of a vehicle seen online before
   {"event": "metrics", ...}                      warehousim's final Metrics (its independent monitor)
   {"event": "status_metrics", ...}               warehouse_status's first complete Metrics (control's view)
+  {"event": "status_all_delivered", ...}         its first Metrics with every pallet delivered
+  {"event": "truck_counted", "truck": T, "pallet_type": P}   ODE: a truck's own count (sim_pallet_events)
+  {"event": "collision", "detail": D}            ODE: a contact the physics world reports
 
 The test runs in the machine's own namespace, which cannot reach the hosts' addresses: this node is
 its eyes, and the proof that topics cross hosts both ways (from control and from the simulator).
@@ -20,7 +23,7 @@ import time
 
 import rosgraph
 import rospy
-from warehouse_msgs.msg import Metrics, PalletEvent, VehicleState, VehicleStateArray
+from warehouse_msgs.msg import CollisionEvent, Metrics, PalletEvent, VehicleState, VehicleStateArray
 
 _lock = threading.Lock()
 
@@ -43,6 +46,7 @@ class Observer:
         self.last_seq = 0
         self.online = {}  # vehicle -> online in its last state; only vehicles seen online once
         self.status_done = False
+        self.status_all_delivered = False
         self.subscribers = [
             rospy.Subscriber("pallet_events", PalletEvent, self.on_pallet, queue_size=256),
             rospy.Subscriber("vehicle_states", VehicleStateArray, self.on_states, queue_size=64),
@@ -50,6 +54,9 @@ class Observer:
         ]
         # Latched, from the simulator's host, which starts after "ready".
         rospy.Subscriber("metrics", Metrics, lambda m: say("metrics", **metrics_fields(m)), queue_size=4)
+        # The ODE world's own witnesses (none with des). Subscribed before the world starts.
+        rospy.Subscriber("sim_pallet_events", PalletEvent, self.on_sim_pallet, queue_size=256)
+        rospy.Subscriber("collisions", CollisionEvent, lambda c: say("collision", detail=str(c)), queue_size=256)
 
     def connected(self):
         return all(s.get_num_connections() > 0 for s in self.subscribers)
@@ -62,6 +69,10 @@ class Observer:
         if event.kind == PalletEvent.DELIVERED:
             self.delivered += 1
             say("delivered", count=self.delivered, mission_id=event.mission_id, vehicle=event.vehicle)
+
+    def on_sim_pallet(self, event):
+        if event.kind == PalletEvent.DELIVERED:
+            say("truck_counted", truck=event.truck or event.station, pallet_type=event.pallet_type)
 
     def on_states(self, message):
         for state in message.vehicles:
@@ -79,6 +90,11 @@ class Observer:
         if m.complete and not self.status_done:
             self.status_done = True
             say("status_metrics", **metrics_fields(m))
+        # Complete comes a little later (the planner's last mission status), or never (a collision,
+        # say): these figures tell the test why.
+        if 0 < m.pallets_ordered <= m.pallets and not self.status_all_delivered:
+            self.status_all_delivered = True
+            say("status_all_delivered", **metrics_fields(m))
 
 
 def main():

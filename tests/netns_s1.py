@@ -23,13 +23,20 @@ Two runs of S1 (maps/vmac2011, orders/s1, 4 AGVs), each on a fresh master:
                    they reconnect and the run completes with the same outcome (not the batch
                    figures: the cut costs time).
 
+--sim ode (by hand, not in make test: about 6 minutes a run) lays out what docker/compose.yaml
+does instead: the ODE world on the simulator's host and each vehicle (agv_controller and
+goto_bridge, agv_controller/launch/vehicle.launch) on a host of its own with its own derived key
+(goto_key derive), 8 hosts in all; its runs assert the outcome as tests/ode_check.py does (the
+trucks' own count agreeing with warehouse_status, no ODE contact), and the cut takes agv_2's link
+down: agv_2 goes offline and comes back, and the run completes.
+
 Namespaces are named after this process's PID, the hosts' subnet derived from it (harmless if two
 runs shared one: each run's switch is its own), the master's port picked free on its host and the
 GoTo port by the scheduler: two runs at once do not collide. Everything is removed on every exit
 path (SIGKILL of this script aside). Skipped, not failed, when network namespaces cannot be made
 (not root). Timeouts only guard against hangs; no wall-clock figure is asserted.
 
-  tests/netns_s1.py [--xunit FILE] [--keep-logs]    (after `source catkin_ws/devel/setup.bash`, as root)
+  tests/netns_s1.py [--sim des|ode] [--xunit FILE] [--keep-logs]    (after `source catkin_ws/devel/setup.bash`, as root)
 
 Exit status 0 if every run passed or the test was skipped. `make test` runs it (CMakeLists.txt of
 warehouse_bringup) and writes FILE, a JUnit result.
@@ -57,9 +64,10 @@ OBSERVER = os.path.join(os.path.dirname(os.path.realpath(__file__)), "netns_obse
 PALLETS = 12
 CUT_AFTER_DELIVERED = 4
 CUT_S = 10.0
-# Hang guards only (wall seconds): the whole test takes about a minute.
+VEHICLES = ["agv_1", "agv_2", "agv_3", "agv_4"]  # one per dock of vmac2011, as the launches number them
+# Hang guards only (wall seconds): with des the whole test takes about a minute.
 START_TIMEOUT_S = 120.0
-RUN_TIMEOUT_S = 300.0
+RUN_TIMEOUT_S = {"des": 300.0, "ode": 1500.0}
 PYTHON = "/usr/bin/python3"  # the ROS modules' interpreter, whatever python3 is first on PATH
 
 
@@ -131,13 +139,22 @@ class ObserverEvents:
 
 
 class S1AcrossHosts:
-    def __init__(self, net, work):
+    def __init__(self, net, work, sim):
         self.net = net
         self.work = work
-        for role in ("master", "control", "sim", "operator"):
+        self.sim = sim
+        # des: the simulator's host is the vehicles' (one process plays them all); ode: one each.
+        self.vehicle_hosts = ["sim"] if sim == "des" else VEHICLES
+        self.cut_host = "sim" if sim == "des" else "agv_2"
+        self.run_timeout_s = RUN_TIMEOUT_S[sim]
+        for role in ["master", "control", "sim"] + (VEHICLES if sim == "ode" else []) + ["operator"]:
             self.net.add_host(role)
         self.key_file = os.path.join(work, "goto_fleet.key")
         subprocess.run(["rosrun", "task_scheduler", "goto_key", "new", self.key_file], check=True)
+        if sim == "ode":  # a robot holds its own key, never the fleet key
+            for vehicle in VEHICLES:
+                subprocess.run(["rosrun", "task_scheduler", "goto_key", "derive", self.key_file, vehicle,
+                                self.vehicle_key(vehicle)], check=True)
         print("netns_s1: hosts %s on the switch %s; fleet key %s" % (
             ", ".join("%s=%s (%s)" % (h.role, h.address, h.netns) for h in self.net.hosts.values()),
             self.net.switch, self.key_file), flush=True)
@@ -151,6 +168,9 @@ class S1AcrossHosts:
                    PATH="/usr/bin:/bin:/usr/sbin:/sbin:" + env.get("PATH", ""), PYTHONUNBUFFERED="1")
         os.makedirs(home, exist_ok=True)
         return env
+
+    def vehicle_key(self, vehicle):
+        return os.path.join(self.work, vehicle + ".key")
 
     def free_port(self, role):
         """A port free on the host's address, asked of the host itself."""
@@ -186,33 +206,54 @@ class S1AcrossHosts:
                   self.host_env("control", uri, name), self.log(name, "control"))
         port = events.wait("control_ready", START_TIMEOUT_S, "control.launch's scheduler")["port"]
         events.wait("ready", START_TIMEOUT_S, "the observer's subscriptions to control")
-        # Port 0: the fleet reads control's bound port from the master, as on a real site.
-        net.start("sim", ["roslaunch", "--screen", "warehousim", "fleet.launch", "scenario:=" + ORDERS,
-                          "host:=" + control_address, "port:=0", "fleet_key_file:=" + self.key_file,
-                          "exit_when_done:=false"],
-                  self.host_env("sim", uri, name), self.log(name, "sim"))
+        self.start_fleet(name, uri, control_address)
         print("netns_s1: %s: master %s, GoTo %s:%d, fleet started after %.1f s" % (
             name, uri, control_address, port, time.time() - started), flush=True)
         cut_at = restored_at = None
         if cut:
-            delivered = events.wait("delivered", RUN_TIMEOUT_S, "deliveries before the cut",
+            delivered = events.wait("delivered", self.run_timeout_s, "deliveries before the cut",
                                     lambda e: e["count"] >= CUT_AFTER_DELIVERED)
-            net.cut("sim")
+            net.cut(self.cut_host)
             cut_at = time.time()
-            print("netns_s1: %s: sim's eth0 down after %d deliveries" % (name, delivered["count"]), flush=True)
+            print("netns_s1: %s: %s's eth0 down after %d deliveries" % (name, self.cut_host, delivered["count"]),
+                  flush=True)
             time.sleep(CUT_S)
-            net.restore("sim")
+            net.restore(self.cut_host)
             restored_at = time.time()
-            print("netns_s1: %s: sim's eth0 up again" % name, flush=True)
-        metrics = events.wait("metrics", RUN_TIMEOUT_S, "warehousim's final metrics")
-        status = events.wait("status_metrics", START_TIMEOUT_S, "warehouse_status's complete metrics")
+            print("netns_s1: %s: %s's eth0 up again" % (name, self.cut_host), flush=True)
+        if self.sim == "des":
+            metrics = events.wait("metrics", self.run_timeout_s, "warehousim's final metrics")
+            status = events.wait("status_metrics", START_TIMEOUT_S, "warehouse_status's complete metrics")
+        else:  # the ODE world keeps no figures: warehouse_status's are the run's
+            delivered = events.wait("status_all_delivered", self.run_timeout_s, "every pallet delivered")
+            status = metrics = events.wait("status_metrics", START_TIMEOUT_S,
+                                           "complete after every pallet was delivered: %s" % delivered)
         wall = time.time() - started
-        time.sleep(0.5)  # the last state changes, for the record
+        time.sleep(1.0)  # the simulator's last events and the last state changes, for the record
         net.stop_all()
         print("netns_s1: %s: time_s=%.1f pallets=%d in %.1f s wall; loading %s" % (
             name, metrics["time_s"], metrics["pallets"], wall, " ".join(metrics["loading"])), flush=True)
         self.check_keys(name)
         return events, metrics, status, cut_at, restored_at
+
+    def start_fleet(self, name, uri, control_address):
+        """The simulator, and with ode the vehicles, each on its host. Port 0: the fleet reads
+        control's bound port from the master."""
+        if self.sim == "des":
+            self.net.start("sim", ["roslaunch", "--screen", "warehousim", "fleet.launch", "scenario:=" + ORDERS,
+                                   "host:=" + control_address, "port:=0", "fleet_key_file:=" + self.key_file,
+                                   "exit_when_done:=false"],
+                           self.host_env("sim", uri, name), self.log(name, "sim"))
+            return
+        # As warehouse.launch sim:=ode runs it (and docker/compose.yaml, at real_time_factor 1).
+        self.net.start("sim", ["roslaunch", "--screen", "ode_simulator", "ode_simulator.launch", "map:=" + MAP,
+                               "real_time_factor:=4", "laser:=false", "wait_for_controllers:=true",
+                               "max_control_lag_s:=0.1", "clock_rate_hz:=50", "pallet_size_m:=0.6"],
+                       self.host_env("sim", uri, name), self.log(name, "sim"))
+        for vehicle in VEHICLES:
+            self.net.start(vehicle, ["roslaunch", "--screen", "agv_controller", "vehicle.launch", "vehicle:=" + vehicle,
+                                     "host:=" + control_address, "port:=0", "key_file:=" + self.vehicle_key(vehicle)],
+                           self.host_env(vehicle, uri, name), self.log(name, vehicle))
 
     def check_keys(self, run):
         for role in self.net.hosts:
@@ -221,11 +262,14 @@ class S1AcrossHosts:
                   (role, local))
 
     def check_outcome(self, events, metrics, status):
+        if self.sim == "ode":
+            self.check_trucks(events, status)
         check(metrics["complete"], "the order did not complete: %s" % metrics)
         check(metrics["pallets"] == PALLETS and metrics["pallets_ordered"] == PALLETS,
               "pallets %d of %d (ordered %d)" % (metrics["pallets"], PALLETS, metrics["pallets_ordered"]))
+        source = "warehousim's monitor" if self.sim == "des" else "warehouse_status"
         for name in ("deadlocks", "collisions", "order_violations"):
-            check(metrics[name] == 0, "warehousim's monitor: %s=%d" % (name, metrics[name]))
+            check(metrics[name] == 0, "%s: %s=%d" % (source, name, metrics[name]))
         check(metrics["time_s"] >= metrics["lb_s"] and metrics["time_s"] >= metrics["lb_tight_s"],
               "time_s below a lower bound: %s" % metrics)
         # Control's own view, from its host: the same pallets, in the same loading order.
@@ -239,9 +283,25 @@ class S1AcrossHosts:
         check(len(delivered) == PALLETS and len(set(delivered)) == PALLETS,
               "pallet_events DELIVERED: %d for %d missions %s" % (len(delivered), len(set(delivered)), delivered))
 
+    def check_trucks(self, events, status):
+        """ODE: the simulator's own witnesses, as tests/ode_check.py reads them."""
+        collisions = events.all("collision")
+        check(not collisions, "ODE contacts: %s" % collisions[:3])
+        counted = {}
+        for e in events.all("truck_counted"):
+            counted.setdefault(e["truck"], []).append(e["pallet_type"])
+        scheduler_view = {}
+        for line in status["loading"]:
+            # Table II notation: the last pallet loaded first, stops separated by '-'.
+            truck, sequence = line.split(": ")
+            scheduler_view[truck] = list(reversed(sequence.replace("-", "")))
+        check(counted == scheduler_view, "the trucks counted %s, warehouse_status %s" % (counted, scheduler_view))
+
     def test_s1_across_hosts(self):
         events, metrics, status, _, _ = self.run("s1_across_hosts", cut=False)
         self.check_outcome(events, metrics, status)
+        if self.sim == "ode":
+            return  # the batch run is warehousim's
         batch = batch_run(self.work)
         for name, tolerance in (("distance_m", 1e-3), ("time_s", 1e-3), ("idle_pct", 1e-3), ("waiting_pct", 1e-3),
                                 ("lb_s", 0.01), ("lb_tight_s", 0.01)):
@@ -253,14 +313,18 @@ class S1AcrossHosts:
 
     def test_s1_link_cut(self):
         events, metrics, status, cut_at, restored_at = self.run("s1_link_cut", cut=True)
-        check(not events.between("metrics", 0.0, restored_at),
+        check(not events.between("status_metrics" if self.sim == "ode" else "metrics", 0.0, restored_at),
               "the run ended before the link came back: the cut was not mid-run")
-        # A second for what was on its way when the link went down (the test reads the 4th delivery,
-        # then cuts: a 5th may be under way), then nothing: no report can reach the scheduler.
-        during = events.between("delivered", cut_at + 1.0, restored_at)
-        check(not during, "delivered while the simulator was cut off: %s" % during)
+        if self.sim == "des":
+            # A second for what was on its way when the link went down (the test reads the 4th
+            # delivery, then cuts: a 5th may be under way), then nothing: no report can reach the
+            # scheduler. (With ode the other vehicles' hosts stay on the network.)
+            during = events.between("delivered", cut_at + 1.0, restored_at)
+            check(not during, "delivered while the simulator was cut off: %s" % during)
         offline = {e["vehicle"] for e in events.between("offline", cut_at, restored_at)}
         check(offline, "no vehicle went offline in %.0f s without its link (heartbeat timeout 3 s)" % CUT_S)
+        if self.sim == "ode":
+            check(self.cut_host in offline, "%s's link was cut, but offline went: %s" % (self.cut_host, sorted(offline)))
         back = {e["vehicle"] for e in events.between("online", restored_at, time.time() + 1)}
         check(offline <= back, "offline during the cut: %s; back online after it: %s" % (sorted(offline), sorted(back)))
         with open(os.path.join(self.work, "s1_link_cut", "control.log"), errors="replace") as f:
@@ -305,6 +369,8 @@ def print_log_tails(work):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--sim", choices=["des", "ode"], default="des",
+                        help="the simulator: des (make test), or ode, with every vehicle on a host of its own")
     parser.add_argument("--xunit", help="write a JUnit result here")
     parser.add_argument("--keep-logs", action="store_true", help="keep the work directory even if every run passed")
     args = parser.parse_args()
@@ -331,7 +397,7 @@ def main():
     pid = os.getpid()
     try:
         net = netns_hosts.HostNetwork("whnet%d" % pid, "10.%d.%d" % ((pid >> 8) & 255, pid & 255))
-        test = S1AcrossHosts(net, work)
+        test = S1AcrossHosts(net, work, args.sim)
         for name in names:
             begin = time.time()
             try:
