@@ -23,7 +23,7 @@ Two runs of S1 (maps/vmac2011, orders/s1, 4 AGVs), each on a fresh master:
                    they reconnect and the run completes with the same outcome (not the batch
                    figures: the cut costs time).
 
---sim ode (by hand, not in make test: about 6 minutes a run) lays out what docker/compose.yaml
+--sim ode (by hand, not in make test: about 4 minutes a run) lays out what docker/compose.yaml
 does instead: the ODE world on the simulator's host and each vehicle (agv_controller and
 goto_bridge, agv_controller/launch/vehicle.launch) on a host of its own with its own derived key
 (goto_key derive), 8 hosts in all; its runs assert the outcome as tests/ode_check.py does (the
