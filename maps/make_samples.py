@@ -7,7 +7,10 @@ building blocks with fixed options (deterministic: run it again after changing a
   that once did not even start: its close lanes became one resource);
 - maps/cross_dock.mif/.mid, orders/cross_dock/: a 40 x 28 m cross-dock with doors on two sides,
   inbound (loading stations) and outbound (trucks) on both, pillars and pallet stacks on the floor
-  between them, and five docks along a side wall.
+  between them, and five docks along a side wall;
+- maps/two_rooms.mif/.mid, orders/two_rooms/: issue 15's two rooms of 20 x 20 m joined by a 3 m
+  corridor, loading stations along the top wall and four docks along the left wall of one, two
+  trucks along the right wall of the other: the case for open-area roadmaps.
 
 `maps/make_samples.py [MAPS_DIR [ORDERS_DIR]]` (defaults: maps, orders).
 """
@@ -29,6 +32,28 @@ CROSS_DOCK_ORDERS = {  # 13 pallets over three trucks, whose doors face both way
 }
 
 
+TWO_ROOMS_ORDERS = {  # 12 pallets, two stops per truck
+    "Truck-1": [{"A": 2, "B": 2}, {"C": 2}],
+    "Truck-2": [{"A": 1, "B": 2, "C": 1}, {"A": 2}],
+}
+
+
+def two_rooms():
+    hall = generate.Hall(46.0, 20.0)
+    # The wall between the rooms, with a 3 m corridor through it.
+    hall.rect("Wall", "wall", 20.0, 0.0, 26.0, 8.5)
+    hall.rect("Wall", "wall", 20.0, 11.5, 26.0, 20.0)
+    types = ["Loading-%s" % t for t in "ABC"]
+    for i, name in enumerate(types):
+        hall.point("Loading", name, 4.0 + 6.0 * i, 19.3)
+    for i in range(4):
+        hall.point("Dock", "Dock-%d" % (i + 1), 0.7, 3.0 + 4.0 * i)
+    trucks = ["Truck-1", "Truck-2"]
+    hall.point("Unloading", "Truck-1", 45.3, 14.0)
+    hall.point("Unloading", "Truck-2", 45.3, 6.0)
+    return hall, trucks, types
+
+
 def dock_row():
     # 4 m aisles everywhere, the dock corridor too. Its lane runs on the clearance grid's cell centres, 1.975 m
     # from the wall: docks 1.175 m from the wall are 0.8 m off it.
@@ -45,7 +70,8 @@ def cross_dock():
 
 
 def main(maps_dir, orders_dir):
-    for name, make, orders in (("dock_row", dock_row, DOCK_ROW_ORDERS), ("cross_dock", cross_dock, CROSS_DOCK_ORDERS)):
+    for name, make, orders in (("dock_row", dock_row, DOCK_ROW_ORDERS), ("cross_dock", cross_dock, CROSS_DOCK_ORDERS),
+                               ("two_rooms", two_rooms, TWO_ROOMS_ORDERS)):
         hall, trucks, types = make()
         assert sorted(orders) == sorted(trucks), (name, trucks)
         hall.write(os.path.join(maps_dir, name))

@@ -10,7 +10,7 @@ vehicle_gap: 0.5         # m between queued vehicles, for arc capacity
 min_spur_length: 1.0     # m; dead-end skeleton branches shorter than this are pruned
 simplify_tolerance: 0.05 # m, Douglas-Peucker tolerance for arc polylines
 two_lane_aisles: true    # aisles at least two_lane_min_width wide get two one-way lanes; false: one two-way lane each (the paper's network)
-two_lane_min_width: 0.0  # m; 0 = derived: 2 * vehicle_width + 4 * safety_margin (1.67 m)
+two_lane_min_width: 0.0  # m; 0 = derived: 2 * vehicle_width + 6 * safety_margin (1.87 m)
 open_area_roadmaps: false # true: open areas get a lattice of lanes instead of the skeleton's ring (README)
 open_area_clearance: 2.5 # m; a cell within this of a cell this far from every wall is in an open area
 roadmap_pitch: 3.0       # m between the lattice's lanes

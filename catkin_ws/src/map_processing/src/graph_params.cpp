@@ -67,7 +67,8 @@ std::string GraphParams::validate() const
   if (two_lane_min_width > 0.0 && laneSeparation() < vehicle_width + safety_margin)
     return "two_lane_min_width: " + number(two_lane_min_width) + " m leaves lanes " + number(laneSeparation()) +
            " m apart, closer than vehicle_width + safety_margin (" + number(vehicle_width + safety_margin) +
-           "); it must be at least " + number(vehicle_width + safety_margin + 2.0 * clearance()) + " m, or 0 (derived)";
+           "); it must be at least " + number(vehicle_width + safety_margin + 2.0 * twoLaneWallClearance()) +
+           " m, or 0 (derived)";
   // Closer lattice nodes would be one resource with their neighbours (their footprints overlap when turning).
   if (roadmap_pitch < 2.0 * defaultLaneSeparation())
     return "roadmap_pitch: " + number(roadmap_pitch) + " m is less than twice a vehicle's turning clearance (" +

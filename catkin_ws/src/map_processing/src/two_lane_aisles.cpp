@@ -168,7 +168,7 @@ Polyline shiftedLane(const LaneNetwork& net, int e, int from, double half, const
   lane.push_back(pointAt(centre, centre_length - straight));
   lane.push_back(net.node(net.otherEnd(e, from)).position);
   const int to = net.otherEnd(e, from);
-  const bool fits = clearAlong(lane, grid, params.clearance()) && !net.crosses(lane, e) &&
+  const bool fits = clearAlong(lane, grid, params.twoLaneWallClearance()) && !net.crosses(lane, e) &&
                     clearOfStations(net, lane, centre, from, to, params);
   return fits ? lane : Polyline{};
 }

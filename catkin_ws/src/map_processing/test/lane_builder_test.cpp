@@ -536,7 +536,7 @@ TEST(GraphParams, ValidateAcceptsDefaultsAndRejectsBadValues)
   EXPECT_EQ(field(problem([](GraphParams& p) { p.min_spur_length = -1; })), "min_spur_length");
   EXPECT_EQ(field(problem([](GraphParams& p) { p.simplify_tolerance = -0.01; })), "simplify_tolerance");
   EXPECT_EQ(field(problem([](GraphParams& p) { p.simplify_tolerance = 1.0; })), "simplify_tolerance");
-  EXPECT_EQ(field(problem([](GraphParams& p) { p.two_lane_min_width = 1.5; })), "two_lane_min_width");  // < 1.67
+  EXPECT_EQ(field(problem([](GraphParams& p) { p.two_lane_min_width = 1.7; })), "two_lane_min_width");  // < 1.87
   EXPECT_EQ(field(problem([](GraphParams& p) { p.two_lane_min_width = -1.0; })), "two_lane_min_width");
   EXPECT_EQ(problem([](GraphParams& p) { p.two_lane_min_width = 3.0; }), "");
   EXPECT_EQ(field(problem([](GraphParams& p) { p.node_merge_distance = -1; })), "node_merge_distance");

@@ -122,8 +122,8 @@ TEST(TwoLaneAisles, WideAislesGetTwoOneWayLanesRightHandTraffic)
 TEST(TwoLaneAisles, NarrowAislesAndTheSingleLaneParameterKeepOneTwoWayLane)
 {
   GraphParams params;
-  // 1.6 m: room for one vehicle with margins, not for two side by side (1.67 m by default).
-  const LaneBuildResult narrow = buildLaneGraphWithGrid(loopHall(1.6), params);
+  // 1.8 m: room for one vehicle with margins, not for two side by side (1.87 m by default).
+  const LaneBuildResult narrow = buildLaneGraphWithGrid(loopHall(1.8), params);
   expectSoundArcs(narrow, params);
   for (const LaneArc& arc : narrow.graph.arcs())
     EXPECT_FALSE(arc.oneway) << "arc " << arc.id;

@@ -15,7 +15,7 @@ po::options_description describe(CommandLine& line, int& vehicles, bool& dispatc
   RunConfig& config = line.config;
   po::options_description options(
     "warehousim --map MAP.mif --orders DIR [--planner NAME] [--supervisor NAME] [--release NAME] [--vehicles N] "
-    "[--speed V] [--seed S] [--runs R] [--json OUT] [--cost NAME] [--dispatch-busy 0|1] [--single-lane]");
+    "[--speed V] [--seed S] [--runs R] [--json OUT] [--cost NAME] [--dispatch-busy 0|1] [--single-lane] [--roadmaps]");
   // --vehicles is read as a signed number: a size_t would take "-1" as 18446744073709551615.
   options.add_options()("help,h", "this help")("map", po::value(&line.map), "floorplan")(
     "orders", po::value(&line.orders), "scenario directory")(
@@ -32,6 +32,7 @@ po::options_description describe(CommandLine& line, int& vehicles, bool& dispatc
     "seed", po::value(&config.sim.seed)->default_value(config.sim.seed), "first seed")(
     "runs", po::value(&line.runs)->default_value(1), "runs, seeds seed..seed+runs-1; prints their mean")(
     "json", po::value(&line.json), "write every run's figures as JSON")(
+    "roadmaps", "open areas as lattices of lanes (map_processing's open_area_roadmaps)")(
     "single-lane", "the paper's network: one two-way lane per aisle, however wide, no roadmap in open areas")(
     "vehicle-stats", "print each vehicle's times too");
   return options;
@@ -70,6 +71,9 @@ CommandLine parseCommandLine(int argc, const char* const argv[])
   line.help = vm.count("help") > 0;
   line.vehicle_stats = vm.count("vehicle-stats") > 0;
   line.single_lane = vm.count("single-lane") > 0;
+  line.roadmaps = vm.count("roadmaps") > 0;
+  if (line.single_lane && line.roadmaps)
+    throw std::invalid_argument("warehousim: --single-lane and --roadmaps exclude each other");
   if (line.help)
     return line;
   if (line.map.empty() || line.orders.empty())

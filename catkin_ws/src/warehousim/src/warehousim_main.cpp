@@ -91,6 +91,7 @@ int main(int argc, char** argv)
     map_processing::GraphParams lanes;
     if (cli.single_lane)
       lanes.useSingleLanes();
+    lanes.open_area_roadmaps = cli.roadmaps;
     const map_processing::LaneGraph graph = map_processing::buildLaneGraph(map_processing::readFloorplan(map), lanes);
     const std::vector<mission_planner::TruckOrder> truck_orders = mission_planner::readScenario(orders);
     mission_planner::validateAgainstMap(truck_orders, graph);

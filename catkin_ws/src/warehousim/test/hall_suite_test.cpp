@@ -7,8 +7,14 @@
 
 #include <algorithm>
 #include <fstream>
+#include <iostream>
 
 #include "generated_halls.h"
+#include "map_processing/floorplan_reader.h"
+#include "map_processing/lane_builder.h"
+#include "mission_planner/mission.h"
+#include "mission_planner/truck_order.h"
+#include "warehousim/batch_run.h"
 
 #ifndef WAREHOUSIM_ORDERS
 #define WAREHOUSIM_ORDERS "orders"
@@ -81,6 +87,33 @@ TEST(HallSuiteTest, TheCrossDockDelivers)
     checkHall(WAREHOUSIM_MAPS "/cross_dock.mif", WAREHOUSIM_ORDERS "/cross_dock", everySupervisor());
   EXPECT_TRUE(check.delivered()) << allProblems(check);
   EXPECT_TRUE(check.problems.empty()) << allProblems(check);
+}
+
+TEST(HallSuiteTest, OnTwoRoomsWithRoadmapsFourVehiclesTakeAtMostSevenTenthsOfTwo)
+{
+  // Issue 15: two 20 x 20 m rooms joined by a corridor. The skeleton gives each room a star of long approaches
+  // through one hub, and 4 vehicles finish hardly sooner than 2; a lattice of lanes in each room lets them pass.
+  map_processing::GraphParams lanes;
+  lanes.open_area_roadmaps = true;
+  const map_processing::LaneGraph graph =
+    map_processing::buildLaneGraph(map_processing::readFloorplan(WAREHOUSIM_MAPS "/two_rooms.mif"), lanes);
+  const mission_planner::MissionPlan plan =
+    mission_planner::makeMissions(mission_planner::readScenario(WAREHOUSIM_ORDERS "/two_rooms"));
+  double time[5] = {};
+  for (const std::size_t vehicles : {2u, 4u})
+  {
+    RunConfig config;
+    config.vehicles = vehicles;
+    selectSupervisor(config, "tpg");
+    const RunResult result = runBatch(graph, plan, config);
+    ASSERT_TRUE(result.complete) << vehicles << " vehicles";
+    EXPECT_EQ(result.metrics.pallets, 12);
+    EXPECT_EQ(result.metrics.deadlocks + result.metrics.collisions + result.metrics.order_violations, 0);
+    time[vehicles] = result.metrics.time_s;
+  }
+  std::cout << "[two_rooms] roadmaps 2 vehicles " << time[2] << " s, 4 vehicles " << time[4] << " s, ratio "
+            << time[4] / time[2] << "\n";
+  EXPECT_LE(time[4], 0.7 * time[2]);
 }
 
 TEST(HallSuiteTest, TheCheckFindsAHallThatCannotWork)

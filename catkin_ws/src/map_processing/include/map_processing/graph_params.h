@@ -19,7 +19,7 @@ struct GraphParams
   /// two-way lane per aisle, as the paper's system had.
   bool two_lane_aisles = true;
   /// m of free aisle width from which two one-way lanes are made; 0 = derived from the vehicle:
-  /// 2 * vehicle_width + 4 * safety_margin (twoLaneMinWidth()).
+  /// 2 * vehicle_width + 6 * safety_margin (twoLaneMinWidth()).
   double two_lane_min_width = 0.0;
   /// Generated lanes: open areas get a lattice of lanes (open_area_roadmap.h) instead of the skeleton's ring.
   /// Off by default: the lattice takes an open area from the skeleton but leaves out its edges (door recesses,
@@ -52,14 +52,18 @@ struct GraphParams
   /// Centre distance wide aisles' two lanes get where there is room: two vehicles side by side may
   /// both turn in place (each sweeps a circle of its half-diagonal) and keep the safety margin apart.
   double defaultLaneSeparation() const { return std::hypot(vehicle_length, vehicle_width) + safety_margin; }
+  /// What a wide aisle's lanes keep from walls and obstacles: the clearance and the margin once more. A
+  /// vehicle following a lane that swerves off the centre line strays farther from it than one on a straight
+  /// line (the ODE vehicles touched a 1.85 m corridor's wall with the plain clearance).
+  double twoLaneWallClearance() const { return clearance() + safety_margin; }
   /// Free width from which an aisle gets two one-way lanes: by default, room for two vehicles side
-  /// by side with a safety margin on each side of each.
+  /// by side, with two safety margins from each wall and one on each side of each vehicle between them.
   double twoLaneMinWidth() const
   {
-    return two_lane_min_width > 0.0 ? two_lane_min_width : 2.0 * vehicle_width + 4.0 * safety_margin;
+    return two_lane_min_width > 0.0 ? two_lane_min_width : 2.0 * vehicle_width + 6.0 * safety_margin;
   }
-  /// The least centre distance of a wide aisle's two lanes: each keeps the clearance from the sides.
-  double laneSeparation() const { return twoLaneMinWidth() - 2.0 * clearance(); }
+  /// The least centre distance of a wide aisle's two lanes: each keeps twoLaneWallClearance() from the sides.
+  double laneSeparation() const { return twoLaneMinWidth() - 2.0 * twoLaneWallClearance(); }
   /// The paper's lane network, as the skeleton gives it: one two-way lane per aisle however wide, open
   /// areas as the skeleton's ring (map_tool, warehousim and resource_tool --single-lane).
   void useSingleLanes()

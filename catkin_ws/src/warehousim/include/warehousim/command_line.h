@@ -15,6 +15,7 @@ struct CommandLine
   RunConfig config;
   int runs = 1;                ///< --runs: seeds seed..seed+runs-1
   bool vehicle_stats = false;  ///< --vehicle-stats
+  bool roadmaps = false;       ///< --roadmaps: open areas as lattices of lanes (GraphParams::open_area_roadmaps)
   bool single_lane = false;    ///< --single-lane: the paper's lane network (GraphParams::useSingleLanes)
   bool help = false;           ///< --help: print usage() and stop
 };

@@ -1,0 +1,12 @@
+<?xml version="1.0"?>
+<!-- maps/make_samples.py: two_rooms -->
+<truckOrder truck="Truck-2">
+  <stop id="1">
+    <pallet type="A" quantity="1"/>
+    <pallet type="B" quantity="2"/>
+    <pallet type="C" quantity="1"/>
+  </stop>
+  <stop id="2">
+    <pallet type="A" quantity="2"/>
+  </stop>
+</truckOrder>
