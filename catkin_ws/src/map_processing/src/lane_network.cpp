@@ -179,10 +179,30 @@ std::vector<int> LaneNetwork::componentLabels(int* count) const
 
 bool LaneNetwork::crosses(const Polyline& line, int except) const
 {
+  if (line.size() < 2)
+    return false;
+  // Bounding boxes first: on a large hall nearly every edge is far from the line.
+  const auto box = [](const Polyline& points, double out[4])
+  {
+    out[0] = out[2] = points.front().x;
+    out[1] = out[3] = points.front().y;
+    for (const Point2& p : points)
+    {
+      out[0] = std::min(out[0], p.x);
+      out[1] = std::min(out[1], p.y);
+      out[2] = std::max(out[2], p.x);
+      out[3] = std::max(out[3], p.y);
+    }
+  };
+  double mine[4], theirs[4];
+  box(line, mine);
   for (std::size_t e = 0; e < edges_.size(); ++e)
   {
     const NetEdge& other = edges_[e];
-    if (!other.alive || static_cast<int>(e) == except)
+    if (!other.alive || static_cast<int>(e) == except || other.points.size() < 2)
+      continue;
+    box(other.points, theirs);
+    if (theirs[0] > mine[2] || theirs[2] < mine[0] || theirs[1] > mine[3] || theirs[3] < mine[1])
       continue;
     for (std::size_t i = 1; i < line.size(); ++i)
       for (std::size_t j = 1; j < other.points.size(); ++j)

@@ -16,11 +16,17 @@
 
 namespace mission_planner
 {
-/// vmac2011's lane graph, built once per test binary.
+/// vmac2011's lane graph, built once per test binary: the paper's single-lane network, which the
+/// planner tests' expectations (the cost matrix C0, rounds of its round-based runs) come from.
 inline const map_processing::LaneGraph& vmac2011()
 {
-  static const map_processing::LaneGraph graph = map_processing::buildLaneGraph(
-    map_processing::readFloorplan(std::string(MISSION_PLANNER_MAPS) + "/vmac2011.mif"), map_processing::GraphParams());
+  static const map_processing::LaneGraph graph = []
+  {
+    map_processing::GraphParams params;
+    params.useSingleLanes();
+    return map_processing::buildLaneGraph(
+      map_processing::readFloorplan(std::string(MISSION_PLANNER_MAPS) + "/vmac2011.mif"), params);
+  }();
   return graph;
 }
 
