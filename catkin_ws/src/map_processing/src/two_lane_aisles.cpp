@@ -62,17 +62,17 @@ Polyline withoutRepeats(const Polyline& line)
 /// the centre line it is the single lane, which the stations were attached to; off it, a vehicle swerving
 /// towards a dock of a row along the aisle (0.8 m off the lane) would sweep the footprint of one parked
 /// there, and the dock would have to share the junction's resource.
-bool clearOfStations(const LaneNetwork& net, const Polyline& lane, const Polyline& centre, int a, int b,
-                     const GraphParams& params)
+/// A station node and where it is.
+struct StationNode
+{
+  int node;
+  Point2 position;
+};
+
+bool clearOfStations(const std::vector<StationNode>& stations, const Polyline& lane, const Polyline& centre, int a,
+                     int b, const GraphParams& params)
 {
   const double needed = params.defaultLaneSeparation() + 0.5 * params.vehicle_length;
-  std::vector<Point2> stations;
-  for (int n = 0; n < net.nodeCount(); ++n)
-  {
-    const NetNode& node = net.node(n);
-    if (node.alive && node.kind != NodeKind::Intersection && n != a && n != b)
-      stations.push_back(node.position);
-  }
   for (std::size_t k = 1; k < lane.size(); ++k)
   {
     const int samples = std::max(1, static_cast<int>(std::ceil(distance(lane[k - 1], lane[k]) / 0.05)));
@@ -81,8 +81,8 @@ bool clearOfStations(const LaneNetwork& net, const Polyline& lane, const Polylin
       const Point2 p = lane[k - 1] + (static_cast<double>(i) / samples) * (lane[k] - lane[k - 1]);
       if (distanceToPolyline(p, centre) < 0.01)
         continue;
-      for (const Point2& station : stations)
-        if (distance(p, station) < needed)
+      for (const StationNode& station : stations)
+        if (station.node != a && station.node != b && distance(p, station.position) < needed)
           return false;
     }
   }
@@ -146,8 +146,9 @@ namespace
 /// The lane leaving `from` by edge e, `half` to the right of the centre line, or empty if it does not
 /// keep the clearance or is too short.
 Polyline shiftedLane(const LaneNetwork& net, int e, int from, double half, const ClearanceGrid& grid,
-                     const GraphParams& params)
+                     const std::vector<StationNode>& stations, const GraphParams& params)
 {
+  const int to = net.otherEnd(e, from);
   // A vehicle's length straight along the centre line at each end: vehicles enter and leave the junction
   // as on a single lane. A path follower cuts corners, and coming in from the side of the aisle it would cut
   // into the alcove of a dock or station whose spur leaves the junction on that side.
@@ -166,10 +167,9 @@ Polyline shiftedLane(const LaneNetwork& net, int e, int from, double half, const
   const Polyline middle = slice(shifted, ends, length - ends);
   lane.insert(lane.end(), middle.begin(), middle.end());
   lane.push_back(pointAt(centre, centre_length - straight));
-  lane.push_back(net.node(net.otherEnd(e, from)).position);
-  const int to = net.otherEnd(e, from);
+  lane.push_back(net.node(to).position);
   const bool fits = clearAlong(lane, grid, params.twoLaneWallClearance()) && !net.crosses(lane, e) &&
-                    clearOfStations(net, lane, centre, from, to, params);
+                    clearOfStations(stations, lane, centre, from, to, params);
   return fits ? lane : Polyline{};
 }
 
@@ -181,6 +181,11 @@ int splitTwoLaneAisles(LaneNetwork& net, const ClearanceGrid& grid, const GraphP
   // skeleton lane is rarely on the exact centre of its aisle, nor the raster on the exact walls.
   const double widest = 0.5 * std::max(params.laneSeparation(), params.defaultLaneSeparation());
   const double narrowest = 0.5 * params.laneSeparation();
+  // Splitting adds no station: the list is the same for every lane tried.
+  std::vector<StationNode> stations;
+  for (int n = 0; n < net.nodeCount(); ++n)
+    if (net.node(n).alive && net.node(n).kind != NodeKind::Intersection)
+      stations.push_back({n, net.node(n).position});
   int split = 0;
   const int count = net.edgeCount();
   for (int e = 0; e < count; ++e)
@@ -192,7 +197,7 @@ int splitTwoLaneAisles(LaneNetwork& net, const ClearanceGrid& grid, const GraphP
     const int from[2] = {edge.a, edge.b};
     for (int side = 0; side < 2; ++side)
       for (double half = widest; half >= narrowest - 1e-9 && lanes[side].empty(); half -= 0.01)
-        lanes[side] = shiftedLane(net, e, from[side], half, grid, params);
+        lanes[side] = shiftedLane(net, e, from[side], half, grid, stations, params);
     if (lanes[0].empty() || lanes[1].empty())
       continue;
     net.removeEdge(e);
