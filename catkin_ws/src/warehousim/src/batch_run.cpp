@@ -206,8 +206,12 @@ RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner
   m.loading = loadingSequences(world.deliveries(), plan);
   result.report = monitor.report();
   if (monitor.deadlocks() > 0)
+  {
     for (const std::string& line : scheduler.describe())
       result.report.push_back("  " + line);
+    for (const std::string& line : world.describe())
+      result.report.push_back("  " + line);
+  }
   if (!result.complete && monitor.deadlocks() == 0)
     result.report.push_back("stopped at the time limit of " + std::to_string(config.max_time_s) + " s");
   for (const mission_planner::Mission& mission : plan.missions)

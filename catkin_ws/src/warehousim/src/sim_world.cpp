@@ -1,4 +1,5 @@
 #include "warehousim/sim_world.h"
+#include <cstdio>
 
 #include <cmath>
 #include <stdexcept>
@@ -88,12 +89,18 @@ std::size_t SimWorld::blocker(std::size_t v, Point2 direction) const
   // ours while it drives off) that the gap's advance would touch. Crossing and head-on traffic is the
   // supervisor's to prevent; the monitor must see it. Waiting for a turn cannot deadlock: a turn in place waits
   // for nobody, and the one ahead drives away from us.
+  //
+  // Where we stop or turn away at the end of this segment, the gap is only the rest of the segment: the one
+  // ahead is not in our way, and the supervisor, which granted the node, knows nothing of a bumper that would
+  // hold us a few centimetres short of it, behind a vehicle it has let go on (generated hall 148: 5 vehicles
+  // stuck for good). Touching it is still refused.
   const Vehicle& vehicle = vehicles_[v];
   const Point2 p = vehicle.pose.position;
   const double heading = std::atan2(direction.y, direction.x);
   const Point2 goal = vehicle.queue.front().path[vehicle.next_point];
-  const Footprint advanced{
-    {p + params_.following_gap * direction, heading}, params_.vehicle_length, params_.vehicle_width};
+  const double look_ahead =
+    continuesStraight(v) ? params_.following_gap : std::min(params_.following_gap, map_processing::distance(p, goal));
+  const Footprint advanced{{p + look_ahead * direction, heading}, params_.vehicle_length, params_.vehicle_width};
   for (std::size_t u = 0; u < vehicles_.size(); ++u)
   {
     if (u == v)
@@ -107,13 +114,30 @@ std::size_t SimWorld::blocker(std::size_t v, Point2 direction) const
       return u;
     const Point2 rel = other.pose.position - p;
     const double ahead = map_processing::dot(rel, direction);
-    if (ahead <= 1e-6 || ahead >= params_.vehicle_length + params_.following_gap ||
+    if (ahead <= 1e-6 || ahead >= params_.vehicle_length + look_ahead ||
         std::fabs(map_processing::cross(direction, rel)) >= params_.vehicle_width)
       continue;
     if (alignment >= std::cos(M_PI / 4) || other.turning || (vehicle.following == u && alignment > -std::cos(M_PI / 4)))
       return u;
   }
   return SIZE_MAX;
+}
+
+bool SimWorld::continuesStraight(std::size_t v) const
+{
+  const Vehicle& vehicle = vehicles_[v];
+  const Point2 from = vehicle.pose.position;
+  const Point2 goal = vehicle.queue.front().path[vehicle.next_point];
+  // The first point after the goal that is not the goal itself, in this path or the next one queued.
+  for (std::size_t c = 0; c < vehicle.queue.size(); ++c)
+  {
+    const map_processing::Polyline& path = vehicle.queue[c].path;
+    for (std::size_t i = c == 0 ? vehicle.next_point + 1 : 0; i < path.size(); ++i)
+      if (map_processing::distance(path[i], goal) > 1e-6)
+        return map_processing::dot(goal - from, path[i] - goal) >
+               std::cos(M_PI / 4) * map_processing::norm(goal - from) * map_processing::norm(path[i] - goal);
+  }
+  return false;  // it stops at the goal
 }
 
 void SimWorld::finishLift(std::size_t v, std::vector<SimEvent>& events)
@@ -238,6 +262,23 @@ std::vector<SimEvent> SimWorld::step()
   }
   now_ += params_.step_s;
   return events;
+}
+
+std::vector<std::string> SimWorld::describe() const
+{
+  std::vector<std::string> lines;
+  for (std::size_t v = 0; v < vehicles_.size(); ++v)
+  {
+    const Vehicle& vehicle = vehicles_[v];
+    char pose[96];
+    std::snprintf(pose, sizeof pose, " at (%.2f, %.2f) yaw %.2f", vehicle.pose.position.x, vehicle.pose.position.y,
+                  vehicle.pose.yaw);
+    std::string line = vehicleName(v) + pose + ", " + std::to_string(vehicle.queue.size()) + " paths queued";
+    if (vehicle.following != SIZE_MAX)
+      line += ", stopped behind " + vehicleName(vehicle.following);
+    lines.push_back(line);
+  }
+  return lines;
 }
 
 std::optional<std::size_t> SimWorld::vehicleIndex(const std::string& name) const

@@ -169,6 +169,32 @@ TEST(SimWorldTest, AFollowerKeepsClearOfTheOneAheadRoundABend)
   EXPECT_NEAR(world.footprint(1).pose.position.y, 5.0 - params.vehicle_length - params.following_gap, 0.1);
 }
 
+TEST(SimWorldTest, AVehicleTurningAwayDrivesUpToItsNodeBehindTheOneAhead)
+{
+  // agv_1 stops 1.1 m beyond the crossing; agv_2 arrives 10 cm short of it, then is sent round the corner to the
+  // station. The bumper must not hold it short of the crossing, where it turns away from the one ahead: the
+  // supervisor granted the crossing and waits for it to clear (generated hall 148 stuck for good that way).
+  Line line;
+  SimParams params;
+  SimWorld world(line.graph, params, 2);
+  world.goTo(0, {line.truck, {{0, 0}, {11.1, 0}}, false, 1});
+  runUntilEvent(world);
+  world.goTo(1, {line.cross, {{0, -2}, {0, 0}, {9.9, 0}}, false, 2});
+  runUntilEvent(world);
+  world.goTo(1, {line.loading, {{10, 0}, {10, 5}}, false, 3});
+  const std::vector<SimEvent> events = runUntilEvent(world);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].ref, 3u);
+  EXPECT_FALSE(overlap(world.footprint(0), world.footprint(1)));
+  // Going straight on, it keeps the whole gap.
+  world.goTo(1, {line.cross, {{10, 0}}, false, 4});
+  runUntilEvent(world);
+  world.goTo(1, {line.truck, {{20, 0}}, false, 5});
+  for (int k = 0; k < 2000; ++k)
+    world.step();
+  EXPECT_NEAR(world.footprint(1).pose.position.x, 11.1 - params.vehicle_length - params.following_gap, 0.1);
+}
+
 TEST(SimWorldTest, MoreVehiclesThanDocksIsAnError)
 {
   Line line;

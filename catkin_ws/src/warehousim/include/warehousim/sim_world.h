@@ -83,6 +83,8 @@ public:
   /// Virtual time of the last change of anyone's position, heading or lift.
   double lastActivity() const { return last_activity_; }
   const std::vector<Delivery>& deliveries() const { return deliveries_; }
+  /// One line per vehicle: where it stands and whom it is stopped behind (for a deadlock's report).
+  std::vector<std::string> describe() const;
 
 private:
   struct Lift
@@ -120,6 +122,8 @@ private:
   void finishLift(std::size_t v, std::vector<SimEvent>& events);
   /// The vehicle v must stop behind to move in direction, SIZE_MAX if none.
   std::size_t blocker(std::size_t v, map_processing::Point2 direction) const;
+  /// Whether v drives on at the end of its segment within 45 degrees of straight on (no stop, no turn).
+  bool continuesStraight(std::size_t v) const;
   Station* stationAt(std::size_t v);
 
   const map_processing::LaneGraph& graph_;
