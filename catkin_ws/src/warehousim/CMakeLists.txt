@@ -22,7 +22,8 @@ add_library(${PROJECT_NAME}_core
   src/monitor.cpp
   src/run_metrics.cpp
   src/sim_params.cpp
-  src/sim_world.cpp)
+  src/sim_world.cpp
+  src/vehicle_faults.cpp)
 target_link_libraries(${PROJECT_NAME}_core ${catkin_LIBRARIES} ${Boost_LIBRARIES})
 
 add_executable(${PROJECT_NAME} src/warehousim_main.cpp)
@@ -55,7 +56,8 @@ if(CATKIN_ENABLE_TESTING)
     test/lower_bound_test.cpp
     test/run_metrics_test.cpp
     test/sim_params_test.cpp
-    test/sim_world_test.cpp)
+    test/sim_world_test.cpp
+    test/vehicle_faults_test.cpp)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core GTest::gtest_main)
   target_compile_definitions(${PROJECT_NAME}_test PRIVATE
     WAREHOUSIM_MAPS="${CMAKE_CURRENT_SOURCE_DIR}/../../../maps"

@@ -61,7 +61,7 @@ int main(int argc, char** argv)
   GraphParams params;
   FloorplanLimits limits;
   std::string map, yaml, dot, png, objects, costs;
-  bool single_lane = false;
+  bool single_lane = false, roadmaps = false;
   po::options_description options("map_tool MAP.mif [--yaml OUT] [--dot OUT] [--png OUT] | --objects FILE.mif");
   options.add_options()("help,h", "this help")("map", po::value(&map), "floorplan (.mif with its .mid)")(
     "yaml", po::value(&yaml), "write the graph as YAML")("dot", po::value(&dot), "write the graph as Graphviz DOT")(
@@ -72,6 +72,7 @@ int main(int argc, char** argv)
     "resolution", po::value(&params.resolution)->default_value(params.resolution), "clearance grid cell (m)")(
     "single-lane", po::bool_switch(&single_lane),
     "the paper's network: one two-way lane per aisle, however wide, no roadmap in open areas")(
+    "roadmaps", po::bool_switch(&roadmaps), "open areas as lattices of lanes (open_area_roadmaps)")(
     "max-room-size", po::value(&limits.max_room_size_m)->default_value(limits.max_room_size_m),
     "largest width or height of the Rooms (m)");
   po::positional_options_description positional;
@@ -96,8 +97,12 @@ int main(int argc, char** argv)
       std::cerr << "map_tool: no map given\n" << options << "\n";
       return kBadInput;
     }
+    if (single_lane && roadmaps)
+      throw std::invalid_argument("--single-lane and --roadmaps exclude each other");
     if (single_lane)
       params.useSingleLanes();
+    if (roadmaps)
+      params.open_area_roadmaps = true;
     std::string invalid = params.validate();
     if (invalid.empty())
       invalid = limits.validate();

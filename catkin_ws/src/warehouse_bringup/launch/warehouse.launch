@@ -27,6 +27,7 @@
   <arg name="exit_when_done" default="true"/>
   <arg name="fleet_key_file" default="" doc="the GoTo fleet key file, for the scheduler and the simulated vehicles;
        empty: a local one, $ROS_HOME/goto_fleet.key, created if absent (task_scheduler/scripts/goto_key)"/>
+  <arg name="faults" default="" doc="des: vehicles that drive slower or stop a while, agv_2:slow=0.5,agv_3:pause=150+100"/>
   <arg name="headless" default="true"/>
   <arg name="real_time_factor" default="4" doc="ode: 1 = wall-clock pace, 0 = as fast as the simulator can (the
        controllers of a 4-vehicle fleet on 2 cores keep up with about 4)"/>
@@ -82,6 +83,7 @@
       <arg name="port_param" value="$(arg des_port_param)"/>
       <arg name="exit_when_done" value="$(arg exit_when_done)"/>
       <arg name="fleet_key_file" value="$(arg fleet_key_file)"/>
+      <arg name="faults" value="$(arg faults)"/>
     </include>
   </group>
   <!-- The ODE physics world: the simulator is the vehicles' driver, and every vehicle runs its

@@ -1,6 +1,7 @@
 /// The generated-hall suite at scale: halls of maps/generate.py (seeds 1..300 unless given), each checked as
 /// warehousim/hall_check.h says with every supervisor and 1, 2, half and all of its docks' vehicles. Prints
-/// what fails, then `halls=N built=N delivered=N deadlocks=N collisions=N mean_time_over_lb=X` and a line per
+/// what fails, then `halls=N built=N delivered=N deadlocks=N collisions=N mean_time_over_lb_tight=X` (time over the
+/// bound a schedule can approach, lower_bound.h) and a line per
 /// supervisor. Never fails on time.
 #include <chrono>
 #include <cstdio>
@@ -50,10 +51,10 @@ int main(int argc, char** argv)
       for (Sum* sum : {&per_supervisor[run.supervisor], &all})
       {
         ++sum->runs;
-        if (run.ok && run.metrics.lb_s > 0.0)
+        if (run.ok && run.metrics.lb_tight_s > 0.0)
         {
           ++sum->ok;
-          sum->over_lb += run.metrics.time_s / run.metrics.lb_s;
+          sum->over_lb += run.metrics.time_s / run.metrics.lb_tight_s;
         }
       }
     }
@@ -63,10 +64,10 @@ int main(int argc, char** argv)
     std::filesystem::remove_all(dir, ignored);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("halls=%d built=%d delivered=%d deadlocks=%d collisions=%d mean_time_over_lb=%.2f\n", halls, built,
+  std::printf("halls=%d built=%d delivered=%d deadlocks=%d collisions=%d mean_time_over_lb_tight=%.2f\n", halls, built,
               delivered, deadlocks, collisions, all.ok ? all.over_lb / all.ok : 0.0);
   for (const auto& [name, sum] : per_supervisor)
-    std::printf("supervisor=%s runs=%d ok=%d mean_time_over_lb=%.2f\n", name.c_str(), sum.runs, sum.ok,
+    std::printf("supervisor=%s runs=%d ok=%d mean_time_over_lb_tight=%.2f\n", name.c_str(), sum.runs, sum.ok,
                 sum.ok ? sum.over_lb / sum.ok : 0.0);
   std::printf("halls_with_cramped_endpoints=%d resources_not_well_formed=%d wall_s=%.0f\n", cramped, not_well_formed,
               wall);

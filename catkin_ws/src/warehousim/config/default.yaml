@@ -11,3 +11,4 @@ vehicle_length: 0.762  # m, Table I: footprint for the collision monitor
 vehicle_width: 0.635  # m, Table I
 following_gap: 0.3  # m a vehicle keeps to the one ahead (its bumper sensor)
 turn_threshold: 0.05  # rad of heading error above which it turns in place
+faults: ""  # vehicles that drive slower or stop a while: "agv_2:slow=0.5,agv_3:pause=150+100"

@@ -8,6 +8,7 @@
   <arg name="exit_when_done" default="true"/>
   <arg name="fleet_key_file" default="" doc="the GoTo fleet key file (64 hex digits); empty: a local one, $ROS_HOME/goto_fleet.key, created if absent"/>
   <arg name="key_dir" default="" doc="instead: a directory of the vehicles' own key files, agv_1.key, ..."/>
+  <arg name="faults" default="" doc="vehicles that drive slower or stop a while: agv_2:slow=0.5,agv_3:pause=150+100"/>
   <arg name="local_key" value="$(eval fleet_key_file == '' and key_dir == '')"/>
   <node pkg="warehousim" type="warehousim_node" name="warehousim" output="screen" required="true">
     <rosparam command="load" file="$(find warehousim)/config/default.yaml"/>
@@ -18,6 +19,7 @@
     <param name="port_param" value="$(arg port_param)"/>
     <param name="exit_when_done" value="$(arg exit_when_done)"/>
     <param name="key_dir" value="$(arg key_dir)"/>
+    <param name="faults" value="$(arg faults)"/>
     <param if="$(arg local_key)" name="fleet_key_file" command="$(find task_scheduler)/scripts/goto_key local"/>
     <param unless="$(arg local_key)" name="fleet_key_file" value="$(arg fleet_key_file)"/>
   </node>

@@ -15,7 +15,8 @@ po::options_description describe(CommandLine& line, int& vehicles, bool& dispatc
   RunConfig& config = line.config;
   po::options_description options(
     "warehousim --map MAP.mif --orders DIR [--planner NAME] [--supervisor NAME] [--release NAME] [--vehicles N] "
-    "[--speed V] [--seed S] [--runs R] [--json OUT] [--cost NAME] [--dispatch-busy 0|1] [--single-lane] [--roadmaps]");
+    "[--speed V] [--seed S] [--runs R] [--json OUT] [--cost NAME] [--dispatch-busy 0|1] [--single-lane] [--roadmaps] "
+    "[--faults SPEC]");
   // --vehicles is read as a signed number: a size_t would take "-1" as 18446744073709551615.
   options.add_options()("help,h", "this help")("map", po::value(&line.map), "floorplan")(
     "orders", po::value(&line.orders), "scenario directory")(
@@ -32,6 +33,8 @@ po::options_description describe(CommandLine& line, int& vehicles, bool& dispatc
     "seed", po::value(&config.sim.seed)->default_value(config.sim.seed), "first seed")(
     "runs", po::value(&line.runs)->default_value(1), "runs, seeds seed..seed+runs-1; prints their mean")(
     "json", po::value(&line.json), "write every run's figures as JSON")(
+    "faults", po::value(&config.sim.faults),
+    "vehicles that drive slower or stop a while: agv_2:slow=0.5,agv_3:pause=150+100 (s of virtual time)")(
     "roadmaps", "open areas as lattices of lanes (map_processing's open_area_roadmaps)")(
     "single-lane", "the paper's network: one two-way lane per aisle, however wide, no roadmap in open areas")(
     "vehicle-stats", "print each vehicle's times too");

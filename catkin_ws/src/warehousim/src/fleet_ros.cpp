@@ -123,6 +123,7 @@ FleetNodeParams loadFleetNodeParams(const ros::NodeHandle& private_nh)
   private_nh.param("production_delay_s", s.production_delay_s, s.production_delay_s);
   private_nh.param("deadlock_timeout_s", s.deadlock_timeout_s, s.deadlock_timeout_s);
   private_nh.param("step_s", s.step_s, s.step_s);
+  private_nh.param("faults", s.faults, s.faults);
   std::string invalid = s.validate();
   if (invalid.empty() && params.vehicles < 0)
     invalid = "vehicles: must be >= 0";

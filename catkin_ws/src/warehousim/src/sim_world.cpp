@@ -1,8 +1,10 @@
 #include "warehousim/sim_world.h"
-#include <cstdio>
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
+
+#include "warehousim/vehicle_faults.h"
 
 namespace warehousim
 {
@@ -41,6 +43,13 @@ SimWorld::SimWorld(const map_processing::LaneGraph& graph, const SimParams& para
       vehicle.pose.yaw = std::atan2(ahead.y, ahead.x);
     }
     vehicles_.push_back(vehicle);
+  }
+  for (const VehicleFault& fault : parseFaults(params.faults, vehicles))
+  {
+    Vehicle& vehicle = vehicles_[fault.vehicle];
+    vehicle.speed_factor = std::min(vehicle.speed_factor, fault.speed_factor);
+    if (fault.pause_s > 0.0)
+      vehicle.pauses.emplace_back(fault.pause_at, fault.pause_at + fault.pause_s);
   }
   for (NodeId id : graph.stations(map_processing::NodeKind::Loading))
     loading_.push_back({id, 0.0, false});
@@ -196,6 +205,7 @@ void SimWorld::move(std::size_t v, std::vector<SimEvent>& events)
 {
   Vehicle& vehicle = vehicles_[v];
   double budget = params_.step_s;  // seconds of motion left in this step
+  const double speed = params_.speed * vehicle.speed_factor, yaw_rate = params_.yaw_rate * vehicle.speed_factor;
   vehicle.turning = false;
   while (budget > 1e-12 && !vehicle.queue.empty())
   {
@@ -221,10 +231,10 @@ void SimWorld::move(std::size_t v, std::vector<SimEvent>& events)
     const double error = wrap(heading - vehicle.pose.yaw);
     if (std::fabs(error) > params_.turn_threshold)
     {
-      const double turn = std::min(std::fabs(error), params_.yaw_rate * budget);
+      const double turn = std::min(std::fabs(error), yaw_rate * budget);
       vehicle.pose.yaw = wrap(vehicle.pose.yaw + std::copysign(turn, error));
       vehicle.turning = true;
-      budget -= turn / params_.yaw_rate;
+      budget -= turn / yaw_rate;
       last_activity_ = now_;
       continue;
     }
@@ -232,11 +242,11 @@ void SimWorld::move(std::size_t v, std::vector<SimEvent>& events)
     vehicle.following = blocker(v, direction);
     if (vehicle.following != SIZE_MAX)
       return;
-    const double advance = std::min(gap, params_.speed * budget);
+    const double advance = std::min(gap, speed * budget);
     vehicle.pose.position = vehicle.pose.position + advance * direction;
     vehicle.pose.yaw = heading;
     vehicle.distance += advance;
-    budget -= advance / params_.speed;
+    budget -= advance / speed;
     last_activity_ = now_;
     if (advance >= gap - 1e-12)
     {
@@ -252,6 +262,13 @@ std::vector<SimEvent> SimWorld::step()
   std::vector<SimEvent> events;
   for (std::size_t v = 0; v < vehicles_.size(); ++v)
   {
+    if (paused(v))
+    {
+      vehicles_[v].turning = false;
+      if (vehicles_[v].lift.active)
+        vehicles_[v].lift.done_at += params_.step_s;  // the lift stops too
+      continue;
+    }
     if (vehicles_[v].lift.active)
     {
       if (now_ + params_.step_s >= vehicles_[v].lift.done_at - 1e-9)
@@ -262,6 +279,14 @@ std::vector<SimEvent> SimWorld::step()
   }
   now_ += params_.step_s;
   return events;
+}
+
+bool SimWorld::paused(std::size_t v) const
+{
+  for (const auto& [from, until] : vehicles_[v].pauses)
+    if (now_ >= from - 1e-9 && now_ < until - 1e-9)
+      return true;
+  return false;
 }
 
 std::vector<std::string> SimWorld::describe() const

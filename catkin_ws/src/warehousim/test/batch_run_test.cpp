@@ -96,6 +96,24 @@ TEST(BatchRunTest, DeterministicForASeed)
   EXPECT_EQ(a.metrics.loading, b.metrics.loading);
 }
 
+TEST(BatchRunTest, ASlowVehicleAndOneThatStopsAWhileWithEverySupervisor)
+{
+  // Faults of execution, not of planning: agv_2 drives at 40 % of its speed throughout, agv_3 stands still for
+  // 100 s in the middle of the run. Every supervisor must wait for them, never run into them or lock up.
+  for (const char* supervisor : {"tpg", "banker", "modified_banker", "lookahead"})
+  {
+    SCOPED_TRACE(supervisor);
+    RunConfig config;
+    selectSupervisor(config, supervisor);
+    const mission_planner::MissionPlan plan = scenario("s2");
+    const RunResult clean = runBatch(vmac2011(), plan, config);
+    config.sim.faults = "agv_2:slow=0.4,agv_3:pause=150+100";
+    const RunResult faulty = runBatch(vmac2011(), plan, config);
+    expectClean(faulty, plan.missions.size());
+    EXPECT_NE(faulty.metrics.time_s, clean.metrics.time_s);  // the faults took effect
+  }
+}
+
 TEST(BatchRunTest, LargeMapWithManyTrucks)
 {
   const map_processing::LaneGraph graph = map_processing::buildLaneGraph(

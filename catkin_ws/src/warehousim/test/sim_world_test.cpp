@@ -195,6 +195,42 @@ TEST(SimWorldTest, AVehicleTurningAwayDrivesUpToItsNodeBehindTheOneAhead)
   EXPECT_NEAR(world.footprint(1).pose.position.x, 11.1 - params.vehicle_length - params.following_gap, 0.1);
 }
 
+TEST(SimWorldTest, ASlowVehicleTakesLongerAndAPausedOneStandsStill)
+{
+  Line line;
+  SimParams params;
+  params.faults = "agv_1:slow=0.5,agv_2:pause=2+10";
+  SimWorld world(line.graph, params, 2);
+  world.goTo(0, {line.cross, {{10, 0}}, false, 1});
+  const std::vector<SimEvent> events = runUntilEvent(world);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_NEAR(events[0].time, 10.0 / (0.5 * params.speed), 2 * params.step_s);
+  // agv_2 (at Dock-2, (0, -2)) drives from t = 20 s: all of it after its pause, which is over.
+  world.goTo(1, {line.cross, {{10, 0}}, false, 2});
+  for (int k = 0; k < 20; ++k)
+    world.step();
+  EXPECT_GT(world.distance(1), 0.0);
+
+  SimWorld paused(line.graph, params, 2);
+  paused.goTo(1, {line.cross, {{10, 0}}, false, 3});
+  while (paused.now() < 2.0 - 1e-9)
+    paused.step();
+  const double before = paused.distance(1);
+  while (paused.now() < 12.0 - 1e-9)
+    paused.step();
+  EXPECT_NEAR(paused.distance(1), before, 1e-9);  // stood still from 2 to 12 s
+  paused.step();
+  EXPECT_GT(paused.distance(1), before);
+}
+
+TEST(SimWorldTest, BadFaultsAreRefusedWhenTheWorldIsMade)
+{
+  Line line;
+  SimParams params;
+  params.faults = "agv_3:slow=0.5";
+  EXPECT_THROW(SimWorld(line.graph, params, 2), std::invalid_argument);
+}
+
 TEST(SimWorldTest, MoreVehiclesThanDocksIsAnError)
 {
   Line line;

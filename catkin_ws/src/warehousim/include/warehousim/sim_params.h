@@ -18,6 +18,8 @@ struct SimParams
   double vehicle_width = 0.635;       ///< m, Table I
   double following_gap = 0.3;         ///< m a vehicle keeps to the one ahead (its bumper sensor)
   double turn_threshold = 0.05;       ///< rad of heading error above which it turns in place
+  /// Vehicles that drive slower or stop for a while (vehicle_faults.h): "agv_2:slow=0.5,agv_3:pause=150+100".
+  std::string faults;
 
   /// Empty if valid, else "field: what is wrong".
   std::string validate() const;

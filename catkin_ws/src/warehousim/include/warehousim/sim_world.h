@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "warehousim/footprint.h"
@@ -58,7 +59,7 @@ class SimWorld
 {
 public:
   /// Vehicle i starts at the i-th dock, facing along its first arc.
-  /// @throws std::invalid_argument if params are invalid or there are more vehicles than docks.
+  /// @throws std::invalid_argument if params are invalid (faults included) or there are more vehicles than docks.
   SimWorld(const map_processing::LaneGraph& graph, const SimParams& params, std::size_t vehicles);
 
   std::size_t vehicleCount() const { return vehicles_.size(); }
@@ -110,6 +111,8 @@ private:
     std::size_t following = SIZE_MAX;
     /// The last point of its path it reached: the start of the segment it drives (its lane).
     map_processing::Point2 passed;
+    double speed_factor = 1.0;                      ///< of speed and yaw rate (vehicle_faults.h)
+    std::vector<std::pair<double, double>> pauses;  ///< [from, until) of virtual time it stands still
   };
   struct Station
   {
@@ -119,6 +122,7 @@ private:
   };
 
   void move(std::size_t v, std::vector<SimEvent>& events);
+  bool paused(std::size_t v) const;
   void finishLift(std::size_t v, std::vector<SimEvent>& events);
   /// The vehicle v must stop behind to move in direction, SIZE_MAX if none.
   std::size_t blocker(std::size_t v, map_processing::Point2 direction) const;

@@ -1,0 +1,82 @@
+#include "warehousim/vehicle_faults.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace warehousim
+{
+namespace
+{
+/// The whole of text as a finite number, or throws naming the entry.
+double number(const std::string& text, const std::string& entry)
+{
+  std::size_t used = 0;
+  double value = 0.0;
+  try
+  {
+    value = std::stod(text, &used);
+  }
+  catch (const std::exception&)
+  {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(value))
+    throw std::invalid_argument("faults: '" + entry + "': '" + text + "' is not a finite number");
+  return value;
+}
+
+std::size_t vehicleOf(const std::string& name, std::size_t vehicles, const std::string& entry)
+{
+  const std::string prefix = "agv_";
+  const std::string digits = name.substr(std::min(name.size(), prefix.size()));
+  if (name.compare(0, prefix.size(), prefix) != 0 || digits.empty() || digits.size() > 9 ||
+      digits.find_first_not_of("0123456789") != std::string::npos || digits[0] == '0' || std::stoul(digits) > vehicles)
+    throw std::invalid_argument("faults: '" + entry + "': no vehicle '" + name + "' among agv_1..agv_" +
+                                std::to_string(vehicles));
+  return std::stoul(digits) - 1;
+}
+
+}  // namespace
+
+std::vector<VehicleFault> parseFaults(const std::string& spec, std::size_t vehicles)
+{
+  std::vector<VehicleFault> faults;
+  std::stringstream entries(spec);
+  std::string entry;
+  while (std::getline(entries, entry, ','))
+  {
+    const std::size_t first = entry.find_first_not_of(' ');
+    if (first == std::string::npos)
+      continue;
+    entry = entry.substr(first, entry.find_last_not_of(' ') + 1 - first);
+    const std::size_t colon = entry.find(':'), equals = entry.find('=');
+    if (colon == std::string::npos || equals == std::string::npos || equals < colon)
+      throw std::invalid_argument("faults: '" + entry + "': expected agv_N:slow=FACTOR or agv_N:pause=START+DURATION");
+    VehicleFault fault;
+    fault.vehicle = vehicleOf(entry.substr(0, colon), vehicles, entry);
+    const std::string kind = entry.substr(colon + 1, equals - colon - 1), value = entry.substr(equals + 1);
+    if (kind == "slow")
+    {
+      fault.speed_factor = number(value, entry);
+      if (!(fault.speed_factor > 0.0 && fault.speed_factor <= 1.0))
+        throw std::invalid_argument("faults: '" + entry + "': the factor must be in (0, 1]");
+    }
+    else if (kind == "pause")
+    {
+      const std::size_t plus = value.find('+');
+      if (plus == std::string::npos)
+        throw std::invalid_argument("faults: '" + entry + "': expected pause=START+DURATION");
+      fault.pause_at = number(value.substr(0, plus), entry);
+      fault.pause_s = number(value.substr(plus + 1), entry);
+      if (fault.pause_at < 0.0 || fault.pause_s <= 0.0)
+        throw std::invalid_argument("faults: '" + entry + "': the start must be >= 0 and the duration > 0");
+    }
+    else
+      throw std::invalid_argument("faults: '" + entry + "': unknown kind '" + kind + "' (slow, pause)");
+    faults.push_back(fault);
+  }
+  return faults;
+}
+
+}  // namespace warehousim

@@ -1,0 +1,55 @@
+#include <gtest/gtest.h>
+
+#include "warehousim/vehicle_faults.h"
+
+namespace warehousim
+{
+namespace
+{
+TEST(VehicleFaultsTest, ParsesSlowAndPauseEntries)
+{
+  const std::vector<VehicleFault> faults = parseFaults("agv_2:slow=0.5, agv_3:pause=150+100.5,", 4);
+  ASSERT_EQ(faults.size(), 2u);
+  EXPECT_EQ(faults[0].vehicle, 1u);
+  EXPECT_DOUBLE_EQ(faults[0].speed_factor, 0.5);
+  EXPECT_EQ(faults[0].pause_s, 0.0);
+  EXPECT_EQ(faults[1].vehicle, 2u);
+  EXPECT_DOUBLE_EQ(faults[1].pause_at, 150.0);
+  EXPECT_DOUBLE_EQ(faults[1].pause_s, 100.5);
+  EXPECT_TRUE(parseFaults("", 4).empty());
+}
+
+void expectRejected(const std::string& spec, const std::string& what)
+{
+  try
+  {
+    parseFaults(spec, 4);
+    ADD_FAILURE() << spec << " was accepted";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind("faults: ", 0), 0u) << e.what();
+  }
+}
+
+TEST(VehicleFaultsTest, BadEntriesNameWhatIsWrong)
+{
+  expectRejected("agv_5:slow=0.5", "no vehicle 'agv_5' among agv_1..agv_4");
+  expectRejected("agv_0:slow=0.5", "no vehicle 'agv_0'");
+  expectRejected("agv_01:slow=0.5", "no vehicle 'agv_01'");
+  expectRejected("robot:slow=0.5", "no vehicle 'robot'");
+  expectRejected("agv_1:slow=0", "(0, 1]");
+  expectRejected("agv_1:slow=2", "(0, 1]");
+  expectRejected("agv_1:slow=nan", "not a finite number");
+  expectRejected("agv_1:slow=0.5x", "not a finite number");
+  expectRejected("agv_1:pause=10", "pause=START+DURATION");
+  expectRejected("agv_1:pause=10+0", "duration > 0");
+  expectRejected("agv_1:pause=-1+5", "start must be >= 0");
+  expectRejected("agv_1:pause=1e400+5", "not a finite number");
+  expectRejected("agv_1:stop=5", "unknown kind 'stop'");
+  expectRejected("agv_1", "expected agv_N:slow=FACTOR");
+}
+
+}  // namespace
+}  // namespace warehousim
