@@ -89,31 +89,34 @@ TEST(HallSuiteTest, TheCrossDockDelivers)
   EXPECT_TRUE(check.problems.empty()) << allProblems(check);
 }
 
-TEST(HallSuiteTest, OnTwoRoomsWithRoadmapsFourVehiclesTakeAtMostSevenTenthsOfTwo)
+TEST(HallSuiteTest, OnTwoRoomsFourVehiclesTakeAtMostSevenTenthsOfTwo)
 {
-  // Issue 15: two 20 x 20 m rooms joined by a corridor. The skeleton gives each room a star of long approaches
-  // through one hub, and 4 vehicles finish hardly sooner than 2; a lattice of lanes in each room lets them pass.
-  map_processing::GraphParams lanes;
-  lanes.open_area_roadmaps = true;
-  const map_processing::LaneGraph graph =
-    map_processing::buildLaneGraph(map_processing::readFloorplan(WAREHOUSIM_MAPS "/two_rooms.mif"), lanes);
+  // Issue 15: two 20 x 20 m rooms joined by a corridor, on the default network (a star of approaches through
+  // one hub per room) and with open-area roadmaps (a lattice in each room): extra vehicles must add throughput.
   const mission_planner::MissionPlan plan =
     mission_planner::makeMissions(mission_planner::readScenario(WAREHOUSIM_ORDERS "/two_rooms"));
-  double time[5] = {};
-  for (const std::size_t vehicles : {2u, 4u})
+  for (const bool roadmaps : {false, true})
   {
-    RunConfig config;
-    config.vehicles = vehicles;
-    selectSupervisor(config, "tpg");
-    const RunResult result = runBatch(graph, plan, config);
-    ASSERT_TRUE(result.complete) << vehicles << " vehicles";
-    EXPECT_EQ(result.metrics.pallets, 12);
-    EXPECT_EQ(result.metrics.deadlocks + result.metrics.collisions + result.metrics.order_violations, 0);
-    time[vehicles] = result.metrics.time_s;
+    map_processing::GraphParams lanes;
+    lanes.open_area_roadmaps = roadmaps;
+    const map_processing::LaneGraph graph =
+      map_processing::buildLaneGraph(map_processing::readFloorplan(WAREHOUSIM_MAPS "/two_rooms.mif"), lanes);
+    double time[5] = {};
+    for (const std::size_t vehicles : {2u, 4u})
+    {
+      RunConfig config;
+      config.vehicles = vehicles;
+      selectSupervisor(config, "tpg");
+      const RunResult result = runBatch(graph, plan, config);
+      ASSERT_TRUE(result.complete) << vehicles << " vehicles, roadmaps " << roadmaps;
+      EXPECT_EQ(result.metrics.pallets, 12);
+      EXPECT_EQ(result.metrics.deadlocks + result.metrics.collisions + result.metrics.order_violations, 0);
+      time[vehicles] = result.metrics.time_s;
+    }
+    std::cout << "[two_rooms] roadmaps " << roadmaps << ": 2 vehicles " << time[2] << " s, 4 vehicles " << time[4]
+              << " s, ratio " << time[4] / time[2] << "\n";
+    EXPECT_LE(time[4], 0.7 * time[2]) << "roadmaps " << roadmaps;
   }
-  std::cout << "[two_rooms] roadmaps 2 vehicles " << time[2] << " s, 4 vehicles " << time[4] << " s, ratio "
-            << time[4] / time[2] << "\n";
-  EXPECT_LE(time[4], 0.7 * time[2]);
 }
 
 TEST(HallSuiteTest, TheCheckFindsAHallThatCannotWork)
