@@ -13,7 +13,7 @@ CATKIN_ARGS := -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release
 CATKIN_MAKE := cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS)
 DEVEL := source $(WS)/devel/setup.bash
 
-.PHONY: setup build test run bench table ode-table lint format clean fuzz fuzz-merge sanitize
+.PHONY: setup build test run bench table ode-table lint format clean fuzz fuzz-merge sanitize screenshot
 
 setup:
 	@tools/setup.sh
@@ -48,6 +48,10 @@ fuzz-merge: setup
 # The cores' unit tests under ASan and UBSan, in catkin_ws/build_sanitize (long: not in make test).
 sanitize: setup
 	@tools/sanitize.sh
+
+# rviz on a running DES S1 in a virtual display (Xvfb), saved as docs/rviz.png.
+screenshot: build
+	@tools/screenshot.sh docs/rviz.png
 
 lint: setup
 	@tools/lint.sh

@@ -28,6 +28,8 @@
   <arg name="fleet_key_file" default="" doc="the GoTo fleet key file, for the scheduler and the simulated vehicles;
        empty: a local one, $ROS_HOME/goto_fleet.key, created if absent (task_scheduler/scripts/goto_key)"/>
   <arg name="faults" default="" doc="des: vehicles that drive slower or stop a while, agv_2:slow=0.5,agv_3:pause=150+100"/>
+  <arg name="des_real_time_factor" default="0" doc="des: virtual s per wall s at most, to watch a run (rviz);
+       0: as fast as it goes"/>
   <arg name="headless" default="true"/>
   <arg name="real_time_factor" default="4" doc="ode: 1 = wall-clock pace, 0 = as fast as the simulator can (the
        controllers of a 4-vehicle fleet on 2 cores keep up with about 4)"/>
@@ -84,6 +86,7 @@
       <arg name="exit_when_done" value="$(arg exit_when_done)"/>
       <arg name="fleet_key_file" value="$(arg fleet_key_file)"/>
       <arg name="faults" value="$(arg faults)"/>
+      <arg name="real_time_factor" value="$(arg des_real_time_factor)"/>
     </include>
   </group>
   <!-- The ODE physics world: the simulator is the vehicles' driver, and every vehicle runs its

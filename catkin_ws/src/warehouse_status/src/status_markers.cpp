@@ -118,7 +118,8 @@ visualization_msgs::MarkerArray statusMarkers(const WarehouseState& state, const
     const auto rgb = modeColour(r.mode);
     colour(body, rgb[0], rgb[1], rgb[2]);
     out.markers.push_back(body);
-    out.markers.push_back(text("vehicle_labels", id, stamp, r.x, r.y, name + " " + modeName(r.mode)));
+    // Beside the body, not on it: the label would hide the vehicle and its colour at the scale of a hall.
+    out.markers.push_back(text("vehicle_labels", id, stamp, r.x, r.y + 0.7, name + " " + modeName(r.mode)));
 
     Marker pallet = make("pallets", id, Marker::CUBE, stamp);
     pallet.pose = body.pose;
@@ -154,7 +155,8 @@ visualization_msgs::MarkerArray statusMarkers(const WarehouseState& state, const
     const map_processing::Point2 p = graph->node(station.node).position;
     char words[128];
     std::snprintf(words, sizeof words, "%s stock %d, picked %d", name.c_str(), station.stock(), station.picked);
-    out.markers.push_back(text("stations", id++, stamp, p.x, p.y, words));
+    // Below the station: the lane graph's own label of it is drawn at the node (map_processing markers).
+    out.markers.push_back(text("stations", id++, stamp, p.x, p.y - 0.7, words));
   }
   id = 0;
   const std::map<std::string, std::string> sequences = state.loadingSequences();

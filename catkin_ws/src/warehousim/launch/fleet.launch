@@ -9,6 +9,7 @@
   <arg name="fleet_key_file" default="" doc="the GoTo fleet key file (64 hex digits); empty: a local one, $ROS_HOME/goto_fleet.key, created if absent"/>
   <arg name="key_dir" default="" doc="instead: a directory of the vehicles' own key files, agv_1.key, ..."/>
   <arg name="faults" default="" doc="vehicles that drive slower or stop a while: agv_2:slow=0.5,agv_3:pause=150+100"/>
+  <arg name="real_time_factor" default="0" doc="virtual s per wall s at most (to watch it); 0: as fast as it goes"/>
   <arg name="local_key" value="$(eval fleet_key_file == '' and key_dir == '')"/>
   <node pkg="warehousim" type="warehousim_node" name="warehousim" output="screen" required="true">
     <rosparam command="load" file="$(find warehousim)/config/default.yaml"/>
@@ -20,6 +21,7 @@
     <param name="exit_when_done" value="$(arg exit_when_done)"/>
     <param name="key_dir" value="$(arg key_dir)"/>
     <param name="faults" value="$(arg faults)"/>
+    <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param if="$(arg local_key)" name="fleet_key_file" command="$(find task_scheduler)/scripts/goto_key local"/>
     <param unless="$(arg local_key)" name="fleet_key_file" value="$(arg fleet_key_file)"/>
   </node>

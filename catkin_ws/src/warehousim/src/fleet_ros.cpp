@@ -8,6 +8,7 @@
 #include <warehouse_msgs/Metrics.h>
 
 #include <chrono>
+#include <cmath>
 #include <set>
 #include <stdexcept>
 #include <utility>
@@ -115,6 +116,7 @@ FleetNodeParams loadFleetNodeParams(const ros::NodeHandle& private_nh)
   private_nh.param("sync_timeout_s", params.sync_timeout_s, params.sync_timeout_s);
   private_nh.param("max_time_s", params.max_time_s, params.max_time_s);
   private_nh.param("exit_when_done", params.exit_when_done, params.exit_when_done);
+  private_nh.param("real_time_factor", params.real_time_factor, params.real_time_factor);
   SimParams& s = params.sim;
   private_nh.param("speed", s.speed, s.speed);
   private_nh.param("yaw_rate", s.yaw_rate, s.yaw_rate);
@@ -131,6 +133,8 @@ FleetNodeParams loadFleetNodeParams(const ros::NodeHandle& private_nh)
     invalid = "port: must be in 0..65535 (0: read from port_param)";
   if (invalid.empty() && params.port == 0 && params.port_param.empty())
     invalid = "port_param: needed with port 0";
+  if (invalid.empty() && !(params.real_time_factor >= 0.0 && std::isfinite(params.real_time_factor)))
+    invalid = "real_time_factor: must be a finite number >= 0 (0: as fast as it goes)";
   if (invalid.empty() && !(params.sync_timeout_s > 0.0))
     invalid = "sync_timeout_s: must be > 0";
   if (invalid.empty() && params.fleet_key_file.empty() == params.key_dir.empty())
@@ -288,13 +292,17 @@ void FleetRos::onTick(const ros::WallTimerEvent&)
   }
   if (!over_.empty())
     return finish(over_);
-  advance();
+  advance(wall);
 }
 
-void FleetRos::advance()
+void FleetRos::advance(double wall)
 {
+  if (params_.real_time_factor > 0.0 && paced_from_ < 0.0)
+    paced_from_ = wall - world_->now() / params_.real_time_factor;
   for (int k = 0; k < 200; ++k)
   {
+    if (params_.real_time_factor > 0.0 && world_->now() >= (wall - paced_from_) * params_.real_time_factor)
+      return;  // ahead of the pace: the next tick goes on
     const std::vector<SimEvent> events = world_->step();
     rosgraph_msgs::Clock clock;
     clock.clock.fromSec(world_->now());

@@ -45,6 +45,9 @@ struct FleetNodeParams
   double sync_timeout_s = 10.0;
   double max_time_s = 36000.0;  ///< virtual s after which an unfinished run stops
   bool exit_when_done = true;   ///< shut down (ending a roslaunch whose node is required) after the report
+  /// virtual s per wall s at most, to watch a run (rviz, a screenshot); 0: as fast as the lock-step goes. Only
+  /// when time advances changes, not what happens: the run's figures are the same.
+  double real_time_factor = 0.0;
   SimParams sim;
 };
 
@@ -72,7 +75,7 @@ private:
   bool answered(bool caught_up, double wall);
   void send(const SimEvent& event);
   /// Steps (a bounded number) until something happens or the run is over.
-  void advance();
+  void advance(double wall);
   void finish(const std::string& why);
 
   FleetNodeParams params_;
@@ -87,6 +90,7 @@ private:
   std::deque<SimEvent> outbox_;      ///< reports of the current instant not yet sent
   std::vector<std::uint64_t> sent_;  ///< per vehicle, reports sent and not refused by the scheduler
   double waiting_since_ = -1.0;      ///< wall time since when the lock-step waits; -1: it does not
+  double paced_from_ = -1.0;         ///< with real_time_factor: the wall time virtual time 0 is paced from
   std::string over_;                 ///< why the run is over, once it is (finished when the outbox is sent)
   bool done_ = false;
   ros::Subscriber graph_sub_, states_sub_;
