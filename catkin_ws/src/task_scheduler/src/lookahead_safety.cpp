@@ -40,6 +40,19 @@ bool LookaheadSafety::search(FleetState& state, VehicleIndex first)
 void LookaheadSafety::findFinishable(FleetState& state, std::vector<char>& finishable)
 {
   modified_.findFinishable(state, finishable);
+  // This rule grants into states that only its search over interleavings shows safe. Judged after a fault by the
+  // Modified Banker's test alone, such a state leaves vehicles blocked for good, though they could all finish
+  // (S1 with agv_1's link cut from 100 to 160 s: stuck at t = 282 s). So the search has the last word.
+  bool all = true;
+  for (VehicleIndex v = 0; v < state.vehicleCount(); ++v)
+    all = all && (!state.candidate(v) || finishable[v]);
+  if (all)
+    return;
+  seen_.clear();
+  expansions_ = 0;
+  if (search(state, 0))
+    for (VehicleIndex v = 0; v < state.vehicleCount(); ++v)
+      finishable[v] = finishable[v] || state.candidate(v);
 }
 
 }  // namespace task_scheduler

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <stdexcept>
 #include <utility>
@@ -14,6 +15,7 @@
 #include "warehousim/lower_bound.h"
 #include "warehousim/monitor.h"
 #include "warehousim/sim_world.h"
+#include "warehousim/vehicle_faults.h"
 
 namespace warehousim
 {
@@ -26,7 +28,10 @@ constexpr int kWireDecimals = 3;  ///< metres on the GoTo wire (docs/goto_protoc
 class InProcessLink : public task_scheduler::VehicleLink
 {
 public:
-  InProcessLink(SimWorld& world, const std::map<std::string, std::size_t>& index) : world_(world), index_(index) {}
+  InProcessLink(SimWorld& world, const std::map<std::string, std::size_t>& index)
+    : world_(world), index_(index), held_(index.size())
+  {
+  }
   std::uint64_t sendGoto(const task_scheduler::GotoCommand& command) override
   {
     map_processing::Polyline path = command.path;
@@ -35,18 +40,47 @@ public:
       task_scheduler::parseNumber(task_scheduler::formatNumber(p.x, kWireDecimals), p.x);
       task_scheduler::parseNumber(task_scheduler::formatNumber(p.y, kWireDecimals), p.y);
     }
-    world_.goTo(index_.at(command.vehicle), {command.node, std::move(path), command.stop, ++seq_});
+    const std::size_t v = index_.at(command.vehicle);
+    PathCommand goal{command.node, std::move(path), command.stop, ++seq_};
+    deliver(v, [this, v, goal]() { world_.goTo(v, goal); });
     return seq_;
   }
   std::uint64_t sendLift(const std::string& vehicle, bool up) override
   {
-    world_.lift(index_.at(vehicle), up, ++seq_);
+    const std::size_t v = index_.at(vehicle);
+    const std::uint64_t ref = ++seq_;
+    deliver(v, [this, v, up, ref]() { world_.lift(v, up, ref); });
     return seq_;
   }
+  /// A cut link (vehicle_faults.h offline): commands wait for it, in order, as a resumed session sends them.
+  void setDown(std::size_t v, bool down)
+  {
+    if (held_[v].down == down)
+      return;
+    held_[v].down = down;
+    if (!down)
+      for (const std::function<void()>& command : std::exchange(held_[v].commands, {}))
+        command();
+  }
+  bool down(std::size_t v) const { return held_[v].down; }
 
 private:
+  struct Held
+  {
+    bool down = false;
+    std::vector<std::function<void()>> commands;
+  };
+  void deliver(std::size_t v, std::function<void()> command)
+  {
+    if (held_[v].down)
+      held_[v].commands.push_back(std::move(command));
+    else
+      command();
+  }
+
   SimWorld& world_;
   const std::map<std::string, std::size_t>& index_;
+  std::vector<Held> held_;
   std::uint64_t seq_ = 0;
 };
 
@@ -157,19 +191,46 @@ RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner
       more = planAndAssign(now);
   };
 
+  const auto take = [&](const SimEvent& event)
+  {
+    const std::string name = world.vehicleName(event.vehicle);
+    if (event.kind == SimEvent::Kind::Arrived)
+      return scheduler.onArrived(name, event.ref, world.now());
+    scheduler.onLifted(name, event.ref, event.ok, event.reason, world.now());
+    answer(world.now(), feed.takeDelivered());
+  };
+  // Cut links (vehicle_faults.h offline): the scheduler sees the vehicle offline, its reports wait for the link.
+  const std::vector<VehicleFault> faults = parseFaults(config.sim.faults, count);
+  std::vector<std::vector<SimEvent>> unsent(count);
+  const auto links = [&]()
+  {
+    for (const VehicleFault& fault : faults)
+    {
+      if (fault.offline_s <= 0.0)
+        continue;
+      const bool down =
+        world.now() >= fault.offline_at - 1e-9 && world.now() < fault.offline_at + fault.offline_s - 1e-9;
+      if (down == link.down(fault.vehicle))
+        continue;
+      const std::string name = world.vehicleName(fault.vehicle);
+      link.setDown(fault.vehicle, down);
+      scheduler.setOnline(name, !down, world.now());
+      if (!down)
+        for (const SimEvent& event : std::exchange(unsent[fault.vehicle], {}))
+          take(event);
+    }
+  };
+
   answer(0.0, false);
   while (!planner.book().complete() && world.now() < config.max_time_s && monitor.deadlocks() == 0)
   {
+    links();
     for (const SimEvent& event : world.step())
     {
-      const std::string name = world.vehicleName(event.vehicle);
-      if (event.kind == SimEvent::Kind::Arrived)
-      {
-        scheduler.onArrived(name, event.ref, world.now());
-        continue;
-      }
-      scheduler.onLifted(name, event.ref, event.ok, event.reason, world.now());
-      answer(world.now(), feed.takeDelivered());
+      if (link.down(event.vehicle))
+        unsent[event.vehicle].push_back(event);
+      else
+        take(event);
     }
     monitor.check(world, !planner.book().complete());
   }

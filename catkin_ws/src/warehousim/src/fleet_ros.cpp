@@ -2,6 +2,7 @@
 
 #include "warehousim/lock_step.h"
 #include "warehousim/lower_bound.h"
+#include "warehousim/vehicle_faults.h"
 
 #include <map_processing/graph_conversion.h>
 #include <rosgraph_msgs/Clock.h>
@@ -9,6 +10,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <stdexcept>
 #include <utility>
@@ -133,6 +135,10 @@ FleetNodeParams loadFleetNodeParams(const ros::NodeHandle& private_nh)
     invalid = "port: must be in 0..65535 (0: read from port_param)";
   if (invalid.empty() && params.port == 0 && params.port_param.empty())
     invalid = "port_param: needed with port 0";
+  if (invalid.empty())
+    for (const VehicleFault& fault : parseFaults(s.faults, std::numeric_limits<int>::max()))
+      if (fault.offline_s > 0.0)
+        invalid = "faults: offline=START+DURATION is for batch runs; cut a real link instead (tests/netns_s1.py)";
   if (invalid.empty() && !(params.real_time_factor >= 0.0 && std::isfinite(params.real_time_factor)))
     invalid = "real_time_factor: must be a finite number >= 0 (0: as fast as it goes)";
   if (invalid.empty() && !(params.sync_timeout_s > 0.0))

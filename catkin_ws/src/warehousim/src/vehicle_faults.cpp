@@ -62,18 +62,19 @@ std::vector<VehicleFault> parseFaults(const std::string& spec, std::size_t vehic
       if (!(fault.speed_factor > 0.0 && fault.speed_factor <= 1.0))
         throw std::invalid_argument("faults: '" + entry + "': the factor must be in (0, 1]");
     }
-    else if (kind == "pause")
+    else if (kind == "pause" || kind == "offline")
     {
       const std::size_t plus = value.find('+');
       if (plus == std::string::npos)
-        throw std::invalid_argument("faults: '" + entry + "': expected pause=START+DURATION");
-      fault.pause_at = number(value.substr(0, plus), entry);
-      fault.pause_s = number(value.substr(plus + 1), entry);
-      if (fault.pause_at < 0.0 || fault.pause_s <= 0.0)
+        throw std::invalid_argument("faults: '" + entry + "': expected " + kind + "=START+DURATION");
+      const double start = number(value.substr(0, plus), entry), duration = number(value.substr(plus + 1), entry);
+      if (start < 0.0 || duration <= 0.0)
         throw std::invalid_argument("faults: '" + entry + "': the start must be >= 0 and the duration > 0");
+      (kind == "pause" ? fault.pause_at : fault.offline_at) = start;
+      (kind == "pause" ? fault.pause_s : fault.offline_s) = duration;
     }
     else
-      throw std::invalid_argument("faults: '" + entry + "': unknown kind '" + kind + "' (slow, pause)");
+      throw std::invalid_argument("faults: '" + entry + "': unknown kind '" + kind + "' (slow, pause, offline)");
     faults.push_back(fault);
   }
   return faults;

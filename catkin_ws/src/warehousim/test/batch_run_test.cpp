@@ -114,6 +114,26 @@ TEST(BatchRunTest, ASlowVehicleAndOneThatStopsAWhileWithEverySupervisor)
   }
 }
 
+TEST(BatchRunTest, ALinkCutForAWhileWithEverySupervisor)
+{
+  // agv_1's link is down from 100 to 160 s, agv_4's from 300 to 330 s: the scheduler sees them offline (static
+  // obstacles where they hold resources), they finish what they were sent, their reports arrive when the link is
+  // back. Nothing is lost, nobody collides, the fleet does not lock up (lookahead did, before its finishability
+  // after a fault used its own search).
+  for (const char* supervisor : {"tpg", "banker", "modified_banker", "lookahead"})
+  {
+    SCOPED_TRACE(supervisor);
+    RunConfig config;
+    selectSupervisor(config, supervisor);
+    config.sim.faults = "agv_1:offline=100+60,agv_4:offline=300+30";
+    const mission_planner::MissionPlan plan = scenario("s1");
+    const RunResult cut = runBatch(vmac2011(), plan, config);
+    expectClean(cut, plan.missions.size());
+    config.sim.faults.clear();
+    EXPECT_NE(cut.metrics.time_s, runBatch(vmac2011(), plan, config).metrics.time_s);  // the cuts took effect
+  }
+}
+
 TEST(BatchRunTest, LargeMapWithManyTrucks)
 {
   const map_processing::LaneGraph graph = map_processing::buildLaneGraph(

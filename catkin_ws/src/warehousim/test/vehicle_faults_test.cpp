@@ -17,6 +17,11 @@ TEST(VehicleFaultsTest, ParsesSlowAndPauseEntries)
   EXPECT_DOUBLE_EQ(faults[1].pause_at, 150.0);
   EXPECT_DOUBLE_EQ(faults[1].pause_s, 100.5);
   EXPECT_TRUE(parseFaults("", 4).empty());
+  const std::vector<VehicleFault> cut = parseFaults("agv_4:offline=20+30", 4);
+  ASSERT_EQ(cut.size(), 1u);
+  EXPECT_DOUBLE_EQ(cut[0].offline_at, 20.0);
+  EXPECT_DOUBLE_EQ(cut[0].offline_s, 30.0);
+  EXPECT_EQ(cut[0].pause_s, 0.0);
 }
 
 void expectRejected(const std::string& spec, const std::string& what)
@@ -48,6 +53,7 @@ TEST(VehicleFaultsTest, BadEntriesNameWhatIsWrong)
   expectRejected("agv_1:pause=-1+5", "start must be >= 0");
   expectRejected("agv_1:pause=1e400+5", "not a finite number");
   expectRejected("agv_1:stop=5", "unknown kind 'stop'");
+  expectRejected("agv_1:offline=5", "offline=START+DURATION");
   expectRejected("agv_1", "expected agv_N:slow=FACTOR");
 }
 
