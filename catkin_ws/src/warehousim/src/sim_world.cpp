@@ -12,6 +12,9 @@ namespace
 {
 using map_processing::Point2;
 constexpr double kAtStation = 0.05;  ///< m: how close to a station node a lift is accepted
+/// Headings within 45 degrees count as the same way. With a margin: generated lanes bend by exactly 45 degrees,
+/// and a vehicle beyond such a bend must still stop the one behind it (generated hall 12 collided there).
+const double kAligned = std::cos(M_PI / 4) - 1e-3;
 
 /// Into [-pi, pi], exactly and without trigonometry (this runs every step of every vehicle).
 double wrap(double angle)
@@ -126,7 +129,7 @@ std::size_t SimWorld::blocker(std::size_t v, Point2 direction) const
     if (ahead <= 1e-6 || ahead >= params_.vehicle_length + look_ahead ||
         std::fabs(map_processing::cross(direction, rel)) >= params_.vehicle_width)
       continue;
-    if (alignment >= std::cos(M_PI / 4) || other.turning || (vehicle.following == u && alignment > -std::cos(M_PI / 4)))
+    if (alignment >= kAligned || other.turning || (vehicle.following == u && alignment > -std::cos(M_PI / 4)))
       return u;
   }
   return SIZE_MAX;

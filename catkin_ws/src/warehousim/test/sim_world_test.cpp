@@ -195,6 +195,27 @@ TEST(SimWorldTest, AVehicleTurningAwayDrivesUpToItsNodeBehindTheOneAhead)
   EXPECT_NEAR(world.footprint(1).pose.position.x, 11.1 - params.vehicle_length - params.following_gap, 0.1);
 }
 
+TEST(SimWorldTest, AFollowerStopsBehindOneBeyondABendOfExactlyFortyFiveDegrees)
+{
+  // Generated lanes bend by exactly 45 degrees. agv_1 stops 0.6 m beyond such a bend; agv_2 comes up behind it on
+  // a path whose corner lies 2 mm off agv_1's (each command's path is its own), so only the rule for a vehicle
+  // ahead in about our direction can stop it, and at exactly 45 degrees that rule must still count
+  // (generated hall 12, a slow vehicle ahead: a collision).
+  Line line;
+  SimParams params;
+  SimWorld world(line.graph, params, 2);
+  const double bend = M_PI / 4 + 1e-8;  // 45 degrees as a computed geometry gives it
+  const map_processing::Point2 beyond{4 + 0.6 * std::cos(bend), -0.6 * std::sin(bend)};
+  world.goTo(0, {line.truck, {{0, 0}, {4, 0}, beyond}, false, 1});
+  runUntilEvent(world);
+  world.goTo(1, {line.truck, {{0, -2}, {0, 0.002}, {4, 0.002}, beyond}, false, 2});
+  for (int k = 0; k < 4000; ++k)
+  {
+    world.step();
+    ASSERT_FALSE(overlap(world.footprint(0), world.footprint(1))) << "at t=" << world.now();
+  }
+}
+
 TEST(SimWorldTest, ASlowVehicleTakesLongerAndAPausedOneStandsStill)
 {
   Line line;
