@@ -48,11 +48,20 @@ void LookaheadSafety::findFinishable(FleetState& state, std::vector<char>& finis
     all = all && (!state.candidate(v) || finishable[v]);
   if (all)
     return;
-  seen_.clear();
-  expansions_ = 0;
-  if (search(state, 0))
-    for (VehicleIndex v = 0; v < state.vehicleCount(); ++v)
-      finishable[v] = finishable[v] || state.candidate(v);
+  // The search starts with each vehicle in turn, as isSafe did with the one it granted.
+  for (VehicleIndex first = 0; first < state.vehicleCount(); ++first)
+  {
+    if (!state.candidate(first))
+      continue;
+    seen_.clear();
+    expansions_ = 0;
+    if (search(state, first))
+    {
+      for (VehicleIndex v = 0; v < state.vehicleCount(); ++v)
+        finishable[v] = finishable[v] || state.candidate(v);
+      return;
+    }
+  }
 }
 
 }  // namespace task_scheduler

@@ -1,6 +1,7 @@
 // The two safety tests on hand-placed states.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <random>
@@ -8,6 +9,7 @@
 
 #include "task_scheduler/banker_safety.h"
 #include "task_scheduler/fleet_state.h"
+#include "task_scheduler/lookahead_safety.h"
 #include "task_scheduler/modified_banker_safety.h"
 #include "task_scheduler/request_decision.h"
 #include "task_scheduler/safety_test.h"
@@ -296,6 +298,74 @@ TEST(ModifiedBankerSafetyTest, AgreesWithThePlainDefinitionOnRandomStates)
   EXPECT_GT(only_modified, 10u) << "too few states where the modification matters";
   std::printf("[modified_banker] compared=%zu accepted=%zu banker_refused=%zu only_modified=%zu\n", compared, accepted,
               banker_refused, only_modified);
+}
+
+TEST(LookaheadSafetyTest, AfterItsGrantsEveryOnlineVehicleCountsAsFinishable)
+{
+  // The supervisor keeps vehicles the rule cannot show to finish blocked after a fault. Lookahead grants into
+  // states only its search shows safe; judged by the Modified Banker's test alone, such states blocked vehicles
+  // for good (S1 with a link cut). Random grids and routes, moves only where lookahead grants, vehicles going
+  // offline and back: in every state reached, each candidate must count as finishable.
+  std::mt19937 rng(77);
+  std::size_t checked = 0, beyond_modified = 0;
+  for (int trial = 0; trial < 40; ++trial)
+  {
+    const testing::Layout layout = testing::gridLayout(5, 5, 2.0, 8, 6, rng, trial % 2 == 0);
+    const ResourceModel model(layout.graph, testing::kVehicleLength, testing::kVehicleGap);
+    FleetState state(model);
+    std::uniform_int_distribution<std::size_t> station(0, layout.stations.size() - 1);
+    for (std::size_t v = 0; v < layout.docks.size(); ++v)
+    {
+      const VehicleIndex i = state.addVehicle(model.nodeResource(layout.docks[v]));
+      const auto s = layout.stations[station(rng)];
+      auto there = layout.graph.shortestPath(layout.docks[v], s);
+      const auto back = layout.graph.shortestPath(s, layout.docks[v]);
+      there.nodes.insert(there.nodes.end(), back.nodes.begin() + 1, back.nodes.end());
+      there.arcs.insert(there.arcs.end(), back.arcs.begin(), back.arcs.end());
+      state.replaceRoute(i, model.stages(there).stages);
+    }
+    LookaheadSafety lookahead;
+    ModifiedBankerSafety modified;
+    std::uniform_int_distribution<VehicleIndex> pick(0, static_cast<VehicleIndex>(state.vehicleCount() - 1));
+    std::vector<char> finishable, by_modified;
+    for (int move = 0; move < 300; ++move)
+    {
+      const VehicleIndex v = pick(rng);
+      if (rng() % 40 == 0)
+        state.setOnline(v, !state.online(v));
+      if (state.inTransition(v))
+      {
+        state.clearPrevious(v);
+        continue;
+      }
+      if (decideRequest(state, nullptr, v) != Verdict::Granted)
+        continue;
+      state.step(v);
+      const bool safe = lookahead.isSafe(state, v);
+      state.unstep(v);
+      if (!safe)
+        continue;
+      state.enterNext(v);
+      bool all_online = true;
+      for (VehicleIndex u = 0; u < state.vehicleCount(); ++u)
+        all_online = all_online && state.online(u);
+      if (!all_online)
+        continue;  // with a vehicle offline its search may fail: it cannot move the obstacle either
+      const std::string before = state.key();
+      lookahead.findFinishable(state, finishable);
+      modified.findFinishable(state, by_modified);
+      ASSERT_EQ(state.key(), before);
+      for (VehicleIndex u = 0; u < state.vehicleCount(); ++u)
+      {
+        ASSERT_TRUE(!state.candidate(u) || finishable[u]) << "trial " << trial << " move " << move << " vehicle " << u;
+        beyond_modified += state.candidate(u) && !by_modified[u] ? 1 : 0;
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 500u);
+  EXPECT_GT(beyond_modified, 0u) << "no state where the Modified Banker's test alone would have blocked a vehicle";
+  std::printf("[lookahead] checked=%zu candidates_only_its_search_finishes=%zu\n", checked, beyond_modified);
 }
 
 }  // namespace
