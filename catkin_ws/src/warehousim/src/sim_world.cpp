@@ -15,6 +15,8 @@ constexpr double kAtStation = 0.05;  ///< m: how close to a station node a lift 
 /// Headings within 45 degrees count as the same way. With a margin: generated lanes bend by exactly 45 degrees,
 /// and a vehicle beyond such a bend must still stop the one behind it (generated hall 12 collided there).
 const double kAligned = std::cos(M_PI / 4) - 1e-3;
+const double kFollowing = std::cos(M_PI / 3);
+constexpr double kSweepMargin = 0.05;  ///< m kept beyond a turning neighbour's corners by the bumper
 
 /// Into [-pi, pi], exactly and without trigonometry (this runs every step of every vehicle).
 double wrap(double angle)
@@ -105,14 +107,21 @@ std::size_t SimWorld::blocker(std::size_t v, Point2 direction) const
   // Where we stop or turn away at the end of this segment, the gap is only the rest of the segment: the one
   // ahead is not in our way, and the supervisor, which granted the node, knows nothing of a bumper that would
   // hold us a few centimetres short of it, behind a vehicle it has let go on (generated hall 148: 5 vehicles
-  // stuck for good). Touching it is still refused.
+  // stuck for good). But never less than what keeps us out of the sweep of the one ahead turning in place, nor
+  // it out of ours (generated hall 42 with a slow vehicle ahead: it turned into the follower).
   const Vehicle& vehicle = vehicles_[v];
   const Point2 p = vehicle.pose.position;
   const double heading = std::atan2(direction.y, direction.x);
   const Point2 goal = vehicle.queue.front().path[vehicle.next_point];
-  const double look_ahead =
-    continuesStraight(v) ? params_.following_gap : std::min(params_.following_gap, map_processing::distance(p, goal));
+  const double sweep =
+    std::hypot(params_.vehicle_length, params_.vehicle_width) / 2.0 - params_.vehicle_length / 2.0 + kSweepMargin;
+  const double look_ahead = continuesStraight(v)
+                              ? params_.following_gap
+                              : std::min(params_.following_gap, std::max(sweep, map_processing::distance(p, goal)));
   const Footprint advanced{{p + look_ahead * direction, heading}, params_.vehicle_length, params_.vehicle_width};
+  map_processing::Polyline rest{p};
+  const map_processing::Polyline& path = vehicle.queue.front().path;
+  rest.insert(rest.end(), path.begin() + static_cast<std::ptrdiff_t>(vehicle.next_point), path.end());
   for (std::size_t u = 0; u < vehicles_.size(); ++u)
   {
     if (u == v)
@@ -123,6 +132,14 @@ std::size_t SimWorld::blocker(std::size_t v, Point2 direction) const
                              (!other.queue.empty() && other.next_point < other.queue.front().path.size() &&
                               map_processing::distance(other.queue.front().path[other.next_point], goal) < 1e-3);
     if (on_our_lane && alignment > -std::cos(M_PI / 4) && overlap(advanced, footprint(u)))
+      return u;
+    // Ahead on the rest of our path, having passed one of its points (a bend, a junction) that our path's points
+    // do not name exactly (each command's path is its own: a hold point, a slice): generated hall 60, a slow
+    // vehicle beyond a 46-degree bend, which the rules above missed. Heading within 60 degrees of our way: one
+    // crossing our path is the supervisor's to keep apart, and the monitor's to see.
+    if (alignment >= kFollowing && overlap(advanced, footprint(u)) &&
+        map_processing::distance(other.passed, p) > 1e-3 &&
+        map_processing::distanceToPolyline(other.passed, rest) < 0.01)
       return u;
     const Point2 rel = other.pose.position - p;
     const double ahead = map_processing::dot(rel, direction);

@@ -216,6 +216,48 @@ TEST(SimWorldTest, AFollowerStopsBehindOneBeyondABendOfExactlyFortyFiveDegrees)
   }
 }
 
+TEST(SimWorldTest, AFollowerStopsBehindOneBeyondAFiftyDegreeBendOnAPathOfItsOwn)
+{
+  // As above, but 50 degrees: too far round for the rule of a vehicle ahead in our direction. The one ahead has
+  // passed a point of our path, so it is in our way all the same (generated hall 60, a slow vehicle ahead).
+  Line line;
+  SimParams params;
+  SimWorld world(line.graph, params, 2);
+  const double bend = 50.0 * M_PI / 180.0;
+  const map_processing::Point2 beyond{4 + 0.6 * std::cos(bend), -0.6 * std::sin(bend)};
+  world.goTo(0, {line.truck, {{0, 0}, {4, 0}, beyond}, false, 1});
+  runUntilEvent(world);
+  world.goTo(1, {line.truck, {{0, -2}, {0, 0.002}, {3.2, 0.002}, {4, 0}, beyond}, false, 2});
+  for (int k = 0; k < 4000; ++k)
+  {
+    world.step();
+    ASSERT_FALSE(overlap(world.footprint(0), world.footprint(1))) << "at t=" << world.now();
+  }
+}
+
+TEST(SimWorldTest, AFollowerStoppingAtItsGoalStaysOutOfTheSweepOfOneTurningAhead)
+{
+  // agv_2 is sent to a point 0.8 m behind agv_1, which then turns in place there to leave at a right angle.
+  // Stopping at its goal, agv_2 may close up nearer than the following gap, but not into agv_1's corners'
+  // sweep (generated hall 42, a slow vehicle ahead turned into the one behind).
+  Line line;
+  SimParams params;
+  SimWorld world(line.graph, params, 2);
+  world.goTo(0, {line.cross, {{0, 0}, {5, 0}}, false, 1});
+  runUntilEvent(world);
+  world.goTo(1, {line.cross, {{0, -2}, {0, 0}, {4.2, 0}}, false, 2});
+  for (int k = 0; k < 2000; ++k)
+    world.step();
+  const double sweep = std::hypot(params.vehicle_length, params.vehicle_width) / 2.0;
+  EXPECT_GE(5.0 - world.footprint(1).pose.position.x, sweep + params.vehicle_length / 2.0);
+  world.goTo(0, {line.loading, {{5, 0}, {5, 5}}, false, 3});
+  for (int k = 0; k < 400; ++k)
+  {
+    world.step();
+    ASSERT_FALSE(overlap(world.footprint(0), world.footprint(1))) << "at t=" << world.now();
+  }
+}
+
 TEST(SimWorldTest, ASlowVehicleTakesLongerAndAPausedOneStandsStill)
 {
   Line line;
