@@ -241,6 +241,22 @@ bool referenceModifiedBanker(FleetState& s, VehicleIndex mover)
   return safe;
 }
 
+/// A vehicle at each of the layout's docks, its route to a random station and back.
+void addRoundTrips(const testing::Layout& layout, const ResourceModel& model, std::mt19937& rng, FleetState& state)
+{
+  std::uniform_int_distribution<std::size_t> station(0, layout.stations.size() - 1);
+  for (std::size_t v = 0; v < layout.docks.size(); ++v)
+  {
+    const VehicleIndex i = state.addVehicle(model.nodeResource(layout.docks[v]));
+    const auto s = layout.stations[station(rng)];
+    auto there = layout.graph.shortestPath(layout.docks[v], s);
+    const auto back = layout.graph.shortestPath(s, layout.docks[v]);
+    there.nodes.insert(there.nodes.end(), back.nodes.begin() + 1, back.nodes.end());
+    there.arcs.insert(there.arcs.end(), back.arcs.begin(), back.arcs.end());
+    state.replaceRoute(i, model.stages(there).stages);
+  }
+}
+
 TEST(ModifiedBankerSafetyTest, AgreesWithThePlainDefinitionOnRandomStates)
 {
   // Random states, safe or not (moves are made with room checks only), on grids with clusters, some vehicles
@@ -252,17 +268,7 @@ TEST(ModifiedBankerSafetyTest, AgreesWithThePlainDefinitionOnRandomStates)
     const testing::Layout layout = testing::gridLayout(5, 5, 2.0, 8, 6, rng, trial % 2 == 0);
     const ResourceModel model(layout.graph, testing::kVehicleLength, testing::kVehicleGap);
     FleetState state(model);
-    std::uniform_int_distribution<std::size_t> station(0, layout.stations.size() - 1);
-    for (std::size_t v = 0; v < layout.docks.size(); ++v)
-    {
-      const VehicleIndex i = state.addVehicle(model.nodeResource(layout.docks[v]));
-      const auto s = layout.stations[station(rng)];
-      auto there = layout.graph.shortestPath(layout.docks[v], s);
-      const auto back = layout.graph.shortestPath(s, layout.docks[v]);
-      there.nodes.insert(there.nodes.end(), back.nodes.begin() + 1, back.nodes.end());
-      there.arcs.insert(there.arcs.end(), back.arcs.begin(), back.arcs.end());
-      state.replaceRoute(i, model.stages(there).stages);
-    }
+    addRoundTrips(layout, model, rng, state);
     ModifiedBankerSafety modified;
     BankerSafety banker;
     std::uniform_int_distribution<VehicleIndex> pick(0, static_cast<VehicleIndex>(state.vehicleCount() - 1));
@@ -313,17 +319,7 @@ TEST(LookaheadSafetyTest, AfterItsGrantsEveryOnlineVehicleCountsAsFinishable)
     const testing::Layout layout = testing::gridLayout(5, 5, 2.0, 8, 6, rng, trial % 2 == 0);
     const ResourceModel model(layout.graph, testing::kVehicleLength, testing::kVehicleGap);
     FleetState state(model);
-    std::uniform_int_distribution<std::size_t> station(0, layout.stations.size() - 1);
-    for (std::size_t v = 0; v < layout.docks.size(); ++v)
-    {
-      const VehicleIndex i = state.addVehicle(model.nodeResource(layout.docks[v]));
-      const auto s = layout.stations[station(rng)];
-      auto there = layout.graph.shortestPath(layout.docks[v], s);
-      const auto back = layout.graph.shortestPath(s, layout.docks[v]);
-      there.nodes.insert(there.nodes.end(), back.nodes.begin() + 1, back.nodes.end());
-      there.arcs.insert(there.arcs.end(), back.arcs.begin(), back.arcs.end());
-      state.replaceRoute(i, model.stages(there).stages);
-    }
+    addRoundTrips(layout, model, rng, state);
     LookaheadSafety lookahead;
     ModifiedBankerSafety modified;
     std::uniform_int_distribution<VehicleIndex> pick(0, static_cast<VehicleIndex>(state.vehicleCount() - 1));

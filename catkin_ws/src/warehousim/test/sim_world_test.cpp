@@ -43,6 +43,18 @@ std::vector<SimEvent> runUntilEvent(SimWorld& world, int max_steps = 100000)
   return {};
 }
 
+/// Steps the world, failing at the first step after which agv_1 and agv_2 overlap.
+::testing::AssertionResult keepApart(SimWorld& world, int steps)
+{
+  for (int k = 0; k < steps; ++k)
+  {
+    world.step();
+    if (overlap(world.footprint(0), world.footprint(1)))
+      return ::testing::AssertionFailure() << "agv_1 and agv_2 overlap at t=" << world.now();
+  }
+  return ::testing::AssertionSuccess();
+}
+
 TEST(SimWorldTest, DrivesAtNominalSpeed)
 {
   Line line;
@@ -161,11 +173,7 @@ TEST(SimWorldTest, AFollowerKeepsClearOfTheOneAheadRoundABend)
             params.vehicle_length + params.following_gap + 0.1);
   world.goTo(0, {line.loading, {{10, 0}, {10, 5}}, false, 3});
   world.goTo(1, {line.loading, {{10, 0}, {10, 5}}, false, 4});
-  for (int k = 0; k < 4000; ++k)
-  {
-    world.step();
-    ASSERT_FALSE(overlap(world.footprint(0), world.footprint(1))) << "at t=" << world.now();
-  }
+  ASSERT_TRUE(keepApart(world, 4000));
   EXPECT_NEAR(world.footprint(1).pose.position.y, 5.0 - params.vehicle_length - params.following_gap, 0.1);
 }
 
@@ -209,11 +217,7 @@ TEST(SimWorldTest, AFollowerStopsBehindOneBeyondABendOfExactlyFortyFiveDegrees)
   world.goTo(0, {line.truck, {{0, 0}, {4, 0}, beyond}, false, 1});
   runUntilEvent(world);
   world.goTo(1, {line.truck, {{0, -2}, {0, 0.002}, {4, 0.002}, beyond}, false, 2});
-  for (int k = 0; k < 4000; ++k)
-  {
-    world.step();
-    ASSERT_FALSE(overlap(world.footprint(0), world.footprint(1))) << "at t=" << world.now();
-  }
+  ASSERT_TRUE(keepApart(world, 4000));
 }
 
 TEST(SimWorldTest, AFollowerStopsBehindOneBeyondAFiftyDegreeBendOnAPathOfItsOwn)
@@ -228,11 +232,7 @@ TEST(SimWorldTest, AFollowerStopsBehindOneBeyondAFiftyDegreeBendOnAPathOfItsOwn)
   world.goTo(0, {line.truck, {{0, 0}, {4, 0}, beyond}, false, 1});
   runUntilEvent(world);
   world.goTo(1, {line.truck, {{0, -2}, {0, 0.002}, {3.2, 0.002}, {4, 0}, beyond}, false, 2});
-  for (int k = 0; k < 4000; ++k)
-  {
-    world.step();
-    ASSERT_FALSE(overlap(world.footprint(0), world.footprint(1))) << "at t=" << world.now();
-  }
+  ASSERT_TRUE(keepApart(world, 4000));
 }
 
 TEST(SimWorldTest, AFollowerStoppingAtItsGoalStaysOutOfTheSweepOfOneTurningAhead)
@@ -251,11 +251,7 @@ TEST(SimWorldTest, AFollowerStoppingAtItsGoalStaysOutOfTheSweepOfOneTurningAhead
   const double sweep = std::hypot(params.vehicle_length, params.vehicle_width) / 2.0;
   EXPECT_GE(5.0 - world.footprint(1).pose.position.x, sweep + params.vehicle_length / 2.0);
   world.goTo(0, {line.loading, {{5, 0}, {5, 5}}, false, 3});
-  for (int k = 0; k < 400; ++k)
-  {
-    world.step();
-    ASSERT_FALSE(overlap(world.footprint(0), world.footprint(1))) << "at t=" << world.now();
-  }
+  ASSERT_TRUE(keepApart(world, 400));
 }
 
 TEST(SimWorldTest, ASlowVehicleTakesLongerAndAPausedOneStandsStill)
