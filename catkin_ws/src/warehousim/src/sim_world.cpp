@@ -119,9 +119,17 @@ std::size_t SimWorld::blocker(std::size_t v, Point2 direction) const
                               ? params_.following_gap
                               : std::min(params_.following_gap, std::max(sweep, map_processing::distance(p, goal)));
   const Footprint advanced{{p + look_ahead * direction, heading}, params_.vehicle_length, params_.vehicle_width};
-  map_processing::Polyline rest{p};
+  // Whether q lies on the rest of our path, from where we are through the points still ahead (no copy of it:
+  // this runs for every vehicle at every step).
   const map_processing::Polyline& path = vehicle.queue.front().path;
-  rest.insert(rest.end(), path.begin() + static_cast<std::ptrdiff_t>(vehicle.next_point), path.end());
+  const auto onRestOfPath = [&](Point2 q)
+  {
+    Point2 from = p;
+    for (std::size_t i = vehicle.next_point; i < path.size(); from = path[i++])
+      if (map_processing::distanceToSegment(q, from, path[i]) < 0.01)
+        return true;
+    return false;
+  };
   for (std::size_t u = 0; u < vehicles_.size(); ++u)
   {
     if (u == v)
@@ -138,8 +146,7 @@ std::size_t SimWorld::blocker(std::size_t v, Point2 direction) const
     // vehicle beyond a 46-degree bend, which the rules above missed. Heading within 60 degrees of our way: one
     // crossing our path is the supervisor's to keep apart, and the monitor's to see.
     if (alignment >= kFollowing && overlap(advanced, footprint(u)) &&
-        map_processing::distance(other.passed, p) > 1e-3 &&
-        map_processing::distanceToPolyline(other.passed, rest) < 0.01)
+        map_processing::distance(other.passed, p) > 1e-3 && onRestOfPath(other.passed))
       return u;
     const Point2 rel = other.pose.position - p;
     const double ahead = map_processing::dot(rel, direction);
