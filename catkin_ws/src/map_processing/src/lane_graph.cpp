@@ -256,6 +256,40 @@ GraphPath LaneGraph::shortestPath(NodeId from, NodeId to) const
   return extractPath(arcs_, from, to, s);
 }
 
+LaneGraph LaneGraph::closed(const std::vector<NodeId>& nodes, const std::vector<ArcId>& arcs) const
+{
+  std::vector<char> node_closed(nodes_.size(), 0);
+  std::vector<char> arc_closed(arcs_.size(), 0);
+  for (NodeId n : nodes)
+    if (n < nodes_.size())
+      node_closed[n] = 1;
+  for (ArcId a : arcs)
+    if (a < arcs_.size())
+      arc_closed[a] = 1;
+  const auto shut = [&](ArcId a) { return arc_closed[a] || node_closed[arcs_[a].from] || node_closed[arcs_[a].to]; };
+  LaneGraph copy = *this;
+  for (auto* adjacency : {&copy.out_, &copy.in_})
+    for (std::vector<ArcId>& list : *adjacency)
+      list.erase(std::remove_if(list.begin(), list.end(), shut), list.end());
+  return copy;
+}
+
+GraphPath LaneGraph::shortestPathAvoiding(NodeId from, NodeId to, const std::vector<char>& nodes_avoided,
+                                          const std::vector<char>& arcs_avoided) const
+{
+  if (from >= nodes_.size() || to >= nodes_.size())
+    throw std::out_of_range("LaneGraph::shortestPathAvoiding: unknown node");
+  if (nodes_avoided.size() != nodes_.size() || arcs_avoided.size() != arcs_.size())
+    throw std::invalid_argument("LaneGraph::shortestPathAvoiding: masks must have one entry per node and per arc");
+  SearchScratch s(nodes_.size(), arcs_.size());
+  s.node_blocked = nodes_avoided;
+  s.node_blocked[from] = 0;
+  s.arc_blocked = arcs_avoided;
+  if (!search(out_, arcs_, from, to, nullptr, s))
+    return {};
+  return extractPath(arcs_, from, to, s);
+}
+
 std::vector<double> LaneGraph::distancesFrom(NodeId from) const
 {
   if (from >= nodes_.size())

@@ -441,6 +441,52 @@ TEST(LaneGraphShortest, InvalidNodesThrow)
   EXPECT_THROW(g.distancesFrom(kNoNode), std::out_of_range);
 }
 
+TEST(LaneGraphShortest, AvoidingNodesAndArcsGoesRoundThem)
+{
+  // A 3 x 3 grid: from corner 0 to corner 8 round the centre (4) and, with arc 0-1 closed too, by the other side.
+  LaneGraph g = makeGrid(3, 3);
+  std::vector<char> nodes(g.nodes().size(), 0);
+  std::vector<char> arcs(g.arcs().size(), 0);
+  nodes[4] = 1;
+  const GraphPath round = g.shortestPathAvoiding(0, 8, nodes, arcs);
+  expectValidSimplePath(g, round, 0, 8);
+  EXPECT_EQ(std::count(round.nodes.begin(), round.nodes.end(), 4), 0);
+  EXPECT_NEAR(round.length, g.shortestPath(0, 8).length, kTol);  // as short: the grid's border
+  for (ArcId a : g.outArcs(0))
+    if (g.otherEnd(a, 0) == 1)
+      arcs[a] = 1;
+  const GraphPath other = g.shortestPathAvoiding(0, 8, nodes, arcs);
+  expectValidSimplePath(g, other, 0, 8);
+  EXPECT_EQ(other.nodes[1], 3u);
+  // The start may itself be marked (a vehicle leaving what it holds); the goal may not be entered.
+  nodes[0] = 1;
+  EXPECT_FALSE(g.shortestPathAvoiding(0, 8, nodes, arcs).empty());
+  nodes[8] = 1;
+  EXPECT_TRUE(g.shortestPathAvoiding(0, 8, nodes, arcs).empty());
+  EXPECT_THROW(g.shortestPathAvoiding(0, 8, std::vector<char>(2, 0), arcs), std::invalid_argument);
+  EXPECT_THROW(g.shortestPathAvoiding(0, 99, nodes, arcs), std::out_of_range);
+}
+
+TEST(LaneGraphShortest, ClosedCopyKeepsIdsAndLeadsRound)
+{
+  LaneGraph g = makeGrid(3, 3);
+  const LaneGraph closed = g.closed({4}, {});
+  ASSERT_EQ(closed.nodes().size(), g.nodes().size());
+  ASSERT_EQ(closed.arcs().size(), g.arcs().size());
+  EXPECT_TRUE(closed.outArcs(4).empty());
+  EXPECT_TRUE(closed.shortestPath(0, 4).empty());
+  const GraphPath round = closed.shortestPath(1, 7);
+  expectValidSimplePath(g, round, 1, 7);
+  EXPECT_EQ(std::count(round.nodes.begin(), round.nodes.end(), 4), 0);
+  EXPECT_GT(round.length, g.shortestPath(1, 7).length);
+  // Closing the arcs out of a corner cuts it off; unknown ids are ignored.
+  std::vector<ArcId> corner(g.outArcs(0).begin(), g.outArcs(0).end());
+  corner.push_back(12345);
+  const LaneGraph cut = g.closed({999}, corner);
+  EXPECT_EQ(cut.distancesFrom(8)[0], kInf);
+  EXPECT_FALSE(cut.shortestPath(8, 1).empty());
+}
+
 TEST(LaneGraphDistances, MatchShortestPaths)
 {
   LaneGraph g = makeGrid(3, 4);

@@ -81,6 +81,13 @@ public:
 
   /// Shortest path (Dijkstra on arc length); empty path if unreachable.
   GraphPath shortestPath(NodeId from, NodeId to) const;
+  /// A copy in which the given nodes and arcs are closed: ids stay, but no arc leads to, from or through them (for
+  /// planning round vehicles broken down there). Unknown ids are ignored.
+  LaneGraph closed(const std::vector<NodeId>& nodes, const std::vector<ArcId>& arcs) const;
+  /// Shortest path that enters no node and takes no arc marked in the masks (indexed by node resp. arc id; `from`
+  /// itself may be marked); empty path if there is none. @throws std::invalid_argument on masks of the wrong size
+  GraphPath shortestPathAvoiding(NodeId from, NodeId to, const std::vector<char>& nodes_avoided,
+                                 const std::vector<char>& arcs_avoided) const;
   /// Up to k shortest loopless paths, shortest first (Yen's algorithm).
   std::vector<GraphPath> kShortestPaths(NodeId from, NodeId to, std::size_t k) const;
   /// Shortest distances from one node to all nodes (infinity where unreachable).
