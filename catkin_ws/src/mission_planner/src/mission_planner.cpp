@@ -9,7 +9,8 @@
 namespace mission_planner
 {
 MissionPlanner::MissionPlanner(const map_processing::LaneGraph& graph, MissionPlan plan, const PlannerParams& params)
-  : graph_(graph),
+  : full_graph_(graph),
+    graph_(&graph),
     dispatch_busy_(params.dispatch_busy),
     book_(std::move(plan), parseReleasePolicy(params.release)),
     strategy_(makeStrategy(params))
@@ -40,6 +41,37 @@ TimeCosts MissionPlanner::timeCosts() const
     if (book_.state(mission) == MissionState::Assigned)
       costs.busy_s[input] += costs.service_s[input];
   return costs;
+}
+
+void MissionPlanner::removeVehicle(const std::string& name)
+{
+  vehicles_.erase(
+    std::remove_if(vehicles_.begin(), vehicles_.end(), [&](const VehicleStatus& v) { return v.name == name; }),
+    vehicles_.end());
+  mission_of_.erase(name);
+  ends_at_.erase(name);
+  ++removed_;
+}
+
+void MissionPlanner::setBlocked(const std::vector<map_processing::NodeId>& nodes,
+                                const std::vector<map_processing::ArcId>& arcs)
+{
+  std::vector<map_processing::NodeId> sorted_nodes = nodes;
+  std::vector<map_processing::ArcId> sorted_arcs = arcs;
+  std::sort(sorted_nodes.begin(), sorted_nodes.end());
+  std::sort(sorted_arcs.begin(), sorted_arcs.end());
+  if (sorted_nodes == blocked_nodes_ && sorted_arcs == blocked_arcs_)
+    return;
+  blocked_nodes_ = std::move(sorted_nodes);
+  blocked_arcs_ = std::move(sorted_arcs);
+  if (nodes.empty() && arcs.empty())
+  {
+    closed_.reset();
+    graph_ = &full_graph_;
+    return;
+  }
+  closed_ = std::make_unique<map_processing::LaneGraph>(full_graph_.closed(nodes, arcs));
+  graph_ = closed_.get();
 }
 
 void MissionPlanner::updateVehicle(const VehicleStatus& status)
@@ -103,7 +135,7 @@ std::vector<Dispatch> MissionPlanner::assignAmong(const std::vector<MissionId>& 
   if (candidates.empty())
     return dispatched;
   const std::optional<TimeCosts> time = time_ ? std::optional<TimeCosts>(timeCosts()) : std::nullopt;
-  const AssignmentProblem problem(graph_, book_.plan(), candidates, missions, time ? &*time : nullptr);
+  const AssignmentProblem problem(*graph_, book_.plan(), candidates, missions, time ? &*time : nullptr);
 
   // Nobody can ever do it: report rather than keep it pending forever.
   for (std::size_t k = 0; k < missions.size(); ++k)
@@ -114,8 +146,9 @@ std::vector<Dispatch> MissionPlanner::assignAmong(const std::vector<MissionId>& 
     if (!reachable && candidates.size() == vehicles_.size())  // every vehicle asked
     {
       const Mission& m = book_.plan().missions[missions[k]];
-      book_.markUndeliverable(
-        missions[k], "no vehicle can reach a Loading station of type " + m.pallet_type + " and then " + m.truck);
+      book_.markUndeliverable(missions[k], "no vehicle can reach a Loading station of type " + m.pallet_type +
+                                             " and then " + m.truck +
+                                             (closed_ ? " round the vehicles broken down" : ""));
     }
   }
 
@@ -143,6 +176,29 @@ std::vector<Dispatch> MissionPlanner::assignAmong(const std::vector<MissionId>& 
 
 std::vector<Dispatch> MissionPlanner::dispatch()
 {
+  // Missions found undeliverable finish their group, which may release the next: plan again until none is.
+  std::vector<Dispatch> dispatched;
+  for (;;)
+  {
+    const std::size_t before = book_.count(MissionState::Undeliverable);
+    for (const Dispatch& d : dispatchOnce())
+      dispatched.push_back(d);
+    if (book_.count(MissionState::Undeliverable) == before)
+      return dispatched;
+  }
+}
+
+std::vector<Dispatch> MissionPlanner::dispatchOnce()
+{
+  if (vehicles_.empty() && removed_ > 0)
+  {
+    // Nobody is left to carry anything: report every mission still to do (marking a group finished releases
+    // the next).
+    for (std::vector<MissionId> left = book_.assignable(); !left.empty(); left = book_.assignable())
+      for (MissionId id : left)
+        book_.markUndeliverable(id, "every vehicle has broken down");
+    return {};
+  }
   if (std::none_of(vehicles_.begin(), vehicles_.end(), [&](const VehicleStatus& v) { return dispatchable(v); }))
     return {};
   std::vector<MissionId> current, early;

@@ -117,8 +117,7 @@ void MissionPlannerRos::onVehicles(const warehouse_msgs::VehicleStateArray& mess
     return;
   if (message.revision == 0)  // a scheduler that does not number its states: plan on every one
   {
-    for (const warehouse_msgs::VehicleState& state : message.vehicles)
-      planner_->updateVehicle(fromMessage(state));
+    updateVehicles(message);
     if (!waitingForFleet(message))
       replan();
     return;
@@ -130,14 +129,32 @@ void MissionPlannerRos::onVehicles(const warehouse_msgs::VehicleStateArray& mess
   answerPending();
 }
 
+void MissionPlannerRos::updateVehicles(const warehouse_msgs::VehicleStateArray& states)
+{
+  // Broken-down vehicles leave the plan, and what they block is planned round.
+  std::vector<map_processing::NodeId> nodes;
+  std::vector<map_processing::ArcId> arcs;
+  for (const warehouse_msgs::VehicleState& state : states.vehicles)
+  {
+    if (state.state != warehouse_msgs::VehicleState::FAULT)
+    {
+      planner_->updateVehicle(fromMessage(state));
+      continue;
+    }
+    planner_->removeVehicle(state.vehicle);
+    nodes.insert(nodes.end(), state.blocked_nodes.begin(), state.blocked_nodes.end());
+    arcs.insert(arcs.end(), state.blocked_arcs.begin(), state.blocked_arcs.end());
+  }
+  planner_->setBlocked(nodes, arcs);
+}
+
 void MissionPlannerRos::answerPending()
 {
   if (!planner_ || !pending_ || events_seen_ < pending_->pallet_events)
     return;  // the events these states follow are still on their way
   const warehouse_msgs::VehicleStateArray states = *pending_;
   pending_.reset();
-  for (const warehouse_msgs::VehicleState& state : states.vehicles)
-    planner_->updateVehicle(fromMessage(state));
+  updateVehicles(states);
   answered_ = states.revision;
   const std::vector<Dispatch> dispatched = waitingForFleet(states) ? std::vector<Dispatch>{} : planner_->dispatch();
   publishAssignments(dispatched, answered_);
@@ -157,6 +174,11 @@ void MissionPlannerRos::onPalletEvent(const warehouse_msgs::PalletEvent& event)
       planner_->delivered(id);
     else if (event.kind == warehouse_msgs::PalletEvent::RETURNED)
       planner_->returned(id);
+    else if (event.kind == warehouse_msgs::PalletEvent::STRANDED)
+    {
+      ROS_WARN_STREAM("mission_planner: mission " << id << " is done again: " << event.reason);
+      planner_->stranded(id, event.reason);
+    }
   }
   catch (const std::logic_error& e)  // a duplicate or out-of-order event: say so, keep going
   {
@@ -218,6 +240,15 @@ void MissionPlannerRos::publishStatus(std::uint64_t answers)
       status.missions_pending.push_back(toMessage(mission));
     if ((state == MissionState::Assigned || state == MissionState::Picked) && book.mayDeliver(mission.id))
       status.deliverable.push_back(static_cast<std::uint32_t>(mission.id));
+    if (state == MissionState::Undeliverable)
+    {
+      if (logged_undeliverable_.insert(mission.id).second)
+        ROS_WARN_STREAM("mission_planner: mission " << mission.id << " (" << mission.pallet_type << " for "
+                                                    << mission.truck
+                                                    << ") is undeliverable: " << book.reason(mission.id));
+      status.undeliverable_ids.push_back(static_cast<std::uint32_t>(mission.id));
+      status.undeliverable_reasons.push_back(book.reason(mission.id));
+    }
   }
   status_pub_.publish(status);
 }

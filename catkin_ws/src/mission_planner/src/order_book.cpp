@@ -104,6 +104,13 @@ void OrderBook::unassign(MissionId id)
   state_[id] = MissionState::Pending;
 }
 
+void OrderBook::strand(MissionId id, const std::string& reason)
+{
+  expect(id, MissionState::Picked, "strand");
+  state_[id] = MissionState::Pending;
+  stranded_.emplace_back(id, reason);
+}
+
 void OrderBook::pick(MissionId id)
 {
   expect(id, MissionState::Assigned, "pick");

@@ -105,6 +105,26 @@ TEST(OrderBookTest, NothingIsLost)
   EXPECT_EQ(book.count(MissionState::Undeliverable), 1u);
 }
 
+TEST(OrderBookTest, AStrandedPalletsMissionIsDoneAgain)
+{
+  OrderBook book = s2Book(ReleasePolicy::OnGroupDone);
+  const MissionId id = book.assignable().front();
+  EXPECT_THROW(book.strand(id, "nothing picked yet"), std::logic_error);
+  book.assign(id);
+  EXPECT_THROW(book.strand(id, "nothing picked yet"), std::logic_error);
+  book.pick(id);
+  book.strand(id, "on agv_2 at node 7");
+  EXPECT_EQ(book.state(id), MissionState::Pending);
+  ASSERT_EQ(book.stranded().size(), 1u);
+  EXPECT_EQ(book.stranded()[0].first, id);
+  EXPECT_EQ(book.stranded()[0].second, "on agv_2 at node 7");
+  EXPECT_EQ(book.assignable().front(), id);  // to be done again, first of its group
+  book.assign(id);
+  book.pick(id);
+  book.deliver(id);
+  EXPECT_EQ(book.stranded().size(), 1u);  // the record stays
+}
+
 TEST(OrderBookTest, ParsesPolicyNames)
 {
   EXPECT_EQ(parseReleasePolicy("on_group_done"), ReleasePolicy::OnGroupDone);

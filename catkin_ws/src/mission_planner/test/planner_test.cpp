@@ -221,5 +221,73 @@ TEST(MissionPlannerTest, UnreachableMissionsAreReportedNotLost)
   EXPECT_NE(planner.book().reason(0).find("Truck-1"), std::string::npos);
 }
 
+TEST(MissionPlannerTest, BrokenDownVehiclesLeaveAndWhatTheyBlockIsPlannedRound)
+{
+  // Dock-1 - junction - Truck-1, with Loading-A on one side of the junction and Loading-A2 (also type A) on the
+  // other: a vehicle broken down on the way to Loading-A leaves Loading-A2.
+  map_processing::LaneGraph graph;
+  const NodeId dock = graph.addNode({0, 0}, map_processing::NodeKind::Dock, "Dock-1");
+  const NodeId junction = graph.addNode({5, 0});
+  const NodeId truck = graph.addNode({10, 0}, map_processing::NodeKind::Unloading, "Truck-1");
+  const NodeId near = graph.addNode({5, 3}, map_processing::NodeKind::Loading, "Loading-A", "A");
+  const NodeId far = graph.addNode({5, -8}, map_processing::NodeKind::Loading, "Loading-A2", "A");
+  graph.addArc(dock, junction, {}, 1, false);
+  graph.addArc(junction, truck, {}, 1, false);
+  const map_processing::ArcId to_near = graph.addArc(junction, near, {}, 1, false);
+  graph.addArc(junction, far, {}, 1, false);
+  const MissionPlan plan = makeMissions({parseTruckOrder(
+    "<truckOrder truck=\"Truck-1\"><stop id=\"1\"><pallet type=\"A\" quantity=\"2\"/></stop></truckOrder>", "o.xml")});
+  MissionPlanner planner(graph, plan, PlannerParams());
+  planner.updateVehicle({"agv_1", dock, 0.0, true});
+  planner.updateVehicle({"agv_2", dock, 0.0, true});
+  std::vector<Dispatch> first = planner.dispatch();
+  ASSERT_EQ(first.size(), 2u);
+  EXPECT_EQ(first[0].input, near);
+  // agv_1 picked and broke down on the spur to Loading-A: its pallet is stranded, the mission done again; agv_2's
+  // mission came back (it could not pass). Both go to agv_2, from Loading-A2.
+  const std::string broken = first[0].vehicle == "agv_1" ? "agv_1" : "agv_2";
+  const std::string other = broken == "agv_1" ? "agv_2" : "agv_1";
+  const MissionId stranded = first[0].vehicle == broken ? first[0].mission : first[1].mission;
+  const MissionId returned = first[0].vehicle == broken ? first[1].mission : first[0].mission;
+  planner.picked(stranded);
+  planner.stranded(stranded, "on " + broken + " near Loading-A");
+  planner.returned(returned);
+  planner.removeVehicle(broken);
+  planner.setBlocked({near}, {to_near});
+  planner.updateVehicle({other, dock, 0.0, true});
+  const std::vector<Dispatch> again = planner.dispatch();
+  ASSERT_EQ(again.size(), 1u);
+  EXPECT_EQ(again[0].vehicle, other);
+  EXPECT_EQ(again[0].input, far);
+  // Then Loading-A2 is blocked as well: the last mission is reported, with the reason.
+  planner.picked(again[0].mission);
+  planner.delivered(again[0].mission);
+  planner.updateVehicle({other, truck, 0.0, true});
+  planner.setBlocked({near, far}, {to_near});
+  EXPECT_TRUE(planner.dispatch().empty());
+  EXPECT_TRUE(planner.book().complete());
+  EXPECT_EQ(planner.book().count(MissionState::Undeliverable), 1u);
+  EXPECT_EQ(planner.book().count(MissionState::Delivered), 1u);
+  const MissionId left = again[0].mission == stranded ? returned : stranded;
+  EXPECT_NE(planner.book().reason(left).find("round the vehicles broken down"), std::string::npos);
+  EXPECT_EQ(planner.book().stranded().size(), 1u);
+}
+
+TEST(MissionPlannerTest, WhenEveryVehicleHasBrokenDownEverythingLeftIsReported)
+{
+  const auto& graph = vmac2011();
+  MissionPlanner planner(graph, scenarioPlan("s2"), PlannerParams());
+  const NodeId dock = graph.stations(map_processing::NodeKind::Dock).front();
+  planner.updateVehicle({"agv_1", dock, 0.0, true});
+  const std::vector<Dispatch> dispatched = planner.dispatch();
+  ASSERT_EQ(dispatched.size(), 1u);
+  planner.returned(dispatched[0].mission);
+  planner.removeVehicle("agv_1");
+  EXPECT_TRUE(planner.dispatch().empty());
+  EXPECT_TRUE(planner.book().complete());  // every group, the later ones included
+  EXPECT_EQ(planner.book().count(MissionState::Undeliverable), planner.book().plan().missions.size());
+  EXPECT_EQ(planner.book().reason(0), "every vehicle has broken down");
+}
+
 }  // namespace
 }  // namespace mission_planner

@@ -4,6 +4,7 @@ float64 distance_m       # total metres driven by all vehicles
 float64 time_s           # start to the last pallet delivered (so far)
 uint32 pallets           # delivered
 uint32 pallets_ordered
+uint32 pallets_undeliverable  # reported with a reason (the planner's mission_status), e.g. cut off by a breakdown
 float64 idle_pct         # mean share of time a vehicle is idle at its dock
 float64 waiting_pct      # mean share of time a vehicle is stopped by the supervisor
 uint32 deadlocks

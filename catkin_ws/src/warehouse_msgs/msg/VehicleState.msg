@@ -3,7 +3,7 @@ uint8 IDLE=0       # at its dock, no mission
 uint8 MOVING=1
 uint8 WAITING=2    # stopped by the supervisor
 uint8 LIFTING=3
-uint8 FAULT=4
+uint8 FAULT=4       # broken down for good (a FAULT, silence past breakdown_timeout_s, or trapped): no more work
 uint8 OFFLINE=5    # GoTo session lost; holds its resources where it stopped
 
 Header header
@@ -23,3 +23,6 @@ float64 waiting_s         # time waiting on the supervisor so far
 float64 idle_s            # time idle at the dock so far
 uint64 reports            # reports (ARRIVED, LIFTED) the scheduler has taken in from this vehicle
 uint64 commands           # GoTo commands (GOTO, LIFT) it has numbered for this vehicle in the current session
+string fault              # FAULT: why it was retired
+uint32[] blocked_nodes     # FAULT: the lane nodes of what it holds, which nobody can pass any more
+uint32[] blocked_arcs      # FAULT: the lane arcs of what it holds

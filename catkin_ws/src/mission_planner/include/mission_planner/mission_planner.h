@@ -41,6 +41,13 @@ public:
   /// marked undeliverable with the reason.
   std::vector<Dispatch> dispatch();
 
+  /// The vehicle broke down for good: it takes no more missions (what it had comes back by returned()/stranded()).
+  void removeVehicle(const std::string& name);
+  /// Lane nodes and arcs broken-down vehicles block for good: from now on missions are planned round them, and
+  /// those nobody can reach any more are reported undeliverable. Replaces the previous set.
+  void setBlocked(const std::vector<map_processing::NodeId>& nodes, const std::vector<map_processing::ArcId>& arcs);
+  /// The pallet of a picked mission is stranded on a broken-down vehicle: the mission is done again.
+  void stranded(MissionId id, const std::string& reason) { book_.strand(id, reason); }
   void picked(MissionId id) { book_.pick(id); }
   void delivered(MissionId id) { book_.deliver(id); }
   /// The vehicle gave the mission back before picking (fault, re-plan): it becomes pending again.
@@ -50,6 +57,7 @@ public:
   const AssignmentStrategy& strategy() const { return *strategy_; }
 
 private:
+  std::vector<Dispatch> dispatchOnce();
   /// holders_out: leave out the vehicles holding early pallets (see dispatch()).
   std::vector<Dispatch> assignAmong(const std::vector<MissionId>& missions, std::size_t max_pairs, bool holders_out);
   bool holdsEarlyMission(const std::string& vehicle) const;
@@ -60,13 +68,18 @@ private:
   /// Time costs now: each station's service time and the queue already on its way there.
   TimeCosts timeCosts() const;
 
-  const map_processing::LaneGraph& graph_;
+  const map_processing::LaneGraph& full_graph_;
+  std::unique_ptr<map_processing::LaneGraph> closed_;  ///< with what broken-down vehicles block closed, if any
+  const map_processing::LaneGraph* graph_;             ///< what missions are planned on: closed_ or full_graph_
+  std::vector<map_processing::NodeId> blocked_nodes_;  ///< closed in closed_, sorted
+  std::vector<map_processing::ArcId> blocked_arcs_;
   bool dispatch_busy_;
   std::optional<TimeCosts> time_;                         ///< cost "time": the service times
   std::map<MissionId, map_processing::NodeId> input_of_;  ///< the station each dispatched mission goes to
   OrderBook book_;
   std::unique_ptr<AssignmentStrategy> strategy_;
   std::vector<VehicleStatus> vehicles_;
+  std::size_t removed_ = 0;                                ///< vehicles broken down
   std::map<std::string, MissionId> mission_of_;            ///< vehicles' current missions
   std::map<std::string, map_processing::NodeId> ends_at_;  ///< where they end (their next mission's start)
 };

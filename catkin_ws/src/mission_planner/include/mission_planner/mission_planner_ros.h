@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "mission_planner/mission_planner.h"
@@ -43,6 +44,8 @@ private:
   void onVehicles(const warehouse_msgs::VehicleStateArray& message);
   void onPalletEvent(const warehouse_msgs::PalletEvent& event);
   void replan();
+  /// The states into the planner: broken-down vehicles (FAULT) leave it, what they block is closed.
+  void updateVehicles(const warehouse_msgs::VehicleStateArray& states);
   /// Answers the latest vehicle states' revision once every pallet event before it has arrived.
   void answerPending();
   bool waitingForFleet(const warehouse_msgs::VehicleStateArray& message);
@@ -59,6 +62,7 @@ private:
   std::optional<warehouse_msgs::VehicleStateArray> pending_;
   std::optional<ros::Time> first_states_;
   bool fleet_complete_ = false;
+  std::set<MissionId> logged_undeliverable_;  ///< already logged with their reasons
   ros::Subscriber graph_sub_, vehicles_sub_, events_sub_;
   ros::Publisher assignments_pub_, status_pub_;
 };

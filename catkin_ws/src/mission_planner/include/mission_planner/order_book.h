@@ -1,6 +1,7 @@
 #pragma once
 /// The state of every mission and which may be assigned or delivered now (loading order).
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mission_planner/mission.h"
@@ -48,6 +49,11 @@ public:
   void assign(MissionId id);
   /// A vehicle gave its mission back before picking (fault, re-plan): Assigned -> Pending.
   void unassign(MissionId id);
+  /// The vehicle carrying the mission's pallet broke down: that pallet is stranded (reason says where) and the
+  /// mission is done again with another one: Picked -> Pending.
+  void strand(MissionId id, const std::string& reason);
+  /// Pallets left on broken-down vehicles, with where, in the order reported.
+  const std::vector<std::pair<MissionId, std::string>>& stranded() const { return stranded_; }
   void pick(MissionId id);
   void deliver(MissionId id);
   void markUndeliverable(MissionId id, const std::string& reason);
@@ -63,6 +69,7 @@ private:
   ReleasePolicy policy_;
   std::vector<MissionState> state_;
   std::vector<std::string> reason_;
+  std::vector<std::pair<MissionId, std::string>> stranded_;
 };
 
 }  // namespace mission_planner
