@@ -40,6 +40,7 @@ add_library(${PROJECT_NAME}_core
   src/sequential_completion.cpp
   src/supervisor.cpp
   src/task_scheduler.cpp
+  src/task_scheduler_breakdown.cpp
   src/timed_planner.cpp
   src/tpg_rule.cpp
   src/vehicle_metrics.cpp

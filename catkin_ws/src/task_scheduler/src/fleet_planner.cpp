@@ -34,11 +34,11 @@ PlannedRoute FleetPlanner::route(const PlanRequest& request, const TimedRoute& t
 }
 
 std::optional<JointPlan> FleetPlanner::planInOrder(const PlanGraph& graph, const std::vector<const PlanRequest*>& order,
-                                                   const std::vector<ResourceId>& parkings, double now) const
+                                                   const std::vector<VehicleIndex>& owners, double now) const
 {
   JointPlan joint{{}, graph, 0.0};
   // Until planned, each leaves what it holds when it is ready to: others waiting for it are predicted from then.
-  std::vector<double> leave_at(parkings.size(), std::numeric_limits<double>::infinity());
+  std::vector<double> leave_at(graph.vehicleCount(), std::numeric_limits<double>::infinity());
   for (const PlanRequest* request : order)
   {
     joint.graph.dropPlanned(request->vehicle);
@@ -47,8 +47,8 @@ std::optional<JointPlan> FleetPlanner::planInOrder(const PlanGraph& graph, const
   std::vector<char> avoid(motion_.model().resources().size(), 0);
   for (const PlanRequest* request : order)
   {
-    for (VehicleIndex u = 0; u < parkings.size(); ++u)
-      avoid[parkings[u]] = u != request->vehicle ? 1 : 0;
+    for (ResourceId r = 0; r < owners.size(); ++r)
+      avoid[r] = owners[r] != kNoVehicle && owners[r] != request->vehicle ? 1 : 0;
     const PlanGraph::Prediction predicted = joint.graph.predict(now, &leave_at);
     const std::optional<TimedRoute> timed =
       planner_.plan(joint.graph, predicted, request->vehicle, request->start, request->goals, avoid);
@@ -67,7 +67,7 @@ std::optional<JointPlan> FleetPlanner::planInOrder(const PlanGraph& graph, const
 }
 
 std::optional<JointPlan> FleetPlanner::plan(const PlanGraph& graph, const std::vector<PlanRequest>& requests,
-                                            const std::vector<ResourceId>& parkings, double now) const
+                                            const std::vector<VehicleIndex>& owners, double now) const
 {
   std::vector<const PlanRequest*> order;
   for (const PlanRequest& request : requests)
@@ -89,7 +89,7 @@ std::optional<JointPlan> FleetPlanner::plan(const PlanGraph& graph, const std::v
         break;
       std::shuffle(order.begin(), order.end(), rng);
     }
-    std::optional<JointPlan> joint = planInOrder(graph, order, parkings, now);
+    std::optional<JointPlan> joint = planInOrder(graph, order, owners, now);
     if (joint && (!best || joint->score < best->score))
       best = std::move(joint);
   }

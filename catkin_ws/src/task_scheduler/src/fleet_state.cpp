@@ -98,6 +98,28 @@ void FleetState::replaceRoute(VehicleIndex v, std::vector<Stage> stages)
   vehicle.stage = 0;
 }
 
+void FleetState::retire(VehicleIndex v)
+{
+  Vehicle& vehicle = vehicles_.at(v);
+  if (vehicle.retired)
+    return;
+  vehicle.retired = true;
+  vehicle.online = false;
+  vehicle.blocked = false;
+  const Stage current = currentStage(v);
+  vehicle.route = std::make_shared<const std::vector<Stage>>(1, current);
+  vehicle.stage = 0;
+  parking_owner_[vehicle.parking] = kNoVehicle;
+  vehicle.parking = current.resource;
+  parking_owner_[current.resource] = v;
+  // Its body covers the stage it came from for good: the safety tests, which reason on holders, must see that.
+  if (vehicle.trailing)
+  {
+    hold(v, vehicle.trailing_stage, false);
+    parking_owner_[vehicle.trailing_stage.resource] = v;
+  }
+}
+
 void FleetState::restoreRoute(VehicleIndex v, const RouteMark& mark)
 {
   Vehicle& vehicle = vehicles_.at(v);

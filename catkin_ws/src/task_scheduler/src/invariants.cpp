@@ -35,7 +35,10 @@ std::vector<std::string> invariantViolations(const FleetState& state)
   for (VehicleIndex v = 0; v < state.vehicleCount(); ++v)
   {
     const auto& route = state.route(v);
-    if (route.empty() || route.back() != Stage{state.parking(v), Direction::None})
+    // A retired vehicle's route ends where it broke down, on whatever stage it held.
+    const bool parked = state.retired(v) ? route.size() == 1 && route.back().resource == state.parking(v)
+                                         : !route.empty() && route.back() == Stage{state.parking(v), Direction::None};
+    if (!parked)
       violations.push_back("vehicle " + std::to_string(v) + "'s route does not end at its parking");
     const Stage& current = state.currentStage(v);
     on[current.resource].push_back(v);
@@ -51,6 +54,12 @@ std::vector<std::string> invariantViolations(const FleetState& state)
       on[trailing.resource].push_back(v);
       if (trailing.direction == Direction::Backward)
         ++backward[trailing.resource];
+      if (state.retired(v))
+      {
+        holding[trailing.resource].push_back(v);
+        if (trailing.direction == Direction::Backward)
+          ++holding_backward[trailing.resource];
+      }
     }
   }
 

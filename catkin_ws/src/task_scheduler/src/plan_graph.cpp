@@ -78,6 +78,7 @@ void PlanGraph::addVehicle(ResourceId parking, double now)
 {
   const auto v = static_cast<VehicleIndex>(chains_.size());
   chains_.emplace_back();
+  retired_.push_back(0);
   const VisitId x = allocate(v, {parking, Direction::None}, {});
   visits_[x].entered = true;
   visits_[x].entered_at = now;
@@ -109,6 +110,12 @@ void PlanGraph::dropPlanned(VehicleIndex v)
   }
   if (!chain.empty())
     visits_[chain.back()].next = kNoVisit;
+}
+
+void PlanGraph::retire(VehicleIndex v)
+{
+  dropPlanned(v);
+  retired_.at(v) = 1;
 }
 
 bool PlanGraph::commit(VehicleIndex v, const std::vector<PlannedStage>& stages, const Prediction& predicted,
@@ -565,15 +572,27 @@ bool PlanGraph::cycleThrough(const std::vector<VisitId>& visits) const
 
 std::string PlanGraph::parkedCheck() const
 {
+  // Visits after x in its queue that belong to a vehicle still running: they would wait for ever.
+  const auto follower = [&](VisitId x) -> VisitId
+  {
+    const std::vector<VisitId>& queue = queues_[visits_[x].stage.resource];
+    for (auto it = std::find(queue.begin(), queue.end(), x); it != queue.end(); ++it)
+      if (*it != x && !retired_[visits_[*it].vehicle])
+        return *it;
+    return kNoVisit;
+  };
   for (VehicleIndex v = 0; v < chains_.size(); ++v)
   {
     if (chains_[v].empty())
       return "vehicle " + std::to_string(v) + " has no visit";
-    const VisitId last = chains_[v].back();
-    const std::vector<VisitId>& queue = queues_[visits_[last].stage.resource];
-    if (queue.back() != last)
-      return "vehicle " + std::to_string(visits_[queue.back()].vehicle) + " is ordered on " +
-             model_->describe(visits_[last].stage.resource) + " after the last visit of vehicle " + std::to_string(v);
+    const std::vector<VisitId> parked = retired_[v] ? chains_[v] : std::vector<VisitId>{chains_[v].back()};
+    for (VisitId last : parked)
+    {
+      const VisitId after = follower(last);
+      if (after != kNoVisit)
+        return "vehicle " + std::to_string(visits_[after].vehicle) + " is ordered on " +
+               model_->describe(visits_[last].stage.resource) + " after the last visit of vehicle " + std::to_string(v);
+    }
   }
   return "";
 }

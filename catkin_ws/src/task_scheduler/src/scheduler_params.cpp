@@ -38,6 +38,10 @@ std::string SchedulerParams::validate() const
     return "port: must be in 0..65535 (0: a free port the OS picks)";
   if (!(heartbeat_timeout_s > 0.0))
     return "heartbeat_timeout_s: must be > 0";
+  if (!(breakdown_timeout_s >= 0.0) || !std::isfinite(breakdown_timeout_s))
+    return "breakdown_timeout_s: must be >= 0 and finite (0: never)";
+  if (!(trapped_timeout_s >= 0.0) || !std::isfinite(trapped_timeout_s))
+    return "trapped_timeout_s: must be >= 0 and finite (0: never)";
   if (max_line_bytes < 64)
     return "max_line_bytes: must be >= 64";
   return "";

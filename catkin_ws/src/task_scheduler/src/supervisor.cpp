@@ -183,6 +183,8 @@ Verdict Supervisor::request(const std::string& id, double now)
 {
   tick(now);
   const VehicleIndex v = index(id);
+  if (state_.retired(v))
+    return Verdict::Offline;
   if (state_.inTransition(v))
   {
     const auto it = std::find(granted_.begin(), granted_.end(), v);
@@ -211,7 +213,7 @@ void Supervisor::advance(const std::string& id, double now)
 {
   tick(now);
   const VehicleIndex v = index(id);
-  if (!state_.inTransition(v))
+  if (!state_.inTransition(v) || state_.retired(v))
     throw std::logic_error("Supervisor::advance: '" + id + "' has no stage it is entering");
   const ResourceId released = state_.trailingStage(v).resource;
   state_.clearPrevious(v);
@@ -226,7 +228,7 @@ void Supervisor::setOnline(const std::string& id, bool online, double now)
 {
   tick(now);
   const VehicleIndex v = index(id);
-  if (state_.online(v) == online)
+  if (state_.online(v) == online || state_.retired(v))
     return;
   state_.setOnline(v, online);
   if (online)
@@ -238,6 +240,24 @@ void Supervisor::setOnline(const std::string& id, bool online, double now)
   invalidateWaits();
   settleActivity(v, now);
   degraded_ = true;  // recompute who is blocked even if nobody is offline any more
+  refreshBlocked();
+  recheck(now);
+}
+
+void Supervisor::retire(const std::string& id, double now)
+{
+  setOnline(id, false, now);
+  const VehicleIndex v = index(id);
+  if (state_.retired(v))
+    return;
+  exits_[v] = {exits_[v][state_.stageIndex(v)]};
+  // A grant it was not yet told of is void: it never drives again (it stays in transition if it was).
+  granted_.erase(std::remove(granted_.begin(), granted_.end(), v), granted_.end());
+  state_.retire(v);
+  rule_->retired(state_, v);
+  invalidateWaits();
+  settleActivity(v, now);
+  degraded_ = true;
   refreshBlocked();
   recheck(now);
 }

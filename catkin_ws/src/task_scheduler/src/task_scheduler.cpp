@@ -88,6 +88,12 @@ void TaskScheduler::addVehicle(const std::string& id, NodeId dock, double now)
 void TaskScheduler::assign(const std::string& id, const MissionOrder& mission, double now)
 {
   Vehicle& v = vehicle(id);
+  if (v.retired)
+  {
+    listener_.onMissionFailed(id, mission.id, id + " has broken down: " + v.fault, now);
+    return;
+  }
+  v.reported_at = std::max(v.reported_at, now);
   if (v.next_mission)
     throw std::logic_error("task_scheduler: " + id + " already has missions " + std::to_string(v.mission->id) +
                            " and " + std::to_string(v.next_mission->id));
@@ -129,7 +135,8 @@ bool TaskScheduler::tryRoute(Vehicle& v, double now)
   else if (v.phase == VehiclePhase::Carrying && may_deliver_(v.mission->id))
     station = v.mission->output;
 
-  // Shortest first, then longer alternatives for the leg to the station (paper Section VI).
+  // Shortest first, then longer alternatives for the leg to the station (paper Section VI); with vehicles broken
+  // down, those round them.
   std::vector<GraphPath> candidates;
   if (station == map_processing::kNoNode)
     candidates.push_back(graph.shortestPath(from, v.dock));
@@ -139,6 +146,20 @@ bool TaskScheduler::tryRoute(Vehicle& v, double now)
     for (const GraphPath& leg : graph.kShortestPaths(from, station, static_cast<std::size_t>(params_.k_routes)))
       if (!home.empty())
         candidates.push_back(concatenate(leg, home));
+  }
+  if (retired_ > 0)
+  {
+    std::vector<char> nodes;
+    std::vector<char> arcs;
+    othersOwn(v, nodes, arcs);
+    candidates.erase(std::remove_if(candidates.begin(), candidates.end(),
+                                    [&](const GraphPath& path) { return crosses(path, nodes, arcs); }),
+                     candidates.end());
+    const NodeId goal = station == map_processing::kNoNode ? v.dock : station;
+    const GraphPath there = graph.shortestPathAvoiding(from, goal, nodes, arcs);
+    const GraphPath home = goal == v.dock ? GraphPath() : graph.shortestPathAvoiding(goal, v.dock, nodes, arcs);
+    if (!there.empty() && (goal == v.dock || !home.empty()))
+      candidates.push_back(goal == v.dock ? there : concatenate(there, home));
   }
   const StageGeometry old = current(v);
   // Where turning in place would sweep a neighbour's footprint, the route must not leave by the arc the vehicle
@@ -241,9 +262,8 @@ bool TaskScheduler::planRoute(Vehicle& v, double now)
     return false;
   const FleetState& state = supervisor_.state();
   std::vector<char> avoid(model_.resources().size(), 0);
-  for (VehicleIndex u = 0; u < state.vehicleCount(); ++u)
-    if (u != request.vehicle)
-      avoid[state.parking(u)] = 1;
+  for (ResourceId r = 0; r < avoid.size(); ++r)
+    avoid[r] = state.parkingOwner(r) != kNoVehicle && state.parkingOwner(r) != request.vehicle ? 1 : 0;
   const std::optional<TimedRoute> timed =
     planner_.plan(graph, predicted, request.vehicle, request.start, request.goals, avoid);
   if (!timed)
@@ -274,10 +294,10 @@ bool TaskScheduler::replanAll(double now)
   if (requests.empty())
     return false;
   const FleetState& state = supervisor_.state();
-  std::vector<ResourceId> parkings;
-  for (VehicleIndex u = 0; u < state.vehicleCount(); ++u)
-    parkings.push_back(state.parking(u));
-  std::optional<JointPlan> joint = fleet_planner_.plan(graph, requests, parkings, now);
+  std::vector<VehicleIndex> owners(model_.resources().size());
+  for (ResourceId r = 0; r < owners.size(); ++r)
+    owners[r] = state.parkingOwner(r);
+  std::optional<JointPlan> joint = fleet_planner_.plan(graph, requests, owners, now);
   if (!joint)
     return false;
   // What each vehicle drives now, before the supervisor moves it onto the new routes.
@@ -549,6 +569,8 @@ void TaskScheduler::settle(double now)
     bool changed = false;
     for (const std::string& id : supervisor_.takeGrants())
     {
+      if (vehicle(id).retired)
+        continue;
       startTransition(vehicle(id), now);
       changed = true;
     }
@@ -557,6 +579,9 @@ void TaskScheduler::settle(double now)
       // A pallet held back for the loading order may now go to its truck.
       if (v.phase == VehiclePhase::Carrying && v.mission && !v.want_route && may_deliver_(v.mission->id))
         v.want_route = !routeLeadsTo(v, v.mission->output);
+      // Routes planned before a vehicle broke down (or kept by a pick since) go round it.
+      if (retired_ > 0 && !v.retired && !v.want_route)
+        v.want_route = routeCrossesOthers(v);
       if (v.want_route && v.expected.empty() && v.lift_ref == 0 && !supervisor_.inTransition(id) &&
           current(v).stage.direction == Direction::None && v.at + 1 >= current(v).nodes.size())
       {
@@ -580,6 +605,7 @@ void TaskScheduler::onArrived(const std::string& id, std::uint64_t ref, double n
   const auto it = std::find_if(v.expected.begin(), v.expected.end(), [&](const Expected& e) { return e.ref == ref; });
   if (it == v.expected.end())
     return;  // a duplicate or stale report
+  v.reported_at = now;
   // Commands complete in order: everything up to ref has been done.
   const std::vector<Expected> done(v.expected.begin(), it + 1);
   v.expected.erase(v.expected.begin(), it + 1);
@@ -613,6 +639,7 @@ void TaskScheduler::onLifted(const std::string& id, std::uint64_t ref, bool ok, 
   Vehicle& v = vehicle(id);
   if (ref != v.lift_ref || !v.mission)
     return;
+  v.reported_at = now;
   v.lift_ref = 0;
   replan_due_ = true;
   const int mission = v.mission->id;
@@ -673,7 +700,10 @@ bool TaskScheduler::awaitsReport(const std::string& id, std::uint64_t ref, bool 
 
 void TaskScheduler::setOnline(const std::string& id, bool online, double now)
 {
-  vehicle(id);
+  Vehicle& v = vehicle(id);
+  if (v.retired)
+    return;
+  v.offline_since = online ? -1.0 : (v.offline_since < 0.0 ? now : v.offline_since);
   supervisor_.setOnline(id, online, now);
   if (online)
     drive(vehicle(id), now);
@@ -695,6 +725,7 @@ void TaskScheduler::resendCommands(const std::string& id, double now)
 
 void TaskScheduler::poke(double now)
 {
+  checkSilence(now);
   for (auto& [id, v] : vehicles_)
   {
     v.just_freed = false;
@@ -744,6 +775,10 @@ std::vector<VehicleReport> TaskScheduler::reports(double now) const
     report.next_mission = v.next_mission ? v.next_mission->id : -1;
     report.last_node = v.last_node;
     report.loaded = v.loaded;
+    report.broken = v.retired;
+    report.fault = v.fault;
+    if (v.retired)
+      blockedBy(v, report);
     report.distance_m = v.distance_m;
     // Granted: the stage it holds (and, in transition, the one it comes from); the rest is ahead.
     const std::size_t offset = stageOffset(v);

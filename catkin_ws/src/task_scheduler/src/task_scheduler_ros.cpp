@@ -23,6 +23,8 @@ double steadyNow()
 
 std::uint8_t toStateCode(const VehicleReport& report)
 {
+  if (report.broken)
+    return warehouse_msgs::VehicleState::FAULT;
   if (report.activity == Activity::Offline)
     return warehouse_msgs::VehicleState::OFFLINE;
   if (report.phase == VehiclePhase::Picking || report.phase == VehiclePhase::Dropping)
@@ -40,6 +42,8 @@ SchedulerNodeParams loadSchedulerNodeParams(const ros::NodeHandle& private_nh)
   SchedulerParams& s = params.scheduler;
   private_nh.param("supervisor", s.supervisor, s.supervisor);
   private_nh.param("k_routes", s.k_routes, s.k_routes);
+  private_nh.param("breakdown_timeout_s", s.breakdown_timeout_s, s.breakdown_timeout_s);
+  private_nh.param("trapped_timeout_s", s.trapped_timeout_s, s.trapped_timeout_s);
   private_nh.param("tpg_headway_s", s.tpg_headway_s, s.tpg_headway_s);
   private_nh.param("tpg_slack_s", s.tpg_slack_s, s.tpg_slack_s);
   private_nh.param("tpg_orders", s.tpg_orders, s.tpg_orders);
@@ -249,6 +253,9 @@ void TaskSchedulerRos::sendStates()
     state.idle_s = report.metrics.idle_s;
     state.route_arcs.assign(report.route_arcs.begin(), report.route_arcs.end());
     state.granted_arcs.assign(report.granted_arcs.begin(), report.granted_arcs.end());
+    state.fault = report.fault;
+    state.blocked_nodes.assign(report.blocked_nodes.begin(), report.blocked_nodes.end());
+    state.blocked_arcs.assign(report.blocked_arcs.begin(), report.blocked_arcs.end());
     state.reports = reports_[report.id];
     state.commands = server_->commandsSent(report.id);
     states.vehicles.push_back(state);
@@ -365,7 +372,12 @@ std::string TaskSchedulerRos::onLifted(const std::string& vehicle, const LiftedR
 
 void TaskSchedulerRos::onFault(const std::string& vehicle, const FaultReport& report)
 {
-  ROS_ERROR_STREAM("task_scheduler: " << vehicle << " reports fault " << report.code << ": " << report.text);
+  ROS_ERROR_STREAM("task_scheduler: " << vehicle << " reports fault " << report.code << ": " << report.text
+                                      << "; it is retired: its missions go to the others");
+  // It stopped and dropped its commands (docs/goto_protocol.md section 7): taken as broken down for good.
+  const std::string reason = "FAULT " + report.code + (report.text.empty() ? "" : ": " + report.text);
+  guarded("fault of " + vehicle, [&] { scheduler_->retire(vehicle, reason, now()); });
+  publishStates();
 }
 
 void TaskSchedulerRos::onNotice(const std::string& peer, const std::string& text)
@@ -424,6 +436,11 @@ void TaskSchedulerRos::onDelivered(const std::string& vehicle, int mission, doub
 void TaskSchedulerRos::onMissionFailed(const std::string& vehicle, int mission, const std::string& reason, double)
 {
   publishEvent(warehouse_msgs::PalletEvent::RETURNED, vehicle, mission, reason);
+}
+
+void TaskSchedulerRos::onStranded(const std::string& vehicle, int mission, const std::string& reason, double)
+{
+  publishEvent(warehouse_msgs::PalletEvent::STRANDED, vehicle, mission, reason);
 }
 
 }  // namespace task_scheduler

@@ -210,6 +210,36 @@ TEST(PlanGraphTest, NothingMayBeOrderedAfterAParkedVehicle)
   EXPECT_EQ(f.graph().check(), "");
 }
 
+TEST(PlanGraphTest, NothingOfARunningVehicleMayWaitForOneRetired)
+{
+  Fleet f(corridor());
+  const VehicleIndex u = f.add("D0");
+  const VehicleIndex w = f.add("D1");
+  // u drives to A and on into the arc A-B, then breaks down in transition; w had planned to pass through A after it.
+  ASSERT_TRUE(f.commitLast(u, f.route({"D0", "A", "B", "A", "D0"})));
+  ASSERT_TRUE(f.commitLast(w, f.route({"D1", "B", "A", "B", "D1"})));
+  f.step(u);
+  f.step(u);
+  f.enter(u);
+  f.state().retire(u);
+  f.graph().retire(u);
+  EXPECT_TRUE(f.graph().retired(u));
+  // w's visits of the arc and of A wait behind u's for ever: the check says so, whichever visit it names.
+  EXPECT_NE(f.graph().check(), "");
+  // Re-planned to stay home, nothing waits: the graph is sound again, and w is free.
+  f.graph().dropPlanned(w);
+  f.state().replaceRoute(w, f.route({"D1"}));
+  EXPECT_EQ(f.graph().check(), "");
+  EXPECT_EQ(f.graph().orderCheck(u), Verdict::RouteDone);
+  // A new route for w that goes through what u covers is refused; one that stops short of it is taken.
+  EXPECT_FALSE(f.commitLast(w, f.route({"D1", "B", "A", "B", "D1"})));
+  f.state().replaceRoute(w, f.route({"D1"}));
+  EXPECT_TRUE(f.commitLast(w, f.route({"D1", "B", "D1"})));
+  f.step(w);
+  f.step(w);
+  EXPECT_EQ(f.graph().check(), "");
+}
+
 TEST(PlanGraphTest, PredictionsAddDwellAndWaitForTheVisitBefore)
 {
   GraphBuilder b = corridor();

@@ -2,6 +2,8 @@
 // that starts a new session (it forgot its commands) gets the ones under way again.
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -46,7 +48,8 @@ struct CountingListener : SchedulerListener
   void onPicked(const std::string&, int, double) override { ++picked; }
   void onDelivered(const std::string&, int, double) override { ++delivered; }
   void onMissionFailed(const std::string&, int, const std::string&, double) override { ++failed; }
-  int picked = 0, delivered = 0, failed = 0;
+  void onStranded(const std::string&, int, const std::string&, double) override { ++stranded; }
+  int picked = 0, delivered = 0, failed = 0, stranded = 0;
 };
 
 /// Dock - loading station - truck in a line, 8 m apart.
@@ -64,12 +67,13 @@ struct Line
   map_processing::NodeId dock, loading, truck;
 };
 
-/// Answers every command the vehicle has been sent, in order, until nothing is outstanding; the
-/// lifts succeed. Returns how many commands it answered.
-std::size_t serveAll(TaskScheduler& scheduler, RecordingLink& link, std::size_t& answered, double& now)
+/// Answers every command the vehicle has been sent, in order, until nothing is outstanding (or until says so);
+/// the lifts succeed. Returns how many commands it answered.
+std::size_t serveAll(TaskScheduler& scheduler, RecordingLink& link, std::size_t& answered, double& now,
+                     const std::function<bool()>& until = {})
 {
   const std::size_t start = answered;
-  while (answered < link.sent.size())
+  while (answered < link.sent.size() && !(until && until()))
   {
     const RecordingLink::Sent sent = link.sent[answered++];
     now += 1.0;
@@ -244,6 +248,49 @@ TEST(SchedulerSpurs, DoesNotTurnBackBesideAParkedDock)
   serveAll(scheduler, link, answered, now);
   EXPECT_EQ(listener.picked, 2);
   EXPECT_EQ(listener.delivered, 2);
+}
+
+TEST_F(SchedulerCommands, ABreakdownWithThePalletOnBoardStrandsItAndGivesTheMissionBack)
+{
+  // Serve up to the pick, then the vehicle reports a FAULT: retired, its pallet stranded, its later reports ignored.
+  double now = 0.0;
+  std::size_t answered = 0;
+  serveAll(scheduler, link, answered, now, [&] { return listener.picked > 0; });
+  ASSERT_EQ(listener.picked, 1);
+  scheduler.retire("agv_1", "FAULT lift: jammed", now);
+  EXPECT_EQ(listener.stranded, 1);
+  EXPECT_EQ(listener.failed, 0);
+  const VehicleReport report = scheduler.reports(now).front();
+  EXPECT_TRUE(report.broken);
+  EXPECT_EQ(report.fault, "FAULT lift: jammed");
+  EXPECT_EQ(report.mission, -1);
+  EXPECT_EQ(report.activity, Activity::Offline);
+  EXPECT_FALSE(report.blocked_nodes.empty() && report.blocked_arcs.empty());
+  const std::size_t sent = link.sent.size();
+  serveAll(scheduler, link, answered, now);  // what it had been sent is never taken in
+  scheduler.poke(now + 1.0);
+  EXPECT_EQ(link.sent.size(), sent);
+  EXPECT_EQ(listener.delivered, 0);
+  EXPECT_FALSE(scheduler.awaitsReport("agv_1", link.sent.back().ref, link.sent.back().lift));
+  // A mission given to it now goes straight back.
+  scheduler.assign("agv_1", {8, line.loading, line.truck}, now + 2.0);
+  EXPECT_EQ(listener.failed, 1);
+  EXPECT_EQ(link.sent.size(), sent);
+}
+
+TEST_F(SchedulerCommands, AVehicleSilentPastTheTimeoutIsRetiredAndItsMissionGivenBack)
+{
+  scheduler.setOnline("agv_1", false, 1.0);
+  EXPECT_FALSE(scheduler.checkSilence(100.0));
+  scheduler.setOnline("agv_1", true, 110.0);  // back in time: nothing happens
+  scheduler.setOnline("agv_1", false, 111.0);
+  EXPECT_FALSE(scheduler.checkSilence(230.0));
+  scheduler.poke(231.0);  // poke() checks too: 120 s offline
+  EXPECT_TRUE(scheduler.reports(231.0).front().broken);
+  EXPECT_NE(scheduler.reports(231.0).front().fault.find("breakdown_timeout_s"), std::string::npos);
+  EXPECT_EQ(listener.failed, 1);  // not picked yet: the mission goes back
+  EXPECT_EQ(listener.stranded, 0);
+  EXPECT_FALSE(scheduler.checkSilence(1000.0));
 }
 
 }  // namespace

@@ -545,6 +545,49 @@ TEST(SupervisorTest, BlockedVehiclesGoOnWhenTheFaultClears)
   }
 }
 
+TEST(SupervisorTest, ABrokenDownVehicleIsAnObstacleForGoodThatRoutesGoRound)
+{
+  for (const char* test : {"banker", "modified_banker", "lookahead", "tpg"})
+  {
+    SCOPED_TRACE(test);
+    World w(corridor(), test);
+    w.add("broken", "D0");
+    w.add("through", "D1");
+    w.add("local", "D3");
+    ASSERT_TRUE(w.route("broken", {"D0", "J0", "C", "J1", "S1", "J1", "C", "J0", "D0"}));
+    w.driveTo("broken", "C");
+    // It breaks down in transition onto the arc C-J1: its body covers both, for good.
+    ASSERT_EQ(w.request("broken"), Verdict::Granted);
+    const VehicleIndex b = w.supervisor.index("broken");
+    const ResourceId c = w.model.nodeResource(w.b.id("C"));
+    const ResourceId arc = w.supervisor.state().currentStage(b).resource;
+    ASSERT_TRUE(w.model.isArc(arc));
+    w.supervisor.retire("broken", w.tick());
+    const FleetState& s = w.supervisor.state();
+    EXPECT_TRUE(w.supervisor.retired("broken"));
+    EXPECT_TRUE(w.supervisor.routeDone("broken"));
+    EXPECT_EQ(w.request("broken"), Verdict::Offline);
+    EXPECT_THROW(w.advance("broken"), std::logic_error);
+    w.supervisor.setOnline("broken", true, w.tick());  // a link coming back does not revive it
+    EXPECT_FALSE(s.online(b));
+    EXPECT_EQ(s.parkingOwner(c), b);
+    EXPECT_EQ(s.parkingOwner(arc), b);
+    EXPECT_EQ(s.parkingOwner(w.model.nodeResource(w.b.id("D0"))), kNoVehicle);
+    EXPECT_EQ(s.holders(c), 1u);  // the safety tests see it on both
+    EXPECT_EQ(s.holders(arc), 1u);
+    EXPECT_TRUE(w.supervisor.invariantViolations().empty());
+    // No route through what it covers is accepted; work round it goes on to the end.
+    EXPECT_FALSE(w.route("through", {"D1", "J1", "C", "J0", "S0", "J0", "C", "J1", "D1"}));
+    ASSERT_TRUE(w.route("through", {"D1", "J1", "S1", "J1", "D1"}));
+    ASSERT_TRUE(w.route("local", {"D3", "J1", "S1", "J1", "D3"}));
+    std::mt19937 rng(41);
+    const auto result = testing::driveToCompletion(w.supervisor, {"through", "local"}, rng, w.now);
+    EXPECT_TRUE(result.completed);
+    EXPECT_TRUE(result.violations.empty());
+    EXPECT_TRUE(w.supervisor.routeDone("through") && w.supervisor.routeDone("local"));
+  }
+}
+
 TEST(SupervisorTest, RoutesAreCheckedBeforeTheyAreAccepted)
 {
   World w(corridor(), "modified_banker");

@@ -52,17 +52,18 @@ public:
   /// orders: priority orders tried (the ranked one, then shuffles); seed for the shuffles.
   FleetPlanner(const MotionModel& motion, const TimedPlanner& planner, std::size_t orders, unsigned seed);
 
-  /// Plans the requests together. parkings: every vehicle's parking (a vehicle never enters another's).
+  /// Plans the requests together. owners: per resource, the vehicle it is the parking of (FleetState::parkingOwner;
+  /// a vehicle never enters another's: a dock, or where a broken-down vehicle stands).
   /// @return nullopt if no order planned everyone
   std::optional<JointPlan> plan(const PlanGraph& graph, const std::vector<PlanRequest>& requests,
-                                const std::vector<ResourceId>& parkings, double now) const;
+                                const std::vector<VehicleIndex>& owners, double now) const;
 
   /// The stages of a timed route as they are committed, with their timing and placement.
   PlannedRoute route(const PlanRequest& request, const TimedRoute& timed) const;
 
 private:
   std::optional<JointPlan> planInOrder(const PlanGraph& graph, const std::vector<const PlanRequest*>& order,
-                                       const std::vector<ResourceId>& parkings, double now) const;
+                                       const std::vector<VehicleIndex>& owners, double now) const;
 
   const MotionModel& motion_;
   const TimedPlanner& planner_;

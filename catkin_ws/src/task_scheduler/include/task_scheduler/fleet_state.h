@@ -65,6 +65,12 @@ public:
   bool blocked(VehicleIndex v) const { return vehicles_[v].blocked; }
   /// Marks a vehicle blocked or not.
   void setBlocked(VehicleIndex v, bool blocked) { vehicles_[v].blocked = blocked; }
+  /// A vehicle broken down for good: offline, route done where it stands (retire()).
+  bool retired(VehicleIndex v) const { return vehicles_[v].retired; }
+  /// The vehicle broke down for good: it goes offline and its route ends at the stage it holds, which becomes its
+  /// parking in place of its dock; in transition it holds, for good and in both views, the stage it came from too.
+  /// Both are its own (parkingOwner()): no other route may use them. Cannot be undone.
+  void retire(VehicleIndex v);
   /// Whether safety tests must show the vehicle can finish: online, not blocked, route not done.
   bool candidate(VehicleIndex v) const { return online(v) && !blocked(v) && !done(v); }
 
@@ -131,6 +137,7 @@ private:
     ResourceId parking = kNoResource;
     bool online = true;
     bool blocked = false;
+    bool retired = false;
   };
 
   void occupy(VehicleIndex v, const Stage& stage);

@@ -32,6 +32,8 @@ public:
   virtual void entered(const FleetState& state, VehicleIndex v, double now) = 0;
   /// v released the stage it came from (state.clearPrevious done).
   virtual void left(const FleetState& state, VehicleIndex v) = 0;
+  /// v broke down for good (state.retire done): it stays where it is for ever.
+  virtual void retired(const FleetState& /*state*/, VehicleIndex /*v*/) {}
   /// Marks (resizing finishable to vehicleCount()) the candidates that can all finish with offline vehicles static.
   virtual void findFinishable(FleetState& state, std::vector<char>& finishable) = 0;
   /// After decide() answered Unsafe: vehicles one of which must move first (SafetyTest::obstacles()), or null.

@@ -88,6 +88,10 @@ public:
               bool fallback = true);
   /// Takes v's visits not entered out of the graph (its chain ends at the stage it holds), as a re-plan starts.
   void dropPlanned(VehicleIndex v);
+  /// v broke down for good: its chain ends at what it holds, and from now on nothing of a vehicle still running may
+  /// be ordered after any of its visits (the one it came from, in transition, included: it never leaves either).
+  void retire(VehicleIndex v);
+  bool retired(VehicleIndex v) const { return retired_[v] != 0; }
   /// As commit(), every new visit at the end of its queue (the placement that needs no timing).
   bool commitLast(VehicleIndex v, const std::vector<Stage>& stages);
 
@@ -114,7 +118,8 @@ public:
   Prediction predict(double now, const std::vector<double>* leave_at = nullptr) const;
   /// Whether the two properties of deadlock freedom hold; empty if so, else what breaks.
   std::string check() const;
-  /// The second property alone: nothing is ordered after a chain's last visit.
+  /// The second property alone: nothing is ordered after a chain's last visit (or any visit of a retired vehicle),
+  /// except visits of retired vehicles, which wait for nothing as they never move again.
   std::string parkedCheck() const;
   /// Whether a cycle runs through an event of one of these visits (after a change that touched only them, the
   /// only place a new cycle can be).
@@ -175,6 +180,7 @@ private:
   std::vector<VisitId> free_;
   std::vector<std::vector<VisitId>> queues_;  ///< per resource
   std::vector<std::vector<VisitId>> chains_;  ///< per vehicle
+  std::vector<char> retired_;                 ///< per vehicle
 };
 
 }  // namespace task_scheduler

@@ -28,6 +28,11 @@ struct SchedulerParams
   int port = 7373;                    ///< GoTo server TCP port, 1..65535; 0: a free one (~bound_port)
   double heartbeat_timeout_s = 3.0;   ///< a vehicle silent this long is treated as stopped
   int max_line_bytes = 4096;          ///< longest GoTo message accepted
+  /// A vehicle offline this long is taken as broken down for good (TaskScheduler::retire); 0: never.
+  double breakdown_timeout_s = 120.0;
+  /// With vehicles broken down, one that has work but has reported nothing for this long is taken as trapped by
+  /// them (no way round in a single-lane network) and retired too, so that the run ends; 0: never.
+  double trapped_timeout_s = 90.0;
 
   /// Empty if valid, else "field: what is wrong".
   std::string validate() const;

@@ -101,6 +101,12 @@ public:
   /// Marks the vehicle offline (a static obstacle keeping what it holds) or back online.
   void setOnline(const std::string& id, bool online, double now);
 
+  /// The vehicle broke down for good (FleetState::retire): offline for ever, an obstacle on what it holds, which no
+  /// route may use from now on. Routes of others that do are theirs to replace (until then they are blocked, or
+  /// under tpg wait for the order); vehicles that cannot be routed around it are to be retired too.
+  void retire(const std::string& id, double now);
+  /// Whether the vehicle broke down for good.
+  bool retired(const std::string& id) const { return state_.retired(index(id)); }
   /// Vehicles granted by re-checks since the last call, in grant order (each now in transition).
   std::vector<std::string> takeGrants();
   /// Vehicles waiting for the supervisor, longest-waiting first.

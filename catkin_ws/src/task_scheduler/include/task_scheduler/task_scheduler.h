@@ -40,6 +40,9 @@ public:
   virtual void onDelivered(const std::string& vehicle, int mission, double now) = 0;
   /// The vehicle could not do the mission (a refused lift); it is free again, the mission is not done.
   virtual void onMissionFailed(const std::string& vehicle, int mission, const std::string& reason, double now) = 0;
+  /// The vehicle broke down with the mission's pallet on board: the pallet is stranded there (reason says where),
+  /// the mission goes back to the planner to be done again with another pallet.
+  virtual void onStranded(const std::string& vehicle, int mission, const std::string& reason, double now) = 0;
 };
 
 enum class VehiclePhase
@@ -61,6 +64,11 @@ struct VehicleReport
   int next_mission = -1;  ///< the one it takes up after this one, -1: none
   map_processing::NodeId last_node = map_processing::kNoNode;
   bool loaded = false;
+  bool broken = false;  ///< broken down for good (retire()): it takes no missions
+  std::string fault;    ///< why, if broken
+  /// If broken: the lane nodes and arcs of what it holds, which nobody can pass any more.
+  std::vector<map_processing::NodeId> blocked_nodes;
+  std::vector<map_processing::ArcId> blocked_arcs;
   double distance_m = 0.0;  ///< along the paths of the commands it has reported done
   VehicleMetrics metrics;
   std::vector<map_processing::ArcId> route_arcs;    ///< lane arcs still ahead on its route
@@ -89,8 +97,18 @@ public:
   /// a GoTo command resp. the lift under way. Reports of anything else (never sent, already
   /// reported) are ignored there; a caller that counts reports asks first. False for unknown ids.
   bool awaitsReport(const std::string& id, std::uint64_t ref, bool lift) const;
-  /// The vehicle's link went down (it stops and keeps what it holds) or came back.
+  /// The vehicle's link went down (it stops and keeps what it holds) or came back. A vehicle offline for
+  /// params.breakdown_timeout_s is retired (checked at every call that carries the time).
   void setOnline(const std::string& id, bool online, double now);
+  /// The vehicle broke down for good (a FAULT, or silence past the timeout): it stays an obstacle where it stopped;
+  /// its missions go back to the planner (a pallet on board is reported stranded, with where), the others are
+  /// routed around it, and vehicles that cannot be (trapped behind it) are retired as well. Its reports are
+  /// ignored from now on. Missions others can no longer reach go back to the planner too (it knows the obstacles
+  /// from reports()' blocked_nodes and blocked_arcs, and reports what nobody can reach).
+  void retire(const std::string& id, const std::string& reason, double now);
+  /// Retires vehicles offline for longer than params.breakdown_timeout_s and, with vehicles broken down, those
+  /// trapped (params.trapped_timeout_s); poke() does it too. @return whether it retired any
+  bool checkSilence(double now);
   /// The vehicle's link started a new session: it dropped every command it had not finished, so the
   /// ones under way are sent again (they lie within what it holds, so this is always safe).
   void resendCommands(const std::string& id, double now);
@@ -148,7 +166,11 @@ private:
     map_processing::ArcId arrived_by = std::numeric_limits<map_processing::ArcId>::max();
     map_processing::NodeId last_node = map_processing::kNoNode;
     double distance_m = 0.0;
-    double heading = 0.0;  ///< rad, at the end of the last command sent
+    double heading = 0.0;         ///< rad, at the end of the last command sent
+    bool retired = false;         ///< broken down for good
+    std::string fault;            ///< why it was retired
+    double offline_since = -1.0;  ///< when its link went down, -1: online
+    double reported_at = 0.0;     ///< when it last reported progress (an ARRIVED or LIFTED taken in)
   };
 
   Vehicle& vehicle(const std::string& id);
@@ -179,6 +201,22 @@ private:
                          Arrival arrival);
   void reslotQueues();
   void settle(double now);
+  /// Nodes and arcs of resources that are other vehicles' own (docks, broken-down vehicles): never routed through.
+  void othersOwn(const Vehicle& v, std::vector<char>& nodes, std::vector<char>& arcs) const;
+  /// Whether the path runs through a node or an arc marked in the masks.
+  static bool crosses(const map_processing::GraphPath& path, const std::vector<char>& nodes,
+                      const std::vector<char>& arcs);
+  /// Whether the rest of its route runs through what another vehicle owns (a broken-down one stands there).
+  bool routeCrossesOthers(const Vehicle& v) const;
+  /// Why the vehicle can no longer work around the broken-down ones (stuck behind one on an arc; at rest, cut off
+  /// from its dock), empty if it can.
+  std::string trappedReason(const Vehicle& v) const;
+  /// Retires one trapped vehicle (with those it traps in turn); whether it did.
+  bool retireTrapped(double now);
+  /// Retires trapped vehicles, gives back missions others can no longer reach, and sends the others round.
+  void afterBreakdown(double now);
+  /// Fills report.blocked_nodes and blocked_arcs of a broken-down vehicle.
+  void blockedBy(const Vehicle& v, VehicleReport& report) const;
 
   ArcSpacing spacing_;
   PhysicalModel physical_;
@@ -194,6 +232,8 @@ private:
   std::function<bool(int)> may_deliver_;
   std::map<std::string, Vehicle> vehicles_;
   bool replan_due_ = false;  ///< tpg: re-plan the fleet at the next settle()
+  std::size_t retired_ = 0;  ///< vehicles broken down for good
+  double retired_at_ = 0.0;  ///< when the last was retired
 };
 
 }  // namespace task_scheduler

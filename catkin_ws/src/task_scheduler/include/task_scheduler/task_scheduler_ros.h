@@ -63,6 +63,7 @@ public:
   void onPicked(const std::string& vehicle, int mission, double now) override;
   void onDelivered(const std::string& vehicle, int mission, double now) override;
   void onMissionFailed(const std::string& vehicle, int mission, const std::string& reason, double now) override;
+  void onStranded(const std::string& vehicle, int mission, const std::string& reason, double now) override;
 
 private:
   void onGraph(const warehouse_msgs::WarehouseGraph& message);

@@ -24,6 +24,7 @@ public:
   Verdict decide(FleetState&, VehicleIndex v) override;
   void entered(const FleetState& state, VehicleIndex v, double now) override;
   void left(const FleetState& state, VehicleIndex v) override;
+  void retired(const FleetState&, VehicleIndex v) override { graph_.retire(v); }
   /// Nobody is blocked: a vehicle whose turn depends on an offline one waits in order (OutOfOrder).
   void findFinishable(FleetState& state, std::vector<char>& finishable) override;
   bool grantsOpenResources() const override { return true; }
