@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Scenario outcome check: waits for the run's Metrics and asserts the outcomes, not that a process ran.
 
-Parameters (private): pallets (expected count), timeout_s (wall), and optionally batch_args: the
+Parameters (private): pallets (expected count delivered), undeliverable (expected count reported, 0 unless
+vehicles break down), timeout_s (wall), and optionally batch_args: the
 arguments of a batch run (`rosrun warehousim warehousim ...`) that must give the same figures, in
 one process without ROS or sockets, as this run through the ROS graph and the GoTo TCP interface;
 and hostile_param, hostile_attempts: a hostile client's list of answers (tests/hostile_vehicle.py),
@@ -30,8 +31,10 @@ class ScenarioCheck(unittest.TestCase):
             time.sleep(0.1)  # wall time: the simulated clock runs much faster
         self.assertTrue(received, "no metrics: the run did not finish in time")
         m = received[-1]
+        undeliverable = rospy.get_param("~undeliverable", 0)
         self.assertEqual(m.pallets, expected)
-        self.assertEqual(m.pallets_ordered, expected)
+        self.assertEqual(m.pallets_undeliverable, undeliverable)
+        self.assertEqual(m.pallets_ordered, expected + undeliverable)
         self.assertEqual(m.deadlocks, 0)
         self.assertEqual(m.collisions, 0)
         self.assertEqual(m.order_violations, 0)

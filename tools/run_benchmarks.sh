@@ -12,7 +12,7 @@ for bench in catkin_ws/devel/lib/*/*_bench; do
   (cd "$(pwd)" && "$bench") || echo "   (exited with status $?)"
 done
 [ $found -eq 1 ] || echo "no benchmark programs built yet"
-echo "== tools/fault_sweep.sh (slow, paused and cut-off vehicles with every supervisor)"
+echo "== tools/fault_sweep.sh (slow, paused, cut-off and broken-down vehicles with every supervisor)"
 tools/fault_sweep.sh
 # The same S1 through the whole ROS graph and the GoTo TCP interface: its wall time, on a master of
 # its own (port 0 for GoTo), so it collides with nothing else on the host.

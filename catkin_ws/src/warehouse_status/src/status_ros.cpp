@@ -301,7 +301,7 @@ void StatusRos::onVehicleStates(const warehouse_msgs::VehicleStateArray& message
 
 void StatusRos::onPalletEvent(const warehouse_msgs::PalletEvent& message)
 {
-  if (message.kind > static_cast<std::uint8_t>(PalletKind::Returned))
+  if (message.kind > static_cast<std::uint8_t>(PalletKind::Stranded))
   {
     ROS_WARN_STREAM("warehouse_status: pallet_events: unknown kind " << static_cast<int>(message.kind) << ", ignored");
     return;

@@ -29,6 +29,8 @@ const char* kindName(PalletKind kind)
       return "UNDELIVERABLE";
     case PalletKind::Returned:
       return "RETURNED";
+    case PalletKind::Stranded:
+      return "STRANDED";
   }
   return "?";
 }
@@ -247,7 +249,13 @@ std::string WarehouseState::applyPalletEvent(const PalletReport& reported, doubl
     return reject(what + ": out of order (t=" + std::to_string(time) + " < " + std::to_string(stamp->second) +
                   "), ignored");
   std::set<PalletKind>& seen = kinds_seen_[id];
-  if (event.kind == PalletKind::Returned)
+  if (event.kind == PalletKind::Stranded)
+  {
+    if (!seen.count(PalletKind::Picked) || seen.count(PalletKind::Delivered) || seen.count(PalletKind::Undeliverable))
+      return reject(what + ": not on a vehicle, ignored");
+    seen.erase(PalletKind::Picked);  // the mission is picked anew, with another pallet
+  }
+  else if (event.kind == PalletKind::Returned)
   {
     // Given back twice is possible; the same report twice is not.
     const auto last = last_returned_.find(id);
@@ -260,7 +268,8 @@ std::string WarehouseState::applyPalletEvent(const PalletReport& reported, doubl
   if ((event.kind == PalletKind::Delivered || event.kind == PalletKind::Undeliverable) &&
       (seen.count(PalletKind::Delivered) || seen.count(PalletKind::Undeliverable)))
     return reject(what + ": already settled, ignored");
-  seen.insert(event.kind);
+  if (event.kind != PalletKind::Stranded)
+    seen.insert(event.kind);
   pallet_stamps_[id] = time;
   now_ = std::max(now_, time);
   last_activity_ = std::max(last_activity_, time);
@@ -305,6 +314,9 @@ std::string WarehouseState::applyPalletEvent(const PalletReport& reported, doubl
       if (vehicle != vehicles_.end() && vehicle->second.pallet == id)
         vehicle->second.pallet = -1;
       phases_[id] = MissionPhase::Pending;
+      break;
+    case PalletKind::Stranded:
+      phases_[id] = MissionPhase::Pending;  // the pallet stays on the broken-down vehicle
       break;
   }
   return "";

@@ -134,6 +134,24 @@ TEST(WarehouseStateTest, PalletEventsMoveThePalletAndRejectDuplicatesAndOlderOne
   EXPECT_EQ(s.rejected(), 7);
 }
 
+TEST(WarehouseStateTest, AStrandedPalletsMissionIsPickedAnew)
+{
+  WarehouseState s = started();
+  s.applyVehicleState(at("agv_1", 2, VehicleMode::Lifting), 0.5);
+  EXPECT_TRUE(mentions(s.applyPalletEvent(pallet(PalletKind::Stranded, 0, "agv_1"), 1.0), "not on a vehicle"));
+  EXPECT_EQ(s.applyPalletEvent(pallet(PalletKind::Picked, 0, "agv_1"), 2.0), "");
+  // agv_1 broke down with it: the pallet stays there, the mission is pending and picked again by agv_2.
+  EXPECT_EQ(s.applyPalletEvent(pallet(PalletKind::Stranded, 0, "agv_1"), 3.0), "");
+  EXPECT_EQ(s.phase(0), MissionPhase::Pending);
+  EXPECT_EQ(s.vehicles().at("agv_1").pallet, 0);
+  EXPECT_TRUE(mentions(s.applyPalletEvent(pallet(PalletKind::Stranded, 0, "agv_1"), 4.0), "not on a vehicle"));
+  EXPECT_EQ(s.applyPalletEvent(pallet(PalletKind::Picked, 0, "agv_2"), 5.0), "");
+  EXPECT_EQ(s.applyPalletEvent(pallet(PalletKind::Delivered, 0, "agv_2"), 6.0), "");
+  EXPECT_EQ(s.phase(0), MissionPhase::Done);
+  EXPECT_EQ(s.palletsDelivered(), 1);
+  EXPECT_EQ(s.rejected(), 2);
+}
+
 TEST(WarehouseStateTest, CollisionsCountOncePerEvent)
 {
   WarehouseState s = started();

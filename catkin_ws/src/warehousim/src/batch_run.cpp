@@ -99,6 +99,10 @@ public:
   {
     planner_.returned(mission);
   }
+  void onStranded(const std::string&, int mission, const std::string& reason, double) override
+  {
+    planner_.stranded(mission, reason);
+  }
   /// Whether a delivery happened since the last call (a loading group may have advanced).
   bool takeDelivered() { return std::exchange(delivered_, false); }
 
@@ -108,6 +112,25 @@ private:
 };
 
 }  // namespace
+
+void feedVehicles(mission_planner::MissionPlanner& planner, const std::vector<task_scheduler::VehicleReport>& reports)
+{
+  std::vector<map_processing::NodeId> nodes;
+  std::vector<map_processing::ArcId> arcs;
+  for (const task_scheduler::VehicleReport& report : reports)
+  {
+    if (report.broken)
+    {
+      planner.removeVehicle(report.id);
+      nodes.insert(nodes.end(), report.blocked_nodes.begin(), report.blocked_nodes.end());
+      arcs.insert(arcs.end(), report.blocked_arcs.begin(), report.blocked_arcs.end());
+      continue;
+    }
+    planner.updateVehicle(
+      {report.id, report.last_node, 0.0, report.mission < 0, report.mission >= 0 && report.next_mission < 0});
+  }
+  planner.setBlocked(nodes, arcs);
+}
 
 void selectSupervisor(RunConfig& config, const std::string& supervisor)
 {
@@ -173,9 +196,7 @@ RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner
   // each non-empty dispatch. The two ways of running take the same decisions in the same order.
   const auto planAndAssign = [&](double now)
   {
-    for (const task_scheduler::VehicleReport& report : scheduler.reports(now))
-      planner.updateVehicle(
-        {report.id, report.last_node, 0.0, report.mission < 0, report.mission >= 0 && report.next_mission < 0});
+    feedVehicles(planner, scheduler.reports(now));
     const std::vector<mission_planner::Dispatch> dispatched = planner.dispatch();
     for (const mission_planner::Dispatch& d : dispatched)
       scheduler.assign(d.vehicle, {d.mission, d.input, d.output}, now);
@@ -202,10 +223,18 @@ RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner
   // Cut links (vehicle_faults.h offline): the scheduler sees the vehicle offline, its reports wait for the link.
   const std::vector<VehicleFault> faults = parseFaults(config.sim.faults, count);
   std::vector<std::vector<SimEvent>> unsent(count);
+  std::vector<char> broken(count, 0);
   const auto links = [&]()
   {
     for (const VehicleFault& fault : faults)
     {
+      if (fault.break_at >= 0.0 && world.now() >= fault.break_at - 1e-9 && !broken[fault.vehicle])
+      {
+        // It reports the FAULT and stops for good; what it would report from now on never comes.
+        broken[fault.vehicle] = 1;
+        scheduler.retire(world.vehicleName(fault.vehicle), "FAULT: broken down (injected)", world.now());
+        answer(world.now(), true);
+      }
       if (fault.offline_s <= 0.0)
         continue;
       const bool down =
@@ -221,19 +250,33 @@ RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner
     }
   };
 
+  // Missions the planner reported undeliverable (after breakdowns) are not expected by the trucks any more.
+  const auto tellMonitor = [&]()
+  {
+    if (!faults.empty())
+      for (const mission_planner::Mission& mission : plan.missions)
+        if (planner.book().state(mission.id) == mission_planner::MissionState::Undeliverable)
+          monitor.reported(mission.id);
+  };
   answer(0.0, false);
   while (!planner.book().complete() && world.now() < config.max_time_s && monitor.deadlocks() == 0)
   {
     links();
     for (const SimEvent& event : world.step())
     {
+      if (broken[event.vehicle])
+        continue;
       if (link.down(event.vehicle))
         unsent[event.vehicle].push_back(event);
       else
         take(event);
     }
+    tellMonitor();
     monitor.check(world, !planner.book().complete());
+    if (scheduler.checkSilence(world.now()))
+      answer(world.now(), true);
   }
+  tellMonitor();
   monitor.finish(world);
 
   RunMetrics& m = result.metrics;
@@ -275,6 +318,11 @@ RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner
   }
   if (!result.complete && monitor.deadlocks() == 0)
     result.report.push_back("stopped at the time limit of " + std::to_string(config.max_time_s) + " s");
+  for (const task_scheduler::VehicleReport& report : scheduler.reports(world.now()))
+    if (report.broken)
+      result.broken.push_back(report.id + ": " + report.fault);
+  for (const auto& [mission, where] : planner.book().stranded())
+    result.stranded.push_back("mission " + std::to_string(mission) + ": " + where);
   for (const mission_planner::Mission& mission : plan.missions)
     if (planner.book().state(mission.id) == mission_planner::MissionState::Undeliverable)
       result.undeliverable.push_back("mission " + std::to_string(mission.id) + " (" + mission.pallet_type + " for " +

@@ -171,6 +171,7 @@ FleetRos::FleetRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
   clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 16);
   graph_sub_ = nh.subscribe("warehouse_graph", 1, &FleetRos::onGraph, this);
   states_sub_ = nh.subscribe("vehicle_states", 64, &FleetRos::onVehicleStates, this);
+  status_sub_ = nh.subscribe("mission_status", 16, &FleetRos::onMissionStatus, this);
 }
 
 FleetRos::~FleetRos() = default;
@@ -202,6 +203,11 @@ void FleetRos::onGraph(const warehouse_msgs::WarehouseGraph& message)
   }
   monitor_ = std::make_unique<Monitor>(orders_, params_.sim.deadlock_timeout_s);
   sent_.assign(count, 0);
+  break_at_.assign(count, -1.0);
+  broken_.assign(count, 0);
+  for (const VehicleFault& fault : parseFaults(params_.sim.faults, count))
+    if (fault.break_at >= 0.0)
+      break_at_[fault.vehicle] = fault.break_at;
   tick_ = nh_.createWallTimer(ros::WallDuration(0.001), &FleetRos::onTick, this);
 }
 
@@ -224,17 +230,41 @@ void FleetRos::onVehicleStates(const warehouse_msgs::VehicleStateArray& message)
   last_states_ = message;
 }
 
+void FleetRos::onMissionStatus(const warehouse_msgs::MissionStatus& message)
+{
+  last_status_ = message;
+  if (monitor_)
+    for (std::uint32_t id : message.undeliverable_ids)
+      monitor_->reported(static_cast<mission_planner::MissionId>(id));
+}
+
+bool FleetRos::breakDown()
+{
+  for (std::size_t v = 0; v < sessions_.size(); ++v)
+    if (break_at_[v] >= 0.0 && !broken_[v] && world_->now() >= break_at_[v] - 1e-9)
+    {
+      // The world stops it for good (SimWorld); it says so, as a real vehicle would.
+      broken_[v] = 1;
+      std::string error;
+      if (sessions_[v]->client().sendFault({"broken", "broken down (faults parameter)"}, &error) == 0)
+        ROS_ERROR_STREAM("warehousim: " << world_->vehicleName(v) << ": FAULT not sent: " << error);
+      return true;
+    }
+  return false;
+}
+
 bool FleetRos::statesCaughtUp() const
 {
-  StatesView states{last_states_.revision, last_states_.answered, {}};
+  StatesView states{last_states_.revision, last_states_.answered, last_status_.answers, {}};
   for (const warehouse_msgs::VehicleState& state : last_states_.vehicles)
-    states.vehicles.push_back(
-      {state.vehicle, state.reports, state.commands, state.state != warehouse_msgs::VehicleState::OFFLINE});
+    states.vehicles.push_back({state.vehicle, state.reports, state.commands,
+                               state.state != warehouse_msgs::VehicleState::OFFLINE,
+                               state.state == warehouse_msgs::VehicleState::FAULT});
   std::vector<LinkView> links;
   for (std::size_t v = 0; v < sessions_.size(); ++v)
   {
     const task_scheduler::GotoClient& client = sessions_[v]->client();
-    links.push_back({world_->vehicleName(v), sent_[v], client.commandsReceived(), client.connected()});
+    links.push_back({world_->vehicleName(v), sent_[v], client.commandsReceived(), client.connected(), broken_[v] != 0});
   }
   return warehousim::statesCaughtUp(states, links);
 }
@@ -309,15 +339,19 @@ void FleetRos::advance(double wall)
   {
     if (params_.real_time_factor > 0.0 && world_->now() >= (wall - paced_from_) * params_.real_time_factor)
       return;  // ahead of the pace: the next tick goes on
+    if (breakDown())
+      return;  // the control side takes it in before time goes on (as in the batch run)
     const std::vector<SimEvent> events = world_->step();
     rosgraph_msgs::Clock clock;
     clock.clock.fromSec(world_->now());
     clock_pub_.publish(clock);
     outbox_.insert(outbox_.end(), events.begin(), events.end());
-    const bool ordered_all = world_->deliveries().size() >= orders_.missions.size();
+    // Missions the planner reported undeliverable (after breakdowns) are finished too.
+    const bool ordered_all =
+      world_->deliveries().size() + last_status_.undeliverable_ids.size() >= orders_.missions.size();
     monitor_->check(*world_, !ordered_all);
     if (ordered_all)
-      over_ = "every pallet delivered";
+      over_ = last_status_.undeliverable_ids.empty() ? "every pallet delivered" : "every pallet delivered or reported";
     else if (monitor_->deadlocks() > 0)
       over_ = "deadlock";
     else if (world_->now() > params_.max_time_s)
@@ -356,6 +390,11 @@ void FleetRos::finish(const std::string& why)
   m.loading = loadingSequences(world_->deliveries(), orders_);
   for (const std::string& line : monitor_->report())
     ROS_ERROR_STREAM("warehousim: " << line);
+  for (std::size_t k = 0; k < last_status_.undeliverable_ids.size(); ++k)
+    ROS_WARN_STREAM("warehousim: not deliverable: mission "
+                    << last_status_.undeliverable_ids[k] << ": "
+                    << (k < last_status_.undeliverable_reasons.size() ? last_status_.undeliverable_reasons[k]
+                                                                      : std::string("(no reason given)")));
   ROS_INFO_STREAM("warehousim: " << why);
   std::printf("%s\n", metricsLine(m).c_str());
   for (const auto& [truck, sequence] : m.loading)
@@ -368,6 +407,7 @@ void FleetRos::finish(const std::string& why)
   metrics.time_s = m.time_s;
   metrics.pallets = static_cast<std::uint32_t>(m.pallets);
   metrics.pallets_ordered = static_cast<std::uint32_t>(orders_.missions.size());
+  metrics.pallets_undeliverable = static_cast<std::uint32_t>(last_status_.undeliverable_ids.size());
   metrics.idle_pct = m.idle_pct;
   metrics.waiting_pct = m.waiting_pct;
   metrics.deadlocks = static_cast<std::uint32_t>(m.deadlocks);
@@ -375,7 +415,8 @@ void FleetRos::finish(const std::string& why)
   metrics.order_violations = static_cast<std::uint32_t>(m.order_violations + m.lost_or_duplicated);
   metrics.lb_s = m.lb_s;
   metrics.lb_tight_s = m.lb_tight_s;
-  metrics.complete = m.pallets == static_cast<int>(orders_.missions.size()) && monitor_->clean();
+  metrics.complete = m.pallets + metrics.pallets_undeliverable == static_cast<std::uint32_t>(orders_.missions.size()) &&
+                     monitor_->clean();
   for (const auto& [truck, sequence] : m.loading)
     metrics.loading.push_back(truck + ": " + sequence);
   metrics_pub_.publish(metrics);

@@ -1,5 +1,6 @@
 #include "warehousim/monitor.h"
 
+#include <algorithm>
 #include <iomanip>
 #include <sstream>
 
@@ -24,9 +25,24 @@ Monitor::Monitor(const mission_planner::MissionPlan& orders, double deadlock_tim
     {
       std::map<std::string, int> counts;
       for (mission_planner::MissionId id : group.missions)
+      {
         ++counts[orders.missions[id].pallet_type];
+        group_of_[id] = {truck, expected_[truck].size()};
+        type_of_[id] = orders.missions[id].pallet_type;
+      }
       expected_[truck].push_back(counts);
     }
+}
+
+void Monitor::reported(mission_planner::MissionId mission)
+{
+  if (!reported_.insert(mission).second || group_of_.count(mission) == 0)
+    return;
+  const auto& [truck, group] = group_of_.at(mission);
+  std::map<std::string, int>& counts = expected_[truck][group];
+  const std::string& type = type_of_.at(mission);
+  if (counts.count(type) > 0 && --counts[type] == 0)
+    counts.erase(type);
 }
 
 void Monitor::checkDelivery(const Delivery& delivery)
@@ -44,17 +60,17 @@ void Monitor::checkDelivery(const Delivery& delivery)
     return;
   }
   std::vector<std::map<std::string, int>>& groups = truck->second;
-  while (!groups.empty() && groups.front().empty())
-    groups.erase(groups.begin());
-  if (groups.empty() || !groups.front().count(delivery.pallet_type))
+  auto open =
+    std::find_if(groups.begin(), groups.end(), [](const std::map<std::string, int>& g) { return !g.empty(); });
+  if (open == groups.end() || !open->count(delivery.pallet_type))
   {
     ++order_violations_;
     report_.push_back(at(delivery.time) + delivery.truck + " got a " + delivery.pallet_type + " from agv_" +
                       std::to_string(delivery.vehicle + 1) + " out of its loading order");
     return;
   }
-  if (--groups.front()[delivery.pallet_type] == 0)
-    groups.front().erase(delivery.pallet_type);
+  if (--(*open)[delivery.pallet_type] == 0)
+    open->erase(delivery.pallet_type);
 }
 
 void Monitor::check(const SimWorld& world, bool missions_left)

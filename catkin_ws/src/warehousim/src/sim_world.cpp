@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 #include "warehousim/vehicle_faults.h"
@@ -55,6 +56,8 @@ SimWorld::SimWorld(const map_processing::LaneGraph& graph, const SimParams& para
     vehicle.speed_factor = std::min(vehicle.speed_factor, fault.speed_factor);
     if (fault.pause_s > 0.0)
       vehicle.pauses.emplace_back(fault.pause_at, fault.pause_at + fault.pause_s);
+    if (fault.break_at >= 0.0)  // broken down: stopped for ever
+      vehicle.pauses.emplace_back(fault.break_at, std::numeric_limits<double>::infinity());
   }
   for (NodeId id : graph.stations(map_processing::NodeKind::Loading))
     loading_.push_back({id, 0.0, false});

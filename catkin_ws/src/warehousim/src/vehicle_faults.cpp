@@ -73,8 +73,14 @@ std::vector<VehicleFault> parseFaults(const std::string& spec, std::size_t vehic
       (kind == "pause" ? fault.pause_at : fault.offline_at) = start;
       (kind == "pause" ? fault.pause_s : fault.offline_s) = duration;
     }
+    else if (kind == "break")
+    {
+      fault.break_at = number(value, entry);
+      if (fault.break_at < 0.0)
+        throw std::invalid_argument("faults: '" + entry + "': the start must be >= 0");
+    }
     else
-      throw std::invalid_argument("faults: '" + entry + "': unknown kind '" + kind + "' (slow, pause, offline)");
+      throw std::invalid_argument("faults: '" + entry + "': unknown kind '" + kind + "' (slow, pause, offline, break)");
     faults.push_back(fault);
   }
   return faults;

@@ -111,6 +111,10 @@ int main(int argc, char** argv)
         std::cerr << "warehousim: seed " << config.sim.seed << ": " << line << "\n";
       for (const std::string& line : results.back().undeliverable)
         std::cerr << "warehousim: not deliverable: " << line << "\n";
+      for (const std::string& line : results.back().broken)
+        std::cerr << "warehousim: broken down: " << line << "\n";
+      for (const std::string& line : results.back().stranded)
+        std::cerr << "warehousim: stranded: " << line << "\n";
       clean = clean && results.back().complete && results.back().report.empty();
       if (cli.vehicle_stats)
         for (const std::string& line : results.back().vehicles)

@@ -31,16 +31,22 @@ mission_planner::MissionPlan scenario(const std::string& name)
   return mission_planner::makeMissions(mission_planner::readScenario(std::string(WAREHOUSIM_ORDERS) + "/" + name));
 }
 
-void expectClean(const RunResult& result, std::size_t pallets)
+/// Every mission finished and nothing the monitor objects to.
+void expectNoIncident(const RunResult& result)
 {
   EXPECT_TRUE(result.complete);
-  EXPECT_EQ(result.metrics.pallets, static_cast<int>(pallets));
   EXPECT_EQ(result.metrics.deadlocks, 0);
   EXPECT_EQ(result.metrics.collisions, 0);
   EXPECT_EQ(result.metrics.order_violations, 0);
   EXPECT_EQ(result.metrics.lost_or_duplicated, 0);
   for (const std::string& line : result.report)
     ADD_FAILURE() << line;
+}
+
+void expectClean(const RunResult& result, std::size_t pallets)
+{
+  expectNoIncident(result);
+  EXPECT_EQ(result.metrics.pallets, static_cast<int>(pallets));
   EXPECT_GE(result.metrics.time_s, result.metrics.lb_s);
 }
 
@@ -132,6 +138,65 @@ TEST(BatchRunTest, ALinkCutForAWhileWithEverySupervisor)
     config.sim.faults.clear();
     EXPECT_NE(cut.metrics.time_s, runBatch(vmac2011(), plan, config).metrics.time_s);  // the cuts took effect
   }
+}
+
+/// After breakdowns: every pallet delivered or reported with a reason, nothing the monitor objects to.
+void expectAccounted(const RunResult& result, std::size_t pallets)
+{
+  expectNoIncident(result);
+  EXPECT_EQ(result.metrics.pallets + static_cast<int>(result.undeliverable.size()), static_cast<int>(pallets));
+  for (const std::string& line : result.undeliverable)
+    EXPECT_NE(line.find("): "), std::string::npos) << line;  // with its reason
+}
+
+TEST(BatchRunTest, AVehicleThatBreaksDownForGoodWithEverySupervisor)
+{
+  const mission_planner::MissionPlan plan = scenario("s1");
+  for (const char* supervisor : {"tpg", "banker", "modified_banker", "lookahead"})
+  {
+    SCOPED_TRACE(supervisor);
+    RunConfig config;
+    selectSupervisor(config, supervisor);
+    // agv_2 stops for good at 50 s out of the others' way: they deliver everything round it.
+    config.sim.faults = "agv_2:break=50";
+    expectClean(runBatch(vmac2011(), plan, config), plan.missions.size());
+    // In the single-lane aisles a breakdown can cut stations off: what cannot be reached is reported, the rest
+    // delivered; vehicles trapped behind it are retired too.
+    for (const char* fault : {"agv_1:break=100", "agv_3:break=200", "agv_4:break=300", "agv_1:break=400"})
+    {
+      SCOPED_TRACE(fault);
+      config.sim.faults = fault;
+      expectAccounted(runBatch(vmac2011(), plan, config), plan.missions.size());
+    }
+  }
+  // agv_1 breaks down at 100 s with the pallet of mission 10 on board: it is reported stranded there, and the
+  // mission is done again or reported.
+  RunConfig config;
+  selectSupervisor(config, "banker");
+  config.sim.faults = "agv_1:break=100";
+  const RunResult stranded = runBatch(vmac2011(), plan, config);
+  expectAccounted(stranded, plan.missions.size());
+  ASSERT_EQ(stranded.stranded.size(), 1u);
+  EXPECT_NE(stranded.stranded[0].find("stranded on agv_1 broke down"), std::string::npos) << stranded.stranded[0];
+}
+
+TEST(BatchRunTest, AVehicleSilentPastTheBreakdownTimeoutIsRetired)
+{
+  // agv_2's link is down from 50 to 400 s: after breakdown_timeout_s (120 s) it is taken as broken down, its
+  // missions go to the others; when the link comes back it is not given work again.
+  const mission_planner::MissionPlan plan = scenario("s2");
+  RunConfig config;
+  config.sim.faults = "agv_2:offline=50+350";
+  const RunResult result = runBatch(vmac2011(), plan, config);
+  expectAccounted(result, plan.missions.size());
+  EXPECT_GT(result.metrics.pallets, 0);
+  ASSERT_EQ(result.broken.size(), 1u);
+  EXPECT_EQ(result.broken[0].rfind("agv_2: offline since t=", 0), 0u) << result.broken[0];
+  // Back within the timeout, it is waited for and goes on working.
+  config.sim.faults = "agv_2:offline=50+100";
+  const RunResult back = runBatch(vmac2011(), plan, config);
+  expectClean(back, plan.missions.size());
+  EXPECT_TRUE(back.broken.empty());
 }
 
 TEST(BatchRunTest, LargeMapWithManyTrucks)

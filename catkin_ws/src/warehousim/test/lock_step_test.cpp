@@ -6,9 +6,10 @@ namespace warehousim
 {
 namespace
 {
+/// States whose mission status answers what the states say was answered.
 StatesView states(std::uint64_t revision, std::uint64_t answered, std::vector<StateView> vehicles)
 {
-  return StatesView{revision, answered, std::move(vehicles)};
+  return StatesView{revision, answered, answered, std::move(vehicles)};
 }
 
 TEST(LockStepTest, CaughtUpWhenEveryReportIsCountedAndAnswered)
@@ -43,6 +44,18 @@ TEST(LockStepTest, StatesFromBeforeAConnectionAreNotCaughtUp)
   // A link that is down is not the states' business (the fleet waits for its links anyway).
   EXPECT_TRUE(statesCaughtUp(states(1, 1, {{"agv_1", 0, 0, true}, {"agv_2", 0, 0, false}}),
                              {{"agv_1", 0, 0, true}, {"agv_2", 0, 0, false}}));
+}
+
+TEST(LockStepTest, ABreakdownIsCaughtUpOnceRetiredAndTheStatusAnswered)
+{
+  // agv_1 reported a FAULT: time goes on once the scheduler shows it retired and the planner's mission status
+  // (which names the missions it reports undeliverable) answers the same revision.
+  const std::vector<LinkView> links = {{"agv_1", 3, 0, true, true}};
+  EXPECT_FALSE(statesCaughtUp(states(5, 5, {{"agv_1", 3, 0, true, false}}), links)) << "not retired yet";
+  EXPECT_TRUE(statesCaughtUp(states(6, 6, {{"agv_1", 3, 0, true, true}}), links));
+  StatesView status_late = states(6, 6, {{"agv_1", 3, 0, true, true}});
+  status_late.status_answers = 5;
+  EXPECT_FALSE(statesCaughtUp(status_late, links)) << "the mission status is still on its way";
 }
 
 }  // namespace

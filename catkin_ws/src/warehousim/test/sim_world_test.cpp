@@ -254,7 +254,7 @@ TEST(SimWorldTest, AFollowerStoppingAtItsGoalStaysOutOfTheSweepOfOneTurningAhead
   ASSERT_TRUE(keepApart(world, 400));
 }
 
-TEST(SimWorldTest, ASlowVehicleTakesLongerAndAPausedOneStandsStill)
+TEST(SimWorldTest, ASlowVehicleTakesLongerAPausedOneStandsStillABrokenOneForGood)
 {
   Line line;
   SimParams params;
@@ -280,6 +280,18 @@ TEST(SimWorldTest, ASlowVehicleTakesLongerAndAPausedOneStandsStill)
   EXPECT_NEAR(paused.distance(1), before, 1e-9);  // stood still from 2 to 12 s
   paused.step();
   EXPECT_GT(paused.distance(1), before);
+
+  // Broken down at 2 s: it never moves again.
+  params.faults = "agv_2:break=2";
+  SimWorld broken(line.graph, params, 2);
+  broken.goTo(1, {line.cross, {{10, 0}}, false, 4});
+  while (broken.now() < 2.0 - 1e-9)
+    broken.step();
+  const double at_break = broken.distance(1);
+  EXPECT_GT(at_break, 0.0);
+  for (int k = 0; k < 1000; ++k)
+    EXPECT_TRUE(broken.step().empty());
+  EXPECT_NEAR(broken.distance(1), at_break, 1e-9);
 }
 
 TEST(SimWorldTest, BadFaultsAreRefusedWhenTheWorldIsMade)

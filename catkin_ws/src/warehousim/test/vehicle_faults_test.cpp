@@ -6,7 +6,7 @@ namespace warehousim
 {
 namespace
 {
-TEST(VehicleFaultsTest, ParsesSlowAndPauseEntries)
+TEST(VehicleFaultsTest, ParsesSlowPauseOfflineAndBreakEntries)
 {
   const std::vector<VehicleFault> faults = parseFaults("agv_2:slow=0.5, agv_3:pause=150+100.5,", 4);
   ASSERT_EQ(faults.size(), 2u);
@@ -22,6 +22,11 @@ TEST(VehicleFaultsTest, ParsesSlowAndPauseEntries)
   EXPECT_DOUBLE_EQ(cut[0].offline_at, 20.0);
   EXPECT_DOUBLE_EQ(cut[0].offline_s, 30.0);
   EXPECT_EQ(cut[0].pause_s, 0.0);
+  EXPECT_LT(cut[0].break_at, 0.0);
+  const std::vector<VehicleFault> broken = parseFaults("agv_3:break=75.5", 4);
+  ASSERT_EQ(broken.size(), 1u);
+  EXPECT_EQ(broken[0].vehicle, 2u);
+  EXPECT_DOUBLE_EQ(broken[0].break_at, 75.5);
 }
 
 void expectRejected(const std::string& spec, const std::string& what)
@@ -55,6 +60,9 @@ TEST(VehicleFaultsTest, BadEntriesNameWhatIsWrong)
   expectRejected("agv_1:stop=5", "unknown kind 'stop'");
   expectRejected("agv_1:offline=5", "offline=START+DURATION");
   expectRejected("agv_1", "expected agv_N:slow=FACTOR");
+  expectRejected("agv_1:break=-3", "start must be >= 0");
+  expectRejected("agv_1:break=inf", "not a finite number");
+  expectRejected("agv_1:break=10+5", "not a finite number");
 }
 
 }  // namespace

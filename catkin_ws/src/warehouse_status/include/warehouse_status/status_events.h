@@ -41,7 +41,8 @@ enum class PalletKind : std::uint8_t
   Picked = 1,
   Delivered = 2,
   Undeliverable = 3,
-  Returned = 4
+  Returned = 4,
+  Stranded = 5  ///< on a vehicle that broke down: the mission is pending again, to be picked anew
 };
 
 /// A pallet's step. The mission names the pallet (one pallet per mission); the other fields are

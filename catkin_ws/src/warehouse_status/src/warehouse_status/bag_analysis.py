@@ -9,7 +9,7 @@ import heapq
 import math
 import os
 
-PRODUCED, PICKED, DELIVERED, UNDELIVERABLE, RETURNED = range(5)
+PRODUCED, PICKED, DELIVERED, UNDELIVERABLE, RETURNED, STRANDED = range(6)
 STATE_NAMES = ["idle", "moving", "waiting", "lifting", "fault", "offline"]
 STATE_COLOURS = ["#999999", "#1acc33", "#ff9900", "#3366ff", "#e61a1a", "#1a1a1a"]
 LOADING, UNLOADING, DOCK = 1, 2, 3
@@ -235,6 +235,14 @@ class RunAnalysis:
             self.rejected += 1
             return
         seen = self.kinds_seen.setdefault(event.mission_id, set())
+        if event.kind == STRANDED:
+            # On a vehicle that broke down: the mission is picked anew, with another pallet.
+            if PICKED not in seen or seen & {DELIVERED, UNDELIVERABLE}:
+                self.rejected += 1
+                return
+            seen.discard(PICKED)
+            self.pallet_stamps[event.mission_id] = time
+            return
         if event.kind == RETURNED:
             if self.last_returned.get(event.mission_id) == (event.vehicle, time):
                 self.rejected += 1

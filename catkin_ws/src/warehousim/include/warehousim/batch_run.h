@@ -3,8 +3,10 @@
 /// through in-process links (no ROS master, no sockets), watched by the Monitor.
 #include <map_processing/lane_graph.h>
 #include <mission_planner/mission.h>
+#include <mission_planner/mission_planner.h>
 #include <mission_planner/planner_params.h>
 #include <task_scheduler/scheduler_params.h>
+#include <task_scheduler/task_scheduler.h>
 
 #include <string>
 #include <vector>
@@ -26,6 +28,9 @@ struct RunConfig
 /// Sets the supervisor and the planner's settings that go with it, as the launch files do: with tpg the planner
 /// gives busy vehicles their next mission and costs pairs in time; with the others it works as the paper's.
 void selectSupervisor(RunConfig& config, const std::string& supervisor);
+/// The scheduler's vehicles as the planner takes them: broken-down ones leave the planner, and what they block is
+/// closed to its planning.
+void feedVehicles(mission_planner::MissionPlanner& planner, const std::vector<task_scheduler::VehicleReport>& reports);
 
 struct RunResult
 {
@@ -33,6 +38,8 @@ struct RunResult
   bool complete = false;                   ///< every pallet delivered
   std::vector<std::string> report;         ///< the monitor's findings, and why a run stopped early
   std::vector<std::string> undeliverable;  ///< missions reported not deliverable, with the reason
+  std::vector<std::string> broken;         ///< vehicles retired (broken down, or trapped by those), with why
+  std::vector<std::string> stranded;       ///< pallets left on broken-down vehicles (their missions were done again)
   /// What the scheduler's resources say of the map: not well-formed (which endpoints), endpoints short of room.
   std::vector<std::string> notes;
   /// Per vehicle: "agv_1 moving_s=.. waiting_s=.. idle_s=.. grants=.. denials=.. longest_wait_s=.. distance_m=.."

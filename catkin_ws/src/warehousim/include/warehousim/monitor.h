@@ -20,7 +20,10 @@ public:
 
   /// Checks the world after a step. missions_left: whether the run is still supposed to progress.
   void check(const SimWorld& world, bool missions_left);
-  /// The run ended: every pallet ordered must have been delivered exactly once.
+  /// The planner reported the mission undeliverable, with its reason: its pallet is no longer expected (and counts
+  /// as loaded for the order of its truck's groups).
+  void reported(mission_planner::MissionId mission);
+  /// The run ended: every pallet ordered must have been delivered exactly once or reported.
   void finish(const SimWorld& world);
 
   int collisions() const { return collisions_; }
@@ -34,8 +37,11 @@ public:
 private:
   void checkDelivery(const Delivery& delivery);
 
-  /// Per truck, per loading group still open, the pallets of each type still expected.
+  /// Per truck, per loading group (in order; finished ones empty), the pallets of each type still expected.
   std::map<std::string, std::vector<std::map<std::string, int>>> expected_;
+  std::map<mission_planner::MissionId, std::pair<std::string, std::size_t>> group_of_;  ///< truck, group index
+  std::map<mission_planner::MissionId, std::string> type_of_;
+  std::set<mission_planner::MissionId> reported_;
   double deadlock_timeout_s_;
   std::size_t deliveries_seen_ = 0;
   std::set<int> pallets_seen_;
