@@ -1,18 +1,19 @@
 #!/usr/bin/env bash
 # Batch runs of S1 and S3 with one vehicle's link cut (vehicle_faults.h offline=START+DURATION), one that
-# stops a while (pause=), one that is slow (slow=) and one that breaks down for good (break=START), for every
-# supervisor: each vehicle, several starts and durations; then generated halls (maps/generate.py, HALLS: seeds
-# 1-20) with up to 3 vehicles, a cut link, a paused vehicle beside a slow one, and a breakdown. Prints per
+# stops a while (pause=), one that is slow (slow=), one whose bridge dies and comes back (restart=) and one that
+# breaks down for good (break=START), for every supervisor: each vehicle, several starts and durations; then
+# generated halls (maps/generate.py, HALLS: seeds 1-20) with up to 3 vehicles, a cut link, a paused vehicle
+# beside a slow one, a breakdown and a bridge restart. Prints per
 # supervisor and fault kind the runs and how many did not deliver every pallet in order without an incident
 # (with the failing arguments); after a breakdown, every pallet delivered or reported with its reason (exit 0),
-# and how many were delivered. KINDS (all four) limits the kinds of the first part. Part of `make bench`; never
+# and how many were delivered. KINDS (all five) limits the kinds of the first part. Part of `make bench`; never
 # fails on time.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 sim=${SIM:-catkin_ws/devel/lib/warehousim/warehousim}  # SIM: another build, e.g. a copy swept while this one is rebuilt
 [ -x $sim ] || { echo "fault_sweep: build first ($sim)"; exit 2; }
 for supervisor in tpg banker modified_banker lookahead; do
-  for kind in ${KINDS:-offline pause slow break}; do
+  for kind in ${KINDS:-offline pause slow restart break}; do
     runs=0 fails=0 delivered=0
     for v in 1 2 3 4; do
       for t in 30 100 200 300; do
@@ -55,7 +56,7 @@ for supervisor in tpg banker modified_banker lookahead; do
     docks=$(grep -c '"Dock' "$dir/hall.mid")
     vehicles=$((docks < 3 ? docks : 3))
     for fault in "agv_1:offline=$((seed * 10))+40" "agv_$vehicles:pause=$((seed * 15))+60,agv_1:slow=0.5" \
-      "agv_$vehicles:break=$((seed * 20))"; do
+      "agv_$vehicles:break=$((seed * 20))" "agv_1:restart=$((seed * 12))+20"; do
       runs=$((runs + 1))
       # Exit 0: every pallet delivered in loading order (or, after a breakdown, reported) and nothing the monitor
       # objects to.

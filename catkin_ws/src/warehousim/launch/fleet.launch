@@ -8,7 +8,7 @@
   <arg name="exit_when_done" default="true"/>
   <arg name="fleet_key_file" default="" doc="the GoTo fleet key file (64 hex digits); empty: a local one, $ROS_HOME/goto_fleet.key, created if absent"/>
   <arg name="key_dir" default="" doc="instead: a directory of the vehicles' own key files, agv_1.key, ..."/>
-  <arg name="faults" default="" doc="vehicles that drive slower, stop a while or break down for good: agv_2:slow=0.5,agv_3:pause=150+100,agv_4:break=300"/>
+  <arg name="faults" default="" doc="vehicles that drive slower, stop a while, restart their bridge or break down for good: agv_2:slow=0.5,agv_3:pause=150+100,agv_1:restart=60+20,agv_4:break=300"/>
   <arg name="real_time_factor" default="0" doc="virtual s per wall s at most (to watch it); 0: as fast as it goes"/>
   <arg name="local_key" value="$(eval fleet_key_file == '' and key_dir == '')"/>
   <node pkg="warehousim" type="warehousim_node" name="warehousim" output="screen" required="true">

@@ -223,17 +223,34 @@ RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner
   // Cut links (vehicle_faults.h offline): the scheduler sees the vehicle offline, its reports wait for the link.
   const std::vector<VehicleFault> faults = parseFaults(config.sim.faults, count);
   std::vector<std::vector<SimEvent>> unsent(count);
-  std::vector<char> broken(count, 0);
+  std::vector<char> broken(count, 0), restarted(count, 0);
   const auto links = [&]()
   {
     for (const VehicleFault& fault : faults)
     {
+      // Its bridge dies: the session drops and the vehicle forgets its commands; when it is back, with a new
+      // session, the scheduler sends the commands under way again and the vehicle joins them where it stands.
+      const std::string name = world.vehicleName(fault.vehicle);
+      if (fault.restart_s > 0.0 && !restarted[fault.vehicle] && world.now() >= fault.restart_at - 1e-9)
+      {
+        restarted[fault.vehicle] = 1;
+        world.restart(fault.vehicle);
+        scheduler.setOnline(name, false, world.now());
+        answer(world.now(), false);  // a link going down or up is news to the planner, as through ROS
+      }
+      if (restarted[fault.vehicle] == 1 && world.now() >= fault.restart_at + fault.restart_s - 1e-9)
+      {
+        restarted[fault.vehicle] = 2;
+        scheduler.setOnline(name, true, world.now());
+        scheduler.resendCommands(name, world.now());
+        answer(world.now(), false);
+      }
       if (fault.break_at >= 0.0 && world.now() >= fault.break_at - 1e-9 && !broken[fault.vehicle])
       {
         // It reports the FAULT and stops for good; what it would report from now on never comes.
         broken[fault.vehicle] = 1;
-        scheduler.retire(world.vehicleName(fault.vehicle), "FAULT: broken down (injected)", world.now());
-        answer(world.now(), true);
+        scheduler.retire(name, "FAULT: broken down (injected)", world.now());
+        answer(world.now(), false);
       }
       if (fault.offline_s <= 0.0)
         continue;
@@ -241,7 +258,6 @@ RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner
         world.now() >= fault.offline_at - 1e-9 && world.now() < fault.offline_at + fault.offline_s - 1e-9;
       if (down == link.down(fault.vehicle))
         continue;
-      const std::string name = world.vehicleName(fault.vehicle);
       link.setDown(fault.vehicle, down);
       scheduler.setOnline(name, !down, world.now());
       if (!down)
@@ -274,7 +290,7 @@ RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner
     tellMonitor();
     monitor.check(world, !planner.book().complete());
     if (scheduler.checkSilence(world.now()))
-      answer(world.now(), true);
+      answer(world.now(), false);
   }
   tellMonitor();
   monitor.finish(world);

@@ -41,6 +41,8 @@ public:
     options.key = key;
     client_ = std::make_unique<task_scheduler::GotoClient>(options, *this);
   }
+  /// The client first, while this handler is whole: closing the link may still call it.
+  ~VehicleSession() override { client_.reset(); }
   void onGoto(std::uint64_t seq, const task_scheduler::MoveCommand& command) override
   {
     ++commands_;
@@ -205,9 +207,15 @@ void FleetRos::onGraph(const warehouse_msgs::WarehouseGraph& message)
   sent_.assign(count, 0);
   break_at_.assign(count, -1.0);
   broken_.assign(count, 0);
+  restart_.assign(count, {0.0, 0.0});
+  restarted_.assign(count, 0);
   for (const VehicleFault& fault : parseFaults(params_.sim.faults, count))
+  {
     if (fault.break_at >= 0.0)
       break_at_[fault.vehicle] = fault.break_at;
+    if (fault.restart_s > 0.0)
+      restart_[fault.vehicle] = {fault.restart_at, fault.restart_at + fault.restart_s};
+  }
   tick_ = nh_.createWallTimer(ros::WallDuration(0.001), &FleetRos::onTick, this);
 }
 
@@ -219,6 +227,7 @@ bool FleetRos::connectFleet()
   // Cached: asked of the master once, then updated by it, so polling it every tick costs nothing.
   if (port == 0 && (!ros::param::getCached(params_.port_param, port) || port < 1 || port > 65535))
     return false;
+  port_ = port;
   for (std::size_t v = 0; v < world_->vehicleCount(); ++v)
     sessions_.push_back(std::make_unique<VehicleSession>(*world_, *graph_, v, params_, keys_[v], port));
   ROS_INFO_STREAM("warehousim: " << sessions_.size() << " vehicles connecting to " << params_.host << ":" << port);
@@ -238,10 +247,37 @@ void FleetRos::onMissionStatus(const warehouse_msgs::MissionStatus& message)
       monitor_->reported(static_cast<mission_planner::MissionId>(id));
 }
 
+bool FleetRos::restartBridge()
+{
+  for (std::size_t v = 0; v < sessions_.size(); ++v)
+  {
+    const auto [from, until] = restart_[v];
+    if (until <= 0.0)
+      continue;
+    if (restarted_[v] == 0 && world_->now() >= from - 1e-9)
+    {
+      // Its process dies: the connection closes and the vehicle forgets what it had not finished.
+      restarted_[v] = 1;
+      world_->restart(v);
+      sessions_[v].reset();
+      ROS_WARN_STREAM("warehousim: " << world_->vehicleName(v) << ": its bridge is down until t=" << until << " s");
+      return true;
+    }
+    if (restarted_[v] == 1 && world_->now() >= until - 1e-9)
+    {
+      // Back, with a new session: the scheduler sends what is under way again.
+      restarted_[v] = 2;
+      sessions_[v] = std::make_unique<VehicleSession>(*world_, *graph_, v, params_, keys_[v], port_);
+      return true;
+    }
+  }
+  return false;
+}
+
 bool FleetRos::breakDown()
 {
   for (std::size_t v = 0; v < sessions_.size(); ++v)
-    if (break_at_[v] >= 0.0 && !broken_[v] && world_->now() >= break_at_[v] - 1e-9)
+    if (sessions_[v] && break_at_[v] >= 0.0 && !broken_[v] && world_->now() >= break_at_[v] - 1e-9)
     {
       // The world stops it for good (SimWorld); it says so, as a real vehicle would.
       broken_[v] = 1;
@@ -263,6 +299,11 @@ bool FleetRos::statesCaughtUp() const
   std::vector<LinkView> links;
   for (std::size_t v = 0; v < sessions_.size(); ++v)
   {
+    if (!sessions_[v])  // its bridge is down
+    {
+      links.push_back({world_->vehicleName(v), sent_[v], 0, false, broken_[v] != 0, true});
+      continue;
+    }
     const task_scheduler::GotoClient& client = sessions_[v]->client();
     links.push_back({world_->vehicleName(v), sent_[v], client.commandsReceived(), client.connected(), broken_[v] != 0});
   }
@@ -272,7 +313,7 @@ bool FleetRos::statesCaughtUp() const
 bool FleetRos::linksIdle() const
 {
   for (const auto& session : sessions_)
-    if (!session->client().connected() || session->client().unacknowledged() > 0)
+    if (session && (!session->client().connected() || session->client().unacknowledged() > 0))
       return false;
   return true;
 }
@@ -296,6 +337,11 @@ bool FleetRos::answered(bool caught_up, double wall)
 
 void FleetRos::send(const SimEvent& event)
 {
+  if (!sessions_[event.vehicle])
+  {
+    ROS_ERROR_STREAM("warehousim: " << world_->vehicleName(event.vehicle) << " reported with its bridge down: dropped");
+    return;
+  }
   VehicleSession& session = *sessions_[event.vehicle];
   ++sent_[event.vehicle];
   if (event.kind == SimEvent::Kind::Arrived)
@@ -314,6 +360,8 @@ void FleetRos::onTick(const ros::WallTimerEvent&)
   std::size_t commands = 0;
   for (std::size_t v = 0; v < sessions_.size(); ++v)
   {
+    if (!sessions_[v])
+      continue;
     sessions_[v]->client().poll(wall);
     commands += sessions_[v]->takeCommands();
     sent_[v] -= sessions_[v]->takeRefused();
@@ -339,7 +387,7 @@ void FleetRos::advance(double wall)
   {
     if (params_.real_time_factor > 0.0 && world_->now() >= (wall - paced_from_) * params_.real_time_factor)
       return;  // ahead of the pace: the next tick goes on
-    if (breakDown())
+    if (restartBridge() || breakDown())
       return;  // the control side takes it in before time goes on (as in the batch run)
     const std::vector<SimEvent> events = world_->step();
     rosgraph_msgs::Clock clock;

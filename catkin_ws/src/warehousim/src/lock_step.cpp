@@ -13,8 +13,15 @@ bool statesCaughtUp(const StatesView& states, const std::vector<LinkView>& links
   {
     const auto state = std::find_if(states.vehicles.begin(), states.vehicles.end(),
                                     [&](const StateView& s) { return s.vehicle == link.vehicle; });
-    if (state == states.vehicles.end() || state->reports != link.reports || state->commands != link.commands ||
-        (link.connected && !state->online) || (link.broken && !state->fault))
+    if (state == states.vehicles.end() || state->reports != link.reports)
+      return false;
+    if (link.down)  // no session: its commands count for none
+    {
+      if (state->online)
+        return false;
+      continue;
+    }
+    if (state->commands != link.commands || (link.connected && !state->online) || (link.broken && !state->fault))
       return false;
   }
   return true;

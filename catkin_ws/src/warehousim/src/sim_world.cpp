@@ -1,5 +1,6 @@
 #include "warehousim/sim_world.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -56,6 +57,8 @@ SimWorld::SimWorld(const map_processing::LaneGraph& graph, const SimParams& para
     vehicle.speed_factor = std::min(vehicle.speed_factor, fault.speed_factor);
     if (fault.pause_s > 0.0)
       vehicle.pauses.emplace_back(fault.pause_at, fault.pause_at + fault.pause_s);
+    if (fault.restart_s > 0.0)  // its process is down: it stands still (and gets no commands)
+      vehicle.pauses.emplace_back(fault.restart_at, fault.restart_at + fault.restart_s);
     if (fault.break_at >= 0.0)  // broken down: stopped for ever
       vehicle.pauses.emplace_back(fault.break_at, std::numeric_limits<double>::infinity());
   }
@@ -68,7 +71,36 @@ void SimWorld::goTo(std::size_t v, PathCommand command)
   Vehicle& vehicle = vehicles_.at(v);
   if (command.path.empty())
     command.path.push_back(graph_.node(command.target).position);
+  if (vehicle.rejoin && vehicle.queue.empty())
+  {
+    // On from the point of the path nearest to where it stands: to the end of that segment.
+    vehicle.rejoin = false;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i + 1 < command.path.size(); ++i)
+    {
+      const Point2 a = command.path[i], ab = command.path[i + 1] - a;
+      const double length2 = ab.x * ab.x + ab.y * ab.y;
+      const Point2 ap = vehicle.pose.position - a;
+      const double t = length2 > 0.0 ? std::clamp((ap.x * ab.x + ap.y * ab.y) / length2, 0.0, 1.0) : 0.0;
+      const double d = map_processing::distance(vehicle.pose.position, a + t * ab);
+      if (d < best - 1e-9)
+      {
+        best = d;
+        vehicle.next_point = i + 1;
+        vehicle.passed = a;
+      }
+    }
+  }
   vehicle.queue.push_back(std::move(command));
+}
+
+void SimWorld::restart(std::size_t v)
+{
+  Vehicle& vehicle = vehicles_.at(v);
+  vehicle.queue.clear();
+  vehicle.next_point = 0;
+  vehicle.lift.active = false;
+  vehicle.rejoin = true;
 }
 
 SimWorld::Station* SimWorld::stationAt(std::size_t v)

@@ -62,7 +62,7 @@ std::vector<VehicleFault> parseFaults(const std::string& spec, std::size_t vehic
       if (!(fault.speed_factor > 0.0 && fault.speed_factor <= 1.0))
         throw std::invalid_argument("faults: '" + entry + "': the factor must be in (0, 1]");
     }
-    else if (kind == "pause" || kind == "offline")
+    else if (kind == "pause" || kind == "offline" || kind == "restart")
     {
       const std::size_t plus = value.find('+');
       if (plus == std::string::npos)
@@ -70,8 +70,8 @@ std::vector<VehicleFault> parseFaults(const std::string& spec, std::size_t vehic
       const double start = number(value.substr(0, plus), entry), duration = number(value.substr(plus + 1), entry);
       if (start < 0.0 || duration <= 0.0)
         throw std::invalid_argument("faults: '" + entry + "': the start must be >= 0 and the duration > 0");
-      (kind == "pause" ? fault.pause_at : fault.offline_at) = start;
-      (kind == "pause" ? fault.pause_s : fault.offline_s) = duration;
+      (kind == "pause" ? fault.pause_at : kind == "offline" ? fault.offline_at : fault.restart_at) = start;
+      (kind == "pause" ? fault.pause_s : kind == "offline" ? fault.offline_s : fault.restart_s) = duration;
     }
     else if (kind == "break")
     {
@@ -80,7 +80,8 @@ std::vector<VehicleFault> parseFaults(const std::string& spec, std::size_t vehic
         throw std::invalid_argument("faults: '" + entry + "': the start must be >= 0");
     }
     else
-      throw std::invalid_argument("faults: '" + entry + "': unknown kind '" + kind + "' (slow, pause, offline, break)");
+      throw std::invalid_argument("faults: '" + entry + "': unknown kind '" + kind +
+                                  "' (slow, pause, offline, break, restart)");
     faults.push_back(fault);
   }
   return faults;

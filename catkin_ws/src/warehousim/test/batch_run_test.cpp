@@ -199,6 +199,25 @@ TEST(BatchRunTest, AVehicleSilentPastTheBreakdownTimeoutIsRetired)
   EXPECT_TRUE(back.broken.empty());
 }
 
+TEST(BatchRunTest, BridgesThatDieAndComeBackWithEverySupervisor)
+{
+  // agv_2's bridge is down from 100 to 120 s, agv_4's from 250 to 270 s: each stops and forgets what it had not
+  // finished; back with a new session, it is sent what was under way again and joins it where it stands.
+  const mission_planner::MissionPlan plan = scenario("s2");
+  for (const char* supervisor : {"tpg", "banker", "modified_banker", "lookahead"})
+  {
+    SCOPED_TRACE(supervisor);
+    RunConfig config;
+    selectSupervisor(config, supervisor);
+    config.sim.faults = "agv_2:restart=100+20,agv_4:restart=250+20";
+    const RunResult restarted = runBatch(vmac2011(), plan, config);
+    expectClean(restarted, plan.missions.size());
+    EXPECT_TRUE(restarted.broken.empty());
+    config.sim.faults.clear();
+    EXPECT_NE(restarted.metrics.time_s, runBatch(vmac2011(), plan, config).metrics.time_s);  // they took effect
+  }
+}
+
 TEST(BatchRunTest, LargeMapWithManyTrucks)
 {
   const map_processing::LaneGraph graph = map_processing::buildLaneGraph(

@@ -58,5 +58,14 @@ TEST(LockStepTest, ABreakdownIsCaughtUpOnceRetiredAndTheStatusAnswered)
   EXPECT_FALSE(statesCaughtUp(status_late, links)) << "the mission status is still on its way";
 }
 
+TEST(LockStepTest, ALinkThatIsDownIsCaughtUpOnceShownOffline)
+{
+  // agv_1's bridge died: time goes on once the scheduler shows it offline; what its old session counted is over.
+  const std::vector<LinkView> links = {{"agv_1", 3, 0, false, false, true}};
+  EXPECT_FALSE(statesCaughtUp(states(5, 5, {{"agv_1", 3, 7, true}}), links)) << "still shown online";
+  EXPECT_TRUE(statesCaughtUp(states(6, 6, {{"agv_1", 3, 7, false}}), links));
+  EXPECT_FALSE(statesCaughtUp(states(6, 6, {{"agv_1", 2, 7, false}}), links)) << "a report not in";
+}
+
 }  // namespace
 }  // namespace warehousim

@@ -294,6 +294,29 @@ TEST(SimWorldTest, ASlowVehicleTakesLongerAPausedOneStandsStillABrokenOneForGood
   EXPECT_NEAR(broken.distance(1), at_break, 1e-9);
 }
 
+TEST(SimWorldTest, ARestartedVehicleForgetsItsCommandsAndJoinsAPathWhereItStands)
+{
+  Line line;
+  SimParams params;
+  SimWorld world(line.graph, params, 2);
+  world.goTo(0, {line.cross, {{0, 0}, {10, 0}}, false, 1});
+  for (int k = 0; k < 20; ++k)  // 2 s at 0.5 m/s: 1 m along
+    world.step();
+  const double at = world.distance(0);
+  ASSERT_GT(at, 0.5);
+  world.restart(0);
+  EXPECT_TRUE(world.still(0));
+  for (int k = 0; k < 10; ++k)
+    EXPECT_TRUE(world.step().empty());
+  EXPECT_NEAR(world.distance(0), at, 1e-9);
+  // The same path again: it goes on from where it stands, not back to the start.
+  world.goTo(0, {line.cross, {{0, 0}, {10, 0}}, false, 2});
+  const std::vector<SimEvent> events = runUntilEvent(world);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].ref, 2u);
+  EXPECT_NEAR(world.distance(0), 10.0, 1e-6);
+}
+
 TEST(SimWorldTest, BadFaultsAreRefusedWhenTheWorldIsMade)
 {
   Line line;

@@ -27,6 +27,10 @@ TEST(VehicleFaultsTest, ParsesSlowPauseOfflineAndBreakEntries)
   ASSERT_EQ(broken.size(), 1u);
   EXPECT_EQ(broken[0].vehicle, 2u);
   EXPECT_DOUBLE_EQ(broken[0].break_at, 75.5);
+  const std::vector<VehicleFault> restart = parseFaults("agv_1:restart=40+15", 4);
+  ASSERT_EQ(restart.size(), 1u);
+  EXPECT_DOUBLE_EQ(restart[0].restart_at, 40.0);
+  EXPECT_DOUBLE_EQ(restart[0].restart_s, 15.0);
 }
 
 void expectRejected(const std::string& spec, const std::string& what)
@@ -63,6 +67,8 @@ TEST(VehicleFaultsTest, BadEntriesNameWhatIsWrong)
   expectRejected("agv_1:break=-3", "start must be >= 0");
   expectRejected("agv_1:break=inf", "not a finite number");
   expectRejected("agv_1:break=10+5", "not a finite number");
+  expectRejected("agv_1:restart=10", "restart=START+DURATION");
+  expectRejected("agv_1:restart=10+0", "duration > 0");
 }
 
 }  // namespace

@@ -68,6 +68,8 @@ private:
   void onMissionStatus(const warehouse_msgs::MissionStatus& message);
   /// A vehicle whose break= fault is due reports its FAULT (one per call); whether one did.
   bool breakDown();
+  /// A vehicle whose restart= fault is due loses its session, or gets a new one (one per call); whether one did.
+  bool restartBridge();
   void onTick(const ros::WallTimerEvent& event);
   /// Opens one GoTo session per vehicle once the scheduler's port is known; whether they are open.
   bool connectFleet();
@@ -91,14 +93,17 @@ private:
   std::vector<task_scheduler::GotoKey> keys_;  ///< per vehicle, read once the fleet's size is known
   std::vector<std::unique_ptr<VehicleSession>> sessions_;
   warehouse_msgs::VehicleStateArray last_states_;
-  warehouse_msgs::MissionStatus last_status_;  ///< the planner's: which missions it reported undeliverable
-  std::vector<double> break_at_;               ///< per vehicle, when it breaks down for good (faults), -1: never
-  std::vector<char> broken_;                   ///< per vehicle, whether it has reported its FAULT
-  std::deque<SimEvent> outbox_;                ///< reports of the current instant not yet sent
-  std::vector<std::uint64_t> sent_;            ///< per vehicle, reports sent and not refused by the scheduler
-  double waiting_since_ = -1.0;                ///< wall time since when the lock-step waits; -1: it does not
-  double paced_from_ = -1.0;                   ///< with real_time_factor: the wall time virtual time 0 is paced from
-  std::string over_;                           ///< why the run is over, once it is (finished when the outbox is sent)
+  warehouse_msgs::MissionStatus last_status_;       ///< the planner's: which missions it reported undeliverable
+  std::vector<double> break_at_;                    ///< per vehicle, when it breaks down for good (faults), -1: never
+  std::vector<char> broken_;                        ///< per vehicle, whether it has reported its FAULT
+  std::vector<std::pair<double, double>> restart_;  ///< per vehicle, when its bridge is down (restart=), [from, until)
+  std::vector<int> restarted_;                      ///< per vehicle: 0 before, 1 while its bridge is down, 2 after
+  int port_ = 0;                                    ///< the scheduler's GoTo port, once known
+  std::deque<SimEvent> outbox_;                     ///< reports of the current instant not yet sent
+  std::vector<std::uint64_t> sent_;                 ///< per vehicle, reports sent and not refused by the scheduler
+  double waiting_since_ = -1.0;                     ///< wall time since when the lock-step waits; -1: it does not
+  double paced_from_ = -1.0;  ///< with real_time_factor: the wall time virtual time 0 is paced from
+  std::string over_;          ///< why the run is over, once it is (finished when the outbox is sent)
   bool done_ = false;
   ros::Subscriber graph_sub_, states_sub_, status_sub_;
   ros::Publisher metrics_pub_, clock_pub_;

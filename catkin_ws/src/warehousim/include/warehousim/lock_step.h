@@ -36,13 +36,15 @@ struct LinkView
   std::uint64_t commands = 0;  ///< commands received in its session
   bool connected = false;      ///< its session is established
   bool broken = false;         ///< it has reported a FAULT (broken down for good)
+  bool down = false;           ///< its bridge is down (restart=): no session at all
 };
 
 /// Whether states and links account for each other: every vehicle there, every report counted,
 /// every command the states follow received (the states and the commands come by two transports,
 /// ROS and TCP, whose order nothing guarantees), every connected vehicle online (states from before
 /// a connection was taken in predate the planner's view of the whole fleet: going on then starts
-/// the run without it), every broken-down vehicle retired, and the planner has answered the states' revision
+/// the run without it), every link that is down shown offline, every broken-down vehicle retired, and the planner
+/// has answered the states' revision
 /// (with its mission status too).
 bool statesCaughtUp(const StatesView& states, const std::vector<LinkView>& links);
 

@@ -68,8 +68,13 @@ public:
   std::optional<std::size_t> vehicleIndex(const std::string& name) const;
   NodeId dock(std::size_t v) const { return vehicles_.at(v).dock; }
 
+  /// Queues a path. The first one after a restart() is joined where it passes nearest the vehicle (as goto_bridge
+  /// joins a path), not driven from its start.
   void goTo(std::size_t v, PathCommand command);
   void lift(std::size_t v, bool up, std::uint64_t ref);
+  /// The vehicle's bridge restarts (vehicle_faults.h restart=): it stops where it is and forgets the commands it
+  /// had not finished, a lift under way included; what it reported stays reported.
+  void restart(std::size_t v);
 
   /// Advances virtual time by one step; returns what finished during it.
   std::vector<SimEvent> step();
@@ -113,6 +118,7 @@ private:
     map_processing::Point2 passed;
     double speed_factor = 1.0;                      ///< of speed and yaw rate (vehicle_faults.h)
     std::vector<std::pair<double, double>> pauses;  ///< [from, until) of virtual time it stands still
+    bool rejoin = false;                            ///< restarted: joins its next path where it is nearest
   };
   struct Station
   {
