@@ -723,6 +723,13 @@ void TaskScheduler::resendCommands(const std::string& id, double now)
   settle(now);
 }
 
+void TaskScheduler::reconnect(const std::string& id, bool resumed, double now)
+{
+  if (!resumed)
+    resendCommands(id, now);  // while still offline nothing new goes out with them
+  setOnline(id, true, now);
+}
+
 void TaskScheduler::poke(double now)
 {
   checkSilence(now);

@@ -308,13 +308,7 @@ void TaskSchedulerRos::onConnected(const std::string& vehicle, bool resumed)
   sync_.changed();
   if (!resumed)
     clock_.forget(vehicle);  // it may have restarted, and its clock with it
-  guarded("connect of " + vehicle,
-          [&]
-          {
-            scheduler_->setOnline(vehicle, true, now());
-            if (!resumed)
-              scheduler_->resendCommands(vehicle, now());
-          });
+  guarded("connect of " + vehicle, [&] { scheduler_->reconnect(vehicle, resumed, now()); });
   publishStates();
 }
 

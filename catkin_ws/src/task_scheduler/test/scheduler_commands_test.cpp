@@ -250,6 +250,32 @@ TEST(SchedulerSpurs, DoesNotTurnBackBesideAParkedDock)
   EXPECT_EQ(listener.delivered, 2);
 }
 
+TEST_F(SchedulerCommands, AReconnectWithANewSessionSendsNothingTwice)
+{
+  // Done and home, the link goes down; a mission comes while it is down. When the link is back with a new
+  // session, the mission's first commands go out once: going online first and resending then sent them twice,
+  // and the vehicle drove the path again from its end (a collision the restart sweep found).
+  double now = 0.0;
+  std::size_t answered = 0;
+  serveAll(scheduler, link, answered, now);
+  ASSERT_EQ(listener.delivered, 1);
+  scheduler.setOnline("agv_1", false, now + 1.0);
+  scheduler.assign("agv_1", {8, line.loading, line.truck}, now + 2.0);
+  EXPECT_EQ(link.sent.size(), answered);  // nothing goes out while it is down
+  scheduler.reconnect("agv_1", false, now + 3.0);
+  ASSERT_GT(link.sent.size(), answered);
+  for (std::size_t a = answered; a < link.sent.size(); ++a)  // each command once
+    for (std::size_t b = a + 1; b < link.sent.size(); ++b)
+      EXPECT_FALSE(!link.sent[a].lift && !link.sent[b].lift && link.sent[a].command.node == link.sent[b].command.node &&
+                   link.sent[a].command.path.size() == link.sent[b].command.path.size() &&
+                   map_processing::distance(link.sent[a].command.path.front(), link.sent[b].command.path.front()) <
+                     1e-9)
+        << "commands " << a << " and " << b << " are one";
+  now += 3.0;
+  serveAll(scheduler, link, answered, now);
+  EXPECT_EQ(listener.delivered, 2);
+}
+
 TEST_F(SchedulerCommands, ABreakdownWithThePalletOnBoardStrandsItAndGivesTheMissionBack)
 {
   // Serve up to the pick, then the vehicle reports a FAULT: retired, its pallet stranded, its later reports ignored.

@@ -63,15 +63,21 @@ public:
         command();
   }
   bool down(std::size_t v) const { return held_[v].down; }
+  /// A vehicle whose bridge is down (vehicle_faults.h restart): there is no session, commands for it are lost
+  /// (the scheduler sends them again once a new session is up), as sending to an absent session fails.
+  void setAbsent(std::size_t v, bool absent) { held_[v].absent = absent; }
 
 private:
   struct Held
   {
     bool down = false;
+    bool absent = false;
     std::vector<std::function<void()>> commands;
   };
   void deliver(std::size_t v, std::function<void()> command)
   {
+    if (held_[v].absent)
+      return;
     if (held_[v].down)
       held_[v].commands.push_back(std::move(command));
     else
@@ -235,14 +241,15 @@ RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner
       {
         restarted[fault.vehicle] = 1;
         world.restart(fault.vehicle);
+        link.setAbsent(fault.vehicle, true);
         scheduler.setOnline(name, false, world.now());
         answer(world.now(), false);  // a link going down or up is news to the planner, as through ROS
       }
       if (restarted[fault.vehicle] == 1 && world.now() >= fault.restart_at + fault.restart_s - 1e-9)
       {
         restarted[fault.vehicle] = 2;
-        scheduler.setOnline(name, true, world.now());
-        scheduler.resendCommands(name, world.now());
+        link.setAbsent(fault.vehicle, false);
+        scheduler.reconnect(name, false, world.now());
         answer(world.now(), false);
       }
       if (fault.break_at >= 0.0 && world.now() >= fault.break_at - 1e-9 && !broken[fault.vehicle])

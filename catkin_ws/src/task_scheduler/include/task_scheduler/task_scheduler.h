@@ -112,6 +112,9 @@ public:
   /// The vehicle's link started a new session: it dropped every command it had not finished, so the
   /// ones under way are sent again (they lie within what it holds, so this is always safe).
   void resendCommands(const std::string& id, double now);
+  /// The vehicle's link is back: a resumed session (it kept its commands) or a new one (resendCommands() first,
+  /// then online: what going online sends is for the new session, and must not be sent twice).
+  void reconnect(const std::string& id, bool resumed, double now);
   /// Something outside changed (e.g. a truck's loading group advanced, the planner had its say):
   /// retry what waits, and send vehicles that became free and got no new mission home.
   void poke(double now);
