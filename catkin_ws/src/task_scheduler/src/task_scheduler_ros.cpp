@@ -215,6 +215,16 @@ void TaskSchedulerRos::onMissionStatus(const warehouse_msgs::MissionStatus& mess
 void TaskSchedulerRos::onPoll(const ros::WallTimerEvent&)
 {
   server_->poll(steadyNow());
+  // A vehicle silent past breakdown_timeout_s (or trapped by those) is retired on ROS time, poked or not.
+  try
+  {
+    if (scheduler_->checkSilence(now()))
+      states_due_ = true;
+  }
+  catch (const std::exception& e)  // as every call into the core: logged, the node goes on
+  {
+    ROS_ERROR_STREAM("task_scheduler: the breakdown check: " << e.what());
+  }
   // Never states ahead of the commands they follow: a lock-stepped simulator counts on it.
   if (server_->outputPending())
     return;

@@ -17,7 +17,7 @@ bool statesCaughtUp(const StatesView& states, const std::vector<LinkView>& links
       return false;
     if (link.down)  // no session: its commands count for none
     {
-      if (state->online)
+      if (state->online && !state->fault)  // shown offline, or retired for its silence
         return false;
       continue;
     }

@@ -65,6 +65,7 @@ TEST(LockStepTest, ALinkThatIsDownIsCaughtUpOnceShownOffline)
   EXPECT_FALSE(statesCaughtUp(states(5, 5, {{"agv_1", 3, 7, true}}), links)) << "still shown online";
   EXPECT_TRUE(statesCaughtUp(states(6, 6, {{"agv_1", 3, 7, false}}), links));
   EXPECT_FALSE(statesCaughtUp(states(6, 6, {{"agv_1", 2, 7, false}}), links)) << "a report not in";
+  EXPECT_TRUE(statesCaughtUp(states(7, 7, {{"agv_1", 3, 7, true, true}}), links)) << "retired for its silence";
 }
 
 }  // namespace
