@@ -6,14 +6,14 @@
 # beside a slow one, a breakdown and a bridge restart. Prints per
 # supervisor and fault kind the runs and how many did not deliver every pallet in order without an incident
 # (with the failing arguments); after a breakdown, every pallet delivered or reported with its reason (exit 0),
-# and how many were delivered. KINDS (all five) limits the kinds of the first part. Part of `make bench`; never
-# fails on time.
+# and how many were delivered. KINDS (all five; empty: none) limits the kinds of the first part. Part of
+# `make bench`; never fails on time.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 sim=${SIM:-catkin_ws/devel/lib/warehousim/warehousim}  # SIM: another build, e.g. a copy swept while this one is rebuilt
 [ -x $sim ] || { echo "fault_sweep: build first ($sim)"; exit 2; }
 for supervisor in tpg banker modified_banker lookahead; do
-  for kind in ${KINDS:-offline pause slow restart break}; do
+  for kind in ${KINDS-offline pause slow restart break}; do
     runs=0 fails=0 delivered=0
     for v in 1 2 3 4; do
       for t in 30 100 200 300; do
