@@ -160,7 +160,7 @@ TEST(BatchRunTest, AVehicleThatBreaksDownForGoodWithEverySupervisor)
     // agv_2 stops for good at 50 s out of the others' way: they deliver everything round it.
     config.sim.faults = "agv_2:break=50";
     expectClean(runBatch(vmac2011(), plan, config), plan.missions.size());
-    // In the single-lane aisles a breakdown can cut stations off: what cannot be reached is reported, the rest
+    // On one-way lanes and single spurs a breakdown can cut stations off: what cannot be reached is reported, the rest
     // delivered; vehicles trapped behind it are retired too.
     for (const char* fault : {"agv_1:break=100", "agv_3:break=200", "agv_4:break=300", "agv_1:break=400"})
     {

@@ -31,7 +31,7 @@ struct SchedulerParams
   /// A vehicle offline this long is taken as broken down for good (TaskScheduler::retire); 0: never.
   double breakdown_timeout_s = 120.0;
   /// With vehicles broken down, one that has work but has reported nothing for this long is taken as trapped by
-  /// them (no way round in a single-lane network) and retired too, so that the run ends; 0: never.
+  /// them (no way round where lanes are one-way or single) and retired too, so that the run ends; 0: never.
   double trapped_timeout_s = 90.0;
 
   /// Empty if valid, else "field: what is wrong".
