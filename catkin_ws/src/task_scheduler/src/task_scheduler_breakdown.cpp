@@ -9,6 +9,22 @@ namespace task_scheduler
 using map_processing::GraphPath;
 using map_processing::NodeId;
 
+namespace
+{
+/// Calls node() for each lane node and arc() for each lane arc a resource covers.
+template <typename Node, typename Arc>
+void forParts(const Resource& resource, Node node, Arc arc)
+{
+  if (resource.kind == ResourceKind::Arc)
+    arc(resource.arc);
+  for (NodeId n : resource.nodes)
+    node(n);
+  for (map_processing::ArcId a : resource.arcs)
+    arc(a);
+}
+
+}  // namespace
+
 void TaskScheduler::othersOwn(const Vehicle& v, std::vector<char>& nodes, std::vector<char>& arcs) const
 {
   const FleetState& state = supervisor_.state();
@@ -18,15 +34,9 @@ void TaskScheduler::othersOwn(const Vehicle& v, std::vector<char>& nodes, std::v
   for (ResourceId r = 0; r < model_.resources().size(); ++r)
   {
     const VehicleIndex owner = state.parkingOwner(r);
-    if (owner == kNoVehicle || owner == self)
-      continue;
-    const Resource& resource = model_.resource(r);
-    if (resource.kind == ResourceKind::Arc)
-      arcs[resource.arc] = 1;
-    for (NodeId node : resource.nodes)
-      nodes[node] = 1;
-    for (map_processing::ArcId arc : resource.arcs)
-      arcs[arc] = 1;
+    if (owner != kNoVehicle && owner != self)
+      forParts(
+        model_.resource(r), [&](NodeId n) { nodes[n] = 1; }, [&](map_processing::ArcId a) { arcs[a] = 1; });
   }
 }
 
@@ -41,13 +51,10 @@ void TaskScheduler::blockedBy(const Vehicle& v, VehicleReport& report) const
   const VehicleIndex self = supervisor_.index(v.id);
   for (ResourceId r = 0; r < model_.resources().size(); ++r)
   {
-    if (supervisor_.state().parkingOwner(r) != self)
-      continue;
-    const Resource& resource = model_.resource(r);
-    if (resource.kind == ResourceKind::Arc)
-      report.blocked_arcs.push_back(resource.arc);
-    report.blocked_nodes.insert(report.blocked_nodes.end(), resource.nodes.begin(), resource.nodes.end());
-    report.blocked_arcs.insert(report.blocked_arcs.end(), resource.arcs.begin(), resource.arcs.end());
+    if (supervisor_.state().parkingOwner(r) == self)
+      forParts(
+        model_.resource(r), [&](NodeId n) { report.blocked_nodes.push_back(n); },
+        [&](map_processing::ArcId a) { report.blocked_arcs.push_back(a); });
   }
 }
 
