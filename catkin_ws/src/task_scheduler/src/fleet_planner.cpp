@@ -33,6 +33,22 @@ PlannedRoute FleetPlanner::route(const PlanRequest& request, const TimedRoute& t
   return out;
 }
 
+std::vector<VehicleIndex> parkingOwners(const FleetState& state)
+{
+  std::vector<VehicleIndex> owners(state.model().resources().size());
+  for (ResourceId r = 0; r < owners.size(); ++r)
+    owners[r] = state.parkingOwner(r);
+  return owners;
+}
+
+std::vector<char> ownedByOthers(const std::vector<VehicleIndex>& owners, VehicleIndex self)
+{
+  std::vector<char> avoid(owners.size(), 0);
+  for (ResourceId r = 0; r < owners.size(); ++r)
+    avoid[r] = owners[r] != kNoVehicle && owners[r] != self ? 1 : 0;
+  return avoid;
+}
+
 std::optional<JointPlan> FleetPlanner::planInOrder(const PlanGraph& graph, const std::vector<const PlanRequest*>& order,
                                                    const std::vector<VehicleIndex>& owners, double now) const
 {
@@ -44,11 +60,9 @@ std::optional<JointPlan> FleetPlanner::planInOrder(const PlanGraph& graph, const
     joint.graph.dropPlanned(request->vehicle);
     leave_at[request->vehicle] = request->start.ready;
   }
-  std::vector<char> avoid(motion_.model().resources().size(), 0);
   for (const PlanRequest* request : order)
   {
-    for (ResourceId r = 0; r < owners.size(); ++r)
-      avoid[r] = owners[r] != kNoVehicle && owners[r] != request->vehicle ? 1 : 0;
+    const std::vector<char> avoid = ownedByOthers(owners, request->vehicle);
     const PlanGraph::Prediction predicted = joint.graph.predict(now, &leave_at);
     const std::optional<TimedRoute> timed =
       planner_.plan(joint.graph, predicted, request->vehicle, request->start, request->goals, avoid);

@@ -260,10 +260,7 @@ bool TaskScheduler::planRoute(Vehicle& v, double now)
   PlanRequest request;
   if (!planRequest(v, predicted, now, request))
     return false;
-  const FleetState& state = supervisor_.state();
-  std::vector<char> avoid(model_.resources().size(), 0);
-  for (ResourceId r = 0; r < avoid.size(); ++r)
-    avoid[r] = state.parkingOwner(r) != kNoVehicle && state.parkingOwner(r) != request.vehicle ? 1 : 0;
+  const std::vector<char> avoid = ownedByOthers(parkingOwners(supervisor_.state()), request.vehicle);
   const std::optional<TimedRoute> timed =
     planner_.plan(graph, predicted, request.vehicle, request.start, request.goals, avoid);
   if (!timed)
@@ -293,11 +290,7 @@ bool TaskScheduler::replanAll(double now)
   }
   if (requests.empty())
     return false;
-  const FleetState& state = supervisor_.state();
-  std::vector<VehicleIndex> owners(model_.resources().size());
-  for (ResourceId r = 0; r < owners.size(); ++r)
-    owners[r] = state.parkingOwner(r);
-  std::optional<JointPlan> joint = fleet_planner_.plan(graph, requests, owners, now);
+  std::optional<JointPlan> joint = fleet_planner_.plan(graph, requests, parkingOwners(supervisor_.state()), now);
   if (!joint)
     return false;
   // What each vehicle drives now, before the supervisor moves it onto the new routes.

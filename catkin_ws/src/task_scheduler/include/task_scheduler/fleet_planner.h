@@ -46,6 +46,12 @@ struct JointPlan
   double score = 0.0;
 };
 
+/// Per resource, the vehicle it is the parking of (FleetState::parkingOwner: a dock, or what a broken-down vehicle
+/// holds), kNoVehicle if none.
+std::vector<VehicleIndex> parkingOwners(const FleetState& state);
+/// What vehicle self must not enter: every resource another vehicle owns (owners as parkingOwners gives them).
+std::vector<char> ownedByOthers(const std::vector<VehicleIndex>& owners, VehicleIndex self);
+
 class FleetPlanner
 {
 public:
