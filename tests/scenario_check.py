@@ -6,7 +6,8 @@ vehicles break down), timeout_s (wall), and optionally batch_args: the
 arguments of a batch run (`rosrun warehousim warehousim ...`) that must give the same figures, in
 one process without ROS or sockets, as this run through the ROS graph and the GoTo TCP interface;
 and hostile_param, hostile_attempts: a hostile client's list of answers (tests/hostile_vehicle.py),
-which must hold that many, every one a REFUSED for a failed authentication.
+which must hold that many, every one a REFUSED for a failed authentication; and kills_param, kills: the
+list of a tests/kill_node.py, which must hold that many kills (a crash test that crashed nothing proves nothing).
 """
 import json
 import os
@@ -44,6 +45,11 @@ class ScenarioCheck(unittest.TestCase):
         batch_args = rospy.get_param("~batch_args", "")
         if batch_args:
             self.assert_same_as_batch(m, shlex.split(batch_args))
+        kills_param = rospy.get_param("~kills_param", "")
+        if kills_param:
+            killed = rospy.get_param(kills_param, [])
+            rospy.loginfo("scenario_check: kills %s", killed)
+            self.assertEqual(len(killed), rospy.get_param("~kills"), killed)
         hostile_param = rospy.get_param("~hostile_param", "")
         if hostile_param:
             self.assert_hostile_refused(hostile_param, rospy.get_param("~hostile_attempts"))

@@ -57,6 +57,7 @@ if(CATKIN_ENABLE_TESTING)
     test/order_book_test.cpp
     test/planner_params_test.cpp
     test/planner_test.cpp
+    test/recovery_test.cpp
     test/strategy_test.cpp
     test/truck_order_test.cpp)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core GTest::gtest_main)

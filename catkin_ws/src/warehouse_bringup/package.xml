@@ -22,6 +22,8 @@
   <exec_depend>warehouse_msgs</exec_depend>
   <exec_depend>warehouse_status</exec_depend>
   <exec_depend>warehousim</exec_depend>
+  <test_depend>rosgraph</test_depend>
+  <test_depend>rosnode</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>warehouse_msgs</test_depend>

@@ -5,7 +5,11 @@
   <arg name="release" default="on_group_done"/>
   <arg name="dispatch_busy" default="true" doc="give a busy vehicle its next mission (false: the paper's, idle only)"/>
   <arg name="cost" default="time" doc="what a pair costs: time, or distance (the paper's)"/>
-  <node pkg="mission_planner" type="mission_planner_node" name="mission_planner" output="screen" required="true">
+  <arg name="respawn" default="false" doc="start the node again when it dies: it takes the pallet events it missed
+       and the missions the vehicles hold from the task scheduler (service mission_record); false: its death ends
+       the launch"/>
+  <node pkg="mission_planner" type="mission_planner_node" name="mission_planner" output="screen"
+        required="$(eval not respawn)" respawn="$(arg respawn)">
     <rosparam command="load" file="$(find mission_planner)/config/default.yaml"/>
     <param name="scenario_dir" value="$(arg scenario)"/>
     <param name="method" value="$(arg method)"/>

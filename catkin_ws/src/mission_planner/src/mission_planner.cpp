@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <stdexcept>
 
 namespace mission_planner
@@ -51,6 +52,48 @@ void MissionPlanner::removeVehicle(const std::string& name)
   mission_of_.erase(name);
   ends_at_.erase(name);
   ++removed_;
+}
+
+std::string MissionPlanner::adopt(const HeldMission& held)
+{
+  const Mission& mission = book_.plan().missions.at(static_cast<std::size_t>(held.mission));
+  std::string change;
+  if (book_.state(held.mission) == MissionState::Pending)
+  {
+    book_.assign(held.mission);
+    change = "mission " + std::to_string(held.mission) + " is held by " + held.vehicle + ": assigned";
+  }
+  // Its last mission (the next one, if it has two) says where it ends and what it holds.
+  mission_of_[held.vehicle] = held.mission;
+  ends_at_[held.vehicle] = full_graph_.findStation(mission.truck);
+  if (held.input != map_processing::kNoNode)
+    input_of_[held.mission] = held.input;
+  return change;
+}
+
+std::vector<std::string> MissionPlanner::reconcile(const std::vector<HeldMission>& held)
+{
+  std::vector<std::string> changes;
+  std::set<MissionId> holds;
+  for (const HeldMission& h : held)
+  {
+    if (h.mission < 0 || static_cast<std::size_t>(h.mission) >= book_.plan().missions.size())
+    {
+      changes.push_back(h.vehicle + " holds mission " + std::to_string(h.mission) + ", which no order has: ignored");
+      continue;
+    }
+    holds.insert(h.mission);
+    std::string change = adopt(h);
+    if (!change.empty())
+      changes.push_back(std::move(change));
+  }
+  for (const Mission& mission : book_.plan().missions)
+    if (book_.state(mission.id) == MissionState::Assigned && holds.count(mission.id) == 0)
+    {
+      book_.unassign(mission.id);
+      changes.push_back("mission " + std::to_string(mission.id) + " is held by no vehicle: pending again");
+    }
+  return changes;
 }
 
 void MissionPlanner::setBlocked(const std::vector<map_processing::NodeId>& nodes,

@@ -67,6 +67,7 @@ warehouse_msgs::Mission toMessage(const Mission& mission)
 
 MissionPlannerRos::MissionPlannerRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
   : params_(loadPlannerNodeParams(private_nh)),
+    nh_(nh),
     orders_(readScenario(params_.scenario_dir, params_.planner.max_pallets_per_order))
 {
   makeStrategy(params_.planner);  // an unknown method fails now, not when the graph arrives
@@ -89,7 +90,18 @@ void MissionPlannerRos::onGraph(const warehouse_msgs::WarehouseGraph& message)
   planner_ = std::make_unique<MissionPlanner>(*graph_, makeMissions(orders_), params_.planner);
   ROS_INFO_STREAM("mission_planner: " << planner_->book().plan().missions.size() << " missions, method "
                                       << planner_->strategy().name() << ", release " << params_.planner.release);
-  publishStatus();
+  // A planner that restarts mid-run takes the scheduler's record first, and its first status is an answer: an
+  // unnumbered one would let the scheduler act before this planner had its say (see PlannerSync).
+  const std::optional<warehouse_msgs::GetMissionRecord::Response> record = takeRecord();
+  if (record && (record->pallet_events > 0 || !record->held.empty()))
+  {
+    fleet_complete_ = true;  // mid-run: the fleet is what it is
+    ROS_WARN_STREAM("mission_planner: started mid-run: took " << record->pallet_events << " pallet events and "
+                                                              << record->held.size()
+                                                              << " missions held from the task scheduler's record");
+  }
+  else
+    publishStatus();
   answerPending();  // states that came before the graph still want their answer
 }
 
@@ -124,9 +136,25 @@ void MissionPlannerRos::onVehicles(const warehouse_msgs::VehicleStateArray& mess
   }
   // Older revisions predate our last answer (and the missions it gave): they would mislead.
   if (message.revision <= answered_)
+  {
+    resendLostAnswer(message);
     return;
+  }
   pending_ = message;
   answerPending();
+}
+
+void MissionPlannerRos::resendLostAnswer(const warehouse_msgs::VehicleStateArray& message)
+{
+  // The scheduler re-sends its states steadily: one that still shows our last answer not taken means it was lost
+  // (published before the scheduler's subscription reached a planner that had just started). The very messages go
+  // again; one that only crossed the states on the way is ignored by the scheduler as answered already.
+  if (message.revision != answered_ || message.answered >= answered_ || !last_answer_)
+    return;
+  ROS_WARN_STREAM("mission_planner: the task scheduler has not taken our answer to states " << answered_
+                                                                                            << ": sending it again");
+  assignments_pub_.publish(last_answer_->first);
+  status_pub_.publish(last_answer_->second);
 }
 
 void MissionPlannerRos::updateVehicles(const warehouse_msgs::VehicleStateArray& states)
@@ -146,30 +174,108 @@ void MissionPlannerRos::updateVehicles(const warehouse_msgs::VehicleStateArray& 
     arcs.insert(arcs.end(), state.blocked_arcs.begin(), state.blocked_arcs.end());
   }
   planner_->setBlocked(nodes, arcs);
+  reconcile(states);
+}
+
+void MissionPlannerRos::reconcile(const warehouse_msgs::VehicleStateArray& states)
+{
+  // Unnumbered states, states behind the events taken in, or before the scheduler took our last answer, would
+  // show missions on their way as lost.
+  if (states.revision == 0 || states.pallet_events != events_seen_ || states.answered < answered_)
+    return;
+  std::vector<HeldMission> held;
+  for (const warehouse_msgs::VehicleState& state : states.vehicles)
+    if (state.state != warehouse_msgs::VehicleState::FAULT)
+      for (const std::int64_t mission : {state.mission_id, state.next_mission_id})
+        if (mission >= 0)
+          held.push_back({state.vehicle, static_cast<MissionId>(mission), map_processing::kNoNode});
+  for (const std::string& change : planner_->reconcile(held))
+    ROS_WARN_STREAM("mission_planner: " << change);
+}
+
+std::optional<warehouse_msgs::GetMissionRecord::Response> MissionPlannerRos::takeRecord()
+{
+  warehouse_msgs::GetMissionRecord record;
+  record.request.after = events_seen_;
+  if (!record_client_.isValid())  // a persistent connection: it needs making again once the scheduler restarts
+    record_client_ = nh_.serviceClient<warehouse_msgs::GetMissionRecord>("mission_record", true);
+  if (!record_client_.call(record))
+  {
+    if (events_seen_ > 0 || answered_ > 0)  // else a first start before the task scheduler: nothing to take
+      ROS_WARN_STREAM_THROTTLE(10.0,
+                               "mission_planner: the task scheduler's mission_record does not answer; "
+                               "the pallet events after "
+                                 << events_seen_ << " wait for it");
+    return std::nullopt;
+  }
+  for (const warehouse_msgs::PalletEvent& event : record.response.events)
+    if (event.seq == events_seen_ + 1)
+    {
+      apply(event);
+      events_seen_ = event.seq;
+    }
+  std::vector<HeldMission> held;
+  for (const warehouse_msgs::Assignment& a : record.response.held)
+    held.push_back({a.vehicle, static_cast<MissionId>(a.mission.id), graph_->findStation(a.mission.input_station)});
+  // The record is as of its events; with an answer of ours on its way it would show those missions as lost.
+  if (events_seen_ == record.response.pallet_events && answered_ == 0)
+    for (const std::string& change : planner_->reconcile(held))
+      ROS_INFO_STREAM("mission_planner: from the record: " << change);
+  return record.response;
 }
 
 void MissionPlannerRos::answerPending()
 {
-  if (!planner_ || !pending_ || events_seen_ < pending_->pallet_events)
-    return;  // the events these states follow are still on their way
+  if (!planner_ || !pending_)
+    return;
+  // The events these states follow are on their way, or lost (sent while this planner was down, or dropped by a
+  // full queue): the scheduler's record has them either way.
+  if (events_seen_ < pending_->pallet_events)
+    takeRecord();
+  if (events_seen_ < pending_->pallet_events)
+    return;  // the scheduler did not answer: the live events may still come
   const warehouse_msgs::VehicleStateArray states = *pending_;
   pending_.reset();
   updateVehicles(states);
   answered_ = states.revision;
   const std::vector<Dispatch> dispatched = waitingForFleet(states) ? std::vector<Dispatch>{} : planner_->dispatch();
-  publishAssignments(dispatched, answered_);
-  publishStatus(answered_);
+  last_answer_ = std::make_pair(publishAssignments(dispatched, answered_), publishStatus(answered_));
 }
 
 void MissionPlannerRos::onPalletEvent(const warehouse_msgs::PalletEvent& event)
 {
-  if (!planner_ || event.mission_id < 0)
+  if (!planner_)
+    return;
+  if (event.seq == 0)  // unnumbered: taken as it comes
+  {
+    apply(event);
+    publishStatus();
+    return;
+  }
+  if (event.seq > events_seen_ + 1)
+    takeRecord();  // some were lost on the way (a full queue, a restart): the scheduler has them
+  if (event.seq == events_seen_ + 1)
+  {
+    apply(event);
+    events_seen_ = event.seq;
+  }
+  // Numbered events are answered with the states that follow them, in one go.
+  answerPending();
+}
+
+void MissionPlannerRos::apply(const warehouse_msgs::PalletEvent& event)
+{
+  if (event.mission_id < 0)
     return;
   const MissionId id = static_cast<MissionId>(event.mission_id);
   try
   {
     if (event.kind == warehouse_msgs::PalletEvent::PICKED)
+    {
+      if (planner_->book().state(id) == MissionState::Pending)  // a predecessor's mission, in a replay
+        planner_->adopt({event.vehicle, id, map_processing::kNoNode});
       planner_->picked(id);
+    }
     else if (event.kind == warehouse_msgs::PalletEvent::DELIVERED)
       planner_->delivered(id);
     else if (event.kind == warehouse_msgs::PalletEvent::RETURNED)
@@ -180,18 +286,10 @@ void MissionPlannerRos::onPalletEvent(const warehouse_msgs::PalletEvent& event)
       planner_->stranded(id, event.reason);
     }
   }
-  catch (const std::logic_error& e)  // a duplicate or out-of-order event: say so, keep going
+  catch (const std::exception& e)  // a duplicate or out-of-order event, an unknown mission: say so, keep going
   {
     ROS_WARN_STREAM("mission_planner: ignoring pallet event: " << e.what());
   }
-  if (event.seq == 0)
-  {
-    publishStatus();
-    return;
-  }
-  // Numbered events are answered with the states that follow them, in one go.
-  events_seen_ = std::max(events_seen_, event.seq);
-  answerPending();
 }
 
 void MissionPlannerRos::replan()
@@ -203,7 +301,8 @@ void MissionPlannerRos::replan()
   publishStatus();
 }
 
-void MissionPlannerRos::publishAssignments(const std::vector<Dispatch>& dispatched, std::uint64_t answers)
+warehouse_msgs::AssignmentArray MissionPlannerRos::publishAssignments(const std::vector<Dispatch>& dispatched,
+                                                                      std::uint64_t answers)
 {
   warehouse_msgs::AssignmentArray message;
   message.header.stamp = ros::Time::now();
@@ -220,9 +319,10 @@ void MissionPlannerRos::publishAssignments(const std::vector<Dispatch>& dispatch
     message.assignments.push_back(assignment);
   }
   assignments_pub_.publish(message);
+  return message;
 }
 
-void MissionPlannerRos::publishStatus(std::uint64_t answers)
+warehouse_msgs::MissionStatus MissionPlannerRos::publishStatus(std::uint64_t answers)
 {
   const OrderBook& book = planner_->book();
   warehouse_msgs::MissionStatus status;
@@ -251,6 +351,7 @@ void MissionPlannerRos::publishStatus(std::uint64_t answers)
     }
   }
   status_pub_.publish(status);
+  return status;
 }
 
 }  // namespace mission_planner

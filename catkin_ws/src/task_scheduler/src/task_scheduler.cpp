@@ -62,6 +62,24 @@ std::vector<std::string> TaskScheduler::vehicles() const
   return ids;
 }
 
+std::vector<std::pair<std::string, MissionOrder>> TaskScheduler::heldMissions() const
+{
+  std::vector<std::pair<std::string, MissionOrder>> held;
+  for (const auto& [id, v] : vehicles_)
+    for (const std::optional<MissionOrder>& mission : {v.mission, v.next_mission})
+      if (mission)
+        held.emplace_back(id, *mission);
+  return held;
+}
+
+std::string TaskScheduler::holderOf(int mission) const
+{
+  for (const auto& [id, order] : heldMissions())
+    if (order.id == mission)
+      return id;
+  return {};
+}
+
 std::size_t TaskScheduler::stageOffset(const Vehicle& v) const
 {
   return supervisor_.state().stageIndex(supervisor_.index(v.id)) - v.base;

@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstddef>
 #include <stdexcept>
 
 namespace task_scheduler
@@ -103,6 +104,7 @@ TaskSchedulerRos::TaskSchedulerRos(ros::NodeHandle& nh, const ros::NodeHandle& p
   graph_sub_ = nh.subscribe("warehouse_graph", 1, &TaskSchedulerRos::onGraph, this);
   assignments_sub_ = nh.subscribe("assignments", 16, &TaskSchedulerRos::onAssignments, this);
   status_sub_ = nh.subscribe("mission_status", 16, &TaskSchedulerRos::onMissionStatus, this);
+  record_srv_ = nh.advertiseService("mission_record", &TaskSchedulerRos::onMissionRecord, this);
 }
 
 void TaskSchedulerRos::onGraph(const warehouse_msgs::WarehouseGraph& message)
@@ -145,6 +147,11 @@ void TaskSchedulerRos::onAssignments(const warehouse_msgs::AssignmentArray& mess
 {
   if (!scheduler_)
     return;
+  // A planner sends an answer again when our states show it not taken: if it had only crossed them, it is here.
+  const auto same = [&](const warehouse_msgs::AssignmentArray& held) { return held.answers == message.answers; };
+  if (message.answers != 0 && (message.answers <= sync_.assignmentsRevision() ||
+                               std::any_of(held_assignments_.begin(), held_assignments_.end(), same)))
+    return;
   // The two halves of the planner's answer come on two topics, in either order; they are taken in
   // in the batch run's order, whatever the transport did: the status (which pallets the trucks
   // take now) before the assignments, then the poke.
@@ -173,6 +180,16 @@ bool TaskSchedulerRos::takeAssignments(const warehouse_msgs::AssignmentArray& me
                                                                 << a.mission.input_station << " / "
                                                                 << a.mission.output_station);
       publishEvent(warehouse_msgs::PalletEvent::RETURNED, a.vehicle, order.id, "unknown station");
+      continue;
+    }
+    // A mission held or delivered already is never taken twice: the answer of a planner that died, still in
+    // flight when its successor (which recovered the missions held) answered the same states.
+    const std::string holder = scheduler_->holderOf(order.id);
+    if (!holder.empty() || delivered_.count(order.id) > 0)
+    {
+      ROS_ERROR_STREAM("task_scheduler: mission " << order.id << " is "
+                                                  << (holder.empty() ? "delivered" : "held by " + holder)
+                                                  << " already: its assignment to " << a.vehicle << " is dropped");
       continue;
     }
     // The mission's status may come after its assignment: the assignment says whether it may be delivered.
@@ -210,6 +227,28 @@ void TaskSchedulerRos::onMissionStatus(const warehouse_msgs::MissionStatus& mess
   if (poke)
     scheduler_->poke(now());
   publishStates();
+}
+
+bool TaskSchedulerRos::onMissionRecord(warehouse_msgs::GetMissionRecord::Request& request,
+                                       warehouse_msgs::GetMissionRecord::Response& response)
+{
+  // seq k is events_[k - 1].
+  const std::size_t after = static_cast<std::size_t>(std::min<std::uint64_t>(request.after, events_.size()));
+  response.events.assign(events_.begin() + static_cast<std::ptrdiff_t>(after), events_.end());
+  response.pallet_events = sync_.events();
+  if (!scheduler_)
+    return true;
+  for (const auto& [vehicle, order] : scheduler_->heldMissions())
+  {
+    warehouse_msgs::Assignment held;
+    held.vehicle = vehicle;
+    held.mission.id = static_cast<std::uint32_t>(order.id);
+    held.mission.input_station = graph_->node(order.input).name;
+    held.mission.output_station = graph_->node(order.output).name;
+    held.deliverable = deliverable_.count(order.id) > 0;
+    response.held.push_back(held);
+  }
+  return true;
 }
 
 void TaskSchedulerRos::onPoll(const ros::WallTimerEvent&)
@@ -285,6 +324,9 @@ void TaskSchedulerRos::publishEvent(std::uint8_t kind, const std::string& vehicl
   event.vehicle = vehicle;
   event.mission_id = mission;
   event.reason = reason;
+  events_.push_back(event);
+  if (kind == warehouse_msgs::PalletEvent::DELIVERED)
+    delivered_.insert(mission);
   events_pub_.publish(event);
 }
 

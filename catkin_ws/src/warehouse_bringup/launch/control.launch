@@ -18,6 +18,8 @@
   <arg name="dispatch_busy" default="$(eval supervisor == 'tpg')"/>
   <arg name="cost" default="$(eval 'time' if supervisor == 'tpg' else 'distance')"/>
   <arg name="release" default="on_group_done"/>
+  <arg name="planner_respawn" default="false" doc="start mission_planner again when it dies mid-run (it recovers
+       from the task scheduler's record); false: its death ends the launch (a bad order file must not loop)"/>
   <arg name="goto_address" default="127.0.0.1" doc="the address the GoTo server listens on; 0.0.0.0: every interface"/>
   <arg name="port" default="0" doc="the GoTo port; 0: a free one, which the vehicles read from /task_scheduler/bound_port"/>
   <arg name="fleet_key_file" default="" doc="the GoTo fleet key file; empty: a local one, $ROS_HOME/goto_fleet.key,
@@ -48,6 +50,7 @@
     <arg name="release" value="$(arg release)"/>
     <arg name="dispatch_busy" value="$(arg dispatch_busy)"/>
     <arg name="cost" value="$(arg cost)"/>
+    <arg name="respawn" value="$(arg planner_respawn)"/>
   </include>
   <include file="$(find task_scheduler)/launch/task_scheduler.launch">
     <arg name="supervisor" value="$(arg supervisor)"/>

@@ -21,6 +21,7 @@
   <arg name="dispatch_busy" default="$(eval supervisor == 'tpg')"/>
   <arg name="cost" default="$(eval 'time' if supervisor == 'tpg' else 'distance')"/>
   <arg name="release" default="on_group_done"/>
+  <arg name="planner_respawn" default="false" doc="start mission_planner again when it dies mid-run"/>
   <arg name="port" default="0" doc="the GoTo port; 0: a free one, which the vehicles read from /task_scheduler/bound_port"/>
   <arg name="des_port_param" default="/task_scheduler/bound_port" doc="des with port 0: where the fleet reads the
        GoTo port (a test may publish it there itself once it is ready for the fleet)"/>
@@ -28,6 +29,8 @@
   <arg name="fleet_key_file" default="" doc="the GoTo fleet key file, for the scheduler and the simulated vehicles;
        empty: a local one, $ROS_HOME/goto_fleet.key, created if absent (task_scheduler/scripts/goto_key)"/>
   <arg name="faults" default="" doc="des: vehicles that drive slower, stop a while, restart their bridge or break down for good, agv_2:slow=0.5,agv_3:pause=150+100,agv_1:restart=60+20,agv_4:break=300"/>
+  <arg name="des_sync_timeout_s" default="10" doc="des: how long (wall s) virtual time waits for the control side's
+       answer before it goes on without"/>
   <arg name="des_real_time_factor" default="0" doc="des: virtual s per wall s at most, to watch a run (rviz);
        0: as fast as it goes"/>
   <arg name="headless" default="true"/>
@@ -68,6 +71,7 @@
     <arg name="dispatch_busy" value="$(arg dispatch_busy)"/>
     <arg name="cost" value="$(arg cost)"/>
     <arg name="release" value="$(arg release)"/>
+    <arg name="planner_respawn" value="$(arg planner_respawn)"/>
     <arg name="port" value="$(arg port)"/>
     <arg name="fleet_key_file" value="$(arg fleet_key_file)"/>
     <!-- With des, warehousim ends the run (its monitor has the last word); with ode, the status does. -->
@@ -87,6 +91,7 @@
       <arg name="fleet_key_file" value="$(arg fleet_key_file)"/>
       <arg name="faults" value="$(arg faults)"/>
       <arg name="real_time_factor" value="$(arg des_real_time_factor)"/>
+      <arg name="sync_timeout_s" value="$(arg des_sync_timeout_s)"/>
     </include>
   </group>
   <!-- The ODE physics world: the simulator is the vehicles' driver, and every vehicle runs its

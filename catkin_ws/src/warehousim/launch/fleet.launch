@@ -10,6 +10,8 @@
   <arg name="key_dir" default="" doc="instead: a directory of the vehicles' own key files, agv_1.key, ..."/>
   <arg name="faults" default="" doc="vehicles that drive slower, stop a while, restart their bridge or break down for good: agv_2:slow=0.5,agv_3:pause=150+100,agv_1:restart=60+20,agv_4:break=300"/>
   <arg name="real_time_factor" default="0" doc="virtual s per wall s at most (to watch it); 0: as fast as it goes"/>
+  <arg name="sync_timeout_s" default="10" doc="how long (wall s) virtual time waits for the control side's answer
+       before it goes on without (a node that died, say)"/>
   <arg name="local_key" value="$(eval fleet_key_file == '' and key_dir == '')"/>
   <node pkg="warehousim" type="warehousim_node" name="warehousim" output="screen" required="true">
     <rosparam command="load" file="$(find warehousim)/config/default.yaml"/>
@@ -22,6 +24,7 @@
     <param name="key_dir" value="$(arg key_dir)"/>
     <param name="faults" value="$(arg faults)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
+    <param name="sync_timeout_s" value="$(arg sync_timeout_s)"/>
     <param if="$(arg local_key)" name="fleet_key_file" command="$(find task_scheduler)/scripts/goto_key local"/>
     <param unless="$(arg local_key)" name="fleet_key_file" value="$(arg fleet_key_file)"/>
   </node>

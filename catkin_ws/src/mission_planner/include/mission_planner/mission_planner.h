@@ -25,6 +25,14 @@ struct Dispatch
   double cost = 0.0;                                        ///< m, c_t(i, k)
 };
 
+/// A mission a vehicle holds now, as the scheduler sees it.
+struct HeldMission
+{
+  std::string vehicle;
+  MissionId mission = 0;
+  map_processing::NodeId input = map_processing::kNoNode;  ///< its loading station; kNoNode: not known
+};
+
 class MissionPlanner
 {
 public:
@@ -52,6 +60,16 @@ public:
   void delivered(MissionId id) { book_.deliver(id); }
   /// The vehicle gave the mission back before picking (fault, re-plan): it becomes pending again.
   void returned(MissionId id) { book_.unassign(id); }
+
+  /// Makes the plan agree with what the vehicles hold (every vehicle's missions, current then next), after a
+  /// restart or a lost message. A held mission still pending here was dispatched by a predecessor (a planner
+  /// that restarted): it is taken as assigned to its vehicle. An assigned one that nobody holds was dropped by
+  /// the scheduler: it is pending again. Only valid for a view as of every event taken in and every
+  /// dispatch this planner made. @return one line per mission changed, for the log.
+  std::vector<std::string> reconcile(const std::vector<HeldMission>& held);
+  /// One held mission of reconcile(), without the check of the others: e.g. a predecessor's mission picked.
+  /// @return what changed ("" if nothing). @throws std::out_of_range for a mission no order has.
+  std::string adopt(const HeldMission& held);
 
   const OrderBook& book() const { return book_; }
   const AssignmentStrategy& strategy() const { return *strategy_; }

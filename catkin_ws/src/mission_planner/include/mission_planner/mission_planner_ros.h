@@ -2,6 +2,9 @@
 /// The mission_planner node: orders in, assignments out. Callbacks translate and call MissionPlanner.
 #include <map_processing/lane_graph.h>
 #include <ros/ros.h>
+#include <warehouse_msgs/AssignmentArray.h>
+#include <warehouse_msgs/GetMissionRecord.h>
+#include <warehouse_msgs/MissionStatus.h>
 #include <warehouse_msgs/PalletEvent.h>
 #include <warehouse_msgs/VehicleStateArray.h>
 #include <warehouse_msgs/WarehouseGraph.h>
@@ -10,6 +13,8 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "mission_planner/mission_planner.h"
 
@@ -43,28 +48,44 @@ private:
   void onGraph(const warehouse_msgs::WarehouseGraph& message);
   void onVehicles(const warehouse_msgs::VehicleStateArray& message);
   void onPalletEvent(const warehouse_msgs::PalletEvent& event);
+  /// One pallet event into the planner (live, or from the scheduler's record).
+  void apply(const warehouse_msgs::PalletEvent& event);
+  /// A planner that starts mid-run, or missed events: takes the events it missed and (at its start) the missions
+  /// the vehicles hold from the scheduler's record (service mission_record). @return the record, or nothing if
+  /// the scheduler did not answer.
+  std::optional<warehouse_msgs::GetMissionRecord::Response> takeRecord();
+  /// The missions the vehicles of states hold, if states are as of every event and answer of ours: they must
+  /// agree with the plan (see MissionPlanner::reconcile).
+  void reconcile(const warehouse_msgs::VehicleStateArray& states);
   void replan();
   /// The states into the planner: broken-down vehicles (FAULT) leave it, what they block is closed.
   void updateVehicles(const warehouse_msgs::VehicleStateArray& states);
   /// Answers the latest vehicle states' revision once every pallet event before it has arrived.
   void answerPending();
   bool waitingForFleet(const warehouse_msgs::VehicleStateArray& message);
-  void publishAssignments(const std::vector<Dispatch>& dispatched, std::uint64_t answers);
-  void publishStatus(std::uint64_t answers = 0);
+  /// @return what was published.
+  warehouse_msgs::AssignmentArray publishAssignments(const std::vector<Dispatch>& dispatched, std::uint64_t answers);
+  warehouse_msgs::MissionStatus publishStatus(std::uint64_t answers = 0);
+  /// States of our last answer's revision that show it not taken: the answer is sent again.
+  void resendLostAnswer(const warehouse_msgs::VehicleStateArray& message);
 
   PlannerNodeParams params_;
+  ros::NodeHandle nh_;
   std::vector<TruckOrder> orders_;
   std::unique_ptr<map_processing::LaneGraph> graph_;
   std::unique_ptr<MissionPlanner> planner_;
   // Lock-step with the scheduler (warehouse_msgs/VehicleStateArray): revisions answered, events seen.
   std::uint64_t answered_ = 0;
-  std::uint64_t events_seen_ = 0;
+  std::uint64_t events_seen_ = 0;  ///< seq of the last pallet event taken in: they come in order, a gap is a loss
   std::optional<warehouse_msgs::VehicleStateArray> pending_;
+  /// Our last answer, both halves, as published.
+  std::optional<std::pair<warehouse_msgs::AssignmentArray, warehouse_msgs::MissionStatus>> last_answer_;
   std::optional<ros::Time> first_states_;
   bool fleet_complete_ = false;
   std::set<MissionId> logged_undeliverable_;  ///< already logged with their reasons
   ros::Subscriber graph_sub_, vehicles_sub_, events_sub_;
   ros::Publisher assignments_pub_, status_pub_;
+  ros::ServiceClient record_client_;
 };
 
 }  // namespace mission_planner

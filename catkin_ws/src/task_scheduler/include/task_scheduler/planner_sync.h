@@ -36,6 +36,8 @@ public:
   std::uint64_t answered() const { return std::min(assignments_, status_); }
   /// The revision the mission status has answered so far.
   std::uint64_t statusRevision() const { return status_; }
+  /// The revision the assignments have answered so far.
+  std::uint64_t assignmentsRevision() const { return assignments_; }
 
 private:
   bool answer(std::uint64_t& half, std::uint64_t revision)

@@ -127,6 +127,10 @@ public:
   /// The resources with their holds, turning rules and endpoints short of room.
   const PhysicalModel& physical() const { return physical_; }
   std::vector<std::string> vehicles() const;
+  /// Every vehicle's missions, current then next, with their stations: what a planner that restarts adopts.
+  std::vector<std::pair<std::string, MissionOrder>> heldMissions() const;
+  /// The vehicle holding the mission (current or next), empty if none does.
+  std::string holderOf(int mission) const;
 
 private:
   /// What a vehicle's arrival at the end of a GoTo command means.

@@ -3,7 +3,9 @@
 /// and vehicle states out to the rest. Callbacks translate and call TaskScheduler and GotoServer.
 #include <ros/ros.h>
 #include <warehouse_msgs/AssignmentArray.h>
+#include <warehouse_msgs/GetMissionRecord.h>
 #include <warehouse_msgs/MissionStatus.h>
+#include <warehouse_msgs/PalletEvent.h>
 #include <warehouse_msgs/WarehouseGraph.h>
 
 #include <algorithm>
@@ -12,6 +14,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "task_scheduler/goto_auth.h"
 #include "task_scheduler/goto_server.h"
@@ -71,6 +74,9 @@ private:
   /// Assigns the missions of message; whether a poke is due now (its answer completed one).
   bool takeAssignments(const warehouse_msgs::AssignmentArray& message);
   void onMissionStatus(const warehouse_msgs::MissionStatus& message);
+  /// For a planner that (re)starts mid-run: the pallet events after req.after and the missions held now.
+  bool onMissionRecord(warehouse_msgs::GetMissionRecord::Request& request,
+                       warehouse_msgs::GetMissionRecord::Response& response);
   void onPoll(const ros::WallTimerEvent& event);
   /// States go out from the poll loop, after the GoTo commands they imply are on the wire, so a
   /// simulator that sees the states can count on having the commands.
@@ -97,6 +103,9 @@ private:
   PlannerSync sync_;
   /// Assignments that came before the mission status of the same answer (held until it comes).
   std::deque<warehouse_msgs::AssignmentArray> held_assignments_;
+  /// Every pallet event published, in seq order: a planner that restarts gets those it missed.
+  std::vector<warehouse_msgs::PalletEvent> events_;
+  std::set<int> delivered_;                       ///< missions delivered: never assigned again
   std::map<std::string, std::uint64_t> reports_;  ///< per vehicle, reports taken in
   ReportClock clock_;                             ///< the reports' times
   bool states_due_ = false;
@@ -104,7 +113,8 @@ private:
   ros::Subscriber graph_sub_, assignments_sub_, status_sub_;
   ros::Publisher states_pub_, events_pub_;
   ros::Publisher markers_pub_;  ///< routes and grants for rviz
-  ros::WallTimer poll_timer_;   ///< wall time: under a paused simulated clock the network must go on
+  ros::ServiceServer record_srv_;
+  ros::WallTimer poll_timer_;  ///< wall time: under a paused simulated clock the network must go on
 };
 
 }  // namespace task_scheduler
