@@ -27,6 +27,17 @@ def node_pid(node):
         return None
 
 
+def assert_kills(testcase):
+    """For a scenario check: ~kills_param names kill_node lists ("" or a comma-separated list of them), which
+    must hold ~kills kills in all: a crash test that crashed nothing proves nothing."""
+    params = [p for p in rospy.get_param("~kills_param", "").split(",") if p]
+    if not params:
+        return
+    killed = [k for p in params for k in rospy.get_param(p, [])]
+    rospy.loginfo("kills: %s", killed)
+    testcase.assertEqual(len(killed), rospy.get_param("~kills"), killed)
+
+
 def main():
     rospy.init_node("kill_node")
     node = rospy.get_param("~node")

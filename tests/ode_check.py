@@ -6,13 +6,15 @@ Two independent witnesses: warehouse_status (`status_metrics`: the scheduler's a
 deadlocks, loading order) and the simulator itself (`/sim_pallet_events`: what the trucks counted;
 `/collisions`: ODE contacts). Their loading sequences must agree.
 
-Parameters (private): pallets (expected count), timeout_s (wall).
+Parameters (private): pallets (expected count), timeout_s (wall), and optionally kills_param, kills (see
+kill_node.assert_kills).
 """
 import time
 import unittest
 
 import rospy
 import rostest
+from kill_node import assert_kills
 from warehouse_msgs.msg import CollisionEvent, Metrics, PalletEvent
 
 
@@ -50,6 +52,7 @@ class OdeCheck(unittest.TestCase):
             truck, sequence = line.split(": ")
             scheduler_view[truck] = list(reversed(sequence.replace("-", "")))
         self.assertEqual(delivered, scheduler_view, "the trucks' own count differs from the scheduler's")
+        assert_kills(self)
 
 
 if __name__ == "__main__":

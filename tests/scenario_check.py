@@ -19,6 +19,7 @@ import unittest
 
 import rospy
 import rostest
+from kill_node import assert_kills
 from warehouse_msgs.msg import Metrics
 
 
@@ -45,11 +46,7 @@ class ScenarioCheck(unittest.TestCase):
         batch_args = rospy.get_param("~batch_args", "")
         if batch_args:
             self.assert_same_as_batch(m, shlex.split(batch_args))
-        kills_param = rospy.get_param("~kills_param", "")
-        if kills_param:
-            killed = rospy.get_param(kills_param, [])
-            rospy.loginfo("scenario_check: kills %s", killed)
-            self.assertEqual(len(killed), rospy.get_param("~kills"), killed)
+        assert_kills(self)
         hostile_param = rospy.get_param("~hostile_param", "")
         if hostile_param:
             self.assert_hostile_refused(hostile_param, rospy.get_param("~hostile_attempts"))

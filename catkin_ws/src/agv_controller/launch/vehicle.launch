@@ -18,7 +18,9 @@
     <node pkg="agv_controller" type="agv_controller_node" name="agv_controller" output="$(arg output)" required="false">
       <rosparam command="load" file="$(arg controller_config)"/>
     </node>
-    <node pkg="goto_bridge" type="goto_bridge_node" name="goto_bridge" output="$(arg output)">
+    <!-- A bridge that dies comes back: a new session, and the scheduler sends the commands under way again. -->
+    <node pkg="goto_bridge" type="goto_bridge_node" name="goto_bridge" output="$(arg output)" respawn="true"
+          respawn_delay="1">
       <rosparam command="load" file="$(arg bridge_config)"/>
       <param name="vehicle_id" value="$(arg vehicle)"/>
       <param name="host" value="$(arg host)"/>
