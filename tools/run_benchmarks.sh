@@ -14,6 +14,8 @@ done
 [ $found -eq 1 ] || echo "no benchmark programs built yet"
 echo "== tools/fault_sweep.sh (slow, paused, cut-off and broken-down vehicles with every supervisor)"
 tools/fault_sweep.sh
+echo "== tools/restart_sweep.sh (mission_planner killed twice mid-run, S1-S3, tpg and modified_banker)"
+tools/restart_sweep.sh
 # The same S1 through the whole ROS graph and the GoTo TCP interface: its wall time, on a master of
 # its own (port 0 for GoTo), so it collides with nothing else on the host.
 echo "== warehouse_bringup/warehouse.launch sim:=des scenario:=s1 (full ROS graph, TCP)"

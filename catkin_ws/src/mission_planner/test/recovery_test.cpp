@@ -20,12 +20,13 @@ class RoundRun
 public:
   /// Vehicles deliver every period-th round only, so they carry pallets of later stops while others are pending
   /// and hold their next missions for a while.
-  RoundRun(const std::string& scenario, int period, int restart_at)
+  /// busy: the tpg planner (next missions for busy vehicles, time costs); else the paper's (idle ones, distances).
+  RoundRun(const std::string& scenario, bool busy, int period, int restart_at)
     : scenario_(scenario), period_(period), restart_at_(restart_at)
   {
     params_.method = "munkres";  // deterministic for its state
-    params_.dispatch_busy = true;
-    params_.cost = "time";
+    params_.dispatch_busy = busy;
+    params_.cost = busy ? "time" : "distance";
     planner_ = std::make_unique<MissionPlanner>(vmac2011(), scenarioPlan(scenario_), params_);
     for (NodeId d : vmac2011().stations(map_processing::NodeKind::Dock))
     {
@@ -146,15 +147,17 @@ private:
 TEST(PlannerRecoveryTest, ARestartedPlannerDecidesAsTheLostOneWouldHave)
 {
   for (const std::string scenario : {"s1", "s2", "s3"})
-    for (int period = 1; period <= 4; ++period)
-    {
-      RoundRun run(scenario, period, 0);
-      const std::vector<std::string> reference = run.dispatches();
-      ASSERT_GT(reference.size(), 0u);
-      for (int restart = 1; restart <= run.rounds(); ++restart)
-        EXPECT_EQ(RoundRun(scenario, period, restart).dispatches(), reference)
-          << scenario << ", deliveries every " << period << " rounds, restart at " << restart;
-    }
+    for (const bool busy : {true, false})
+      for (int period = 1; period <= 4; ++period)
+      {
+        RoundRun run(scenario, busy, period, 0);
+        const std::vector<std::string> reference = run.dispatches();
+        ASSERT_GT(reference.size(), 0u);
+        for (int restart = 1; restart <= run.rounds(); ++restart)
+          EXPECT_EQ(RoundRun(scenario, busy, period, restart).dispatches(), reference)
+            << scenario << (busy ? ", next missions" : ", idle vehicles only") << ", deliveries every " << period
+            << " rounds, restart at " << restart;
+      }
 }
 
 TEST(PlannerRecoveryTest, MissionsHeldAreTakenAndThoseNobodyHoldsArePendingAgain)
