@@ -319,5 +319,34 @@ TEST_F(SchedulerCommands, AVehicleSilentPastTheTimeoutIsRetiredAndItsMissionGive
   EXPECT_FALSE(scheduler.checkSilence(1000.0));
 }
 
+TEST(SchedulerRecord, TheMissionsHeldAreWhatARestartedPlannerAdopts)
+{
+  // Current, then next, with their stations; once delivered, a mission is held by nobody.
+  testing::GraphBuilder row = testing::dockRowLayout(2, 2.2, 0.8);
+  RecordingLink link;
+  CountingListener listener;
+  TaskScheduler scheduler(row.graph(), SchedulerParams{}, link, listener, [](int) { return true; });
+  scheduler.addVehicle("agv_1", row.id("D1"), 0.0);
+  scheduler.addVehicle("agv_2", row.id("D2"), 0.0);
+  EXPECT_TRUE(scheduler.heldMissions().empty());
+  scheduler.assign("agv_1", {4, row.id("S"), row.id("T")}, 0.0);
+  scheduler.assign("agv_1", {9, row.id("S"), row.id("T")}, 0.0);
+  const std::vector<std::pair<std::string, MissionOrder>> held = scheduler.heldMissions();
+  ASSERT_EQ(held.size(), 2u);
+  EXPECT_EQ(held[0].first, "agv_1");
+  EXPECT_EQ(held[0].second.id, 4);
+  EXPECT_EQ(held[0].second.input, row.id("S"));
+  EXPECT_EQ(held[0].second.output, row.id("T"));
+  EXPECT_EQ(held[1].second.id, 9);
+  EXPECT_EQ(scheduler.holderOf(9), "agv_1");
+  EXPECT_EQ(scheduler.holderOf(5), "");
+  double now = 0.0;
+  std::size_t answered = 0;
+  serveAll(scheduler, link, answered, now);
+  ASSERT_EQ(listener.delivered, 2);
+  EXPECT_EQ(scheduler.holderOf(4), "");
+  EXPECT_TRUE(scheduler.heldMissions().empty());
+}
+
 }  // namespace
 }  // namespace task_scheduler
