@@ -8,7 +8,7 @@
   <arg name="exit_when_done" default="true"/>
   <arg name="fleet_key_file" default="" doc="the GoTo fleet key file (64 hex digits); empty: a local one, $ROS_HOME/goto_fleet.key, created if absent"/>
   <arg name="key_dir" default="" doc="instead: a directory of the vehicles' own key files, agv_1.key, ..."/>
-  <arg name="faults" default="" doc="vehicles that drive slower, stop a while, restart their bridge or break down for good: agv_2:slow=0.5,agv_3:pause=150+100,agv_1:restart=60+20,agv_4:break=300"/>
+  <arg name="faults" default="" doc="vehicles that drive slower, stop a while, lose their link a while, restart their bridge or break down for good: agv_2:slow=0.5,agv_3:pause=150+100,agv_2:offline=100+20,agv_1:restart=60+20,agv_4:break=300"/>
   <arg name="real_time_factor" default="0" doc="virtual s per wall s at most (to watch it); 0: as fast as it goes"/>
   <arg name="sync_timeout_s" default="10" doc="how long (wall s) virtual time waits for the control side's answer
        before it goes on without (a node that died, say)"/>

@@ -267,6 +267,7 @@ RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner
         continue;
       link.setDown(fault.vehicle, down);
       scheduler.setOnline(name, !down, world.now());
+      answer(world.now(), false);  // news to the planner, as through ROS
       if (!down)
         for (const SimEvent& event : std::exchange(unsent[fault.vehicle], {}))
           take(event);

@@ -137,10 +137,6 @@ FleetNodeParams loadFleetNodeParams(const ros::NodeHandle& private_nh)
     invalid = "port: must be in 0..65535 (0: read from port_param)";
   if (invalid.empty() && params.port == 0 && params.port_param.empty())
     invalid = "port_param: needed with port 0";
-  if (invalid.empty())
-    for (const VehicleFault& fault : parseFaults(s.faults, std::numeric_limits<int>::max()))
-      if (fault.offline_s > 0.0)
-        invalid = "faults: offline=START+DURATION is for batch runs; cut a real link instead (tests/netns_s1.py)";
   if (invalid.empty() && !(params.real_time_factor >= 0.0 && std::isfinite(params.real_time_factor)))
     invalid = "real_time_factor: must be a finite number >= 0 (0: as fast as it goes)";
   if (invalid.empty() && !(params.sync_timeout_s > 0.0))
@@ -209,8 +205,13 @@ void FleetRos::onGraph(const warehouse_msgs::WarehouseGraph& message)
   broken_.assign(count, 0);
   restart_.assign(count, {0.0, 0.0});
   restarted_.assign(count, 0);
+  cut_.assign(count, {0.0, 0.0});
+  cut_state_.assign(count, 0);
+  held_.assign(count, {});
   for (const VehicleFault& fault : parseFaults(params_.sim.faults, count))
   {
+    if (fault.offline_s > 0.0)
+      cut_[fault.vehicle] = {fault.offline_at, fault.offline_at + fault.offline_s};
     if (fault.break_at >= 0.0)
       break_at_[fault.vehicle] = fault.break_at;
     if (fault.restart_s > 0.0)
@@ -274,6 +275,35 @@ bool FleetRos::restartBridge()
   return false;
 }
 
+bool FleetRos::cutLink()
+{
+  for (std::size_t v = 0; v < sessions_.size(); ++v)
+  {
+    const auto [from, until] = cut_[v];
+    if (until <= 0.0 || !sessions_[v])
+      continue;
+    if (cut_state_[v] == 0 && world_->now() >= from - 1e-9)
+    {
+      // The connection breaks; the vehicle keeps its session and its commands, and goes on with them. Its client
+      // is not polled until the link is back, so it does not reconnect before.
+      cut_state_[v] = 1;
+      sessions_[v]->client().disconnect("link cut (faults parameter)");
+      ROS_WARN_STREAM("warehousim: " << world_->vehicleName(v) << ": its link is cut until t=" << until << " s");
+      return true;
+    }
+    if (cut_state_[v] == 1 && world_->now() >= until - 1e-9)
+    {
+      // Back: the client reconnects and resumes the session (the scheduler sends what it could not), then the
+      // reports held meanwhile go, in order.
+      cut_state_[v] = 2;
+      outbox_.insert(outbox_.end(), held_[v].begin(), held_[v].end());
+      held_[v].clear();
+      return true;
+    }
+  }
+  return false;
+}
+
 bool FleetRos::breakDown()
 {
   for (std::size_t v = 0; v < sessions_.size(); ++v)
@@ -299,7 +329,7 @@ bool FleetRos::statesCaughtUp() const
   std::vector<LinkView> links;
   for (std::size_t v = 0; v < sessions_.size(); ++v)
   {
-    if (!sessions_[v])  // its bridge is down
+    if (!sessions_[v] || cut_state_[v] == 1)  // its bridge is down, or its link cut
     {
       links.push_back({world_->vehicleName(v), sent_[v], 0, false, broken_[v] != 0, true});
       continue;
@@ -312,8 +342,9 @@ bool FleetRos::statesCaughtUp() const
 
 bool FleetRos::linksIdle() const
 {
-  for (const auto& session : sessions_)
-    if (session && (!session->client().connected() || session->client().unacknowledged() > 0))
+  for (std::size_t v = 0; v < sessions_.size(); ++v)
+    if (sessions_[v] && cut_state_[v] != 1 &&
+        (!sessions_[v]->client().connected() || sessions_[v]->client().unacknowledged() > 0))
       return false;
   return true;
 }
@@ -337,6 +368,11 @@ bool FleetRos::answered(bool caught_up, double wall)
 
 void FleetRos::send(const SimEvent& event)
 {
+  if (cut_state_[event.vehicle] == 1)
+  {
+    held_[event.vehicle].push_back(event);
+    return;
+  }
   if (!sessions_[event.vehicle])
   {
     ROS_ERROR_STREAM("warehousim: " << world_->vehicleName(event.vehicle) << " reported with its bridge down: dropped");
@@ -360,7 +396,7 @@ void FleetRos::onTick(const ros::WallTimerEvent&)
   std::size_t commands = 0;
   for (std::size_t v = 0; v < sessions_.size(); ++v)
   {
-    if (!sessions_[v])
+    if (!sessions_[v] || cut_state_[v] == 1)
       continue;
     sessions_[v]->client().poll(wall);
     commands += sessions_[v]->takeCommands();
@@ -387,7 +423,7 @@ void FleetRos::advance(double wall)
   {
     if (params_.real_time_factor > 0.0 && world_->now() >= (wall - paced_from_) * params_.real_time_factor)
       return;  // ahead of the pace: the next tick goes on
-    if (restartBridge() || breakDown())
+    if (restartBridge() || cutLink() || breakDown())
       return;  // the control side takes it in before time goes on (as in the batch run)
     const std::vector<SimEvent> events = world_->step();
     rosgraph_msgs::Clock clock;

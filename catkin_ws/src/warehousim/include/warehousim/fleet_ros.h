@@ -70,6 +70,9 @@ private:
   bool breakDown();
   /// A vehicle whose restart= fault is due loses its session, or gets a new one (one per call); whether one did.
   bool restartBridge();
+  /// A vehicle whose offline= fault is due loses its link, keeping its session, or gets it back and resumes
+  /// (one per call); whether one did.
+  bool cutLink();
   void onTick(const ros::WallTimerEvent& event);
   /// Opens one GoTo session per vehicle once the scheduler's port is known; whether they are open.
   bool connectFleet();
@@ -98,12 +101,16 @@ private:
   std::vector<char> broken_;                        ///< per vehicle, whether it has reported its FAULT
   std::vector<std::pair<double, double>> restart_;  ///< per vehicle, when its bridge is down (restart=), [from, until)
   std::vector<int> restarted_;                      ///< per vehicle: 0 before, 1 while its bridge is down, 2 after
-  int port_ = 0;                                    ///< the scheduler's GoTo port, once known
-  std::deque<SimEvent> outbox_;                     ///< reports of the current instant not yet sent
-  std::vector<std::uint64_t> sent_;                 ///< per vehicle, reports sent and not refused by the scheduler
-  double waiting_since_ = -1.0;                     ///< wall time since when the lock-step waits; -1: it does not
-  double paced_from_ = -1.0;  ///< with real_time_factor: the wall time virtual time 0 is paced from
-  std::string over_;          ///< why the run is over, once it is (finished when the outbox is sent)
+  std::vector<std::pair<double, double>> cut_;      ///< per vehicle, when its link is cut (offline=), [from, until)
+  std::vector<int> cut_state_;                      ///< per vehicle: 0 before, 1 while its link is cut, 2 after
+  /// Per vehicle, its reports while its link is cut: they go once it is back, in order (the batch run's unsent).
+  std::vector<std::vector<SimEvent>> held_;
+  int port_ = 0;                     ///< the scheduler's GoTo port, once known
+  std::deque<SimEvent> outbox_;      ///< reports of the current instant not yet sent
+  std::vector<std::uint64_t> sent_;  ///< per vehicle, reports sent and not refused by the scheduler
+  double waiting_since_ = -1.0;      ///< wall time since when the lock-step waits; -1: it does not
+  double paced_from_ = -1.0;         ///< with real_time_factor: the wall time virtual time 0 is paced from
+  std::string over_;                 ///< why the run is over, once it is (finished when the outbox is sent)
   bool done_ = false;
   ros::Subscriber graph_sub_, states_sub_, status_sub_;
   ros::Publisher metrics_pub_, clock_pub_;
