@@ -148,10 +148,11 @@ void MissionPlannerRos::resendLostAnswer(const warehouse_msgs::VehicleStateArray
 {
   // The scheduler re-sends its states steadily: one that still shows our last answer not taken means it was lost
   // (published before the scheduler's subscription reached a planner that had just started). The very messages go
-  // again; one that only crossed the states on the way is ignored by the scheduler as answered already.
+  // again; one that only crossed the states on the way (it happens about once a run) is ignored by the scheduler as
+  // answered already, hence INFO.
   if (message.revision != answered_ || message.answered >= answered_ || !last_answer_)
     return;
-  ROS_WARN_STREAM("mission_planner: the task scheduler has not taken our answer to states " << answered_
+  ROS_INFO_STREAM("mission_planner: the task scheduler has not taken our answer to states " << answered_
                                                                                             << ": sending it again");
   assignments_pub_.publish(last_answer_->first);
   status_pub_.publish(last_answer_->second);
