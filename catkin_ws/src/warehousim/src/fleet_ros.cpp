@@ -10,7 +10,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <set>
 #include <stdexcept>
 #include <utility>
