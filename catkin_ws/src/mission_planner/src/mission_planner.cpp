@@ -83,9 +83,16 @@ std::vector<std::string> MissionPlanner::reconcile(const std::vector<HeldMission
       continue;
     }
     holds.insert(h.mission);
-    std::string change = adopt(h);
-    if (!change.empty())
-      changes.push_back(std::move(change));
+    try
+    {
+      std::string change = adopt(h);
+      if (!change.empty())
+        changes.push_back(std::move(change));
+    }
+    catch (const std::logic_error& e)  // e.g. of a loading group not yet released: a record to doubt, not to die of
+    {
+      changes.push_back(h.vehicle + " holds mission " + std::to_string(h.mission) + ", not taken: " + e.what());
+    }
   }
   for (const Mission& mission : book_.plan().missions)
     if (book_.state(mission.id) == MissionState::Assigned && holds.count(mission.id) == 0)

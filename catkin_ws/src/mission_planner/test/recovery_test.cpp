@@ -163,7 +163,7 @@ TEST(PlannerRecoveryTest, ARestartedPlannerDecidesAsTheLostOneWouldHave)
 TEST(PlannerRecoveryTest, MissionsHeldAreTakenAndThoseNobodyHoldsArePendingAgain)
 {
   const auto& graph = vmac2011();
-  MissionPlanner planner(graph, scenarioPlan("s1"), PlannerParams());
+  MissionPlanner planner(graph, scenarioPlan("s2"), PlannerParams());  // s2: trucks with later groups
   planner.updateVehicle({"agv_1", graph.findStation("Dock-1"), 0.0, true});
   planner.updateVehicle({"agv_2", graph.findStation("Dock-2"), 0.0, true});
   const std::vector<Dispatch> first = planner.dispatch();
@@ -181,6 +181,18 @@ TEST(PlannerRecoveryTest, MissionsHeldAreTakenAndThoseNobodyHoldsArePendingAgain
   EXPECT_NE(changes[0].find("held by agv_2: assigned"), std::string::npos) << changes[0];
   EXPECT_NE(changes[1].find("no order has"), std::string::npos) << changes[1];
   EXPECT_NE(changes[2].find("held by no vehicle"), std::string::npos) << changes[2];
+  // A mission of a loading group not yet released cannot be held: said, not thrown.
+  MissionId later = -1;
+  for (const Mission& m : planner.book().plan().missions)
+    if (planner.book().state(m.id) == MissionState::Pending && !planner.book().mayDeliver(m.id))
+      later = m.id;
+  ASSERT_GE(later, 0);
+  const std::vector<std::string> refused = planner.reconcile({{first[0].vehicle, first[0].mission, first[0].input},
+                                                              {first[1].vehicle, other, NodeId(-1)},
+                                                              {"agv_3", later, NodeId(-1)}});
+  ASSERT_EQ(refused.size(), 1u);
+  EXPECT_NE(refused[0].find("not taken"), std::string::npos) << refused[0];
+  EXPECT_EQ(planner.book().state(later), MissionState::Pending);
   // As it stands, nothing changes.
   EXPECT_TRUE(
     planner.reconcile({{first[0].vehicle, first[0].mission, first[0].input}, {first[1].vehicle, other, NodeId(-1)}})

@@ -65,7 +65,8 @@ public:
   /// restart or a lost message. A held mission still pending here was dispatched by a predecessor (a planner
   /// that restarted): it is taken as assigned to its vehicle. An assigned one that nobody holds was dropped by
   /// the scheduler: it is pending again. Only valid for a view as of every event taken in and every
-  /// dispatch this planner made. @return one line per mission changed, for the log.
+  /// dispatch this planner made. Never throws: a held mission it cannot take (unknown, or of a loading group not
+  /// yet released) is a line of the result. @return one line per mission changed, for the log.
   std::vector<std::string> reconcile(const std::vector<HeldMission>& held);
   /// One held mission of reconcile(), without the check of the others: e.g. a predecessor's mission picked.
   /// @return what changed ("" if nothing). @throws std::out_of_range for a mission no order has.
