@@ -210,11 +210,7 @@ std::optional<warehouse_msgs::GetMissionRecord::Response> MissionPlannerRos::tak
     return std::nullopt;
   }
   for (const warehouse_msgs::PalletEvent& event : record.response.events)
-    if (event.seq == events_seen_ + 1)
-    {
-      apply(event);
-      events_seen_ = event.seq;
-    }
+    takeInOrder(event);
   std::vector<HeldMission> held;
   for (const warehouse_msgs::Assignment& a : record.response.held)
     held.push_back({a.vehicle, static_cast<MissionId>(a.mission.id), graph_->findStation(a.mission.input_station)});
@@ -255,13 +251,17 @@ void MissionPlannerRos::onPalletEvent(const warehouse_msgs::PalletEvent& event)
   }
   if (event.seq > events_seen_ + 1)
     takeRecord();  // some were lost on the way (a full queue, a restart): the scheduler has them
-  if (event.seq == events_seen_ + 1)
-  {
-    apply(event);
-    events_seen_ = event.seq;
-  }
+  takeInOrder(event);
   // Numbered events are answered with the states that follow them, in one go.
   answerPending();
+}
+
+void MissionPlannerRos::takeInOrder(const warehouse_msgs::PalletEvent& event)
+{
+  if (event.seq != events_seen_ + 1)
+    return;  // one taken already (live and from the record), or one a gap keeps back
+  apply(event);
+  events_seen_ = event.seq;
 }
 
 void MissionPlannerRos::apply(const warehouse_msgs::PalletEvent& event)

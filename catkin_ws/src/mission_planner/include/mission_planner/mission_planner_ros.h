@@ -48,7 +48,9 @@ private:
   void onGraph(const warehouse_msgs::WarehouseGraph& message);
   void onVehicles(const warehouse_msgs::VehicleStateArray& message);
   void onPalletEvent(const warehouse_msgs::PalletEvent& event);
-  /// One pallet event into the planner (live, or from the scheduler's record).
+  /// A numbered pallet event, live or from the scheduler's record: applied only if it is the next in seq order.
+  void takeInOrder(const warehouse_msgs::PalletEvent& event);
+  /// One pallet event into the planner.
   void apply(const warehouse_msgs::PalletEvent& event);
   /// A planner that starts mid-run, or missed events: takes the events it missed and (at its start) the missions
   /// the vehicles hold from the scheduler's record (service mission_record). @return the record, or nothing if
