@@ -328,7 +328,7 @@ bool FleetRos::statesCaughtUp() const
   std::vector<LinkView> links;
   for (std::size_t v = 0; v < sessions_.size(); ++v)
   {
-    if (!sessions_[v] || cut_state_[v] == 1)  // its bridge is down, or its link cut
+    if (!sessions_[v] || linkCut(v))  // its bridge is down, or its link cut
     {
       links.push_back({world_->vehicleName(v), sent_[v], 0, false, broken_[v] != 0, true});
       continue;
@@ -342,7 +342,7 @@ bool FleetRos::statesCaughtUp() const
 bool FleetRos::linksIdle() const
 {
   for (std::size_t v = 0; v < sessions_.size(); ++v)
-    if (sessions_[v] && cut_state_[v] != 1 &&
+    if (sessions_[v] && !linkCut(v) &&
         (!sessions_[v]->client().connected() || sessions_[v]->client().unacknowledged() > 0))
       return false;
   return true;
@@ -367,7 +367,7 @@ bool FleetRos::answered(bool caught_up, double wall)
 
 void FleetRos::send(const SimEvent& event)
 {
-  if (cut_state_[event.vehicle] == 1)
+  if (linkCut(event.vehicle))
   {
     held_[event.vehicle].push_back(event);
     return;
@@ -395,7 +395,7 @@ void FleetRos::onTick(const ros::WallTimerEvent&)
   std::size_t commands = 0;
   for (std::size_t v = 0; v < sessions_.size(); ++v)
   {
-    if (!sessions_[v] || cut_state_[v] == 1)
+    if (!sessions_[v] || linkCut(v))
       continue;
     sessions_[v]->client().poll(wall);
     commands += sessions_[v]->takeCommands();

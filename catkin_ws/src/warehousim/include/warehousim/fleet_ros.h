@@ -73,6 +73,8 @@ private:
   /// A vehicle whose offline= fault is due loses its link, keeping its session, or gets it back and resumes
   /// (one per call); whether one did.
   bool cutLink();
+  /// Whether the vehicle's link is cut now: its client is not polled, its reports are held, its commands wait.
+  bool linkCut(std::size_t v) const { return cut_state_[v] == 1; }
   void onTick(const ros::WallTimerEvent& event);
   /// Opens one GoTo session per vehicle once the scheduler's port is known; whether they are open.
   bool connectFleet();
