@@ -125,6 +125,7 @@ void ControllerRos::onLiftState(const warehouse_msgs::LiftState& msg)
   status.command_count = msg.command_count;
   status.up = msg.up;
   status.busy = msg.busy;
+  status.loaded = msg.loaded;
   status.ok = msg.ok;
   status.reason = msg.reason;
   lift_.status(status);
@@ -147,7 +148,7 @@ void ControllerRos::onFollowGoal()
 {
   const auto goal = follow_server_->acceptNewGoal();
   releaseOther(Source::FollowPath);
-  if (lift_.active())
+  if (lift_.travelling(ros::Time::now().toSec()))
   {
     warehouse_msgs::FollowPathResult result;
     result.reason = "busy: the lift is moving";
@@ -179,7 +180,7 @@ void ControllerRos::onMoveBaseGoal()
   if (!frame.empty() && frame != controller_.params().map_frame)
     refused =
       "move_base: goals in frame '" + frame + "' are not supported, only '" + controller_.params().map_frame + "'";
-  else if (lift_.active())
+  else if (lift_.travelling(ros::Time::now().toSec()))
     refused = "busy: the lift is moving";
   else
   {
@@ -227,10 +228,27 @@ void ControllerRos::onLiftGoal()
     lift_server_->setAborted(result, result.reason);
     return;
   }
-  warehouse_msgs::LiftCommand cmd;
-  cmd.up = goal->up;
-  lift_.start(ros::Time::now().toSec(), goal->up);
-  lift_pub_.publish(cmd);
+  warehouse_msgs::LiftResult result;
+  switch (lift_.request(ros::Time::now().toSec(), goal->up))
+  {
+    case LiftTracker::Take::Send:
+    {
+      warehouse_msgs::LiftCommand cmd;
+      cmd.up = goal->up;
+      lift_pub_.publish(cmd);
+      return;
+    }
+    case LiftTracker::Take::Adopted:
+      return;  // the command under way answers this goal
+    case LiftTracker::Take::Done:
+      result.success = true;
+      lift_server_->setSucceeded(result);
+      return;
+    case LiftTracker::Take::Busy:
+      result.reason = "busy: the lift is travelling the other way";
+      lift_server_->setAborted(result, result.reason);
+      return;
+  }
 }
 
 void ControllerRos::onLiftPreempt()

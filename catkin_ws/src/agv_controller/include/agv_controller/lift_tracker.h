@@ -11,8 +11,9 @@ struct LiftStatus
 {
   std::uint32_t command_count = 0;  ///< LiftCommands the driver has received
   bool up = false;
-  bool busy = false;  ///< travelling
-  bool ok = true;     ///< the last command was carried out
+  bool busy = false;    ///< travelling
+  bool loaded = false;  ///< a pallet is on the lift
+  bool ok = true;       ///< the last command was carried out
   std::string reason;
 };
 
@@ -27,8 +28,22 @@ public:
     Failed      ///< refused, or no answer in time: see reason()
   };
 
+  /// What a new goal needs (request()).
+  enum class Take
+  {
+    Send,     ///< a command must go to the driver: start() has been called
+    Adopted,  ///< the command under way (its goal preempted) goes the same way: its answer answers this goal
+    Done,     ///< the lift is where it is asked, with (up) or without (down) a pallet: succeeded at once
+    Busy      ///< the lift is travelling the other way: refused
+  };
+
   explicit LiftTracker(double timeout_s) : timeout_s_(timeout_s) {}
 
+  /// A goal to raise (up) or lower the lift at time. A repeated goal is idempotent: an on-vehicle client
+  /// started again (goto_bridge respawned) sends the LIFT under way once more, and a second command to a
+  /// driver still travelling is refused ("lift busy"), one after the first is done fails ("not carrying a
+  /// pallet"); either would fail a mission whose pallet is fine.
+  Take request(double time, bool up);
   /// The driver's latest state (before or after a command).
   void status(const LiftStatus& status);
   /// A command to raise (up) or lower is being sent at time; the next count answers it.
@@ -39,9 +54,15 @@ public:
   Outcome poll(double time);
   const std::string& reason() const { return reason_; }
   bool active() const { return outcome_ == Outcome::Pending; }
+  /// The lift may be moving at time: a command not yet answered, or the driver says it travels. Unlike
+  /// active(), true also for a command whose goal was preempted.
+  bool travelling(double time) const;
 
 private:
   double timeout_s_;
+  bool known_ = false;  ///< a state has been received
+  LiftStatus last_;     ///< the latest state
+  bool sent_ = false;   ///< a command has been sent (up_ says which way)
   std::uint32_t known_count_ = 0;
   std::uint32_t expected_ = 0;
   bool up_ = false;
