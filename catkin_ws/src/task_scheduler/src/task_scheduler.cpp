@@ -654,13 +654,21 @@ void TaskScheduler::onLifted(const std::string& id, std::uint64_t ref, bool ok, 
   v.lift_ref = 0;
   replan_due_ = true;
   const int mission = v.mission->id;
+  if (!ok && v.loaded)
+  {
+    // The pallet is still on board: giving the mission back would have it picked a second time at its station
+    // (a planner that knows it picked refuses, and the pallet is lost). A vehicle that cannot put its pallet down
+    // is broken: the pallet is reported stranded, with where and why, and made again.
+    retire(id, "its pallet could not be put down: " + reason, now);
+    return;
+  }
   if (!ok)
   {
     // Nothing is lost: the mission goes back to the planner with the reason, the vehicle home; so does the
     // next one, planned from where this one would have ended.
     v.mission.reset();
     v.phase = VehiclePhase::Idle;
-    v.want_route = !v.loaded;
+    v.want_route = true;
     listener_.onMissionFailed(id, mission, reason, now);
     if (v.next_mission)
     {

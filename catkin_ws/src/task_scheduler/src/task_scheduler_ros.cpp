@@ -481,11 +481,14 @@ void TaskSchedulerRos::onDelivered(const std::string& vehicle, int mission, doub
 
 void TaskSchedulerRos::onMissionFailed(const std::string& vehicle, int mission, const std::string& reason, double)
 {
+  ROS_WARN_STREAM("task_scheduler: mission " << mission << " of " << vehicle
+                                             << " goes back to the planner: " << reason);
   publishEvent(warehouse_msgs::PalletEvent::RETURNED, vehicle, mission, reason);
 }
 
 void TaskSchedulerRos::onStranded(const std::string& vehicle, int mission, const std::string& reason, double)
 {
+  ROS_WARN_STREAM("task_scheduler: the pallet of mission " << mission << " is stranded: " << reason);
   publishEvent(warehouse_msgs::PalletEvent::STRANDED, vehicle, mission, reason);
 }
 

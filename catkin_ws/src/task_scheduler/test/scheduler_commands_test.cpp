@@ -319,6 +319,35 @@ TEST_F(SchedulerCommands, AVehicleSilentPastTheTimeoutIsRetiredAndItsMissionGive
   EXPECT_FALSE(scheduler.checkSilence(1000.0));
 }
 
+TEST_F(SchedulerCommands, AFailedPickGivesTheMissionBack)
+{
+  double now = 0.0;
+  std::size_t answered = 0;
+  serveAll(scheduler, link, answered, now, [&] { return link.sent[answered].lift; });
+  scheduler.onLifted("agv_1", link.sent[answered].ref, false, "no pallet here", now + 1.0);
+  EXPECT_EQ(listener.failed, 1);
+  EXPECT_EQ(listener.stranded, 0);
+  EXPECT_FALSE(scheduler.reports(now + 1.0).front().broken);
+}
+
+// Found in ODE: a failed drop gave back a mission whose pallet was on board; the planner, which knew it picked,
+// refused it, and the run ended one pallet short with nothing said.
+TEST_F(SchedulerCommands, AFailedDropReportsThePalletStrandedNeverGivesItBackToBePickedAgain)
+{
+  double now = 0.0;
+  std::size_t answered = 0;
+  serveAll(scheduler, link, answered, now, [&] { return link.sent[answered].lift && !link.sent[answered].up; });
+  ASSERT_EQ(listener.picked, 1);
+  ASSERT_LT(answered, link.sent.size());
+  scheduler.onLifted("agv_1", link.sent[answered].ref, false, "not at a truck", now + 1.0);
+  EXPECT_EQ(listener.failed, 0);
+  EXPECT_EQ(listener.stranded, 1);
+  const VehicleReport report = scheduler.reports(now + 1.0).front();
+  EXPECT_TRUE(report.broken);
+  EXPECT_NE(report.fault.find("not at a truck"), std::string::npos);
+  EXPECT_EQ(scheduler.holderOf(7), "");
+}
+
 TEST(SchedulerRecord, TheMissionsHeldAreWhatARestartedPlannerAdopts)
 {
   // Current, then next, with their stations; once delivered, a mission is held by nobody.
