@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Kills a node of a running system with SIGKILL at given instants of simulated time, as a crash would.
 
-Parameters (private): node (e.g. /mission_planner), at_s (a list of /clock times). Each kill waits for the
-node to be back (respawned: another pid) after the previous one. What it did goes to ~killed: one
+Parameters (private): node (e.g. /mission_planner), at_s (a list of /clock times), and optionally
+while_lifting (a warehouse_msgs/LiftState topic, e.g. /agv_3/lift_state): each kill then waits, from its
+instant on, until that lift is travelling, the moment a restarted goto_bridge must not turn into a failed
+lift. Each kill waits for the node to be back (respawned: another pid) after the previous one. What it did goes to ~killed: one
 "pid@t" per kill, so a test can assert the kills happened rather than pass without them.
 """
 import os
@@ -13,6 +15,7 @@ import xmlrpc.client
 import rosgraph
 import rosnode
 import rospy
+from warehouse_msgs.msg import LiftState
 
 
 def node_pid(node):
@@ -42,11 +45,15 @@ def main():
     rospy.init_node("kill_node")
     node = rospy.get_param("~node")
     instants = sorted(float(t) for t in rospy.get_param("~at_s"))
+    lifting = [False]
+    lift_topic = rospy.get_param("~while_lifting", "")
+    if lift_topic:
+        rospy.Subscriber(lift_topic, LiftState, lambda msg: lifting.__setitem__(0, msg.busy))
     killed = []
     rospy.set_param("~killed", killed)
     last_pid = None
     for at in instants:
-        while not rospy.is_shutdown() and rospy.get_time() < at:
+        while not rospy.is_shutdown() and (rospy.get_time() < at or (lift_topic and not lifting[0])):
             time.sleep(0.01)  # wall time: the simulated clock may run much faster
         pid = None
         while not rospy.is_shutdown() and (pid is None or pid == last_pid):
