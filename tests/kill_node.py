@@ -4,8 +4,8 @@
 Parameters (private): node (e.g. /mission_planner), at_s (a list of /clock times), and optionally
 while_lifting (a warehouse_msgs/LiftState topic, e.g. /agv_3/lift_state): each kill then waits, from its
 instant on, until that lift is travelling, the moment a restarted goto_bridge must not turn into a failed
-lift. Each kill waits for the node to be back (respawned: another pid) after the previous one. What it did goes to ~killed: one
-"pid@t" per kill, so a test can assert the kills happened rather than pass without them.
+lift. Each kill waits for the node to be back (respawned: another pid) after the previous one. What it did
+goes to ~killed: one "pid@t" per kill, so a test can assert the kills happened rather than pass without them.
 """
 import os
 import signal
