@@ -22,7 +22,7 @@ TEST(LiftTrackerTest, TheStateAnsweringTheCommandDecides)
 {
   LiftTracker tracker(10.0);
   tracker.status(state(4, false, false));
-  tracker.start(0.0, true);
+  ASSERT_EQ(tracker.request(0.0, true), LiftTracker::Take::Send);
   EXPECT_EQ(tracker.poll(0.1), LiftTracker::Outcome::Pending);
   tracker.status(state(4, false, false));  // an older answer: not ours
   EXPECT_EQ(tracker.poll(0.2), LiftTracker::Outcome::Pending);
@@ -36,7 +36,7 @@ TEST(LiftTrackerTest, TheStateAnsweringTheCommandDecides)
 TEST(LiftTrackerTest, ARefusalFailsWithItsReason)
 {
   LiftTracker tracker(10.0);
-  tracker.start(0.0, true);
+  ASSERT_EQ(tracker.request(0.0, true), LiftTracker::Take::Send);
   tracker.status(state(1, false, false, false, "no pallet here"));
   EXPECT_EQ(tracker.poll(0.1), LiftTracker::Outcome::Failed);
   EXPECT_EQ(tracker.reason(), "no pallet here");
@@ -45,7 +45,7 @@ TEST(LiftTrackerTest, ARefusalFailsWithItsReason)
 TEST(LiftTrackerTest, NoAnswerTimesOut)
 {
   LiftTracker tracker(2.0);
-  tracker.start(1.0, false);
+  ASSERT_EQ(tracker.request(1.0, false), LiftTracker::Take::Send);
   EXPECT_EQ(tracker.poll(2.9), LiftTracker::Outcome::Pending);
   EXPECT_EQ(tracker.poll(3.1), LiftTracker::Outcome::Failed);
   EXPECT_NE(tracker.reason().find("no answer"), std::string::npos);

@@ -46,19 +46,19 @@ public:
   Take request(double time, bool up);
   /// The driver's latest state (before or after a command).
   void status(const LiftStatus& status);
-  /// A command to raise (up) or lower is being sent at time; the next count answers it.
-  void start(double time, bool up);
   /// Drops the outstanding command (the lift may still move).
   void cancel() { outcome_ = Outcome::Idle; }
   /// The outcome at time; Succeeded and Failed are reported once, then Idle.
   Outcome poll(double time);
   const std::string& reason() const { return reason_; }
-  bool active() const { return outcome_ == Outcome::Pending; }
-  /// The lift may be moving at time: a command not yet answered, or the driver says it travels. Unlike
-  /// active(), true also for a command whose goal was preempted.
+  /// The lift may be moving at time: a command not yet answered, or the driver says it travels; true also for a
+  /// command whose goal was preempted.
   bool travelling(double time) const;
 
 private:
+  /// A command to raise (up) or lower is being sent at time; the next count answers it.
+  void start(double time, bool up);
+
   double timeout_s_;
   bool known_ = false;  ///< a state has been received
   LiftStatus last_;     ///< the latest state
