@@ -298,6 +298,9 @@ TEST(BridgeTest, ALinkDropResumesWithoutLostOrRepeatedReports)
                            started_offline = true;
                          return scheduler.reports.size() >= 4;
                        }));
+  // The acknowledgements come back in their own time (a loaded machine: once more than 0.3 s); then a while
+  // longer, in which a repeated report would show.
+  runUntil(&scheduler, bridge, vehicle, [&] { return bridge.client().unacknowledged() == 0; });
   runUntil(
     &scheduler, bridge, vehicle, [] { return false; }, 0.3);
   const std::vector<std::string> expected{"ARRIVED 1 node 1", "ARRIVED 2 node 2", "ARRIVED 3 node 3", "LIFTED 4 ok"};
