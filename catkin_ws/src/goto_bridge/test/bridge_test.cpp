@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
@@ -33,7 +34,8 @@ const task_scheduler::GotoKey kFleetKey = {1,  2,  3,  4,  5,  6,  7,  8,  9,  1
 /// A key file with key in the test's temporary directory; its path.
 std::string writeKeyFile(const std::string& name, const task_scheduler::GotoKey& key)
 {
-  const std::string path = ::testing::TempDir() + "goto_bridge_test_" + name + ".key";
+  const std::string path =
+    ::testing::TempDir() + "goto_bridge_test_" + std::to_string(::getpid()) + "_" + name + ".key";
   std::ofstream(path) << task_scheduler::keyHex(key) << "\n";
   return path;
 }
@@ -298,9 +300,7 @@ TEST(BridgeTest, ALinkDropResumesWithoutLostOrRepeatedReports)
                            started_offline = true;
                          return scheduler.reports.size() >= 4;
                        }));
-  // The acknowledgements come back in their own time (a loaded machine: once more than 0.3 s); then a while
-  // longer, in which a repeated report would show.
-  runUntil(&scheduler, bridge, vehicle, [&] { return bridge.client().unacknowledged() == 0; });
+  // A while longer, in which a repeated report would show.
   runUntil(
     &scheduler, bridge, vehicle, [] { return false; }, 0.3);
   const std::vector<std::string> expected{"ARRIVED 1 node 1", "ARRIVED 2 node 2", "ARRIVED 3 node 3", "LIFTED 4 ok"};
@@ -309,7 +309,9 @@ TEST(BridgeTest, ALinkDropResumesWithoutLostOrRepeatedReports)
   EXPECT_EQ(vehicle.paths.size(), 2u);
   EXPECT_FALSE(started_offline);
   EXPECT_GT(reconnected_at, dropped_at);
-  EXPECT_EQ(bridge.client().unacknowledged(), 0u);
+  // Poses are sequenced too and one goes out every 0.1 s, so one may be in flight at any instant: what must
+  // hold is that everything gets acknowledged, not that nothing is in flight when we look.
+  EXPECT_TRUE(runUntil(&scheduler, bridge, vehicle, [&] { return bridge.client().unacknowledged() == 0; }));
   EXPECT_NEAR(vehicle.driven, 2.0, 1e-6);
 }
 

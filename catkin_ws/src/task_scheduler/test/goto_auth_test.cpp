@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cctype>
 #include <cstdio>
@@ -25,7 +26,7 @@ GotoKey exampleFleetKey()
 
 std::string tempPath(const std::string& name)
 {
-  return ::testing::TempDir() + "goto_auth_test_" + name;
+  return ::testing::TempDir() + "goto_auth_test_" + std::to_string(::getpid()) + "_" + name;
 }
 
 std::string writeFile(const std::string& name, const std::string& content)

@@ -1,6 +1,7 @@
 #include "warehouse_status/status_report.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
@@ -56,7 +57,7 @@ TEST(StatusReportTest, MarkdownHasTheRow)
 
 TEST(StatusReportTest, WriteReportWritesBothFilesOrNamesTheProblem)
 {
-  const std::string dir = ::testing::TempDir() + "/warehouse_status_report_test";
+  const std::string dir = ::testing::TempDir() + "/warehouse_status_report_test_" + std::to_string(::getpid());
   std::filesystem::remove_all(dir);
   EXPECT_EQ(writeReport(deliveredOne(), dir + "/nested", "run"), "");
   EXPECT_TRUE(std::filesystem::exists(dir + "/nested/run.yaml"));
