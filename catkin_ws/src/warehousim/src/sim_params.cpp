@@ -33,8 +33,8 @@ std::string SimParams::validate() const
     return "production_delay_s: must be a finite number >= 0";
   if (!positive(deadlock_timeout_s))
     return "deadlock_timeout_s: must be a positive finite number";
-  if (!(step_s > 0.0 && step_s <= 0.5))
-    return "step_s: must be in (0, 0.5]";
+  if (!(step_s >= 1e-6 && step_s <= 0.5))  // the clock counts nanoseconds
+    return "step_s: must be in [1e-6, 0.5]";
   if (!positive(vehicle_length))
     return "vehicle_length: must be a positive finite number";
   if (!positive(vehicle_width))

@@ -339,7 +339,8 @@ std::vector<SimEvent> SimWorld::step()
     }
     move(v, events);
   }
-  now_ += params_.step_s;
+  now_ns_ += std::llround(params_.step_s * 1e9);
+  now_ = static_cast<double>(now_ns_ / 1000000000) + 1e-9 * static_cast<double>(now_ns_ % 1000000000);
   return events;
 }
 

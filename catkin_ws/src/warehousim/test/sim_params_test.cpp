@@ -42,6 +42,7 @@ TEST(SimParamsTest, InvalidFieldsAreNamed)
   expectRejected([](auto& p) { p.production_delay_s = -1.0; }, "production_delay_s");
   expectRejected([](auto& p) { p.deadlock_timeout_s = 0.0; }, "deadlock_timeout_s");
   expectRejected([](auto& p) { p.step_s = 0.0; }, "step_s");
+  expectRejected([](auto& p) { p.step_s = 1e-12; }, "step_s");  // would round to no time at all
   expectRejected([](auto& p) { p.vehicle_length = 0.0; }, "vehicle_length");
   expectRejected([](auto& p) { p.vehicle_width = -1.0; }, "vehicle_width");
   expectRejected([](auto& p) { p.following_gap = -1.0; }, "following_gap");

@@ -367,6 +367,22 @@ TEST(MonitorTest, SeesCollisionsItself)
   EXPECT_NE(monitor.report()[0].find("collision between agv_1 and agv_2"), std::string::npos);
 }
 
+TEST(SimWorldTest, TheClockIsWholeNanosecondsAsRosTimeSeesThem)
+{
+  // ros::Time::toSec() of the /clock the fleet node publishes is sec + 1e-9 * nsec; the batch run must compute with
+  // that very double, or a tie in the scheduler's planning breaks one way in the batch run and the other via ROS.
+  Line line;
+  SimWorld world(line.graph, SimParams(), 1);
+  double summed = 0.0;
+  for (int k = 0; k < 24388; ++k)
+  {
+    world.step();
+    summed += SimParams().step_s;
+  }
+  EXPECT_EQ(world.now(), 1219.0 + 1e-9 * 400000000.0);
+  EXPECT_NE(summed, world.now()) << "a sum of steps drifts in the last bits: the reason for counting nanoseconds";
+}
+
 TEST(MonitorTest, DeadlockIsNobodyMovingWithMissionsLeft)
 {
   Line line;

@@ -141,6 +141,10 @@ private:
   std::vector<Vehicle> vehicles_;
   std::vector<Station> loading_;
   std::vector<Delivery> deliveries_;
+  /// The clock counts whole nanoseconds, and now_ is what ros::Time::toSec() makes of them: the scheduler
+  /// behind ROS (time from /clock) then computes with the very doubles the batch run does, and a tie in its
+  /// planning breaks the same way in both (a sum of 0.05 s steps would differ from it in the last bits).
+  std::int64_t now_ns_ = 0;
   double now_ = 0.0;
   double last_activity_ = 0.0;
   int next_pallet_ = 0;
