@@ -3,7 +3,7 @@
   <arg name="scenario" default="$(find mission_planner)/../../../orders/s1"/>
   <arg name="method" default="munkres_sa"/>
   <arg name="release" default="on_group_done"/>
-  <arg name="dispatch_busy" default="true" doc="give a busy vehicle its next mission (false: the paper's, idle only)"/>
+  <arg name="dispatch_busy" default="false" doc="give a busy vehicle its next mission (false: the paper's, idle only)"/>
   <arg name="cost" default="time" doc="what a pair costs: time, or distance (the paper's)"/>
   <arg name="respawn" default="false" doc="start the node again when it dies: it takes the pallet events it missed
        and the missions the vehicles hold from the task scheduler (service mission_record); false: its death ends

@@ -16,9 +16,9 @@
   <arg name="vehicles" default="0"/>
   <arg name="planner" default="munkres_sa"/>
   <arg name="supervisor" default="tpg" doc="tpg, or the paper's family: modified_banker, banker, lookahead"/>
-  <!-- With tpg the planner gives busy vehicles their next mission and weighs time; the Banker family runs the
-       paper's planner (idle vehicles, distances). -->
-  <arg name="dispatch_busy" default="$(eval supervisor == 'tpg')"/>
+  <!-- With tpg the planner weighs time, with the Banker family distances (the paper's); it dispatches idle
+       vehicles only (dispatch_busy: busy ones get their next mission early, slower on every map measured). -->
+  <arg name="dispatch_busy" default="false"/>
   <arg name="cost" default="$(eval 'time' if supervisor == 'tpg' else 'distance')"/>
   <arg name="release" default="on_group_done"/>
   <arg name="planner_respawn" default="false" doc="start mission_planner again when it dies mid-run"/>

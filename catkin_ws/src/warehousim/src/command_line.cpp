@@ -27,7 +27,7 @@ po::options_description describe(CommandLine& line, int& vehicles, bool& dispatc
     "release", po::value(&config.planner.release)->default_value(config.planner.release), "on_group_done, on_pickup")(
     "cost", po::value(&cost), "what a mission costs the planner: distance or time (default: time with tpg)")(
     "dispatch-busy", po::value(&dispatch_busy),
-    "give busy vehicles their next mission (default: 1 with tpg, 0 otherwise: the paper's)")(
+    "give busy vehicles their next mission (default 0: idle ones only, the paper's)")(
     "vehicles", po::value(&vehicles)->default_value(0), "vehicles (0: one per dock)")(
     "speed", po::value(&config.sim.speed)->default_value(config.sim.speed), "m/s")(
     "seed", po::value(&config.sim.seed)->default_value(config.sim.seed), "first seed")(

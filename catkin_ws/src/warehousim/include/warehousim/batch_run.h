@@ -26,7 +26,7 @@ struct RunConfig
 };
 
 /// Sets the supervisor and the planner's settings that go with it, as the launch files do: with tpg the planner
-/// gives busy vehicles their next mission and costs pairs in time; with the others it works as the paper's.
+/// costs pairs in time, with the others in distance, as the paper's; it dispatches idle vehicles only.
 void selectSupervisor(RunConfig& config, const std::string& supervisor);
 /// The scheduler's vehicles as the planner takes them: broken-down ones leave the planner, and what they block is
 /// closed to its planning.
