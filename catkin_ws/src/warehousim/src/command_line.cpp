@@ -15,7 +15,7 @@ po::options_description describe(CommandLine& line, int& vehicles, bool& dispatc
   RunConfig& config = line.config;
   po::options_description options(
     "warehousim --map MAP.mif --orders DIR [--planner NAME] [--supervisor NAME] [--release NAME] [--vehicles N] "
-    "[--speed V] [--seed S] [--runs R] [--json OUT] [--cost NAME] [--dispatch-busy 0|1] [--single-lane] [--roadmaps] "
+    "[--speed V] [--seed S] [--runs R] [--json OUT] [--cost NAME] [--dispatch-busy 0|1] [--tpg-orders N] [--tpg-slack S] [--single-lane] [--roadmaps] "
     "[--faults SPEC]");
   // --vehicles is read as a signed number: a size_t would take "-1" as 18446744073709551615.
   options.add_options()("help,h", "this help")("map", po::value(&line.map), "floorplan")(
@@ -28,6 +28,10 @@ po::options_description describe(CommandLine& line, int& vehicles, bool& dispatc
     "cost", po::value(&cost), "what a mission costs the planner: distance or time (default: time with tpg)")(
     "dispatch-busy", po::value(&dispatch_busy),
     "give busy vehicles their next mission (default 0: idle ones only, the paper's)")(
+    "tpg-orders", po::value(&config.scheduler.tpg_orders)->default_value(config.scheduler.tpg_orders),
+    "tpg: priority orders a joint re-plan tries (task_scheduler's ~tpg_orders)")(
+    "tpg-slack", po::value(&config.scheduler.tpg_slack_s)->default_value(config.scheduler.tpg_slack_s),
+    "tpg: how long a new plan may keep a planned visit waiting, s (~tpg_slack_s)")(
     "vehicles", po::value(&vehicles)->default_value(0), "vehicles (0: one per dock)")(
     "speed", po::value(&config.sim.speed)->default_value(config.sim.speed), "m/s")(
     "seed", po::value(&config.sim.seed)->default_value(config.sim.seed), "first seed")(
@@ -95,6 +99,10 @@ CommandLine parseCommandLine(int argc, const char* const argv[])
   const std::string invalid = line.config.sim.validate();
   if (!invalid.empty())
     throw std::invalid_argument("warehousim: --" + invalid);
+  // The scheduler's own names (--tpg-orders is its tpg_orders), as its ROS parameters are called.
+  const std::string scheduler_invalid = line.config.scheduler.validate();
+  if (!scheduler_invalid.empty())
+    throw std::invalid_argument("warehousim: scheduler parameter " + scheduler_invalid);
   return line;
 }
 

@@ -49,6 +49,8 @@ TEST(CommandLineTest, BadValuesAreNamed)
   EXPECT_EQ(errorOf({"--speed", "nan"}), "warehousim: --speed: must be a positive finite number of m/s");
   EXPECT_EQ(errorOf({"--speed", "-0.5"}), "warehousim: --speed: must be a positive finite number of m/s");
   EXPECT_EQ(errorOf({"--runs", "0"}), "warehousim: --runs must be >= 1, not 0");
+  EXPECT_EQ(errorOf({"--tpg-orders", "0"}), "warehousim: scheduler parameter tpg_orders: must be >= 1");
+  EXPECT_EQ(errorOf({"--tpg-slack", "inf"}), "warehousim: scheduler parameter tpg_slack_s: must be >= 0 and finite");
   EXPECT_NE(errorOf({"--vehicles", "many"}).find("vehicles"), std::string::npos);
   EXPECT_NE(errorOf({"--bogus"}).find("bogus"), std::string::npos);
   const char* no_orders[] = {"warehousim", "--map", "m.mif"};
