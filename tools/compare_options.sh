@@ -5,7 +5,8 @@
 # clean (a pallet missing, a deadlock or collision), and the scenarios' mean times.
 #   tools/compare_options.sh NAME_A "OPTIONS_A" NAME_B "OPTIONS_B"
 #   tools/compare_options.sh idle_only "--dispatch-busy 0" busy_too "--dispatch-busy 1"
-# Part of `make bench` (tools/run_benchmarks.sh); never fails on time.
+# SIM_A and SIM_B (default SIM, the devel build) compare two builds instead, e.g. SIM_A a wrapper that runs an older
+# warehousim with its libraries on LD_LIBRARY_PATH. Part of `make bench` (tools/run_benchmarks.sh); never fails on time.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 if [ $# -ne 4 ]; then
@@ -14,6 +15,7 @@ if [ $# -ne 4 ]; then
 fi
 name_a=$1 opts_a=$2 name_b=$3 opts_b=$4
 sim=${SIM:-catkin_ws/devel/lib/warehousim/warehousim}
+sim_a=${SIM_A:-$sim} sim_b=${SIM_B:-$sim}
 halls=${HALLS:-120}
 work=${WORK:-catkin_ws/build/halls}
 field() { grep -o " $1=[0-9.]*" | head -1 | cut -d= -f2; }
@@ -24,9 +26,9 @@ for seed in $(seq 1 "$halls"); do
   dir=$work/$seed
   [ -f "$dir/hall.mif" ] || /usr/bin/python3 maps/generate.py --seed "$seed" --out "$dir" >/dev/null
   # shellcheck disable=SC2086  # the options are words
-  a=$($sim --map "$dir/hall.mif" --orders "$dir/orders" $opts_a 2>&1 | grep " time_s=")
+  a=$($sim_a --map "$dir/hall.mif" --orders "$dir/orders" $opts_a 2>&1 | grep " time_s=")
   # shellcheck disable=SC2086
-  b=$($sim --map "$dir/hall.mif" --orders "$dir/orders" $opts_b 2>&1 | grep " time_s=")
+  b=$($sim_b --map "$dir/hall.mif" --orders "$dir/orders" $opts_b 2>&1 | grep " time_s=")
   ta=$(echo " $a" | field time_s) tb=$(echo " $b" | field time_s) lb=$(echo " $a" | field lb_tight_s)
   if [ -z "$ta" ] || [ -z "$tb" ] || [ -z "$lb" ]; then
     broken=$((broken + 1))
@@ -46,9 +48,9 @@ awk -v n=$n -v ra=$ra -v rb=$rb -v wa=$wa -v wb=$wb -v broken=$broken -v dirty=$
     n, a, ra / n, b, rb / n, a, wa, b, wb, broken, dirty }'
 for s in s1 s2 s3; do
   for side in a b; do
-    if [ $side = a ]; then name=$name_a opts=$opts_a; else name=$name_b opts=$opts_b; fi
+    if [ $side = a ]; then name=$name_a opts=$opts_a run=$sim_a; else name=$name_b opts=$opts_b run=$sim_b; fi
     # shellcheck disable=SC2086
-    echo "  vmac2011 $s $name: $($sim --map maps/vmac2011.mif --orders orders/$s $opts --runs 10 2>&1 |
+    echo "  vmac2011 $s $name: $($run --map maps/vmac2011.mif --orders orders/$s $opts --runs 10 2>&1 |
       grep -o ' time_s=[0-9.]*')"
   done
 done

@@ -44,6 +44,24 @@ TimeCosts MissionPlanner::timeCosts() const
   return costs;
 }
 
+double MissionPlanner::stillToDrive(const std::string& vehicle, map_processing::NodeId at) const
+{
+  const auto mission = mission_of_.find(vehicle);
+  const auto end = ends_at_.find(vehicle);
+  if (at == map_processing::kNoNode || mission == mission_of_.end() || end == ends_at_.end())
+    return 0.0;
+  double metres = 0.0;
+  map_processing::NodeId from = at;
+  const auto input = input_of_.find(mission->second);
+  if (book_.state(mission->second) == MissionState::Assigned && input != input_of_.end())
+  {
+    metres += graph_->shortestPath(from, input->second).length;
+    from = input->second;
+  }
+  metres += graph_->shortestPath(from, end->second).length;
+  return std::isfinite(metres) ? metres : 0.0;
+}
+
 void MissionPlanner::removeVehicle(const std::string& name)
 {
   vehicles_.erase(
@@ -133,7 +151,14 @@ void MissionPlanner::updateVehicle(const VehicleStatus& status)
     ends_at_.erase(status.name);
   }
   else if (ends_at_.count(status.name) > 0)
+  {
     known.from = ends_at_.at(status.name);  // busy with our mission: it starts the next one at its truck
+    // Weighed in time, it is free only once it gets there: a vehicle idle at a truck is not worse than one that
+    // will end at that truck in two minutes (counted as 0 m, it left idle vehicles without work while missions
+    // waited for busy ones: S2 seed 1, agv_4 idle at Truck-1 from 239 to 292 s with two missions pending).
+    if (time_)
+      known.remaining_m = stillToDrive(status.name, status.from);
+  }
   const auto it =
     std::find_if(vehicles_.begin(), vehicles_.end(), [&](const VehicleStatus& v) { return v.name == status.name; });
   if (it == vehicles_.end())

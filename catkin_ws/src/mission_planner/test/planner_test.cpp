@@ -203,6 +203,29 @@ TEST(MissionPlannerTest, OnlyIdleVehiclesAreDispatched)
   EXPECT_EQ(planner.dispatch().size(), 1u);
 }
 
+TEST(MissionPlannerTest, WeighedInTimeABusyVehicleCountsWhatItStillDrives)
+{
+  // Two pallets of A for Truck-1. agv_2 takes the first at its dock; then agv_1 comes online at its own. Counted as
+  // if agv_2 stood at the truck already (0 m still to drive), agv_2 was the better vehicle for the second pallet,
+  // so nobody was dispatched and agv_1 stayed idle (S2 seed 1: agv_4 idle at Truck-1 from 239 to 292 s with two
+  // missions pending). It still has to drive to Loading-A and then the truck: agv_1 is the one.
+  const auto& graph = vmac2011();
+  MissionPlan plan;
+  plan.missions = {{0, "A", "Truck-1", 1, 0}, {1, "A", "Truck-1", 1, 0}};
+  plan.groups["Truck-1"] = {{1, {0, 1}}};
+  PlannerParams params;
+  params.method = "munkres";
+  params.cost = "time";
+  MissionPlanner planner(graph, plan, params);
+  planner.updateVehicle({"agv_2", graph.findStation("Dock-2"), 0.0, true});
+  ASSERT_EQ(planner.dispatch().size(), 1u);
+  planner.updateVehicle({"agv_2", graph.findStation("Dock-2"), 0.0, false});
+  planner.updateVehicle({"agv_1", graph.findStation("Dock-1"), 0.0, true});
+  const std::vector<Dispatch> next = planner.dispatch();
+  ASSERT_EQ(next.size(), 1u) << "the idle vehicle is left without the mission";
+  EXPECT_EQ(next[0].vehicle, "agv_1");
+}
+
 TEST(MissionPlannerTest, UnreachableMissionsAreReportedNotLost)
 {
   // A graph whose only loading station is cut off from the truck.

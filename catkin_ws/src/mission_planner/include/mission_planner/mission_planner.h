@@ -86,6 +86,9 @@ private:
 
   /// Time costs now: each station's service time and the queue already on its way there.
   TimeCosts timeCosts() const;
+  /// Metres a busy vehicle, last reported at `at`, still drives to finish the mission it holds: to the station if
+  /// the pallet is not yet picked, then to the truck; 0 when that is unknown.
+  double stillToDrive(const std::string& vehicle, map_processing::NodeId at) const;
 
   const map_processing::LaneGraph& full_graph_;
   std::unique_ptr<map_processing::LaneGraph> closed_;  ///< with what broken-down vehicles block closed, if any
