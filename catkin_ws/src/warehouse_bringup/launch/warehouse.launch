@@ -17,7 +17,7 @@
   <arg name="planner" default="munkres_sa"/>
   <arg name="supervisor" default="tpg" doc="tpg, or the paper's family: modified_banker, banker, lookahead"/>
   <!-- With tpg the planner weighs time, with the Banker family distances (the paper's); it dispatches idle
-       vehicles only (dispatch_busy: busy ones get their next mission early, slower on every map measured). -->
+       vehicles only (dispatch_busy: busy ones get their next mission early: slower over 120 generated halls, README). -->
   <arg name="dispatch_busy" default="false"/>
   <arg name="cost" default="$(eval 'time' if supervisor == 'tpg' else 'distance')"/>
   <arg name="release" default="on_group_done"/>

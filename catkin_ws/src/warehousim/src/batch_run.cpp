@@ -142,9 +142,9 @@ void selectSupervisor(RunConfig& config, const std::string& supervisor)
 {
   config.scheduler.supervisor = supervisor;
   const bool tpg = supervisor == "tpg";
-  // Idle vehicles only, with every supervisor: giving busy ones their next mission early was slower with tpg too
-  // once the aisles had two lanes (10 seeds of S1-S3: 693/751/672 s against 728/784/737; 120 generated halls:
-  // time / lb_tight 1.58 against 1.62), as it commits a mission before it is known who frees up first.
+  // Idle vehicles only, with every supervisor: giving busy ones their next mission early is slower with tpg too
+  // (10 seeds of S1-S3: 694/750/638 s against 702/745/642; 120 generated halls: time / lb_tight 1.53 against
+  // 1.54, tools/compare_options.sh), as it commits a mission before it is known who frees up first.
   config.planner.dispatch_busy = false;
   config.planner.cost = tpg ? "time" : "distance";
 }

@@ -15,9 +15,8 @@ po::options_description describe(CommandLine& line, int& vehicles, bool& dispatc
   RunConfig& config = line.config;
   po::options_description options(
     "warehousim --map MAP.mif --orders DIR [--planner NAME] [--supervisor NAME] [--release NAME] [--vehicles N] "
-    "[--speed V] [--seed S] [--runs R] [--json OUT] [--cost NAME] [--dispatch-busy 0|1] [--tpg-orders N] [--tpg-slack "
-    "S] [--single-lane] [--roadmaps] "
-    "[--faults SPEC]");
+    "[--speed V] [--seed S] [--runs R] [--json OUT] [--cost NAME] [--dispatch-busy 0|1] [--tpg-orders N] "
+    "[--tpg-slack S] [--single-lane] [--roadmaps] [--faults SPEC]");
   // --vehicles is read as a signed number: a size_t would take "-1" as 18446744073709551615.
   options.add_options()("help,h", "this help")("map", po::value(&line.map), "floorplan")(
     "orders", po::value(&line.orders), "scenario directory")(
