@@ -4,7 +4,8 @@
 Runs `warehousim` (the batch simulator) for every scenario, planner, supervisor and release
 policy on maps/vmac2011 with 4 vehicles, and each supervisor on the sample halls (maps/dock_row,
 maps/cross_dock, one vehicle per dock); writes the whole table to docs/table3.md, and into README.md
-the summary (the paper's method: munkres_sa, on_group_done, both supervisors of the paper and ours)
+the summary (munkres_sa, each supervisor with its default release: on_pickup with tpg, the paper's
+on_group_done with the others)
 between its table3 markers and the halls between its halls markers. `make table` runs it.
 """
 import concurrent.futures
@@ -49,6 +50,11 @@ def run(scenario, planner, supervisor, release, hall="vmac2011", runs=1, single_
     return figures
 
 
+def default_release(supervisor):
+    """The release policy a supervisor runs with by default (warehousim's selectSupervisor, the launch files)."""
+    return "on_pickup" if supervisor == "tpg" else "on_group_done"
+
+
 def mmss(seconds):
     seconds = int(round(float(seconds)))
     return "%d:%02d" % (seconds // 60, seconds % 60)
@@ -91,7 +97,7 @@ def summary_table(results, single, means):
                     % (scenario.upper(), distance, time, idle, waiting, loading))
         for supervisor, single_lane, label in SUMMARY:
             f = single[(scenario, supervisor)] if single_lane else results[
-                (scenario, "munkres_sa", supervisor, "on_group_done")]
+                (scenario, "munkres_sa", supervisor, default_release(supervisor))]
             mean = means[(scenario, supervisor, single_lane)]
             rows.append("| %s | %s | %.0f m | %s | %s | %.2f | %s%% | %s%% | %d | %s |" % (
                 scenario.upper(), label, float(f["distance_m"]), mmss(f["time_s"]), mmss(mean["time_s"]),
@@ -115,7 +121,7 @@ def halls_table(results):
             "|---|---|---|---|---|---|---|---|---|---|"]
     for hall, docks, _ in HALLS:
         for supervisor in SUPERVISORS:
-            f = results[(hall, "munkres_sa", supervisor, "on_group_done")]
+            f = results[(hall, "munkres_sa", supervisor, default_release(supervisor))]
             rows.append("| %s | %s | %d | %s | %.0f m | %s | %.2f | %s%% | %s%% | %d%s |" % (
                 hall, supervisor, docks, f["pallets"], float(f["distance_m"]),
                 mmss(f["time_s"]), float(f["time_s"]) / float(f["lb_tight_s"]), f["idle_pct"], f["waiting_pct"],
@@ -152,15 +158,16 @@ def main():
                         (scenario, planner, supervisor, release), {})
     for hall, _, _ in HALLS:
         for supervisor in SUPERVISORS:
-            jobs[("all", hall, "munkres_sa", supervisor, "on_group_done")] = (
-                (hall, "munkres_sa", supervisor, "on_group_done"), {"hall": hall})
+            jobs[("all", hall, "munkres_sa", supervisor, default_release(supervisor))] = (
+                (hall, "munkres_sa", supervisor, default_release(supervisor)), {"hall": hall})
     for scenario in ["s1", "s2", "s3"]:
         for supervisor, single_lane, _ in SUMMARY:
             if single_lane:
                 jobs[("single", scenario, supervisor)] = (
-                    (scenario, "munkres_sa", supervisor, "on_group_done"), {"single_lane": True})
+                    (scenario, "munkres_sa", supervisor, default_release(supervisor)), {"single_lane": True})
             jobs[("mean", scenario, supervisor, single_lane)] = (
-                (scenario, "munkres_sa", supervisor, "on_group_done"), {"runs": 10, "single_lane": single_lane})
+                (scenario, "munkres_sa", supervisor, default_release(supervisor)),
+                {"runs": 10, "single_lane": single_lane})
     done = run_all(jobs)
     results = {key[1:]: f for key, f in done.items() if key[0] == "all"}
     single = {key[1:]: f for key, f in done.items() if key[0] == "single"}
@@ -172,7 +179,7 @@ def main():
                 "warehousim on maps/vmac2011 (two one-way lanes in its 2.2 m aisles, the default), 4 vehicles at "
                 "0.5 m/s, seed 1.\n\n" + full +
                 "\n## The sample halls\n\nmaps/dock_row and maps/cross_dock (maps/make_samples.py) with their "
-                "orders, one vehicle per dock, munkres_sa, on_group_done, seed 1.\n\n" + halls + "\n")
+                "orders, one vehicle per dock, munkres_sa, each supervisor with its default release, seed 1.\n\n" + halls + "\n")
     readme = os.path.join(ROOT, "README.md")
     with open(readme) as f:
         text = f.read()

@@ -2,7 +2,8 @@
 <launch>
   <arg name="scenario" default="$(find mission_planner)/../../../orders/s1"/>
   <arg name="method" default="munkres_sa"/>
-  <arg name="release" default="on_group_done"/>
+  <arg name="release" default="on_pickup" doc="on_pickup: a truck's next loading group may be fetched once its earlier
+       pallets are all picked; on_group_done (the paper's): once they are delivered"/>
   <arg name="dispatch_busy" default="false" doc="give a busy vehicle its next mission (false: the paper's, idle only)"/>
   <arg name="cost" default="time" doc="what a pair costs: time, or distance (the paper's)"/>
   <arg name="respawn" default="false" doc="start the node again when it dies: it takes the pallet events it missed

@@ -59,6 +59,16 @@ int OrderBook::currentGroup(const std::string& truck) const
   return static_cast<int>(groups.size());
 }
 
+bool OrderBook::earlierPicked(const Mission& mission) const
+{
+  const std::vector<LoadingGroup>& groups = plan_.groups.at(mission.truck);
+  for (int g = 0; g < mission.group; ++g)
+    for (MissionId id : groups[static_cast<std::size_t>(g)].missions)
+      if (state_[id] == MissionState::Pending || state_[id] == MissionState::Assigned)
+        return false;
+  return true;
+}
+
 bool OrderBook::mayDeliver(MissionId id) const
 {
   const Mission& mission = plan_.missions.at(id);
@@ -74,7 +84,7 @@ std::vector<MissionId> OrderBook::assignable() const
       continue;
     if (mayDeliver(mission.id))
       now.push_back(mission.id);
-    else if (policy_ == ReleasePolicy::OnPickup)
+    else if (policy_ == ReleasePolicy::OnPickup && earlierPicked(mission))
       later.push_back(mission.id);
   }
   now.insert(now.end(), later.begin(), later.end());

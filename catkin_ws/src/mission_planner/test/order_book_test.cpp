@@ -42,28 +42,38 @@ TEST(OrderBookTest, OnGroupDoneReleasesOneGroupAtATime)
   EXPECT_TRUE(contains(book.assignable(), second));
 }
 
-TEST(OrderBookTest, OnPickupFetchesEarlyButDeliversInOrder)
+TEST(OrderBookTest, OnPickupFetchesAGroupOnceTheEarlierArePickedButDeliversInOrder)
 {
   OrderBook book = s2Book(ReleasePolicy::OnPickup);
-  EXPECT_EQ(book.assignable().size(), 12u);
+  // Truck-2's groups [A] [A C C] [A B]: a group may be fetched once every pallet before it is on a vehicle.
+  EXPECT_EQ(book.assignable().size(), 7u);
   const MissionId first = groupOf(book, "Truck-2", 0)[0];
+  const std::vector<MissionId> middle = groupOf(book, "Truck-2", 1);
   const MissionId later = groupOf(book, "Truck-2", 2)[0];
-  // The current group comes first in the list.
+  EXPECT_FALSE(contains(book.assignable(), middle[0]));
+  book.assign(first);
+  EXPECT_FALSE(contains(book.assignable(), middle[0])) << "assigned is not picked";
+  book.pick(first);
+  EXPECT_TRUE(contains(book.assignable(), middle[0]));
+  EXPECT_FALSE(contains(book.assignable(), later));
+  // The trucks' current groups come first in the list.
   const std::vector<MissionId> order = book.assignable();
-  EXPECT_LT(std::find(order.begin(), order.end(), first), std::find(order.begin(), order.end(), later));
+  const MissionId current = groupOf(book, "Truck-1", 0)[0];
+  EXPECT_LT(std::find(order.begin(), order.end(), current), std::find(order.begin(), order.end(), middle[0]));
+  for (MissionId id : middle)
+  {
+    book.assign(id);
+    book.pick(id);
+  }
+  EXPECT_TRUE(contains(book.assignable(), later));
   book.assign(later);
   book.pick(later);
   EXPECT_FALSE(book.mayDeliver(later));
   EXPECT_THROW(book.deliver(later), std::logic_error);
-  book.assign(first);
-  book.pick(first);
+  EXPECT_THROW(book.deliver(middle[0]), std::logic_error);
   book.deliver(first);
-  for (MissionId id : groupOf(book, "Truck-2", 1))
-  {
-    book.assign(id);
-    book.pick(id);
+  for (MissionId id : middle)
     book.deliver(id);
-  }
   EXPECT_TRUE(book.mayDeliver(later));
   book.deliver(later);
 }

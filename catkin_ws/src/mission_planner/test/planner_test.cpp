@@ -100,15 +100,36 @@ TEST(MissionPlannerTest, EveryMethodAndPolicyDeliversEverythingInOrder)
   expectOrderWithEveryMethod(runToCompletion);
 }
 
-TEST(MissionPlannerTest, OnPickupFetchesLaterGroupsEarly)
+TEST(MissionPlannerTest, OnPickupFetchesTheNextGroupOnceTheEarlierArePicked)
 {
-  PlannerParams paper, early;
-  early.release = "on_pickup";
-  // S3's trucks have three groups each: fetching early leaves vehicles idle less often.
-  const Outcome with_early = runToCompletion("s3", early);
-  const Outcome with_paper = runToCompletion("s3", paper);
-  EXPECT_LT(with_early.idle_vehicle_rounds, with_paper.idle_vehicle_rounds);
-  EXPECT_LE(with_early.rounds, with_paper.rounds);
+  // One truck loading [A] [A] [A], three idle vehicles. A group may be fetched once every pallet before it is on a
+  // vehicle, never further ahead: a pallet of a later group waits on its vehicle until the truck may take it, and
+  // taken at the start (as every later group once could be) it kept two of four vehicles out of the work for most
+  // of S3.
+  const auto& graph = vmac2011();
+  MissionPlan plan;
+  plan.missions = {{0, "A", "Truck-1", 3, 0}, {1, "A", "Truck-1", 2, 1}, {2, "A", "Truck-1", 1, 2}};
+  plan.groups["Truck-1"] = {{3, {0}}, {2, {1}}, {1, {2}}};
+  PlannerParams params;
+  params.release = "on_pickup";
+  MissionPlanner planner(graph, plan, params);
+  for (const char* dock : {"Dock-1", "Dock-2", "Dock-3"})
+    planner.updateVehicle({std::string("agv_") + dock[5], graph.findStation(dock), 0.0, true});
+  const auto missions = [](const std::vector<Dispatch>& dispatched)
+  {
+    std::vector<MissionId> ids;
+    for (const Dispatch& d : dispatched)
+      ids.push_back(d.mission);
+    return ids;
+  };
+  EXPECT_EQ(missions(planner.dispatch()), std::vector<MissionId>{0});
+  EXPECT_TRUE(planner.dispatch().empty()) << "the second group is fetched only once the first is picked";
+  planner.picked(0);
+  EXPECT_EQ(missions(planner.dispatch()), std::vector<MissionId>{1});
+  EXPECT_TRUE(planner.dispatch().empty());
+  planner.picked(1);
+  EXPECT_EQ(missions(planner.dispatch()), std::vector<MissionId>{2});
+  EXPECT_FALSE(planner.book().mayDeliver(2));
 }
 
 /// With dispatch_busy: a vehicle carrying a pallet is busy and may be given its next mission, which it starts

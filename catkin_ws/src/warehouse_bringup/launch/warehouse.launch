@@ -20,7 +20,9 @@
        vehicles only (dispatch_busy: busy ones get their next mission early: slower over 120 generated halls, README). -->
   <arg name="dispatch_busy" default="false"/>
   <arg name="cost" default="$(eval 'time' if supervisor == 'tpg' else 'distance')"/>
-  <arg name="release" default="on_group_done"/>
+  <!-- With tpg the next loading group of a truck may be fetched once its earlier pallets are all picked (on_pickup);
+       the Banker family waits for the group to be delivered (on_group_done, the paper's). -->
+  <arg name="release" default="$(eval 'on_pickup' if supervisor == 'tpg' else 'on_group_done')"/>
   <arg name="planner_respawn" default="false" doc="start mission_planner again when it dies mid-run"/>
   <arg name="port" default="0" doc="the GoTo port; 0: a free one, which the vehicles read from /task_scheduler/bound_port"/>
   <arg name="des_port_param" default="/task_scheduler/bound_port" doc="des with port 0: where the fleet reads the

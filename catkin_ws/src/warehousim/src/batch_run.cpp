@@ -143,10 +143,13 @@ void selectSupervisor(RunConfig& config, const std::string& supervisor)
   config.scheduler.supervisor = supervisor;
   const bool tpg = supervisor == "tpg";
   // Idle vehicles only, with every supervisor: giving busy ones their next mission early is slower with tpg too
-  // (10 seeds of S1-S3: 694/750/638 s against 702/745/642; 120 generated halls: time / lb_tight 1.53 against
-  // 1.54, tools/compare_options.sh), as it commits a mission before it is known who frees up first.
+  // (10 seeds of S1-S3: 694/690/637 s against 702/709/720; 120 generated halls: time / lb_tight 1.443 against
+  // 1.451, tools/compare_options.sh), as it commits a mission before it is known who frees up first.
   config.planner.dispatch_busy = false;
   config.planner.cost = tpg ? "time" : "distance";
+  // With tpg a truck's next group may be fetched once its earlier pallets are all picked (120 generated halls:
+  // time / lb_tight 1.44 against 1.53 waiting for the delivery, better on 61, worse on 16; S2 690 s against 750).
+  config.planner.release = tpg ? "on_pickup" : "on_group_done";
 }
 
 RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner::MissionPlan& plan,

@@ -10,7 +10,8 @@ namespace po = boost::program_options;
 
 namespace
 {
-po::options_description describe(CommandLine& line, int& vehicles, bool& dispatch_busy, std::string& cost)
+po::options_description describe(CommandLine& line, int& vehicles, bool& dispatch_busy, std::string& cost,
+                                 std::string& release)
 {
   RunConfig& config = line.config;
   po::options_description options(
@@ -23,8 +24,8 @@ po::options_description describe(CommandLine& line, int& vehicles, bool& dispatc
     "planner", po::value(&config.planner.method)->default_value(config.planner.method),
     "munkres, munkres_sa, cyclic, max_demand, greedy")(
     "supervisor", po::value(&config.scheduler.supervisor)->default_value(config.scheduler.supervisor),
-    "tpg, banker, modified_banker, lookahead")(
-    "release", po::value(&config.planner.release)->default_value(config.planner.release), "on_group_done, on_pickup")(
+    "tpg, banker, modified_banker, lookahead")("release", po::value(&release),
+                                               "on_group_done, on_pickup (default: on_pickup with tpg)")(
     "cost", po::value(&cost), "what a mission costs the planner: distance or time (default: time with tpg)")(
     "dispatch-busy", po::value(&dispatch_busy),
     "give busy vehicles their next mission (default 0: idle ones only, the paper's)")(
@@ -52,9 +53,9 @@ std::string usage()
   CommandLine line;
   int vehicles = 0;
   bool dispatch_busy = false;
-  std::string cost;
+  std::string cost, release;
   std::ostringstream out;
-  out << describe(line, vehicles, dispatch_busy, cost);
+  out << describe(line, vehicles, dispatch_busy, cost, release);
   return out.str();
 }
 
@@ -63,8 +64,8 @@ CommandLine parseCommandLine(int argc, const char* const argv[])
   CommandLine line;
   int vehicles = 0;
   bool dispatch_busy = false;
-  std::string cost;
-  const po::options_description options = describe(line, vehicles, dispatch_busy, cost);
+  std::string cost, release;
+  const po::options_description options = describe(line, vehicles, dispatch_busy, cost, release);
   po::variables_map vm;
   try
   {
@@ -96,6 +97,8 @@ CommandLine parseCommandLine(int argc, const char* const argv[])
     line.config.planner.dispatch_busy = dispatch_busy;
   if (vm.count("cost"))
     line.config.planner.cost = cost;
+  if (vm.count("release"))
+    line.config.planner.release = release;
   const std::string invalid = line.config.sim.validate();
   if (!invalid.empty())
     throw std::invalid_argument("warehousim: --" + invalid);

@@ -64,6 +64,8 @@ public:
 private:
   void expect(MissionId id, MissionState expected, const char* action) const;
   bool finished(MissionId id) const;
+  /// Whether every pallet of the truck's groups before the mission's is on a vehicle or finished (OnPickup).
+  bool earlierPicked(const Mission& mission) const;
 
   MissionPlan plan_;
   ReleasePolicy policy_;

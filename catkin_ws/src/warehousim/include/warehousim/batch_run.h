@@ -26,7 +26,8 @@ struct RunConfig
 };
 
 /// Sets the supervisor and the planner's settings that go with it, as the launch files do: with tpg the planner
-/// costs pairs in time, with the others in distance, as the paper's; it dispatches idle vehicles only.
+/// costs pairs in time and releases a truck's next group once its earlier pallets are picked, with the others in
+/// distance and on delivery, as the paper's; it dispatches idle vehicles only.
 void selectSupervisor(RunConfig& config, const std::string& supervisor);
 /// The scheduler's vehicles as the planner takes them: broken-down ones leave the planner, and what they block is
 /// closed to its planning.
