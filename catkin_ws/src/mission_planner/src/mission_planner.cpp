@@ -44,22 +44,28 @@ TimeCosts MissionPlanner::timeCosts() const
   return costs;
 }
 
-double MissionPlanner::stillToDrive(const std::string& vehicle, map_processing::NodeId at) const
+double MissionPlanner::stillToDrive(const std::string& vehicle, map_processing::NodeId at)
 {
   const auto mission = mission_of_.find(vehicle);
   const auto end = ends_at_.find(vehicle);
   if (at == map_processing::kNoNode || mission == mission_of_.end() || end == ends_at_.end())
     return 0.0;
+  const bool picked = book_.state(mission->second) != MissionState::Assigned;
+  const auto found = input_of_.find(mission->second);
+  const map_processing::NodeId input = found == input_of_.end() ? map_processing::kNoNode : found->second;
+  StillToDrive& known = still_to_drive_[vehicle];
+  if (known.at == at && known.mission == mission->second && known.input == input && known.picked == picked)
+    return known.metres;
   double metres = 0.0;
   map_processing::NodeId from = at;
-  const auto input = input_of_.find(mission->second);
-  if (book_.state(mission->second) == MissionState::Assigned && input != input_of_.end())
+  if (!picked && input != map_processing::kNoNode)
   {
-    metres += graph_->shortestPath(from, input->second).length;
-    from = input->second;
+    metres += graph_->shortestPath(from, input).length;
+    from = input;
   }
   metres += graph_->shortestPath(from, end->second).length;
-  return std::isfinite(metres) ? metres : 0.0;
+  known = {at, mission->second, input, picked, std::isfinite(metres) ? metres : 0.0};
+  return known.metres;
 }
 
 void MissionPlanner::removeVehicle(const std::string& name)
@@ -132,6 +138,7 @@ void MissionPlanner::setBlocked(const std::vector<map_processing::NodeId>& nodes
     return;
   blocked_nodes_ = std::move(sorted_nodes);
   blocked_arcs_ = std::move(sorted_arcs);
+  still_to_drive_.clear();  // measured on the graph before
   if (nodes.empty() && arcs.empty())
   {
     closed_.reset();

@@ -87,8 +87,9 @@ private:
   /// Time costs now: each station's service time and the queue already on its way there.
   TimeCosts timeCosts() const;
   /// Metres a busy vehicle, last reported at `at`, still drives to finish the mission it holds: to the station if
-  /// the pallet is not yet picked, then to the truck; 0 when that is unknown.
-  double stillToDrive(const std::string& vehicle, map_processing::NodeId at) const;
+  /// the pallet is not yet picked, then to the truck; 0 when that is unknown. Kept per vehicle until where it is,
+  /// its mission or the pallet's state changes (states come on every event, and most vehicles did not move).
+  double stillToDrive(const std::string& vehicle, map_processing::NodeId at);
 
   const map_processing::LaneGraph& full_graph_;
   std::unique_ptr<map_processing::LaneGraph> closed_;  ///< with what broken-down vehicles block closed, if any
@@ -104,6 +105,15 @@ private:
   std::size_t removed_ = 0;                                ///< vehicles broken down
   std::map<std::string, MissionId> mission_of_;            ///< vehicles' current missions
   std::map<std::string, map_processing::NodeId> ends_at_;  ///< where they end (their next mission's start)
+  struct StillToDrive
+  {
+    map_processing::NodeId at = map_processing::kNoNode;
+    MissionId mission = -1;
+    map_processing::NodeId input = map_processing::kNoNode;
+    bool picked = false;
+    double metres = 0.0;
+  };
+  std::map<std::string, StillToDrive> still_to_drive_;  ///< stillToDrive()'s last answer per vehicle, on graph_
 };
 
 }  // namespace mission_planner
