@@ -2,7 +2,8 @@
 # Compares two sets of warehousim options (policies of the planner or the scheduler) on HALLS generated halls
 # (maps/generate.py seeds 1..HALLS, default 120, one vehicle per dock) and on S1-S3 of maps/vmac2011 (10 seeds):
 # the mean time / lb_tight_s of each over the halls, how many halls each wins, the halls where a run is not
-# clean (a pallet missing, a deadlock or collision), and the scenarios' mean times.
+# clean (a deadlock, a collision, a loading-order violation, or the two delivering different counts), and the
+# scenarios' mean times.
 #   tools/compare_options.sh NAME_A "OPTIONS_A" NAME_B "OPTIONS_B"
 #   tools/compare_options.sh idle_only "--dispatch-busy 0" busy_too "--dispatch-busy 1"
 # SIM_A and SIM_B (default SIM, the devel build) compare two builds instead, e.g. SIM_A a wrapper that runs an older
