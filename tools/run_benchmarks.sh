@@ -16,6 +16,8 @@ echo "== tools/fault_sweep.sh (slow, paused, cut-off and broken-down vehicles wi
 tools/fault_sweep.sh
 echo "== tools/restart_sweep.sh (mission_planner killed twice mid-run, S1-S3, tpg and modified_banker)"
 tools/restart_sweep.sh
+echo "== tools/restart_sweep.sh NODE=scheduler (task_scheduler killed twice mid-run, replayed from its journal)"
+NODE=scheduler tools/restart_sweep.sh
 echo "== tools/compare_options.sh: idle vehicles only against busy ones too (120 generated halls and S1-S3)"
 tools/compare_options.sh idle_only "--dispatch-busy 0" busy_too "--dispatch-busy 1"
 # The same S1 through the whole ROS graph and the GoTo TCP interface: its wall time, on a master of

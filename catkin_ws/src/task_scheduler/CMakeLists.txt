@@ -49,19 +49,22 @@ target_link_libraries(${PROJECT_NAME}_core ${catkin_LIBRARIES})
 
 # The GoTo protocol (docs/goto_protocol.md): codec, sessions, Boost.Asio server and client, and the
 # vehicles' authentication (HMAC-SHA256 and a CSPRNG from OpenSSL's libcrypto).
+# Also the node's journal (scheduler_journal.h), written in the wire's text encoding.
 add_library(${PROJECT_NAME}_goto
   src/goto_auth.cpp
   src/goto_client.cpp
   src/goto_message.cpp
   src/goto_server.cpp
-  src/goto_session.cpp)
+  src/goto_session.cpp
+  src/scheduler_journal.cpp)
 target_link_libraries(${PROJECT_NAME}_goto ${PROJECT_NAME}_core ${Boost_LIBRARIES} OpenSSL::Crypto Threads::Threads)
 
 # The resources of a floorplan from the command line: counts, well-formedness, endpoints without room of their own.
 add_executable(resource_tool src/resource_tool.cpp)
 target_link_libraries(resource_tool ${PROJECT_NAME}_core)
 
-add_executable(${PROJECT_NAME}_node src/route_markers.cpp src/task_scheduler_node.cpp src/task_scheduler_ros.cpp)
+add_executable(${PROJECT_NAME}_node src/route_markers.cpp src/task_scheduler_journal.cpp src/task_scheduler_node.cpp
+                                  src/task_scheduler_ros.cpp)
 target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_goto ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
 
@@ -105,7 +108,8 @@ if(CATKIN_ENABLE_TESTING)
     test/goto_auth_test.cpp
     test/goto_message_test.cpp
     test/goto_server_test.cpp
-    test/goto_session_test.cpp)
+    test/goto_session_test.cpp
+    test/scheduler_journal_test.cpp)
   target_link_libraries(${PROJECT_NAME}_goto_test ${PROJECT_NAME}_goto GTest::gtest_main)
   catkin_add_gtest(${PROJECT_NAME}_markers_test src/route_markers.cpp test/route_markers_test.cpp)
   target_link_libraries(${PROJECT_NAME}_markers_test ${PROJECT_NAME}_core ${catkin_LIBRARIES} GTest::gtest_main)

@@ -4,6 +4,7 @@
 #include "task_scheduler/route_markers.h"
 
 #include <map_processing/graph_conversion.h>
+#include <ros/file_log.h>
 #include <warehouse_msgs/PalletEvent.h>
 #include <warehouse_msgs/VehicleStateArray.h>
 
@@ -61,6 +62,9 @@ SchedulerNodeParams loadSchedulerNodeParams(const ros::NodeHandle& private_nh)
   private_nh.param("status_period_s", params.status_period_s, params.status_period_s);
   private_nh.param("report_time_tolerance_s", params.report_time_tolerance_s, params.report_time_tolerance_s);
   private_nh.param("fleet_key_file", params.fleet_key_file, params.fleet_key_file);
+  private_nh.param("journal_file", params.journal_file, params.journal_file);
+  if (!params.journal_file.empty() && params.journal_file.front() != '/')
+    params.journal_file = ros::file_log::getLogDirectory() + "/" + params.journal_file;
   std::string invalid = s.validate();
   if (invalid.empty() && params.vehicles < 0)
     invalid = "vehicles: must be >= 0";
@@ -124,6 +128,18 @@ void TaskSchedulerRos::onGraph(const warehouse_msgs::WarehouseGraph& message)
     ROS_WARN_STREAM("task_scheduler:   " << detail);
   for (const CrampedEndpoint& cramped : scheduler_->physical().cramped)
     ROS_WARN_STREAM("task_scheduler: " << cramped.text);
+  startRun();  // the GoTo server, the vehicles, and what a journal says of them
+  // Where the vehicles find the port, the OS's choice when ~port is 0 (several systems on one host).
+  private_nh_.setParam("bound_port", static_cast<int>(server_->port()));
+  ROS_INFO_STREAM("task_scheduler: " << scheduler_->vehicles().size() << " vehicles, supervisor "
+                                     << scheduler_->supervisor().safetyTestName() << ", GoTo server on "
+                                     << params_.scheduler.address << ":" << server_->port());
+  poll_timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / params_.poll_rate_hz), &TaskSchedulerRos::onPoll, this);
+  publishStates();
+}
+
+void TaskSchedulerRos::addFleet()
+{
   const std::vector<map_processing::NodeId> docks = graph_->stations(map_processing::NodeKind::Dock);
   const std::size_t count = params_.vehicles > 0 ? static_cast<std::size_t>(params_.vehicles) : docks.size();
   if (count > docks.size())
@@ -134,19 +150,22 @@ void TaskSchedulerRos::onGraph(const warehouse_msgs::WarehouseGraph& message)
     scheduler_->addVehicle("agv_" + std::to_string(v + 1), docks[v], now());
     scheduler_->setOnline("agv_" + std::to_string(v + 1), false, now());  // until its GoTo session starts
   }
-  server_ = std::make_unique<GotoServer>(params_.scheduler, params_.fleet_key, *this);
-  // Where the vehicles find the port, the OS's choice when ~port is 0 (several systems on one host).
-  private_nh_.setParam("bound_port", static_cast<int>(server_->port()));
-  ROS_INFO_STREAM("task_scheduler: " << count << " vehicles, supervisor " << scheduler_->supervisor().safetyTestName()
-                                     << ", GoTo server on " << params_.scheduler.address << ":" << server_->port());
-  poll_timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / params_.poll_rate_hz), &TaskSchedulerRos::onPoll, this);
-  publishStates();
 }
 
 void TaskSchedulerRos::onAssignments(const warehouse_msgs::AssignmentArray& message)
 {
   if (!scheduler_)
     return;
+  std::vector<std::string> fields{std::to_string(message.answers), std::to_string(message.assignments.size())};
+  for (const warehouse_msgs::Assignment& a : message.assignments)
+    fields.insert(fields.end(), {a.vehicle, std::to_string(a.mission.id), a.mission.input_station,
+                                 a.mission.output_station, a.deliverable ? "1" : "0"});
+  const InputTime input = journalInput("assign", std::move(fields));
+  takeAssignmentsMessage(message);
+}
+
+void TaskSchedulerRos::takeAssignmentsMessage(const warehouse_msgs::AssignmentArray& message)
+{
   // A planner sends an answer again when our states show it not taken: if it had only crossed them, it is here.
   const auto same = [&](const warehouse_msgs::AssignmentArray& held) { return held.answers == message.answers; };
   if (message.answers != 0 && (message.answers <= sync_.assignmentsRevision() ||
@@ -212,10 +231,23 @@ bool TaskSchedulerRos::takeAssignments(const warehouse_msgs::AssignmentArray& me
 
 void TaskSchedulerRos::onMissionStatus(const warehouse_msgs::MissionStatus& message)
 {
+  if (!scheduler_)  // the journal's first record keeps what this says
+  {
+    deliverable_.clear();
+    deliverable_.insert(message.deliverable.begin(), message.deliverable.end());
+    return;
+  }
+  std::vector<std::string> fields{std::to_string(message.answers), std::to_string(message.deliverable.size())};
+  for (const std::uint32_t id : message.deliverable)
+    fields.push_back(std::to_string(id));
+  const InputTime input = journalInput("status", std::move(fields));
+  takeStatus(message);
+}
+
+void TaskSchedulerRos::takeStatus(const warehouse_msgs::MissionStatus& message)
+{
   deliverable_.clear();
   deliverable_.insert(message.deliverable.begin(), message.deliverable.end());
-  if (!scheduler_)
-    return;
   // The planner has had its say on the last deliveries: vehicles it gave nothing may head home,
   // and pallets now allowed may go to their trucks.
   bool poke = sync_.statusAnswered(message.answers);
@@ -255,15 +287,8 @@ void TaskSchedulerRos::onPoll(const ros::WallTimerEvent&)
 {
   server_->poll(steadyNow());
   // A vehicle silent past breakdown_timeout_s (or trapped by those) is retired on ROS time, poked or not.
-  try
-  {
-    if (scheduler_->checkSilence(now()))
-      states_due_ = true;
-  }
-  catch (const std::exception& e)  // as every call into the core: logged, the node goes on
-  {
-    ROS_ERROR_STREAM("task_scheduler: the breakdown check: " << e.what());
-  }
+  if (checkSilence())
+    states_due_ = true;
   // Never states ahead of the commands they follow: a lock-stepped simulator counts on it.
   if (server_->outputPending())
     return;
@@ -307,6 +332,7 @@ void TaskSchedulerRos::sendStates()
     state.blocked_arcs.assign(report.blocked_arcs.begin(), report.blocked_arcs.end());
     state.reports = reports_[report.id];
     state.commands = server_->commandsSent(report.id);
+    state.session = server_->sessionId(report.id);
     states.vehicles.push_back(state);
   }
   states_pub_.publish(states);
@@ -327,7 +353,10 @@ void TaskSchedulerRos::publishEvent(std::uint8_t kind, const std::string& vehicl
   events_.push_back(event);
   if (kind == warehouse_msgs::PalletEvent::DELIVERED)
     delivered_.insert(mission);
-  events_pub_.publish(event);
+  if (deferring_)
+    deferred_events_.push_back(event);
+  else if (!replay_)  // the process that died published it
+    events_pub_.publish(event);
 }
 
 bool TaskSchedulerRos::knownVehicle(const std::string& vehicle)
@@ -356,6 +385,12 @@ void guarded(const std::string& what, Call call)
 
 void TaskSchedulerRos::onConnected(const std::string& vehicle, bool resumed)
 {
+  const InputTime input = journalInput("connect", {vehicle, resumed ? "1" : "0"});
+  takeConnected(vehicle, resumed);
+}
+
+void TaskSchedulerRos::takeConnected(const std::string& vehicle, bool resumed)
+{
   ROS_INFO_STREAM("task_scheduler: " << vehicle << (resumed ? " resumed its session" : " connected"));
   sync_.changed();
   if (!resumed)
@@ -365,6 +400,12 @@ void TaskSchedulerRos::onConnected(const std::string& vehicle, bool resumed)
 }
 
 void TaskSchedulerRos::onDisconnected(const std::string& vehicle, const std::string& reason)
+{
+  const InputTime input = journalInput("disconnect", {vehicle, reason});
+  takeDisconnected(vehicle, reason);
+}
+
+void TaskSchedulerRos::takeDisconnected(const std::string& vehicle, const std::string& reason)
 {
   // It stops where it is and keeps what it holds; the rest of the fleet drives around it safely.
   ROS_WARN_STREAM("task_scheduler: " << vehicle << " is offline: " << reason);
@@ -399,9 +440,16 @@ std::string TaskSchedulerRos::onArrived(const std::string& vehicle, const Arrive
   const std::string refusal = checkReport(vehicle, "ARRIVED: GOTO", report.goto_seq, false, report.time);
   if (!refusal.empty())
     return refusal;
+  const InputTime input =
+    journalInput("arrived", {vehicle, std::to_string(report.goto_seq), journalNumber(report.time)});
+  takeArrived(vehicle, report);
+  return "";
+}
+
+void TaskSchedulerRos::takeArrived(const std::string& vehicle, const ArrivedReport& report)
+{
   takeReport(vehicle, report.time);
   guarded("arrival report of " + vehicle, [&] { scheduler_->onArrived(vehicle, report.goto_seq, now()); });
-  return "";
 }
 
 std::string TaskSchedulerRos::onLifted(const std::string& vehicle, const LiftedReport& report)
@@ -409,14 +457,27 @@ std::string TaskSchedulerRos::onLifted(const std::string& vehicle, const LiftedR
   const std::string refusal = checkReport(vehicle, "LIFTED: LIFT", report.lift_seq, true, report.time);
   if (!refusal.empty())
     return refusal;
+  const InputTime input = journalInput("lifted", {vehicle, std::to_string(report.lift_seq), report.ok ? "1" : "0",
+                                                  journalNumber(report.time), report.reason});
+  takeLifted(vehicle, report);
+  return "";
+}
+
+void TaskSchedulerRos::takeLifted(const std::string& vehicle, const LiftedReport& report)
+{
   takeReport(vehicle, report.time);
   guarded("lift report of " + vehicle,
           [&] { scheduler_->onLifted(vehicle, report.lift_seq, report.ok, report.reason, now()); });
   publishStates();
-  return "";
 }
 
 void TaskSchedulerRos::onFault(const std::string& vehicle, const FaultReport& report)
+{
+  const InputTime input = journalInput("fault", {vehicle, report.code, report.text});
+  takeFault(vehicle, report);
+}
+
+void TaskSchedulerRos::takeFault(const std::string& vehicle, const FaultReport& report)
 {
   ROS_ERROR_STREAM("task_scheduler: " << vehicle << " reports fault " << report.code << ": " << report.text
                                       << "; it is retired: its missions go to the others");
@@ -440,6 +501,8 @@ void TaskSchedulerRos::onNotice(const std::string& peer, const std::string& text
 
 std::uint64_t TaskSchedulerRos::sendGoto(const GotoCommand& command)
 {
+  if (replay_)
+    return journalSent(0);
   MoveCommand move;
   move.node = command.node;
   for (const map_processing::Point2& p : command.path)
@@ -453,18 +516,20 @@ std::uint64_t TaskSchedulerRos::sendGoto(const GotoCommand& command)
   const std::uint64_t seq = server_->send(command.vehicle, move, &error);
   if (seq == 0)
     ROS_ERROR_STREAM("task_scheduler: GOTO for " << command.vehicle << " not sent: " << error);
-  return seq;
+  return journalSent(seq);
 }
 
 std::uint64_t TaskSchedulerRos::sendLift(const std::string& vehicle, bool up)
 {
+  if (replay_)
+    return journalSent(0);
   LiftCommand lift;
   lift.up = up;
   std::string error;
   const std::uint64_t seq = server_->send(vehicle, lift, &error);
   if (seq == 0)
     ROS_ERROR_STREAM("task_scheduler: LIFT for " << vehicle << " not sent: " << error);
-  return seq;
+  return journalSent(seq);
 }
 
 void TaskSchedulerRos::onPicked(const std::string& vehicle, int mission, double)

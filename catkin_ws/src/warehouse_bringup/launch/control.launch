@@ -22,6 +22,8 @@
   <arg name="release" default="$(eval 'on_pickup' if supervisor == 'tpg' else 'on_group_done')"/>
   <arg name="planner_respawn" default="false" doc="start mission_planner again when it dies mid-run (it recovers
        from the task scheduler's record); false: its death ends the launch (a bad order file must not loop)"/>
+  <arg name="scheduler_respawn" default="false" doc="start task_scheduler again when it dies mid-run (it replays
+       its journal); false: its death ends the launch"/>
   <arg name="goto_address" default="127.0.0.1" doc="the address the GoTo server listens on; 0.0.0.0: every interface"/>
   <arg name="port" default="0" doc="the GoTo port; 0: a free one, which the vehicles read from /task_scheduler/bound_port"/>
   <arg name="fleet_key_file" default="" doc="the GoTo fleet key file; empty: a local one, $ROS_HOME/goto_fleet.key,
@@ -60,5 +62,6 @@
     <arg name="address" value="$(arg goto_address)"/>
     <arg name="port" value="$(arg port)"/>
     <arg name="fleet_key_file" value="$(arg fleet_key_file)"/>
+    <arg name="respawn" value="$(arg scheduler_respawn)"/>
   </include>
 </launch>

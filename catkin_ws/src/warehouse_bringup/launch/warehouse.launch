@@ -24,6 +24,7 @@
        the Banker family waits for the group to be delivered (on_group_done, the paper's). -->
   <arg name="release" default="$(eval 'on_pickup' if supervisor == 'tpg' else 'on_group_done')"/>
   <arg name="planner_respawn" default="false" doc="start mission_planner again when it dies mid-run"/>
+  <arg name="scheduler_respawn" default="false" doc="start task_scheduler again when it dies mid-run"/>
   <arg name="port" default="0" doc="the GoTo port; 0: a free one, which the vehicles read from /task_scheduler/bound_port"/>
   <arg name="des_port_param" default="/task_scheduler/bound_port" doc="des with port 0: where the fleet reads the
        GoTo port (a test may publish it there itself once it is ready for the fleet)"/>
@@ -74,6 +75,7 @@
     <arg name="cost" value="$(arg cost)"/>
     <arg name="release" value="$(arg release)"/>
     <arg name="planner_respawn" value="$(arg planner_respawn)"/>
+    <arg name="scheduler_respawn" value="$(arg scheduler_respawn)"/>
     <arg name="port" value="$(arg port)"/>
     <arg name="fleet_key_file" value="$(arg fleet_key_file)"/>
     <!-- With des, warehousim ends the run (its monitor has the last word); with ode, the status does. -->

@@ -8,6 +8,7 @@
 #include <rosgraph_msgs/Clock.h>
 #include <warehouse_msgs/Metrics.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <set>
@@ -79,6 +80,14 @@ public:
   {
     if (!resumed)
       reports_.clear();  // a new session numbers afresh; the old one's reports were dropped
+    if (!resumed && established_ > 0)
+    {
+      // The scheduler forgot the old session (it restarted): the vehicle stops and forgets its commands, as a
+      // real one does (goto_bridge); the scheduler sends what is under way again.
+      world_.restart(vehicle_);
+      lost_session_ = true;
+    }
+    ++established_;
   }
   void onRefused(const std::string& reason) override
   {
@@ -94,6 +103,8 @@ public:
   std::size_t takeCommands() { return std::exchange(commands_, 0); }
   /// Reports the scheduler refused since the last call.
   std::size_t takeRefused() { return std::exchange(refused_, 0); }
+  /// Whether a session was lost (the scheduler restarted) since the last call.
+  bool takeLostSession() { return std::exchange(lost_session_, false); }
 
 private:
   SimWorld& world_;
@@ -101,6 +112,8 @@ private:
   std::size_t vehicle_;
   std::size_t commands_ = 0;
   std::size_t refused_ = 0;
+  std::size_t established_ = 0;  ///< sessions established
+  bool lost_session_ = false;
   std::set<std::uint64_t> reports_;  ///< seqs of the reports sent in this session
   std::unique_ptr<task_scheduler::GotoClient> client_;
 };
@@ -207,6 +220,7 @@ void FleetRos::onGraph(const warehouse_msgs::WarehouseGraph& message)
   cut_.assign(count, {0.0, 0.0});
   cut_state_.assign(count, 0);
   held_.assign(count, {});
+  resync_.assign(count, 0);
   for (const VehicleFault& fault : parseFaults(params_.sim.faults, count))
   {
     if (fault.offline_s > 0.0)
@@ -318,23 +332,51 @@ bool FleetRos::breakDown()
   return false;
 }
 
+void FleetRos::sessionLost(std::size_t v)
+{
+  // Its reports not yet sent are of commands the new session does not have; of those sent, the scheduler that
+  // died had taken in some. Its successor's first states of the new session say how many.
+  outbox_.erase(std::remove_if(outbox_.begin(), outbox_.end(), [&](const SimEvent& e) { return e.vehicle == v; }),
+                outbox_.end());
+  held_[v].clear();
+  resync_[v] = 1;
+  ROS_WARN_STREAM("warehousim: " << world_->vehicleName(v)
+                                 << ": the scheduler started a new session (it restarted): commands dropped");
+}
+
+void FleetRos::adoptReportCounts()
+{
+  for (std::size_t v = 0; v < sessions_.size(); ++v)
+  {
+    if (!resync_[v] || !sessions_[v] || !sessions_[v]->client().connected())
+      continue;
+    for (const warehouse_msgs::VehicleState& state : last_states_.vehicles)
+      if (state.vehicle == world_->vehicleName(v) && state.session == sessions_[v]->client().sessionId())
+      {
+        sent_[v] = state.reports;
+        resync_[v] = 0;
+      }
+  }
+}
+
 bool FleetRos::statesCaughtUp() const
 {
   StatesView states{last_states_.revision, last_states_.answered, last_status_.answers, {}};
   for (const warehouse_msgs::VehicleState& state : last_states_.vehicles)
     states.vehicles.push_back({state.vehicle, state.reports, state.commands,
                                state.state != warehouse_msgs::VehicleState::OFFLINE,
-                               state.state == warehouse_msgs::VehicleState::FAULT});
+                               state.state == warehouse_msgs::VehicleState::FAULT, state.session});
   std::vector<LinkView> links;
   for (std::size_t v = 0; v < sessions_.size(); ++v)
   {
     if (!sessions_[v] || linkCut(v))  // its bridge is down, or its link cut
     {
-      links.push_back({world_->vehicleName(v), sent_[v], 0, false, broken_[v] != 0, true});
+      links.push_back({world_->vehicleName(v), sent_[v], 0, false, broken_[v] != 0, true, ""});
       continue;
     }
     const task_scheduler::GotoClient& client = sessions_[v]->client();
-    links.push_back({world_->vehicleName(v), sent_[v], client.commandsReceived(), client.connected(), broken_[v] != 0});
+    links.push_back({world_->vehicleName(v), sent_[v], client.commandsReceived(), client.connected(), broken_[v] != 0,
+                     false, client.sessionId()});
   }
   return warehousim::statesCaughtUp(states, links);
 }
@@ -400,7 +442,10 @@ void FleetRos::onTick(const ros::WallTimerEvent&)
     sessions_[v]->client().poll(wall);
     commands += sessions_[v]->takeCommands();
     sent_[v] -= sessions_[v]->takeRefused();
+    if (sessions_[v]->takeLostSession())
+      sessionLost(v);
   }
+  adoptReportCounts();
   if (!linksIdle() || commands > 0 || !answered(statesCaughtUp(), wall))
     return;
   if (!outbox_.empty())

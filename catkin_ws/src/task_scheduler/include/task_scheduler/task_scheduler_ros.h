@@ -12,6 +12,7 @@
 #include <deque>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -20,6 +21,7 @@
 #include "task_scheduler/goto_server.h"
 #include "task_scheduler/planner_sync.h"
 #include "task_scheduler/report_clock.h"
+#include "task_scheduler/scheduler_journal.h"
 #include "task_scheduler/scheduler_params.h"
 #include "task_scheduler/task_scheduler.h"
 
@@ -39,6 +41,11 @@ struct SchedulerNodeParams
   /// The launch files create a local one under $ROS_HOME when none is given.
   std::string fleet_key_file;
   GotoKey fleet_key{};  ///< read from fleet_key_file by loadSchedulerNodeParams
+  /// The journal of every input taken (scheduler_journal.h); a node that starts and finds it replays it,
+  /// and goes on where the one that died stopped (on its GoTo port). Relative: under the ROS log
+  /// directory; the launch files name one per launch ($(anon)), so a new launch starts afresh.
+  /// "": none, a restarted node starts the run again.
+  std::string journal_file;
 };
 
 /// Reads the SchedulerParams fields (same names) and the node's own from the private node handle,
@@ -90,8 +97,41 @@ private:
                           double time) const;
   /// Counts a checked report (vehicle_states' `reports`) and takes its time.
   void takeReport(const std::string& vehicle, double time);
-  /// A report's own time (a simulator's virtual time) if it is later than the clock we have heard.
-  double now() const { return std::max(ros::Time::now().toSec(), clock_.latest()); }
+  /// A report's own time (a simulator's virtual time) if it is later than the clock we have heard. ROS time is
+  /// the input's while one is taken (journaled with it, so that its replay decides as it did).
+  double now() const { return std::max(input_time_ ? *input_time_ : ros::Time::now().toSec(), clock_.latest()); }
+
+  // The inputs: each taken live (journaled first) and in a replay, with input_time_ set by the caller.
+  void takeAssignmentsMessage(const warehouse_msgs::AssignmentArray& message);
+  void takeStatus(const warehouse_msgs::MissionStatus& message);
+  void takeConnected(const std::string& vehicle, bool resumed);
+  void takeDisconnected(const std::string& vehicle, const std::string& reason);
+  void takeArrived(const std::string& vehicle, const ArrivedReport& report);
+  void takeLifted(const std::string& vehicle, const LiftedReport& report);
+  void takeFault(const std::string& vehicle, const FaultReport& report);
+  /// The vehicles, idle at their docks and offline until their sessions start.
+  void addFleet();
+
+  // The journal (task_scheduler_journal.cpp).
+  /// Opens the journal and starts the run: afresh (the first record), or by replaying the one found.
+  void startRun();
+  /// Holds the input's ROS time while it is taken.
+  struct InputTime
+  {
+    std::optional<double>& slot;
+    ~InputTime() { slot.reset(); }
+  };
+  /// Journals an input about to be taken (fields after its time) and holds the ROS time it is taken at.
+  [[nodiscard]] InputTime journalInput(const std::string& kind, std::vector<std::string> fields);
+  /// Replays one input record.
+  void replayInput(const JournalRecord& record);
+  /// The seq a command send got: journaled live, taken from the journal in a replay.
+  std::uint64_t journalSent(std::uint64_t seq);
+  /// The core's silence check, journaled only when it retires a vehicle (it runs on every poll): what it sends
+  /// and publishes waits for its record. Whether it retired one.
+  bool checkSilence();
+  /// Every session died with the process that ran them: after a replay the vehicles online then are offline.
+  void sessionsLost();
 
   SchedulerNodeParams params_;
   ros::NodeHandle nh_;
@@ -115,6 +155,18 @@ private:
   ros::Publisher markers_pub_;  ///< routes and grants for rviz
   ros::ServiceServer record_srv_;
   ros::WallTimer poll_timer_;  ///< wall time: under a paused simulated clock the network must go on
+  std::unique_ptr<JournalWriter> journal_;
+  std::optional<JournalCursor> replay_;  ///< while replaying the journal
+  std::optional<double> input_time_;     ///< the ROS time of the input being taken
+  /// After a replay, the time of the last input replayed: a process that has not heard /clock yet (0) must not
+  /// take its first inputs before the ones the dead process took.
+  double input_time_floor_ = 0.0;
+  /// While the silence check runs: whether it retires anyone is known only after, so its record (and the
+  /// sends and events it made) is written then, and its events published.
+  bool deferring_ = false;
+  std::vector<JournalRecord> deferred_sends_;
+  std::vector<warehouse_msgs::PalletEvent> deferred_events_;
+  std::uint64_t unsent_ = 0;  ///< refs handed out in a replay for commands never sent
 };
 
 }  // namespace task_scheduler

@@ -80,6 +80,10 @@ private:
   bool connectFleet();
   /// The last vehicle states count every report sent and the planner has answered them.
   bool statesCaughtUp() const;
+  /// The scheduler restarted and gave vehicle v a new session.
+  void sessionLost(std::size_t v);
+  /// For vehicles whose session was lost: the report count of the first states of the new session.
+  void adoptReportCounts();
   /// Every link is up and has nothing unacknowledged.
   bool linksIdle() const;
   /// Whether the control side has answered (or the wait timed out, at wall time).
@@ -110,6 +114,7 @@ private:
   int port_ = 0;                     ///< the scheduler's GoTo port, once known
   std::deque<SimEvent> outbox_;      ///< reports of the current instant not yet sent
   std::vector<std::uint64_t> sent_;  ///< per vehicle, reports sent and not refused by the scheduler
+  std::vector<char> resync_;         ///< per vehicle: its session was lost, sent_ waits for the new one's states
   double waiting_since_ = -1.0;      ///< wall time since when the lock-step waits; -1: it does not
   double paced_from_ = -1.0;         ///< with real_time_factor: the wall time virtual time 0 is paced from
   std::string over_;                 ///< why the run is over, once it is (finished when the outbox is sent)
