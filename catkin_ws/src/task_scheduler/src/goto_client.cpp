@@ -162,7 +162,6 @@ public:
   bool connected() const { return session_ && session_->established(); }
   std::size_t unacknowledged() const { return stream_.unacked().size(); }
   std::uint64_t commandsReceived() const { return stream_.lastProcessed(); }
-  const std::string& sessionId() const { return stream_.sessionId(); }
   double reconnectDelay() const { return backoff_; }
 
 private:
@@ -412,11 +411,6 @@ bool GotoClient::connected() const
 std::size_t GotoClient::unacknowledged() const
 {
   return impl_->unacknowledged();
-}
-
-std::string GotoClient::sessionId() const
-{
-  return impl_->sessionId();
 }
 
 std::uint64_t GotoClient::commandsReceived() const

@@ -196,12 +196,6 @@ public:
     return it == streams_.end() ? 0 : it->second.unacked().size();
   }
 
-  std::string sessionId(const std::string& vehicle) const
-  {
-    const auto it = streams_.find(vehicle);
-    return it == streams_.end() ? std::string() : it->second.sessionId();
-  }
-
   std::uint64_t commandsSent(const std::string& vehicle) const
   {
     const auto it = streams_.find(vehicle);
@@ -529,11 +523,6 @@ bool GotoServer::connected(const std::string& vehicle) const
 std::size_t GotoServer::unacknowledged(const std::string& vehicle) const
 {
   return impl_->unacknowledged(vehicle);
-}
-
-std::string GotoServer::sessionId(const std::string& vehicle) const
-{
-  return impl_->sessionId(vehicle);
 }
 
 std::uint64_t GotoServer::commandsSent(const std::string& vehicle) const

@@ -332,7 +332,6 @@ void TaskSchedulerRos::sendStates()
     state.blocked_arcs.assign(report.blocked_arcs.begin(), report.blocked_arcs.end());
     state.reports = reports_[report.id];
     state.commands = server_->commandsSent(report.id);
-    state.session = server_->sessionId(report.id);
     states.vehicles.push_back(state);
   }
   states_pub_.publish(states);

@@ -885,11 +885,6 @@ TEST_F(GotoClientServerTest, StartsAfreshWhenTheSchedulerRestarts)
   Vehicle vehicle;
   GotoClient client(clientOptions("agv_1"), vehicle);
   ASSERT_TRUE(pumpBoth(client, [&] { return client.connected(); }));
-  // Both ends name the session alike: a lock-stepped simulator counts only states of its own session.
-  const std::string first = client.sessionId();
-  EXPECT_FALSE(first.empty());
-  EXPECT_EQ(server_->sessionId("agv_1"), first);
-  EXPECT_EQ(server_->sessionId("agv_2"), "") << "no session yet";
   server_.reset();
   client.sendArrived(ArrivedReport{1, 1});  // to a scheduler that is gone
   params_.port = port;
@@ -899,8 +894,6 @@ TEST_F(GotoClientServerTest, StartsAfreshWhenTheSchedulerRestarts)
   EXPECT_EQ(vehicle.log, (std::vector<std::string>{"connected fresh", "disconnected", "connected fresh"}));
   EXPECT_EQ(client.unacknowledged(), 0u) << "reports for the old scheduler are dropped";
   EXPECT_TRUE(handler_.arrived.empty());
-  EXPECT_NE(client.sessionId(), first);
-  EXPECT_EQ(server_->sessionId("agv_1"), client.sessionId());
 }
 
 TEST_F(GotoClientServerTest, AnUnknownVehicleIsRefusedWithBackOff)

@@ -23,7 +23,6 @@ float64 waiting_s         # time waiting on the supervisor so far
 float64 idle_s            # time idle at the dock so far
 uint64 reports            # reports (ARRIVED, LIFTED) the scheduler has taken in from this vehicle
 uint64 commands           # GoTo commands (GOTO, LIFT) it has numbered for this vehicle in the current session
-string session            # the id of that session ("": none yet): a simulator in lock-step counts only states of its own
 string fault              # FAULT: why it was retired
 uint32[] blocked_nodes     # FAULT: the lane nodes of what it holds, which nobody can pass any more
 uint32[] blocked_arcs      # FAULT: the lane arcs of what it holds

@@ -221,6 +221,7 @@ void FleetRos::onGraph(const warehouse_msgs::WarehouseGraph& message)
   cut_state_.assign(count, 0);
   held_.assign(count, {});
   resync_.assign(count, 0);
+  resync_after_.assign(count, 0);
   for (const VehicleFault& fault : parseFaults(params_.sim.faults, count))
   {
     if (fault.offline_s > 0.0)
@@ -335,11 +336,14 @@ bool FleetRos::breakDown()
 void FleetRos::sessionLost(std::size_t v)
 {
   // Its reports not yet sent are of commands the new session does not have; of those sent, the scheduler that
-  // died had taken in some. Its successor's first states of the new session say how many.
+  // died had taken in some. Its successor's first states that show the new session say how many: they are
+  // numbered after every state seen so far (the successor replayed the revisions of the one that died, and
+  // took the vehicles offline since), and show the vehicle online again.
   outbox_.erase(std::remove_if(outbox_.begin(), outbox_.end(), [&](const SimEvent& e) { return e.vehicle == v; }),
                 outbox_.end());
   held_[v].clear();
   resync_[v] = 1;
+  resync_after_[v] = last_states_.revision;
   ROS_WARN_STREAM("warehousim: " << world_->vehicleName(v)
                                  << ": the scheduler started a new session (it restarted): commands dropped");
 }
@@ -348,10 +352,11 @@ void FleetRos::adoptReportCounts()
 {
   for (std::size_t v = 0; v < sessions_.size(); ++v)
   {
-    if (!resync_[v] || !sessions_[v] || !sessions_[v]->client().connected())
+    if (!resync_[v] || !sessions_[v] || !sessions_[v]->client().connected() ||
+        last_states_.revision <= resync_after_[v])
       continue;
     for (const warehouse_msgs::VehicleState& state : last_states_.vehicles)
-      if (state.vehicle == world_->vehicleName(v) && state.session == sessions_[v]->client().sessionId())
+      if (state.vehicle == world_->vehicleName(v) && state.state != warehouse_msgs::VehicleState::OFFLINE)
       {
         sent_[v] = state.reports;
         resync_[v] = 0;
@@ -361,22 +366,24 @@ void FleetRos::adoptReportCounts()
 
 bool FleetRos::statesCaughtUp() const
 {
+  if (std::any_of(resync_.begin(), resync_.end(), [](char pending) { return pending != 0; }))
+    return false;  // states of the scheduler that died, or of its successor before the new session
+
   StatesView states{last_states_.revision, last_states_.answered, last_status_.answers, {}};
   for (const warehouse_msgs::VehicleState& state : last_states_.vehicles)
     states.vehicles.push_back({state.vehicle, state.reports, state.commands,
                                state.state != warehouse_msgs::VehicleState::OFFLINE,
-                               state.state == warehouse_msgs::VehicleState::FAULT, state.session});
+                               state.state == warehouse_msgs::VehicleState::FAULT});
   std::vector<LinkView> links;
   for (std::size_t v = 0; v < sessions_.size(); ++v)
   {
     if (!sessions_[v] || linkCut(v))  // its bridge is down, or its link cut
     {
-      links.push_back({world_->vehicleName(v), sent_[v], 0, false, broken_[v] != 0, true, ""});
+      links.push_back({world_->vehicleName(v), sent_[v], 0, false, broken_[v] != 0, true});
       continue;
     }
     const task_scheduler::GotoClient& client = sessions_[v]->client();
-    links.push_back({world_->vehicleName(v), sent_[v], client.commandsReceived(), client.connected(), broken_[v] != 0,
-                     false, client.sessionId()});
+    links.push_back({world_->vehicleName(v), sent_[v], client.commandsReceived(), client.connected(), broken_[v] != 0});
   }
   return warehousim::statesCaughtUp(states, links);
 }

@@ -21,8 +21,7 @@ bool statesCaughtUp(const StatesView& states, const std::vector<LinkView>& links
         return false;
       continue;
     }
-    if (state->commands != link.commands || (link.connected && (!state->online || state->session != link.session)) ||
-        (link.broken && !state->fault))
+    if (state->commands != link.commands || (link.connected && !state->online) || (link.broken && !state->fault))
       return false;
   }
   return true;

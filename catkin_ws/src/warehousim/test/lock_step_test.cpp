@@ -68,14 +68,5 @@ TEST(LockStepTest, ALinkThatIsDownIsCaughtUpOnceShownOffline)
   EXPECT_TRUE(statesCaughtUp(states(7, 7, {{"agv_1", 3, 7, true, true}}), links)) << "retired for its silence";
 }
 
-TEST(LockStepTest, StatesOfAnotherSessionAreNotCaughtUp)
-{
-  // The task scheduler died and came back: the states the old one latched may count exactly what the new
-  // session has (0 commands), but they are not about it.
-  const std::vector<LinkView> links = {{"agv_1", 3, 0, true, false, false, "b-1"}};
-  EXPECT_FALSE(statesCaughtUp(states(9, 9, {{"agv_1", 3, 0, true, false, "a-4"}}), links));
-  EXPECT_TRUE(statesCaughtUp(states(12, 12, {{"agv_1", 3, 0, true, false, "b-1"}}), links));
-}
-
 }  // namespace
 }  // namespace warehousim

@@ -93,8 +93,6 @@ public:
   std::size_t unacknowledged() const;
   /// Commands processed in the current session: the seq of the last (0: none).
   std::uint64_t commandsReceived() const;
-  /// The id of the session (the latest one; "": none yet), as the scheduler numbers it.
-  std::string sessionId() const;
   /// The back-off before the next attempt after a failure, s.
   double reconnectDelay() const;
 

@@ -90,8 +90,6 @@ public:
   /// Commands numbered for vehicle in its current session (the seq of the last; 0: none), sent or
   /// queued: a vehicle that has processed that many has every one.
   std::uint64_t commandsSent(const std::string& vehicle) const;
-  /// The id of the vehicle's latest session ("": none yet): states that carry it are about that session.
-  std::string sessionId(const std::string& vehicle) const;
   /// Open connections, with or without a session yet.
   std::size_t connectionCount() const;
   /// Some output is not yet handed to the operating system (a write under way, or queued behind one).

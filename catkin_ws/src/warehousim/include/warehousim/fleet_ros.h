@@ -115,9 +115,10 @@ private:
   std::deque<SimEvent> outbox_;      ///< reports of the current instant not yet sent
   std::vector<std::uint64_t> sent_;  ///< per vehicle, reports sent and not refused by the scheduler
   std::vector<char> resync_;         ///< per vehicle: its session was lost, sent_ waits for the new one's states
-  double waiting_since_ = -1.0;      ///< wall time since when the lock-step waits; -1: it does not
-  double paced_from_ = -1.0;         ///< with real_time_factor: the wall time virtual time 0 is paced from
-  std::string over_;                 ///< why the run is over, once it is (finished when the outbox is sent)
+  std::vector<std::uint64_t> resync_after_;  ///< per vehicle: the latest states revision when it was lost
+  double waiting_since_ = -1.0;              ///< wall time since when the lock-step waits; -1: it does not
+  double paced_from_ = -1.0;                 ///< with real_time_factor: the wall time virtual time 0 is paced from
+  std::string over_;                         ///< why the run is over, once it is (finished when the outbox is sent)
   bool done_ = false;
   ros::Subscriber graph_sub_, states_sub_, status_sub_;
   ros::Publisher metrics_pub_, clock_pub_;

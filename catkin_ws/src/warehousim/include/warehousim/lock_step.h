@@ -16,7 +16,6 @@ struct StateView
   std::uint64_t commands = 0;  ///< commands the scheduler has numbered for it in its session
   bool online = false;         ///< not OFFLINE: its session is up as far as the scheduler knows
   bool fault = false;          ///< FAULT: the scheduler has retired it
-  std::string session{};       ///< the id of its latest GoTo session as the scheduler numbered it
 };
 
 /// The scheduler's states (warehouse_msgs/VehicleStateArray).
@@ -38,16 +37,15 @@ struct LinkView
   bool connected = false;      ///< its session is established
   bool broken = false;         ///< it has reported a FAULT (broken down for good)
   bool down = false;           ///< its bridge is down (restart=): no session at all
-  std::string session{};       ///< the id of its session (the latest)
 };
 
 /// Whether states and links account for each other: every vehicle there, every report counted,
 /// every command the states follow received (the states and the commands come by two transports,
-/// ROS and TCP, whose order nothing guarantees), every connected vehicle online in its very session
-/// (states from before a connection was taken in predate the planner's view of the whole fleet:
-/// going on then starts the run without it; those of a scheduler that died count for nothing), every link that is down
-/// shown offline, every broken-down vehicle retired, and the planner has answered the states' revision (with its
-/// mission status too).
+/// ROS and TCP, whose order nothing guarantees), every connected vehicle online (states from before
+/// a connection was taken in predate the planner's view of the whole fleet: going on then starts
+/// the run without it), every link that is down shown offline, every broken-down vehicle retired, and the planner
+/// has answered the states' revision
+/// (with its mission status too).
 bool statesCaughtUp(const StatesView& states, const std::vector<LinkView>& links);
 
 }  // namespace warehousim
