@@ -16,11 +16,12 @@ catkin_package(
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 
-# ROS-free core: localisation, path following, lift answers.
+# ROS-free core: localisation, path following, move_base's planning, lift answers.
 add_library(${PROJECT_NAME}_core
   src/controller.cpp
   src/controller_params.cpp
   src/ekf.cpp
+  src/grid_planner.cpp
   src/lift_tracker.cpp
   src/path_follower.cpp)
 
@@ -33,6 +34,7 @@ if(CATKIN_ENABLE_TESTING)
     test/controller_params_test.cpp
     test/ekf_test.cpp
     test/follower_test.cpp
+    test/grid_planner_test.cpp
     test/lift_tracker_test.cpp)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core GTest::gtest_main)
 

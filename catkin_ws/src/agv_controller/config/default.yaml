@@ -28,3 +28,5 @@ fix_timeout_s: 10.0  # no pose fix for this long: a path being followed fails ("
 lift_timeout_s: 30.0  # a lift command unanswered for this long fails
 control_rate_hz: 30.0  # control loop (ROS time)
 map_frame: "map"  # the frame of paths, pose fixes and the tf parent of odom
+map_topic: "/map"  # the occupancy grid move_base plans its goals on (map_processing's)
+move_base_cushion_m: 0.15  # m move_base's paths keep beyond the map's margin where there is room

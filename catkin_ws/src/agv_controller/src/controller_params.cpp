@@ -54,6 +54,10 @@ std::string ControllerParams::validate() const
     return "control_rate_hz: must be in [1, 1000]";
   if (map_frame.empty())
     return "map_frame: must not be empty";
+  if (map_topic.empty())
+    return "map_topic: must not be empty";
+  if (!(move_base_cushion_m >= 0.0 && move_base_cushion_m <= 2.0))
+    return "move_base_cushion_m: must be in [0, 2]";
   return "";
 }
 

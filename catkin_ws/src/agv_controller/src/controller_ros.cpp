@@ -51,6 +51,8 @@ ControllerParams loadControllerParams(const ros::NodeHandle& private_nh)
   private_nh.param("lift_timeout_s", p.lift_timeout_s, p.lift_timeout_s);
   private_nh.param("control_rate_hz", p.control_rate_hz, p.control_rate_hz);
   private_nh.param("map_frame", p.map_frame, p.map_frame);
+  private_nh.param("map_topic", p.map_topic, p.map_topic);
+  private_nh.param("move_base_cushion_m", p.move_base_cushion_m, p.move_base_cushion_m);
   const std::string problem = p.validate();
   if (!problem.empty())
     throw std::invalid_argument(private_nh.resolveName(problem.substr(0, problem.find(':'))) +
@@ -67,6 +69,8 @@ ControllerRos::ControllerRos(ros::NodeHandle nh, const ControllerParams& params)
   odom_sub_ = nh_.subscribe("odom", 50, &ControllerRos::onOdom, this);
   fix_sub_ = nh_.subscribe("pose_fix", 10, &ControllerRos::onFix, this);
   lift_sub_ = nh_.subscribe("lift_state", 10, &ControllerRos::onLiftState, this);
+  map_sub_ = nh_.subscribe(params.map_topic, 1, &ControllerRos::onMap, this);
+  plan_pub_ = nh_.advertise<nav_msgs::Path>("move_base/plan", 1, true);
 
   follow_server_ = std::make_unique<FollowServer>(nh_, "follow_path", false);
   follow_server_->registerGoalCallback([this] { onFollowGoal(); });
@@ -182,13 +186,19 @@ void ControllerRos::onMoveBaseGoal()
       "move_base: goals in frame '" + frame + "' are not supported, only '" + controller_.params().map_frame + "'";
   else if (lift_.travelling(ros::Time::now().toSec()))
     refused = "busy: the lift is moving";
+  else if (!map_)
+    refused = "move_base: no map on " + controller_.params().map_topic + " yet (goals are planned on it)";
   else
   {
-    // A straight path from where the vehicle is, a precise stop with the goal's heading.
+    // Through the free cells of the map from where the vehicle is, a precise stop with the goal's heading.
     const Pose2D target = poseOf(goal->target_pose.pose);
     const Pose2D here = controller_.pose();
-    refused =
-      controller_.followPath(ros::Time::now().toSec(), {{here.x, here.y}, {target.x, target.y}}, target.yaw, true);
+    const GridPlan plan =
+      planOnGrid(*map_, {here.x, here.y}, {target.x, target.y}, 0.5, controller_.params().move_base_cushion_m);
+    refused = plan.error.empty() ? controller_.followPath(ros::Time::now().toSec(), plan.points, target.yaw, true)
+                                 : "move_base: " + plan.error;
+    if (refused.empty())
+      publishPlan(plan.points);
   }
   if (!refused.empty())
   {
@@ -198,6 +208,48 @@ void ControllerRos::onMoveBaseGoal()
   }
   source_ = Source::MoveBase;
   publishing_ = true;
+}
+
+void ControllerRos::onMap(const nav_msgs::OccupancyGrid& msg)
+{
+  const auto& q = msg.info.origin.orientation;
+  if ((!msg.header.frame_id.empty() && msg.header.frame_id != controller_.params().map_frame) ||
+      std::abs(yawOf(q)) > 1e-6)
+  {
+    ROS_WARN_STREAM("map in frame '" << msg.header.frame_id << "' or rotated: ignored, move_base plans only on an "
+                                     << "unrotated map in '" << controller_.params().map_frame << "'");
+    return;
+  }
+  OccupancyView view;
+  view.width = msg.info.width;
+  view.height = msg.info.height;
+  view.resolution = msg.info.resolution;
+  view.origin = {msg.info.origin.position.x, msg.info.origin.position.y};
+  view.data = msg.data;
+  const std::string problem = view.validate();
+  if (!problem.empty())
+  {
+    ROS_WARN_STREAM("map ignored: " << problem);
+    return;
+  }
+  map_ = std::move(view);
+}
+
+void ControllerRos::publishPlan(const std::vector<Point2D>& points)
+{
+  nav_msgs::Path path;
+  path.header.stamp = ros::Time::now();
+  path.header.frame_id = controller_.params().map_frame;
+  for (const Point2D& p : points)
+  {
+    geometry_msgs::PoseStamped pose;
+    pose.header = path.header;
+    pose.pose.position.x = p.x;
+    pose.pose.position.y = p.y;
+    pose.pose.orientation.w = 1.0;
+    path.poses.push_back(pose);
+  }
+  plan_pub_.publish(path);
 }
 
 void ControllerRos::onPathPreempt(Source source)

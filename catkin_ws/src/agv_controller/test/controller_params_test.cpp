@@ -54,6 +54,8 @@ TEST(ControllerParamsTest, InvalidFieldsAreNamed)
   expectRejected([](auto& p) { p.lift_timeout_s = 0.0; }, "lift_timeout_s");
   expectRejected([](auto& p) { p.control_rate_hz = 0.5; }, "control_rate_hz");
   expectRejected([](auto& p) { p.map_frame = ""; }, "map_frame");
+  expectRejected([](auto& p) { p.map_topic = ""; }, "map_topic");
+  expectRejected([](auto& p) { p.move_base_cushion_m = -0.1; }, "move_base_cushion_m");
 }
 
 }  // namespace

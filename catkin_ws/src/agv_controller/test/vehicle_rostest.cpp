@@ -3,6 +3,7 @@
 #include <actionlib/client/simple_action_client.h>
 #include <gtest/gtest.h>
 #include <move_base_msgs/MoveBaseAction.h>
+#include <nav_msgs/Path.h>
 #include <ros/ros.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
@@ -139,6 +140,72 @@ TEST(VehicleRostest, PublishesMapToOdomAndServesMoveBase)
     EXPECT_LT(std::hypot(truth[0] - 1.0, truth[1] - 1.0), 0.05);
     EXPECT_LT(std::abs(std::remainder(truth[2] - M_PI, 2 * M_PI)), 0.1);
   }
+}
+
+/// Whether segment a-b meets the box [x0, x1] x [y0, y1] (sampled at 1 mm).
+bool crossesBox(const geometry_msgs::Point& a, const geometry_msgs::Point& b, double x0, double y0, double x1,
+                double y1)
+{
+  const double length = std::hypot(b.x - a.x, b.y - a.y);
+  for (double s = 0.0; s <= length; s += 0.001)
+  {
+    const double t = length > 0.0 ? s / length : 0.0;
+    const double x = a.x + t * (b.x - a.x), y = a.y + t * (b.y - a.y);
+    if (x >= x0 && x <= x1 && y >= y0 && y <= y1)
+      return true;
+  }
+  return false;
+}
+
+TEST(VehicleRostest, MoveBaseGoesRoundARackAndRefusesGoalsItCannotReach)
+{
+  // The finding: move_base drove a straight line, so a goal behind a rack drove into the rack. The map
+  // (test/grid_publisher.py) has a rack at x 2.5-2.8 m from y = -2 m up to y = 2 m, with a 0.4 m margin.
+  actionlib::SimpleActionClient<move_base_msgs::MoveBaseAction> client("/agv_1/move_base", true);
+  ASSERT_TRUE(client.waitForServer(ros::Duration(30.0)));
+  nav_msgs::Path plan;
+  ros::NodeHandle nh;
+  const ros::Subscriber plan_sub =
+    nh.subscribe<nav_msgs::Path>("/agv_1/move_base/plan", 1, [&](const nav_msgs::PathConstPtr& p) { plan = *p; });
+  move_base_msgs::MoveBaseGoal goal;
+  goal.target_pose.header.frame_id = "map";
+  goal.target_pose.pose.position.x = 4.0;
+  goal.target_pose.pose.position.y = 0.0;
+  goal.target_pose.pose.orientation.w = 1.0;
+  // The map is latched but may not be in yet: a goal refused for want of it is sent again.
+  for (int attempt = 0; attempt < 20; ++attempt)
+  {
+    client.sendGoal(goal);
+    ASSERT_TRUE(client.waitForResult(ros::Duration(90.0)));
+    if (client.getState().getText().find("no map") == std::string::npos)
+      break;
+    ros::Duration(0.5).sleep();
+  }
+  EXPECT_EQ(client.getState(), actionlib::SimpleClientGoalState::SUCCEEDED) << client.getState().getText();
+  ros::Duration(0.5).sleep();
+  ASSERT_GE(plan.poses.size(), 3u) << "round the rack, not straight through it";
+  for (std::size_t k = 0; k + 1 < plan.poses.size(); ++k)
+  {
+    EXPECT_FALSE(crossesBox(plan.poses[k].pose.position, plan.poses[k + 1].pose.position, 2.1, -2.4, 3.2, 2.4))
+      << "leg " << k << " meets the rack or its margin";
+  }
+  std::vector<double> truth;
+  if (ros::param::get("/agv_1/kinematic_driver/truth", truth) && truth.size() == 3)
+  {
+    EXPECT_LT(std::hypot(truth[0] - 4.0, truth[1]), 0.05);
+  }
+
+  // Into the rack, and outside the map: refused at once with the reason.
+  goal.target_pose.pose.position.x = 2.6;
+  client.sendGoal(goal);
+  ASSERT_TRUE(client.waitForResult(ros::Duration(10.0)));
+  EXPECT_EQ(client.getState(), actionlib::SimpleClientGoalState::ABORTED);
+  EXPECT_NE(client.getState().getText().find("is in an obstacle"), std::string::npos) << client.getState().getText();
+  goal.target_pose.pose.position.x = 40.0;
+  client.sendGoal(goal);
+  ASSERT_TRUE(client.waitForResult(ros::Duration(10.0)));
+  EXPECT_EQ(client.getState(), actionlib::SimpleClientGoalState::ABORTED);
+  EXPECT_NE(client.getState().getText().find("outside the map"), std::string::npos) << client.getState().getText();
 }
 
 }  // namespace

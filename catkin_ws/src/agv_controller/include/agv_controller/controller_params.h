@@ -35,6 +35,10 @@ struct ControllerParams
   double lift_timeout_s = 30.0;   ///< a lift command unanswered for this long fails
   double control_rate_hz = 30.0;  ///< control loop (ROS time)
   std::string map_frame = "map";  ///< the frame of paths, pose fixes and the tf parent of odom
+  /// nav_msgs/OccupancyGrid (map_processing's, latched) move_base plans its goals on
+  std::string map_topic = "/map";
+  /// m move_base's paths keep beyond the map's margin where there is room (planOnGrid)
+  double move_base_cushion_m = 0.15;
 
   /// Empty if valid, else "field: what is wrong".
   std::string validate() const;

@@ -4,7 +4,9 @@
 #include <actionlib/server/simple_action_server.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <move_base_msgs/MoveBaseAction.h>
+#include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
+#include <nav_msgs/Path.h>
 #include <ros/ros.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <warehouse_msgs/FollowPathAction.h>
@@ -12,9 +14,12 @@
 #include <warehouse_msgs/LiftState.h>
 
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "agv_controller/controller.h"
+#include "agv_controller/grid_planner.h"
 #include "agv_controller/lift_tracker.h"
 
 namespace agv_controller
@@ -44,6 +49,10 @@ private:
   void onOdom(const nav_msgs::Odometry& msg);
   void onFix(const geometry_msgs::PoseWithCovarianceStamped& msg);
   void onLiftState(const warehouse_msgs::LiftState& msg);
+  /// The map move_base plans on (latched: it comes once).
+  void onMap(const nav_msgs::OccupancyGrid& msg);
+  /// A move_base plan, as move_base publishes its own (rviz, tests).
+  void publishPlan(const std::vector<Point2D>& points);
   void onFollowGoal();
   void onMoveBaseGoal();
   void onLiftGoal();
@@ -59,7 +68,9 @@ private:
   Controller controller_;
   LiftTracker lift_;
   ros::Publisher cmd_pub_, lift_pub_, pose_pub_;
-  ros::Subscriber odom_sub_, fix_sub_, lift_sub_;
+  ros::Subscriber odom_sub_, fix_sub_, lift_sub_, map_sub_;
+  ros::Publisher plan_pub_;
+  std::optional<OccupancyView> map_;
   tf2_ros::TransformBroadcaster tf_;
   std::unique_ptr<FollowServer> follow_server_;
   std::unique_ptr<MoveBaseServer> move_base_server_;
