@@ -134,14 +134,9 @@ FleetNodeParams loadFleetNodeParams(const ros::NodeHandle& private_nh)
   private_nh.param("exit_when_done", params.exit_when_done, params.exit_when_done);
   private_nh.param("real_time_factor", params.real_time_factor, params.real_time_factor);
   SimParams& s = params.sim;
-  private_nh.param("speed", s.speed, s.speed);
-  private_nh.param("yaw_rate", s.yaw_rate, s.yaw_rate);
-  private_nh.param("lift_up_s", s.lift_up_s, s.lift_up_s);
-  private_nh.param("lift_down_s", s.lift_down_s, s.lift_down_s);
-  private_nh.param("production_delay_s", s.production_delay_s, s.production_delay_s);
-  private_nh.param("deadlock_timeout_s", s.deadlock_timeout_s, s.deadlock_timeout_s);
-  private_nh.param("step_s", s.step_s, s.step_s);
-  private_nh.param("faults", s.faults, s.faults);
+  // All of them, config/default.yaml's too (seed, the footprint, following_gap and turn_threshold were once
+  // set there and read nowhere).
+  visitFields(s, [&](const char* name, auto& field) { private_nh.param(name, field, field); });
   std::string invalid = s.validate();
   if (invalid.empty() && params.vehicles < 0)
     invalid = "vehicles: must be >= 0";

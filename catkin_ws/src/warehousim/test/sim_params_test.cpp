@@ -1,7 +1,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <map>
+#include <sstream>
+#include <type_traits>
 
 #include "warehousim/sim_params.h"
 
@@ -47,6 +51,51 @@ TEST(SimParamsTest, InvalidFieldsAreNamed)
   expectRejected([](auto& p) { p.vehicle_width = -1.0; }, "vehicle_width");
   expectRejected([](auto& p) { p.following_gap = -1.0; }, "following_gap");
   expectRejected([](auto& p) { p.turn_threshold = 0.0; }, "turn_threshold");
+}
+
+/// config/default.yaml as key -> value text (a flat file of `key: value  # comment` lines).
+std::map<std::string, std::string> configFile()
+{
+  std::map<std::string, std::string> values;
+  std::ifstream in(WAREHOUSIM_CONFIG);
+  std::string line;
+  while (std::getline(in, line))
+  {
+    line = line.substr(0, line.find(" #"));
+    const std::size_t colon = line.find(':');
+    if (line.empty() || line[0] == '#' || colon == std::string::npos)
+      continue;
+    std::string value = line.substr(colon + 1);
+    value.erase(0, value.find_first_not_of(' '));
+    value.erase(value.find_last_not_of(' ') + 1);
+    if (value.size() >= 2 && value.front() == '"' && value.back() == '"')
+      value = value.substr(1, value.size() - 2);
+    values[line.substr(0, colon)] = value;
+  }
+  return values;
+}
+
+TEST(SimParamsTest, TheConfigFileHoldsEveryFieldWithItsDefaultAndNothingElse)
+{
+  // The drift this guards against: the yaml set seed, the footprint, following_gap and turn_threshold, and the
+  // node read none of them.
+  std::map<std::string, std::string> config = configFile();
+  ASSERT_FALSE(config.empty()) << WAREHOUSIM_CONFIG;
+  SimParams defaults;
+  visitFields(defaults,
+              [&](const char* name, const auto& field)
+              {
+                const auto found = config.find(name);
+                ASSERT_NE(found, config.end()) << name << " is not in " << WAREHOUSIM_CONFIG;
+                using Field = std::decay_t<decltype(field)>;
+                if constexpr (std::is_same_v<Field, std::string>)
+                  EXPECT_EQ(found->second, field) << name;
+                else
+                  EXPECT_EQ(std::stod(found->second), static_cast<double>(field)) << name;
+                config.erase(found);
+              });
+  for (const auto& [name, value] : config)
+    ADD_FAILURE() << WAREHOUSIM_CONFIG << " sets " << name << ", which is no field of SimParams";
 }
 
 }  // namespace

@@ -25,4 +25,25 @@ struct SimParams
   std::string validate() const;
 };
 
+/// Every field of SimParams once, by its parameter name: visit(name, field) for each, in the order of
+/// config/default.yaml. The node's loader reads them all through it, and a test holds the yaml to it,
+/// so that a field cannot be in one and missing from the other.
+template <typename Params, typename Visit>
+void visitFields(Params& p, Visit&& visit)
+{
+  visit("speed", p.speed);
+  visit("yaw_rate", p.yaw_rate);
+  visit("lift_up_s", p.lift_up_s);
+  visit("lift_down_s", p.lift_down_s);
+  visit("production_delay_s", p.production_delay_s);
+  visit("deadlock_timeout_s", p.deadlock_timeout_s);
+  visit("seed", p.seed);
+  visit("step_s", p.step_s);
+  visit("vehicle_length", p.vehicle_length);
+  visit("vehicle_width", p.vehicle_width);
+  visit("following_gap", p.following_gap);
+  visit("turn_threshold", p.turn_threshold);
+  visit("faults", p.faults);
+}
+
 }  // namespace warehousim
