@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -82,6 +83,11 @@ std::string journalNumber(double value)
 
 JournalWriter::JournalWriter(const std::string& path) : path_(path)
 {
+  // Its directory may not be there yet (a ROS log directory before the node has logged anything).
+  std::error_code ignored;
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty())
+    std::filesystem::create_directories(parent, ignored);
   // A torn last line is cut off, so that what is appended starts a line of its own.
   std::ifstream in(path, std::ios::binary);
   if (in)

@@ -27,13 +27,16 @@ void TaskSchedulerRos::startRun()
   std::vector<JournalRecord> records;
   if (!params_.journal_file.empty())
     records = readJournal(params_.journal_file);
-  // The first record: when the run started, on which port, for which fleet, and the status heard before it.
-  const std::string fleet = std::to_string(params_.vehicles) + "/" + params_.scheduler.supervisor;
+  // The first record: when the run started, on which port, for which fleet and hall, and the status heard before
+  // it.
+  const std::string fleet = std::to_string(params_.vehicles) + "/" + params_.scheduler.supervisor + "/" +
+                            std::to_string(graph_->nodes().size()) + "x" + std::to_string(graph_->arcs().size());
   if (!records.empty() && (records.front().kind != "start" || records.front().fields.size() < 4 ||
                            records.front().count(3) != records.front().fields.size() - 4))
     throw std::runtime_error(records.front().where + ": not the start of a task_scheduler journal");
   if (!records.empty() && records.front().text(2) != fleet)
-    throw std::runtime_error(records.front().where + ": the journal is of another run (vehicles/supervisor " +
+    throw std::runtime_error(records.front().where +
+                             ": the journal is of another run (vehicles/supervisor/nodes x arcs " +
                              records.front().text(2) + ", here " + fleet + "): remove it to start afresh");
   SchedulerParams server_params = params_.scheduler;
   if (!records.empty() && server_params.port == 0)

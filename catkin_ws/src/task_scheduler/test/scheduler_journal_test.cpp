@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -80,6 +81,18 @@ TEST(SchedulerJournalTest, ATornLastRecordIsDroppedAndCutOffBeforeAppending)
   ASSERT_EQ(records.size(), 2u);
   EXPECT_EQ(records[1].kind, "connect");
   std::remove(path.c_str());
+}
+
+TEST(SchedulerJournalTest, ItsDirectoryIsMadeIfNeeded)
+{
+  const std::string dir = journalPath("dir");
+  const std::string path = dir + "/run/task_scheduler.journal";
+  {
+    JournalWriter writer(path);
+    writer.write({"start", {"0"}, ""});
+  }
+  EXPECT_EQ(readJournal(path).size(), 1u);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(SchedulerJournalTest, ANoneExistentJournalIsEmpty)

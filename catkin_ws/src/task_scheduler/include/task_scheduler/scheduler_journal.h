@@ -38,7 +38,8 @@ std::string journalNumber(double value);
 class JournalWriter
 {
 public:
-  /// Opens path for appending; a torn last line (see readJournal) is cut off first.
+  /// Opens path for appending (making its directory if need be); a torn last line (see readJournal) is cut
+  /// off first.
   /// @throws std::runtime_error naming path if it cannot be opened
   explicit JournalWriter(const std::string& path);
   ~JournalWriter();
