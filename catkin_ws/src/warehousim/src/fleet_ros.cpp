@@ -257,6 +257,11 @@ void FleetRos::onMissionStatus(const warehouse_msgs::MissionStatus& message)
       monitor_->reported(static_cast<mission_planner::MissionId>(id));
 }
 
+bool FleetRos::schedulerClockBehind() const
+{
+  return last_states_.header.stamp.toSec() < world_->now() - 1e-9;
+}
+
 bool FleetRos::restartBridge()
 {
   for (std::size_t v = 0; v < sessions_.size(); ++v)
@@ -266,6 +271,8 @@ bool FleetRos::restartBridge()
       continue;
     if (restarted_[v] == 0 && world_->now() >= from - 1e-9)
     {
+      if (schedulerClockBehind())
+        return true;
       // Its process dies: the connection closes and the vehicle forgets what it had not finished.
       restarted_[v] = 1;
       world_->restart(v);
@@ -275,6 +282,8 @@ bool FleetRos::restartBridge()
     }
     if (restarted_[v] == 1 && world_->now() >= until - 1e-9)
     {
+      if (schedulerClockBehind())
+        return true;
       // Back, with a new session: the scheduler sends what is under way again.
       restarted_[v] = 2;
       sessions_[v] = std::make_unique<VehicleSession>(*world_, *graph_, v, params_, keys_[v], port_);
@@ -293,6 +302,8 @@ bool FleetRos::cutLink()
       continue;
     if (cut_state_[v] == 0 && world_->now() >= from - 1e-9)
     {
+      if (schedulerClockBehind())
+        return true;
       // The connection breaks; the vehicle keeps its session and its commands, and goes on with them. Its client
       // is not polled until the link is back, so it does not reconnect before.
       cut_state_[v] = 1;
@@ -302,6 +313,8 @@ bool FleetRos::cutLink()
     }
     if (cut_state_[v] == 1 && world_->now() >= until - 1e-9)
     {
+      if (schedulerClockBehind())
+        return true;
       // Back: the client reconnects and resumes the session (the scheduler sends what it could not), then the
       // reports held meanwhile go, in order.
       cut_state_[v] = 2;
@@ -318,6 +331,8 @@ bool FleetRos::breakDown()
   for (std::size_t v = 0; v < sessions_.size(); ++v)
     if (sessions_[v] && break_at_[v] >= 0.0 && !broken_[v] && world_->now() >= break_at_[v] - 1e-9)
     {
+      if (schedulerClockBehind())
+        return true;
       // The world stops it for good (SimWorld); it says so, as a real vehicle would.
       broken_[v] = 1;
       std::string error;
@@ -347,11 +362,14 @@ void FleetRos::adoptReportCounts()
 {
   for (std::size_t v = 0; v < sessions_.size(); ++v)
   {
-    if (!resync_[v] || !sessions_[v] || !sessions_[v]->client().connected() ||
-        last_states_.revision <= resync_after_[v])
+    if (!resync_[v] || last_states_.revision <= resync_after_[v])
+      continue;
+    // Its bridge may have gone down since (restart=): then the successor's states count what it took in, offline.
+    const bool down = !sessions_[v];
+    if (!down && !sessions_[v]->client().connected())
       continue;
     for (const warehouse_msgs::VehicleState& state : last_states_.vehicles)
-      if (state.vehicle == world_->vehicleName(v) && state.state != warehouse_msgs::VehicleState::OFFLINE)
+      if (state.vehicle == world_->vehicleName(v) && (down || state.state != warehouse_msgs::VehicleState::OFFLINE))
       {
         sent_[v] = state.reports;
         resync_[v] = 0;

@@ -70,6 +70,12 @@ private:
   bool breakDown();
   /// A vehicle whose restart= fault is due loses its session, or gets a new one (one per call); whether one did.
   bool restartBridge();
+  /// Whether the scheduler's latest states are stamped before the current instant. A fault (a bridge down or
+  /// back, a link cut or back, a FAULT) waits until they are not (true from restartBridge, cutLink and
+  /// breakDown: time does not go on): the scheduler books a link going down at its own ROS time, and a /clock
+  /// that reached it one step late made the waiting/offline split differ from the batch run's (des_restart,
+  /// 1 run in 4 under load).
+  bool schedulerClockBehind() const;
   /// A vehicle whose offline= fault is due loses its link, keeping its session, or gets it back and resumes
   /// (one per call); whether one did.
   bool cutLink();
