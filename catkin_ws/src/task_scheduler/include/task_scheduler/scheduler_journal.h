@@ -48,7 +48,6 @@ public:
   /// @throws std::runtime_error naming the path if the write fails (disk full): a journal with a
   /// hole would replay into another state than the one lost, so the caller must not go on silently.
   void write(const JournalRecord& record);
-  const std::string& path() const { return path_; }
 
 private:
   std::string path_;
@@ -65,7 +64,6 @@ class JournalCursor
 public:
   explicit JournalCursor(std::vector<JournalRecord> records) : records_(std::move(records)) {}
   bool done() const { return next_ >= records_.size(); }
-  const JournalRecord& peek() const { return records_.at(next_); }
   const JournalRecord& take() { return records_.at(next_++); }
   std::size_t size() const { return records_.size(); }
 
