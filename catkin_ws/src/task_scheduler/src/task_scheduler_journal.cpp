@@ -91,6 +91,24 @@ TaskSchedulerRos::InputTime TaskSchedulerRos::journalInput(const std::string& ki
   return InputTime{input_time_};
 }
 
+// The two message records, written here beside their reading in replayInput.
+std::vector<std::string> TaskSchedulerRos::journalFields(const warehouse_msgs::AssignmentArray& message)
+{
+  std::vector<std::string> fields{std::to_string(message.answers), std::to_string(message.assignments.size())};
+  for (const warehouse_msgs::Assignment& a : message.assignments)
+    fields.insert(fields.end(), {a.vehicle, std::to_string(a.mission.id), a.mission.input_station,
+                                 a.mission.output_station, a.deliverable ? "1" : "0"});
+  return fields;
+}
+
+std::vector<std::string> TaskSchedulerRos::journalFields(const warehouse_msgs::MissionStatus& message)
+{
+  std::vector<std::string> fields{std::to_string(message.answers), std::to_string(message.deliverable.size())};
+  for (const std::uint32_t id : message.deliverable)
+    fields.push_back(std::to_string(id));
+  return fields;
+}
+
 void TaskSchedulerRos::replayInput(const JournalRecord& record)
 {
   InputTime input{input_time_};

@@ -156,11 +156,7 @@ void TaskSchedulerRos::onAssignments(const warehouse_msgs::AssignmentArray& mess
 {
   if (!scheduler_)
     return;
-  std::vector<std::string> fields{std::to_string(message.answers), std::to_string(message.assignments.size())};
-  for (const warehouse_msgs::Assignment& a : message.assignments)
-    fields.insert(fields.end(), {a.vehicle, std::to_string(a.mission.id), a.mission.input_station,
-                                 a.mission.output_station, a.deliverable ? "1" : "0"});
-  const InputTime input = journalInput("assign", std::move(fields));
+  const InputTime input = journalInput("assign", journalFields(message));
   takeAssignmentsMessage(message);
 }
 
@@ -237,10 +233,7 @@ void TaskSchedulerRos::onMissionStatus(const warehouse_msgs::MissionStatus& mess
     deliverable_.insert(message.deliverable.begin(), message.deliverable.end());
     return;
   }
-  std::vector<std::string> fields{std::to_string(message.answers), std::to_string(message.deliverable.size())};
-  for (const std::uint32_t id : message.deliverable)
-    fields.push_back(std::to_string(id));
-  const InputTime input = journalInput("status", std::move(fields));
+  const InputTime input = journalInput("status", journalFields(message));
   takeStatus(message);
 }
 

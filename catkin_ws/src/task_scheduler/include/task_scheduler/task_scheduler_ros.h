@@ -123,6 +123,9 @@ private:
   };
   /// Journals an input about to be taken (fields after its time) and holds the ROS time it is taken at.
   [[nodiscard]] InputTime journalInput(const std::string& kind, std::vector<std::string> fields);
+  /// The fields of an assignments or mission status record (after its time).
+  static std::vector<std::string> journalFields(const warehouse_msgs::AssignmentArray& message);
+  static std::vector<std::string> journalFields(const warehouse_msgs::MissionStatus& message);
   /// Replays one input record.
   void replayInput(const JournalRecord& record);
   /// The seq a command send got: journaled live, taken from the journal in a replay.
