@@ -1,11 +1,15 @@
 #!/usr/bin/env python3
 """Counts the JUnit results of a test run and prints one line: N passed, N failed[, N skipped].
 
-Exits non-zero on any failure or when no test ran. Failed cases are listed before the line.
+Exits non-zero on any failure or when no test ran. Failed cases are listed before the line, each with its
+result file and the first lines of its failure message: CI shows only the end of the output, and a failure
+that cannot be read there (which scenario, what it saw) cannot be fixed.
 """
 import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
+
+MESSAGE_LINES = 12
 
 
 def count(results_dir, extra):
@@ -21,7 +25,11 @@ def count(results_dir, extra):
             name = f"{case.get('classname', '')}.{case.get('name', '')}"
             if case.find("failure") is not None or case.find("error") is not None:
                 failed += 1
-                names.append(name)
+                problem = case.find("failure")
+                problem = problem if problem is not None else case.find("error")
+                text = (problem.get("message") or "") + "\n" + (problem.text or "")
+                lines = [line for line in text.splitlines() if line.strip()][:MESSAGE_LINES]
+                names.append("\n    ".join([f"{name} ({path.name})"] + [line[:300] for line in lines]))
             elif case.find("skipped") is not None or case.get("status") == "notrun":
                 skipped += 1
             else:
