@@ -32,8 +32,15 @@ class OdeCheck(unittest.TestCase):
         rospy.Subscriber("sim_pallet_events", PalletEvent, on_event)
         rospy.Subscriber("collisions", CollisionEvent, collisions.append)
         start = time.time()
-        while time.time() < deadline and not rospy.is_shutdown() and not (metrics and metrics[-1].complete):
+        # A run with a collision, a deadlock or a pallet out of order never completes: fail at once rather than
+        # wait out the timeout (CI's time, and the failure then says what happened).
+        def settled():
+            return metrics and (metrics[-1].complete or metrics[-1].collisions or metrics[-1].deadlocks or
+                                metrics[-1].order_violations) or collisions
+
+        while time.time() < deadline and not rospy.is_shutdown() and not settled():
             time.sleep(0.2)  # wall time
+        self.assertEqual(collisions, [], "ODE contacts: %s" % collisions[:3])
         self.assertTrue(metrics and metrics[-1].complete, "the run did not complete in time: %s" %
                         (metrics[-1] if metrics else "no status_metrics"))
         time.sleep(1.0)  # the simulator's last events
@@ -44,7 +51,6 @@ class OdeCheck(unittest.TestCase):
         self.assertEqual(m.deadlocks, 0)
         self.assertEqual(m.order_violations, 0)
         self.assertEqual(m.collisions, 0)
-        self.assertEqual(collisions, [], "ODE contacts: %s" % collisions[:3])
         self.assertEqual(sum(len(v) for v in delivered.values()), expected, "the trucks counted %s" % delivered)
         scheduler_view = {}
         for line in m.loading:
