@@ -23,6 +23,7 @@ add_library(${PROJECT_NAME}_core
   src/ekf.cpp
   src/grid_planner.cpp
   src/lift_tracker.cpp
+  src/odom_history.cpp
   src/path_follower.cpp)
 
 add_executable(${PROJECT_NAME}_node src/controller_ros.cpp src/node_main.cpp)
@@ -35,7 +36,8 @@ if(CATKIN_ENABLE_TESTING)
     test/ekf_test.cpp
     test/follower_test.cpp
     test/grid_planner_test.cpp
-    test/lift_tracker_test.cpp)
+    test/lift_tracker_test.cpp
+    test/odom_history_test.cpp)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core GTest::gtest_main)
 
   # One vehicle end to end under roslaunch: launch/vehicle.launch over a kinematic stand-in driver,

@@ -36,15 +36,21 @@ Controller::Controller(const ControllerParams& params)
 {
 }
 
-void Controller::odometry(double time, const Pose2D& odom_pose)
+void Controller::odometry(double time, const Pose2D& odom_pose, double stamp)
 {
   ekf_.predictOdom(odom_pose);
+  odom_history_.add(std::isnan(stamp) ? time : stamp, odom_pose);
   last_odom_time_ = time;
 }
 
-Ekf::FixResult Controller::poseFix(double time, const Pose2D& fix, const Eigen::Matrix3d& covariance)
+Ekf::FixResult Controller::poseFix(double time, const Pose2D& fix, const Eigen::Matrix3d& covariance, double stamp)
 {
-  const Ekf::FixResult result = ekf_.updateFix(fix, covariance);
+  Pose2D now = fix;
+  if (const std::optional<Pose2D> then = odom_history_.at(std::isnan(stamp) ? time : stamp))
+    now = compose(fix, between(*then, ekf_.lastOdom()));
+  else if (last_odom_time_ >= 0.0)
+    return Ekf::FixResult::Stale;
+  const Ekf::FixResult result = ekf_.updateFix(now, covariance);
   // Outliers count as fixes for the watchdog: the positioning system is alive, and a run of them
   // ends in a re-localisation.
   if (result != Ekf::FixResult::Unusable)

@@ -21,6 +21,12 @@ Pose2D poseOf(const geometry_msgs::Pose& pose)
   return {pose.position.x, pose.position.y, yawOf(pose.orientation)};
 }
 
+/// When a measurement was taken; an unset stamp: NaN, taken as received.
+double stampOf(const std_msgs::Header& header)
+{
+  return header.stamp.isZero() ? std::nan("") : header.stamp.toSec();
+}
+
 }  // namespace
 
 ControllerParams loadControllerParams(const ros::NodeHandle& private_nh)
@@ -33,6 +39,7 @@ ControllerParams loadControllerParams(const ros::NodeHandle& private_nh)
   private_nh.param("max_lateral_accel", p.max_lateral_accel, p.max_lateral_accel);
   private_nh.param("turn_in_place_angle", p.turn_in_place_angle, p.turn_in_place_angle);
   private_nh.param("lookahead", p.lookahead, p.lookahead);
+  private_nh.param("bend_radius", p.bend_radius, p.bend_radius);
   private_nh.param("approach_speed", p.approach_speed, p.approach_speed);
   private_nh.param("min_yaw_rate", p.min_yaw_rate, p.min_yaw_rate);
   private_nh.param("position_tolerance", p.position_tolerance, p.position_tolerance);
@@ -93,7 +100,7 @@ void ControllerRos::onOdom(const nav_msgs::Odometry& msg)
   odom_frame_ = msg.header.frame_id;
   // Reception time, not the stamp: the watchdogs ask whether messages still arrive, and a driver
   // that stamps badly must not look dead.
-  controller_.odometry(ros::Time::now().toSec(), poseOf(msg.pose.pose));
+  controller_.odometry(ros::Time::now().toSec(), poseOf(msg.pose.pose), stampOf(msg.header));
 }
 
 void ControllerRos::onFix(const geometry_msgs::PoseWithCovarianceStamped& msg)
@@ -107,7 +114,7 @@ void ControllerRos::onFix(const geometry_msgs::PoseWithCovarianceStamped& msg)
   const auto& c = msg.pose.covariance;  // 6x6 row-major: x y z roll pitch yaw
   Eigen::Matrix3d cov;
   cov << c[0], c[1], c[5], c[6], c[7], c[11], c[30], c[31], c[35];
-  switch (controller_.poseFix(ros::Time::now().toSec(), poseOf(msg.pose.pose), cov))
+  switch (controller_.poseFix(ros::Time::now().toSec(), poseOf(msg.pose.pose), cov, stampOf(msg.header)))
   {
     case Ekf::FixResult::Unusable:
       ROS_WARN_THROTTLE(10.0, "pose_fix with an unusable covariance or pose: ignored");
@@ -117,6 +124,9 @@ void ControllerRos::onFix(const geometry_msgs::PoseWithCovarianceStamped& msg)
       break;
     case Ekf::FixResult::Relocalised:
       ROS_WARN("pose_fix: %d outliers in a row, re-localised at the fix", controller_.params().fix_gate_max_rejects);
+      break;
+    case Ekf::FixResult::Stale:
+      ROS_WARN_THROTTLE(10.0, "pose_fix stamped before the odometry kept (2 s): ignored as stale");
       break;
     case Ekf::FixResult::Fused:
       break;

@@ -2,11 +2,13 @@
 /// The vehicle's controller, ROS-free: localisation (Ekf) and path following (PathFollower) stepped by
 /// update(time, period). The node feeds it odometry and pose fixes and sends what update() returns.
 #include <Eigen/Core>
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "agv_controller/controller_params.h"
 #include "agv_controller/ekf.h"
+#include "agv_controller/odom_history.h"
 #include "agv_controller/path_follower.h"
 
 namespace agv_controller
@@ -17,10 +19,13 @@ public:
   /// @throws std::invalid_argument if params.validate() finds a problem
   explicit Controller(const ControllerParams& params);
 
-  /// Wheel odometry: the pose in the odom frame at time (s).
-  void odometry(double time, const Pose2D& odom_pose);
-  /// An absolute pose fix in the map frame with its (x, y, yaw) covariance (see Ekf::updateFix).
-  Ekf::FixResult poseFix(double time, const Pose2D& fix, const Eigen::Matrix3d& covariance);
+  /// Wheel odometry received at time (s): the pose in the odom frame, measured at stamp (NaN: at time).
+  void odometry(double time, const Pose2D& odom_pose, double stamp = std::nan(""));
+  /// An absolute pose fix in the map frame with its (x, y, yaw) covariance (see Ekf::updateFix), received at time
+  /// and taken at stamp (NaN: at time). It is fused as of stamp: moved on by the odometry since (OdomHistory).
+  /// Stale if taken before the odometry kept.
+  Ekf::FixResult poseFix(double time, const Pose2D& fix, const Eigen::Matrix3d& covariance,
+                         double stamp = std::nan(""));
 
   /// Follows points (map frame), replacing any path (see PathFollower::setPath). "" if accepted, else
   /// the reason, starting with a fault code ("lost: ...", "path: ...").
@@ -52,6 +57,7 @@ private:
   ControllerParams params_;
   Ekf ekf_;
   PathFollower follower_;
+  OdomHistory odom_history_;
   double last_odom_time_ = -1.0;
   double last_fix_time_ = -1.0;
 };

@@ -46,7 +46,8 @@ public:
     Fused,        ///< a measurement update (or the initialisation)
     Relocalised,  ///< after fix_gate_max_rejects outliers: the estimate restarts at this fix
     Outlier,      ///< outside the gate: ignored
-    Unusable      ///< NaN, or a covariance that is not one: ignored
+    Unusable,     ///< NaN, or a covariance that is not one: ignored
+    Stale         ///< (Controller::poseFix) taken before the odometry kept: ignored
   };
   /// An absolute pose fix; cov: row-major 3x3 of (x, y, yaw) as in PoseWithCovariance's x, y, yaw
   /// rows/columns. The first fix of an uninitialised filter initialises it.
