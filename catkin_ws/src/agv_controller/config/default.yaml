@@ -7,6 +7,7 @@ max_yaw_accel: 2.0  # rad/s^2, turning in place
 max_lateral_accel: 0.25  # m/s^2: speed on curves is sqrt(this / curvature)
 turn_in_place_angle: 0.6  # rad of heading error above which the vehicle turns in place
 lookahead: 0.4  # m, pure-pursuit look-ahead distance
+bend_radius: 0.2  # m, bends of more than 0.15 rad driven through are turned on about this radius at their corner
 approach_speed: 0.05  # m/s, the least speed while closing in on a stop
 min_yaw_rate: 0.05  # rad/s, the least turn rate while aligning
 # Stopping

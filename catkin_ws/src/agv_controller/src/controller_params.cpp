@@ -18,6 +18,8 @@ std::string ControllerParams::validate() const
     return "turn_in_place_angle: must be in (0, pi]";
   if (!(lookahead > 0.0))
     return "lookahead: must be > 0";
+  if (!(bend_radius > 0.0 && bend_radius <= lookahead))
+    return "bend_radius: must be in (0, lookahead]";
   if (!(approach_speed > 0.0 && approach_speed <= max_speed))
     return "approach_speed: must be in (0, max_speed]";
   if (!(min_yaw_rate > 0.0 && min_yaw_rate <= max_yaw_rate))

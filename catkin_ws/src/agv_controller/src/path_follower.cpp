@@ -12,6 +12,9 @@ namespace
 constexpr double kMinSegment = 1e-3;
 /// A leg end counts as reached this close (m along the path); the approach creeps, so it is exact.
 constexpr double kReached = 0.002;
+/// Bends sharper than this (rad) are turned on bend_radius at their corner; gentler ones (a curve's samples)
+/// swing the footprint out by less than 0.03 m with the full look-ahead.
+constexpr double kTightBend = 0.15;
 
 double headingOf(const Point2D& a, const Point2D& b)
 {
@@ -58,6 +61,7 @@ std::string PathFollower::setPath(const std::vector<Point2D>& points, double fin
   // Curvature at each inner point: its turn over the shorter of its segments, or over the look-ahead
   // (pure pursuit cuts a corner on about that length).
   v_limit_.assign(points_.size(), params_.max_speed);
+  bends_.clear();
   legs_.clear();
   for (std::size_t i = 1; i + 1 < points_.size(); ++i)
   {
@@ -66,6 +70,7 @@ std::string PathFollower::setPath(const std::vector<Point2D>& points, double fin
     if (turn > params_.turn_in_place_angle)
     {
       legs_.push_back(i);
+      bends_.push_back(s_[i]);  // the rest of the turn, after the turn in place, is driven on bend_radius too
       v_limit_[i] = 0.0;
       continue;
     }
@@ -73,6 +78,11 @@ std::string PathFollower::setPath(const std::vector<Point2D>& points, double fin
     const double curvature = turn / std::max(span, kMinSegment);
     if (curvature > 1e-9)
       v_limit_[i] = std::min(params_.max_speed, std::sqrt(params_.max_lateral_accel / curvature));
+    if (turn > kTightBend)
+    {
+      bends_.push_back(s_[i]);
+      v_limit_[i] = std::min(v_limit_[i], params_.max_yaw_rate * params_.bend_radius);
+    }
   }
   legs_.push_back(points_.size() - 1);
   v_limit_.back() = 0.0;
@@ -227,9 +237,12 @@ VelocityCommand PathFollower::drive(const Pose2D& pose, double dt)
   {
     if (leg_ + 1 < legs_.size())
     {
-      // A sharp corner: on to the next leg, which starts with a turn in place.
+      // A sharp corner: on to the next leg, which starts with a turn in place (down to half of
+      // turn_in_place_angle, however sharp the corner: the rest of a corner driven as a curve swings the
+      // footprint out of the floor the scheduler reserves for turning in place at the corner).
       segment_ = leg_end;
       ++leg_;
+      turning_ = true;
       s_proj_ = s_[leg_end];
       project({pose.x, pose.y});
       return {0.0, 0.0};
@@ -239,8 +252,13 @@ VelocityCommand PathFollower::drive(const Pose2D& pose, double dt)
   }
 
   // The look-ahead point, on the line beyond the leg's end once it gets there, so the steering stays
-  // calm right up to the stop.
-  const double s_target = s_proj_ + params_.lookahead;
+  // calm right up to the stop. Near a tight bend it comes down to bend_radius: the vehicle turns at the
+  // corner instead of rounding it on the look-ahead, which swings the footprint 0.14 m out at a 0.5 rad
+  // bend (the aisles' lane changes), out of the floor the scheduler reserves for turning at the corner.
+  double lookahead = params_.lookahead;
+  for (const double b : bends_)
+    lookahead = std::min(lookahead, std::max(params_.bend_radius, std::abs(b - s_proj_)));
+  const double s_target = s_proj_ + lookahead;
   Point2D target;
   if (s_target >= s_[leg_end])
   {

@@ -33,6 +33,8 @@ TEST(ControllerParamsTest, InvalidFieldsAreNamed)
   expectRejected([](auto& p) { p.max_accel = -1.0; }, "max_accel");
   expectRejected([](auto& p) { p.max_yaw_rate = 0.0; }, "max_yaw_rate");
   expectRejected([](auto& p) { p.turn_in_place_angle = 4.0; }, "turn_in_place_angle");
+  expectRejected([](auto& p) { p.bend_radius = 0.0; }, "bend_radius");
+  expectRejected([](auto& p) { p.bend_radius = 1.0; }, "bend_radius");
   expectRejected([](auto& p) { p.lookahead = 0.0; }, "lookahead");
   expectRejected([](auto& p) { p.position_tolerance = 0.0; }, "position_tolerance");
   expectRejected([](auto& p) { p.heading_tolerance = -0.1; }, "heading_tolerance");

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <iostream>
 #include <limits>
 
@@ -54,8 +55,10 @@ struct RunResult
 
 /// Follows path with the controller (EKF in the loop) on the kinematic model: odometry 50 Hz, fixes
 /// 5 Hz, control 25 Hz.
+/// observe, if given, sees the true pose after every step.
 RunResult run(const std::vector<Point2D>& path, double final_yaw, bool precise, unsigned seed, const Pose2D& start,
-              const ControllerParams& params = ControllerParams(), double limit_s = 120.0)
+              const ControllerParams& params = ControllerParams(), double limit_s = 120.0,
+              const std::function<void(const Pose2D&)>& observe = {})
 {
   KinematicModel model(seed, start);
   Controller controller(params);
@@ -72,6 +75,8 @@ RunResult run(const std::vector<Point2D>& path, double final_yaw, bool precise, 
   {
     t = i * dt;
     model.step(cmd, dt);
+    if (observe)
+      observe(model.truth);
     controller.odometry(t, model.odom);
     if (i % 10 == 0)
       controller.poseFix(t, model.fix(), model.fixCovariance());
@@ -200,6 +205,61 @@ TEST(FollowerTest, TracksAPolylineWithCornersTurningInPlace)
     EXPECT_LT(r.max, 0.12);
   }
   report("polyline with 90/25/45/135 degree corners", runs);
+}
+
+/// How far the footprint (length x width at pose) reaches beyond the floor the task scheduler reserves for driving
+/// the polyline (task_scheduler's footprint_shapes.h): along each segment the footprint stretched by the segment,
+/// heading along it, and at each inner point the disk a turn in place there covers.
+double beyondReservedFloor(const std::vector<Point2D>& path, const Pose2D& pose, double length, double width)
+{
+  const double hl = 0.5 * length, hw = 0.5 * width;
+  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+  double worst = 0.0;
+  for (const double along : {-hl, hl})
+    for (const double across : {-hw, hw})
+    {
+      const Point2D corner{pose.x + c * along - s * across, pose.y + s * along + c * across};
+      double inside = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i + 1 < path.size(); ++i)
+      {
+        const double dx = path[i + 1].x - path[i].x, dy = path[i + 1].y - path[i].y, len = std::hypot(dx, dy);
+        const double u = ((corner.x - path[i].x) * dx + (corner.y - path[i].y) * dy) / len;
+        const double v = (-(corner.x - path[i].x) * dy + (corner.y - path[i].y) * dx) / len;
+        inside = std::min(inside, std::hypot(std::max({0.0, -hl - u, u - len - hl}), std::max(0.0, std::abs(v) - hw)));
+        if (i > 0)
+          inside = std::min(inside,
+                            std::max(0.0, std::hypot(corner.x - path[i].x, corner.y - path[i].y) - std::hypot(hl, hw)));
+      }
+      worst = std::max(worst, inside);
+    }
+  return worst;
+}
+
+TEST(FollowerTest, StaysOnTheFloorTheSchedulerReserves)
+{
+  // The task scheduler keeps 0.1 m (ArcSpacing::clearance) between the floor it reserves for vehicles on different
+  // resources, modelling a bend as a turn in place at its corner. Rounded on the full look-ahead, a bend swings the
+  // footprint out of that floor: 0.14 m at a 0.5 rad lane change (an ODE contact between a vehicle leaving a
+  // junction and one waiting beside the lane). Turned on bend_radius at the corner, whatever the bend, the
+  // footprint stays within 0.07 m of the reserved floor, localisation and the vehicle's noise included (0.02-0.03 m
+  // on a straight line).
+  const double length = 0.762, width = 0.635;  // the vehicles' footprint (task_scheduler's ArcSpacing)
+  double worst_all = 0.0;
+  for (double bend = 0.05; bend < 1.6; bend += 0.05)
+  {
+    const std::vector<Point2D> path{{0.0, 0.0}, {3.0, 0.0}, {3.0 + 2.0 * std::cos(bend), -2.0 * std::sin(bend)}};
+    double worst = 0.0;
+    for (unsigned seed = 1; seed <= 4; ++seed)
+    {
+      const RunResult r =
+        run(path, std::nan(""), false, seed, {0.0, 0.0, 0.0}, ControllerParams(), 120.0,
+            [&](const Pose2D& truth) { worst = std::max(worst, beyondReservedFloor(path, truth, length, width)); });
+      EXPECT_EQ(r.state, FollowState::Done) << r.failure;
+    }
+    EXPECT_LT(worst, 0.07) << "bend " << bend << " rad";
+    worst_all = std::max(worst_all, worst);
+  }
+  std::cout << "[ figures  ] footprint beyond the reserved floor, bends 0.1-1.5 rad: <= " << worst_all << " m\n";
 }
 
 TEST(FollowerTest, StopsPreciselyAtAStation)

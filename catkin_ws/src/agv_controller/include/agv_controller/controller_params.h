@@ -14,8 +14,12 @@ struct ControllerParams
   double max_lateral_accel = 0.25;   ///< m/s^2: speed on curves is sqrt(this / curvature)
   double turn_in_place_angle = 0.6;  ///< rad of heading error above which the vehicle turns in place
   double lookahead = 0.4;            ///< m, pure-pursuit look-ahead distance
-  double approach_speed = 0.05;      ///< m/s, the least speed while closing in on a stop
-  double min_yaw_rate = 0.05;        ///< rad/s, the least turn rate while aligning
+  /// m: a bend of more than 0.15 rad driven through is turned on about this radius at its corner (the look-ahead
+  /// shrinks to it there, the speed to max_yaw_rate times it), as close as a moving vehicle comes to the turn in
+  /// place the task scheduler reserves the floor for
+  double bend_radius = 0.2;
+  double approach_speed = 0.05;  ///< m/s, the least speed while closing in on a stop
+  double min_yaw_rate = 0.05;    ///< rad/s, the least turn rate while aligning
   // Stopping.
   double position_tolerance = 0.03;         ///< m, station stop (precise)
   double heading_tolerance = 0.05;          ///< rad, station stop and final heading

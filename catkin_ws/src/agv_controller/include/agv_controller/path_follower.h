@@ -82,6 +82,7 @@ private:
   std::vector<double> s_;          ///< cumulative length at each point
   std::vector<double> v_limit_;    ///< speed limit at each point (curvature; 0 at leg ends)
   std::vector<std::size_t> legs_;  ///< the point index where each leg ends (sharp corners, the end)
+  std::vector<double> bends_;      ///< arc lengths of the bends turned on bend_radius (within legs)
   double final_yaw_ = 0.0;
   bool precise_ = false;
 
