@@ -17,6 +17,8 @@ roslaunch --screen warehouse_bringup warehouse.launch sim:="$sim" map:="$map" sc
 grep -E "^(warehouse_status: )?(distance_m=|Truck-)|warehousim: (every|deadlock|time limit)|ode_simulator: collision|ERROR|FATAL" "$log" |
   sed 's/\x1b\[[0-9;]*m//g' || true
 grep -qE "^(warehouse_status: )?distance_m=" "$log" || { echo "make run: the run did not finish; full log: $log"; exit 1; }
-echo "make run: $(( $(date +%s) - start )) s wall"
+wall=$(( $(date +%s) - start ))
+sim_s=$(grep -oE "^(warehouse_status: )?distance_m=.* time_s=[0-9.]+" "$log" | tail -1 | grep -oE "[0-9.]+$")
+echo "make run: ${wall} s wall, ${sim_s} s simulated: $(awk -v s="$sim_s" -v w="$wall" 'BEGIN { printf "%.1f", (w > 0 ? s / w : 0) }')x real time held, start-up included"
 rm -f "$log"
 exit $status

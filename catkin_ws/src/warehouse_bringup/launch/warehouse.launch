@@ -37,8 +37,12 @@
   <arg name="des_real_time_factor" default="0" doc="des: virtual s per wall s at most, to watch a run (rviz);
        0: as fast as it goes"/>
   <arg name="headless" default="true"/>
-  <arg name="real_time_factor" default="4" doc="ode: 1 = wall-clock pace, 0 = as fast as the simulator can (the
-       controllers of a 4-vehicle fleet on 2 cores keep up with about 4)"/>
+  <arg name="real_time_factor" default="8" doc="ode: 1 = wall-clock pace, 0 = as fast as the simulator can (the
+       controllers of a 4-vehicle fleet on 2 cores keep up with about 8: S1 in 105 s of wall time; where they
+       cannot, time waits for them, see max_control_lag_s)"/>
+  <arg name="max_control_lag_s" default="0.04" doc="ode: time waits for a controller this far (simulated s)
+       behind, about one control period: as fast as the controllers keep up, never ahead of a starved one (at
+       0.1, three periods, a loaded machine at 8x real time steered a vehicle into a wall)"/>
   <!-- No wider than the vehicle: task_scheduler keeps vehicles apart by the vehicle's footprint, loaded
        or not, and vmac2011's loading stations stand 0.6 m from a wall. -->
   <arg name="pallet_size_m" default="0.6" doc="ode: side of the square pallets"/>
@@ -106,9 +110,8 @@
       <arg name="vehicles" value="$(arg vehicles)"/>
       <arg name="real_time_factor" value="$(arg real_time_factor)"/>
       <arg name="laser" value="$(arg laser)"/>
-      <!-- As fast as the controllers keep up: time waits for one three control periods behind. -->
       <arg name="wait_for_controllers" value="true"/>
-      <arg name="max_control_lag_s" value="0.1"/>
+      <arg name="max_control_lag_s" value="$(arg max_control_lag_s)"/>
       <arg name="clock_rate_hz" value="50"/>
       <arg name="pallet_size_m" value="$(arg pallet_size_m)"/>
     </include>
