@@ -23,10 +23,11 @@ def count(results_dir, extra):
             continue
         for case in root.iter("testcase"):
             name = f"{case.get('classname', '')}.{case.get('name', '')}"
-            if case.find("failure") is not None or case.find("error") is not None:
+            problem = case.find("failure")
+            if problem is None:
+                problem = case.find("error")
+            if problem is not None:
                 failed += 1
-                problem = case.find("failure")
-                problem = problem if problem is not None else case.find("error")
                 text = (problem.get("message") or "") + "\n" + (problem.text or "")
                 lines = [line for line in text.splitlines() if line.strip()][:MESSAGE_LINES]
                 names.append("\n    ".join([f"{name} ({path.name})"] + [line[:300] for line in lines]))
