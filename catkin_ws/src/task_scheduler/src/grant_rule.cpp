@@ -18,7 +18,7 @@ SafetyRule::SafetyRule(std::unique_ptr<SafetyTest> test) : test_(std::move(test)
     throw std::invalid_argument("SafetyRule: no safety test");
 }
 
-Verdict SafetyRule::decide(FleetState& state, VehicleIndex v)
+Verdict SafetyRule::decide(FleetState& state, VehicleIndex v, double)
 {
   return safetyVerdict(state, *test_, v);
 }

@@ -217,19 +217,29 @@ Verdict PlanGraph::orderCheck(VehicleIndex v) const
   throw std::logic_error("PlanGraph: a planned visit is missing from its queue");
 }
 
-bool PlanGraph::promote(VehicleIndex v)
+bool PlanGraph::promote(VehicleIndex v, double now)
 {
   const VisitId y = nextOf(v);
   if (y == kNoVisit)
     return false;
+  // Until when v, entering y now, holds it at the earliest: it passes (dwell), then clears it for the next one.
+  const double gone = now + visits_[y].timing.dwell + visits_[y].timing.clear + headway_s_;
   // The vehicles ahead of y that are not about to come.
   const std::vector<VisitId>& queue = queues_[visits_[y].stage.resource];
   std::vector<VehicleIndex> passed;
   for (std::size_t k = position(y); k-- > 0;)
   {
     const Visit& before = visits_[queue[k]];
-    if (before.entered || before.vehicle == v || nextOf(before.vehicle) == queue[k])
+    if (before.entered || before.vehicle == v)
       break;
+    if (nextOf(before.vehicle) == queue[k])
+    {
+      // It comes next from the stage it holds, entered at a known time: it asks at the earliest when that stage's
+      // dwell is over.
+      if (before.prev == kNoVisit || !visits_[before.prev].entered ||
+          !(visits_[before.prev].entered_at + visits_[before.prev].timing.dwell > gone))
+        break;
+    }
     if (std::find(passed.begin(), passed.end(), before.vehicle) == passed.end())
       passed.push_back(before.vehicle);
   }

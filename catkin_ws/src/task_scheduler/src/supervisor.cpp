@@ -315,7 +315,7 @@ Verdict Supervisor::decide(VehicleIndex v)
     return physical;
   if (state_.blocked(v))
     return Verdict::Blocked;
-  return rule_->decide(state_, v);
+  return rule_->decide(state_, v, now_);
 }
 
 void Supervisor::grant(VehicleIndex v, double now)

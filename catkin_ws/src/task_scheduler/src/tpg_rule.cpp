@@ -29,10 +29,10 @@ bool TpgRule::acceptRoute(FleetState& state, VehicleIndex v, const std::vector<P
   return graph_.commit(v, *plan, placed ? PlanGraph::Prediction() : graph_.predict(now));
 }
 
-Verdict TpgRule::decide(FleetState&, VehicleIndex v)
+Verdict TpgRule::decide(FleetState&, VehicleIndex v, double now)
 {
   const Verdict verdict = graph_.orderCheck(v);
-  if (verdict == Verdict::OutOfOrder && graph_.promote(v))
+  if (verdict == Verdict::OutOfOrder && graph_.promote(v, now))
     return graph_.orderCheck(v);
   return verdict;
 }

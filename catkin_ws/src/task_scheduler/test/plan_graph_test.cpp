@@ -68,6 +68,17 @@ public:
     state_.restoreRoute(v, mark);
     return false;
   }
+  /// The same with a timing per stage after the first (the rest untimed), entries 10 s apart from start.
+  bool commitTimed(VehicleIndex v, std::vector<Stage> stages, double start, const std::vector<VisitTiming>& timings)
+  {
+    std::vector<PlannedStage> planned;
+    for (std::size_t i = 1; i < stages.size(); ++i)
+      planned.push_back({stages[i], i - 1 < timings.size() ? timings[i - 1] : VisitTiming{},
+                         start + 10.0 * static_cast<double>(i), false, kNoVisit});
+    const PlanGraph::Prediction predicted = graph_.predict(0.0);
+    state_.replaceRoute(v, stages);
+    return graph_.commit(v, planned, predicted);
+  }
   /// The grant rule of tpg: room, and the order.
   Verdict request(VehicleIndex v)
   {
@@ -337,6 +348,57 @@ TEST(PlanGraphTest, KeysTellOrdersApart)
   ASSERT_TRUE(g.commitLast(1, g.route({"D1", "B", "A", "S", "A", "B", "D1"})));
   ASSERT_TRUE(g.commitLast(0, g.route({"D0", "A", "S", "A", "D0"})));
   EXPECT_NE(f.graph().key(), g.graph().key());
+}
+
+/// x and w both pass B, w ordered first; both are on their way, w on an arc it needs dwell_w seconds to drive.
+struct ComingTo
+{
+  explicit ComingTo(double dwell_w) : f(layout())
+  {
+    w = f.add("D1");
+    x = f.add("E1");
+    // w's visit of B is planned first (entry 20 against x's 40); x passes B in 2 s and clears it in 1.
+    EXPECT_TRUE(f.commitTimed(w, f.route({"D1", "B", "D1"}), 0.0, {{dwell_w, 0.0}, {1.0, 1.0}}));
+    EXPECT_TRUE(f.commitTimed(x, f.route({"E1", "B", "E1"}), 20.0, {{1.0, 0.0}, {2.0, 1.0}}));
+    f.step(w);  // onto D1-B at 0: its next visit is B, so it is about to come
+    f.step(x);  // onto E1-B
+  }
+  static GraphBuilder layout()
+  {
+    GraphBuilder b = corridor();
+    b.node("E1", 9, -3, NodeKind::Dock);
+    b.arc("E1", "B");
+    return b;
+  }
+  Fleet f;
+  VehicleIndex w = kNoVehicle, x = kNoVehicle;
+};
+
+TEST(PlanGraphTest, AVehicleThatIsThereGoesAheadOfOneThatCannotComeBeforeItHasPassed)
+{
+  ComingTo c(30.0);
+  EXPECT_EQ(c.f.request(c.x), Verdict::OutOfOrder);
+  // Without the time, w counts as about to come; at 1 s, w cannot ask for B before 30 s, and x is gone by 1 + 3.
+  EXPECT_FALSE(c.f.graph().promote(c.x));
+  EXPECT_TRUE(c.f.graph().promote(c.x, 1.0));
+  EXPECT_EQ(c.f.request(c.x), Verdict::Granted);
+  EXPECT_EQ(c.f.graph().check(), "");
+  // w now comes after x at B, and gets it once x has left.
+  c.f.step(c.x);
+  EXPECT_NE(c.f.request(c.w), Verdict::Granted);
+  c.f.step(c.x);
+  EXPECT_EQ(c.f.request(c.w), Verdict::Granted);
+}
+
+TEST(PlanGraphTest, AVehicleWaitsForOneOrderedBeforeItThatWillAskBeforeItCouldHavePassed)
+{
+  // w asks for B at 3 s; x, entering at 1 s, would hold it until 4 s.
+  ComingTo c(3.0);
+  EXPECT_EQ(c.f.request(c.x), Verdict::OutOfOrder);
+  EXPECT_FALSE(c.f.graph().promote(c.x, 1.0));
+  // Once w is late (its dwell over and it has not asked), waiting for it is still the order: it is about to come.
+  EXPECT_FALSE(c.f.graph().promote(c.x, 10.0));
+  EXPECT_EQ(c.f.request(c.x), Verdict::OutOfOrder);
 }
 
 }  // namespace

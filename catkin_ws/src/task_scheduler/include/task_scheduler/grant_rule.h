@@ -25,9 +25,9 @@ public:
   /// v's route in state was just replaced; plan holds its stages after the current one with their timing and
   /// planned entries, or is null (no timing known). On false the caller puts the old route back.
   virtual bool acceptRoute(FleetState& state, VehicleIndex v, const std::vector<PlannedStage>* plan, double now) = 0;
-  /// Whether v may enter its next stage; called once the physical check passed and v is not blocked. Leaves the
-  /// state as it found it.
-  virtual Verdict decide(FleetState& state, VehicleIndex v) = 0;
+  /// Whether v may enter its next stage at time now; called once the physical check passed and v is not blocked.
+  /// Leaves the state as it found it.
+  virtual Verdict decide(FleetState& state, VehicleIndex v, double now) = 0;
   /// v was granted its next stage at time now (state.enterNext done).
   virtual void entered(const FleetState& state, VehicleIndex v, double now) = 0;
   /// v released the stage it came from (state.clearPrevious done).
@@ -58,7 +58,7 @@ public:
   {
     return test_->isSafe(state, v);
   }
-  Verdict decide(FleetState& state, VehicleIndex v) override;
+  Verdict decide(FleetState& state, VehicleIndex v, double now) override;
   void entered(const FleetState&, VehicleIndex, double) override {}
   void left(const FleetState&, VehicleIndex) override {}
   void findFinishable(FleetState& state, std::vector<char>& finishable) override

@@ -99,10 +99,13 @@ public:
   /// queue has left, or (an arc travelled the same way) has entered. Granted or OutOfOrder.
   Verdict orderCheck(VehicleIndex v) const;
   /// Lets v's next visit go ahead of the planned visits before it in its resource's queue whose vehicles are not
-  /// about to come (their next visit is an earlier one of their own), if the graph stays acyclic: plans order
-  /// visits by predictions, and a vehicle that is there should not wait for one that is late (switchable
-  /// dependencies, Berndt et al., 2020). @return whether it moved
-  bool promote(VehicleIndex v);
+  /// about to come, if the graph stays acyclic: plans order visits by predictions, and a vehicle that is there
+  /// should not wait for one that is late (switchable dependencies, Berndt et al., 2020). Not about to come: their
+  /// next visit is an earlier one of their own, or (given the time now) it is this one but they cannot ask for it
+  /// before v, entering now, would have passed and left it (the stage they hold takes them that long, as its
+  /// timing says, e.g. a long arc or a lift). Safety never rests on the times: any order kept acyclic is
+  /// deadlock-free; they only decide who goes first. @return whether it moved
+  bool promote(VehicleIndex v, double now = std::numeric_limits<double>::infinity());
   /// v entered its next stage at time now (the grant).
   void entered(VehicleIndex v, double now);
   /// v left the stage it came from (its trailing stage is released).

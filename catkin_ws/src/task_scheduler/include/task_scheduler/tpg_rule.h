@@ -21,7 +21,7 @@ public:
   /// (or if that order would close a cycle), after every visit already planned.
   bool acceptRoute(FleetState& state, VehicleIndex v, const std::vector<PlannedStage>* plan, double now) override;
   /// The order of visits, after letting v go ahead of visits whose vehicles are not about to come (promote()).
-  Verdict decide(FleetState&, VehicleIndex v) override;
+  Verdict decide(FleetState&, VehicleIndex v, double now) override;
   void entered(const FleetState& state, VehicleIndex v, double now) override;
   void left(const FleetState& state, VehicleIndex v) override;
   void retired(const FleetState&, VehicleIndex v) override { graph_.retire(v); }
