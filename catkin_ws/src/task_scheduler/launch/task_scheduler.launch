@@ -2,6 +2,8 @@
 <launch>
   <arg name="supervisor" default="tpg"/>
   <arg name="vehicles" default="0"/>
+  <arg name="rest_at_work" default="true" doc="tpg: a vehicle stays where its last work was (a dead-end station or
+       truck) instead of driving back to its dock, and is moved on when another plan needs the place"/>
   <arg name="address" default="127.0.0.1"/>
   <arg name="port" default="7373"/>
   <arg name="fleet_key_file" default="" doc="the GoTo fleet key file (64 hex digits); empty: a local one, $ROS_HOME/goto_fleet.key, created if absent"/>
@@ -15,6 +17,7 @@
     <rosparam command="load" file="$(find task_scheduler)/config/default.yaml"/>
     <param name="supervisor" value="$(arg supervisor)"/>
     <param name="vehicles" value="$(arg vehicles)"/>
+    <param name="tpg_rest_at_work" value="$(arg rest_at_work)"/>
     <param name="address" value="$(arg address)"/>
     <param name="port" value="$(arg port)"/>
     <param name="journal_file" value="$(arg journal_file)"/>

@@ -85,7 +85,7 @@ void FleetState::replaceRoute(VehicleIndex v, std::vector<Stage> stages)
   Vehicle& vehicle = vehicles_.at(v);
   if (stages.empty() || stages.front() != currentStage(v))
     throw std::invalid_argument("FleetState::replaceRoute: a new route must start with the vehicle's current stage");
-  if (stages.back() != Stage{vehicle.parking, Direction::None})
+  if (stages.back() != Stage{parking(v), Direction::None})
     throw std::invalid_argument("FleetState::replaceRoute: a route must end at the vehicle's parking");
   for (std::size_t i = 0; i < stages.size(); ++i)
   {
@@ -110,6 +110,9 @@ void FleetState::retire(VehicleIndex v)
   vehicle.route = std::make_shared<const std::vector<Stage>>(1, current);
   vehicle.stage = 0;
   parking_owner_[vehicle.parking] = kNoVehicle;
+  if (vehicle.rest != kNoResource)
+    parking_owner_[vehicle.rest] = kNoVehicle;
+  vehicle.rest = kNoResource;
   vehicle.parking = current.resource;
   parking_owner_[current.resource] = v;
   // Its body covers the stage it came from for good: the safety tests, which reason on holders, must see that.
@@ -127,6 +130,57 @@ void FleetState::restoreRoute(VehicleIndex v, const RouteMark& mark)
     throw std::invalid_argument("FleetState::restoreRoute: the vehicle has moved since the mark");
   vehicle.route = mark.route;
   vehicle.stage = mark.stage;
+  if (mark.rest != vehicle.rest)
+    setRest(v, mark.rest == kNoResource ? vehicle.parking : mark.rest);
+}
+
+bool FleetState::mayRestAt(VehicleIndex v, ResourceId r, const ReplacedRoutes* replaced) const
+{
+  if (v >= vehicles_.size() || r >= model_->resources().size())
+    return false;
+  if (r == vehicles_[v].parking)
+    return true;
+  if (model_->isArc(r) || (parking_owner_[r] != kNoVehicle && parking_owner_[r] != v))
+    return false;
+  // Nobody else on it, in either view.
+  const Vehicle& vehicle = vehicles_[v];
+  const bool on = currentStage(v).resource == r || (vehicle.trailing && vehicle.trailing_stage.resource == r);
+  if (occupancy_[r] != (on ? 1u : 0u) || holders_[r] != (currentStage(v).resource == r ? 1u : 0u))
+    return false;
+  // On no other vehicle's way.
+  for (VehicleIndex u = 0; u < vehicles_.size(); ++u)
+  {
+    if (u == v)
+      continue;
+    const std::vector<Stage>* route = vehicles_[u].route.get();
+    std::size_t from = vehicles_[u].stage;
+    if (replaced != nullptr)
+      for (const auto& [w, stages] : *replaced)
+        if (w == u)
+        {
+          route = stages;
+          from = 0;
+        }
+    if (std::any_of(route->begin() + static_cast<std::ptrdiff_t>(from), route->end(),
+                    [r](const Stage& s) { return s.resource == r; }))
+      return false;
+  }
+  return true;
+}
+
+void FleetState::setRest(VehicleIndex v, ResourceId r)
+{
+  Vehicle& vehicle = vehicles_.at(v);
+  if (r >= model_->resources().size() || model_->isArc(r) ||
+      (r != vehicle.parking && parking_owner_[r] != kNoVehicle && parking_owner_[r] != v))
+    throw std::invalid_argument(
+      "FleetState::setRest: vehicle " + std::to_string(v) + " may not rest at " +
+      (r < model_->resources().size() ? model_->describe(r) : std::string("an unknown resource")));
+  if (vehicle.rest != kNoResource)
+    parking_owner_[vehicle.rest] = kNoVehicle;
+  vehicle.rest = r == vehicle.parking ? kNoResource : r;
+  if (vehicle.rest != kNoResource)
+    parking_owner_[vehicle.rest] = v;
 }
 
 Verdict FleetState::physicalCheck(VehicleIndex v) const

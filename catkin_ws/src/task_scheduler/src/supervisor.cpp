@@ -85,6 +85,24 @@ bool Supervisor::setRoute(const std::string& id, const std::vector<NodeId>& node
   return applyRoute(v, staged, nodes.front(), now, nullptr);
 }
 
+bool Supervisor::endsAtParking(VehicleIndex v, const std::vector<Stage>& stages) const
+{
+  return stages.back() == Stage{state_.parking(v), Direction::None};
+}
+
+bool Supervisor::mayRest(VehicleIndex v, const std::vector<Stage>& stages) const
+{
+  // Only plans keep order where a vehicle stays (nothing is ordered after a chain's last visit); the safety tests
+  // are proven for parkings fixed at the start.
+  const ResourceId end = stages.back().resource;
+  if (rule_->planGraph() == nullptr || model_->isArc(end))
+    return false;
+  for (VehicleIndex u = 0; u < state_.vehicleCount(); ++u)
+    if (u != v && state_.home(u) == end)
+      return false;
+  return true;
+}
+
 bool Supervisor::applyRoute(VehicleIndex v, const StagedRoute& staged, NodeId start, double now,
                             const std::vector<PlannedStage>* plan)
 {
@@ -107,9 +125,15 @@ bool Supervisor::applyRoute(VehicleIndex v, const StagedRoute& staged, NodeId st
   }
   stages.insert(stages.end(), staged.stages.begin(), staged.stages.end());
   exits.insert(exits.end(), staged.exits.begin(), staged.exits.end());
-  if (stages.back() != Stage{state_.parking(v), Direction::None})
-    throw std::invalid_argument("Supervisor::setRoute: the route of '" + ids_[v] + "' must end at its parking " +
-                                model_->describe(state_.parking(v)));
+  const ResourceId end = stages.back().resource;
+  if (!endsAtParking(v, stages))
+  {
+    if (!mayRest(v, stages))
+      throw std::invalid_argument("Supervisor::setRoute: the route of '" + ids_[v] + "' must end at its parking " +
+                                  model_->describe(state_.parking(v)) + " or a place it may rest at");
+    if (!state_.mayRestAt(v, end))
+      return false;
+  }
   for (const Stage& stage : stages)
   {
     const VehicleIndex owner = state_.parkingOwner(stage.resource);
@@ -126,6 +150,7 @@ bool Supervisor::applyRoute(VehicleIndex v, const StagedRoute& staged, NodeId st
   const FleetState::RouteMark old_route = state_.routeMark(v);
   const bool was_blocked = state_.blocked(v);
   state_.setBlocked(v, false);
+  state_.setRest(v, end);
   state_.replaceRoute(v, std::move(stages));
   if (!rule_->acceptRoute(state_, v, plan, now))
   {
@@ -150,13 +175,19 @@ void Supervisor::replaceRoutes(const std::vector<std::pair<std::string, GraphPat
   const std::string broken = graph.check();
   if (!broken.empty())
     throw std::logic_error("Supervisor::replaceRoutes: " + broken);
-  for (const auto& [id, path] : routes)
+  // Every route is checked before any is installed: each starts where its vehicle is and ends at its parking or at
+  // a new rest, free of everybody else (their new routes included) and chosen by no other.
+  FleetState::ReplacedRoutes replaced;
+  std::vector<std::vector<Stage>> all_stages(routes.size());
+  std::vector<std::vector<NodeId>> all_exits(routes.size());
+  for (std::size_t k = 0; k < routes.size(); ++k)
   {
+    const auto& [id, path] = routes[k];
     const VehicleIndex v = index(id);
     const Stage current = state_.currentStage(v);
     const StagedRoute staged = model_->stages(path);
-    std::vector<Stage> stages;
-    std::vector<NodeId> exits;
+    std::vector<Stage>& stages = all_stages[k];
+    std::vector<NodeId>& exits = all_exits[k];
     if (model_->isArc(current.resource))
     {
       stages.push_back(current);
@@ -164,12 +195,28 @@ void Supervisor::replaceRoutes(const std::vector<std::pair<std::string, GraphPat
     }
     stages.insert(stages.end(), staged.stages.begin(), staged.stages.end());
     exits.insert(exits.end(), staged.exits.begin(), staged.exits.end());
-    if (stages.front() != current || stages.back() != Stage{state_.parking(v), Direction::None})
+    if (stages.front() != current || (!endsAtParking(v, stages) && !mayRest(v, stages)))
       throw std::invalid_argument("Supervisor::replaceRoutes: the route of '" + id +
-                                  "' does not start where it is or "
-                                  "end at its parking");
-    state_.replaceRoute(v, std::move(stages));
-    exits_[v] = std::move(exits);
+                                  "' does not start where it is or end at its parking or a place it may rest at");
+    replaced.emplace_back(v, &stages);
+  }
+  for (std::size_t k = 0; k < routes.size(); ++k)
+  {
+    const VehicleIndex v = replaced[k].first;
+    const ResourceId end = all_stages[k].back().resource;
+    bool taken = false;
+    for (std::size_t j = 0; j < routes.size(); ++j)
+      taken = taken || (j != k && all_stages[j].back().resource == end);
+    if (end != state_.parking(v) && (taken || !state_.mayRestAt(v, end, &replaced)))
+      throw std::invalid_argument("Supervisor::replaceRoutes: the route of '" + routes[k].first + "' ends at " +
+                                  model_->describe(end) + ", which is not free to rest at");
+  }
+  for (std::size_t k = 0; k < routes.size(); ++k)
+  {
+    const VehicleIndex v = replaced[k].first;
+    state_.setRest(v, all_stages[k].back().resource);
+    state_.replaceRoute(v, std::move(all_stages[k]));
+    exits_[v] = std::move(all_exits[k]);
     if (state_.done(v))
       stopWaiting(v);
     settleActivity(v, now);

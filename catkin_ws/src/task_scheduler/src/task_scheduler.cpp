@@ -202,12 +202,12 @@ bool TaskScheduler::tryRoute(Vehicle& v, double now)
 }
 
 bool TaskScheduler::planRequest(const Vehicle& v, const PlanGraph::Prediction& predicted, double now,
-                                PlanRequest& request) const
+                                PlanRequest& request, bool move_on) const
 {
   const VehicleIndex index = supervisor_.index(v.id);
   const FleetState& state = supervisor_.state();
   if (!state.online(index) || state.inTransition(index) || v.exit_pending || v.entering ||
-      (state.done(index) && !v.mission))
+      (state.done(index) && !v.mission && !move_on))
     return false;
   const Stage& held = state.currentStage(index);
   request.vehicle = index;
@@ -268,17 +268,156 @@ void TaskScheduler::missionGoals(const Vehicle& v, PlanRequest& request) const
   request.goals.push_back({v.dock, 0.0});
 }
 
+NodeId TaskScheduler::restAt(const PlanRequest& request, const std::vector<int>& workers, int self) const
+{
+  // The last place of work, if it is an endpoint at a dead end with a resource of its own (staying there blocks
+  // nobody's way, only its own spur), that no other request works at and the supervisor lets it rest at.
+  if (!params_.tpg_rest_at_work || request.goals.size() < 2)
+    return map_processing::kNoNode;
+  const NodeId node = request.goals[request.goals.size() - 2].node;
+  const ResourceId r = model_.nodeResource(node);
+  return workers[r] == self && mayRestAtNode(request.vehicle, node) ? node : map_processing::kNoNode;
+}
+
+std::vector<VehicleIndex> TaskScheduler::chooseRests(std::vector<PlanRequest>& requests) const
+{
+  // Per resource, the request working there: -1 none, -2 several.
+  std::vector<int> workers(model_.resources().size(), -1);
+  for (std::size_t i = 0; i < requests.size(); ++i)
+    for (std::size_t k = 0; k + 1 < requests[i].goals.size(); ++k)
+    {
+      int& w = workers[model_.nodeResource(requests[i].goals[k].node)];
+      w = w == -1 || w == static_cast<int>(i) ? static_cast<int>(i) : -2;
+    }
+  // Owners as the plans are to see them: the rests the re-planned vehicles had are given up, their new ones taken.
+  std::vector<VehicleIndex> owners = parkingOwners(supervisor_.state());
+  const FleetState& state = supervisor_.state();
+  for (const PlanRequest& request : requests)
+    if (state.parking(request.vehicle) != state.home(request.vehicle))
+      owners[state.parking(request.vehicle)] = kNoVehicle;
+  std::vector<char> taken(workers.size(), 0);
+  for (std::size_t r = 0; r < workers.size(); ++r)
+    taken[r] = workers[r] != -1 ? 1 : 0;
+  for (std::size_t i = 0; i < requests.size(); ++i)
+  {
+    PlanRequest& request = requests[i];
+    // After work, where the work ends; on its way to park (no work left), the nearest free place or its dock.
+    const NodeId dock = request.goals.back().node;
+    const NodeId rest = request.goals.size() > 1   ? restAt(request, workers, static_cast<int>(i))
+                        : params_.tpg_rest_at_work ? nearestRest(request.vehicle, request.start.node, dock, taken)
+                                                   : dock;
+    if (rest == map_processing::kNoNode || rest == dock)
+      continue;
+    request.goals.back() = {rest, 0.0};
+    owners[model_.nodeResource(rest)] = request.vehicle;
+    taken[model_.nodeResource(rest)] = 1;
+  }
+  return owners;
+}
+
+bool TaskScheduler::mayRestAtNode(VehicleIndex v, NodeId node) const
+{
+  const map_processing::LaneGraph& graph = model_.graph();
+  const ResourceId r = model_.nodeResource(node);
+  return graph.node(node).kind != map_processing::NodeKind::Intersection && graph.outArcs(node).size() == 1 &&
+         model_.resource(r).nodes.size() == 1 && supervisor_.mayRest(v, {Stage{r, Direction::None}}) &&
+         supervisor_.state().mayRestAt(v, r);
+}
+
+NodeId TaskScheduler::nearestRest(VehicleIndex v, NodeId from, NodeId dock, const std::vector<char>& taken) const
+{
+  // The nearest endpoint it may rest at that is not taken, its dock if none is nearer: a long way home would cross
+  // the others' work.
+  const map_processing::LaneGraph& graph = model_.graph();
+  NodeId best = dock;
+  double best_m = graph.shortestPath(from, dock).length;
+  for (NodeId node = 0; node < graph.nodes().size(); ++node)
+  {
+    if (node == from || taken[model_.nodeResource(node)] || !mayRestAtNode(v, node))
+      continue;
+    const double metres = graph.shortestPath(from, node).length;
+    if (metres < best_m)
+    {
+      best = node;
+      best_m = metres;
+    }
+  }
+  return best;
+}
+
+bool TaskScheduler::moveOnResting(const std::vector<PlanRequest>& requests, double now)
+{
+  // A vehicle resting where a request must work (not its own) is moved on first, to another place to rest or home:
+  // a leaf's way out crosses nobody's rest, so it can always be planned, if need be after every visit planned.
+  const FleetState& state = supervisor_.state();
+  std::vector<char> needed(model_.resources().size(), 0);
+  for (const PlanRequest& request : requests)
+    for (std::size_t k = 0; k + 1 < request.goals.size(); ++k)
+      needed[model_.nodeResource(request.goals[k].node)] = 1;
+  bool moved = false;
+  for (auto& [id, x] : vehicles_)
+  {
+    const VehicleIndex index = supervisor_.index(id);
+    const ResourceId rest = state.parking(index);
+    if (rest == state.home(index) || !needed[rest] || x.retired || x.mission || !state.done(index))
+      continue;
+    const PlanGraph& graph = *supervisor_.planGraph();
+    const PlanGraph::Prediction predicted = graph.predict(now);
+    PlanRequest request;
+    if (!planRequest(x, predicted, now, request, true))
+      continue;
+    const NodeId to = params_.tpg_rest_at_work ? nearestRest(index, supervisor_.position(id), x.dock, needed) : x.dock;
+    request.goals = {{to, 0.0}};
+    const std::vector<char> avoid = ownedByOthers(parkingOwners(state), index);
+    const std::optional<TimedRoute> timed = planner_.plan(graph, predicted, index, request.start, request.goals, avoid);
+    const StageGeometry old = current(x);
+    const std::size_t offset = stageOffset(x);
+    if (timed)
+    {
+      PlannedRoute route = fleet_planner_.route(request, *timed);
+      if (supervisor_.setRoute(id, route.path, now, &route.planned))
+      {
+        adoptRoute(x, std::move(route.stages), old);
+        x.just_freed = false;  // it goes now: another plan waits for its place
+        drive(x, now);
+        moved = true;
+        continue;
+      }
+      keepRoute(x, offset);
+    }
+    std::vector<char> nodes;
+    std::vector<char> arcs;
+    othersOwn(x, nodes, arcs);
+    const GraphPath path = model_.graph().shortestPathAvoiding(supervisor_.position(id), to, nodes, arcs);
+    if (!path.empty() && supervisor_.setRoute(id, path, now))
+    {
+      adoptRoute(x, routeGeometry(model_, path), old);
+      x.just_freed = false;
+      drive(x, now);
+      moved = true;
+    }
+    else
+      keepRoute(x, offset);
+  }
+  return moved;
+}
+
 bool TaskScheduler::planRoute(Vehicle& v, double now)
 {
   // Everyone that can be is re-planned with it; if no order plans them all, it alone, around the others.
   if (replanAll(now) && !v.want_route)
     return true;
   const PlanGraph& graph = *supervisor_.planGraph();
-  const PlanGraph::Prediction predicted = graph.predict(now);
   PlanRequest request;
+  if (!planRequest(v, graph.predict(now), now, request))
+    return false;
+  moveOnResting({request}, now);
+  const PlanGraph::Prediction predicted = graph.predict(now);
   if (!planRequest(v, predicted, now, request))
     return false;
-  const std::vector<char> avoid = ownedByOthers(parkingOwners(supervisor_.state()), request.vehicle);
+  std::vector<PlanRequest> alone{request};
+  const std::vector<char> avoid = ownedByOthers(chooseRests(alone), request.vehicle);
+  request = alone.front();
   const std::optional<TimedRoute> timed =
     planner_.plan(graph, predicted, request.vehicle, request.start, request.goals, avoid);
   if (!timed)
@@ -300,15 +439,40 @@ bool TaskScheduler::replanAll(double now)
   const PlanGraph& graph = *supervisor_.planGraph();
   const PlanGraph::Prediction predicted = graph.predict(now);
   std::vector<PlanRequest> requests;
-  for (const auto& [id, v] : vehicles_)
+  const auto gather = [&](const PlanGraph::Prediction& predicted)
   {
-    PlanRequest request;
-    if (planRequest(v, predicted, now, request))
-      requests.push_back(std::move(request));
-  }
+    requests.clear();
+    for (const auto& [id, v] : vehicles_)
+    {
+      PlanRequest request;
+      if (planRequest(v, predicted, now, request))
+        requests.push_back(std::move(request));
+    }
+  };
+  gather(predicted);
+  if (moveOnResting(requests, now))
+    gather(graph.predict(now));
+  // A request that must work where a vehicle not re-planned now rests waits for it to move on.
+  std::vector<char> planned(supervisor_.state().vehicleCount(), 0);
+  for (const PlanRequest& request : requests)
+    planned[request.vehicle] = 1;
+  requests.erase(std::remove_if(requests.begin(), requests.end(),
+                                [&](const PlanRequest& request)
+                                {
+                                  for (const RouteGoal& goal : request.goals)
+                                  {
+                                    const VehicleIndex owner =
+                                      supervisor_.state().parkingOwner(model_.nodeResource(goal.node));
+                                    if (owner != kNoVehicle && owner != request.vehicle && !planned[owner])
+                                      return true;
+                                  }
+                                  return false;
+                                }),
+                 requests.end());
   if (requests.empty())
     return false;
-  std::optional<JointPlan> joint = fleet_planner_.plan(graph, requests, parkingOwners(supervisor_.state()), now);
+  const std::vector<VehicleIndex> owners = chooseRests(requests);
+  std::optional<JointPlan> joint = fleet_planner_.plan(graph, requests, owners, now);
   if (!joint)
     return false;
   // What each vehicle drives now, before the supervisor moves it onto the new routes.

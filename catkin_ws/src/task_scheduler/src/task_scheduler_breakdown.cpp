@@ -143,8 +143,11 @@ std::string TaskScheduler::trappedReason(const Vehicle& v) const
   const NodeId from = supervisor_.position(v.id);
   if (nodes[from] != 0)
     return "its way on, node " + std::to_string(from) + ", is blocked by a broken-down vehicle";
-  if (model_.graph().shortestPathAvoiding(from, v.dock, nodes, arcs).empty())
-    return "cut off from its dock (node " + std::to_string(v.dock) + ") by broken-down vehicles";
+  // Its route must end at its parking: its dock, or where it rests (which it may not be able to leave, but stays at).
+  const NodeId parking =
+    state.parking(self) == state.home(self) ? v.dock : model_.resource(state.parking(self)).nodes.front();
+  if (model_.graph().shortestPathAvoiding(from, parking, nodes, arcs).empty())
+    return "cut off from its parking (node " + std::to_string(parking) + ") by broken-down vehicles";
   return "";
 }
 

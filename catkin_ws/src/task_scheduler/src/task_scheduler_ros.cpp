@@ -49,6 +49,7 @@ SchedulerNodeParams loadSchedulerNodeParams(const ros::NodeHandle& private_nh)
   private_nh.param("tpg_headway_s", s.tpg_headway_s, s.tpg_headway_s);
   private_nh.param("tpg_slack_s", s.tpg_slack_s, s.tpg_slack_s);
   private_nh.param("tpg_orders", s.tpg_orders, s.tpg_orders);
+  private_nh.param("tpg_rest_at_work", s.tpg_rest_at_work, s.tpg_rest_at_work);
   private_nh.param("motion_speed", s.motion.speed, s.motion.speed);
   private_nh.param("motion_yaw_rate", s.motion.yaw_rate, s.motion.yaw_rate);
   private_nh.param("motion_turn_threshold", s.motion.turn_threshold, s.motion.turn_threshold);

@@ -3,7 +3,9 @@
 // a mission's route is dock -> loading station -> dock; at the station (pallet picked) the vehicle is rerouted
 // station -> truck -> dock, trying the k shortest paths; if none is safe it carries on toward its dock and tries
 // again at every step. Vehicles act in a random order; a vehicle that cannot act is skipped. If nobody can act
-// before every mission is done, that is a deadlock. Optionally vehicles go offline for a while (faults).
+// before every mission is done, that is a deadlock. Optionally vehicles go offline for a while (faults). Under
+// "tpg+rests" a vehicle stays at the truck it delivered to, where that is a free dead end (the task scheduler's
+// tpg_rest_at_work), and one resting where another must go is sent home first.
 // Shared by test/stress_test.cpp and bench/supervisor_stress.cpp.
 #include <algorithm>
 #include <cstdio>
@@ -40,6 +42,8 @@ struct StressStats
   std::size_t denials = 0;
   std::size_t routes_refused = 0;  ///< setRoute calls refused as unsafe (each alternative counted)
   std::size_t faults = 0;          ///< vehicles taken offline
+  std::size_t rests = 0;           ///< routes ending at the truck (tpg+rests)
+  std::size_t moved_on = 0;        ///< resting vehicles sent home because another had to go there
   std::size_t deadlocks = 0;
   std::size_t invariant_breaks = 0;
   std::size_t longest_denial_run = 0;  ///< most consecutive denied requests of one vehicle
@@ -64,6 +68,7 @@ public:
              std::size_t missions_per_vehicle)
     : layout_(layout),
       supervisor_(*layout.model, params(test)),
+      rests_(test == "tpg+rests"),
       motion_(*layout.model, nullptr, MotionParams()),
       planner_(motion_, 0.5, 3.0),
       faults_(faults),
@@ -200,8 +205,33 @@ private:
   static SchedulerParams params(const std::string& test)
   {
     SchedulerParams p;
-    p.supervisor = test;
+    p.supervisor = test == "tpg+rests" ? "tpg" : test;
     return p;
+  }
+
+  /// Whether the vehicle may stay at the truck once it has delivered there: a free dead end.
+  bool mayRestAt(const Agent& a, map_processing::NodeId truck) const
+  {
+    const ResourceModel& model = *layout_.model;
+    const ResourceId r = model.nodeResource(truck);
+    return rests_ && model.graph().outArcs(truck).size() == 1 && model.resource(r).nodes.size() == 1 &&
+           supervisor_.mayRest(supervisor_.index(a.id), {Stage{r, Direction::None}}) &&
+           supervisor_.state().mayRestAt(supervisor_.index(a.id), r);
+  }
+
+  /// Sends home any idle vehicle resting at the node a is to go to.
+  void moveOn(const Agent& a, map_processing::NodeId via, StressStats& stats)
+  {
+    const ResourceId r = layout_.model->nodeResource(via);
+    for (const Agent& u : agents_)
+    {
+      const VehicleIndex v = supervisor_.index(u.id);
+      if (&u == &a || u.offline || u.phase != Phase::Home || !supervisor_.routeDone(u.id) ||
+          supervisor_.state().parking(v) != r || r == supervisor_.state().home(v))
+        continue;
+      if (supervisor_.setRoute(u.id, layout_.model->graph().shortestPath(supervisor_.position(u.id), u.dock), now_))
+        ++stats.moved_on;
+    }
   }
 
   bool allDone() const
@@ -223,8 +253,9 @@ private:
     return false;
   }
 
-  /// Under tpg: the route planned in time via the station to the dock, placed among the others' plans.
-  bool planRoute(Agent& a, map_processing::NodeId via, StressStats& stats)
+  /// Under tpg: the route planned in time via the station to the dock (or, resting, no further), placed among the
+  /// others' plans.
+  bool planRoute(Agent& a, map_processing::NodeId via, bool rest, StressStats& stats)
   {
     const VehicleIndex v = supervisor_.index(a.id);
     const FleetState& state = supervisor_.state();
@@ -233,8 +264,9 @@ private:
       if (u != v)
         avoid[state.parking(u)] = 1;
     const PlanGraph& graph = *supervisor_.planGraph();
-    const std::optional<TimedRoute> timed = planner_.plan(
-      graph, graph.predict(now_), v, {supervisor_.position(a.id), 0.0, now_}, {{via, 1.0}, {a.dock, 0.0}}, avoid);
+    const std::optional<TimedRoute> timed =
+      planner_.plan(graph, graph.predict(now_), v, {supervisor_.position(a.id), 0.0, now_},
+                    {{via, 1.0}, {rest ? via : a.dock, 0.0}}, avoid);
     if (!timed)
       return false;
     const StagedRoute staged = layout_.model->stages(timed->path);
@@ -256,16 +288,23 @@ private:
     return true;
   }
 
-  /// Tries routes from where the vehicle is, via the station, to its dock: the k shortest first legs.
+  /// Tries routes from where the vehicle is, via the station, to its dock (or resting at the truck): the k shortest
+  /// first legs.
   bool tryRoute(Agent& a, map_processing::NodeId via, StressStats& stats)
   {
+    if (rests_)
+      moveOn(a, via, stats);
+    const bool rest = a.phase == Phase::ToOutput && mayRestAt(a, via);
+    stats.rests += rest ? 1 : 0;
     // Planned in time from a node stage (as the task scheduler plans), mostly; else placed after everything.
     const bool at_node = !layout_.model->isArc(supervisor_.state().currentStage(supervisor_.index(a.id)).resource);
-    if (supervisor_.planGraph() != nullptr && at_node && rng_() % 4 != 0 && planRoute(a, via, stats))
+    if (supervisor_.planGraph() != nullptr && at_node && rng_() % 4 != 0 && planRoute(a, via, rest, stats))
       return true;
     const auto& graph = layout_.model->graph();
     const map_processing::NodeId from = supervisor_.position(a.id);
-    const map_processing::GraphPath back = graph.shortestPath(via, a.dock);
+    map_processing::GraphPath back = graph.shortestPath(via, a.dock);
+    if (rest)
+      back = map_processing::GraphPath{{}, {via}, 0.0};
     for (const map_processing::GraphPath& leg : graph.kShortestPaths(from, via, 3))
     {
       map_processing::GraphPath path = leg;
@@ -361,6 +400,7 @@ private:
 
   const StressLayout& layout_;
   Supervisor supervisor_;
+  bool rests_;
   MotionModel motion_;
   TimedPlanner planner_;
   bool faults_;
@@ -370,8 +410,9 @@ private:
   double now_ = 0.0;
 };
 
-/// The supervisors the stress sets take turns with.
-constexpr const char* kStressTests[] = {"banker", "modified_banker", "tpg"};
+/// The supervisors the stress sets take turns with (tpg+rests: tpg, vehicles resting at the trucks).
+constexpr const char* kStressTests[] = {"banker", "modified_banker", "tpg", "tpg+rests"};
+constexpr std::size_t kStressTestCount = sizeof(kStressTests) / sizeof(kStressTests[0]);
 
 /// Runs sets mission sets on one layout with its docks' vehicles (at most vehicles of them), the supervisors taking
 /// turns; faults (a vehicle offline for a while) in about one set in ten.
@@ -383,7 +424,7 @@ inline void runLayoutSets(const StressLayout& layout, std::size_t vehicles, std:
   std::bernoulli_distribution faults(0.1);
   for (std::size_t i = 0; i < sets; ++i)
   {
-    MissionRun run(layout, fleet(rng), kStressTests[i % 3], faults(rng), rng, 3);
+    MissionRun run(layout, fleet(rng), kStressTests[i % kStressTestCount], faults(rng), rng, 3);
     run.setAudit(i % 20 < 2);
     run.run(stats);
   }
@@ -425,7 +466,7 @@ inline void runGeneratedSets(std::size_t sets, std::uint32_t seed, StressStats& 
     if (stress.outputs.empty())
       stress.outputs = stress.inputs;
     std::bernoulli_distribution faults(0.1);
-    MissionRun run(stress, layout.docks.size(), kStressTests[i % 3], faults(rng), rng, 3);
+    MissionRun run(stress, layout.docks.size(), kStressTests[i % kStressTestCount], faults(rng), rng, 3);
     run.setAudit(i % 20 < 2);
     run.run(stats);
   }
@@ -437,10 +478,11 @@ inline std::string summary(const std::string& name, const StressStats& s)
   char line[512];
   std::snprintf(line, sizeof(line),
                 "[stress] %s mission_sets=%zu vehicles=%zu missions=%zu events=%zu grants=%zu denials=%zu "
-                "routes_refused=%zu faults=%zu deadlocks=%zu invariant_breaks=%zu longest_denial_run=%zu audits=%zu "
-                "missed_grants=%zu",
+                "routes_refused=%zu faults=%zu rests=%zu moved_on=%zu deadlocks=%zu invariant_breaks=%zu "
+                "longest_denial_run=%zu audits=%zu missed_grants=%zu",
                 name.c_str(), s.mission_sets, s.vehicles, s.missions, s.events, s.grants, s.denials, s.routes_refused,
-                s.faults, s.deadlocks, s.invariant_breaks, s.longest_denial_run, s.audits, s.missed_grants);
+                s.faults, s.rests, s.moved_on, s.deadlocks, s.invariant_breaks, s.longest_denial_run, s.audits,
+                s.missed_grants);
   return line;
 }
 

@@ -166,13 +166,21 @@ TEST_F(SchedulerCommands, NewSessionDuringALiftSendsTheLiftAgain)
   EXPECT_EQ(listener.delivered, 1);
 }
 
+/// Vehicles drive back to their docks after their work (no resting at the truck).
+SchedulerParams homeAfterWork()
+{
+  SchedulerParams params;
+  params.tpg_rest_at_work = false;
+  return params;
+}
+
 TEST(SchedulerSpurs, DrivesOutOfADockOnAShortSpurAndBackIn)
 {
   // Docks on 0.8 m spurs: each dock and its spur one resource, entered straight from its junction.
   const testing::GraphBuilder row = testing::dockRowLayout(3, 2.2, 0.8);
   RecordingLink link;
   CountingListener listener;
-  TaskScheduler scheduler(row.graph(), SchedulerParams{}, link, listener, [](int) { return true; });
+  TaskScheduler scheduler(row.graph(), homeAfterWork(), link, listener, [](int) { return true; });
   const map_processing::NodeId dock = row.id("D2");
   scheduler.addVehicle("agv_1", dock, 0.0);
   scheduler.assign("agv_1", {3, row.id("S"), row.id("T")}, 0.0);
@@ -210,7 +218,7 @@ TEST(SchedulerSpurs, DoesNotTurnBackBesideAParkedDock)
   row.arc("E", "S2");
   RecordingLink link;
   CountingListener listener;
-  TaskScheduler scheduler(row.graph(), SchedulerParams{}, link, listener, [](int) { return true; });
+  TaskScheduler scheduler(row.graph(), homeAfterWork(), link, listener, [](int) { return true; });
   ASSERT_FALSE(scheduler.physical().mayTurnBack(row.id("J2")));
   scheduler.addVehicle("agv_1", row.id("D1"), 0.0);
   scheduler.assign("agv_1", {1, row.id("S"), row.id("T")}, 0.0);
@@ -375,6 +383,65 @@ TEST(SchedulerRecord, TheMissionsHeldAreWhatARestartedPlannerAdopts)
   ASSERT_EQ(listener.delivered, 2);
   EXPECT_EQ(scheduler.holderOf(4), "");
   EXPECT_TRUE(scheduler.heldMissions().empty());
+}
+
+/// Answers every command sent, in order, for the vehicle it was sent to; the lifts succeed.
+void serveEveryone(TaskScheduler& scheduler, RecordingLink& link, std::size_t& answered, double& now)
+{
+  while (answered < link.sent.size())
+  {
+    const RecordingLink::Sent sent = link.sent[answered++];
+    now += 1.0;
+    if (sent.lift)
+      scheduler.onLifted(sent.command.vehicle, sent.ref, true, "", now);
+    else
+      scheduler.onArrived(sent.command.vehicle, sent.ref, now);
+  }
+}
+
+TEST(SchedulerRests, AVehicleStaysAtTheTruckUntilAnotherMissionNeedsItThenGoesHome)
+{
+  // D0 - J0 - C - J1 - D1, station S off J0 and truck T off J1, each at a dead end.
+  testing::GraphBuilder b;
+  b.node("D0", 0, 0, NodeKind::Dock);
+  b.node("J0", 3, 0);
+  b.node("C", 6, 0);
+  b.node("J1", 9, 0);
+  b.node("D1", 12, 0, NodeKind::Dock);
+  b.node("S", 3, 3, NodeKind::Loading);
+  b.node("T", 9, 3, NodeKind::Unloading);
+  for (const auto& [from, to] : std::vector<std::pair<const char*, const char*>>{
+         {"D0", "J0"}, {"J0", "C"}, {"C", "J1"}, {"J1", "D1"}, {"J0", "S"}, {"J1", "T"}})
+    b.arc(from, to);
+  RecordingLink link;
+  CountingListener listener;
+  TaskScheduler scheduler(b.graph(), SchedulerParams{}, link, listener, [](int) { return true; });
+  scheduler.addVehicle("agv_1", b.id("D0"), 0.0);
+  scheduler.addVehicle("agv_2", b.id("D1"), 0.0);
+  const FleetState& state = scheduler.supervisor().state();
+  const VehicleIndex first = scheduler.supervisor().index("agv_1");
+  const ResourceId truck = scheduler.model().nodeResource(b.id("T"));
+  double now = 0.0;
+  std::size_t answered = 0;
+  scheduler.assign("agv_1", {1, b.id("S"), b.id("T")}, now);
+  serveEveryone(scheduler, link, answered, now);
+  scheduler.poke(now);
+  serveEveryone(scheduler, link, answered, now);
+  // Delivered, it stays at the truck: its route ends there, not at its dock.
+  ASSERT_EQ(listener.delivered, 1);
+  EXPECT_TRUE(scheduler.supervisor().routeDone("agv_1"));
+  EXPECT_EQ(state.parking(first), truck);
+  EXPECT_EQ(scheduler.supervisor().position("agv_1"), b.id("T"));
+  // agv_2 must deliver at T: agv_1 is sent home first, then agv_2 delivers (planned while agv_1 still stood at T,
+  // it goes home afterwards too).
+  scheduler.assign("agv_2", {2, b.id("S"), b.id("T")}, now);
+  serveEveryone(scheduler, link, answered, now);
+  scheduler.poke(now);
+  serveEveryone(scheduler, link, answered, now);
+  EXPECT_EQ(listener.delivered, 2);
+  EXPECT_EQ(scheduler.supervisor().position("agv_1"), b.id("D0"));
+  EXPECT_EQ(state.parking(first), state.home(first));
+  EXPECT_TRUE(scheduler.supervisor().invariantViolations().empty());
 }
 
 }  // namespace

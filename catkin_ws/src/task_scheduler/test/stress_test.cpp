@@ -1,7 +1,7 @@
 // Randomised stress: random mission sets on the VMAC 2011 map and on generated grids and rings, driven in random
 // orders (mission_stress.h), must finish without a deadlock or a broken invariant: 10,000 mission sets in all
-// (TASK_SCHEDULER_STRESS_SETS), 40 % on the map, 60 % on generated layouts. bench/supervisor_stress.cpp runs
-// more, for soaking.
+// (TASK_SCHEDULER_STRESS_SETS), 40 % on the map, 60 % on generated layouts; a quarter of them with vehicles resting
+// at the trucks (tpg+rests). bench/supervisor_stress.cpp runs more, for soaking.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -45,6 +45,8 @@ TEST(StressTest, Vmac2011MissionSets)
   EXPECT_EQ(stats.invariant_breaks, 0u) << stats.first_failure;
   EXPECT_EQ(stats.mission_sets, kMapSets);
   EXPECT_GT(stats.audits, 0u);
+  EXPECT_GT(stats.rests, 0u);
+  EXPECT_GT(stats.moved_on, 0u);
   EXPECT_EQ(stats.missed_grants, 0u) << stats.first_failure;
 }
 
@@ -57,6 +59,8 @@ TEST(StressTest, GeneratedGridAndRingMissionSets)
   EXPECT_EQ(stats.invariant_breaks, 0u) << stats.first_failure;
   EXPECT_EQ(stats.mission_sets, kGeneratedSets);
   EXPECT_GT(stats.audits, 0u);
+  EXPECT_GT(stats.rests, 0u);
+  EXPECT_GT(stats.moved_on, 0u);
   EXPECT_EQ(stats.missed_grants, 0u) << stats.first_failure;
 }
 

@@ -619,6 +619,42 @@ TEST(SupervisorTest, RoutesAreCheckedBeforeTheyAreAccepted)
   EXPECT_TRUE(testing::driveToCompletion(w.supervisor, w.ids, rng, w.now).completed);
 }
 
+TEST(SupervisorTest, UnderPlansARouteMayEndWhereTheVehicleRestsInsteadOfItsDock)
+{
+  World w(corridor(), "tpg");
+  w.add("east", "D0");
+  w.add("west", "D1");
+  const VehicleIndex east = w.supervisor.index("east");
+  const ResourceId s1 = w.model.nodeResource(w.b.id("S1"));
+  // East works at S0 and rests at S1: S1 is its parking now, which nobody else may use.
+  ASSERT_TRUE(w.route("east", {"D0", "J0", "S0", "J0", "C", "J1", "S1"}));
+  EXPECT_EQ(w.supervisor.state().parking(east), s1);
+  EXPECT_EQ(w.supervisor.state().parkingOwner(s1), east);
+  EXPECT_EQ(w.supervisor.state().home(east), w.model.nodeResource(w.b.id("D0")));
+  EXPECT_FALSE(w.route("west", {"D1", "J1", "S1", "J1", "D1"}));
+  // Not at another's dock, nor at a place on another's way.
+  EXPECT_THROW(w.route("east", {"D0", "J0", "C", "J1", "D1"}), std::invalid_argument);
+  ASSERT_TRUE(w.route("west", {"D1", "J1", "C", "J0", "S0", "J0", "C", "J1", "D1"}));
+  EXPECT_FALSE(w.route("east", {"D0", "J0", "S0"}));
+  EXPECT_EQ(w.supervisor.state().parking(east), s1);  // a refused route changes nothing
+  w.driveTo("east", "S1");
+  EXPECT_TRUE(w.supervisor.routeDone("east"));
+  EXPECT_TRUE(w.supervisor.invariantViolations().empty());
+  // Sent home from its rest: S1 is free again.
+  ASSERT_TRUE(w.route("east", {"S1", "J1", "C", "J0", "D0"}));
+  EXPECT_EQ(w.supervisor.state().parkingOwner(s1), kNoVehicle);
+  EXPECT_EQ(w.supervisor.state().parking(east), w.supervisor.state().home(east));
+  std::mt19937 rng(31);
+  EXPECT_TRUE(testing::driveToCompletion(w.supervisor, w.ids, rng, w.now).completed);
+}
+
+TEST(SupervisorTest, TheSafetyTestsKeepEveryVehicleParkedAtItsDock)
+{
+  World w(corridor(), "banker");
+  w.add("east", "D0");
+  EXPECT_THROW(w.route("east", {"D0", "J0", "S0"}), std::invalid_argument);
+}
+
 TEST(SupervisorTest, MetricsSplitIdleMovingAndWaiting)
 {
   World w(deadEnd(), "banker");

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <functional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -23,6 +24,7 @@ namespace task_scheduler
 {
 namespace
 {
+using map_processing::NodeId;
 using testing::Instance;
 
 struct Node
@@ -39,6 +41,7 @@ struct Exploration
   std::size_t commits_by_time = 0;  ///< commits whose placement by time was kept (no fallback)
   std::size_t promotions = 0;
   std::size_t cannot_finish = 0;
+  std::size_t resting = 0;  ///< states with a vehicle resting away from its dock
   std::string violation;
 };
 
@@ -51,9 +54,39 @@ std::vector<PlannedStage> byTime(const std::vector<Stage>& stages, double start)
   return planned;
 }
 
+/// The successors of a state in which vehicle v is at the end of its route: its next tour committed (and, with
+/// rests, a way home from where it rests).
+using Commits = std::function<void(const Node& s, VehicleIndex v, const std::function<void(Node)>& emit)>;
+
+/// Each vehicle's tours (dock to dock) committed in turn, at the ends of the queues or by planned time.
+Commits fixedTours(const std::vector<std::vector<std::vector<Stage>>>& tours, Exploration& result)
+{
+  return [&tours, &result](const Node& s, VehicleIndex v, const std::function<void(Node)>& emit)
+  {
+    if (s.tours[v] >= tours[v].size())
+      return;
+    const std::vector<Stage>& route = tours[v][s.tours[v]];
+    Node last = s;
+    last.fleet.replaceRoute(v, route);
+    ++last.tours[v];
+    if (last.graph.commitLast(v, {route.begin() + 1, route.end()}))
+      emit(std::move(last));
+    Node timed = s;
+    timed.fleet.replaceRoute(v, route);
+    ++timed.tours[v];
+    if (timed.graph.commit(v, byTime(route, static_cast<double>(v)), timed.graph.predict(0.0)))
+    {
+      result.commits_by_time += 1;
+      emit(std::move(timed));
+    }
+  };
+}
+
 /// With order false, grants only need room (the plan order is ignored): the control that shows the check can fail.
-Exploration explore(const ResourceModel& model, const std::vector<ResourceId>& parkings,
-                    const std::vector<std::vector<std::vector<Stage>>>& tours, bool order = true)
+/// tour_counts: per vehicle, the tours it drives; commits: how a vehicle at the end of its route goes on.
+Exploration exploreWith(const ResourceModel& model, const std::vector<ResourceId>& parkings,
+                        const std::vector<std::size_t>& tour_counts, const Commits& commits, Exploration& result,
+                        bool order = true)
 {
   Node initial{FleetState(model), PlanGraph(model, 0.5), {}};
   for (ResourceId parking : parkings)
@@ -66,14 +99,13 @@ Exploration explore(const ResourceModel& model, const std::vector<ResourceId>& p
   const auto allDone = [&](const Node& s)
   {
     for (VehicleIndex v = 0; v < n; ++v)
-      if (!s.fleet.done(v) || s.fleet.inTransition(v) || s.tours[v] < tours[v].size())
+      if (!s.fleet.done(v) || s.fleet.inTransition(v) || s.tours[v] < tour_counts[v])
         return false;
     return true;
   };
   const auto keyOf = [](const Node& s)
   { return s.fleet.key() + s.graph.key() + std::string(s.tours.begin(), s.tours.end()); };
 
-  Exploration result;
   std::unordered_map<std::string, std::uint32_t> index;
   std::vector<std::vector<std::uint32_t>> successors;
   std::vector<char> done;
@@ -91,6 +123,12 @@ Exploration explore(const ResourceModel& model, const std::vector<ResourceId>& p
       return;
     successors.emplace_back();
     done.push_back(allDone(s) ? 1 : 0);
+    for (VehicleIndex v = 0; v < n; ++v)
+      if (s.fleet.parking(v) != s.fleet.home(v))
+      {
+        ++result.resting;
+        break;
+      }
     if (result.violation.empty())
     {
       const std::vector<std::string> broken = invariantViolations(s.fleet);
@@ -122,23 +160,7 @@ Exploration explore(const ResourceModel& model, const std::vector<ResourceId>& p
       }
       if (s.fleet.done(v))
       {
-        if (s.tours[v] >= tours[v].size())
-          continue;
-        const std::vector<Stage>& route = tours[v][s.tours[v]];
-        Node last = s;
-        last.fleet.replaceRoute(v, route);
-        ++last.tours[v];
-        if (last.graph.commitLast(v, {route.begin() + 1, route.end()}))
-          visit(std::move(last), id);
-        Node timed = s;
-        timed.fleet.replaceRoute(v, route);
-        ++timed.tours[v];
-        const PlanGraph before = timed.graph;
-        if (timed.graph.commit(v, byTime(route, static_cast<double>(v)), timed.graph.predict(0.0)))
-        {
-          result.commits_by_time += 1;
-          visit(std::move(timed), id);
-        }
+        commits(s, v, [&](Node t) { visit(std::move(t), id); });
         continue;
       }
       // On its way: the rest of the route re-committed by time, from a node stage.
@@ -196,6 +218,66 @@ Exploration explore(const ResourceModel& model, const std::vector<ResourceId>& p
   for (std::uint32_t a = 0; a < result.states; ++a)
     result.cannot_finish += reaches[a] ? 0 : 1;
   return result;
+}
+
+Exploration explore(const ResourceModel& model, const std::vector<ResourceId>& parkings,
+                    const std::vector<std::vector<std::vector<Stage>>>& tours, bool order = true)
+{
+  Exploration result;
+  std::vector<std::size_t> counts;
+  for (const auto& t : tours)
+    counts.push_back(t.size());
+  return exploreWith(model, parkings, counts, fixedTours(tours, result), result, order);
+}
+
+/// Tours with rests (task scheduler, tpg_rest_at_work): each tour goes from wherever the vehicle is through its
+/// stops and ends at the last, where the vehicle rests if that is free as the supervisor requires (no other
+/// vehicle's parking on the way, the rest on nobody's way); a resting vehicle may be sent home at any moment (what
+/// the scheduler does when another plan needs the place; send_home false: never). Commits at the ends of the queues
+/// or by planned time.
+Commits restingTours(const map_processing::LaneGraph& graph, const ResourceModel& model,
+                     const std::vector<std::vector<std::vector<NodeId>>>& stops, Exploration& result,
+                     bool send_home = true)
+{
+  return
+    [&graph, &model, &stops, &result, send_home](const Node& s, VehicleIndex v, const std::function<void(Node)>& emit)
+  {
+    const NodeId here = model.resource(s.fleet.currentStage(v).resource).nodes.front();
+    const auto commit = [&](const std::vector<NodeId>& to, bool tour)
+    {
+      std::vector<NodeId> route_stops{here};
+      for (NodeId stop : to)
+        if (stop != route_stops.back())
+          route_stops.push_back(stop);
+      if (route_stops.size() < 2)
+        return;
+      const std::vector<Stage> route = model.stages(testing::shortestTour(graph, route_stops)).stages;
+      const ResourceId end = route.back().resource;
+      for (const Stage& stage : route)
+        if (s.fleet.parkingOwner(stage.resource) != kNoVehicle && s.fleet.parkingOwner(stage.resource) != v)
+          return;
+      if (end != s.fleet.parking(v) && !s.fleet.mayRestAt(v, end))
+        return;
+      for (const bool by_time : {false, true})
+      {
+        Node t = s;
+        t.fleet.setRest(v, end);
+        t.fleet.replaceRoute(v, route);
+        t.tours[v] += tour ? 1 : 0;
+        const bool ok = by_time ? t.graph.commit(v, byTime(route, static_cast<double>(v)), t.graph.predict(0.0))
+                                : t.graph.commitLast(v, {route.begin() + 1, route.end()});
+        if (ok)
+        {
+          result.commits_by_time += by_time ? 1 : 0;
+          emit(std::move(t));
+        }
+      }
+    };
+    if (s.tours[v] < stops[v].size())
+      commit(stops[v][s.tours[v]], true);
+    if (send_home && s.fleet.parking(v) != s.fleet.home(v) && s.fleet.currentStage(v).resource == s.fleet.parking(v))
+      commit({model.resource(s.fleet.home(v)).nodes.front()}, false);
+  };
 }
 
 /// Explores sampled route sets of an instance, each vehicle driving `rounds` tours (the same one again).
@@ -287,6 +369,43 @@ TEST(TpgVerificationTest, RowOfDocksOnShortSpurs)
 {
   verify(testing::dockRow(3, 2.2), 1, 4);
   verify(testing::dockRow(3, 2.0), 1, 4);
+}
+
+TEST(TpgVerificationTest, VehiclesRestWhereTheirWorkEndsAndAreSentHomeWhenNeeded)
+{
+  // The single-lane corridor with its stations S0 and S1 at dead ends: every vehicle works at one and rests at the
+  // other, where the next vehicle has to work; two tours each (three vehicles: one).
+  for (const std::size_t vehicles : {2u, 3u})
+  {
+    const Instance instance = testing::corridor(vehicles, 1);
+    const ResourceModel model(instance.builder.graph(), testing::kVehicleLength, testing::kVehicleGap);
+    const testing::GraphBuilder& b = instance.builder;
+    const NodeId s0 = b.id("S0"), s1 = b.id("S1");
+    std::vector<ResourceId> parkings;
+    std::vector<std::vector<std::vector<NodeId>>> stops;
+    for (std::size_t v = 0; v < vehicles; ++v)
+    {
+      parkings.push_back(model.nodeResource(b.id(instance.docks[v])));
+      const std::vector<NodeId> tour = v % 2 == 0 ? std::vector<NodeId>{s0, s1} : std::vector<NodeId>{s1, s0};
+      stops.emplace_back(vehicles == 2 ? 2 : 1, tour);
+    }
+    std::vector<std::size_t> counts;
+    for (const auto& tours : stops)
+      counts.push_back(tours.size());
+    Exploration result;
+    const Exploration e = exploreWith(model, parkings, counts, restingTours(b.graph(), model, stops, result), result);
+    EXPECT_TRUE(e.violation.empty()) << instance.name << ": " << e.violation;
+    EXPECT_EQ(e.cannot_finish, 0u) << instance.name;
+    EXPECT_GT(e.resting, 0u);
+    std::printf(
+      "[tpg exhaustive] instance=%s_rests vehicles=%zu states=%zu resting=%zu commits_by_time=%zu promotions=%zu\n",
+      instance.name.c_str(), vehicles, e.states, e.resting, e.commits_by_time, e.promotions);
+    // The control: a vehicle that never leaves its rest keeps the other from its work.
+    Exploration stuck;
+    EXPECT_GT(
+      exploreWith(model, parkings, counts, restingTours(b.graph(), model, stops, stuck, false), stuck).cannot_finish,
+      0u);
+  }
 }
 
 TEST(TpgVerificationTest, WithoutThePlanOrderTheSameInstancesDeadlock)

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <functional>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <utility>
 
@@ -176,8 +177,11 @@ RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner
   scheduler_params.motion.yaw_rate = config.sim.yaw_rate;
   scheduler_params.motion.turn_threshold = config.sim.turn_threshold;
   scheduler_params.motion.lift_s = std::max(config.sim.lift_up_s, config.sim.lift_down_s);
+  // What the trucks may take, as the scheduler learns it through ROS: from the planner's answers (its status, and
+  // the flag of each assignment), not at the delivery that releases the next loading group.
+  std::set<int> deliverable;
   task_scheduler::TaskScheduler scheduler(graph, scheduler_params, link, feed,
-                                          [&](int mission) { return planner.book().mayDeliver(mission); });
+                                          [&](int mission) { return deliverable.count(mission) > 0; });
   RunResult result;
   const task_scheduler::ResourceWellFormedness well_formed = task_scheduler::wellFormed(scheduler.model());
   if (!well_formed.well_formed)
@@ -210,6 +214,15 @@ RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner
   {
     feedVehicles(planner, scheduler.reports(now));
     const std::vector<mission_planner::Dispatch> dispatched = planner.dispatch();
+    // The status first (mission_planner_ros: active missions whose truck may take the pallet), then the assignments.
+    deliverable.clear();
+    for (const mission_planner::Mission& mission : plan.missions)
+    {
+      const mission_planner::MissionState state = planner.book().state(mission.id);
+      if ((state == mission_planner::MissionState::Assigned || state == mission_planner::MissionState::Picked) &&
+          planner.book().mayDeliver(mission.id))
+        deliverable.insert(mission.id);
+    }
     for (const mission_planner::Dispatch& d : dispatched)
       scheduler.assign(d.vehicle, {d.mission, d.input, d.output}, now);
     return !dispatched.empty();

@@ -17,7 +17,7 @@ po::options_description describe(CommandLine& line, int& vehicles, bool& dispatc
   po::options_description options(
     "warehousim --map MAP.mif --orders DIR [--planner NAME] [--supervisor NAME] [--release NAME] [--vehicles N] "
     "[--speed V] [--seed S] [--runs R] [--json OUT] [--cost NAME] [--dispatch-busy 0|1] [--tpg-orders N] "
-    "[--tpg-slack S] [--single-lane] [--roadmaps] [--faults SPEC]");
+    "[--tpg-slack S] [--tpg-rest 0|1] [--single-lane] [--roadmaps] [--faults SPEC]");
   // --vehicles is read as a signed number: a size_t would take "-1" as 18446744073709551615.
   options.add_options()("help,h", "this help")("map", po::value(&line.map), "floorplan")(
     "orders", po::value(&line.orders), "scenario directory")(
@@ -33,6 +33,8 @@ po::options_description describe(CommandLine& line, int& vehicles, bool& dispatc
     "tpg: priority orders a joint re-plan tries (task_scheduler's ~tpg_orders)")(
     "tpg-slack", po::value(&config.scheduler.tpg_slack_s)->default_value(config.scheduler.tpg_slack_s),
     "tpg: how long a new plan may keep a planned visit waiting, s (~tpg_slack_s)")(
+    "tpg-rest", po::value(&config.scheduler.tpg_rest_at_work)->default_value(config.scheduler.tpg_rest_at_work),
+    "tpg: 1 to stay where the last work was, 0 to go back to the dock (~tpg_rest_at_work)")(
     "vehicles", po::value(&vehicles)->default_value(0), "vehicles (0: one per dock)")(
     "speed", po::value(&config.sim.speed)->default_value(config.sim.speed), "m/s")(
     "seed", po::value(&config.sim.seed)->default_value(config.sim.seed), "first seed")(

@@ -190,8 +190,16 @@ TEST(BatchRunTest, AVehicleSilentPastTheBreakdownTimeoutIsRetired)
   const RunResult result = runBatch(vmac2011(), plan, config);
   expectAccounted(result, plan.missions.size());
   EXPECT_GT(result.metrics.pallets, 0);
-  ASSERT_EQ(result.broken.size(), 1u);
-  EXPECT_EQ(result.broken[0].rfind("agv_2: offline since t=", 0), 0u) << result.broken[0];
+  // agv_2 is retired; a vehicle that was behind it on a one-way lane when it stopped is trapped and retired too.
+  ASSERT_GE(result.broken.size(), 1u);
+  int offline = 0;
+  for (const std::string& broken : result.broken)
+  {
+    const bool silent = broken.rfind("agv_2: offline since t=", 0) == 0;
+    offline += silent ? 1 : 0;
+    EXPECT_TRUE(silent || broken.find("stuck behind agv_2") != std::string::npos) << broken;
+  }
+  EXPECT_EQ(offline, 1);
   // Back within the timeout, it is waited for and goes on working.
   config.sim.faults = "agv_2:offline=50+100";
   const RunResult back = runBatch(vmac2011(), plan, config);

@@ -2,8 +2,9 @@
 /// Where every vehicle is in its route and what it holds: the state the supervisor decides on.
 ///
 /// Each vehicle has a route of stages (resource_model.h) ending at its parking, a resource no other vehicle's route
-/// uses, and a current stage. Moving on is two-phase, so that a vehicle never loses a resource its body still
-/// covers:
+/// uses, and a current stage. The parking is its dock (its home, its own for good), or a place it rests at instead
+/// (setRest(): where its last work was, its own only while it is its parking). Moving on is two-phase, so that a
+/// vehicle never loses a resource its body still covers:
 /// - enterNext() (the grant) acquires one unit of the next stage's resource; the vehicle now holds both stages and
 ///   is in transition;
 /// - clearPrevious() (the vehicle has physically left the previous stage) releases the previous one.
@@ -55,8 +56,24 @@ public:
   bool inTransition(VehicleIndex v) const { return vehicles_[v].trailing; }
   /// The stage it came from; meaningful while inTransition(v).
   const Stage& trailingStage(VehicleIndex v) const { return vehicles_[v].trailing_stage; }
-  /// The vehicle's parking resource.
-  ResourceId parking(VehicleIndex v) const { return vehicles_[v].parking; }
+  /// The vehicle's parking resource: where its route ends, its rest if it has one, else its home.
+  ResourceId parking(VehicleIndex v) const
+  {
+    return vehicles_[v].rest != kNoResource ? vehicles_[v].rest : vehicles_[v].parking;
+  }
+  /// Its dock, its own for good (for a retired vehicle: where it stopped).
+  ResourceId home(VehicleIndex v) const { return vehicles_[v].parking; }
+  /// Routes about to replace the current ones of some vehicles (from their first stage), as mayRestAt() is to see.
+  using ReplacedRoutes = std::vector<std::pair<VehicleIndex, const std::vector<Stage>*>>;
+  /// Whether r may become v's rest now: its home, or a node or cluster resource that is not another vehicle's
+  /// parking, that nobody else stands on and that no other vehicle's route passes from where it is (along its
+  /// replaced route if it has one there).
+  bool mayRestAt(VehicleIndex v, ResourceId r, const ReplacedRoutes* replaced = nullptr) const;
+  /// Makes r the vehicle's parking in place of its home (r == home(v): the home again), its own from now on; the
+  /// rest it had is given up. Its route must then be replaced by one ending at r. That r is free (mayRestAt()) is
+  /// the caller's to check.
+  /// @throws std::invalid_argument if r is an arc or another vehicle's parking
+  void setRest(VehicleIndex v, ResourceId r);
   /// Offline vehicles keep what they hold and count as static obstacles.
   bool online(VehicleIndex v) const { return vehicles_[v].online; }
   /// Marks a vehicle online or offline.
@@ -94,9 +111,10 @@ public:
   {
     std::shared_ptr<const std::vector<Stage>> route;
     std::uint32_t stage = 0;
+    ResourceId rest = kNoResource;
   };
-  /// The vehicle's route and place in it now.
-  RouteMark routeMark(VehicleIndex v) const { return {vehicles_[v].route, vehicles_[v].stage}; }
+  /// The vehicle's route, place in it and rest now.
+  RouteMark routeMark(VehicleIndex v) const { return {vehicles_[v].route, vehicles_[v].stage, vehicles_[v].rest}; }
   /// Puts back a route and place taken by routeMark() while the vehicle has not moved (e.g. after trying a route).
   /// @throws std::invalid_argument if the vehicle's current stage differs from the mark's
   void restoreRoute(VehicleIndex v, const RouteMark& mark);
@@ -134,7 +152,8 @@ private:
     std::uint32_t stage = 0;
     bool trailing = false;
     Stage trailing_stage;
-    ResourceId parking = kNoResource;
+    ResourceId parking = kNoResource;  ///< its home
+    ResourceId rest = kNoResource;     ///< where it rests instead, if anywhere
     bool online = true;
     bool blocked = false;
     bool retired = false;

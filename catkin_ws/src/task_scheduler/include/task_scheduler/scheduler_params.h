@@ -18,10 +18,13 @@ struct MotionParams
 
 struct SchedulerParams
 {
-  std::string supervisor = "tpg";     ///< tpg, or a safety test: banker, modified_banker or lookahead
-  double tpg_headway_s = 2.0;         ///< tpg: predicted gap behind the vehicle ahead on an arc, s
-  double tpg_slack_s = 3.0;           ///< tpg: how long a new plan may keep a planned visit waiting, s
-  int tpg_orders = 6;                 ///< tpg: priority orders a joint re-plan tries, >= 1
+  std::string supervisor = "tpg";  ///< tpg, or a safety test: banker, modified_banker or lookahead
+  double tpg_headway_s = 2.0;      ///< tpg: predicted gap behind the vehicle ahead on an arc, s
+  double tpg_slack_s = 3.0;        ///< tpg: how long a new plan may keep a planned visit waiting, s
+  int tpg_orders = 6;              ///< tpg: priority orders a joint re-plan tries, >= 1
+  /// tpg: a vehicle stays where its last work was (a station or truck at a dead end, free of other plans) instead of
+  /// driving back to its dock, and is moved on when another plan needs the place.
+  bool tpg_rest_at_work = true;
   MotionParams motion;                ///< tpg: how vehicles move (parameters motion_speed, ...)
   int k_routes = 5;                   ///< alternative routes tried (k shortest), >= 1
   std::string address = "127.0.0.1";  ///< GoTo server address (loopback by default)

@@ -72,7 +72,9 @@ public:
   /// Gives the vehicle a new route, if the resulting state is safe and the route avoids other vehicles' parkings.
   /// Refused for an offline vehicle, and for an idle one while vehicles are blocked with no vehicle offline.
   /// The path starts at position(id), or any node of the node or cluster resource the vehicle is on, and ends at
-  /// the vehicle's parking. A transition in progress is kept.
+  /// the vehicle's parking, or (plans only) at a new place to rest at (mayRest(); refused unless
+  /// FleetState::mayRestAt()),
+  /// which becomes its parking. A transition in progress is kept.
   /// plan: for rules that execute plans (tpg), the route's stages after the current one with their timing and
   /// planned entry times (null: placed after everything planned).
   /// @return whether the route was accepted (otherwise the old one stays)
@@ -88,6 +90,8 @@ public:
   ///         its check or the rule has no plans
   void replaceRoutes(const std::vector<std::pair<std::string, map_processing::GraphPath>>& routes, PlanGraph graph,
                      double now);
+  /// Whether stages may end where they do as a new rest of v (plans only, a node or cluster, nobody else's home).
+  bool mayRest(VehicleIndex v, const std::vector<Stage>& stages) const;
   /// The node a new route must start at: where the vehicle leaves its current stage.
   map_processing::NodeId position(const std::string& id) const;
 
@@ -148,6 +152,8 @@ private:
                   const std::vector<PlannedStage>* plan);
   /// The rule's verdict on v's request (physical check first).
   Verdict decide(VehicleIndex v);
+  /// Whether stages end at v's parking.
+  bool endsAtParking(VehicleIndex v, const std::vector<Stage>& stages) const;
   void grant(VehicleIndex v, double now);
   void wait(VehicleIndex v, Verdict reason, double now);
   void stopWaiting(VehicleIndex v);

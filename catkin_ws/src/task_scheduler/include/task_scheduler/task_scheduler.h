@@ -191,7 +191,24 @@ private:
   bool replanAll(double now);
   /// tpg: what a vehicle is to be planned for now, if it can be re-planned now (not in transition, not inside a
   /// cluster or driving to its node).
-  bool planRequest(const Vehicle& v, const PlanGraph::Prediction& predicted, double now, PlanRequest& request) const;
+  /// move_on: also for an idle vehicle at its parking (to be sent home from a rest another plan needs).
+  bool planRequest(const Vehicle& v, const PlanGraph::Prediction& predicted, double now, PlanRequest& request,
+                   bool move_on = false) const;
+  /// tpg_rest_at_work: where the request's vehicle may stay after its last work instead of its dock (kNoNode: the
+  /// dock). workers: per resource, the index of the one request working there (-1 none, -2 several); self: its own.
+  map_processing::NodeId restAt(const PlanRequest& request, const std::vector<int>& workers, int self) const;
+  /// Ends each request at its rest (restAt) where it has one; returns the parking owners the plans must see: the
+  /// re-planned vehicles' old rests given up, their new ones taken.
+  std::vector<VehicleIndex> chooseRests(std::vector<PlanRequest>& requests) const;
+  /// Whether v may rest at the node now: an endpoint at a dead end with a resource of its own (staying there blocks
+  /// nobody's way, only its own spur) that the supervisor lets it rest at.
+  bool mayRestAtNode(VehicleIndex v, map_processing::NodeId node) const;
+  /// The nearest place from `from` that v may rest at and that is not taken (per resource), or its dock if that is
+  /// nearer: where a vehicle with no work left parks, and where one moved on from its rest goes.
+  map_processing::NodeId nearestRest(VehicleIndex v, map_processing::NodeId from, map_processing::NodeId dock,
+                                     const std::vector<char>& taken) const;
+  /// Moves on, first, every idle vehicle resting where one of the requests must work; whether any went.
+  bool moveOnResting(const std::vector<PlanRequest>& requests, double now);
   /// The goals of the vehicle's missions from its phase on, and its parking.
   void missionGoals(const Vehicle& v, PlanRequest& request) const;
   /// Takes an accepted route's geometry, keeping the rest of a cluster stage the vehicle is inside.
