@@ -385,19 +385,54 @@ TEST(SchedulerRecord, TheMissionsHeldAreWhatARestartedPlannerAdopts)
   EXPECT_TRUE(scheduler.heldMissions().empty());
 }
 
-/// Answers every command sent, in order, for the vehicle it was sent to; the lifts succeed.
-void serveEveryone(TaskScheduler& scheduler, RecordingLink& link, std::size_t& answered, double& now)
+/// Two vehicles on a layout of named nodes and arcs, every command answered at once in the order sent.
+struct TwoVehicles
 {
-  while (answered < link.sent.size())
+  TwoVehicles(testing::GraphBuilder nodes, const std::vector<std::pair<const char*, const char*>>& arcs)
+    : b(withArcs(std::move(nodes), arcs)),
+      scheduler(b.graph(), SchedulerParams{}, link, listener, [](int) { return true; })
   {
-    const RecordingLink::Sent sent = link.sent[answered++];
-    now += 1.0;
-    if (sent.lift)
-      scheduler.onLifted(sent.command.vehicle, sent.ref, true, "", now);
-    else
-      scheduler.onArrived(sent.command.vehicle, sent.ref, now);
+    scheduler.addVehicle("agv_1", b.id("D0"), 0.0);
+    scheduler.addVehicle("agv_2", b.id("D1"), 0.0);
   }
-}
+  static testing::GraphBuilder withArcs(testing::GraphBuilder b,
+                                        const std::vector<std::pair<const char*, const char*>>& arcs)
+  {
+    for (const auto& [from, to] : arcs)
+      b.arc(from, to);
+    return b;
+  }
+  /// The vehicle picks at S and delivers at truck, with every command answered; then the planner's poke.
+  void deliver(const std::string& vehicle, int mission, const char* truck)
+  {
+    scheduler.assign(vehicle, {mission, b.id("S"), b.id(truck)}, now);
+    for (int round = 0; round < 2; ++round)
+    {
+      while (answered < link.sent.size())
+      {
+        const RecordingLink::Sent sent = link.sent[answered++];
+        now += 1.0;
+        if (sent.lift)
+          scheduler.onLifted(sent.command.vehicle, sent.ref, true, "", now);
+        else
+          scheduler.onArrived(sent.command.vehicle, sent.ref, now);
+      }
+      scheduler.poke(now);
+    }
+  }
+  ResourceId parkingOf(const std::string& vehicle) const
+  {
+    return scheduler.supervisor().state().parking(scheduler.supervisor().index(vehicle));
+  }
+  ResourceId resourceOf(const char* node) const { return scheduler.model().nodeResource(b.id(node)); }
+
+  testing::GraphBuilder b;
+  RecordingLink link;
+  CountingListener listener;
+  TaskScheduler scheduler;
+  double now = 0.0;
+  std::size_t answered = 0;
+};
 
 TEST(SchedulerRests, AVehicleStaysAtTheTruckUntilAnotherMissionNeedsItThenGoesHome)
 {
@@ -410,38 +445,41 @@ TEST(SchedulerRests, AVehicleStaysAtTheTruckUntilAnotherMissionNeedsItThenGoesHo
   b.node("D1", 12, 0, NodeKind::Dock);
   b.node("S", 3, 3, NodeKind::Loading);
   b.node("T", 9, 3, NodeKind::Unloading);
-  for (const auto& [from, to] : std::vector<std::pair<const char*, const char*>>{
-         {"D0", "J0"}, {"J0", "C"}, {"C", "J1"}, {"J1", "D1"}, {"J0", "S"}, {"J1", "T"}})
-    b.arc(from, to);
-  RecordingLink link;
-  CountingListener listener;
-  TaskScheduler scheduler(b.graph(), SchedulerParams{}, link, listener, [](int) { return true; });
-  scheduler.addVehicle("agv_1", b.id("D0"), 0.0);
-  scheduler.addVehicle("agv_2", b.id("D1"), 0.0);
-  const FleetState& state = scheduler.supervisor().state();
-  const VehicleIndex first = scheduler.supervisor().index("agv_1");
-  const ResourceId truck = scheduler.model().nodeResource(b.id("T"));
-  double now = 0.0;
-  std::size_t answered = 0;
-  scheduler.assign("agv_1", {1, b.id("S"), b.id("T")}, now);
-  serveEveryone(scheduler, link, answered, now);
-  scheduler.poke(now);
-  serveEveryone(scheduler, link, answered, now);
+  TwoVehicles w(b, {{"D0", "J0"}, {"J0", "C"}, {"C", "J1"}, {"J1", "D1"}, {"J0", "S"}, {"J1", "T"}});
+  w.deliver("agv_1", 1, "T");
   // Delivered, it stays at the truck: its route ends there, not at its dock.
-  ASSERT_EQ(listener.delivered, 1);
-  EXPECT_TRUE(scheduler.supervisor().routeDone("agv_1"));
-  EXPECT_EQ(state.parking(first), truck);
-  EXPECT_EQ(scheduler.supervisor().position("agv_1"), b.id("T"));
-  // agv_2 must deliver at T: agv_1 is sent home first, then agv_2 delivers (planned while agv_1 still stood at T,
-  // it goes home afterwards too).
-  scheduler.assign("agv_2", {2, b.id("S"), b.id("T")}, now);
-  serveEveryone(scheduler, link, answered, now);
-  scheduler.poke(now);
-  serveEveryone(scheduler, link, answered, now);
-  EXPECT_EQ(listener.delivered, 2);
-  EXPECT_EQ(scheduler.supervisor().position("agv_1"), b.id("D0"));
-  EXPECT_EQ(state.parking(first), state.home(first));
-  EXPECT_TRUE(scheduler.supervisor().invariantViolations().empty());
+  ASSERT_EQ(w.listener.delivered, 1);
+  EXPECT_TRUE(w.scheduler.supervisor().routeDone("agv_1"));
+  EXPECT_EQ(w.parkingOf("agv_1"), w.resourceOf("T"));
+  EXPECT_EQ(w.scheduler.supervisor().position("agv_1"), w.b.id("T"));
+  // agv_2 must deliver at T: agv_1 is sent home first (no other place to rest at), then agv_2 delivers.
+  w.deliver("agv_2", 2, "T");
+  EXPECT_EQ(w.listener.delivered, 2);
+  EXPECT_EQ(w.scheduler.supervisor().position("agv_1"), w.b.id("D0"));
+  EXPECT_EQ(w.parkingOf("agv_1"), w.resourceOf("D0"));
+  EXPECT_TRUE(w.scheduler.supervisor().invariantViolations().empty());
+}
+
+TEST(SchedulerRests, AVehicleMovedOnGoesToTheNearestFreePlaceNotItsFarDock)
+{
+  // D0 far west; station S off J0; trucks T1 and T2 off J1, 3 m from it each; D1 just east of J1.
+  testing::GraphBuilder b;
+  b.node("D0", 0, 0, NodeKind::Dock);
+  b.node("J0", 10, 0);
+  b.node("J1", 14, 0);
+  b.node("D1", 17, 0, NodeKind::Dock);
+  b.node("S", 10, 3, NodeKind::Loading);
+  b.node("T1", 14, 3, NodeKind::Unloading);
+  b.node("T2", 14, -3, NodeKind::Unloading);
+  TwoVehicles w(b, {{"D0", "J0"}, {"J0", "J1"}, {"J1", "D1"}, {"J0", "S"}, {"J1", "T1"}, {"J1", "T2"}});
+  w.deliver("agv_1", 1, "T1");
+  ASSERT_EQ(w.scheduler.supervisor().position("agv_1"), w.b.id("T1"));
+  w.deliver("agv_2", 2, "T1");
+  EXPECT_EQ(w.listener.delivered, 2);
+  // agv_1 made room at T1 by going to T2, 6 m away, not to its dock, 17 m away.
+  EXPECT_EQ(w.scheduler.supervisor().position("agv_1"), w.b.id("T2"));
+  EXPECT_EQ(w.parkingOf("agv_1"), w.resourceOf("T2"));
+  EXPECT_TRUE(w.scheduler.supervisor().invariantViolations().empty());
 }
 
 }  // namespace
