@@ -317,31 +317,20 @@ std::vector<VehicleIndex> TaskScheduler::chooseRests(std::vector<PlanRequest>& r
 
 bool TaskScheduler::mayRestAtNode(VehicleIndex v, NodeId node) const
 {
-  const map_processing::LaneGraph& graph = model_.graph();
   const ResourceId r = model_.nodeResource(node);
-  return graph.node(node).kind != map_processing::NodeKind::Intersection && graph.outArcs(node).size() == 1 &&
-         model_.resource(r).nodes.size() == 1 && supervisor_.mayRest(v, {Stage{r, Direction::None}}) &&
-         supervisor_.state().mayRestAt(v, r);
+  return model_.graph().deadEndStation(node) && model_.resource(r).nodes.size() == 1 &&
+         supervisor_.mayRest(v, {Stage{r, Direction::None}}) && supervisor_.state().mayRestAt(v, r);
 }
 
 NodeId TaskScheduler::nearestRest(VehicleIndex v, NodeId from, NodeId dock, const std::vector<char>& taken) const
 {
   // The nearest endpoint it may rest at that is not taken, its dock if none is nearer: a long way home would cross
   // the others' work.
-  const map_processing::LaneGraph& graph = model_.graph();
+  const std::vector<double> metres = model_.graph().distancesFrom(from);
   NodeId best = dock;
-  double best_m = graph.shortestPath(from, dock).length;
-  for (NodeId node = 0; node < graph.nodes().size(); ++node)
-  {
-    if (node == from || taken[model_.nodeResource(node)] || !mayRestAtNode(v, node))
-      continue;
-    const double metres = graph.shortestPath(from, node).length;
-    if (metres < best_m)
-    {
+  for (NodeId node = 0; node < metres.size(); ++node)
+    if (node != from && metres[node] < metres[best] && !taken[model_.nodeResource(node)] && mayRestAtNode(v, node))
       best = node;
-      best_m = metres;
-    }
-  }
   return best;
 }
 

@@ -398,8 +398,7 @@ std::optional<TimedRoute> TimedPlanner::plan(const PlanGraph& graph, const PlanG
         continue;
       // A station, truck or dock at a dead end is a place of work, not a place to wait in: entered only as the
       // next goal (on a through lane it is passed like any node).
-      if (lanes.node(m).kind != map_processing::NodeKind::Intersection && lanes.outArcs(m).size() == 1 &&
-          m != start.node && (label.goal >= goals.size() || goals[label.goal].node != m))
+      if (lanes.deadEndStation(m) && m != start.node && (label.goal >= goals.size() || goals[label.goal].node != m))
         continue;
       const double turning = motion_.turn(label.heading, motion_.startHeading(a, n));
       Label next;

@@ -214,7 +214,7 @@ private:
   {
     const ResourceModel& model = *layout_.model;
     const ResourceId r = model.nodeResource(truck);
-    return rests_ && model.graph().outArcs(truck).size() == 1 && model.resource(r).nodes.size() == 1 &&
+    return rests_ && model.graph().deadEndStation(truck) && model.resource(r).nodes.size() == 1 &&
            supervisor_.mayRest(supervisor_.index(a.id), {Stage{r, Direction::None}}) &&
            supervisor_.state().mayRestAt(supervisor_.index(a.id), r);
   }

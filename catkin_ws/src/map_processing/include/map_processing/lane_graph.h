@@ -70,6 +70,8 @@ public:
   const std::vector<ArcId>& outArcs(NodeId id) const { return out_.at(id); }
   /// The node at the other end of arc when leaving from node.
   NodeId otherEnd(ArcId arc, NodeId node) const;
+  /// Whether the node is a station, truck or dock at a dead end (one arc leaves it).
+  bool deadEndStation(NodeId id) const { return node(id).kind != NodeKind::Intersection && outArcs(id).size() == 1; }
 
   /// Node by station name, kNoNode if none.
   NodeId findStation(const std::string& name) const;
