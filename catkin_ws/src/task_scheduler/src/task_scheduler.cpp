@@ -279,9 +279,8 @@ NodeId TaskScheduler::restAt(const PlanRequest& request, const std::vector<int>&
   return workers[r] == self && mayRestAtNode(request.vehicle, node) ? node : map_processing::kNoNode;
 }
 
-std::vector<VehicleIndex> TaskScheduler::chooseRests(std::vector<PlanRequest>& requests) const
+std::vector<int> TaskScheduler::workersOf(const std::vector<PlanRequest>& requests) const
 {
-  // Per resource, the request working there: -1 none, -2 several.
   std::vector<int> workers(model_.resources().size(), -1);
   for (std::size_t i = 0; i < requests.size(); ++i)
     for (std::size_t k = 0; k + 1 < requests[i].goals.size(); ++k)
@@ -289,6 +288,12 @@ std::vector<VehicleIndex> TaskScheduler::chooseRests(std::vector<PlanRequest>& r
       int& w = workers[model_.nodeResource(requests[i].goals[k].node)];
       w = w == -1 || w == static_cast<int>(i) ? static_cast<int>(i) : -2;
     }
+  return workers;
+}
+
+std::vector<VehicleIndex> TaskScheduler::chooseRests(std::vector<PlanRequest>& requests) const
+{
+  const std::vector<int> workers = workersOf(requests);
   // Owners as the plans are to see them: the rests the re-planned vehicles had are given up, their new ones taken.
   std::vector<VehicleIndex> owners = parkingOwners(supervisor_.state());
   const FleetState& state = supervisor_.state();
@@ -339,10 +344,10 @@ bool TaskScheduler::moveOnResting(const std::vector<PlanRequest>& requests, doub
   // A vehicle resting where a request must work (not its own) is moved on first, to another place to rest or home:
   // a leaf's way out crosses nobody's rest, so it can always be planned, if need be after every visit planned.
   const FleetState& state = supervisor_.state();
-  std::vector<char> needed(model_.resources().size(), 0);
-  for (const PlanRequest& request : requests)
-    for (std::size_t k = 0; k + 1 < request.goals.size(); ++k)
-      needed[model_.nodeResource(request.goals[k].node)] = 1;
+  const std::vector<int> workers = workersOf(requests);
+  std::vector<char> needed(workers.size(), 0);
+  for (std::size_t r = 0; r < workers.size(); ++r)
+    needed[r] = workers[r] != -1 ? 1 : 0;
   bool moved = false;
   for (auto& [id, x] : vehicles_)
   {
@@ -361,32 +366,35 @@ bool TaskScheduler::moveOnResting(const std::vector<PlanRequest>& requests, doub
     const std::optional<TimedRoute> timed = planner_.plan(graph, predicted, index, request.start, request.goals, avoid);
     const StageGeometry old = current(x);
     const std::size_t offset = stageOffset(x);
+    bool committed = false;
     if (timed)
     {
       PlannedRoute route = fleet_planner_.route(request, *timed);
-      if (supervisor_.setRoute(id, route.path, now, &route.planned))
-      {
+      committed = supervisor_.setRoute(id, route.path, now, &route.planned);
+      if (committed)
         adoptRoute(x, std::move(route.stages), old);
-        x.just_freed = false;  // it goes now: another plan waits for its place
-        drive(x, now);
-        moved = true;
-        continue;
-      }
-      keepRoute(x, offset);
+      else
+        keepRoute(x, offset);
     }
-    std::vector<char> nodes;
-    std::vector<char> arcs;
-    othersOwn(x, nodes, arcs);
-    const GraphPath path = model_.graph().shortestPathAvoiding(supervisor_.position(id), to, nodes, arcs);
-    if (!path.empty() && supervisor_.setRoute(id, path, now))
+    if (!committed)
     {
-      adoptRoute(x, routeGeometry(model_, path), old);
-      x.just_freed = false;
+      // Without a plan: after every visit planned.
+      std::vector<char> nodes;
+      std::vector<char> arcs;
+      othersOwn(x, nodes, arcs);
+      const GraphPath path = model_.graph().shortestPathAvoiding(supervisor_.position(id), to, nodes, arcs);
+      committed = !path.empty() && supervisor_.setRoute(id, path, now);
+      if (committed)
+        adoptRoute(x, routeGeometry(model_, path), old);
+      else
+        keepRoute(x, offset);
+    }
+    if (committed)
+    {
+      x.just_freed = false;  // it goes now: another plan waits for its place
       drive(x, now);
       moved = true;
     }
-    else
-      keepRoute(x, offset);
   }
   return moved;
 }
@@ -398,12 +406,15 @@ bool TaskScheduler::planRoute(Vehicle& v, double now)
     return true;
   const PlanGraph& graph = *supervisor_.planGraph();
   PlanRequest request;
-  if (!planRequest(v, graph.predict(now), now, request))
-    return false;
-  moveOnResting({request}, now);
-  const PlanGraph::Prediction predicted = graph.predict(now);
+  PlanGraph::Prediction predicted = graph.predict(now);
   if (!planRequest(v, predicted, now, request))
     return false;
+  if (moveOnResting({request}, now))
+  {
+    predicted = graph.predict(now);  // the vehicles moved on have new plans
+    if (!planRequest(v, predicted, now, request))
+      return false;
+  }
   std::vector<PlanRequest> alone{request};
   const std::vector<char> avoid = ownedByOthers(chooseRests(alone), request.vehicle);
   request = alone.front();

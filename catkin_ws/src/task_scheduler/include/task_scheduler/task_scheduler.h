@@ -197,6 +197,8 @@ private:
   /// tpg_rest_at_work: where the request's vehicle may stay after its last work instead of its dock (kNoNode: the
   /// dock). workers: per resource, the index of the one request working there (-1 none, -2 several); self: its own.
   map_processing::NodeId restAt(const PlanRequest& request, const std::vector<int>& workers, int self) const;
+  /// Per resource, the index of the one request working there (-1 none, -2 several).
+  std::vector<int> workersOf(const std::vector<PlanRequest>& requests) const;
   /// Ends each request at its rest (restAt) where it has one; returns the parking owners the plans must see: the
   /// re-planned vehicles' old rests given up, their new ones taken.
   std::vector<VehicleIndex> chooseRests(std::vector<PlanRequest>& requests) const;
