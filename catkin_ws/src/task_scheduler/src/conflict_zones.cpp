@@ -486,10 +486,9 @@ private:
         buildArcPieces(arc);
   }
 
-  /// Distance between two elements, exact below the clearance.
-  double distance(const Element& x, const Element& y) const
+  /// Distance between two elements, exact below c.
+  double distance(const Element& x, const Element& y, double c) const
   {
-    const double c = spacing_.clearance;
     double d = shapeDistance(x.coarse, y.coarse);
     if (d >= c || (x.fine.empty() && y.fine.empty()))
       return d;
@@ -514,10 +513,12 @@ private:
   /// How close two elements of pieces that must be kept apart come, counting a driving vehicle's bumper against
   /// one that stands (the simulators stop a vehicle short of one standing close ahead in its direction, and that
   /// must not hold up one waiting for it). Not against what it holds or asks for next: those it waits for anyway.
+  /// Where either drives, less the tracking allowance: every caller holds the result to the clearance alone.
   double pairDistance(const Element& x, const Element& y) const
   {
-    double d = distance(x, y);
-    const double c = spacing_.clearance;
+    const double allowance = pieces_[x.piece].moving() || pieces_[y.piece].moving() ? spacing_.tracking : 0.0;
+    const double c = spacing_.clearance + allowance;
+    double d = distance(x, y, c);
     for (const auto& [mover, still] : {std::pair{&x, &y}, std::pair{&y, &x}})
     {
       if (d < c)
@@ -528,9 +529,9 @@ private:
         continue;
       Element reach = *mover;
       reach.coarse = mover->bumper;
-      d = std::min(d, distance(reach, *still));
+      d = std::min(d, distance(reach, *still, c));
     }
-    return d;
+    return d - allowance;
   }
 
   /// Whether two pieces must be kept apart at all.
@@ -883,8 +884,10 @@ private:
 
 ZoneLayout layoutZones(const LaneGraph& graph, const ArcSpacing& spacing, const ResourcePartition* fixed)
 {
-  if (!(spacing.vehicle_length > 0.0) || !(spacing.vehicle_width > 0.0) || !(spacing.clearance >= 0.0))
-    throw std::invalid_argument("layoutZones: vehicle length and width must be positive, the clearance not negative");
+  if (!(spacing.vehicle_length > 0.0) || !(spacing.vehicle_width > 0.0) || !(spacing.clearance >= 0.0) ||
+      !(spacing.tracking >= 0.0))
+    throw std::invalid_argument(
+      "layoutZones: vehicle length and width must be positive, the clearance and tracking allowance not negative");
   return Solver(graph, spacing, fixed).run();
 }
 

@@ -180,6 +180,41 @@ TEST(ConflictZonesTest, AWideAislesTwoLanesMeetingAtBothEndsStaySeparateArcs)
   EXPECT_GE(physical.holds->slots(west), 14u);
 }
 
+TEST(ConflictZonesTest, AVehicleWaitingAtAHoldKeepsTheTrackingAllowanceFromOneDrivingOut)
+{
+  // vmac2011's trucks' corridor (arcs 26 and 27, nodes 19 and 20): two one-way lanes that change lane out of each
+  // junction at 30 degrees. In ODE S1 a vehicle stopped at the west lane's hold before node 19 was touched by one
+  // driving out of node 19 on the east lane: the holds kept 0.098 m between their nominal footprints, and the
+  // driving vehicle's controller strays that far in the lane change. The hold must keep the clearance plus the
+  // tracking allowance from every pose of a vehicle leaving the node until it is clear of it.
+  GraphBuilder b;
+  b.node("w0", 30.125, 15.275);
+  b.node("w", 36.125, 15.275);
+  b.node("e", 42.125, 15.275);
+  b.node("e0", 48.125, 15.275);
+  b.arc("w0", "w", 6);
+  b.arc("e", "e0", 6);
+  const map_processing::ArcId east =
+    b.polyArc("w", "e", {{36.887, 15.275}, {37.833, 14.729}, {40.417, 14.729}, {41.363, 15.275}}, 2, true);
+  const map_processing::ArcId west =
+    b.polyArc("e", "w", {{41.363, 15.275}, {40.625, 15.701}, {37.625, 15.701}, {36.887, 15.275}}, 2, true);
+  const ArcSpacing spacing;
+  const PhysicalModel physical = buildPhysicalModel(b.graph(), spacing);
+  const map_processing::LaneArc& out = b.graph().arc(east);
+  const map_processing::LaneArc& in = b.graph().arc(west);
+  const double wait_at = in.length - physical.holds->hold(west, b.id("w"));
+  const map_processing::Polyline stop = slice(in.points, wait_at - 0.01, wait_at);
+  const Shape waiting = footprintAt(stop.back(), headingOf(stop.back() - stop.front()), kLength, kWidth);
+  double closest = 1e9;
+  for (double s = 0.0; s + 0.01 <= physical.holds->hold(east, b.id("w")); s += 0.01)
+  {
+    const map_processing::Polyline step = slice(out.points, s, s + 0.01);
+    closest = std::min(closest, shapeDistance(waiting, footprintAt(step.front(), headingOf(step.back() - step.front()),
+                                                                   kLength, kWidth)));
+  }
+  EXPECT_GE(closest, spacing.clearance + spacing.tracking - 1e-3);
+}
+
 TEST(ConflictZonesTest, QueuesRoundABendKeepOnePlaceBeyondItAndNoneAtIt)
 {
   // An L-shaped lane, 8 m up and 6 m across (vmac2011's lane from Loading-B's aisle to the trucks' corridor):

@@ -222,7 +222,8 @@ TEST(BatchRunTest, BridgesThatDieAndComeBackWithEverySupervisor)
     expectClean(restarted, plan.missions.size());
     EXPECT_TRUE(restarted.broken.empty());
     config.sim.faults.clear();
-    EXPECT_NE(restarted.metrics.time_s, runBatch(vmac2011(), plan, config).metrics.time_s);  // they took effect
+    // They took effect: on someone's times (the makespan alone can come out the same).
+    EXPECT_NE(restarted.vehicles, runBatch(vmac2011(), plan, config).vehicles);
     // Commands sent while its bridge is down are lost, and sent again with the rest: the world received them
     // at once and then again, and agv_3 drove a path twice, the second time backwards into agv_1 (the sweep).
     config.sim.faults = "agv_3:restart=300+60";

@@ -13,6 +13,12 @@ struct ArcSpacing
   /// Kept between the footprints of vehicles on different resources, whatever they do there: stand, turn in
   /// place, drive. The lane builder's safety margin keeps the same from walls.
   double clearance = 0.1;
+  /// Added to the clearance where either vehicle drives: how far a controller may stray from its lane, in a bend
+  /// most (agv_controller's FollowerTest bounds it at 0.07 m beyond the floor reserved for a bend). Vehicles standing
+  /// or turning in place at nodes are placed to a few centimetres and keep the clearance alone. With 0.1 m in all,
+  /// two vehicles in ODE S1 touched: one stopped at arc 27's hold before node 19 (0.098 m from the other's nominal
+  /// path) while the other drove the lane change out of node 19.
+  double tracking = 0.05;
   /// Centre distance at which two vehicles are clear of each other whatever their headings.
   double separation() const;
   /// Centre distance between vehicles queued one behind the other on an arc.
