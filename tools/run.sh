@@ -16,6 +16,7 @@ roslaunch --screen warehouse_bringup warehouse.launch sim:="$sim" map:="$map" sc
 # des: warehousim's row (its independent monitor); ode: warehouse_status's (ODE contacts counted).
 grep -E "^(warehouse_status: )?(distance_m=|Truck-)|warehousim: (every|deadlock|time limit)|ode_simulator: collision|ERROR|FATAL" "$log" |
   sed 's/\x1b\[[0-9;]*m//g' || true
+grep -oE "ode_simulator: closest approach .*\)" "$log" | tail -1 || true
 grep -qE "^(warehouse_status: )?distance_m=" "$log" || { echo "make run: the run did not finish; full log: $log"; exit 1; }
 wall=$(( $(date +%s) - start ))
 sim_s=$(grep -oE "^(warehouse_status: )?distance_m=.* time_s=[0-9.]+" "$log" | tail -1 | grep -oE "[0-9.]+$")

@@ -175,6 +175,16 @@ OdeSimulatorRos::OdeSimulatorRos(ros::NodeHandle& nh, ros::NodeHandle& private_n
 
 OdeSimulatorRos::~OdeSimulatorRos() = default;
 
+void OdeSimulatorRos::logClosestApproach()
+{
+  // At every delivery, so the last one is logged before the run's end takes the node down.
+  const Approach& a = world_->closestApproach();
+  if (!std::isfinite(a.gap))
+    return;
+  ROS_INFO("ode_simulator: closest approach %.3f m (%s - %s at (%.2f, %.2f), t = %.1f)", a.gap,
+           World::vehicleName(a.vehicle).c_str(), World::vehicleName(a.other).c_str(), a.x, a.y, a.time);
+}
+
 void OdeSimulatorRos::onCmdVel(std::size_t v, const geometry_msgs::Twist& msg)
 {
   if (!std::isfinite(msg.linear.x) || !std::isfinite(msg.angular.z))
@@ -279,6 +289,8 @@ void OdeSimulatorRos::afterStep()
     if (e.kind == PalletEvent::Kind::Delivered)
       msg.truck = e.station;
     pallet_events_.publish(msg);
+    if (e.kind == PalletEvent::Kind::Delivered)
+      logClosestApproach();
   }
 
   const double eps = 1e-9;

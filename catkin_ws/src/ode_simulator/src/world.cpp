@@ -3,6 +3,7 @@
 #include <ode/ode.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -78,6 +79,52 @@ double headingFrom(const map_processing::LaneGraph& graph, map_processing::ArcId
   const Point2 d = arc.from == n ? arc.points[1] - arc.points[0]
                                  : arc.points[arc.points.size() - 2] - arc.points[arc.points.size() - 1];
   return std::atan2(d.y, d.x);
+}
+
+/// Corners of a length x width rectangle centred at (x, y), turned by yaw.
+std::array<std::pair<double, double>, 4> corners(double x, double y, double yaw, double length, double width)
+{
+  const double c = std::cos(yaw), s = std::sin(yaw), l = 0.5 * length, w = 0.5 * width;
+  return {{{x + c * l - s * w, y + s * l + c * w},
+           {x - c * l - s * w, y - s * l + c * w},
+           {x - c * l + s * w, y - s * l - c * w},
+           {x + c * l + s * w, y + s * l - c * w}}};
+}
+
+/// Distance between two convex quadrilaterals: 0 if they overlap (no separating edge), else the least distance
+/// from a corner of one to an edge of the other.
+double gapBetween(const std::array<std::pair<double, double>, 4>& a, const std::array<std::pair<double, double>, 4>& b)
+{
+  const auto separated = [](const auto& p, const auto& q)
+  {
+    for (std::size_t i = 0; i < 4; ++i)
+    {
+      const auto& [x0, y0] = p[i];
+      const auto& [x1, y1] = p[(i + 1) % 4];
+      const double nx = y1 - y0, ny = x0 - x1;  // outward for counter-clockwise corners
+      bool all_out = true;
+      for (const auto& [x, y] : q)
+        all_out = all_out && (x - x0) * nx + (y - y0) * ny > 0.0;
+      if (all_out)
+        return true;
+    }
+    return false;
+  };
+  if (!separated(a, b) && !separated(b, a))
+    return 0.0;
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto* p : {&a, &b})
+    for (const auto& [px, py] : *p)
+      for (std::size_t i = 0; i < 4; ++i)
+      {
+        const auto& q = p == &a ? b : a;
+        const auto& [x0, y0] = q[i];
+        const auto& [x1, y1] = q[(i + 1) % 4];
+        const double dx = x1 - x0, dy = y1 - y0;
+        const double t = std::clamp(((px - x0) * dx + (py - y0) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+        best = std::min(best, std::hypot(x0 + t * dx - px, y0 + t * dy - py));
+      }
+  return best;
 }
 
 }  // namespace
@@ -189,6 +236,7 @@ struct World::Impl
   std::vector<Loading> loading;
   std::vector<Truck> trucks;
   std::vector<Collision> collisions;
+  Approach closest;
   std::vector<LiftResult> lift_results;
   std::vector<PalletEvent> pallet_events;
   std::vector<Delivery> deliveries;
@@ -364,6 +412,28 @@ struct World::Impl
     contact.surface.mu = mu;
     contact.surface.soft_cfm = soft_cfm;
     addContact(contact, dGeomGetBody(sphere), nullptr);
+  }
+
+  /// Updates closest with the vehicles' footprints now (pairs whose centres are within reach only).
+  void trackApproach(double length, double width)
+  {
+    const double reach = std::hypot(length, width) + 1.0;
+    for (std::size_t i = 0; i < vehicles.size(); ++i)
+    {
+      const dReal* pi = dGeomGetPosition(vehicles[i].box);
+      const dReal* ri = dGeomGetRotation(vehicles[i].box);
+      for (std::size_t j = i + 1; j < vehicles.size(); ++j)
+      {
+        const dReal* pj = dGeomGetPosition(vehicles[j].box);
+        if (std::hypot(pi[0] - pj[0], pi[1] - pj[1]) > reach)
+          continue;
+        const dReal* rj = dGeomGetRotation(vehicles[j].box);
+        const double gap = gapBetween(corners(pi[0], pi[1], std::atan2(ri[4], ri[0]), length, width),
+                                      corners(pj[0], pj[1], std::atan2(rj[4], rj[0]), length, width));
+        if (gap < closest.gap)
+          closest = {gap, i, j, 0.5 * (pi[0] + pj[0]), 0.5 * (pi[1] + pj[1]), time};
+      }
+    }
   }
 
   void collide()
@@ -704,10 +774,17 @@ void World::step(double dt)
     dJointGroupEmpty(w.contacts);
     w.integrateOdometry(h);
     time_ += h;
+    w.time = time_;
+    w.trackApproach(params_.chassis_length_m, params_.chassis_width_m);
   }
   w.seed = dRandGetSeed();
   dRandSetSeed(outer_seed);
   w.time = time_;
+}
+
+const Approach& World::closestApproach() const
+{
+  return impl_->closest;
 }
 
 Pose2 World::truePose(std::size_t v) const

@@ -118,6 +118,26 @@ TEST(WorldTest, TwoVehiclesDrivenIntoEachOtherProduceACollisionEvent)
   EXPECT_LT(world.truePose(1).x - world.truePose(0).x, 0.762 + 0.05);
 }
 
+TEST(WorldTest, TheClosestApproachIsTheLeastGapBetweenTwoFootprints)
+{
+  // Side by side 3 m apart (2.365 m between the 0.635 m wide chassis), and a third turned 45 degrees 1.8 m ahead of
+  // the first: the corner of the turned one comes closest to the first's front.
+  World world(hall(20, 10), LaneGraph(), WorldParams(), {{5, 4, 0}, {5, 7, 0}, {6.8, 4, M_PI / 4}});
+  run(world, 0.1);
+  const Approach& a = world.closestApproach();
+  const double corner = 0.5 * std::hypot(0.762, 0.635) * std::cos(M_PI / 4 - std::atan2(0.635, 0.762));
+  EXPECT_NEAR(a.gap, 1.8 - 0.381 - corner, 0.01);
+  EXPECT_EQ(a.vehicle, 0u);
+  EXPECT_EQ(a.other, 2u);
+  // Driven into each other: 0, and it stays the least.
+  World crash(hall(20, 10), LaneGraph(), WorldParams(), {{6, 5, 0}, {10, 5, M_PI}});
+  crash.setWheelSpeeds(0, 8, 8);
+  crash.setWheelSpeeds(1, 8, 8);
+  run(crash, 3.0);
+  EXPECT_EQ(crash.closestApproach().gap, 0.0);
+  EXPECT_NEAR(crash.closestApproach().x, 8.0, 0.2);
+}
+
 TEST(WorldTest, LiftAttachesAPalletAndATruckCountsIt)
 {
   WorldParams params;

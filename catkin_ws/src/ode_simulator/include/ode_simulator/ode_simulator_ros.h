@@ -61,6 +61,8 @@ public:
   bool controllerLags() const;
 
 private:
+  /// The closest two vehicles have come so far (World::closestApproach), on the log.
+  void logClosestApproach();
   struct Vehicle
   {
     std::string name;

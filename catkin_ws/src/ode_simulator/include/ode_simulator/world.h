@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -39,6 +40,16 @@ struct Collision
   std::size_t other = 0;  ///< the other vehicle, if !wall (always > vehicle)
   double x = 0.0;         ///< a contact point, map frame
   double y = 0.0;
+  double time = 0.0;
+};
+
+/// The closest any two vehicles' chassis have come on the floor since the start: the margin the scheduler's
+/// clearances left in practice, which a contact count alone does not show.
+struct Approach
+{
+  double gap = std::numeric_limits<double>::infinity();  ///< m between the two footprints; 0 in contact
+  std::size_t vehicle = 0, other = 0;                    ///< other > vehicle
+  double x = 0.0, y = 0.0;                               ///< midway between their centres, map frame
   double time = 0.0;
 };
 
@@ -167,6 +178,7 @@ public:
   Scan scan(std::size_t v) const;
 
   std::vector<Collision> takeCollisions();
+  const Approach& closestApproach() const;
   std::vector<LiftResult> takeLiftResults();
   std::vector<PalletEvent> takePalletEvents();
   /// Every pallet the trucks have counted, in order.
