@@ -13,7 +13,7 @@ CATKIN_ARGS := -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release
 CATKIN_MAKE := cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS)
 DEVEL := source $(WS)/devel/setup.bash
 
-.PHONY: setup build test run bench table ode-table lint format clean fuzz fuzz-merge sanitize screenshot
+.PHONY: setup build test run bench table ode-table calibrate fidelity lint format clean fuzz fuzz-merge sanitize screenshot
 
 setup:
 	@tools/setup.sh
@@ -36,6 +36,14 @@ table: build
 
 ode-table: build
 	@$(DEVEL) && tools/ode_table.py
+
+# warehousim's parameters for predicting the ODE run, measured from an ODE S1 run (config/ode_calibrated.yaml).
+calibrate: build
+	@$(DEVEL) && tools/calibrate.py
+
+# S1-S3 in ODE (FIDELITY_RUNS each, default 3) beside warehousim calibrated and not: the README's fidelity table.
+fidelity: build
+	@$(DEVEL) && tools/fidelity.py
 
 # libFuzzer harnesses of the cores, FUZZ_SECONDS (300) each, two at a time; see README.md.
 fuzz: setup

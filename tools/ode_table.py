@@ -39,7 +39,32 @@ def run(scenario):
               if line.startswith("warehouse_status: Truck-")]
     figures["loading"] = trucks[-1] if trucks else ""
     figures["wall"] = wall
+    closest = re.findall(r"ode_simulator: closest approach ([0-9.]+) m", out.stdout)
+    figures["closest_m"] = float(closest[-1]) if closest else float("nan")
     return figures
+
+
+def shortfall(scenario, f):
+    """[a line naming the run] if it did not deliver its 12 pallets cleanly, else []."""
+    if (int(f["pallets"]) != 12 or int(f["collisions"]) or int(f["deadlocks"]) or int(f["order_violations"])):
+        return ["%s: %s" % (scenario, " ".join("%s=%s" % kv for kv in sorted(f.items())))]
+    return []
+
+
+def write_section(marker, rows, failed):
+    """Writes rows into README.md between <!-- marker:begin --> and <!-- marker:end -->, then fails if any run
+    fell short (the table is written either way)."""
+    readme = os.path.join(ROOT, "README.md")
+    with open(readme) as f:
+        text = f.read()
+    updated, count = re.subn(r"(<!-- %s:begin -->\n).*?(<!-- %s:end -->)" % (marker, marker),
+                             lambda m: m.group(1) + "\n".join(rows) + "\n" + m.group(2), text, flags=re.S)
+    if count != 1:
+        sys.exit("README.md: no <!-- %s:begin --> ... <!-- %s:end --> section" % (marker, marker))
+    with open(readme, "w") as f:
+        f.write(updated)
+    if failed:
+        sys.exit("ODE runs short of the outcome:\n" + "\n".join(failed))
 
 
 def main():
@@ -54,20 +79,8 @@ def main():
             scenario.upper(), float(f["distance_m"]), mmss(f["time_s"]), float(f["time_s"]) / float(f["lb_s"]),
             f["waiting_pct"], f["collisions"], f["deadlocks"], mmss(f["wall"])))
         print(rows[-1], flush=True)
-        if (int(f["pallets"]) != 12 or int(f["collisions"]) or int(f["deadlocks"]) or
-                int(f["order_violations"])):
-            failed.append("%s: %s" % (scenario, " ".join("%s=%s" % kv for kv in sorted(f.items()))))
-    readme = os.path.join(ROOT, "README.md")
-    with open(readme) as f:
-        text = f.read()
-    updated, count = re.subn(r"(<!-- ode-table:begin -->\n).*?(<!-- ode-table:end -->)",
-                             lambda m: m.group(1) + "\n".join(rows) + "\n" + m.group(2), text, flags=re.S)
-    if count != 1:
-        sys.exit("README.md: no <!-- ode-table:begin --> ... <!-- ode-table:end --> section")
-    with open(readme, "w") as f:
-        f.write(updated)
-    if failed:
-        sys.exit("ODE runs short of the outcome:\n" + "\n".join(failed))
+        failed += shortfall(scenario, f)
+    write_section("ode-table", rows, failed)
 
 
 if __name__ == "__main__":

@@ -61,6 +61,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core GTest::gtest_main)
   target_compile_definitions(${PROJECT_NAME}_test PRIVATE
     WAREHOUSIM_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/default.yaml"
+    WAREHOUSIM_CALIBRATED="${CMAKE_CURRENT_SOURCE_DIR}/config/ode_calibrated.yaml"
     WAREHOUSIM_MAPS="${CMAKE_CURRENT_SOURCE_DIR}/../../../maps"
     WAREHOUSIM_ORDERS="${CMAKE_CURRENT_SOURCE_DIR}/../../../orders")
   # The generated-hall suite: maps/generate.py's halls for fixed seeds, and the sample halls.

@@ -34,6 +34,8 @@
   <arg name="faults" default="" doc="des: vehicles that drive slower, stop a while, lose their link a while, restart their bridge or break down for good, agv_2:slow=0.5,agv_3:pause=150+100,agv_2:offline=100+20,agv_1:restart=60+20,agv_4:break=300"/>
   <arg name="des_sync_timeout_s" default="10" doc="des: how long (wall s) virtual time waits for the control side's
        answer before it goes on without"/>
+  <arg name="des_params" default="" doc="des: a warehousim parameter file over its defaults, e.g.
+       $(find warehousim)/config/ode_calibrated.yaml to predict the ODE run"/>
   <arg name="des_real_time_factor" default="0" doc="des: virtual s per wall s at most, to watch a run (rviz);
        0: as fast as it goes"/>
   <arg name="headless" default="true"/>
@@ -100,6 +102,7 @@
       <arg name="faults" value="$(arg faults)"/>
       <arg name="real_time_factor" value="$(arg des_real_time_factor)"/>
       <arg name="sync_timeout_s" value="$(arg des_sync_timeout_s)"/>
+      <arg name="params" value="$(arg des_params)"/>
     </include>
   </group>
   <!-- The ODE physics world: the simulator is the vehicles' driver, and every vehicle runs its

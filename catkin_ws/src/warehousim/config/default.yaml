@@ -11,4 +11,9 @@ vehicle_length: 0.762  # m, Table I: footprint for the collision monitor
 vehicle_width: 0.635  # m, Table I
 following_gap: 0.3  # m a vehicle keeps to the one ahead (its bumper sensor)
 turn_threshold: 0.05  # rad of heading error above which it turns in place
+accel: 0.0  # m/s^2 to speed up and to brake for a stop (0: at once)
+yaw_accel: 0.0  # rad/s^2 to start and stop a turn in place (0: at once)
+bend_angle: 0.0  # rad: bends sharper than this (up to turn_threshold) are driven at bend_speed
+bend_speed: 0.0  # m/s at the corner of such a bend (0: no slowing)
+approach_speed: 0.05  # m/s, the least speed while braking for a stop (with accel > 0)
 faults: ""  # vehicles that drive slower or stop a while: "agv_2:slow=0.5,agv_3:pause=150+100"

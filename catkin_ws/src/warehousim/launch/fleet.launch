@@ -12,9 +12,12 @@
   <arg name="real_time_factor" default="0" doc="virtual s per wall s at most (to watch it); 0: as fast as it goes"/>
   <arg name="sync_timeout_s" default="10" doc="how long (wall s) virtual time waits for the control side's answer
        before it goes on without (a node that died, say)"/>
+  <arg name="params" default="" doc="a parameter file loaded over config/default.yaml: config/ode_calibrated.yaml
+       for vehicles that accelerate and slow in bends as the ODE runs do (make calibrate)"/>
   <arg name="local_key" value="$(eval fleet_key_file == '' and key_dir == '')"/>
   <node pkg="warehousim" type="warehousim_node" name="warehousim" output="screen" required="true">
     <rosparam command="load" file="$(find warehousim)/config/default.yaml"/>
+    <rosparam if="$(eval params != '')" command="load" file="$(arg params)"/>
     <param name="scenario_dir" value="$(arg scenario)"/>
     <param name="vehicles" value="$(arg vehicles)"/>
     <param name="host" value="$(arg host)"/>

@@ -3,6 +3,7 @@
 #include <boost/program_options.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace warehousim
 {
@@ -10,24 +11,33 @@ namespace po = boost::program_options;
 
 namespace
 {
-po::options_description describe(CommandLine& line, int& vehicles, bool& dispatch_busy, std::string& cost,
-                                 std::string& release)
+/// What the command line sets besides CommandLine's fields.
+struct Extra
+{
+  int vehicles = 0;
+  bool dispatch_busy = false;
+  std::string cost, release, params_file;
+  std::vector<std::string> sets;
+};
+
+po::options_description describe(CommandLine& line, Extra& extra)
 {
   RunConfig& config = line.config;
   po::options_description options(
     "warehousim --map MAP.mif --orders DIR [--planner NAME] [--supervisor NAME] [--release NAME] [--vehicles N] "
     "[--speed V] [--seed S] [--runs R] [--json OUT] [--cost NAME] [--dispatch-busy 0|1] [--tpg-orders N] "
-    "[--tpg-slack S] [--tpg-rest 0|1] [--single-lane] [--roadmaps] [--faults SPEC]");
+    "[--tpg-slack S] [--tpg-rest 0|1] [--single-lane] [--roadmaps] [--faults SPEC] [--params FILE] "
+    "[--set NAME=VALUE]...");
   // --vehicles is read as a signed number: a size_t would take "-1" as 18446744073709551615.
   options.add_options()("help,h", "this help")("map", po::value(&line.map), "floorplan")(
     "orders", po::value(&line.orders), "scenario directory")(
     "planner", po::value(&config.planner.method)->default_value(config.planner.method),
     "munkres, munkres_sa, cyclic, max_demand, greedy")(
     "supervisor", po::value(&config.scheduler.supervisor)->default_value(config.scheduler.supervisor),
-    "tpg, banker, modified_banker, lookahead")("release", po::value(&release),
+    "tpg, banker, modified_banker, lookahead")("release", po::value(&extra.release),
                                                "on_group_done, on_pickup (default: on_pickup with tpg)")(
-    "cost", po::value(&cost), "what a mission costs the planner: distance or time (default: time with tpg)")(
-    "dispatch-busy", po::value(&dispatch_busy),
+    "cost", po::value(&extra.cost), "what a mission costs the planner: distance or time (default: time with tpg)")(
+    "dispatch-busy", po::value(&extra.dispatch_busy),
     "give busy vehicles their next mission (default 0: idle ones only, the paper's)")(
     "tpg-orders", po::value(&config.scheduler.tpg_orders)->default_value(config.scheduler.tpg_orders),
     "tpg: priority orders a joint re-plan tries (task_scheduler's ~tpg_orders)")(
@@ -35,7 +45,7 @@ po::options_description describe(CommandLine& line, int& vehicles, bool& dispatc
     "tpg: how long a new plan may keep a planned visit waiting, s (~tpg_slack_s)")(
     "tpg-rest", po::value(&config.scheduler.tpg_rest_at_work)->default_value(config.scheduler.tpg_rest_at_work),
     "tpg: 1 to stay where the last work was, 0 to go back to the dock (~tpg_rest_at_work)")(
-    "vehicles", po::value(&vehicles)->default_value(0), "vehicles (0: one per dock)")(
+    "vehicles", po::value(&extra.vehicles)->default_value(0), "vehicles (0: one per dock)")(
     "speed", po::value(&config.sim.speed)->default_value(config.sim.speed), "m/s")(
     "seed", po::value(&config.sim.seed)->default_value(config.sim.seed), "first seed")(
     "runs", po::value(&line.runs)->default_value(1), "runs, seeds seed..seed+runs-1; prints their mean")(
@@ -44,7 +54,11 @@ po::options_description describe(CommandLine& line, int& vehicles, bool& dispatc
     "vehicles that drive slower or stop a while: agv_2:slow=0.5,agv_3:pause=150+100 (s of virtual time)")(
     "roadmaps", "open areas as lattices of lanes (map_processing's open_area_roadmaps)")(
     "single-lane", "the paper's network: one two-way lane per aisle, however wide, no roadmap in open areas")(
-    "vehicle-stats", "print each vehicle's times too");
+    "vehicle-stats", "print each vehicle's times too")(
+    "params", po::value(&extra.params_file),
+    "the simulator's parameters from a flat yaml file (config/default.yaml's names), e.g. "
+    "config/ode_calibrated.yaml: vehicles that accelerate and slow in bends as the ODE runs do")(
+    "set", po::value(&extra.sets)->composing(), "one simulator parameter, after --params: --set accel=0.5");
   return options;
 }
 
@@ -53,21 +67,18 @@ po::options_description describe(CommandLine& line, int& vehicles, bool& dispatc
 std::string usage()
 {
   CommandLine line;
-  int vehicles = 0;
-  bool dispatch_busy = false;
-  std::string cost, release;
+  Extra extra;
   std::ostringstream out;
-  out << describe(line, vehicles, dispatch_busy, cost, release);
+  out << describe(line, extra);
   return out.str();
 }
 
 CommandLine parseCommandLine(int argc, const char* const argv[])
 {
   CommandLine line;
-  int vehicles = 0;
-  bool dispatch_busy = false;
-  std::string cost, release;
-  const po::options_description options = describe(line, vehicles, dispatch_busy, cost, release);
+  Extra extra;
+  const po::options_description options = describe(line, extra);
+  const int& vehicles = extra.vehicles;
   po::variables_map vm;
   try
   {
@@ -96,11 +107,35 @@ CommandLine parseCommandLine(int argc, const char* const argv[])
   line.config.vehicles = static_cast<std::size_t>(vehicles);
   selectSupervisor(line.config, line.config.scheduler.supervisor);
   if (vm.count("dispatch-busy"))
-    line.config.planner.dispatch_busy = dispatch_busy;
+    line.config.planner.dispatch_busy = extra.dispatch_busy;
   if (vm.count("cost"))
-    line.config.planner.cost = cost;
+    line.config.planner.cost = extra.cost;
   if (vm.count("release"))
-    line.config.planner.release = release;
+    line.config.planner.release = extra.release;
+  // The file, then each --set; --speed and --seed when given win over both.
+  SimParams& sim = line.config.sim;
+  const double speed = sim.speed;
+  const int seed = sim.seed;
+  try
+  {
+    if (!extra.params_file.empty())
+      loadParamsFile(extra.params_file, sim);
+    for (const std::string& set : extra.sets)
+    {
+      const std::size_t equals = set.find('=');
+      if (equals == std::string::npos)
+        throw std::invalid_argument("--set " + set + ": not NAME=VALUE");
+      setParam(sim, set.substr(0, equals), set.substr(equals + 1));
+    }
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw std::invalid_argument(std::string("warehousim: ") + e.what());
+  }
+  if (!vm["speed"].defaulted())
+    sim.speed = speed;
+  if (!vm["seed"].defaulted())
+    sim.seed = seed;
   const std::string invalid = line.config.sim.validate();
   if (!invalid.empty())
     throw std::invalid_argument("warehousim: --" + invalid);

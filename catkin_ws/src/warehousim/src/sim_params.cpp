@@ -1,6 +1,9 @@
 #include "warehousim/sim_params.h"
 
 #include <cmath>
+#include <fstream>
+#include <stdexcept>
+#include <type_traits>
 
 namespace warehousim
 {
@@ -43,7 +46,100 @@ std::string SimParams::validate() const
     return "following_gap: must be a finite number >= 0";
   if (!positive(turn_threshold))
     return "turn_threshold: must be a positive finite number";
+  if (!nonNegative(accel))
+    return "accel: must be a finite number >= 0 (0: full speed at once)";
+  if (!nonNegative(yaw_accel))
+    return "yaw_accel: must be a finite number >= 0 (0: full turn rate at once)";
+  if (!nonNegative(bend_angle) || bend_angle > turn_threshold)
+    return "bend_angle: must be a finite number in [0, turn_threshold]";
+  if (!nonNegative(bend_speed) || bend_speed > speed)
+    return "bend_speed: must be a finite number in [0, speed] (0: no slowing)";
+  if (!positive(approach_speed) || approach_speed > speed)
+    return "approach_speed: must be a positive finite number up to speed";
   return "";
+}
+
+std::vector<ParamLine> readParamsFile(const std::string& path)
+{
+  std::ifstream in(path);
+  if (!in)
+    throw std::invalid_argument(path + ": cannot be read");
+  std::vector<ParamLine> lines;
+  std::string text;
+  for (int number = 1; std::getline(in, text); ++number)
+  {
+    text = text.substr(0, text.find('#'));
+    if (text.find_first_not_of(" \t\r") == std::string::npos)
+      continue;
+    const std::size_t colon = text.find(':');
+    const auto trim = [](std::string t)
+    {
+      t.erase(0, t.find_first_not_of(" \t"));
+      t.erase(t.find_last_not_of(" \t\r") + 1);
+      return t;
+    };
+    ParamLine line{number, trim(text.substr(0, colon == std::string::npos ? 0 : colon)),
+                   colon == std::string::npos ? "" : trim(text.substr(colon + 1))};
+    if (colon == std::string::npos || line.name.empty())
+      throw std::invalid_argument(path + ":" + std::to_string(number) + ": not `name: value`");
+    if (line.value.size() >= 2 && line.value.front() == '"' && line.value.back() == '"')
+      line.value = line.value.substr(1, line.value.size() - 2);
+    lines.push_back(line);
+  }
+  return lines;
+}
+
+void setParam(SimParams& params, const std::string& name, const std::string& value)
+{
+  bool found = false;
+  visitFields(params,
+              [&](const char* field_name, auto& field)
+              {
+                if (name != field_name)
+                  return;
+                found = true;
+                using Field = std::decay_t<decltype(field)>;
+                if constexpr (std::is_same_v<Field, std::string>)
+                  field = value;
+                else
+                {
+                  std::size_t used = 0;
+                  double number = 0.0;
+                  try
+                  {
+                    number = std::stod(value, &used);
+                  }
+                  catch (const std::exception&)
+                  {
+                    used = 0;
+                  }
+                  if (used == 0 || used != value.size() ||
+                      (std::is_integral_v<Field> && number != static_cast<double>(static_cast<Field>(number))))
+                    throw std::invalid_argument(name + ": \"" + value + "\" is not " +
+                                                (std::is_integral_v<Field> ? "a whole number" : "a number"));
+                  field = static_cast<Field>(number);
+                }
+              });
+  if (!found)
+    throw std::invalid_argument(name + ": no such parameter");
+}
+
+void loadParamsFile(const std::string& path, SimParams& params)
+{
+  for (const ParamLine& line : readParamsFile(path))
+  {
+    try
+    {
+      setParam(params, line.name, line.value);
+    }
+    catch (const std::invalid_argument& e)
+    {
+      throw std::invalid_argument(path + ":" + std::to_string(line.line) + ": " + e.what());
+    }
+  }
+  const std::string invalid = params.validate();
+  if (!invalid.empty())
+    throw std::invalid_argument(path + ": " + invalid);
 }
 
 }  // namespace warehousim

@@ -263,11 +263,66 @@ void SimWorld::finishLift(std::size_t v, std::vector<SimEvent>& events)
   events.push_back(event);
 }
 
+double SimWorld::brakingLimit(std::size_t v, double speed) const
+{
+  const Vehicle& vehicle = vehicles_[v];
+  const double a = params_.accel;
+  const double horizon = speed * speed / (2.0 * a) + 1.0;  // nothing farther can slow it now
+  double limit = speed, ahead = 0.0;
+  Point2 at = vehicle.pose.position, along{0.0, 0.0};
+  bool first = true;
+  // The speed from which it can still come down to end_speed within ahead, keeping it for one more step first.
+  const double lag = a * params_.step_s;
+  const auto brakeFor = [&](double end_speed)
+  { limit = std::min(limit, -lag + std::sqrt(lag * lag + end_speed * end_speed + 2.0 * a * ahead)); };
+  for (std::size_t c = 0; c < vehicle.queue.size(); ++c)
+  {
+    const map_processing::Polyline& path = vehicle.queue[c].path;
+    for (std::size_t i = c == 0 ? vehicle.next_point : 0; i < path.size(); ++i)
+    {
+      const double length = map_processing::distance(at, path[i]);
+      if (length < 1e-9)
+        continue;
+      const Point2 direction = (1.0 / length) * (path[i] - at);
+      if (!first)
+      {
+        const double bend = std::acos(std::clamp(map_processing::dot(along, direction), -1.0, 1.0));
+        if (bend > params_.turn_threshold)
+        {
+          brakeFor(0.0);
+          return limit;
+        }
+        if (params_.bend_speed > 0.0 && bend > params_.bend_angle)
+          brakeFor(params_.bend_speed);
+      }
+      first = false;
+      ahead += length;
+      if (ahead > horizon)
+        return limit;
+      at = path[i];
+      along = direction;
+    }
+  }
+  brakeFor(0.0);  // the end of what it has been sent
+  return limit;
+}
+
 void SimWorld::move(std::size_t v, std::vector<SimEvent>& events)
 {
   Vehicle& vehicle = vehicles_[v];
   double budget = params_.step_s;  // seconds of motion left in this step
-  const double speed = params_.speed * vehicle.speed_factor, yaw_rate = params_.yaw_rate * vehicle.speed_factor;
+  const double top_speed = params_.speed * vehicle.speed_factor, top_yaw_rate = params_.yaw_rate * vehicle.speed_factor;
+  // The speed and turn rate of this step: the top ones in the paper's model; with accel (yaw_accel) what it has
+  // reached, braking for what lies ahead, never below the approach speed that brings it in.
+  double speed = top_speed, yaw_rate = top_yaw_rate, pace = top_speed;  // pace: the step's mean speed
+  if (params_.accel > 0.0 && !vehicle.queue.empty())
+  {
+    const double least = params_.approach_speed * vehicle.speed_factor;
+    speed =
+      std::clamp(std::min(brakingLimit(v, top_speed), vehicle.v + params_.accel * params_.step_s), least, top_speed);
+    pace = speed > vehicle.v ? 0.5 * (vehicle.v + speed) : speed;
+  }
+  bool drove = false, turned = false, mid_turn = false;
   vehicle.turning = false;
   while (budget > 1e-12 && !vehicle.queue.empty())
   {
@@ -293,22 +348,38 @@ void SimWorld::move(std::size_t v, std::vector<SimEvent>& events)
     const double error = wrap(heading - vehicle.pose.yaw);
     if (std::fabs(error) > params_.turn_threshold)
     {
+      if (params_.accel > 0.0 && drove)
+        break;  // it braked for this turn: it turns from a standstill, next step
+      if (params_.yaw_accel > 0.0 && !turned)
+      {
+        const double least = top_yaw_rate * params_.approach_speed / params_.speed;
+        yaw_rate = std::clamp(std::min(std::sqrt(2.0 * params_.yaw_accel * std::fabs(error)),
+                                       vehicle.w + params_.yaw_accel * params_.step_s),
+                              least, top_yaw_rate);
+      }
       const double turn = std::min(std::fabs(error), yaw_rate * budget);
       vehicle.pose.yaw = wrap(vehicle.pose.yaw + std::copysign(turn, error));
-      vehicle.turning = true;
+      vehicle.turning = turned = true;
+      mid_turn = turn < std::fabs(error);
       budget -= turn / yaw_rate;
       last_activity_ = now_;
       continue;
     }
+    if (turned && params_.accel > 0.0)
+      break;  // it drives off from a standstill, next step
     const Point2 direction = (1.0 / gap) * to_goal;
     vehicle.following = blocker(v, direction);
     if (vehicle.following != SIZE_MAX)
+    {
+      vehicle.v = vehicle.w = 0.0;
       return;
-    const double advance = std::min(gap, speed * budget);
+    }
+    const double advance = std::min(gap, pace * budget);
     vehicle.pose.position = vehicle.pose.position + advance * direction;
     vehicle.pose.yaw = heading;
     vehicle.distance += advance;
-    budget -= advance / speed;
+    budget -= advance / pace;
+    drove = true;
     last_activity_ = now_;
     if (advance >= gap - 1e-12)
     {
@@ -317,6 +388,8 @@ void SimWorld::move(std::size_t v, std::vector<SimEvent>& events)
       ++vehicle.next_point;
     }
   }
+  vehicle.v = drove && !turned && !vehicle.queue.empty() ? speed : 0.0;  // at the end of its paths it stopped
+  vehicle.w = mid_turn ? yaw_rate : 0.0;
 }
 
 std::vector<SimEvent> SimWorld::step()
@@ -327,6 +400,7 @@ std::vector<SimEvent> SimWorld::step()
     if (paused(v))
     {
       vehicles_[v].turning = false;
+      vehicles_[v].v = vehicles_[v].w = 0.0;
       if (vehicles_[v].lift.active)
         vehicles_[v].lift.done_at += params_.step_s;  // the lift stops too
       continue;

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -57,6 +58,41 @@ TEST(CommandLineTest, BadValuesAreNamed)
   EXPECT_THROW(parseCommandLine(3, no_orders), std::invalid_argument);
   const char* help[] = {"warehousim", "--help"};
   EXPECT_TRUE(parseCommandLine(2, help).help);
+}
+
+TEST(CommandLineTest, ParamsFromAFileThenSetThenSpeed)
+{
+  // config/ode_calibrated.yaml's kind of file, a --set after it, and --speed winning over both.
+  const std::string file = testing::TempDir() + "warehousim_params.yaml";
+  {
+    std::ofstream out(file);
+    out << "# a profile\naccel: 0.5  # m/s^2\nspeed: 0.4\nfaults: \"agv_1:slow=0.5\"\n";
+  }
+  CommandLine cli = parse({"--params", file.c_str(), "--set", "yaw_accel=2", "--set", "accel=0.25"});
+  EXPECT_DOUBLE_EQ(cli.config.sim.accel, 0.25);
+  EXPECT_DOUBLE_EQ(cli.config.sim.yaw_accel, 2.0);
+  EXPECT_DOUBLE_EQ(cli.config.sim.speed, 0.4);
+  EXPECT_EQ(cli.config.sim.faults, "agv_1:slow=0.5");
+  cli = parse({"--params", file.c_str(), "--speed", "0.3"});
+  EXPECT_DOUBLE_EQ(cli.config.sim.speed, 0.3);
+  EXPECT_EQ(errorOf({"--set", "accel"}), "warehousim: --set accel: not NAME=VALUE");
+  EXPECT_EQ(errorOf({"--set", "acel=1"}), "warehousim: acel: no such parameter");
+  EXPECT_EQ(errorOf({"--set", "accel=fast"}), "warehousim: accel: \"fast\" is not a number");
+  EXPECT_EQ(errorOf({"--set", "seed=1.5"}), "warehousim: seed: \"1.5\" is not a whole number");
+  EXPECT_EQ(errorOf({"--set", "accel=-1"}),
+            "warehousim: --accel: must be a finite number >= 0 (0: full speed at once)");
+  {
+    std::ofstream out(file);
+    out << "accel: 0.5\nthis is not a setting\n";
+  }
+  EXPECT_EQ(errorOf({"--params", file.c_str()}), "warehousim: " + file + ":2: not `name: value`");
+  {
+    std::ofstream out(file);
+    out << "accel: 0.5\nbend_speed: 0.9\n";
+  }
+  EXPECT_EQ(errorOf({"--params", file.c_str()}),
+            "warehousim: " + file + ": bend_speed: must be a finite number in [0, speed] (0: no slowing)");
+  EXPECT_EQ(errorOf({"--params", "/nonexistent.yaml"}), "warehousim: /nonexistent.yaml: cannot be read");
 }
 
 }  // namespace

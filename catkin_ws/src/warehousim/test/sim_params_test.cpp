@@ -51,27 +51,19 @@ TEST(SimParamsTest, InvalidFieldsAreNamed)
   expectRejected([](auto& p) { p.vehicle_width = -1.0; }, "vehicle_width");
   expectRejected([](auto& p) { p.following_gap = -1.0; }, "following_gap");
   expectRejected([](auto& p) { p.turn_threshold = 0.0; }, "turn_threshold");
+  expectRejected([](auto& p) { p.accel = -0.5; }, "accel");
+  expectRejected([](auto& p) { p.yaw_accel = std::numeric_limits<double>::infinity(); }, "yaw_accel");
+  expectRejected([](auto& p) { p.bend_angle = 1.0; }, "bend_angle");  // above turn_threshold
+  expectRejected([](auto& p) { p.bend_speed = 0.6; }, "bend_speed");  // above speed
+  expectRejected([](auto& p) { p.approach_speed = 0.0; }, "approach_speed");
 }
 
-/// config/default.yaml as key -> value text (a flat file of `key: value  # comment` lines).
+/// config/default.yaml as key -> value text.
 std::map<std::string, std::string> configFile()
 {
   std::map<std::string, std::string> values;
-  std::ifstream in(WAREHOUSIM_CONFIG);
-  std::string line;
-  while (std::getline(in, line))
-  {
-    line = line.substr(0, line.find(" #"));
-    const std::size_t colon = line.find(':');
-    if (line.empty() || line[0] == '#' || colon == std::string::npos)
-      continue;
-    std::string value = line.substr(colon + 1);
-    value.erase(0, value.find_first_not_of(' '));
-    value.erase(value.find_last_not_of(' ') + 1);
-    if (value.size() >= 2 && value.front() == '"' && value.back() == '"')
-      value = value.substr(1, value.size() - 2);
-    values[line.substr(0, colon)] = value;
-  }
+  for (const ParamLine& line : readParamsFile(WAREHOUSIM_CONFIG))
+    values[line.name] = line.value;
   return values;
 }
 
@@ -96,6 +88,18 @@ TEST(SimParamsTest, TheConfigFileHoldsEveryFieldWithItsDefaultAndNothingElse)
               });
   for (const auto& [name, value] : config)
     ADD_FAILURE() << WAREHOUSIM_CONFIG << " sets " << name << ", which is no field of SimParams";
+}
+
+TEST(SimParamsTest, TheCalibratedProfileLoadsAndModelsThePhysicalVehicle)
+{
+  // What tools/calibrate.py writes: it must load as it stands, and turn the physical model on.
+  SimParams p;
+  loadParamsFile(WAREHOUSIM_CALIBRATED, p);
+  EXPECT_GT(p.accel, 0.0);
+  EXPECT_GT(p.yaw_accel, 0.0);
+  EXPECT_GT(p.bend_speed, 0.0);
+  EXPECT_GT(p.lift_up_s, SimParams().lift_up_s);
+  EXPECT_LE(p.speed, SimParams().speed);
 }
 
 }  // namespace

@@ -85,6 +85,70 @@ TEST(SimWorldTest, TurnsInPlaceAtTheYawRate)
   EXPECT_NEAR(events[0].time - before, (M_PI / 2) / params.yaw_rate + 5.0 / params.speed, 3 * params.step_s);
 }
 
+TEST(SimWorldTest, WithAccelerationAStraightRunCostsWhatSpeedingUpAndBrakingLose)
+{
+  // From a standstill to a stop: v / a more than at full speed all the way (half of v / a speeding up, half
+  // braking); a quarter turn in place with yaw_accel costs yaw_rate / yaw_accel more than at full rate.
+  Line line;
+  SimParams params;
+  params.accel = 0.5;
+  params.yaw_accel = 2.0;
+  SimWorld world(line.graph, params, 1);
+  world.goTo(0, {line.cross, {{10, 0}}, false, 1});
+  std::vector<SimEvent> events = runUntilEvent(world);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_NEAR(events[0].time, 10.0 / params.speed + params.speed / params.accel, 4 * params.step_s);
+  const double before = world.now();
+  world.goTo(0, {line.loading, {{10, 5}}, true, 2});
+  events = runUntilEvent(world);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_NEAR(events[0].time - before,
+              (M_PI / 2) / params.yaw_rate + params.yaw_rate / params.yaw_accel + 5.0 / params.speed +
+                params.speed / params.accel,
+              6 * params.step_s);
+}
+
+TEST(SimWorldTest, WithAccelerationItBrakesForTheEndOfWhatItWasSentNotForAPathQueuedBehind)
+{
+  // Two paths of 5 m queued at once drive as one 10 m run; sent the second only on arriving, it stops between.
+  Line line;
+  SimParams params;
+  params.accel = 0.5;
+  SimWorld queued(line.graph, params, 1);
+  queued.goTo(0, {line.cross, {{5, 0}}, false, 1});
+  queued.goTo(0, {line.cross, {{10, 0}}, false, 2});
+  runUntilEvent(queued);
+  runUntilEvent(queued);
+  SimWorld apart(line.graph, params, 1);
+  apart.goTo(0, {line.cross, {{5, 0}}, false, 1});
+  runUntilEvent(apart);
+  apart.goTo(0, {line.cross, {{10, 0}}, false, 2});
+  runUntilEvent(apart);
+  EXPECT_NEAR(queued.now(), 10.0 / params.speed + params.speed / params.accel, 4 * params.step_s);
+  EXPECT_NEAR(apart.now(), 10.0 / params.speed + 2 * params.speed / params.accel, 4 * params.step_s);
+}
+
+TEST(SimWorldTest, ABendBelowTheTurnThresholdIsDrivenAtTheBendSpeed)
+{
+  // A 0.3 rad bend halfway along 10 m: with turn_threshold 0.6 it is driven through, braking to bend_speed at
+  // the corner (more than the straight run, less than stopping and turning in place there).
+  Line line;
+  SimParams params;
+  params.accel = 0.5;
+  params.turn_threshold = 0.6;
+  params.bend_angle = 0.15;
+  params.bend_speed = 0.2;
+  const map_processing::Point2 corner{5, 0}, end{5 + 5 * std::cos(0.3), 5 * std::sin(0.3)};
+  SimWorld bend(line.graph, params, 1);
+  bend.goTo(0, {line.cross, {corner, end}, false, 1});
+  runUntilEvent(bend);
+  const double straight = 10.0 / params.speed + params.speed / params.accel;
+  // Braking from 0.5 to 0.2 m/s and back loses (0.5 - 0.2)^2 / (0.5 a) s.
+  EXPECT_NEAR(bend.now(), straight + 0.09 / (0.5 * params.accel) / 2, 6 * params.step_s);
+  EXPECT_GT(bend.now(), straight + 2 * params.step_s);
+  EXPECT_NEAR(bend.distance(0), 10.0, 1e-6);
+}
+
 TEST(SimWorldTest, PicksWaitsForProductionAndDelivers)
 {
   Line line;

@@ -1,6 +1,8 @@
 #pragma once
 /// Parameters of warehousim, with their defaults (config/default.yaml mirrors them).
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace warehousim
 {
@@ -18,6 +20,14 @@ struct SimParams
   double vehicle_width = 0.635;       ///< m, Table I
   double following_gap = 0.3;         ///< m a vehicle keeps to the one ahead (its bumper sensor)
   double turn_threshold = 0.05;       ///< rad of heading error above which it turns in place
+  // How a physical vehicle gets up to speed and round corners (agv_controller's limits). The defaults (0) keep the
+  // paper's discrete model: full speed at once, every bend above turn_threshold turned in place at yaw_rate.
+  // config/ode_calibrated.yaml sets them as the ODE runs measure them (tools/calibrate.py).
+  double accel = 0.0;            ///< m/s^2 to speed up and to brake for a stop (0: at once)
+  double yaw_accel = 0.0;        ///< rad/s^2 to start and stop a turn in place (0: at once)
+  double bend_angle = 0.0;       ///< rad: bends sharper than this (up to turn_threshold) are driven at bend_speed
+  double bend_speed = 0.0;       ///< m/s at the corner of such a bend (0: no slowing)
+  double approach_speed = 0.05;  ///< m/s, the least speed while braking for a stop (with accel > 0)
   /// Vehicles that drive slower or stop for a while (vehicle_faults.h): "agv_2:slow=0.5,agv_3:pause=150+100".
   std::string faults;
 
@@ -43,7 +53,31 @@ void visitFields(Params& p, Visit&& visit)
   visit("vehicle_width", p.vehicle_width);
   visit("following_gap", p.following_gap);
   visit("turn_threshold", p.turn_threshold);
+  visit("accel", p.accel);
+  visit("yaw_accel", p.yaw_accel);
+  visit("bend_angle", p.bend_angle);
+  visit("bend_speed", p.bend_speed);
+  visit("approach_speed", p.approach_speed);
   visit("faults", p.faults);
 }
+
+/// One `name: value  # comment` line of a flat parameter file (config/*.yaml), with its line number.
+struct ParamLine
+{
+  int line = 0;
+  std::string name, value;  ///< value without quotes or comment
+};
+
+/// The settings of a flat parameter file, in order. @throws std::invalid_argument "FILE:LINE: ..." if it cannot be
+/// read or a line is not `name: value`.
+std::vector<ParamLine> readParamsFile(const std::string& path);
+
+/// Sets the field called name from its text. @throws std::invalid_argument naming the field: no such field, or the
+/// text is not a number (for a number field). Does not validate() the result.
+void setParam(SimParams& params, const std::string& name, const std::string& value);
+
+/// Sets every field the file names (readParamsFile, setParam), then validates. @throws std::invalid_argument naming
+/// the file and line of the setting that failed, or the file and the field validate() rejects.
+void loadParamsFile(const std::string& path, SimParams& params);
 
 }  // namespace warehousim

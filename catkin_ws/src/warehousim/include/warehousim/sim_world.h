@@ -119,6 +119,8 @@ private:
     double speed_factor = 1.0;                      ///< of speed and yaw rate (vehicle_faults.h)
     std::vector<std::pair<double, double>> pauses;  ///< [from, until) of virtual time it stands still
     bool rejoin = false;                            ///< restarted: joins its next path where it is nearest
+    double v = 0.0;                                 ///< m/s it drives at now (SimParams::accel > 0)
+    double w = 0.0;                                 ///< rad/s it turns in place at now (SimParams::yaw_accel > 0)
   };
   struct Station
   {
@@ -128,6 +130,10 @@ private:
   };
 
   void move(std::size_t v, std::vector<SimEvent>& events);
+  /// With accel > 0: the fastest v may drive now (up to speed) and still brake, along its queued paths, for the
+  /// stop at their end and for each bend ahead: to 0 at one it turns in place at, to bend_speed at one sharper
+  /// than bend_angle.
+  double brakingLimit(std::size_t v, double speed) const;
   bool paused(std::size_t v) const;
   void finishLift(std::size_t v, std::vector<SimEvent>& events);
   /// The vehicle v must stop behind to move in direction, SIZE_MAX if none.
