@@ -10,7 +10,9 @@ The controller's limits are taken as they are configured (agv_controller's defau
 above which it turns in place, the bends it slows for and how much). What the discrete model still leaves out
 (curvature limits on curved lanes, the precise stop at stations, a loaded vehicle's slower start) is folded into
 one fitted figure: the cruise `speed` at which warehousim's moving seconds per metre on S1 (10 seeds) equal the
-ODE runs'. Prints what it measured and writes the file; never fails on time.
+ODE runs'. Prints what it measured and writes the file, and the same motion for the control side of the ODE
+runs (warehouse_bringup/config/ode_motion.yaml: the scheduler's timed plans and the planner's time costs); never
+fails on time.
 """
 import glob
 import os
@@ -22,6 +24,7 @@ import tempfile
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SIM = os.path.join(ROOT, "catkin_ws/devel/lib/warehousim/warehousim")
 OUT = os.path.join(ROOT, "catkin_ws/src/warehousim/config/ode_calibrated.yaml")
+MOTION = os.path.join(ROOT, "catkin_ws/src/warehouse_bringup/config/ode_motion.yaml")
 LIFTING = 3
 # agv_controller's limits (controller_params.h), as the ODE runs use them.
 CONTROLLER = {"accel": 0.5, "yaw_accel": 2.0, "turn_threshold": 0.6, "bend_angle": 0.15, "bend_speed": 0.2,
@@ -102,7 +105,18 @@ def main():
     os.unlink(trial)
     write(OUT, values, "Measured from %d lifts and %.3f s per metre moving in ODE; speed fitted to it "
           "(warehousim S1: %.3f s per metre)." % (lifts, ode_spm, spm))
-    print("calibrate: speed %.3f m/s gives warehousim %.3f s per metre; wrote %s" % (values["speed"], spm, OUT))
+    lift = max(lift_up, lift_down)
+    with open(MOTION) as f:
+        header = "".join(line for line in f if line.startswith("#"))
+    with open(MOTION, "w") as f:
+        f.write(header)
+        f.write("task_scheduler:\n  motion_speed: %.3f  # m/s: the cruise speed at which warehousim moves as many "
+                "seconds per metre as ODE\n  motion_turn_threshold: %.1f  # rad: the controller drives through bends "
+                "up to this\n  motion_lift_s: %.3f  # s, lifting and lowering as the scheduler sees them\n"
+                "mission_planner:\n  speed: %.3f\n  lift_s: %.3f\n" %
+                (values["speed"], CONTROLLER["turn_threshold"], lift, values["speed"], lift))
+    print("calibrate: speed %.3f m/s gives warehousim %.3f s per metre; wrote %s and %s" %
+          (values["speed"], spm, OUT, MOTION))
 
 
 if __name__ == "__main__":

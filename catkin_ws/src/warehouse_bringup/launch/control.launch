@@ -31,6 +31,8 @@
   <arg name="exit_when_done" default="true" doc="warehouse_status ends the launch once every pallet is delivered"/>
   <arg name="use_sim_time" default="true" doc="both simulators publish /clock; a real fleet: false"/>
   <arg name="headless" default="true"/>
+  <arg name="motion_file" default="" doc="how the vehicles move, measured (config/ode_motion.yaml, which make calibrate
+       writes): the scheduler's timed plans and the planner's time costs use it; empty: the nominal 0.5 m/s, 2 s lifts"/>
   <arg name="map_name" default="$(eval arg('map').split('/')[-1].rsplit('.', 1)[0])"/>
   <arg name="report_dir" default="$(optenv ROS_HOME /tmp)/warehouse_status"/>
 
@@ -64,4 +66,6 @@
     <arg name="fleet_key_file" value="$(arg fleet_key_file)"/>
     <arg name="respawn" value="$(arg scheduler_respawn)"/>
   </include>
+  <!-- After the nodes' own defaults, so that it wins over them. -->
+  <rosparam if="$(eval motion_file != '')" command="load" file="$(arg motion_file)"/>
 </launch>

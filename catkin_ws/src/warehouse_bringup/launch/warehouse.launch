@@ -39,6 +39,8 @@
   <arg name="des_real_time_factor" default="0" doc="des: virtual s per wall s at most, to watch a run (rviz);
        0: as fast as it goes"/>
   <arg name="headless" default="true"/>
+  <arg name="motion_file" default="$(eval find('warehouse_bringup') + '/config/ode_motion.yaml' if sim == 'ode' else '')"
+       doc="control.launch's: with ode the motion make calibrate measured, with des none (the world moves as planned)"/>
   <arg name="real_time_factor" default="8" doc="ode: 1 = wall-clock pace, 0 = as fast as the simulator can (the
        controllers of a 4-vehicle fleet on 2 cores keep up with about 8: S1 in 105 s of wall time; where they
        cannot, time waits for them, see max_control_lag_s)"/>
@@ -89,6 +91,7 @@
     <arg name="headless" value="$(arg headless)"/>
     <arg name="map_name" value="$(arg map_name)"/>
     <arg name="report_dir" value="$(arg report_dir)"/>
+    <arg name="motion_file" value="$(arg motion_file)"/>
   </include>
 
   <group if="$(eval sim == 'des')">
