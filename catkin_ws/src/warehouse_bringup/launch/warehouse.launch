@@ -35,7 +35,8 @@
   <arg name="des_sync_timeout_s" default="10" doc="des: how long (wall s) virtual time waits for the control side's
        answer before it goes on without"/>
   <arg name="des_params" default="" doc="des: a warehousim parameter file over its defaults, e.g.
-       $(find warehousim)/config/ode_calibrated.yaml to predict the ODE run"/>
+       $(find warehousim)/config/ode_calibrated.yaml to predict the ODE run (with motion_file
+       $(find warehouse_bringup)/config/ode_motion.yaml, so that the control side plans with the same motion)"/>
   <arg name="des_real_time_factor" default="0" doc="des: virtual s per wall s at most, to watch a run (rviz);
        0: as fast as it goes"/>
   <arg name="headless" default="true"/>
