@@ -89,37 +89,45 @@ std::vector<ParamLine> readParamsFile(const std::string& path)
   return lines;
 }
 
+std::optional<double> wholeNumber(const std::string& text)
+{
+  std::size_t used = 0;
+  double value = 0.0;
+  try
+  {
+    value = std::stod(text, &used);
+  }
+  catch (const std::exception&)
+  {
+    return std::nullopt;
+  }
+  if (used == 0 || used != text.size())
+    return std::nullopt;
+  return value;
+}
+
 void setParam(SimParams& params, const std::string& name, const std::string& value)
 {
   bool found = false;
-  visitFields(params,
-              [&](const char* field_name, auto& field)
-              {
-                if (name != field_name)
-                  return;
-                found = true;
-                using Field = std::decay_t<decltype(field)>;
-                if constexpr (std::is_same_v<Field, std::string>)
-                  field = value;
-                else
-                {
-                  std::size_t used = 0;
-                  double number = 0.0;
-                  try
-                  {
-                    number = std::stod(value, &used);
-                  }
-                  catch (const std::exception&)
-                  {
-                    used = 0;
-                  }
-                  if (used == 0 || used != value.size() ||
-                      (std::is_integral_v<Field> && number != static_cast<double>(static_cast<Field>(number))))
-                    throw std::invalid_argument(name + ": \"" + value + "\" is not " +
-                                                (std::is_integral_v<Field> ? "a whole number" : "a number"));
-                  field = static_cast<Field>(number);
-                }
-              });
+  visitFields(
+    params,
+    [&](const char* field_name, auto& field)
+    {
+      if (name != field_name)
+        return;
+      found = true;
+      using Field = std::decay_t<decltype(field)>;
+      if constexpr (std::is_same_v<Field, std::string>)
+        field = value;
+      else
+      {
+        const std::optional<double> number = wholeNumber(value);
+        if (!number || (std::is_integral_v<Field> && !(std::fabs(*number) < 2e9 && *number == std::trunc(*number))))
+          throw std::invalid_argument(name + ": \"" + value + "\" is not " +
+                                      (std::is_integral_v<Field> ? "a whole number" : "a number"));
+        field = static_cast<Field>(*number);
+      }
+    });
   if (!found)
     throw std::invalid_argument(name + ": no such parameter");
 }

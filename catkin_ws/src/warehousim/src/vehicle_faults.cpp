@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "warehousim/sim_params.h"
+
 namespace warehousim
 {
 namespace
@@ -11,19 +13,10 @@ namespace
 /// The whole of text as a finite number, or throws naming the entry.
 double number(const std::string& text, const std::string& entry)
 {
-  std::size_t used = 0;
-  double value = 0.0;
-  try
-  {
-    value = std::stod(text, &used);
-  }
-  catch (const std::exception&)
-  {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(value))
+  const std::optional<double> value = wholeNumber(text);
+  if (!value || !std::isfinite(*value))
     throw std::invalid_argument("faults: '" + entry + "': '" + text + "' is not a finite number");
-  return value;
+  return *value;
 }
 
 std::size_t vehicleOf(const std::string& name, std::size_t vehicles, const std::string& entry)

@@ -1,5 +1,6 @@
 #pragma once
 /// Parameters of warehousim, with their defaults (config/default.yaml mirrors them).
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -71,6 +72,9 @@ struct ParamLine
 /// The settings of a flat parameter file, in order. @throws std::invalid_argument "FILE:LINE: ..." if it cannot be
 /// read or a line is not `name: value`.
 std::vector<ParamLine> readParamsFile(const std::string& path);
+
+/// The whole of text as a number (std::stod's syntax, so "inf" and "nan" too), nullopt if it is not one.
+std::optional<double> wholeNumber(const std::string& text);
 
 /// Sets the field called name from its text. @throws std::invalid_argument naming the field: no such field, or the
 /// text is not a number (for a number field). Does not validate() the result.
