@@ -6,8 +6,8 @@ Runs S1 in the ODE world with the whole ROS graph (or reads the bags given as ar
 - lift_up_s, lift_down_s: how long vehicles stay LIFTING, as the scheduler sees it (GoTo round trips included);
 - the moving seconds per metre driven, over all vehicles: what cruising, braking, bends, turns in place and the
   creep into stations cost on the ODE floor.
-The controller's limits are taken as they are configured (agv_controller's defaults: accel, yaw_accel, the angle
-above which it turns in place, the bends it slows for and how much). What the discrete model still leaves out
+The controller's limits are read from agv_controller's config/default.yaml, which the ODE runs load (accel,
+yaw_accel, the angle above which it turns in place, the speed it rounds bends at). What the discrete model still leaves out
 (curvature limits on curved lanes, the precise stop at stations, a loaded vehicle's slower start) is folded into
 one fitted figure: the cruise `speed` at which warehousim's moving seconds per metre on S1 (10 seeds) equal the
 ODE runs'. Prints what it measured and writes the file, and the same motion for the control side of the ODE
@@ -26,9 +26,24 @@ SIM = os.path.join(ROOT, "catkin_ws/devel/lib/warehousim/warehousim")
 OUT = os.path.join(ROOT, "catkin_ws/src/warehousim/config/ode_calibrated.yaml")
 MOTION = os.path.join(ROOT, "catkin_ws/src/warehouse_bringup/config/ode_motion.yaml")
 LIFTING = 3
-# agv_controller's limits (controller_params.h), as the ODE runs use them.
-CONTROLLER = {"accel": 0.5, "yaw_accel": 2.0, "turn_threshold": 0.6, "bend_angle": 0.15, "bend_speed": 0.2,
-              "approach_speed": 0.05}
+CONTROLLER_CONFIG = os.path.join(ROOT, "catkin_ws/src/agv_controller/config/default.yaml")
+BEND_ANGLE = 0.15  # rad: bends sharper than this are rounded at bend_radius (agv_controller's path follower)
+
+
+def controller_limits():
+    """agv_controller's limits as the ODE runs load them (its config/default.yaml), in warehousim's names."""
+    config = {}
+    with open(CONTROLLER_CONFIG) as f:
+        for line in f:
+            name, _, value = line.split("#")[0].partition(":")
+            try:
+                config[name.strip()] = float(value)
+            except ValueError:
+                pass  # not a number: a frame name, a flag
+    return {"accel": config["max_accel"], "yaw_accel": config["max_yaw_accel"],
+            "turn_threshold": config["turn_in_place_angle"], "bend_angle": BEND_ANGLE,
+            # Round a bend at bend_radius no faster than the yaw rate allows.
+            "bend_speed": config["max_yaw_rate"] * config["bend_radius"], "approach_speed": config["approach_speed"]}
 
 
 def record_s1(directory):
@@ -90,7 +105,8 @@ def main():
     lift_up, lift_down, ode_spm, lifts = measure(bags)
     print("calibrate: %d lifts, up %.2f s, down %.2f s; ODE moving %.3f s per metre (%d bags)" %
           (lifts, lift_up, lift_down, ode_spm, len(bags)))
-    values = dict(CONTROLLER, lift_up_s=lift_up, lift_down_s=lift_down)
+    controller = controller_limits()
+    values = dict(controller, lift_up_s=lift_up, lift_down_s=lift_down)
     # Bisection on the cruise speed: seconds per metre fall as it rises.
     lo, hi = 0.2, 0.5
     with tempfile.NamedTemporaryFile("w", suffix=".yaml", delete=False) as f:
@@ -114,7 +130,7 @@ def main():
                 "seconds per metre as ODE\n  motion_turn_threshold: %.1f  # rad: the controller drives through bends "
                 "up to this\n  motion_lift_s: %.3f  # s, lifting and lowering as the scheduler sees them\n"
                 "mission_planner:\n  speed: %.3f\n  lift_s: %.3f\n" %
-                (values["speed"], CONTROLLER["turn_threshold"], lift, values["speed"], lift))
+                (values["speed"], controller["turn_threshold"], lift, values["speed"], lift))
     print("calibrate: speed %.3f m/s gives warehousim %.3f s per metre; wrote %s and %s" %
           (values["speed"], spm, OUT, MOTION))
 

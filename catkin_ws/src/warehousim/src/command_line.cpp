@@ -78,7 +78,6 @@ CommandLine parseCommandLine(int argc, const char* const argv[])
   CommandLine line;
   Extra extra;
   const po::options_description options = describe(line, extra);
-  const int& vehicles = extra.vehicles;
   po::variables_map vm;
   try
   {
@@ -99,12 +98,12 @@ CommandLine parseCommandLine(int argc, const char* const argv[])
     return line;
   if (line.map.empty() || line.orders.empty())
     throw std::invalid_argument("warehousim: --map and --orders are required");
-  if (vehicles < 0)
+  if (extra.vehicles < 0)
     throw std::invalid_argument("warehousim: --vehicles must be >= 0 (0: one per dock), not " +
-                                std::to_string(vehicles));
+                                std::to_string(extra.vehicles));
   if (line.runs < 1)
     throw std::invalid_argument("warehousim: --runs must be >= 1, not " + std::to_string(line.runs));
-  line.config.vehicles = static_cast<std::size_t>(vehicles);
+  line.config.vehicles = static_cast<std::size_t>(extra.vehicles);
   selectSupervisor(line.config, line.config.scheduler.supervisor);
   if (vm.count("dispatch-busy"))
     line.config.planner.dispatch_busy = extra.dispatch_busy;
