@@ -107,13 +107,14 @@ def band_with_gaps(lo, hi, gaps, make):
         make(pos, hi)
 
 
-def truck_doors(hall, xs, band, names):
-    """Outbound doors along the bottom wall: a wall band `band` thick with a 3 m recess per truck."""
+def truck_doors(hall, xs, band, names, wall_gap):
+    """Outbound doors along the bottom wall: a wall band `band` thick with a 3 m recess per truck, each truck
+    wall_gap off the wall."""
     hall_w = hall.width
     band_with_gaps(0, hall_w, [(x - 1.5, x + 1.5) for x in xs],
                    lambda a, b: hall.rect("Wall", "wall", a, 0, b, band))
     for x, name in zip(xs, names):
-        hall.point("Unloading", name, x, 0.6)
+        hall.point("Unloading", name, x, wall_gap)
 
 
 def alcoves(hall, centres, y0, depth, width, role, names, inset):
@@ -188,7 +189,7 @@ def spread(rng, lo, hi, count, min_gap):
 
 def rack_hall(rng, width=None, height=None, aisles=None, rack_depth=None, corridor=None, docks=None,
               dock_pitch=None, dock_spur=None, dock_alcoves=None, staging=None, top_aisle=None, trucks=None,
-              types=None, station_alcoves=None, clutter_count=None):
+              types=None, station_alcoves=None, clutter_count=None, pallet=False):
     """A hall of rack rows, in the canonical frame: staging along the bottom wall (y = 0) with the truck
     doors, racks above it, a cross aisle along the top wall with the loading stations, docks on the left."""
     W = width or round(rng.uniform(36, 60), 1)
@@ -199,11 +200,15 @@ def rack_hall(rng, width=None, height=None, aisles=None, rack_depth=None, corrid
     band = 2.6 if station_alcoves else 0.0  # top wall band with the stations' alcoves
     if top_aisle is None:
         top_aisle = rng.uniform(2.4, 4.0) if station_alcoves else rng.uniform(3.2, 4.0)
+        # A station at the wall on a spur of its own off the aisle's lane: long enough for a loaded vehicle.
+        top_aisle += PALLET_MORE if pallet and not station_alcoves else 0.0
+    wall_gap = PALLET_WALL_GAP if pallet else WALL_GAP
     dock_alcoves = rng.random() < 0.3 if dock_alcoves is None else dock_alcoves
-    dock_spur = dock_spur if dock_spur is not None else rng.uniform(0.85, 1.1)
+    dock_spur = dock_spur if dock_spur is not None else rng.uniform(0.85, 1.1) + (PALLET_MORE if pallet else 0.0)
     # The dock corridor: a vehicle turning at a dock keeps clear of the wall.
     if corridor is None:
-        corridor = 2.4 + rng.uniform(2.4, 3.2) if dock_alcoves else max(2 * (dock_spur + 0.6), rng.uniform(2.6, 3.6))
+        corridor = 2.4 + rng.uniform(2.4, 3.2) if dock_alcoves else max(2 * (dock_spur + wall_gap),
+                                                                        rng.uniform(2.6, 3.6))
     depth = rack_depth or rng.uniform(1.0, 2.4)
     y_lo, y_hi = S, H - top_aisle - band
     # Racks from the dock corridor rightwards, a right corridor of at least 2.4 m left over.
@@ -238,7 +243,7 @@ def rack_hall(rng, width=None, height=None, aisles=None, rack_depth=None, corrid
         alcoves(hall, picks, H - band, band - 0.4, 1.8, "Loading", names, 1.0)
     else:
         for c, name in zip(picks, names):
-            hall.point("Loading", name, c, H - 0.7)
+            hall.point("Loading", name, c, H - max(0.7, wall_gap))
 
     # Docks along the left wall, 2.5 m clear of the corridor's junctions with the cross aisles: along the
     # longest stretch of it between them.
@@ -255,7 +260,7 @@ def rack_hall(rng, width=None, height=None, aisles=None, rack_depth=None, corrid
     trucks = trucks or rng.randint(2, 4)
     xs = spread(rng, 3.0, W - 3.0, trucks, 5.0)
     truck_names = ["Truck-%d" % (t + 1) for t in range(len(xs))]
-    truck_doors(hall, xs, 0.8, truck_names)
+    truck_doors(hall, xs, 0.8, truck_names, wall_gap)
     count = rng.randint(1, 6) if clutter_count is None else clutter_count
     if count:
         clutter(hall, rng, (0.0, 0.8, W, S), count, 2.4)
@@ -263,7 +268,7 @@ def rack_hall(rng, width=None, height=None, aisles=None, rack_depth=None, corrid
 
 
 def cross_dock(rng, width=None, height=None, docks=None, types=None, trucks=None, pillar_pitch=None,
-               stacks=None):
+               stacks=None, pallet=False):
     """A cross-dock in the canonical frame: doors along the bottom and the top wall, alternately inbound
     (loading stations) and outbound (trucks), an open floor with pillars and pallet stacks between them,
     docks along the left wall."""
@@ -272,7 +277,8 @@ def cross_dock(rng, width=None, height=None, docks=None, types=None, trucks=None
     hall = Hall(W, H)
     types = types or rng.randint(1, 3)
     trucks = trucks or rng.randint(2, 4)
-    corridor = 3.4
+    wall_gap = PALLET_WALL_GAP if pallet else WALL_GAP
+    corridor = 3.4 + (2 * PALLET_MORE if pallet else 0.0)
     doors = types + trucks
     xs = spread(rng, corridor + 3.0, W - 3.0, doors, 4.5)
     doors = len(xs)
@@ -294,7 +300,7 @@ def cross_dock(rng, width=None, height=None, docks=None, types=None, trucks=None
         y0, y1 = (0, 0.8) if side == 0 else (H - 0.8, H)
         band_with_gaps(0, W, gaps, lambda a, b, y0=y0, y1=y1: hall.rect("Wall", "wall", a, y0, b, y1))
         for x, kind, name in wall:
-            hall.point(kind, name, x, 0.6 if side == 0 else H - 0.6)
+            hall.point(kind, name, x, wall_gap if side == 0 else H - wall_gap)
     # Pillars on a grid, pallet stacks between them, the doors' fronts kept clear: lanes branch there
     # otherwise, where a station right at the door leaves no room.
     pitch = pillar_pitch or rng.uniform(8.0, 12.0)
@@ -314,7 +320,7 @@ def cross_dock(rng, width=None, height=None, docks=None, types=None, trucks=None
     pitch = rng.uniform(2.2, 3.0)
     count = docks or rng.randint(2, 6)
     count = max(1, min(count, int((H - 10.0) // pitch) + 1))
-    dock_row(hall, corridor, 5.0, pitch, count, 0.95, False)
+    dock_row(hall, corridor, 5.0, pitch, count, 0.95 + (PALLET_MORE if pallet else 0.0), False)
     return hall, truck_names, load_names
 
 
@@ -362,13 +368,22 @@ def write_orders(directory, orders, comment):
             f.write("\n".join(lines) + "\n")
 
 
-def generate(seed):
-    """The hall, its trucks and stations, and its orders for one seed."""
+# m from the wall to a truck, or a loading station along a wall: room for the vehicle to turn there (0.6), or
+# with --pallet for a vehicle carrying a 1.2 x 0.8 m pallet (its corners sweep 0.72 m round it).
+WALL_GAP = 0.6
+PALLET_WALL_GAP = 0.85
+# m more for spurs (docks, stations at a wall) with --pallet: a loaded vehicle is 1.2 m long, not 0.762 m.
+PALLET_MORE = 0.5
+
+
+def generate(seed, pallet=False):
+    """The hall, its trucks and stations, and its orders for one seed (the same hall with or without pallet,
+    but for the stations along walls)."""
     rng = random.Random(seed)
     if rng.random() < 0.2:
-        hall, trucks, types = cross_dock(rng)
+        hall, trucks, types = cross_dock(rng, pallet=pallet)
     else:
-        hall, trucks, types = rack_hall(rng)
+        hall, trucks, types = rack_hall(rng, pallet=pallet)
     hall = hall.transformed(rng.randrange(8))
     return hall, random_orders(rng, trucks, types)
 
@@ -378,9 +393,11 @@ def main(argv):
                                                  "DIR/orders/*.xml")
     parser.add_argument("--seed", type=int, required=True)
     parser.add_argument("--out", required=True, help="directory to write into (created if missing)")
+    parser.add_argument("--pallet", action="store_true",
+                        help="trucks and loading stations with room to turn a 1.2 x 0.8 m pallet (0.85 m off walls)")
     args = parser.parse_args(argv)
     os.makedirs(args.out, exist_ok=True)
-    hall, orders = generate(args.seed)
+    hall, orders = generate(args.seed, args.pallet)
     hall.write(os.path.join(args.out, "hall"))
     orders_dir = os.path.join(args.out, "orders")
     if os.path.isdir(orders_dir):

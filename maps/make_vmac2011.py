@@ -26,7 +26,7 @@ FREE = [
     (3.3, 1.4, 4.9, 4.0),      # alcove Dock-2, below the bottom corner
     (0.4, 20.5, 3.0, 22.1),    # alcove Dock-3, left of the top corner
     (3.3, 22.4, 4.9, 25.0),    # alcove Dock-4, above the top corner
-    (30.2, 12.4, 31.8, 14.0),  # alcove Loading-C, off the main aisle
+    (30.2, 12.2, 31.8, 14.0),  # alcove Loading-C, off the main aisle; 0.8 m deep behind the station (a EUR pallet turns)
     (19.2, 22.4, 20.8, 25.0),  # alcove Loading-B, off the top aisle
 ]
 

@@ -6,7 +6,7 @@ from warehouse_msgs.msg import GraphArc, GraphNode, WarehouseGraph
 
 
 def make_graph():
-    graph = WarehouseGraph(map_name="roundtrip")
+    graph = WarehouseGraph(map_name="roundtrip", vehicle_length=0.762, vehicle_width=0.635)
     graph.header.frame_id = "map"
     graph.nodes = [
         GraphNode(id=0, x=0.0, y=0.0, kind=GraphNode.DOCK, name="Dock-1"),

@@ -64,6 +64,9 @@ class ScenarioCheck(unittest.TestCase):
                             outcome)
 
     def assert_same_as_batch(self, m, args):
+        # The batch run carries the load the running fleet carries (warehouse.launch's pallet, 1.2 x 0.8 by default).
+        for name in ("load_length", "load_width"):
+            args = args + ["--set", "%s=%s" % (name, rospy.get_param("/warehousim/" + name))]
         with tempfile.TemporaryDirectory() as tmp:
             out = os.path.join(tmp, "batch.json")
             subprocess.run(["rosrun", "warehousim", "warehousim"] + args + ["--json", out], check=True,

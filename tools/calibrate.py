@@ -27,19 +27,32 @@ OUT = os.path.join(ROOT, "catkin_ws/src/warehousim/config/ode_calibrated.yaml")
 MOTION = os.path.join(ROOT, "catkin_ws/src/warehouse_bringup/config/ode_motion.yaml")
 LIFTING = 3
 CONTROLLER_CONFIG = os.path.join(ROOT, "catkin_ws/src/agv_controller/config/default.yaml")
+WORLD_CONFIG = os.path.join(ROOT, "catkin_ws/src/ode_simulator/config/default.yaml")
 BEND_ANGLE = 0.15  # rad: bends sharper than this are rounded at bend_radius (agv_controller's path follower)
 
 
-def controller_limits():
-    """agv_controller's limits as the ODE runs load them (its config/default.yaml), in warehousim's names."""
+def read_numbers(path):
+    """The numbers of a flat yaml file (name: value), by name."""
     config = {}
-    with open(CONTROLLER_CONFIG) as f:
+    with open(path) as f:
         for line in f:
             name, _, value = line.split("#")[0].partition(":")
             try:
                 config[name.strip()] = float(value)
             except ValueError:
                 pass  # not a number: a frame name, a flag
+    return config
+
+
+def world_load():
+    """The pallet the ODE world puts on its vehicles (ode_simulator's config/default.yaml), in warehousim's names."""
+    config = read_numbers(WORLD_CONFIG)
+    return {"load_length": config["pallet_length_m"], "load_width": config["pallet_width_m"]}
+
+
+def controller_limits():
+    """agv_controller's limits as the ODE runs load them (its config/default.yaml), in warehousim's names."""
+    config = read_numbers(CONTROLLER_CONFIG)
     return {"accel": config["max_accel"], "yaw_accel": config["max_yaw_accel"],
             "turn_threshold": config["turn_in_place_angle"], "bend_angle": BEND_ANGLE,
             # Round a bend at bend_radius no faster than the yaw rate allows.
@@ -106,7 +119,7 @@ def main():
     print("calibrate: %d lifts, up %.2f s, down %.2f s; ODE moving %.3f s per metre (%d bags)" %
           (lifts, lift_up, lift_down, ode_spm, len(bags)))
     controller = controller_limits()
-    values = dict(controller, lift_up_s=lift_up, lift_down_s=lift_down)
+    values = dict(controller, lift_up_s=lift_up, lift_down_s=lift_down, **world_load())
     # Bisection on the cruise speed: seconds per metre fall as it rises.
     lo, hi = 0.2, 0.5
     with tempfile.NamedTemporaryFile("w", suffix=".yaml", delete=False) as f:

@@ -26,6 +26,18 @@ def des(scenario, *options):
     return float(re.findall(r"^distance_m=.* time_s=([0-9.]+)", out, re.M)[-1])
 
 
+def load_options():
+    """The ODE world's pallet as warehousim options (from the calibrated file), for the paper's model too: both
+    models run the same lanes, built for the loaded footprint."""
+    options = []
+    with open(CALIBRATED) as f:
+        for line in f:
+            name, _, value = line.split("#")[0].partition(":")
+            if name.strip() in ("load_length", "load_width"):
+                options += ["--set", "%s=%s" % (name.strip(), value.strip())]
+    return options
+
+
 def main():
     runs = int(os.environ.get("FIDELITY_RUNS", "3"))
     kept = {}
@@ -42,7 +54,7 @@ def main():
             failed += shortfall(scenario, f)
         times = [float(f["time_s"]) for f in ode]
         mean = sum(times) / len(times)
-        calibrated, paper = des(scenario, "--params", CALIBRATED), des(scenario)
+        calibrated, paper = des(scenario, "--params", CALIBRATED), des(scenario, *load_options())
         rows.append("| %s | %s | %s | %s | %.2f | %s | %.2f | %.3f m |" % (
             scenario.upper(), ", ".join(mmss(t) for t in times), mmss(mean), mmss(calibrated), calibrated / mean,
             mmss(paper), paper / mean, min(f["closest_m"] for f in ode)))

@@ -75,6 +75,7 @@ if(CATKIN_ENABLE_TESTING)
     test/graph_conversion_test.cpp
     test/lane_builder_test.cpp
     test/lane_graph_test.cpp
+    test/load_footprint_test.cpp
     test/map_test.cpp
     test/mif_reader_test.cpp
     test/open_area_roadmap_test.cpp

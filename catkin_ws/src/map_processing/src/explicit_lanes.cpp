@@ -57,8 +57,10 @@ double lengthBetween(const Polyline& lane, double u0, double u1)
   return polylineLength(part);
 }
 
-void checkClearance(const Floorplan& plan, const ClearanceGrid& grid, double clearance, int lane, const Polyline& line)
+void checkClearance(const Floorplan& plan, const ClearanceGrid& grid, const GraphParams& params, int lane,
+                    const Polyline& line)
 {
+  const double clearance = params.clearance();
   for (std::size_t k = 1; k < line.size(); ++k)
     if (!grid.segmentClear(line[k - 1], line[k], clearance))
     {
@@ -66,8 +68,9 @@ void checkClearance(const Floorplan& plan, const ClearanceGrid& grid, double cle
       const double worst = grid.segmentMinClearance(line[k - 1], line[k], &where);
       throw GraphBuildError(plan.source, "lane " + std::to_string(lane),
                             "violates the clearance at (" + metres(where.x) + ", " + metres(where.y) +
-                              "): " + metres(std::max(0.0, worst)) + " m from walls and obstacles, the vehicle needs " +
-                              metres(clearance) + " m");
+                              "): " + metres(std::max(0.0, worst)) + " m from walls and obstacles, " +
+                              params.footprintName() + " needs " + metres(clearance) + " m (" +
+                              metres(clearance - std::max(0.0, worst)) + " m more)");
     }
 }
 
@@ -76,7 +79,6 @@ void checkClearance(const Floorplan& plan, const ClearanceGrid& grid, double cle
 LaneNetwork networkFromLanes(const Floorplan& plan, const ClearanceGrid& grid, const GraphParams& params)
 {
   const double tolerance = params.lane_snap_tolerance;
-  const double clearance = params.clearance();
 
   std::vector<Polyline> lanes;
   for (std::size_t k = 0; k < plan.lanes.size(); ++k)
@@ -87,7 +89,7 @@ LaneNetwork networkFromLanes(const Floorplan& plan, const ClearanceGrid& grid, c
         line.push_back(p);
     if (line.size() < 2)
       throw GraphBuildError(plan.source, "lane " + std::to_string(k), "has fewer than two distinct points");
-    checkClearance(plan, grid, clearance, static_cast<int>(k), line);
+    checkClearance(plan, grid, params, static_cast<int>(k), line);
     lanes.push_back(std::move(line));
   }
 
@@ -221,7 +223,7 @@ LaneNetwork networkFromLanes(const Floorplan& plan, const ClearanceGrid& grid, c
           points.push_back(lanes[k][v]);
       points.push_back(net.node(node_of[current]).position);
       // Snapping moved the ends by up to the tolerance: the moved pieces must keep the clearance too.
-      checkClearance(plan, grid, clearance, static_cast<int>(k), points);
+      checkClearance(plan, grid, params, static_cast<int>(k), points);
       net.addEdge(node_of[previous], node_of[current], std::move(points));
       previous = current;
     }

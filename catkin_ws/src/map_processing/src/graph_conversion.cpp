@@ -1,6 +1,7 @@
 #include "map_processing/graph_conversion.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace map_processing
@@ -56,6 +57,10 @@ warehouse_msgs::WarehouseGraph toMessage(const LaneGraph& graph, const std::stri
   warehouse_msgs::WarehouseGraph message;
   message.header.frame_id = "map";
   message.map_name = map_name;
+  message.vehicle_length = graph.footprint().vehicle_length;
+  message.vehicle_width = graph.footprint().vehicle_width;
+  message.load_length = graph.footprint().load_length;
+  message.load_width = graph.footprint().load_width;
   for (const LaneNode& node : graph.nodes())
   {
     warehouse_msgs::GraphNode out;
@@ -86,6 +91,17 @@ warehouse_msgs::WarehouseGraph toMessage(const LaneGraph& graph, const std::stri
 LaneGraph fromMessage(const warehouse_msgs::WarehouseGraph& message)
 {
   LaneGraph graph;
+  const auto metres = [](const char* field, double value, bool zero_allowed)
+  {
+    if (!std::isfinite(value) || value < 0.0 || (!zero_allowed && value == 0.0))
+      throw std::invalid_argument(std::string("graph message: ") + field + " is " + std::to_string(value) +
+                                  (zero_allowed ? ", not a length >= 0 m" : ", not a length > 0 m") +
+                                  " (the footprint the lanes were built for)");
+    return value;
+  };
+  graph.setFootprint(
+    {metres("vehicle_length", message.vehicle_length, false), metres("vehicle_width", message.vehicle_width, false),
+     metres("load_length", message.load_length, true), metres("load_width", message.load_width, true)});
   for (std::size_t i = 0; i < message.nodes.size(); ++i)
   {
     const warehouse_msgs::GraphNode& node = message.nodes[i];

@@ -31,11 +31,20 @@ std::string mustBeNonNegative(const char* field, double value)
 
 }  // namespace
 
+std::string GraphParams::footprintName() const
+{
+  if (!loadWiderThanVehicle())
+    return "the vehicle";
+  return "the vehicle with its " + number(load_length) + " x " + number(load_width) + " m load";
+}
+
 std::string GraphParams::validate() const
 {
   const std::string checks[] = {
     mustBePositive("vehicle_length", vehicle_length),
     mustBePositive("vehicle_width", vehicle_width),
+    mustBeNonNegative("load_length", load_length),
+    mustBeNonNegative("load_width", load_width),
     mustBeNonNegative("safety_margin", safety_margin),
     mustBePositive("resolution", resolution),
     mustBeNonNegative("vehicle_gap", vehicle_gap),
@@ -57,22 +66,23 @@ std::string GraphParams::validate() const
   // run through gaps the vehicle does not fit in, or vanish from aisles it does fit in.
   if (resolution > 0.5 * clearance())
     return "resolution: " + number(resolution) + " m is coarser than half the clearance (" + number(0.5 * clearance()) +
-           " m = (vehicle_width / 2 + safety_margin) / 2)";
+           " m = (footprint width / 2 + safety_margin) / 2)";
   // Deviation beyond the clearance would let simplified lanes leave the skeleton's corridor
   // entirely; the clearance check would then split nearly every segment again.
   if (simplify_tolerance > clearance())
     return "simplify_tolerance: " + number(simplify_tolerance) + " m exceeds the clearance (" + number(clearance()) +
            " m)";
   // Closer lanes would let vehicles passing side by side touch, or come closer than the margin.
-  if (two_lane_min_width > 0.0 && laneSeparation() < vehicle_width + safety_margin)
+  if (two_lane_min_width > 0.0 && laneSeparation() < footprintWidth() + safety_margin)
     return "two_lane_min_width: " + number(two_lane_min_width) + " m leaves lanes " + number(laneSeparation()) +
-           " m apart, closer than vehicle_width + safety_margin (" + number(vehicle_width + safety_margin) +
-           "); it must be at least " + number(vehicle_width + safety_margin + 2.0 * twoLaneWallClearance()) +
+           " m apart, closer than the footprint's width + safety_margin (" + number(footprintWidth() + safety_margin) +
+           "); it must be at least " + number(footprintWidth() + safety_margin + 2.0 * twoLaneWallClearance()) +
            " m, or 0 (derived)";
   // Closer lattice nodes would be one resource with their neighbours (their footprints overlap when turning).
-  if (roadmap_pitch < 2.0 * defaultLaneSeparation())
+  // Only where it is used: a load that needs a wider pitch must not stop halls without open-area roadmaps.
+  if (open_area_roadmaps && roadmap_pitch < 2.0 * defaultLaneSeparation())
     return "roadmap_pitch: " + number(roadmap_pitch) + " m is less than twice a vehicle's turning clearance (" +
-           number(2.0 * defaultLaneSeparation()) + " m)";
+           number(2.0 * defaultLaneSeparation()) + " m, with its load)";
   if (open_area_clearance < clearance())
     return "open_area_clearance: " + number(open_area_clearance) + " m is less than the clearance (" +
            number(clearance()) + " m)";

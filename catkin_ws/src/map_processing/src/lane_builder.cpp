@@ -110,9 +110,7 @@ std::string describeComponents(const LaneNetwork& net, int count)
   return text;
 }
 
-}  // namespace
-
-LaneBuildResult buildLaneGraphWithGrid(const Floorplan& plan, const GraphParams& params)
+LaneBuildResult buildFor(const Floorplan& plan, const GraphParams& params)
 {
   const std::string problem = params.validate();
   if (!problem.empty())
@@ -165,6 +163,54 @@ LaneBuildResult buildLaneGraphWithGrid(const Floorplan& plan, const GraphParams&
   result.components = result.graph.components();
   if (result.components > 1)
     result.warnings.push_back(describeComponents(net, result.components));
+  return result;
+}
+
+/// What a map too tight for the load is told: the same hall fits the empty vehicle, and how much more clearance
+/// the load needs.
+std::string tooTightForTheLoad(const GraphParams& params)
+{
+  GraphParams empty = params;
+  empty.load_length = empty.load_width = 0.0;
+  return "; the empty vehicle fits, but the lanes must keep " + fixed(params.clearance(), 2) +
+         " m from walls and obstacles for its " + fixed(params.load_length, 2) + " x " + fixed(params.load_width, 2) +
+         " m load, " + fixed(params.clearance() - empty.clearance(), 2) +
+         " m more than for the vehicle alone: the map is too tight for the load there";
+}
+
+}  // namespace
+
+LaneBuildResult buildLaneGraphWithGrid(const Floorplan& plan, const GraphParams& params)
+{
+  if (!params.loadWiderThanVehicle())
+    return buildFor(plan, params);
+  // A load wider than the vehicle narrows every passage. Where that breaks the hall, say that the load is the
+  // cause (the hall without it is built once more to tell), instead of leaving a user to guess from a station
+  // that cannot be connected.
+  GraphParams empty = params;
+  empty.load_length = empty.load_width = 0.0;
+  LaneBuildResult result;
+  try
+  {
+    result = buildFor(plan, params);
+  }
+  catch (const GraphBuildError& error)
+  {
+    if (error.subject() == "parameters")
+      throw;
+    try
+    {
+      buildFor(plan, empty);
+    }
+    catch (const GraphBuildError& without)
+    {
+      if (without.subject() == error.subject())
+        throw error;  // broken for the vehicle too: the load is not what is wrong
+    }
+    throw GraphBuildError(error.source(), error.subject(), error.problem() + tooTightForTheLoad(params));
+  }
+  if (result.components > 1 && buildFor(plan, empty).components < result.components)
+    result.warnings.back() += tooTightForTheLoad(params);
   return result;
 }
 

@@ -226,6 +226,7 @@ LaneGraph LaneNetwork::toLaneGraph(const GraphParams& params) const
       order.push_back(static_cast<int>(n));
 
   LaneGraph graph;
+  graph.setFootprint(params.footprint());
   std::vector<NodeId> id(nodes_.size(), kNoNode);
   for (int n : order)
   {
@@ -245,7 +246,7 @@ LaneGraph LaneNetwork::toLaneGraph(const GraphParams& params) const
 
 std::uint32_t arcCapacity(double length, const GraphParams& params)
 {
-  const double slots = std::floor(length / (params.vehicle_length + params.vehicle_gap));
+  const double slots = std::floor(length / (params.footprintLength() + params.vehicle_gap));
   if (!(slots >= 1.0))
     return 1;
   return slots > 4e9 ? 4000000000u : static_cast<std::uint32_t>(slots);

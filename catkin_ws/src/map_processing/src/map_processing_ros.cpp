@@ -23,6 +23,8 @@ MapNodeParams loadMapNodeParams(const ros::NodeHandle& private_nh)
   GraphParams& g = params.graph;
   private_nh.param("vehicle_length", g.vehicle_length, g.vehicle_length);
   private_nh.param("vehicle_width", g.vehicle_width, g.vehicle_width);
+  private_nh.param("load_length", g.load_length, g.load_length);
+  private_nh.param("load_width", g.load_width, g.load_width);
   private_nh.param("safety_margin", g.safety_margin, g.safety_margin);
   private_nh.param("resolution", g.resolution, g.resolution);
   private_nh.param("vehicle_gap", g.vehicle_gap, g.vehicle_gap);

@@ -70,6 +70,9 @@ int main(int argc, char** argv)
     "costs", po::value(&costs), "print dock -> loading -> this truck distances (the paper's C0)")(
     "margin", po::value(&params.safety_margin)->default_value(params.safety_margin), "safety margin (m)")(
     "resolution", po::value(&params.resolution)->default_value(params.resolution), "clearance grid cell (m)")(
+    "load-length", po::value(&params.load_length)->default_value(params.load_length),
+    "m, the load the vehicles carry, along them (1.2: a EUR pallet); lanes keep the larger of vehicle and load clear")(
+    "load-width", po::value(&params.load_width)->default_value(params.load_width), "m, across the vehicle (0.8)")(
     "single-lane", po::bool_switch(&single_lane),
     "the paper's network: one two-way lane per aisle, however wide, no roadmap in open areas")(
     "roadmaps", po::bool_switch(&roadmaps), "open areas as lattices of lanes (open_area_roadmaps)")(

@@ -235,7 +235,19 @@ void attachStations(LaneNetwork& net, const Floorplan& plan, const ClearanceGrid
     if (here < clearance)
       throw GraphBuildError(plan.source, subject,
                             "is too close to a wall or obstacle at " + at(s) + ": clearance " + metres(here, 2) +
-                              " m, the vehicle needs " + metres(clearance, 2) + " m");
+                              " m, " + params.footprintName() + " needs " + metres(clearance, 2) + " m (" +
+                              metres(clearance - here, 2) + " m more)");
+    // Vehicles turn in place at stations: at a loading station with the load they have just lifted, at a truck
+    // (with it or without), at a dock where one with a load waits for its truck. The footprint's corners sweep its
+    // half-diagonal (the raster understates distances by up to 0.7 of a cell). An empty vehicle at a dock is
+    // the lane check's and hall_check's (docks in tight alcoves: its approach is refused with the reason).
+    const double turning =
+      0.5 * std::hypot(params.footprintLength(), params.footprintWidth()) - 0.7 * grid.resolution();
+    if ((station.kind != StationKind::Dock || params.loadWiderThanVehicle()) && here < turning)
+      throw GraphBuildError(plan.source, subject,
+                            "is too close to a wall or obstacle at " + at(s) + " for " + params.footprintName() +
+                              " to turn there: clearance " + metres(here, 2) + " m, turning sweeps " +
+                              metres(turning, 2) + " m (" + metres(turning - here, 2) + " m more)");
 
     const Approach approach = findApproach(net, grid, s, clearance);
     if (!approach.found)
@@ -243,7 +255,8 @@ void attachStations(LaneNetwork& net, const Floorplan& plan, const ClearanceGrid
       if (!approach.any_lane)
         throw GraphBuildError(plan.source, subject,
                               "cannot be connected to the lane network (there are no lanes: is the free space too "
-                              "narrow for the vehicle?)");
+                              "narrow for " +
+                                params.footprintName() + "?)");
       throw GraphBuildError(plan.source, subject,
                             "cannot be connected to the lane network (nearest lane " + metres(approach.nearest, 1) +
                               " m away, no clear approach)");

@@ -72,7 +72,7 @@ struct StationNode
 bool clearOfStations(const std::vector<StationNode>& stations, const Polyline& lane, const Polyline& centre, int a,
                      int b, const GraphParams& params)
 {
-  const double needed = params.defaultLaneSeparation() + 0.5 * params.vehicle_length;
+  const double needed = params.defaultLaneSeparation() + 0.5 * params.footprintLength();
   for (std::size_t k = 1; k < lane.size(); ++k)
   {
     const int samples = std::max(1, static_cast<int>(std::ceil(distance(lane[k - 1], lane[k]) / 0.05)));
@@ -152,7 +152,7 @@ Polyline shiftedLane(const LaneNetwork& net, int e, int from, double half, const
   // A vehicle's length straight along the centre line at each end: vehicles enter and leave the junction
   // as on a single lane. A path follower cuts corners, and coming in from the side of the aisle it would cut
   // into the alcove of a dock or station whose spur leaves the junction on that side.
-  const double straight = params.vehicle_length;
+  const double straight = params.footprintLength();
   // Then away from the centre line at 30 degrees: a gentle swerve that needs no turn in place.
   const double transition = half * std::sqrt(3.0);
   const Polyline centre = net.pointsFrom(e, from);
@@ -161,7 +161,7 @@ Polyline shiftedLane(const LaneNetwork& net, int e, int from, double half, const
   // Between the transitions, room for two vehicles one behind the other: a shorter pair of lanes
   // would be all transition, and the junctions' holds would cover it.
   const double ends = straight + transition;
-  if (shifted.empty() || std::min(length, centre_length) < 2.0 * (ends + params.vehicle_length + params.vehicle_gap))
+  if (shifted.empty() || std::min(length, centre_length) < 2.0 * (ends + params.footprintLength() + params.vehicle_gap))
     return {};
   Polyline lane{net.node(from).position, pointAt(centre, straight)};
   const Polyline middle = slice(shifted, ends, length - ends);

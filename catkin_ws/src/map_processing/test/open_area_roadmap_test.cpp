@@ -90,6 +90,7 @@ TEST(OpenAreaRoadmap, TheParameterKeepsTheSkeletonAndBadValuesAreRefused)
   const LaneBuildResult skeleton = buildLaneGraphWithGrid(plan, params);
   EXPECT_LE(nodesIn(skeleton.graph, 0, 20), 3);
   GraphParams bad;
+  bad.open_area_roadmaps = true;
   bad.roadmap_pitch = 1.0;
   EXPECT_EQ(bad.validate().substr(0, bad.validate().find(':')), "roadmap_pitch");
   bad = GraphParams();

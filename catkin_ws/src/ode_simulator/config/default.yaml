@@ -18,7 +18,8 @@ wheel_friction: 0.9  # wheel-floor Coulomb friction
 lift_time_s: 2.0  # a lift raises or lowers in this time
 lift_tolerance_m: 0.25  # a lift attaches a pallet whose centre is this close
 truck_tolerance_m: 0.5  # a pallet is handed over this close to a truck
-pallet_size_m: 1.0  # side of the square pallet
+pallet_length_m: 1.2  # along the vehicle (a EUR pallet; give map_processing the same load_length)
+pallet_width_m: 0.8  # across the vehicle (load_width)
 wall_height_m: 2.0  # walls and obstacles are extruded to this height
 laser_beams: 91  # rays per scan
 laser_fov_rad: 4.71238898  # 270 degrees

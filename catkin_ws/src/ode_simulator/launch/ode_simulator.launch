@@ -9,7 +9,8 @@
   <arg name="wait_for_controllers" default="false" doc="time starts once every vehicle's controller listens"/>
   <arg name="max_control_lag_s" default="0" doc="> 0: time waits for controllers this far behind"/>
   <arg name="clock_rate_hz" default="0" doc="/clock messages per simulated second (0: every step)"/>
-  <arg name="pallet_size_m" default="1.0" doc="side of the square pallets"/>
+  <arg name="pallet_length_m" default="1.2" doc="along the vehicle (a EUR pallet)"/>
+  <arg name="pallet_width_m" default="0.8" doc="across the vehicle"/>
   <param name="/use_sim_time" value="true"/>
   <node pkg="ode_simulator" type="ode_simulator" name="ode_simulator" output="screen" required="true">
     <rosparam command="load" file="$(find ode_simulator)/config/default.yaml"/>
@@ -20,6 +21,7 @@
     <param name="wait_for_controllers" value="$(arg wait_for_controllers)"/>
     <param name="max_control_lag_s" value="$(arg max_control_lag_s)"/>
     <param name="clock_rate_hz" value="$(arg clock_rate_hz)"/>
-    <param name="pallet_size_m" value="$(arg pallet_size_m)"/>
+    <param name="pallet_length_m" value="$(arg pallet_length_m)"/>
+    <param name="pallet_width_m" value="$(arg pallet_width_m)"/>
   </node>
 </launch>

@@ -110,7 +110,12 @@ NodeParams loadNodeParams(const ros::NodeHandle& private_nh)
   optional(private_nh, "lift_time_s", w.lift_time_s);
   optional(private_nh, "lift_tolerance_m", w.lift_tolerance_m);
   optional(private_nh, "truck_tolerance_m", w.truck_tolerance_m);
-  optional(private_nh, "pallet_size_m", w.pallet_size_m);
+  if (private_nh.hasParam("pallet_size_m"))
+    throw std::invalid_argument(
+      private_nh.resolveName("pallet_size_m") +
+      ": no longer read: pallets are pallet_length_m x pallet_width_m (1.2 x 0.8 by default)");
+  optional(private_nh, "pallet_length_m", w.pallet_length_m);
+  optional(private_nh, "pallet_width_m", w.pallet_width_m);
   optional(private_nh, "wall_height_m", w.wall_height_m);
   optional(private_nh, "laser_beams", w.laser_beams);
   optional(private_nh, "laser_fov_rad", w.laser_fov_rad);
@@ -135,7 +140,13 @@ OdeSimulatorRos::OdeSimulatorRos(ros::NodeHandle& nh, ros::NodeHandle& private_n
   if (!invalid.empty())
     throw std::invalid_argument(invalid);
   const map_processing::Floorplan plan = map_processing::readFloorplan(params.map);
-  const map_processing::LaneGraph graph = map_processing::buildLaneGraph(plan, map_processing::GraphParams());
+  // The lanes map_processing publishes for this world's vehicles and pallets (start poses face along them).
+  map_processing::GraphParams lanes;
+  lanes.vehicle_length = params.world.chassis_length_m;
+  lanes.vehicle_width = params.world.chassis_width_m;
+  lanes.load_length = params.world.pallet_length_m;
+  lanes.load_width = params.world.pallet_width_m;
+  const map_processing::LaneGraph graph = map_processing::buildLaneGraph(plan, lanes);
   world_ =
     std::make_unique<World>(plan, graph, params.world, startPoses(graph, static_cast<std::size_t>(params.vehicles)));
 

@@ -414,22 +414,36 @@ struct World::Impl
     addContact(contact, dGeomGetBody(sphere), nullptr);
   }
 
-  /// Updates closest with the vehicles' footprints now (pairs whose centres are within reach only).
-  void trackApproach(double length, double width)
+  /// The footprint of vehicle v: its chassis, or the larger of chassis and pallet while it carries one (the pallet
+  /// sits centred and aligned on it).
+  std::pair<double, double> footprint(std::size_t v) const
   {
-    const double reach = std::hypot(length, width) + 1.0;
+    if (vehicles[v].pallet < 0)
+      return {params.chassis_length_m, params.chassis_width_m};
+    return {std::max(params.chassis_length_m, params.pallet_length_m),
+            std::max(params.chassis_width_m, params.pallet_width_m)};
+  }
+
+  /// Updates closest with the vehicles' footprints now, loads included (pairs whose centres are within reach only).
+  void trackApproach()
+  {
+    const double reach = std::hypot(std::max(params.chassis_length_m, params.pallet_length_m),
+                                    std::max(params.chassis_width_m, params.pallet_width_m)) +
+                         1.0;
     for (std::size_t i = 0; i < vehicles.size(); ++i)
     {
       const dReal* pi = dGeomGetPosition(vehicles[i].box);
       const dReal* ri = dGeomGetRotation(vehicles[i].box);
+      const auto [li, wi] = footprint(i);
       for (std::size_t j = i + 1; j < vehicles.size(); ++j)
       {
         const dReal* pj = dGeomGetPosition(vehicles[j].box);
         if (std::hypot(pi[0] - pj[0], pi[1] - pj[1]) > reach)
           continue;
         const dReal* rj = dGeomGetRotation(vehicles[j].box);
-        const double gap = gapBetween(corners(pi[0], pi[1], std::atan2(ri[4], ri[0]), length, width),
-                                      corners(pj[0], pj[1], std::atan2(rj[4], rj[0]), length, width));
+        const auto [lj, wj] = footprint(j);
+        const double gap = gapBetween(corners(pi[0], pi[1], std::atan2(ri[4], ri[0]), li, wi),
+                                      corners(pj[0], pj[1], std::atan2(rj[4], rj[0]), lj, wj));
         if (gap < closest.gap)
           closest = {gap, i, j, 0.5 * (pi[0] + pj[0]), 0.5 * (pi[1] + pj[1]), time};
       }
@@ -491,13 +505,18 @@ struct World::Impl
     p.vehicle = v;
     p.info = {GeomKind::Pallet, v};
     p.body = dBodyCreate(world);
-    dBodySetPosition(p.body, p.x, p.y, carryHeight());
+    // The lift centres the pallet on the vehicle, its length along the vehicle's (within lift_tolerance_m of the
+    // centre, at any heading): the footprint the lanes and the scheduler are made for (map_processing's
+    // load_length and load_width).
+    const dReal* at = dBodyGetPosition(vehicle.chassis);
+    dBodySetPosition(p.body, at[0], at[1], carryHeight());
+    dBodySetRotation(p.body, dBodyGetRotation(vehicle.chassis));
     dMass mass;
-    dMassSetBoxTotal(&mass, std::max(params.pallet_mass_kg, 1e-3), params.pallet_size_m, params.pallet_size_m,
+    dMassSetBoxTotal(&mass, std::max(params.pallet_mass_kg, 1e-3), params.pallet_length_m, params.pallet_width_m,
                      kPalletThickness);
     dBodySetMass(p.body, &mass);
     dBodySetLinearVel(p.body, dBodyGetLinearVel(vehicle.chassis)[0], dBodyGetLinearVel(vehicle.chassis)[1], 0);
-    p.geom = dCreateBox(dynamic_space, params.pallet_size_m, params.pallet_size_m, kPalletThickness);
+    p.geom = dCreateBox(dynamic_space, params.pallet_length_m, params.pallet_width_m, kPalletThickness);
     dGeomSetBody(p.geom, p.body);
     dGeomSetCategoryBits(p.geom, kCatPallet);
     dGeomSetCollideBits(p.geom, kSolid);
@@ -775,7 +794,7 @@ void World::step(double dt)
     w.integrateOdometry(h);
     time_ += h;
     w.time = time_;
-    w.trackApproach(params_.chassis_length_m, params_.chassis_width_m);
+    w.trackApproach();
   }
   w.seed = dRandGetSeed();
   dRandSetSeed(outer_seed);
@@ -885,7 +904,7 @@ std::vector<PalletView> World::pallets() const
     view.pallet_type = p.type;
     view.carried = p.carried;
     view.vehicle = p.vehicle;
-    view.box = {p.x, p.y, impl_->carryHeight(), 0.0, params_.pallet_size_m, params_.pallet_size_m, kPalletThickness};
+    view.box = {p.x, p.y, impl_->carryHeight(), 0.0, params_.pallet_length_m, params_.pallet_width_m, kPalletThickness};
     if (p.carried)
     {
       const dReal* pos = dBodyGetPosition(p.body);

@@ -42,8 +42,10 @@ std::string WorldParams::validate() const
     return "lift_tolerance_m: must be > 0";
   if (!(truck_tolerance_m > 0.0))
     return "truck_tolerance_m: must be > 0";
-  if (!(pallet_size_m > 0.0))
-    return "pallet_size_m: must be > 0";
+  if (!(pallet_length_m > 0.0))
+    return "pallet_length_m: must be > 0";
+  if (!(pallet_width_m > 0.0))
+    return "pallet_width_m: must be > 0";
   if (!(wall_height_m > 0.0))
     return "wall_height_m: must be > 0";
   if (!(laser_beams >= 1 && laser_beams <= 2000))

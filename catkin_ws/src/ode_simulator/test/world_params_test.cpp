@@ -44,7 +44,8 @@ TEST(WorldParamsTest, InvalidFieldsAreNamed)
   expectRejected([](auto& p) { p.lift_time_s = -1.0; }, "lift_time_s");
   expectRejected([](auto& p) { p.lift_tolerance_m = 0.0; }, "lift_tolerance_m");
   expectRejected([](auto& p) { p.truck_tolerance_m = 0.0; }, "truck_tolerance_m");
-  expectRejected([](auto& p) { p.pallet_size_m = 0.0; }, "pallet_size_m");
+  expectRejected([](auto& p) { p.pallet_length_m = 0.0; }, "pallet_length_m");
+  expectRejected([](auto& p) { p.pallet_width_m = -1.0; }, "pallet_width_m");
   expectRejected([](auto& p) { p.wall_height_m = 0.0; }, "wall_height_m");
   expectRejected([](auto& p) { p.laser_beams = 0; }, "laser_beams");
   expectRejected([](auto& p) { p.laser_fov_rad = 7.0; }, "laser_fov_rad");

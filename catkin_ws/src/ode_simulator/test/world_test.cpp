@@ -2,6 +2,7 @@
 #include <map_processing/floorplan_reader.h>
 #include <map_processing/lane_builder.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "ode_simulator/world.h"
@@ -136,6 +137,33 @@ TEST(WorldTest, TheClosestApproachIsTheLeastGapBetweenTwoFootprints)
   run(crash, 3.0);
   EXPECT_EQ(crash.closestApproach().gap, 0.0);
   EXPECT_NEAR(crash.closestApproach().x, 8.0, 0.2);
+}
+
+TEST(WorldTest, ALiftedPalletSitsCentredAndAlignedAndCountsInTheClosestApproach)
+{
+  // A vehicle 0.15 m off the station's centre and turned 30 degrees lifts the 1.2 x 0.8 m pallet: it sits centred on
+  // the chassis, its length along the vehicle's (the footprint the lanes and the scheduler are made for).
+  // A second one stands beside it, 1.6 m across their headings.
+  const double yaw = M_PI / 6;
+  const LaneGraph graph = stations({{NodeKind::Loading, {5, 5}}});
+  World world(hall(20, 10), graph, WorldParams(),
+              {{5.15, 5, yaw}, {5.15 - 1.6 * std::sin(yaw), 5 + 1.6 * std::cos(yaw), yaw}});
+  run(world, 0.01);
+  const double before = world.closestApproach().gap;
+  world.lift(0, true);
+  run(world, WorldParams().lift_time_s + 0.1);
+  ASSERT_TRUE(world.liftState(0).loaded);
+  const std::vector<PalletView> pallets = world.pallets();
+  const auto carried = std::find_if(pallets.begin(), pallets.end(), [](const PalletView& p) { return p.carried; });
+  ASSERT_NE(carried, pallets.end());
+  EXPECT_NEAR(carried->box.x, world.truePose(0).x, 0.01);
+  EXPECT_NEAR(carried->box.y, world.truePose(0).y, 0.01);
+  EXPECT_NEAR(carried->box.yaw, world.truePose(0).yaw, 0.01);
+  EXPECT_DOUBLE_EQ(carried->box.length, 1.2);
+  EXPECT_DOUBLE_EQ(carried->box.width, 0.8);
+  // Before: the chassis, 1.6 - 0.635 m apart; then the pallet reaches 0.4 m to the side instead of 0.3175 m.
+  EXPECT_NEAR(before, 1.6 - 0.635, 0.01);
+  EXPECT_NEAR(world.closestApproach().gap, 1.6 - 0.5 * (0.8 + 0.635), 0.01);
 }
 
 TEST(WorldTest, LiftAttachesAPalletAndATruckCountsIt)

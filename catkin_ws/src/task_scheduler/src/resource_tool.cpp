@@ -73,7 +73,7 @@ int main(int argc, char** argv)
   try
   {
     const map_processing::LaneGraph graph = map_processing::buildLaneGraph(map_processing::readFloorplan(map), lanes);
-    const PhysicalModel physical = buildPhysicalModel(graph, ArcSpacing());
+    const PhysicalModel physical = buildPhysicalModel(graph, ArcSpacing::of(graph.footprint()));
     const ResourceModel& model = *physical.model;
     std::size_t nodes = 0, clusters = 0, arcs = 0;
     for (const Resource& r : model.resources())

@@ -11,8 +11,6 @@ namespace
 using map_processing::GraphPath;
 using map_processing::NodeId;
 
-constexpr double kPhysicalGap = 0.3;  ///< m kept between vehicles, on top of their footprints
-
 GraphPath concatenate(GraphPath a, const GraphPath& b)
 {
   if (a.empty())
@@ -27,7 +25,7 @@ GraphPath concatenate(GraphPath a, const GraphPath& b)
 
 TaskScheduler::TaskScheduler(const map_processing::LaneGraph& graph, const SchedulerParams& params, VehicleLink& link,
                              SchedulerListener& listener, std::function<bool(int)> may_deliver)
-  : spacing_{0.762, 0.635, kPhysicalGap},
+  : spacing_(ArcSpacing::of(graph.footprint())),
     physical_(buildPhysicalModel(graph, spacing_)),
     model_(*physical_.model),
     holds_(*physical_.holds),

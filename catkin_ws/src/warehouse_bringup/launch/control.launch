@@ -33,6 +33,9 @@
   <arg name="headless" default="true"/>
   <arg name="motion_file" default="" doc="how the vehicles move, measured (config/ode_motion.yaml, which make calibrate
        writes): the scheduler's timed plans and the planner's time costs use it; empty: the nominal 0.5 m/s, 2 s lifts"/>
+  <arg name="load_length" default="1.2" doc="m, the load the vehicles carry, centred along them (a EUR pallet: 1.2 x
+       0.8); lanes, spacing and holds keep the larger of vehicle and load clear (0 x 0: the bare vehicle)"/>
+  <arg name="load_width" default="0.8" doc="m, across the vehicle"/>
   <arg name="map_name" default="$(eval arg('map').split('/')[-1].rsplit('.', 1)[0])"/>
   <arg name="report_dir" default="$(optenv ROS_HOME /tmp)/warehouse_status"/>
 
@@ -49,6 +52,8 @@
 
   <include file="$(find map_processing)/launch/map_processing.launch">
     <arg name="map" value="$(arg map)"/>
+    <arg name="load_length" value="$(arg load_length)"/>
+    <arg name="load_width" value="$(arg load_width)"/>
   </include>
   <include file="$(find mission_planner)/launch/mission_planner.launch">
     <arg name="scenario" value="$(arg orders)"/>

@@ -48,9 +48,10 @@
   <arg name="max_control_lag_s" default="0.04" doc="ode: time waits for a controller this far (simulated s)
        behind, about one control period: as fast as the controllers keep up, never ahead of a starved one (at
        0.1, three periods, a loaded machine at 8x real time steered a vehicle into a wall)"/>
-  <!-- No wider than the vehicle: task_scheduler keeps vehicles apart by the vehicle's footprint, loaded
-       or not, and vmac2011's loading stations stand 0.6 m from a wall. -->
-  <arg name="pallet_size_m" default="0.6" doc="ode: side of the square pallets"/>
+  <!-- What the vehicles carry, in both simulators: the lanes (map_processing), the scheduler's spacing and holds
+       and the simulated world are all made for it. -->
+  <arg name="pallet_length" default="1.2" doc="m, along the vehicle (a EUR pallet; 0: no load beyond the vehicle)"/>
+  <arg name="pallet_width" default="0.8" doc="m, across the vehicle"/>
   <arg name="laser" default="false" doc="ode: simulate the laser scans"/>
   <arg name="record" default="false"/>
   <arg name="record_scans" default="false"/>
@@ -93,6 +94,8 @@
     <arg name="map_name" value="$(arg map_name)"/>
     <arg name="report_dir" value="$(arg report_dir)"/>
     <arg name="motion_file" value="$(arg motion_file)"/>
+    <arg name="load_length" value="$(arg pallet_length)"/>
+    <arg name="load_width" value="$(arg pallet_width)"/>
   </include>
 
   <group if="$(eval sim == 'des')">
@@ -107,6 +110,8 @@
       <arg name="real_time_factor" value="$(arg des_real_time_factor)"/>
       <arg name="sync_timeout_s" value="$(arg des_sync_timeout_s)"/>
       <arg name="params" value="$(arg des_params)"/>
+      <arg name="load_length" value="$(arg pallet_length)"/>
+      <arg name="load_width" value="$(arg pallet_width)"/>
     </include>
   </group>
   <!-- The ODE physics world: the simulator is the vehicles' driver, and every vehicle runs its
@@ -120,7 +125,8 @@
       <arg name="wait_for_controllers" value="true"/>
       <arg name="max_control_lag_s" value="$(arg max_control_lag_s)"/>
       <arg name="clock_rate_hz" value="50"/>
-      <arg name="pallet_size_m" value="$(arg pallet_size_m)"/>
+      <arg name="pallet_length_m" value="$(arg pallet_length)"/>
+      <arg name="pallet_width_m" value="$(arg pallet_width)"/>
     </include>
     <node pkg="warehouse_bringup" type="vehicle_fleet" name="vehicle_fleet" output="screen" required="true">
       <param name="vehicles" value="$(arg vehicles)"/>

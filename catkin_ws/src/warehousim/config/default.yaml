@@ -9,6 +9,8 @@ seed: 1  # random seed
 step_s: 0.05  # fixed virtual time step
 vehicle_length: 0.762  # m, Table I: footprint for the collision monitor
 vehicle_width: 0.635  # m, Table I
+load_length: 0.0  # m, the load carried centred and along the vehicle (1.2 x 0.8: a EUR pallet); 0 = none
+load_width: 0.0  # m; a loaded vehicle's footprint is the larger of vehicle and load
 following_gap: 0.3  # m a vehicle keeps to the one ahead (its bumper sensor)
 turn_threshold: 0.05  # rad of heading error above which it turns in place
 accel: 0.0  # m/s^2 to speed up and to brake for a stop (0: at once)

@@ -9,4 +9,6 @@ bend_speed: 0.200
 approach_speed: 0.050
 lift_up_s: 2.775
 lift_down_s: 2.767
+load_length: 1.200
+load_width: 0.800
 speed: 0.381

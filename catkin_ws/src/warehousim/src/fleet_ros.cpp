@@ -189,6 +189,16 @@ void FleetRos::onGraph(const warehouse_msgs::WarehouseGraph& message)
   const std::size_t count = params_.vehicles > 0 ? static_cast<std::size_t>(params_.vehicles)
                                                  : graph_->stations(map_processing::NodeKind::Dock).size();
   world_ = std::make_unique<SimWorld>(*graph_, params_.sim, count);
+  const map_processing::VehicleFootprint& lanes = graph_->footprint();
+  const SimParams& sim = params_.sim;
+  const double length = std::max(sim.vehicle_length, sim.load_length);
+  const double width = std::max(sim.vehicle_width, sim.load_width);
+  if (length > lanes.length() + 1e-9 || width > lanes.width() + 1e-9)
+    ROS_WARN_STREAM("warehousim: the lanes were built for a "
+                    << lanes.length() << " x " << lanes.width()
+                    << " m footprint, the simulated vehicles with their load are " << length << " x " << width
+                    << " m: they may touch (give map_processing the same "
+                       "load_length and load_width)");
   for (std::size_t v = 0; v < count; ++v)
   {
     const std::string name = world_->vehicleName(v);

@@ -69,7 +69,7 @@ void checkClearance(const map_processing::LaneBuildResult& built, const map_proc
       }
     }
   // The grid understates distances by up to 0.7 of a cell (map_processing's README): allow for it.
-  const double turning = 0.5 * std::hypot(params.vehicle_length, params.vehicle_width) - 0.7 * built.resolution;
+  const double turning = 0.5 * std::hypot(params.footprintLength(), params.footprintWidth()) - 0.7 * built.resolution;
   for (const map_processing::LaneNode& node : built.graph.nodes())
     if (built.grid.clearanceAt(node.position) < turning)
       problems.push_back("a vehicle turning at node " + std::to_string(node.id) +
@@ -110,7 +110,9 @@ bool HallCheck::delivered() const
 HallCheck checkHall(const std::string& mif, const std::string& orders_dir, const HallCheckOptions& options)
 {
   HallCheck out;
-  const map_processing::GraphParams params;
+  map_processing::GraphParams params;
+  params.load_length = options.load_length;
+  params.load_width = options.load_width;
   map_processing::LaneBuildResult built;
   mission_planner::MissionPlan plan;
   try
@@ -134,7 +136,7 @@ HallCheck checkHall(const std::string& mif, const std::string& orders_dir, const
   checkClearance(built, params, out.problems);
   out.well_formed = map_processing::wellFormedReport(graph).line;
   const task_scheduler::PhysicalModel physical =
-    task_scheduler::buildPhysicalModel(graph, task_scheduler::ArcSpacing());
+    task_scheduler::buildPhysicalModel(graph, task_scheduler::ArcSpacing::of(graph.footprint()));
   out.resources_well_formed = task_scheduler::wellFormed(*physical.model).line;
   for (const task_scheduler::CrampedEndpoint& cramped : physical.cramped)
     out.notes.push_back(cramped.text);
@@ -156,6 +158,8 @@ HallCheck checkHall(const std::string& mif, const std::string& orders_dir, const
       selectSupervisor(config, supervisor);
       config.vehicles = n;
       config.sim.seed = options.seed;
+      config.sim.load_length = options.load_length;
+      config.sim.load_width = options.load_width;
       try
       {
         const RunResult result = runBatch(graph, plan, config);

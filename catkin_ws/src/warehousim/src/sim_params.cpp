@@ -42,6 +42,10 @@ std::string SimParams::validate() const
     return "vehicle_length: must be a positive finite number";
   if (!positive(vehicle_width))
     return "vehicle_width: must be a positive finite number";
+  if (!nonNegative(load_length))
+    return "load_length: must be a finite number >= 0 (0: no load beyond the vehicle)";
+  if (!nonNegative(load_width))
+    return "load_width: must be a finite number >= 0 (0: no load beyond the vehicle)";
   if (!nonNegative(following_gap))
     return "following_gap: must be a finite number >= 0";
   if (!positive(turn_threshold))

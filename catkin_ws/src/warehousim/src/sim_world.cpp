@@ -127,7 +127,10 @@ bool SimWorld::still(std::size_t v) const
 
 Footprint SimWorld::footprint(std::size_t v) const
 {
-  return {vehicles_.at(v).pose, params_.vehicle_length, params_.vehicle_width};
+  const bool carrying = loaded(v);
+  return {vehicles_.at(v).pose,
+          carrying ? std::max(params_.vehicle_length, params_.load_length) : params_.vehicle_length,
+          carrying ? std::max(params_.vehicle_width, params_.load_width) : params_.vehicle_width};
 }
 
 std::size_t SimWorld::blocker(std::size_t v, Point2 direction) const
@@ -148,12 +151,15 @@ std::size_t SimWorld::blocker(std::size_t v, Point2 direction) const
   const Point2 p = vehicle.pose.position;
   const double heading = std::atan2(direction.y, direction.x);
   const Point2 goal = vehicle.queue.front().path[vehicle.next_point];
+  const Footprint own = footprint(v);
+  // The larger of vehicle and load: the one ahead may carry a load this one does not.
+  const double length = std::max(params_.vehicle_length, params_.load_length);
   const double sweep =
-    std::hypot(params_.vehicle_length, params_.vehicle_width) / 2.0 - params_.vehicle_length / 2.0 + kSweepMargin;
+    std::hypot(length, std::max(params_.vehicle_width, params_.load_width)) / 2.0 - length / 2.0 + kSweepMargin;
   const double look_ahead = continuesStraight(v)
                               ? params_.following_gap
                               : std::min(params_.following_gap, std::max(sweep, map_processing::distance(p, goal)));
-  const Footprint advanced{{p + look_ahead * direction, heading}, params_.vehicle_length, params_.vehicle_width};
+  const Footprint advanced{{p + look_ahead * direction, heading}, own.length, own.width};
   // Whether q lies on the rest of our path, from where we are through the points still ahead (no copy of it:
   // this runs for every vehicle at every step).
   const map_processing::Polyline& path = vehicle.queue.front().path;
@@ -185,8 +191,9 @@ std::size_t SimWorld::blocker(std::size_t v, Point2 direction) const
       return u;
     const Point2 rel = other.pose.position - p;
     const double ahead = map_processing::dot(rel, direction);
-    if (ahead <= 1e-6 || ahead >= params_.vehicle_length + look_ahead ||
-        std::fabs(map_processing::cross(direction, rel)) >= params_.vehicle_width)
+    const Footprint theirs = footprint(u);
+    if (ahead <= 1e-6 || ahead >= 0.5 * (own.length + theirs.length) + look_ahead ||
+        std::fabs(map_processing::cross(direction, rel)) >= 0.5 * (own.width + theirs.width))
       continue;
     if (alignment >= kAligned || other.turning || (vehicle.following == u && alignment > -std::cos(M_PI / 4)))
       return u;

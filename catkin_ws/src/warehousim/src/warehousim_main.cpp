@@ -92,6 +92,11 @@ int main(int argc, char** argv)
     if (cli.single_lane)
       lanes.useSingleLanes();
     lanes.open_area_roadmaps = cli.roadmaps;
+    // The lanes are built for the vehicles the simulator runs, load and all (--set load_length=1.2 ...).
+    lanes.vehicle_length = config.sim.vehicle_length;
+    lanes.vehicle_width = config.sim.vehicle_width;
+    lanes.load_length = config.sim.load_length;
+    lanes.load_width = config.sim.load_width;
     const map_processing::LaneGraph graph = map_processing::buildLaneGraph(map_processing::readFloorplan(map), lanes);
     const std::vector<mission_planner::TruckOrder> truck_orders = mission_planner::readScenario(orders);
     mission_planner::validateAgainstMap(truck_orders, graph);

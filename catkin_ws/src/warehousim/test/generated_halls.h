@@ -48,11 +48,12 @@ private:
   std::filesystem::path path_;
 };
 
-/// Writes the hall of seed into dir (hall.mif, hall.mid, orders/). @throws std::runtime_error if the generator fails
-inline void generateHall(int seed, const std::filesystem::path& dir)
+/// Writes the hall of seed into dir (hall.mif, hall.mid, orders/); with pallet, its trucks and loading stations have
+/// room to turn a 1.2 x 0.8 m pallet. @throws std::runtime_error if the generator fails
+inline void generateHall(int seed, const std::filesystem::path& dir, bool pallet = false)
 {
   const std::string command = "/usr/bin/python3 " WAREHOUSIM_MAPS "/generate.py --seed " + std::to_string(seed) +
-                              " --out '" + dir.string() + "' > /dev/null";
+                              (pallet ? " --pallet" : "") + " --out '" + dir.string() + "' > /dev/null";
   if (std::system(command.c_str()) != 0)
     throw std::runtime_error("maps/generate.py --seed " + std::to_string(seed) + " failed");
 }

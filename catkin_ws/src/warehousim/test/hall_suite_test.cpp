@@ -66,6 +66,65 @@ TEST(HallSuiteTest, GeneratedHallsHaveEveryProperty)
   EXPECT_GT(cross_docks, 0) << "no cross-dock among the seeds";
 }
 
+TEST(HallSuiteTest, WithEurPalletsGeneratedHallsDeliverOrSayTheLoadDoesNotFit)
+{
+  // 1.2 x 0.8 m pallets on every vehicle, in halls whose trucks and loading stations leave room to turn with one
+  // (generate.py --pallet): the lanes, the scheduler's spacing and holds and the simulator's footprints all grow. A
+  // hall either still has every property (0 collisions with the loaded footprints), or refuses to start with the
+  // reason naming the load (an aisle too narrow for it).
+  testing::ScratchDir scratch("hall_suite_pallets");
+  HallCheckOptions options;
+  options.supervisors = {"tpg", "banker"};
+  options.load_length = 1.2;
+  options.load_width = 0.8;
+  int built = 0;
+  for (int seed = 1; seed <= 16; ++seed)
+  {
+    const std::filesystem::path dir = scratch.path() / std::to_string(seed);
+    testing::generateHall(seed, dir, true);
+    const HallCheck check = checkHall((dir / "hall.mif").string(), (dir / "orders").string(), options);
+    if (!check.built)
+    {
+      ASSERT_FALSE(check.problems.empty());
+      EXPECT_NE(check.problems[0].find("too tight for the load"), std::string::npos)
+        << "seed " << seed << allProblems(check);
+      continue;
+    }
+    ++built;
+    EXPECT_TRUE(check.delivered()) << "seed " << seed << allProblems(check);
+    EXPECT_TRUE(check.problems.empty()) << "seed " << seed << allProblems(check);
+  }
+  EXPECT_GE(built, 12) << "the load fits too few of the generated halls";
+}
+
+TEST(HallSuiteTest, WithEurPalletsTheSampleHallsDeliverOrAreRefusedWithTheReason)
+{
+  HallCheckOptions options = everySupervisor();
+  options.load_length = 1.2;
+  options.load_width = 0.8;
+  for (const char* hall : {"vmac2011", "two_rooms"})
+  {
+    const std::string orders = std::string(hall) == "vmac2011" ? "s1" : hall;
+    const HallCheck check =
+      checkHall(std::string(WAREHOUSIM_MAPS "/") + hall + ".mif", WAREHOUSIM_ORDERS "/" + orders, options);
+    EXPECT_TRUE(check.delivered()) << hall << allProblems(check);
+    EXPECT_TRUE(check.problems.empty()) << hall << allProblems(check);
+  }
+  // Made for the bare vehicle: trucks and loading stations 0.6 m from walls, where a loaded vehicle's corners
+  // (0.72 m round it) would sweep the wall. Refused when the lanes are built, naming the station and how much room
+  // is missing, not run into the wall.
+  for (const auto& [hall, station] : {std::pair{"dock_row", "Truck-1"}, std::pair{"cross_dock", "Loading-A"}})
+  {
+    const HallCheck check =
+      checkHall(std::string(WAREHOUSIM_MAPS "/") + hall + ".mif", std::string(WAREHOUSIM_ORDERS "/") + hall, options);
+    EXPECT_FALSE(check.built) << hall;
+    ASSERT_FALSE(check.problems.empty()) << hall;
+    EXPECT_NE(check.problems[0].find(std::string("station ") + station + " is too close"), std::string::npos)
+      << check.problems[0];
+    EXPECT_NE(check.problems[0].find("too tight for the load"), std::string::npos) << check.problems[0];
+  }
+}
+
 TEST(HallSuiteTest, TheDockRowOfIssue15StartsAndDeliversWithAnyFleet)
 {
   // 48 x 30 m of rack rows with 4 m aisles, six docks 2 m apart along a wall on 0.8 m spurs.

@@ -186,6 +186,34 @@ TEST(SimWorldTest, PicksWaitsForProductionAndDelivers)
   EXPECT_GT(events[0].time, taken);
 }
 
+TEST(SimWorldTest, ALoadedVehicleIsAsLargeAsItsLoadAndTheOneBehindStopsShortOfIt)
+{
+  // A 1.2 x 0.8 m pallet on the 0.762 x 0.635 m vehicle: while it carries one, its footprint is the pallet's, for the
+  // monitor and for the bumper of the one behind.
+  Line line;
+  SimParams params;
+  params.load_length = 1.2;
+  params.load_width = 0.8;
+  SimWorld world(line.graph, params, 2);
+  world.goTo(0, {line.loading, {{10, 0}, {10, 5}}, true, 1});
+  runUntilEvent(world);
+  EXPECT_DOUBLE_EQ(world.footprint(0).length, 0.762);
+  world.lift(0, true, 2);
+  ASSERT_TRUE(runUntilEvent(world)[0].ok);
+  EXPECT_DOUBLE_EQ(world.footprint(0).length, 1.2);
+  EXPECT_DOUBLE_EQ(world.footprint(0).width, 0.8);
+  EXPECT_DOUBLE_EQ(world.footprint(1).length, 0.762);  // the empty one
+  EXPECT_DOUBLE_EQ(world.footprint(1).width, 0.635);
+  // It drives back and on towards the truck, and stops on the way; the empty one follows it from Dock-1.
+  world.goTo(0, {line.truck, {{10, 5}, {10, 0}, {15, 0}}, false, 3});
+  runUntilEvent(world);
+  world.goTo(1, {line.truck, {{0, 0}, {10, 0}, {15, 0}}, false, 4});
+  ASSERT_TRUE(keepApart(world, 4000));
+  const double gap = world.footprint(0).pose.position.x - world.footprint(1).pose.position.x;
+  EXPECT_GE(gap, 0.5 * (1.2 + 0.762));
+  EXPECT_LT(gap, 0.5 * (1.2 + 0.762) + params.following_gap + 0.1);
+}
+
 TEST(SimWorldTest, LoweringAwayFromATruckIsRefused)
 {
   Line line;

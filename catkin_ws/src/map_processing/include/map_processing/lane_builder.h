@@ -24,17 +24,21 @@ public:
   GraphBuildError(const std::string& source, const std::string& subject, const std::string& problem)
     : std::runtime_error((source.empty() ? std::string("<floorplan>") : source) + ": " + subject + " " + problem),
       source_(source),
-      subject_(subject)
+      subject_(subject),
+      problem_(problem)
   {
   }
   /// The floorplan's source.
   const std::string& source() const { return source_; }
   /// What is at fault, e.g. "station Loading-B".
   const std::string& subject() const { return subject_; }
+  /// What is wrong with it.
+  const std::string& problem() const { return problem_; }
 
 private:
   std::string source_;
   std::string subject_;
+  std::string problem_;
 };
 
 /// Everything one build produces, for tools that show more than the graph.

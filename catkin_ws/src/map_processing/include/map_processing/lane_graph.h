@@ -1,5 +1,6 @@
 #pragma once
 /// The lane graph all planning runs on (paper Section IV, Fig. 3).
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -42,6 +43,23 @@ struct LaneArc
   Polyline points;  ///< geometry from `from` to `to`, endpoints included
 };
 
+/// The vehicle the lanes are built for and the load it carries (centred, the load's length along the vehicle's),
+/// carried with the graph so that the scheduler spaces vehicles for the same footprint the lanes keep clear.
+struct VehicleFootprint
+{
+  double vehicle_length = 0.762;  ///< m, Table I
+  double vehicle_width = 0.635;   ///< m, Table I
+  double load_length = 0.0;       ///< m; 0 = no load beyond the vehicle
+  double load_width = 0.0;        ///< m
+  /// What a vehicle covers, empty or loaded.
+  double length(bool loaded) const { return loaded ? std::max(vehicle_length, load_length) : vehicle_length; }
+  double width(bool loaded) const { return loaded ? std::max(vehicle_width, load_width) : vehicle_width; }
+  /// The larger of the two: what lanes, spacing and holds keep clear, since an empty vehicle's resource is
+  /// next to a loaded one's wherever the work takes them.
+  double length() const { return length(true); }
+  double width() const { return width(true); }
+};
+
 /// A path through the graph: arcs in travel order, with the nodes they visit.
 struct GraphPath
 {
@@ -65,6 +83,10 @@ public:
   const std::vector<LaneArc>& arcs() const { return arcs_; }
   const LaneNode& node(NodeId id) const { return nodes_.at(id); }
   const LaneArc& arc(ArcId id) const { return arcs_.at(id); }
+
+  /// The footprint the lanes were built for (GraphParams' vehicle and load).
+  const VehicleFootprint& footprint() const { return footprint_; }
+  void setFootprint(const VehicleFootprint& footprint) { footprint_ = footprint; }
 
   /// Arcs leaving a node in the direction of travel allowed (two-way arcs count both ways).
   const std::vector<ArcId>& outArcs(NodeId id) const { return out_.at(id); }
@@ -99,6 +121,7 @@ private:
   std::vector<LaneNode> nodes_;
   std::vector<LaneArc> arcs_;
   std::vector<std::vector<ArcId>> out_;
+  VehicleFootprint footprint_;
   /// Arcs that may be traversed arriving at a node; the reverse graph for Yen's heuristic.
   std::vector<std::vector<ArcId>> in_;
 };

@@ -27,7 +27,8 @@ struct WorldParams
   double lift_time_s = 2.0;           ///< a lift raises or lowers in this time
   double lift_tolerance_m = 0.25;     ///< a lift attaches a pallet whose centre is this close to the vehicle's
   double truck_tolerance_m = 0.5;     ///< a pallet is handed over when the vehicle is this close to a truck
-  double pallet_size_m = 1.0;         ///< side of the (square) pallet
+  double pallet_length_m = 1.2;       ///< along the vehicle: a EUR pallet, 1.2 x 0.8 m
+  double pallet_width_m = 0.8;        ///< across the vehicle
   double wall_height_m = 2.0;         ///< walls and obstacles are extruded to this height
   int laser_beams = 91;               ///< rays per scan, evenly over laser_fov_rad
   double laser_fov_rad = 4.71238898;  ///< 270 degrees

@@ -1,11 +1,24 @@
 #pragma once
 /// The vehicle dimensions and distances the physical resource model is built for.
+#include "map_processing/lane_graph.h"
 
 namespace task_scheduler
 {
 /// Vehicle dimensions for conflict zones and stopping places.
 struct ArcSpacing
 {
+  /// The footprint the graph's lanes were built for: the larger of vehicle and load, as the lanes keep clear.
+  /// Resources are fixed while vehicles change between empty and loaded, and an empty vehicle's resource borders
+  /// on a loaded one's wherever the work takes them, so the empty footprint would only help where two empty
+  /// vehicles meet.
+  static ArcSpacing of(const map_processing::VehicleFootprint& footprint)
+  {
+    ArcSpacing spacing;
+    spacing.vehicle_length = footprint.length();
+    spacing.vehicle_width = footprint.width();
+    return spacing;
+  }
+
   double vehicle_length = 0.762;
   double vehicle_width = 0.635;
   /// Kept between vehicles queued one behind the other on an arc (the simulators' bumper keeps 0.3 m).

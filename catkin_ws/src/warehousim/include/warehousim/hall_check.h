@@ -20,6 +20,9 @@ struct HallCheckOptions
   /// Vehicle counts to run, each capped at the docks; empty: 1, 2, half and one per dock.
   std::vector<std::size_t> vehicles;
   int seed = 1;  ///< simulator seed of every run
+  /// m: the load the vehicles carry (lanes, scheduler and simulator alike); 0 = none.
+  double load_length = 0.0;
+  double load_width = 0.0;
 };
 
 /// One batch run of the check.

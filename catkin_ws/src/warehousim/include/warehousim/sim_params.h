@@ -19,8 +19,13 @@ struct SimParams
   double step_s = 0.05;               ///< fixed virtual time step
   double vehicle_length = 0.762;      ///< m, Table I: footprint for the collision monitor
   double vehicle_width = 0.635;       ///< m, Table I
-  double following_gap = 0.3;         ///< m a vehicle keeps to the one ahead (its bumper sensor)
-  double turn_threshold = 0.05;       ///< rad of heading error above which it turns in place
+  /// m: the load a vehicle carries, centred with its length along the vehicle's (1.2 x 0.8: a EUR pallet); 0 = none.
+  /// A loaded vehicle's footprint is the larger of the two (the monitor and the bumper use it); the lanes are
+  /// built for it too (map_processing's load_length and load_width).
+  double load_length = 0.0;
+  double load_width = 0.0;
+  double following_gap = 0.3;    ///< m a vehicle keeps to the one ahead (its bumper sensor)
+  double turn_threshold = 0.05;  ///< rad of heading error above which it turns in place
   // How a physical vehicle gets up to speed and round corners (agv_controller's limits). The defaults (0) keep the
   // paper's discrete model: full speed at once, every bend above turn_threshold turned in place at yaw_rate.
   // config/ode_calibrated.yaml sets them as the ODE runs measure them (tools/calibrate.py).
@@ -52,6 +57,8 @@ void visitFields(Params& p, Visit&& visit)
   visit("step_s", p.step_s);
   visit("vehicle_length", p.vehicle_length);
   visit("vehicle_width", p.vehicle_width);
+  visit("load_length", p.load_length);
+  visit("load_width", p.load_width);
   visit("following_gap", p.following_gap);
   visit("turn_threshold", p.turn_threshold);
   visit("accel", p.accel);

@@ -80,6 +80,7 @@ public:
   std::vector<SimEvent> step();
 
   double now() const { return now_; }
+  /// Where v is, with its load if it carries one (the larger of vehicle and load).
   Footprint footprint(std::size_t v) const;
   NodeId lastNode(std::size_t v) const { return vehicles_.at(v).last_node; }
   double distance(std::size_t v) const { return vehicles_.at(v).distance; }
