@@ -13,4 +13,4 @@ yaw_rate: 1.0  # rad/s turning in place, for time costs
 lift_s: 2.0  # s per lift, for time costs
 production_delay_s: 5.0  # s between a pallet taken and the next one, for time costs
 max_pallets_per_order: 1000  # most pallets one truck order may ask for: each is a mission to keep and plan; more is an error at its line
-fleet_wait_s: 5.0  # at start, s (ROS time) to wait for the whole fleet online before dispatching to part of it
+fleet_wait_s: 5.0  # at start, s (of ROS time and of wall time alike: vehicles connect at their own pace) to wait for the whole fleet online before dispatching to part of it

@@ -110,11 +110,12 @@ bool MissionPlannerRos::waitingForFleet(const warehouse_msgs::VehicleStateArray&
   if (fleet_complete_)
     return false;
   if (!first_states_)
-    first_states_ = ros::Time::now();
+    first_states_ = std::make_pair(ros::Time::now(), ros::WallTime::now());
   fleet_complete_ = std::none_of(message.vehicles.begin(), message.vehicles.end(),
                                  [](const warehouse_msgs::VehicleState& state)
                                  { return state.state == warehouse_msgs::VehicleState::OFFLINE; });
-  if (!fleet_complete_ && (ros::Time::now() - *first_states_).toSec() >= params_.fleet_wait_s)
+  if (!fleet_complete_ && (ros::Time::now() - first_states_->first).toSec() >= params_.fleet_wait_s &&
+      (ros::WallTime::now() - first_states_->second).toSec() >= params_.fleet_wait_s)
   {
     ROS_WARN_STREAM("mission_planner: after " << params_.fleet_wait_s << " s part of the fleet is still offline; "
                                               << "dispatching to the vehicles online");

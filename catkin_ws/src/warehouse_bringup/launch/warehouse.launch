@@ -42,9 +42,9 @@
   <arg name="headless" default="true"/>
   <arg name="motion_file" default="$(eval find('warehouse_bringup') + '/config/ode_motion.yaml' if sim == 'ode' else '')"
        doc="control.launch's: with ode the motion make calibrate measured, with des none (the world moves as planned)"/>
-  <arg name="real_time_factor" default="8" doc="ode: 1 = wall-clock pace, 0 = as fast as the simulator can (the
-       controllers of a 4-vehicle fleet on 2 cores keep up with about 8: S1 in 105 s of wall time; where they
-       cannot, time waits for them, see max_control_lag_s)"/>
+  <arg name="real_time_factor" default="12" doc="ode: 1 = wall-clock pace, 0 = as fast as the simulator can (the
+       controllers of a 4-vehicle fleet on 2 cores keep up with about 12: S1 with EUR pallets in 106 s of wall
+       time, start-up included; where they cannot, time waits for them, see max_control_lag_s)"/>
   <arg name="max_control_lag_s" default="0.04" doc="ode: time waits for a controller this far (simulated s)
        behind, about one control period: as fast as the controllers keep up, never ahead of a starved one (at
        0.1, three periods, a loaded machine at 8x real time steered a vehicle into a wall)"/>

@@ -25,8 +25,8 @@ struct PlannerNodeParams
 {
   std::string scenario_dir;  ///< required: one truck order XML file per truck
   PlannerParams planner;
-  /// At start, how long (ROS time from the first vehicle states) to wait for the whole fleet to be
-  /// online before dispatching to part of it. Under a simulator's paused clock: until all are in.
+  /// At start, how long (from the first vehicle states, in ROS time and in wall time alike) to wait for the whole
+  /// fleet to be online before dispatching to part of it. Under a simulator's paused clock: until all are in.
   double fleet_wait_s = 5.0;
 };
 
@@ -82,7 +82,11 @@ private:
   std::optional<warehouse_msgs::VehicleStateArray> pending_;
   /// Our last answer, both halves, as published.
   std::optional<std::pair<warehouse_msgs::AssignmentArray, warehouse_msgs::MissionStatus>> last_answer_;
-  std::optional<ros::Time> first_states_;
+  /// When the first vehicle states came, in ROS time and in wall time: the wait is over when both have run for
+  /// fleet_wait_s. ROS time holds it under a simulator's paused clock; wall time when simulated time runs fast,
+  /// since vehicles come online as their processes start and connect (at 12x, 5 s of ROS time was too short for
+  /// four ODE vehicle stacks, and half the fleet got all the first missions).
+  std::optional<std::pair<ros::Time, ros::WallTime>> first_states_;
   bool fleet_complete_ = false;
   std::set<MissionId> logged_undeliverable_;  ///< already logged with their reasons
   ros::Subscriber graph_sub_, vehicles_sub_, events_sub_;
