@@ -60,8 +60,10 @@ def controller_limits():
 
 
 def record_s1(directory):
+    # warehouse.launch writes the bag to $PWD, which cwd= alone does not change.
     subprocess.run(["roslaunch", "--screen", "warehouse_bringup", "warehouse.launch", "sim:=ode", "scenario:=s1",
-                    "record:=true"], cwd=directory, capture_output=True, text=True, check=False)
+                    "record:=true"], cwd=directory, env=dict(os.environ, PWD=directory), capture_output=True,
+                   text=True, check=False)
     bags = glob.glob(os.path.join(directory, "*.bag"))
     if not bags:
         sys.exit("calibrate: the ODE run of S1 left no bag in " + directory)
