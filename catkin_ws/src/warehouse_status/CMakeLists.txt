@@ -45,6 +45,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test test/status_params_test.cpp test/status_report_test.cpp
     test/warehouse_state_test.cpp)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core GTest::gtest_main)
+  # The markers are the node's (they need roscpp's time and visualization_msgs), tested beside it.
+  catkin_add_gtest(${PROJECT_NAME}_markers_test test/status_markers_test.cpp src/status_markers.cpp)
+  target_link_libraries(${PROJECT_NAME}_markers_test ${PROJECT_NAME}_core ${catkin_LIBRARIES} GTest::gtest_main)
   find_package(rostest REQUIRED)
   add_rostest(test/bag_replay.test)
   add_rostest(test/analyze_bag.test)

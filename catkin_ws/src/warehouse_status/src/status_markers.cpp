@@ -112,8 +112,10 @@ visualization_msgs::MarkerArray statusMarkers(const WarehouseState& state, const
     body.pose.position.z = 0.2;
     body.pose.orientation.z = std::sin(r.theta / 2.0);
     body.pose.orientation.w = std::cos(r.theta / 2.0);
-    body.scale.x = 0.762;  // Table I footprint
-    body.scale.y = 0.635;
+    // The vehicle and its load as the lanes were built for them (the graph's footprint; Table I without one).
+    const map_processing::VehicleFootprint footprint = graph ? graph->footprint() : map_processing::VehicleFootprint();
+    body.scale.x = footprint.vehicle_length;
+    body.scale.y = footprint.vehicle_width;
     body.scale.z = 0.4;
     const auto rgb = modeColour(r.mode);
     colour(body, rgb[0], rgb[1], rgb[2]);
@@ -124,7 +126,9 @@ visualization_msgs::MarkerArray statusMarkers(const WarehouseState& state, const
     Marker pallet = make("pallets", id, Marker::CUBE, stamp);
     pallet.pose = body.pose;
     pallet.pose.position.z = 0.55;
-    pallet.scale.x = pallet.scale.y = 0.5;
+    // The load's outline, or a token 0.5 m pallet on a graph without one.
+    pallet.scale.x = footprint.load_length > 0.0 ? footprint.load_length : 0.5;
+    pallet.scale.y = footprint.load_width > 0.0 ? footprint.load_width : 0.5;
     pallet.scale.z = 0.3;
     colour(pallet, 0.6f, 0.4f, 0.2f);
     if (!r.loaded && vehicle.pallet < 0)
