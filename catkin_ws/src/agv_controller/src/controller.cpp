@@ -41,6 +41,14 @@ void Controller::odometry(double time, const Pose2D& odom_pose, double stamp)
   ekf_.predictOdom(odom_pose);
   odom_history_.add(std::isnan(stamp) ? time : stamp, odom_pose);
   last_odom_time_ = time;
+  last_odom_wall_ = wall_now_;
+}
+
+bool Controller::silent(double time, double since, double since_wall, double timeout) const
+{
+  if (!(time - since > timeout))
+    return false;
+  return std::isnan(wall_now_) || std::isnan(since_wall) || wall_now_ - since_wall > timeout;
 }
 
 Ekf::FixResult Controller::poseFix(double time, const Pose2D& fix, const Eigen::Matrix3d& covariance, double stamp)
@@ -54,7 +62,10 @@ Ekf::FixResult Controller::poseFix(double time, const Pose2D& fix, const Eigen::
   // Outliers count as fixes for the watchdog: the positioning system is alive, and a run of them
   // ends in a re-localisation.
   if (result != Ekf::FixResult::Unusable)
+  {
     last_fix_time_ = time;
+    last_fix_wall_ = wall_now_;
+  }
   return result;
 }
 
@@ -62,7 +73,7 @@ std::string Controller::followPath(double time, const std::vector<Point2D>& poin
 {
   if (!ekf_.initialised())
     return "lost: not localised (no pose fix yet)";
-  if (last_odom_time_ < 0.0 || time - last_odom_time_ > params_.odom_timeout_s)
+  if (last_odom_time_ < 0.0 || silent(time, last_odom_time_, last_odom_wall_, params_.odom_timeout_s))
     return "lost: no odometry";
   return follower_.setPath(points, final_yaw, precise, ekf_.pose());
 }
@@ -82,9 +93,9 @@ VelocityCommand Controller::update(double time, double period)
   if (follower_.state() == FollowState::Following)
   {
     std::string lost;
-    if (time - last_odom_time_ > params_.odom_timeout_s)
+    if (silent(time, last_odom_time_, last_odom_wall_, params_.odom_timeout_s))
       lost = "lost: no odometry for " + std::to_string(time - last_odom_time_) + " s";
-    else if (time - last_fix_time_ > params_.fix_timeout_s)
+    else if (silent(time, last_fix_time_, last_fix_wall_, params_.fix_timeout_s))
       lost = "lost: no pose fix for " + std::to_string(time - last_fix_time_) + " s";
     if (!lost.empty())
       follower_.abort(lost);

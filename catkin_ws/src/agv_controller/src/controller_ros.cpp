@@ -100,6 +100,7 @@ void ControllerRos::onOdom(const nav_msgs::Odometry& msg)
   odom_frame_ = msg.header.frame_id;
   // Reception time, not the stamp: the watchdogs ask whether messages still arrive, and a driver
   // that stamps badly must not look dead.
+  controller_.setWallTime(ros::WallTime::now().toSec());
   controller_.odometry(ros::Time::now().toSec(), poseOf(msg.pose.pose), stampOf(msg.header));
 }
 
@@ -114,6 +115,7 @@ void ControllerRos::onFix(const geometry_msgs::PoseWithCovarianceStamped& msg)
   const auto& c = msg.pose.covariance;  // 6x6 row-major: x y z roll pitch yaw
   Eigen::Matrix3d cov;
   cov << c[0], c[1], c[5], c[6], c[7], c[11], c[30], c[31], c[35];
+  controller_.setWallTime(ros::WallTime::now().toSec());
   switch (controller_.poseFix(ros::Time::now().toSec(), poseOf(msg.pose.pose), cov, stampOf(msg.header)))
   {
     case Ekf::FixResult::Unusable:
@@ -172,6 +174,7 @@ void ControllerRos::onFollowGoal()
   std::vector<Point2D> points;
   for (const auto& p : goal->points)
     points.push_back({p.x, p.y});
+  controller_.setWallTime(ros::WallTime::now().toSec());
   const std::string refused = controller_.followPath(ros::Time::now().toSec(), points, goal->final_yaw, goal->precise);
   if (!refused.empty())
   {
@@ -205,6 +208,7 @@ void ControllerRos::onMoveBaseGoal()
     const Pose2D here = controller_.pose();
     const GridPlan plan =
       planOnGrid(*map_, {here.x, here.y}, {target.x, target.y}, 0.5, controller_.params().move_base_cushion_m);
+    controller_.setWallTime(ros::WallTime::now().toSec());
     refused = plan.error.empty() ? controller_.followPath(ros::Time::now().toSec(), plan.points, target.yaw, true)
                                  : "move_base: " + plan.error;
     if (refused.empty())
@@ -361,6 +365,7 @@ void ControllerRos::onTimer(const ros::TimerEvent&)
   const double period = std::min((now - last_update_).toSec(), 0.5);
   last_update_ = now;
 
+  controller_.setWallTime(ros::WallTime::now().toSec());
   const VelocityCommand cmd = controller_.update(now.toSec(), period);
   if (publishing_)
   {

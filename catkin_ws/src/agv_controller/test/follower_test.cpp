@@ -387,6 +387,26 @@ TEST(ControllerTest, FailsWhenOdometryStops)
   EXPECT_EQ(c.v, 0.0);
 }
 
+TEST(ControllerTest, InAFastSimulationOdometryLateInWallTimeIsNotLost)
+{
+  // 12x: simulated time runs 0.6 s past the last odometry, but only 50 ms of wall time: the message is on its way.
+  // Once wall time runs out too, the source is dead.
+  ControllerParams p;
+  Controller controller(p);
+  controller.setWallTime(100.0);
+  controller.odometry(0.0, Pose2D());
+  controller.poseFix(0.0, Pose2D(), Eigen::Matrix3d::Identity() * 1e-4);
+  ASSERT_EQ(controller.followPath(0.0, {{0.0, 0.0}, {3.0, 0.0}}, std::nan(""), false), "");
+  controller.setWallTime(100.05);
+  controller.update(0.6, 0.04);
+  EXPECT_EQ(controller.state(), FollowState::Following) << controller.failure();
+  EXPECT_EQ(controller.followPath(0.6, {{0.0, 0.0}, {3.0, 0.0}}, std::nan(""), false), "");
+  controller.setWallTime(100.6);
+  controller.update(7.2, 0.04);
+  EXPECT_EQ(controller.state(), FollowState::Failed);
+  EXPECT_EQ(controller.failure().rfind("lost: no odometry", 0), 0u) << controller.failure();
+}
+
 TEST(ControllerTest, InvalidParamsThrow)
 {
   ControllerParams p;

@@ -19,6 +19,13 @@ public:
   /// @throws std::invalid_argument if params.validate() finds a problem
   explicit Controller(const ControllerParams& params);
 
+  /// The wall clock now (s), where simulated time may run faster than it. The watchdogs (odometry, pose fix) then
+  /// fire only when their timeout has run out in both: at 12x, a message held up for 43 ms of wall time in a
+  /// loaded machine's transport is 0.52 s of simulated time, and two ODE vehicles were once retired for it
+  /// ("lost: no odometry") while their odometry was on its way. A source that is dead stays silent in wall time
+  /// too. Never set (or NaN): simulated time alone, as on a real vehicle, where the two are one.
+  void setWallTime(double wall) { wall_now_ = wall; }
+
   /// Wheel odometry received at time (s): the pose in the odom frame, measured at stamp (NaN: at time).
   void odometry(double time, const Pose2D& odom_pose, double stamp = std::nan(""));
   /// An absolute pose fix in the map frame with its (x, y, yaw) covariance (see Ekf::updateFix), received at time
@@ -58,8 +65,14 @@ private:
   Ekf ekf_;
   PathFollower follower_;
   OdomHistory odom_history_;
+  /// Whether a watchdog's timeout has run out since its last message at time since (and wall time since_wall).
+  bool silent(double time, double since, double since_wall, double timeout) const;
+
   double last_odom_time_ = -1.0;
   double last_fix_time_ = -1.0;
+  double wall_now_ = std::nan("");
+  double last_odom_wall_ = std::nan("");
+  double last_fix_wall_ = std::nan("");
 };
 
 }  // namespace agv_controller
