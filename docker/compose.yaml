@@ -67,7 +67,7 @@ services:
     depends_on:
       master: {condition: service_healthy}
     command: ["roslaunch", "ode_simulator", "ode_simulator.launch", "real_time_factor:=1", "laser:=false",
-              "wait_for_controllers:=true", "max_control_lag_s:=0.1", "clock_rate_hz:=50", "pallet_size_m:=0.6"]
+              "wait_for_controllers:=true", "max_control_lag_s:=0.1", "clock_rate_hz:=50"]  # EUR pallets, as control.launch's load
     environment:
       ROS_MASTER_URI: http://master:11311
       ROS_HOSTNAME: simulator

@@ -65,6 +65,7 @@ PALLETS = 12
 CUT_AFTER_DELIVERED = 4
 CUT_S = 10.0
 VEHICLES = ["agv_1", "agv_2", "agv_3", "agv_4"]  # one per dock of vmac2011, as the launches number them
+PALLET = ("1.2", "0.8")  # m, control.launch's default load: the simulated fleet and the batch run carry it too
 # Hang guards only (wall seconds): with des the whole test takes about a minute.
 START_TIMEOUT_S = 120.0
 RUN_TIMEOUT_S = {"des": 300.0, "ode": 1500.0}
@@ -242,13 +243,14 @@ class S1AcrossHosts:
         if self.sim == "des":
             self.net.start("sim", ["roslaunch", "--screen", "warehousim", "fleet.launch", "scenario:=" + ORDERS,
                                    "host:=" + control_address, "port:=0", "fleet_key_file:=" + self.key_file,
-                                   "exit_when_done:=false"],
+                                   "exit_when_done:=false", "load_length:=" + PALLET[0], "load_width:=" + PALLET[1]],
                            self.host_env("sim", uri, name), self.log(name, "sim"))
             return
         # As warehouse.launch sim:=ode runs it (and docker/compose.yaml, at real_time_factor 1).
         self.net.start("sim", ["roslaunch", "--screen", "ode_simulator", "ode_simulator.launch", "map:=" + MAP,
                                "real_time_factor:=4", "laser:=false", "wait_for_controllers:=true",
-                               "max_control_lag_s:=0.1", "clock_rate_hz:=50", "pallet_size_m:=0.6"],
+                               "max_control_lag_s:=0.1", "clock_rate_hz:=50", "pallet_length_m:=" + PALLET[0],
+                               "pallet_width_m:=" + PALLET[1]],
                        self.host_env("sim", uri, name), self.log(name, "sim"))
         for vehicle in VEHICLES:
             self.net.start(vehicle, ["roslaunch", "--screen", "agv_controller", "vehicle.launch", "vehicle:=" + vehicle,
@@ -337,7 +339,8 @@ class S1AcrossHosts:
 def batch_run(work):
     out = os.path.join(work, "batch.json")
     subprocess.run(["rosrun", "warehousim", "warehousim", "--map", MAP, "--orders", ORDERS, "--seed", "1", "--json",
-                    out], check=True, stdout=subprocess.DEVNULL, timeout=120)
+                    out, "--set", "load_length=" + PALLET[0], "--set", "load_width=" + PALLET[1]], check=True,
+                   stdout=subprocess.DEVNULL, timeout=120)
     with open(out) as f:
         return json.load(f)[0]
 
