@@ -12,6 +12,7 @@ import os
 import re
 import subprocess
 
+from calibrate import read_numbers
 from ode_table import ROOT, mmss, run, shortfall, write_section
 
 SIM = os.path.join(ROOT, "catkin_ws/devel/lib/warehousim/warehousim")
@@ -29,13 +30,8 @@ def des(scenario, *options):
 def load_options():
     """The ODE world's pallet as warehousim options (from the calibrated file), for the paper's model too: both
     models run the same lanes, built for the loaded footprint."""
-    options = []
-    with open(CALIBRATED) as f:
-        for line in f:
-            name, _, value = line.split("#")[0].partition(":")
-            if name.strip() in ("load_length", "load_width"):
-                options += ["--set", "%s=%s" % (name.strip(), value.strip())]
-    return options
+    numbers = read_numbers(CALIBRATED)
+    return [arg for name in ("load_length", "load_width") for arg in ("--set", "%s=%g" % (name, numbers[name]))]
 
 
 def main():

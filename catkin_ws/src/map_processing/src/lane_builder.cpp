@@ -166,12 +166,10 @@ LaneBuildResult buildFor(const Floorplan& plan, const GraphParams& params)
   return result;
 }
 
-/// What a map too tight for the load is told: the same hall fits the empty vehicle, and how much more clearance
-/// the load needs.
-std::string tooTightForTheLoad(const GraphParams& params)
+/// What a map too tight for the load is told: the same hall fits the empty vehicle (empty: params without the load),
+/// and how much more clearance the load needs.
+std::string tooTightForTheLoad(const GraphParams& params, const GraphParams& empty)
 {
-  GraphParams empty = params;
-  empty.load_length = empty.load_width = 0.0;
   return "; the empty vehicle fits, but the lanes must keep " + fixed(params.clearance(), 2) +
          " m from walls and obstacles for its " + fixed(params.load_length, 2) + " x " + fixed(params.load_width, 2) +
          " m load, " + fixed(params.clearance() - empty.clearance(), 2) +
@@ -207,10 +205,10 @@ LaneBuildResult buildLaneGraphWithGrid(const Floorplan& plan, const GraphParams&
       if (without.subject() == error.subject())
         throw error;  // broken for the vehicle too: the load is not what is wrong
     }
-    throw GraphBuildError(error.source(), error.subject(), error.problem() + tooTightForTheLoad(params));
+    throw GraphBuildError(error.source(), error.subject(), error.problem() + tooTightForTheLoad(params, empty));
   }
   if (result.components > 1 && buildFor(plan, empty).components < result.components)
-    result.warnings.back() += tooTightForTheLoad(params);
+    result.warnings.back() += tooTightForTheLoad(params, empty);
   return result;
 }
 
