@@ -32,8 +32,8 @@ x-vehicle: &vehicle
 services:
   keys:
     <<: *workspace
-    command: ["bash", "-c", "cd /keys && { [ -e goto_fleet.key ] || rosrun task_scheduler goto_key new goto_fleet.key; }
-              && for v in agv_1 agv_2 agv_3 agv_4; do [ -e $$v.key ] || rosrun task_scheduler goto_key derive goto_fleet.key $$v $$v.key || exit 1; done"]
+    command: ["bash", "-c", "cd /keys && { [ -e goto_fleet.key ] || rosrun goto_protocol goto_key new goto_fleet.key; }
+              && for v in agv_1 agv_2 agv_3 agv_4; do [ -e $$v.key ] || rosrun goto_protocol goto_key derive goto_fleet.key $$v $$v.key || exit 1; done"]
     volumes: ["keys:/keys"]
 
   master:

@@ -1,4 +1,4 @@
-"""A raw GoTo client for system tests (docs/goto_protocol.md): lines as they go on the wire, so a test
+"""A raw GoTo client for system tests (goto_protocol/README.md): lines as they go on the wire, so a test
 can send what no well-behaved vehicle would. Blocking, with timeouts, on wall time."""
 import hashlib
 import hmac
@@ -40,7 +40,7 @@ def vehicle_key(fleet, vehicle):
 
 
 def hello_proof(key, nonce, vehicle, session="", last_seq=""):
-    """The proof= of a HELLO (docs/goto_protocol.md section 5)."""
+    """The proof= of a HELLO (goto_protocol/README.md section 5)."""
     text = "GOTO2 HELLO nonce=%s vehicle=%s session=%s last_seq=%s" % (nonce, vehicle, session, last_seq)
     return hmac.new(key, text.encode("ascii"), hashlib.sha256).hexdigest()
 

@@ -24,7 +24,7 @@ package_of() {
   case $1 in
     mif) echo map_processing ;;
     order) echo mission_planner ;;
-    goto_codec | goto_session) echo task_scheduler ;;
+    goto_codec | goto_session) echo goto_protocol ;;
     *) echo "fuzz.sh: unknown fuzzer '$1'" >&2; exit 2 ;;
   esac
 }
@@ -39,11 +39,11 @@ sources_of() {
   case $1 in
     mif) core_sources map_processing ;;
     order) echo "$src/mission_planner/src/truck_order.cpp" ;;
-    # Only the codec and the session: the rest of the goto library is Boost.Asio transport.
-    goto_codec) printf '%s\n' "$src/task_scheduler/src/goto_auth.cpp" "$src/task_scheduler/src/goto_message.cpp" ;;
+    # Only the codec and the session: the rest of goto_protocol is Boost.Asio transport.
+    goto_codec) printf '%s\n' "$src/goto_protocol/src/auth.cpp" "$src/goto_protocol/src/message.cpp" ;;
     goto_session)
-      printf '%s\n' "$src/task_scheduler/src/goto_auth.cpp" "$src/task_scheduler/src/goto_message.cpp" \
-        "$src/task_scheduler/src/goto_session.cpp"
+      printf '%s\n' "$src/goto_protocol/src/auth.cpp" "$src/goto_protocol/src/message.cpp" \
+        "$src/goto_protocol/src/session.cpp"
       ;;
   esac
 }
@@ -52,7 +52,7 @@ flags_of() {
   case $1 in
     mif) echo "-I$src/map_processing/include $(pkg-config --cflags cairo) -I/usr/include/eigen3" ;;
     order) echo "-I$src/mission_planner/include $(pkg-config --cflags tinyxml2)" ;;
-    goto_*) echo "-I$src/task_scheduler/include" ;;
+    goto_*) echo "-I$src/goto_protocol/include" ;;
   esac
 }
 
@@ -60,7 +60,7 @@ libs_of() {
   case $1 in
     mif) echo "$(pkg-config --libs cairo) -lyaml-cpp" ;;
     order) pkg-config --libs tinyxml2 ;;
-    goto_*) echo "-lcrypto" ;;  # goto_auth: HMAC-SHA256 (OpenSSL's libcrypto)
+    goto_*) echo "-lcrypto" ;;  # auth.cpp: HMAC-SHA256 (OpenSSL's libcrypto)
   esac
 }
 

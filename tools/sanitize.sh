@@ -12,7 +12,7 @@ out=$ws/build_sanitize
 JOBS=${JOBS:-2}
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
-  targets=(map_processing_test mission_planner_test task_scheduler_test task_scheduler_goto_test)
+  targets=(map_processing_test mission_planner_test task_scheduler_test goto_protocol_test)
 fi
 # -O1 keeps the tests' run time sane under ASan; frame pointers give readable stacks.
 # UBSan keeps going after a report (GCC's default) so that one run lists them all.

@@ -41,12 +41,12 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core GTest::gtest_main)
 
   # One vehicle end to end under roslaunch: launch/vehicle.launch over a kinematic stand-in driver,
-  # the test node playing the scheduler with task_scheduler's GotoServer.
+  # the test node playing the scheduler with goto_protocol's GotoServer.
   find_package(rostest REQUIRED)
-  find_package(task_scheduler REQUIRED)
+  find_package(goto_protocol REQUIRED)
   add_rostest_gtest(${PROJECT_NAME}_rostest test/vehicle.test test/vehicle_rostest.cpp)
-  target_include_directories(${PROJECT_NAME}_rostest PRIVATE ${task_scheduler_INCLUDE_DIRS})
-  target_link_libraries(${PROJECT_NAME}_rostest ${task_scheduler_LIBRARIES} ${catkin_LIBRARIES} GTest::gtest)
+  target_include_directories(${PROJECT_NAME}_rostest PRIVATE ${goto_protocol_INCLUDE_DIRS})
+  target_link_libraries(${PROJECT_NAME}_rostest ${goto_protocol_LIBRARIES} ${catkin_LIBRARIES} GTest::gtest)
 endif()
 
 install(TARGETS ${PROJECT_NAME}_core

@@ -16,9 +16,9 @@
   <depend>tf2_ros</depend>
   <depend>warehouse_msgs</depend>
   <exec_depend>goto_bridge</exec_depend>
-  <exec_depend>task_scheduler</exec_depend>
+  <exec_depend>goto_protocol</exec_depend>
+  <test_depend>goto_protocol</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
-  <test_depend>task_scheduler</test_depend>
 </package>

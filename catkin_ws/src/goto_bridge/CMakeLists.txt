@@ -5,17 +5,17 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS actionlib geometry_msgs roscpp task_scheduler warehouse_msgs)
+find_package(catkin REQUIRED COMPONENTS actionlib geometry_msgs goto_protocol roscpp warehouse_msgs)
 find_package(Boost REQUIRED COMPONENTS system)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS actionlib geometry_msgs roscpp task_scheduler warehouse_msgs)
+  CATKIN_DEPENDS actionlib geometry_msgs goto_protocol roscpp warehouse_msgs)
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS})
 
-# ROS-free core: the command queue and reports on task_scheduler's GotoClient.
+# ROS-free core: the command queue and reports on goto_protocol's GotoClient.
 add_library(${PROJECT_NAME}_core src/bridge.cpp src/bridge_params.cpp)
 target_link_libraries(${PROJECT_NAME}_core ${catkin_LIBRARIES})
 

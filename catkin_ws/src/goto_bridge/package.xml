@@ -10,8 +10,8 @@
   <depend>actionlib</depend>
   <depend>boost</depend>
   <depend>geometry_msgs</depend>
+  <depend>goto_protocol</depend>
   <depend>roscpp</depend>
-  <depend>task_scheduler</depend>
   <depend>warehouse_msgs</depend>
   <test_depend>rosunit</test_depend>
 </package>

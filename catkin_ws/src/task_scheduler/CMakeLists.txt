@@ -5,19 +5,17 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS map_processing roscpp visualization_msgs warehouse_msgs)
-find_package(Boost REQUIRED COMPONENTS system)
-find_package(OpenSSL REQUIRED)
-find_package(Threads REQUIRED)
+find_package(catkin REQUIRED COMPONENTS goto_protocol map_processing roscpp visualization_msgs warehouse_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_goto
-  CATKIN_DEPENDS map_processing roscpp visualization_msgs warehouse_msgs)
+  LIBRARIES ${PROJECT_NAME}_core
+  CATKIN_DEPENDS goto_protocol map_processing roscpp visualization_msgs warehouse_msgs)
 
-include_directories(include ${catkin_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS})
+include_directories(include ${catkin_INCLUDE_DIRS})
 
-# ROS-free core: resources, fleet state, safety tests, supervisor, routing and the task scheduler.
+# ROS-free core: resources, fleet state, safety tests, supervisor, routing and the task scheduler, and the
+# node's journal (scheduler_journal.h), written in the GoTo wire's text encoding.
 add_library(${PROJECT_NAME}_core
   src/banker_safety.cpp
   src/conflict_zones.cpp
@@ -36,6 +34,7 @@ add_library(${PROJECT_NAME}_core
   src/resource_well_formed.cpp
   src/route_geometry.cpp
   src/safety_test.cpp
+  src/scheduler_journal.cpp
   src/scheduler_params.cpp
   src/sequential_completion.cpp
   src/supervisor.cpp
@@ -47,25 +46,13 @@ add_library(${PROJECT_NAME}_core
   src/verdict.cpp)
 target_link_libraries(${PROJECT_NAME}_core ${catkin_LIBRARIES})
 
-# The GoTo protocol (docs/goto_protocol.md): codec, sessions, Boost.Asio server and client, and the
-# vehicles' authentication (HMAC-SHA256 and a CSPRNG from OpenSSL's libcrypto).
-# Also the node's journal (scheduler_journal.h), written in the wire's text encoding.
-add_library(${PROJECT_NAME}_goto
-  src/goto_auth.cpp
-  src/goto_client.cpp
-  src/goto_message.cpp
-  src/goto_server.cpp
-  src/goto_session.cpp
-  src/scheduler_journal.cpp)
-target_link_libraries(${PROJECT_NAME}_goto ${PROJECT_NAME}_core ${Boost_LIBRARIES} OpenSSL::Crypto Threads::Threads)
-
 # The resources of a floorplan from the command line: counts, well-formedness, endpoints without room of their own.
 add_executable(resource_tool src/resource_tool.cpp)
 target_link_libraries(resource_tool ${PROJECT_NAME}_core)
 
 add_executable(${PROJECT_NAME}_node src/route_markers.cpp src/task_scheduler_journal.cpp src/task_scheduler_node.cpp
                                   src/task_scheduler_ros.cpp)
-target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_goto ${catkin_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
 
 # Benchmarks: built by `make bench` (target benchmarks), never by the default build.
@@ -91,6 +78,7 @@ if(CATKIN_ENABLE_TESTING)
     test/report_clock_test.cpp
     test/resource_model_test.cpp
     test/scheduler_commands_test.cpp
+    test/scheduler_journal_test.cpp
     test/scheduler_params_test.cpp
     test/stress_test.cpp
     test/supervisor_test.cpp
@@ -104,20 +92,12 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(tpg_verification_bench ${PROJECT_NAME}_core GTest::gtest_main)
   target_compile_definitions(tpg_verification_bench PRIVATE TPG_VERIFICATION_FULL=1)
   add_dependencies(benchmarks tpg_verification_bench)
-  catkin_add_gtest(${PROJECT_NAME}_goto_test
-    test/goto_auth_test.cpp
-    test/goto_message_test.cpp
-    test/goto_server_test.cpp
-    test/goto_session_test.cpp
-    test/scheduler_journal_test.cpp)
-  target_link_libraries(${PROJECT_NAME}_goto_test ${PROJECT_NAME}_goto GTest::gtest_main)
   catkin_add_gtest(${PROJECT_NAME}_markers_test src/route_markers.cpp test/route_markers_test.cpp)
   target_link_libraries(${PROJECT_NAME}_markers_test ${PROJECT_NAME}_core ${catkin_LIBRARIES} GTest::gtest_main)
   add_dependencies(${PROJECT_NAME}_markers_test ${catkin_EXPORTED_TARGETS})
 endif()
 
-catkin_install_python(PROGRAMS scripts/goto_key DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_goto
+install(TARGETS ${PROJECT_NAME}_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(TARGETS resource_tool ${PROJECT_NAME}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

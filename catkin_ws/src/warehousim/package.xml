@@ -7,8 +7,9 @@
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
-  <depend>map_processing</depend>
   <depend>boost</depend>
+  <depend>goto_protocol</depend>
+  <depend>map_processing</depend>
   <depend>mission_planner</depend>
   <depend>roscpp</depend>
   <depend>rosgraph_msgs</depend>

@@ -27,7 +27,7 @@
       <param name="port" value="$(arg port)"/>
       <param name="port_param" value="$(arg port_param)"/>
       <param name="key_file" value="$(arg key_file)"/>
-      <param if="$(arg local_key)" name="fleet_key_file" command="$(find task_scheduler)/scripts/goto_key local"/>
+      <param if="$(arg local_key)" name="fleet_key_file" command="$(find goto_protocol)/scripts/goto_key local"/>
       <param unless="$(arg local_key)" name="fleet_key_file" value="$(arg fleet_key_file)"/>
     </node>
   </group>

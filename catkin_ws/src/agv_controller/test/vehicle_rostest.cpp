@@ -1,5 +1,5 @@
-// End to end under roslaunch: the scheduler's GotoServer (here) drives one vehicle through goto_bridge
-// and agv_controller over a kinematic driver: GOTOs along a corner to a station, a lift, and back.
+// End to end under roslaunch: goto_protocol's GotoServer (here, as the scheduler) drives one vehicle through
+// goto_bridge and agv_controller over a kinematic driver: GOTOs along a corner to a station, a lift, and back.
 #include <actionlib/client/simple_action_client.h>
 #include <gtest/gtest.h>
 #include <move_base_msgs/MoveBaseAction.h>
@@ -13,7 +13,7 @@
 #include <functional>
 #include <thread>
 
-#include <task_scheduler/goto_server.h>
+#include <goto_protocol/server.h>
 
 namespace
 {
@@ -22,35 +22,35 @@ double steadyNow()
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-class Scheduler : public task_scheduler::GotoServerHandler
+class Scheduler : public goto_protocol::GotoServerHandler
 {
 public:
   bool knownVehicle(const std::string& vehicle) override { return vehicle == "agv_1"; }
-  std::string onArrived(const std::string&, const task_scheduler::ArrivedReport& r) override
+  std::string onArrived(const std::string&, const goto_protocol::ArrivedReport& r) override
   {
     reports.push_back("ARRIVED " + std::to_string(r.goto_seq));
     return "";
   }
-  std::string onLifted(const std::string&, const task_scheduler::LiftedReport& r) override
+  std::string onLifted(const std::string&, const goto_protocol::LiftedReport& r) override
   {
     reports.push_back("LIFTED " + std::to_string(r.lift_seq) + (r.ok ? " ok" : " failed: " + r.reason));
     return "";
   }
-  void onFault(const std::string&, const task_scheduler::FaultReport& r) override
+  void onFault(const std::string&, const goto_protocol::FaultReport& r) override
   {
     reports.push_back("FAULT " + r.code + " " + r.text);
   }
-  void onPose(const std::string&, const task_scheduler::PoseReport& p) override
+  void onPose(const std::string&, const goto_protocol::PoseReport& p) override
   {
     pose = p;
     ++poses;
   }
   std::vector<std::string> reports;
-  task_scheduler::PoseReport pose;
+  goto_protocol::PoseReport pose;
   int poses = 0;
 };
 
-bool runUntil(task_scheduler::GotoServer& server, const std::function<bool()>& done, double timeout_s)
+bool runUntil(goto_protocol::GotoServer& server, const std::function<bool()>& done, double timeout_s)
 {
   const double end = steadyNow() + timeout_s;
   while (steadyNow() < end && ros::ok())
@@ -63,10 +63,10 @@ bool runUntil(task_scheduler::GotoServer& server, const std::function<bool()>& d
   return false;
 }
 
-task_scheduler::MoveCommand go(task_scheduler::GotoNodeId node, std::vector<task_scheduler::GotoPoint> path, bool stop,
-                               double yaw)
+goto_protocol::MoveCommand go(goto_protocol::GotoNodeId node, std::vector<goto_protocol::GotoPoint> path, bool stop,
+                              double yaw)
 {
-  task_scheduler::MoveCommand c;
+  goto_protocol::MoveCommand c;
   c.node = node;
   c.path = std::move(path);
   c.x = c.path.back().x;
@@ -79,13 +79,13 @@ task_scheduler::MoveCommand go(task_scheduler::GotoNodeId node, std::vector<task
 TEST(VehicleRostest, DrivesGotosAndLiftsOverTheStack)
 {
   ros::NodeHandle pnh("~");
-  task_scheduler::SchedulerParams params;
-  params.port = 0;  // a free port: this test may run beside another on the same host
+  goto_protocol::GotoServerOptions options;
+  options.port = 0;  // a free port: this test may run beside another on the same host
   Scheduler scheduler;
   // The fleet key the bridge's launch file gave it (the local one, created under $ROS_HOME).
   std::string fleet_key_file;
   ASSERT_TRUE(ros::param::get("/agv_1/goto_bridge/fleet_key_file", fleet_key_file));
-  task_scheduler::GotoServer server(params, task_scheduler::loadKeyFile(fleet_key_file), scheduler);
+  goto_protocol::GotoServer server(goto_protocol::loadKeyFile(fleet_key_file), scheduler, options);
   // Where the bridge (port 0) finds it, as task_scheduler publishes its own.
   pnh.setParam("bound_port", static_cast<int>(server.port()));
   ASSERT_TRUE(runUntil(
@@ -95,7 +95,7 @@ TEST(VehicleRostest, DrivesGotosAndLiftsOverTheStack)
   // Two arcs through a corner (one path, no stop at node 1), a station stop with a heading, a pick.
   server.send("agv_1", go(1, {{0.0, 0.0}, {1.5, 0.0}}, false, std::nan("")));
   server.send("agv_1", go(2, {{1.5, 0.0}, {1.5, 1.0}}, true, M_PI / 2));
-  task_scheduler::LiftCommand up;
+  goto_protocol::LiftCommand up;
   server.send("agv_1", up);
   ASSERT_TRUE(runUntil(
     server, [&] { return scheduler.reports.size() >= 3; }, 60.0));

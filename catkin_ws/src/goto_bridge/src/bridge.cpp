@@ -7,29 +7,22 @@ namespace goto_bridge
 {
 namespace
 {
-using task_scheduler::GotoPoint;
+using goto_protocol::GotoPoint;
 
 double distance(const GotoPoint& a, const GotoPoint& b)
 {
   return std::hypot(b.x - a.x, b.y - a.y);
 }
 
-task_scheduler::GotoClientOptions clientOptions(const BridgeParams& params)
+goto_protocol::GotoClientOptions clientOptions(const BridgeParams& params)
 {
   const std::string problem = params.validate();
   if (!problem.empty())
     throw std::invalid_argument("goto_bridge: " + problem);
-  task_scheduler::GotoClientOptions options;
-  options.vehicle_id = params.vehicle_id;
-  options.host = params.host;
-  options.port = params.port;
-  options.heartbeat_period_s = params.heartbeat_period_s;
-  options.heartbeat_timeout_s = params.heartbeat_timeout_s;
-  options.reconnect_min_s = params.reconnect_min_s;
-  options.reconnect_max_s = params.reconnect_max_s;
+  goto_protocol::GotoClientOptions options = params.link;
   try
   {
-    options.key = task_scheduler::loadVehicleKey(params.key_file, params.fleet_key_file, params.vehicle_id);
+    options.key = goto_protocol::loadVehicleKey(params.key_file, params.fleet_key_file, options.vehicle_id);
   }
   catch (const std::exception& e)
   {
@@ -44,9 +37,9 @@ task_scheduler::GotoClientOptions clientOptions(const BridgeParams& params)
 Bridge::Bridge(const BridgeParams& params, VehicleInterface& vehicle, BridgeLog log)
   : params_(params), vehicle_(vehicle), log_(log)
 {
-  const task_scheduler::GotoClientOptions options = clientOptions(params);
-  task_scheduler::GotoClientHandler& handler = *this;
-  client_ = std::make_unique<task_scheduler::GotoClient>(options, handler);
+  const goto_protocol::GotoClientOptions options = clientOptions(params);
+  goto_protocol::GotoClientHandler& handler = *this;
+  client_ = std::make_unique<goto_protocol::GotoClient>(options, handler);
 }
 
 Bridge::~Bridge() = default;
@@ -94,7 +87,7 @@ void Bridge::onRefused(const std::string& reason)
   log(1, "refused by the scheduler: " + reason);
 }
 
-void Bridge::onGoto(std::uint64_t seq, const task_scheduler::MoveCommand& command)
+void Bridge::onGoto(std::uint64_t seq, const goto_protocol::MoveCommand& command)
 {
   Command c;
   c.seq = seq;
@@ -102,7 +95,7 @@ void Bridge::onGoto(std::uint64_t seq, const task_scheduler::MoveCommand& comman
   queue_.push_back(std::move(c));
 }
 
-void Bridge::onLift(std::uint64_t seq, const task_scheduler::LiftCommand& command)
+void Bridge::onLift(std::uint64_t seq, const goto_protocol::LiftCommand& command)
 {
   Command c;
   c.seq = seq;
@@ -136,7 +129,7 @@ void Bridge::dropCommands()
 
 void Bridge::arrive(const Leg& leg)
 {
-  task_scheduler::ArrivedReport report;
+  goto_protocol::ArrivedReport report;
   report.goto_seq = leg.seq;
   report.node = leg.node;
   std::string error;
@@ -146,10 +139,10 @@ void Bridge::arrive(const Leg& leg)
 
 void Bridge::fault(const std::string& failure)
 {
-  task_scheduler::FaultReport report;
+  goto_protocol::FaultReport report;
   const std::size_t colon = failure.find(':');
   const std::string code = colon == std::string::npos ? "" : failure.substr(0, colon);
-  if (task_scheduler::isGotoToken(code))
+  if (goto_protocol::isGotoToken(code))
   {
     report.code = code;
     report.text = failure.substr(colon + 1);
@@ -161,8 +154,8 @@ void Bridge::fault(const std::string& failure)
     report.code = "internal";
     report.text = failure;
   }
-  if (report.text.size() > task_scheduler::kGotoMaxTextBytes)
-    report.text.resize(task_scheduler::kGotoMaxTextBytes);
+  if (report.text.size() > goto_protocol::kGotoMaxTextBytes)
+    report.text.resize(goto_protocol::kGotoMaxTextBytes);
   log(1, "fault " + report.code + ": " + report.text);
   std::string error;
   if (client_->sendFault(report, &error) == 0)
@@ -273,14 +266,14 @@ void Bridge::checkLift()
   if (state != RequestState::Succeeded && state != RequestState::Failed)
     return;
   lift_active_ = false;
-  task_scheduler::LiftedReport report;
+  goto_protocol::LiftedReport report;
   report.lift_seq = lift_seq_;
   report.ok = state == RequestState::Succeeded;
   if (!report.ok)
   {
     report.reason = vehicle_.liftFailure();
-    if (report.reason.size() > task_scheduler::kGotoMaxTextBytes)
-      report.reason.resize(task_scheduler::kGotoMaxTextBytes);
+    if (report.reason.size() > goto_protocol::kGotoMaxTextBytes)
+      report.reason.resize(goto_protocol::kGotoMaxTextBytes);
   }
   std::string error;
   if (client_->sendLifted(report, &error) == 0)
@@ -315,7 +308,7 @@ void Bridge::step(double now)
   }
   if (client_->connected() && (pose_now_ || now >= next_pose_))
   {
-    task_scheduler::PoseReport pose;
+    goto_protocol::PoseReport pose;
     if (vehicle_.pose(pose))
     {
       client_->sendPose(pose);

@@ -4,26 +4,23 @@ namespace goto_bridge
 {
 std::string BridgeParams::validate() const
 {
-  if (vehicle_id.empty())
+  if (link.vehicle_id.empty())
     return "vehicle_id: required";
-  if (host.empty())
-    return "host: must not be empty";
-  if (port < 0 || port > 65535)
+  if (link.port < 0 || link.port > 65535)
     return "port: must be in 0..65535 (0: read from port_param)";
-  if (port == 0 && port_param.empty())
+  if (link.port == 0 && port_param.empty())
     return "port_param: needed with port 0";
   if (key_file.empty() && fleet_key_file.empty())
     return "key_file: required, or fleet_key_file (the GoTo key that proves this vehicle)";
   if (!key_file.empty() && !fleet_key_file.empty())
     return "key_file: give key_file or fleet_key_file, not both";
-  if (!(heartbeat_period_s > 0.0))
-    return "heartbeat_period_s: must be > 0";
-  if (!(heartbeat_timeout_s > heartbeat_period_s))
-    return "heartbeat_timeout_s: must be > heartbeat_period_s";
-  if (!(reconnect_min_s > 0.0))
-    return "reconnect_min_s: must be > 0";
-  if (!(reconnect_max_s >= reconnect_min_s))
-    return "reconnect_max_s: must be >= reconnect_min_s";
+  // The rest of the link as the client will check it, once it has its key and its port.
+  goto_protocol::GotoClientOptions ready = link;
+  ready.key.fill(1);
+  ready.port = link.port == 0 ? 1 : link.port;
+  const std::string problem = ready.validate();
+  if (!problem.empty())
+    return problem;
   if (!(pose_period_s > 0.0))
     return "pose_period_s: must be > 0";
   if (!(arrive_margin_m >= 0.0))

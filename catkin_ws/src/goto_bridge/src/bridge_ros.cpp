@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <task_scheduler/goto_auth.h>
+#include <goto_protocol/auth.h>
 
 namespace goto_bridge
 {
@@ -39,19 +39,19 @@ std::string lastName(const std::string& ns)
 BridgeParams loadBridgeParams(const ros::NodeHandle& private_nh)
 {
   BridgeParams p;
-  p.vehicle_id = lastName(ros::this_node::getNamespace());
-  private_nh.param("vehicle_id", p.vehicle_id, p.vehicle_id);
-  if (p.vehicle_id.empty())
-    p.vehicle_id = lastName(ros::this_node::getNamespace());
-  private_nh.param("host", p.host, p.host);
-  private_nh.param("port", p.port, p.port);
+  p.link.vehicle_id = lastName(ros::this_node::getNamespace());
+  private_nh.param("vehicle_id", p.link.vehicle_id, p.link.vehicle_id);
+  if (p.link.vehicle_id.empty())
+    p.link.vehicle_id = lastName(ros::this_node::getNamespace());
+  private_nh.param("host", p.link.host, p.link.host);
+  private_nh.param("port", p.link.port, p.link.port);
   private_nh.param("port_param", p.port_param, p.port_param);
   private_nh.param("key_file", p.key_file, p.key_file);
   private_nh.param("fleet_key_file", p.fleet_key_file, p.fleet_key_file);
-  private_nh.param("heartbeat_period_s", p.heartbeat_period_s, p.heartbeat_period_s);
-  private_nh.param("heartbeat_timeout_s", p.heartbeat_timeout_s, p.heartbeat_timeout_s);
-  private_nh.param("reconnect_min_s", p.reconnect_min_s, p.reconnect_min_s);
-  private_nh.param("reconnect_max_s", p.reconnect_max_s, p.reconnect_max_s);
+  private_nh.param("heartbeat_period_s", p.link.heartbeat_period_s, p.link.heartbeat_period_s);
+  private_nh.param("heartbeat_timeout_s", p.link.heartbeat_timeout_s, p.link.heartbeat_timeout_s);
+  private_nh.param("reconnect_min_s", p.link.reconnect_min_s, p.link.reconnect_min_s);
+  private_nh.param("reconnect_max_s", p.link.reconnect_max_s, p.link.reconnect_max_s);
   private_nh.param("pose_period_s", p.pose_period_s, p.pose_period_s);
   private_nh.param("arrive_margin_m", p.arrive_margin_m, p.arrive_margin_m);
   private_nh.param("poll_rate_hz", p.poll_rate_hz, p.poll_rate_hz);
@@ -63,7 +63,7 @@ BridgeParams loadBridgeParams(const ros::NodeHandle& private_nh)
   const std::string key_param = p.key_file.empty() ? "fleet_key_file" : "key_file";
   try
   {
-    task_scheduler::loadVehicleKey(p.key_file, p.fleet_key_file, p.vehicle_id);
+    goto_protocol::loadVehicleKey(p.key_file, p.fleet_key_file, p.link.vehicle_id);
   }
   catch (const std::exception& e)
   {
@@ -82,10 +82,10 @@ bool ActionVehicle::ready() const
   return follow_.isServerConnected() && lift_.isServerConnected() && have_pose_;
 }
 
-void ActionVehicle::followPath(const std::vector<task_scheduler::GotoPoint>& points, double final_yaw, bool precise)
+void ActionVehicle::followPath(const std::vector<goto_protocol::GotoPoint>& points, double final_yaw, bool precise)
 {
   warehouse_msgs::FollowPathGoal goal;
-  for (const task_scheduler::GotoPoint& p : points)
+  for (const goto_protocol::GotoPoint& p : points)
   {
     geometry_msgs::Point point;
     point.x = p.x;
@@ -194,7 +194,7 @@ void ActionVehicle::onPose(const geometry_msgs::PoseWithCovarianceStamped& msg)
   have_pose_ = std::isfinite(pose_.x) && std::isfinite(pose_.y) && std::isfinite(pose_.yaw);
 }
 
-bool ActionVehicle::pose(task_scheduler::PoseReport& pose) const
+bool ActionVehicle::pose(goto_protocol::PoseReport& pose) const
 {
   if (!have_pose_ || (ros::WallTime::now() - pose_time_).toSec() > kPoseStaleS)
     return false;
@@ -212,15 +212,15 @@ void BridgeRos::onTimer(const ros::SteadyTimerEvent&)
   if (!bridge_)
   {
     // Cached: asked of the master once, then updated by it, so polling it costs nothing.
-    if (params_.port == 0 &&
-        (!ros::param::getCached(params_.port_param, params_.port) || params_.port < 1 || params_.port > 65535))
+    if (params_.link.port == 0 && (!ros::param::getCached(params_.port_param, params_.link.port) ||
+                                   params_.link.port < 1 || params_.link.port > 65535))
     {
-      params_.port = 0;
+      params_.link.port = 0;
       ROS_INFO_STREAM_THROTTLE(10.0, "goto_bridge: waiting for the scheduler's port in " << params_.port_param);
       return;
     }
-    ROS_INFO_STREAM("goto_bridge: vehicle " << params_.vehicle_id << ", scheduler at " << params_.host << ":"
-                                            << params_.port);
+    ROS_INFO_STREAM("goto_bridge: vehicle " << params_.link.vehicle_id << ", scheduler at " << params_.link.host << ":"
+                                            << params_.link.port);
     bridge_ = std::make_unique<Bridge>(params_, vehicle_, rosLog);
   }
   bridge_->poll(steadyNow());

@@ -13,7 +13,7 @@
 #include <thread>
 #include <vector>
 
-#include <task_scheduler/goto_server.h>
+#include <goto_protocol/server.h>
 
 #include "fake_vehicle.h"
 #include "goto_bridge/bridge.h"
@@ -25,18 +25,18 @@ namespace
 namespace asio = boost::asio;
 using asio::ip::tcp;
 using boost::system::error_code;
-using task_scheduler::GotoPoint;
+using goto_protocol::GotoPoint;
 
 /// The fleet key of these tests, and a key file holding it.
-const task_scheduler::GotoKey kFleetKey = {1,  2,  3,  4,  5,  6,  7,  8,  9,  10, 11, 12, 13, 14, 15, 16,
-                                           17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32};
+const goto_protocol::GotoKey kFleetKey = {1,  2,  3,  4,  5,  6,  7,  8,  9,  10, 11, 12, 13, 14, 15, 16,
+                                          17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32};
 
 /// A key file with key in the test's temporary directory; its path.
-std::string writeKeyFile(const std::string& name, const task_scheduler::GotoKey& key)
+std::string writeKeyFile(const std::string& name, const goto_protocol::GotoKey& key)
 {
   const std::string path =
     ::testing::TempDir() + "goto_bridge_test_" + std::to_string(::getpid()) + "_" + name + ".key";
-  std::ofstream(path) << task_scheduler::keyHex(key) << "\n";
+  std::ofstream(path) << goto_protocol::keyHex(key) << "\n";
   return path;
 }
 
@@ -45,40 +45,40 @@ double steadyNow()
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-/// The scheduler's side: task_scheduler's own GotoServer, recording what the vehicle reports.
-class Scheduler : public task_scheduler::GotoServerHandler
+/// The scheduler's side: goto_protocol's GotoServer, recording what the vehicle reports.
+class Scheduler : public goto_protocol::GotoServerHandler
 {
 public:
   explicit Scheduler(int port = 0)
   {
-    task_scheduler::SchedulerParams params;
-    params.port = port;
-    server = std::make_unique<task_scheduler::GotoServer>(params, kFleetKey, *this);
+    goto_protocol::GotoServerOptions options;
+    options.port = port;
+    server = std::make_unique<goto_protocol::GotoServer>(kFleetKey, *this, options);
   }
 
   bool knownVehicle(const std::string& vehicle) override { return vehicle == "agv_1"; }
   void onConnected(const std::string&, bool resumed) override { events.push_back(resumed ? "resumed" : "new"); }
   void onDisconnected(const std::string&, const std::string&) override { events.push_back("disconnected"); }
-  std::string onArrived(const std::string&, const task_scheduler::ArrivedReport& r) override
+  std::string onArrived(const std::string&, const goto_protocol::ArrivedReport& r) override
   {
     reports.push_back("ARRIVED " + std::to_string(r.goto_seq) + " node " + std::to_string(r.node));
     return "";
   }
-  std::string onLifted(const std::string&, const task_scheduler::LiftedReport& r) override
+  std::string onLifted(const std::string&, const goto_protocol::LiftedReport& r) override
   {
     reports.push_back("LIFTED " + std::to_string(r.lift_seq) + (r.ok ? " ok" : " failed: " + r.reason));
     return "";
   }
-  void onPose(const std::string&, const task_scheduler::PoseReport&) override { ++poses; }
-  void onFault(const std::string&, const task_scheduler::FaultReport& r) override
+  void onPose(const std::string&, const goto_protocol::PoseReport&) override { ++poses; }
+  void onFault(const std::string&, const goto_protocol::FaultReport& r) override
   {
     reports.push_back("FAULT " + r.code + ": " + r.text);
   }
 
-  std::uint64_t go(task_scheduler::GotoNodeId node, std::vector<GotoPoint> path, bool stop = false,
+  std::uint64_t go(goto_protocol::GotoNodeId node, std::vector<GotoPoint> path, bool stop = false,
                    double yaw = std::nan(""))
   {
-    task_scheduler::MoveCommand c;
+    goto_protocol::MoveCommand c;
     c.node = node;
     c.path = std::move(path);
     c.x = c.path.back().x;
@@ -92,12 +92,12 @@ public:
   }
   std::uint64_t lift(bool up)
   {
-    task_scheduler::LiftCommand c;
+    goto_protocol::LiftCommand c;
     c.up = up;
     return server->send("agv_1", c);
   }
 
-  std::unique_ptr<task_scheduler::GotoServer> server;
+  std::unique_ptr<goto_protocol::GotoServer> server;
   std::vector<std::string> reports;
   std::vector<std::string> events;
   int poses = 0;
@@ -106,9 +106,9 @@ public:
 BridgeParams bridgeParams(unsigned short port)
 {
   BridgeParams p;
-  p.vehicle_id = "agv_1";
+  p.link.vehicle_id = "agv_1";
   p.fleet_key_file = writeKeyFile("fleet", kFleetKey);
-  p.port = port;
+  p.link.port = port;
   p.reconnect_min_s = 0.1;
   p.reconnect_max_s = 0.4;
   p.pose_period_s = 0.1;
@@ -167,7 +167,7 @@ TEST(BridgeTest, ConnectsWithItsOwnKeyFile)
   FakeVehicle vehicle;
   BridgeParams params = bridgeParams(scheduler.server->port());
   params.fleet_key_file = "";
-  params.key_file = writeKeyFile("agv_1", task_scheduler::deriveVehicleKey(kFleetKey, "agv_1"));
+  params.key_file = writeKeyFile("agv_1", goto_protocol::deriveVehicleKey(kFleetKey, "agv_1"));
   Bridge bridge(params, vehicle);
   ASSERT_TRUE(runUntil(&scheduler, bridge, vehicle, [&] { return scheduler.server->connected("agv_1"); }));
   scheduler.go(12, {{0, 0}, {1, 0}}, true);
@@ -181,7 +181,7 @@ TEST(BridgeTest, AnotherVehiclesKeyIsRefused)
   FakeVehicle vehicle;
   BridgeParams params = bridgeParams(scheduler.server->port());
   params.fleet_key_file = "";
-  params.key_file = writeKeyFile("agv_2", task_scheduler::deriveVehicleKey(kFleetKey, "agv_2"));
+  params.key_file = writeKeyFile("agv_2", goto_protocol::deriveVehicleKey(kFleetKey, "agv_2"));
   Bridge bridge(params, vehicle);
   EXPECT_FALSE(runUntil(
     &scheduler, bridge, vehicle, [&] { return scheduler.server->connected("agv_1"); }, 1.0));
@@ -394,8 +394,8 @@ TEST(BridgeTest, ASilentSchedulerTimesOutAndTheSessionResumes)
   FakeVehicle vehicle;
   vehicle.speed = 5.0;  // done before the link times out: the reports go out and their ACKs never come
   BridgeParams params = bridgeParams(raw.port());
-  params.heartbeat_period_s = 0.2;
-  params.heartbeat_timeout_s = 0.6;
+  params.link.heartbeat_period_s = 0.2;
+  params.link.heartbeat_timeout_s = 0.6;
   params.pose_period_s = 100.0;  // one POSE per session: the seqs below stay predictable
   Bridge bridge(params, vehicle);
   std::vector<std::string> lines;
@@ -413,12 +413,12 @@ TEST(BridgeTest, ASilentSchedulerTimesOutAndTheSessionResumes)
                     });
   };
   const std::string nonce = "00112233445566778899aabbccddeeff";
-  const task_scheduler::GotoKey key = task_scheduler::deriveVehicleKey(kFleetKey, "agv_1");
+  const goto_protocol::GotoKey key = goto_protocol::deriveVehicleKey(kFleetKey, "agv_1");
   ASSERT_TRUE(runUntil(nullptr, bridge, vehicle, [&] { return raw.accept(); }));
   raw.write("0 CHALLENGE version=2 nonce=" + nonce);
   ASSERT_TRUE(collect("0 HELLO"));
   EXPECT_EQ(lines.front(),
-            "0 HELLO version=2 vehicle=agv_1 proof=" + task_scheduler::helloProof(key, nonce, "agv_1", "", ""));
+            "0 HELLO version=2 vehicle=agv_1 proof=" + goto_protocol::helloProof(key, nonce, "agv_1", "", ""));
   raw.write("0 WELCOME version=2 session=s1");
   raw.write("1 GOTO node=9 x=0.5 y=0 yaw=nan path=0,0;0.5,0 stop=1");
   raw.write("2 GOTO node=10 x=1 y=0 yaw=nan path=0.5,0;1,0 stop=1");
@@ -431,7 +431,7 @@ TEST(BridgeTest, ASilentSchedulerTimesOutAndTheSessionResumes)
   raw.write("0 CHALLENGE version=2 nonce=" + nonce);
   ASSERT_TRUE(collect("0 HELLO"));
   EXPECT_EQ(lines.front(), "0 HELLO version=2 vehicle=agv_1 session=s1 last_seq=2 proof=" +
-                             task_scheduler::helloProof(key, nonce, "agv_1", "s1", "2"));
+                             goto_protocol::helloProof(key, nonce, "agv_1", "s1", "2"));
   // Resuming: the scheduler had processed the POSE (vehicle seq 1) only; the rest is resent, in order.
   lines.clear();
   raw.write("0 WELCOME version=2 session=s1 resume=1");

@@ -14,7 +14,7 @@ class FakeVehicle : public VehicleInterface
 public:
   struct PathCall
   {
-    std::vector<task_scheduler::GotoPoint> points;
+    std::vector<goto_protocol::GotoPoint> points;
     double final_yaw = 0.0;
     bool precise = false;
     double time = 0.0;
@@ -65,7 +65,7 @@ public:
 
   bool ready() const override { return is_ready; }
 
-  void followPath(const std::vector<task_scheduler::GotoPoint>& points, double final_yaw, bool precise) override
+  void followPath(const std::vector<goto_protocol::GotoPoint>& points, double final_yaw, bool precise) override
   {
     paths.push_back({points, final_yaw, precise, now_});
     path_ = points;
@@ -93,9 +93,9 @@ public:
   RequestState liftState() const override { return lift_state_; }
   std::string liftFailure() const override { return lift_failure_; }
 
-  bool pose(task_scheduler::PoseReport& pose) const override
+  bool pose(goto_protocol::PoseReport& pose) const override
   {
-    const task_scheduler::GotoPoint p = here();
+    const goto_protocol::GotoPoint p = here();
     pose.x = p.x;
     pose.y = p.y;
     pose.yaw = 0.0;
@@ -103,7 +103,7 @@ public:
   }
 
   /// Where along the latest path the vehicle is.
-  task_scheduler::GotoPoint here() const
+  goto_protocol::GotoPoint here() const
   {
     if (path_.empty())
       return {0.0, 0.0};
@@ -121,7 +121,7 @@ public:
   bool moving() const { return path_state_ == RequestState::Active; }
 
 private:
-  std::vector<task_scheduler::GotoPoint> path_;
+  std::vector<goto_protocol::GotoPoint> path_;
   double length_ = 0.0;
   double progress_ = 0.0;
   RequestState path_state_ = RequestState::Idle;

@@ -22,7 +22,7 @@
     <param name="port" value="$(arg port)"/>
     <param name="journal_file" value="$(arg journal_file)"/>
     <!-- goto_key local prints the local key's path, creating the key first: before any node starts. -->
-    <param if="$(eval fleet_key_file == '')" name="fleet_key_file" command="$(find task_scheduler)/scripts/goto_key local"/>
+    <param if="$(eval fleet_key_file == '')" name="fleet_key_file" command="$(find goto_protocol)/scripts/goto_key local"/>
     <param unless="$(eval fleet_key_file == '')" name="fleet_key_file" value="$(arg fleet_key_file)"/>
   </node>
 </launch>

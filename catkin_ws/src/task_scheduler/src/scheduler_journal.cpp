@@ -1,6 +1,6 @@
 #include "task_scheduler/scheduler_journal.h"
 
-#include "task_scheduler/goto_message.h"
+#include "goto_protocol/message.h"
 
 #include <unistd.h>
 
@@ -19,7 +19,7 @@ namespace
 /// "%" alone, so that every field is at least one character and fields split on single spaces.
 std::string encodeField(const std::string& field)
 {
-  return field.empty() ? "%" : percentEncode(field);
+  return field.empty() ? "%" : goto_protocol::percentEncode(field);
 }
 
 bool decodeField(const std::string& token, std::string& field)
@@ -29,7 +29,7 @@ bool decodeField(const std::string& token, std::string& field)
     field.clear();
     return true;
   }
-  return percentDecode(token, field);
+  return goto_protocol::percentDecode(token, field);
 }
 
 [[noreturn]] void fail(const JournalRecord& record, const std::string& what)

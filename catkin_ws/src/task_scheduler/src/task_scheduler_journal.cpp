@@ -20,6 +20,16 @@ bool flag(const JournalRecord& record, std::size_t i)
   return value == 1;
 }
 
+goto_protocol::GotoServerOptions serverOptions(const SchedulerParams& params)
+{
+  goto_protocol::GotoServerOptions options;
+  options.address = params.address;
+  options.port = params.port;
+  options.heartbeat_timeout_s = params.heartbeat_timeout_s;
+  options.max_line_bytes = static_cast<std::size_t>(std::max(0, params.max_line_bytes));
+  return options;
+}
+
 }  // namespace
 
 void TaskSchedulerRos::startRun()
@@ -38,16 +48,16 @@ void TaskSchedulerRos::startRun()
     throw std::runtime_error(records.front().where +
                              ": the journal is of another run (vehicles/supervisor/nodes x arcs " +
                              records.front().text(2) + ", here " + fleet + "): remove it to start afresh");
-  SchedulerParams server_params = params_.scheduler;
-  if (!records.empty() && server_params.port == 0)
+  goto_protocol::GotoServerOptions server_options = serverOptions(params_.scheduler);
+  if (!records.empty() && server_options.port == 0)
   {
     // The vehicles reconnect where they were connected.
     const std::uint64_t port = records.front().count(1);
     if (port == 0 || port > 65535)
       throw std::runtime_error(records.front().where + ": port " + std::to_string(port) + " is not a port");
-    server_params.port = static_cast<int>(port);
+    server_options.port = static_cast<int>(port);
   }
-  server_ = std::make_unique<GotoServer>(server_params, params_.fleet_key, *this);
+  server_ = std::make_unique<goto_protocol::GotoServer>(params_.fleet_key, *this, server_options);
   if (!params_.journal_file.empty())
     journal_ = std::make_unique<JournalWriter>(params_.journal_file);
   if (records.empty())
@@ -156,17 +166,18 @@ void TaskSchedulerRos::replayInput(const JournalRecord& record)
   else if (kind == "arrived")
   {
     record.expectFields(4);
-    takeArrived(record.text(1), ArrivedReport{record.count(2), 0, record.number(3)});
+    takeArrived(record.text(1), goto_protocol::ArrivedReport{record.count(2), 0, record.number(3)});
   }
   else if (kind == "lifted")
   {
     record.expectFields(6);
-    takeLifted(record.text(1), LiftedReport{record.count(2), flag(record, 3), record.text(5), record.number(4)});
+    takeLifted(record.text(1),
+               goto_protocol::LiftedReport{record.count(2), flag(record, 3), record.text(5), record.number(4)});
   }
   else if (kind == "fault")
   {
     record.expectFields(4);
-    takeFault(record.text(1), FaultReport{record.text(2), record.text(3)});
+    takeFault(record.text(1), goto_protocol::FaultReport{record.text(2), record.text(3)});
   }
   else if (kind == "silence")
   {

@@ -77,12 +77,12 @@ SchedulerNodeParams loadSchedulerNodeParams(const ros::NodeHandle& private_nh)
       !(params.report_time_tolerance_s > 0.0 && params.report_time_tolerance_s <= ReportClock::kMaxToleranceS))
     invalid = "report_time_tolerance_s: must be in (0, " + std::to_string(ReportClock::kMaxToleranceS) + "]";
   if (invalid.empty() && params.fleet_key_file.empty())
-    invalid = "fleet_key_file: required (the GoTo fleet key; `rosrun task_scheduler goto_key new <file>` makes one)";
+    invalid = "fleet_key_file: required (the GoTo fleet key; `rosrun goto_protocol goto_key new <file>` makes one)";
   if (invalid.empty())
   {
     try
     {
-      params.fleet_key = loadKeyFile(params.fleet_key_file);
+      params.fleet_key = goto_protocol::loadKeyFile(params.fleet_key_file);
     }
     catch (const std::exception& e)
     {
@@ -428,7 +428,7 @@ void TaskSchedulerRos::takeReport(const std::string& vehicle, double time)
   publishStates();
 }
 
-std::string TaskSchedulerRos::onArrived(const std::string& vehicle, const ArrivedReport& report)
+std::string TaskSchedulerRos::onArrived(const std::string& vehicle, const goto_protocol::ArrivedReport& report)
 {
   const std::string refusal = checkReport(vehicle, "ARRIVED: GOTO", report.goto_seq, false, report.time);
   if (!refusal.empty())
@@ -439,13 +439,13 @@ std::string TaskSchedulerRos::onArrived(const std::string& vehicle, const Arrive
   return "";
 }
 
-void TaskSchedulerRos::takeArrived(const std::string& vehicle, const ArrivedReport& report)
+void TaskSchedulerRos::takeArrived(const std::string& vehicle, const goto_protocol::ArrivedReport& report)
 {
   takeReport(vehicle, report.time);
   guarded("arrival report of " + vehicle, [&] { scheduler_->onArrived(vehicle, report.goto_seq, now()); });
 }
 
-std::string TaskSchedulerRos::onLifted(const std::string& vehicle, const LiftedReport& report)
+std::string TaskSchedulerRos::onLifted(const std::string& vehicle, const goto_protocol::LiftedReport& report)
 {
   const std::string refusal = checkReport(vehicle, "LIFTED: LIFT", report.lift_seq, true, report.time);
   if (!refusal.empty())
@@ -456,7 +456,7 @@ std::string TaskSchedulerRos::onLifted(const std::string& vehicle, const LiftedR
   return "";
 }
 
-void TaskSchedulerRos::takeLifted(const std::string& vehicle, const LiftedReport& report)
+void TaskSchedulerRos::takeLifted(const std::string& vehicle, const goto_protocol::LiftedReport& report)
 {
   takeReport(vehicle, report.time);
   guarded("lift report of " + vehicle,
@@ -464,17 +464,17 @@ void TaskSchedulerRos::takeLifted(const std::string& vehicle, const LiftedReport
   publishStates();
 }
 
-void TaskSchedulerRos::onFault(const std::string& vehicle, const FaultReport& report)
+void TaskSchedulerRos::onFault(const std::string& vehicle, const goto_protocol::FaultReport& report)
 {
   const InputTime input = journalInput("fault", {vehicle, report.code, report.text});
   takeFault(vehicle, report);
 }
 
-void TaskSchedulerRos::takeFault(const std::string& vehicle, const FaultReport& report)
+void TaskSchedulerRos::takeFault(const std::string& vehicle, const goto_protocol::FaultReport& report)
 {
   ROS_ERROR_STREAM("task_scheduler: " << vehicle << " reports fault " << report.code << ": " << report.text
                                       << "; it is retired: its missions go to the others");
-  // It stopped and dropped its commands (docs/goto_protocol.md section 7): taken as broken down for good.
+  // It stopped and dropped its commands (goto_protocol/README.md section 7): taken as broken down for good.
   const std::string reason = "FAULT " + report.code + (report.text.empty() ? "" : ": " + report.text);
   guarded("fault of " + vehicle, [&] { scheduler_->retire(vehicle, reason, now()); });
   publishStates();
@@ -496,7 +496,7 @@ std::uint64_t TaskSchedulerRos::sendGoto(const GotoCommand& command)
 {
   if (replay_)
     return journalSent(0);
-  MoveCommand move;
+  goto_protocol::MoveCommand move;
   move.node = command.node;
   for (const map_processing::Point2& p : command.path)
     move.path.push_back({p.x, p.y});
@@ -516,7 +516,7 @@ std::uint64_t TaskSchedulerRos::sendLift(const std::string& vehicle, bool up)
 {
   if (replay_)
     return journalSent(0);
-  LiftCommand lift;
+  goto_protocol::LiftCommand lift;
   lift.up = up;
   std::string error;
   const std::uint64_t seq = server_->send(vehicle, lift, &error);

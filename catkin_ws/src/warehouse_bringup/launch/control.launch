@@ -27,7 +27,7 @@
   <arg name="goto_address" default="127.0.0.1" doc="the address the GoTo server listens on; 0.0.0.0: every interface"/>
   <arg name="port" default="0" doc="the GoTo port; 0: a free one, which the vehicles read from /task_scheduler/bound_port"/>
   <arg name="fleet_key_file" default="" doc="the GoTo fleet key file; empty: a local one, $ROS_HOME/goto_fleet.key,
-       created if absent (task_scheduler/scripts/goto_key): give the path whenever the fleet runs elsewhere"/>
+       created if absent (goto_protocol/scripts/goto_key): give the path whenever the fleet runs elsewhere"/>
   <arg name="exit_when_done" default="true" doc="warehouse_status ends the launch once every pallet is delivered"/>
   <arg name="use_sim_time" default="true" doc="both simulators publish /clock; a real fleet: false"/>
   <arg name="headless" default="true"/>

@@ -30,7 +30,7 @@
        GoTo port (a test may publish it there itself once it is ready for the fleet)"/>
   <arg name="exit_when_done" default="true"/>
   <arg name="fleet_key_file" default="" doc="the GoTo fleet key file, for the scheduler and the simulated vehicles;
-       empty: a local one, $ROS_HOME/goto_fleet.key, created if absent (task_scheduler/scripts/goto_key)"/>
+       empty: a local one, $ROS_HOME/goto_fleet.key, created if absent (goto_protocol/scripts/goto_key)"/>
   <arg name="faults" default="" doc="des: vehicles that drive slower, stop a while, lose their link a while, restart their bridge or break down for good, agv_2:slow=0.5,agv_3:pause=150+100,agv_2:offline=100+20,agv_1:restart=60+20,agv_4:break=300"/>
   <arg name="des_sync_timeout_s" default="10" doc="des: how long (wall s) virtual time waits for the control side's
        answer before it goes on without"/>

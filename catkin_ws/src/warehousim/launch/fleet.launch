@@ -32,7 +32,7 @@
     <param name="sync_timeout_s" value="$(arg sync_timeout_s)"/>
     <param name="load_length" value="$(arg load_length)"/>
     <param name="load_width" value="$(arg load_width)"/>
-    <param if="$(arg local_key)" name="fleet_key_file" command="$(find task_scheduler)/scripts/goto_key local"/>
+    <param if="$(arg local_key)" name="fleet_key_file" command="$(find goto_protocol)/scripts/goto_key local"/>
     <param unless="$(arg local_key)" name="fleet_key_file" value="$(arg fleet_key_file)"/>
   </node>
 </launch>

@@ -1,7 +1,7 @@
 #include "warehousim/batch_run.h"
 
+#include <goto_protocol/message.h>
 #include <mission_planner/mission_planner.h>
-#include <task_scheduler/goto_message.h>
 #include <task_scheduler/resource_well_formed.h>
 #include <task_scheduler/task_scheduler.h>
 
@@ -22,7 +22,7 @@ namespace warehousim
 {
 namespace
 {
-constexpr int kWireDecimals = 3;  ///< metres on the GoTo wire (docs/goto_protocol.md; GotoServer sends paths so)
+constexpr int kWireDecimals = 3;  ///< metres on the GoTo wire (goto_protocol/README.md; GotoServer sends paths so)
 
 /// The scheduler's commands, straight into the simulated vehicles: their paths as the GoTo wire carries them
 /// (to the millimetre), so that a batch run takes the same decisions as a run through TCP and the ROS graph.
@@ -38,8 +38,8 @@ public:
     map_processing::Polyline path = command.path;
     for (map_processing::Point2& p : path)
     {
-      task_scheduler::parseNumber(task_scheduler::formatNumber(p.x, kWireDecimals), p.x);
-      task_scheduler::parseNumber(task_scheduler::formatNumber(p.y, kWireDecimals), p.y);
+      goto_protocol::parseNumber(goto_protocol::formatNumber(p.x, kWireDecimals), p.x);
+      goto_protocol::parseNumber(goto_protocol::formatNumber(p.y, kWireDecimals), p.y);
     }
     const std::size_t v = index_.at(command.vehicle);
     PathCommand goal{command.node, std::move(path), command.stop, ++seq_};

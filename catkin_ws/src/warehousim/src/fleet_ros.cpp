@@ -27,23 +27,23 @@ double steadyNow()
 }  // namespace
 
 /// One vehicle's GoTo session: commands go into the world, the world's reports go out.
-class FleetRos::VehicleSession : public task_scheduler::GotoClientHandler
+class FleetRos::VehicleSession : public goto_protocol::GotoClientHandler
 {
 public:
   VehicleSession(SimWorld& world, const map_processing::LaneGraph& graph, std::size_t vehicle,
-                 const FleetNodeParams& params, const task_scheduler::GotoKey& key, int port)
+                 const FleetNodeParams& params, const goto_protocol::GotoKey& key, int port)
     : world_(world), graph_(graph), vehicle_(vehicle)
   {
-    task_scheduler::GotoClientOptions options;
+    goto_protocol::GotoClientOptions options;
     options.vehicle_id = world.vehicleName(vehicle);
     options.host = params.host;
     options.port = port;
     options.key = key;
-    client_ = std::make_unique<task_scheduler::GotoClient>(options, *this);
+    client_ = std::make_unique<goto_protocol::GotoClient>(options, *this);
   }
   /// The client first, while this handler is whole: closing the link may still call it.
   ~VehicleSession() override { client_.reset(); }
-  void onGoto(std::uint64_t seq, const task_scheduler::MoveCommand& command) override
+  void onGoto(std::uint64_t seq, const goto_protocol::MoveCommand& command) override
   {
     ++commands_;
     if (command.node >= graph_.nodes().size())
@@ -55,13 +55,13 @@ public:
     }
     PathCommand path;
     path.target = static_cast<NodeId>(command.node);
-    for (const task_scheduler::GotoPoint& p : command.path)
+    for (const goto_protocol::GotoPoint& p : command.path)
       path.path.push_back({p.x, p.y});
     path.stop = command.stop;
     path.ref = seq;
     world_.goTo(vehicle_, std::move(path));
   }
-  void onLift(std::uint64_t seq, const task_scheduler::LiftCommand& command) override
+  void onLift(std::uint64_t seq, const goto_protocol::LiftCommand& command) override
   {
     ++commands_;
     world_.lift(vehicle_, command.up, seq);
@@ -96,7 +96,7 @@ public:
     ROS_ERROR_STREAM("warehousim: " << world_.vehicleName(vehicle_) << ": HELLO refused: " << reason);
   }
   void onNotice(const std::string& text) override { ROS_DEBUG_STREAM(world_.vehicleName(vehicle_) << ": " << text); }
-  task_scheduler::GotoClient& client() { return *client_; }
+  goto_protocol::GotoClient& client() { return *client_; }
   /// Notes the seq of a report sent, for a refusal to name it.
   void sent(std::uint64_t seq) { reports_.insert(seq); }
   /// Commands received since the last call.
@@ -115,7 +115,7 @@ private:
   std::size_t established_ = 0;  ///< sessions established
   bool lost_session_ = false;
   std::set<std::uint64_t> reports_;  ///< seqs of the reports sent in this session
-  std::unique_ptr<task_scheduler::GotoClient> client_;
+  std::unique_ptr<goto_protocol::GotoClient> client_;
 };
 
 FleetNodeParams loadFleetNodeParams(const ros::NodeHandle& private_nh)
@@ -155,7 +155,7 @@ FleetNodeParams loadFleetNodeParams(const ros::NodeHandle& private_nh)
   {
     try
     {
-      params.fleet_key = task_scheduler::loadKeyFile(params.fleet_key_file);
+      params.fleet_key = goto_protocol::loadKeyFile(params.fleet_key_file);
     }
     catch (const std::exception& e)
     {
@@ -204,12 +204,12 @@ void FleetRos::onGraph(const warehouse_msgs::WarehouseGraph& message)
     const std::string name = world_->vehicleName(v);
     if (params_.key_dir.empty())
     {
-      keys_.push_back(task_scheduler::deriveVehicleKey(params_.fleet_key, name));
+      keys_.push_back(goto_protocol::deriveVehicleKey(params_.fleet_key, name));
       continue;
     }
     try
     {
-      keys_.push_back(task_scheduler::loadKeyFile(params_.key_dir + "/" + name + ".key"));
+      keys_.push_back(goto_protocol::loadKeyFile(params_.key_dir + "/" + name + ".key"));
     }
     catch (const std::exception& e)  // out of ros::spin(): the node stops with this
     {
@@ -405,7 +405,7 @@ bool FleetRos::statesCaughtUp() const
       links.push_back({world_->vehicleName(v), sent_[v], 0, false, broken_[v] != 0, true});
       continue;
     }
-    const task_scheduler::GotoClient& client = sessions_[v]->client();
+    const goto_protocol::GotoClient& client = sessions_[v]->client();
     links.push_back({world_->vehicleName(v), sent_[v], client.commandsReceived(), client.connected(), broken_[v] != 0});
   }
   return warehousim::statesCaughtUp(states, links);

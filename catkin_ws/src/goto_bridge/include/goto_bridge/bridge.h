@@ -1,6 +1,6 @@
 #pragma once
-/// The on-vehicle end of the GoTo link (docs/goto_protocol.md section 7), ROS-free: GOTO and LIFT
-/// commands from task_scheduler's GotoClient are queued and executed in order on a VehicleInterface;
+/// The on-vehicle end of the GoTo link (goto_protocol/README.md section 7), ROS-free: GOTO and LIFT
+/// commands from goto_protocol's GotoClient are queued and executed in order on a VehicleInterface;
 /// arrivals, lift results, poses and faults go back. Consecutive GOTOs are chained into one path so
 /// the vehicle drives through their junctions; a GOTO with stop=1 or a heading ends the chain with a
 /// stop. The link may drop at any time: the vehicle finishes what it has and stops at its end, the
@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include <task_scheduler/goto_client.h>
+#include <goto_protocol/client.h>
 
 #include "goto_bridge/bridge_params.h"
 #include "goto_bridge/vehicle_interface.h"
@@ -22,7 +22,7 @@ namespace goto_bridge
 /// Worth a log line: what the bridge did and what the link said. level: 0 info, 1 warning.
 using BridgeLog = std::function<void(int level, const std::string& text)>;
 
-class Bridge : private task_scheduler::GotoClientHandler
+class Bridge : private goto_protocol::GotoClientHandler
 {
 public:
   /// @throws std::invalid_argument if params.validate() finds a problem
@@ -39,29 +39,29 @@ public:
   /// A path or lift is being executed.
   bool busy() const { return path_active_ || lift_active_; }
   /// The link, for tests and diagnostics (e.g. disconnect()).
-  task_scheduler::GotoClient& client() { return *client_; }
+  goto_protocol::GotoClient& client() { return *client_; }
 
 private:
   struct Command
   {
     std::uint64_t seq = 0;
     bool is_lift = false;
-    task_scheduler::MoveCommand move;
+    goto_protocol::MoveCommand move;
     bool up = false;
   };
   /// A GOTO inside the path being followed: where along it the GOTO ends.
   struct Leg
   {
     std::uint64_t seq = 0;
-    task_scheduler::GotoNodeId node = 0;
+    goto_protocol::GotoNodeId node = 0;
     double end_s = 0.0;
   };
 
   void onConnected(bool resumed) override;
   void onDisconnected(const std::string& reason) override;
   void onRefused(const std::string& reason) override;
-  void onGoto(std::uint64_t seq, const task_scheduler::MoveCommand& command) override;
-  void onLift(std::uint64_t seq, const task_scheduler::LiftCommand& command) override;
+  void onGoto(std::uint64_t seq, const goto_protocol::MoveCommand& command) override;
+  void onLift(std::uint64_t seq, const goto_protocol::LiftCommand& command) override;
   void onPeerError(std::uint64_t ref, const std::string& reason) override;
   void onNotice(const std::string& text) override;
 
@@ -81,11 +81,11 @@ private:
   BridgeParams params_;
   VehicleInterface& vehicle_;
   BridgeLog log_;
-  std::unique_ptr<task_scheduler::GotoClient> client_;
+  std::unique_ptr<goto_protocol::GotoClient> client_;
   std::deque<Command> queue_;
   // The path being followed.
   bool path_active_ = false;
-  std::vector<task_scheduler::GotoPoint> points_;
+  std::vector<goto_protocol::GotoPoint> points_;
   std::vector<double> s_;    ///< cumulative length at each point
   std::deque<Leg> legs_;     ///< GOTOs of the path not yet reported ARRIVED
   bool chain_open_ = false;  ///< the last GOTO neither stops nor turns: more may be chained on

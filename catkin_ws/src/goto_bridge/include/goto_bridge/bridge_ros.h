@@ -26,7 +26,7 @@ public:
 
   /// agv_controller's follow_path and lift servers are up and it has published a pose.
   bool ready() const override;
-  void followPath(const std::vector<task_scheduler::GotoPoint>& points, double final_yaw, bool precise) override;
+  void followPath(const std::vector<goto_protocol::GotoPoint>& points, double final_yaw, bool precise) override;
   void stopPath() override;
   RequestState pathState() const override;
   double pathProgress() const override { return progress_; }
@@ -34,7 +34,7 @@ public:
   void lift(bool up) override;
   RequestState liftState() const override;
   std::string liftFailure() const override { return lift_failure_; }
-  bool pose(task_scheduler::PoseReport& pose) const override;
+  bool pose(goto_protocol::PoseReport& pose) const override;
 
 private:
   using FollowClient = actionlib::SimpleActionClient<warehouse_msgs::FollowPathAction>;
@@ -52,7 +52,7 @@ private:
   bool lift_sent_ = false;
   mutable std::string lift_failure_;
   bool have_pose_ = false;
-  task_scheduler::PoseReport pose_;
+  goto_protocol::PoseReport pose_;
   ros::WallTime pose_time_;
 };
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include <task_scheduler/goto_message.h>
+#include <goto_protocol/message.h>
 
 namespace goto_bridge
 {
@@ -29,7 +29,7 @@ public:
 
   /// Follows points (map frame, m) and stops at the last one; replaces the path being followed
   /// without stopping. final_yaw NaN: any heading. precise: a station stop.
-  virtual void followPath(const std::vector<task_scheduler::GotoPoint>& points, double final_yaw, bool precise) = 0;
+  virtual void followPath(const std::vector<goto_protocol::GotoPoint>& points, double final_yaw, bool precise) = 0;
   /// Drops the path being followed and stops.
   virtual void stopPath() = 0;
   virtual RequestState pathState() const = 0;
@@ -45,7 +45,7 @@ public:
   virtual std::string liftFailure() const = 0;
 
   /// The vehicle's pose in the map frame; false while unknown (not localised).
-  virtual bool pose(task_scheduler::PoseReport& pose) const = 0;
+  virtual bool pose(goto_protocol::PoseReport& pose) const = 0;
 };
 
 }  // namespace goto_bridge

@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "task_scheduler/goto_auth.h"
-#include "task_scheduler/goto_server.h"
+#include "goto_protocol/auth.h"
+#include "goto_protocol/server.h"
 #include "task_scheduler/planner_sync.h"
 #include "task_scheduler/report_clock.h"
 #include "task_scheduler/scheduler_journal.h"
@@ -37,10 +37,10 @@ struct SchedulerNodeParams
   /// s a report's time (a simulator's virtual time) may be off the node's ROS time; beyond, or
   /// earlier than the vehicle's previous report, the report is refused with an ERROR
   double report_time_tolerance_s = 600.0;
-  /// required: the fleet key file (64 hex digits); the vehicles' keys derive from it (goto_auth.h).
+  /// required: the fleet key file (64 hex digits); the vehicles' keys derive from it (goto_protocol/auth.h).
   /// The launch files create a local one under $ROS_HOME when none is given.
   std::string fleet_key_file;
-  GotoKey fleet_key{};  ///< read from fleet_key_file by loadSchedulerNodeParams
+  goto_protocol::GotoKey fleet_key{};  ///< read from fleet_key_file by loadSchedulerNodeParams
   /// The journal of every input taken (scheduler_journal.h); a node that starts and finds it replays it,
   /// and goes on where the one that died stopped (on its GoTo port). Relative: under the ROS log
   /// directory; the launch files name one per launch ($(anon)), so a new launch starts afresh.
@@ -53,18 +53,18 @@ struct SchedulerNodeParams
 /// @throws std::invalid_argument naming the parameter that is invalid (and the file, for the key)
 SchedulerNodeParams loadSchedulerNodeParams(const ros::NodeHandle& private_nh);
 
-class TaskSchedulerRos : public GotoServerHandler, public VehicleLink, public SchedulerListener
+class TaskSchedulerRos : public goto_protocol::GotoServerHandler, public VehicleLink, public SchedulerListener
 {
 public:
   TaskSchedulerRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh);
 
-  // GotoServerHandler
+  // goto_protocol::GotoServerHandler
   bool knownVehicle(const std::string& vehicle) override;
   void onConnected(const std::string& vehicle, bool resumed) override;
   void onDisconnected(const std::string& vehicle, const std::string& reason) override;
-  std::string onArrived(const std::string& vehicle, const ArrivedReport& report) override;
-  std::string onLifted(const std::string& vehicle, const LiftedReport& report) override;
-  void onFault(const std::string& vehicle, const FaultReport& report) override;
+  std::string onArrived(const std::string& vehicle, const goto_protocol::ArrivedReport& report) override;
+  std::string onLifted(const std::string& vehicle, const goto_protocol::LiftedReport& report) override;
+  void onFault(const std::string& vehicle, const goto_protocol::FaultReport& report) override;
   void onNotice(const std::string& peer, const std::string& text) override;
   // VehicleLink
   std::uint64_t sendGoto(const GotoCommand& command) override;
@@ -106,9 +106,9 @@ private:
   void takeStatus(const warehouse_msgs::MissionStatus& message);
   void takeConnected(const std::string& vehicle, bool resumed);
   void takeDisconnected(const std::string& vehicle, const std::string& reason);
-  void takeArrived(const std::string& vehicle, const ArrivedReport& report);
-  void takeLifted(const std::string& vehicle, const LiftedReport& report);
-  void takeFault(const std::string& vehicle, const FaultReport& report);
+  void takeArrived(const std::string& vehicle, const goto_protocol::ArrivedReport& report);
+  void takeLifted(const std::string& vehicle, const goto_protocol::LiftedReport& report);
+  void takeFault(const std::string& vehicle, const goto_protocol::FaultReport& report);
   /// The vehicles, idle at their docks and offline until their sessions start.
   void addFleet();
 
@@ -141,7 +141,7 @@ private:
   ros::NodeHandle private_nh_;
   std::unique_ptr<map_processing::LaneGraph> graph_;
   std::unique_ptr<TaskScheduler> scheduler_;
-  std::unique_ptr<GotoServer> server_;
+  std::unique_ptr<goto_protocol::GotoServer> server_;
   std::set<int> deliverable_;
   PlannerSync sync_;
   /// Assignments that came before the mission status of the same answer (held until it comes).

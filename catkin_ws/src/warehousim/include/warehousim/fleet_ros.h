@@ -9,8 +9,8 @@
 /// answered the states' revision (PlannerSync), and a poll of every link has brought nothing new
 /// (statesCaughtUp, lock_step.h). Time moves on only then, so decisions land on the instant that
 /// caused them and the run takes the same decisions as the batch run for the same seed.
+#include <goto_protocol/client.h>
 #include <ros/ros.h>
-#include <task_scheduler/goto_client.h>
 #include <warehouse_msgs/MissionStatus.h>
 #include <warehouse_msgs/VehicleStateArray.h>
 #include <warehouse_msgs/WarehouseGraph.h>
@@ -40,7 +40,7 @@ struct FleetNodeParams
   /// `<vehicle id>.key` each (`goto_key derive`), for a simulator that must not hold the fleet key.
   std::string fleet_key_file;
   std::string key_dir;
-  task_scheduler::GotoKey fleet_key{};  ///< read from fleet_key_file by loadFleetNodeParams
+  goto_protocol::GotoKey fleet_key{};  ///< read from fleet_key_file by loadFleetNodeParams
   /// wall s the lock-step waits at most for the control side to answer before time goes on anyway
   /// (with a warning): a control side that stopped answering must not hang the simulation
   double sync_timeout_s = 10.0;
@@ -105,7 +105,7 @@ private:
   std::unique_ptr<map_processing::LaneGraph> graph_;
   std::unique_ptr<SimWorld> world_;
   std::unique_ptr<Monitor> monitor_;
-  std::vector<task_scheduler::GotoKey> keys_;  ///< per vehicle, read once the fleet's size is known
+  std::vector<goto_protocol::GotoKey> keys_;  ///< per vehicle, read once the fleet's size is known
   std::vector<std::unique_ptr<VehicleSession>> sessions_;
   warehouse_msgs::VehicleStateArray last_states_;
   warehouse_msgs::MissionStatus last_status_;       ///< the planner's: which missions it reported undeliverable

@@ -1,16 +1,15 @@
 #pragma once
-/// The scheduler's end of the GoTo link (docs/goto_protocol.md): a TCP server, one session per
-/// vehicle, polled from one thread. Asio lives in the .cpp only.
+/// The scheduler's end of the GoTo link (README.md): a TCP server, one session per vehicle, polled
+/// from one thread. Asio lives in the .cpp only.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
 
-#include "task_scheduler/goto_auth.h"
-#include "task_scheduler/goto_message.h"
-#include "task_scheduler/scheduler_params.h"
+#include "goto_protocol/auth.h"
+#include "goto_protocol/message.h"
 
-namespace task_scheduler
+namespace goto_protocol
 {
 /// What the scheduler implements to hear from its vehicles. Every callback runs inside
 /// GotoServer::poll(), after the network work of that call; callbacks other than knownVehicle may
@@ -42,15 +41,19 @@ public:
   virtual void onNotice(const std::string& /*peer*/, const std::string& /*text*/) {}
 };
 
-/// Limits and timing beyond SchedulerParams (address, port, heartbeat_timeout_s, max_line_bytes).
+/// Where the server listens, its timing and its limits.
 struct GotoServerOptions
 {
-  double heartbeat_period_s = 1.0;         ///< HEARTBEAT after this long with nothing sent
-  std::size_t max_output_bytes = 1 << 20;  ///< per connection; a vehicle letting more pile up is dropped
-  std::size_t max_unacked = 256;           ///< per vehicle; send() fails beyond
-  std::size_t max_connections = 64;        ///< further connections are REFUSED
-  double close_linger_s = 1.0;             ///< a closing connection's last words get this long to drain
-  std::string session_epoch;               ///< prefix of session ids; empty: random per server
+  std::string address = "127.0.0.1";               ///< address to listen on (loopback by default)
+  int port = 7373;                                 ///< TCP port, 0..65535; 0: an ephemeral one (see GotoServer::port())
+  double heartbeat_timeout_s = 3.0;                ///< a vehicle silent this long has lost its session
+  std::size_t max_line_bytes = kGotoMaxLineBytes;  ///< longest line accepted, newline included
+  double heartbeat_period_s = 1.0;                 ///< HEARTBEAT after this long with nothing sent
+  std::size_t max_output_bytes = 1 << 20;          ///< per connection; a vehicle letting more pile up is dropped
+  std::size_t max_unacked = 256;                   ///< per vehicle; send() fails beyond
+  std::size_t max_connections = 64;                ///< further connections are REFUSED
+  double close_linger_s = 1.0;                     ///< a closing connection's last words get this long to drain
+  std::string session_epoch;                       ///< prefix of session ids; empty: random per server
 };
 
 /// The GoTo TCP server. Never blocks and never throws after construction: a malformed, oversized or
@@ -58,13 +61,12 @@ struct GotoServerOptions
 class GotoServer
 {
 public:
-  /// Listens on params.address:params.port; port 0 picks an ephemeral port (see port()). Every
-  /// connection is challenged; only a HELLO proven with the vehicle's key derived from fleet_key
-  /// (goto_auth.h) gets a session, any other is REFUSED without touching that vehicle's session.
-  /// @throws std::invalid_argument on invalid params or options, or a zero fleet_key (naming the field)
+  /// Listens on options.address:options.port. Every connection is challenged; only a HELLO proven
+  /// with the vehicle's key derived from fleet_key (auth.h) gets a session, any other is REFUSED
+  /// without touching that vehicle's session.
+  /// @throws std::invalid_argument on invalid options or a zero fleet_key (naming the field)
   /// @throws std::runtime_error if it cannot listen (bad address, port in use)
-  GotoServer(const SchedulerParams& params, const GotoKey& fleet_key, GotoServerHandler& handler,
-             const GotoServerOptions& options = GotoServerOptions());
+  GotoServer(const GotoKey& fleet_key, GotoServerHandler& handler, const GotoServerOptions& options);
   ~GotoServer();
   GotoServer(const GotoServer&) = delete;
   GotoServer& operator=(const GotoServer&) = delete;
@@ -100,4 +102,4 @@ private:
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace task_scheduler
+}  // namespace goto_protocol

@@ -1,11 +1,11 @@
-#include "task_scheduler/goto_session.h"
+#include "goto_protocol/session.h"
 
 #include <algorithm>
 #include <cstring>
 #include <limits>
 #include <utility>
 
-namespace task_scheduler
+namespace goto_protocol
 {
 namespace
 {
@@ -401,7 +401,7 @@ void GotoSession::handleHello(const ParseResult& parsed)
 std::string GotoSession::checkProof(const HelloMessage& hello, const GotoMessage& message) const
 {
   if (hello.proof.empty())
-    return "no proof (version " + std::to_string(kGotoVersion) + " requires proof=, see docs/goto_protocol.md)";
+    return "no proof (version " + std::to_string(kGotoVersion) + " requires proof=, see goto_protocol/README.md)";
   // The proof covers the resume request as it is on the wire, so that it cannot be altered.
   const std::string* session = message.find("session");
   const std::string* last_seq = message.find("last_seq");
@@ -617,4 +617,4 @@ void GotoSession::establish(bool resumed)
   pump(now_);
 }
 
-}  // namespace task_scheduler
+}  // namespace goto_protocol

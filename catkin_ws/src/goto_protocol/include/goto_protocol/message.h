@@ -1,5 +1,5 @@
 #pragma once
-/// The GoTo protocol's codec (docs/goto_protocol.md): one message per line, `<seq> <TYPE> key=value ...`.
+/// The GoTo protocol's codec (goto_protocol/README.md): one message per line, `<seq> <TYPE> key=value ...`.
 /// Nothing here throws on bad input or keeps state: parseLine and the fromMessage functions return
 /// error texts, which the session sends back in an ERROR reply.
 #include <cstddef>
@@ -10,7 +10,7 @@
 #include <variant>
 #include <vector>
 
-namespace task_scheduler
+namespace goto_protocol
 {
 /// The protocol version this code speaks (CHALLENGE, HELLO and WELCOME `version=`). 2: the vehicle
 /// proves its key in HELLO; a version-1 peer is refused.
@@ -134,7 +134,7 @@ private:
   std::string error_;
 };
 
-// Typed messages, one struct per message type (docs/goto_protocol.md section 3).
+// Typed messages, one struct per message type (goto_protocol/README.md section 3).
 
 /// Scheduler -> vehicle, the first message of a connection: the nonce the HELLO's proof must cover.
 struct ChallengeMessage
@@ -151,7 +151,7 @@ struct HelloMessage
   std::string session;         ///< when resuming: the session id of the last WELCOME; else empty
   bool resume = false;         ///< last_seq present: the vehicle asks to resume its session
   std::uint64_t last_seq = 0;  ///< resume: the last scheduler seq the vehicle processed
-  std::string proof;           ///< 64 hex digits: helloProof (goto_auth.h); empty: none (refused)
+  std::string proof;           ///< 64 hex digits: helloProof (auth.h); empty: none (refused)
 };
 
 /// Scheduler -> vehicle, the answer to an accepted HELLO.
@@ -288,4 +288,4 @@ std::string decodeFromVehicle(const GotoMessage& message, GotoPayload& payload);
 /// Decodes a data message the scheduler may send (GOTO, LIFT); "" or the error.
 std::string decodeFromScheduler(const GotoMessage& message, GotoPayload& payload);
 
-}  // namespace task_scheduler
+}  // namespace goto_protocol

@@ -1,4 +1,4 @@
-/// libFuzzer harness of the scheduler side of a GoTo session (docs/goto_protocol.md).
+/// libFuzzer harness of the scheduler side of a GoTo session (goto_protocol/README.md).
 /// Input: lines; the first byte of each is a command, the rest its bytes:
 ///   byte % 8 = 0..2 receive the rest and a '\n', 3 a HELLO proven with the vehicle's key (agv_1 or
 ///   agv_2 by the rest's length; resuming its session if the rest starts with an odd byte), 4 receive
@@ -13,10 +13,10 @@
 #include <memory>
 #include <string>
 
-#include "task_scheduler/goto_auth.h"
-#include "task_scheduler/goto_session.h"
+#include "goto_protocol/auth.h"
+#include "goto_protocol/session.h"
 
-namespace ts = task_scheduler;
+namespace ts = goto_protocol;
 
 namespace
 {

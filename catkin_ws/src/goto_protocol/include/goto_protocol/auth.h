@@ -1,5 +1,5 @@
 #pragma once
-/// Vehicle authentication on the GoTo link (docs/goto_protocol.md section 5): keys, their files,
+/// Vehicle authentication on the GoTo link (goto_protocol/README.md section 5): keys, their files,
 /// challenges and HELLO proofs. One fleet key (32 random bytes) lives with the scheduler; each
 /// vehicle's key is derived from it, HMAC-SHA256(fleet key, vehicle id), so a real robot can be
 /// given its own key only and a stolen robot key does not open the other vehicles' sessions.
@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <string>
 
-namespace task_scheduler
+namespace goto_protocol
 {
 /// A fleet key or a vehicle key: 32 bytes. All zero means "not set" (no key file ever holds it).
 using GotoKey = std::array<unsigned char, 32>;
@@ -57,4 +57,4 @@ GotoKey loadKeyFile(const std::string& path);
 /// @throws std::runtime_error from loadKeyFile
 GotoKey loadVehicleKey(const std::string& key_file, const std::string& fleet_key_file, const std::string& vehicle);
 
-}  // namespace task_scheduler
+}  // namespace goto_protocol

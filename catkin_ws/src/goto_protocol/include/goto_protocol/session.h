@@ -1,6 +1,6 @@
 #pragma once
 /// The GoTo protocol state machine of one connection, either side, without sockets or clocks
-/// (docs/goto_protocol.md). The transport feeds it bytes and the time; it hands back the bytes to
+/// (goto_protocol/README.md). The transport feeds it bytes and the time; it hands back the bytes to
 /// write and the events to act on. What must survive a reconnect (sequence numbers, unacknowledged
 /// messages, the session id) lives in a GotoStream the owner keeps per vehicle.
 #include <cstddef>
@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "task_scheduler/goto_auth.h"
-#include "task_scheduler/goto_message.h"
+#include "goto_protocol/auth.h"
+#include "goto_protocol/message.h"
 
-namespace task_scheduler
+namespace goto_protocol
 {
 /// Which end of the link a session is.
 enum class GotoRole
@@ -242,4 +242,4 @@ private:
   std::vector<GotoLine> lines_;  ///< scratch for receive()
 };
 
-}  // namespace task_scheduler
+}  // namespace goto_protocol

@@ -7,9 +7,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "task_scheduler/goto_message.h"
+#include "goto_protocol/message.h"
 
-namespace ts = task_scheduler;
+namespace ts = goto_protocol;
 
 namespace
 {

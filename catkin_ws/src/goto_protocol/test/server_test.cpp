@@ -13,10 +13,10 @@
 #include <thread>
 #include <vector>
 
-#include "task_scheduler/goto_client.h"
-#include "task_scheduler/goto_server.h"
+#include "goto_protocol/client.h"
+#include "goto_protocol/server.h"
 
-namespace task_scheduler
+namespace goto_protocol
 {
 namespace
 {
@@ -175,14 +175,13 @@ class GotoServerTest : public ::testing::Test
 protected:
   void SetUp() override
   {
-    params_.address = "127.0.0.1";
-    params_.port = 0;
+    options_.port = 0;
     options_.session_epoch = "test";
   }
 
   void start()
   {
-    server_ = std::make_unique<GotoServer>(params_, kFleetKey, handler_, options_);
+    server_ = std::make_unique<GotoServer>(kFleetKey, handler_, options_);
     ASSERT_NE(server_->port(), 0);
   }
 
@@ -298,7 +297,6 @@ protected:
     return goto_command;
   }
 
-  SchedulerParams params_;
   GotoServerOptions options_;
   Recorder handler_;
   asio::io_context io_;
@@ -526,7 +524,7 @@ TEST_F(GotoServerTest, AClientThatNeverReadsIsDroppedAndOthersAreServed)
 {
   options_.max_output_bytes = 64 * 1024;
   options_.max_unacked = 1000000;
-  params_.heartbeat_timeout_s = 30.0;
+  options_.heartbeat_timeout_s = 30.0;
   start();
   auto stuck = connect(4096);
   stuck->write(provenHello(*stuck, "agv_1"));
@@ -563,7 +561,7 @@ TEST_F(GotoServerTest, AClientThatNeverReadsIsDroppedAndOthersAreServed)
 
 TEST_F(GotoServerTest, ASilentClientTimesOut)
 {
-  params_.heartbeat_timeout_s = 0.3;
+  options_.heartbeat_timeout_s = 0.3;
   options_.heartbeat_period_s = 0.1;
   start();
   auto silent = handshake("agv_1");
@@ -587,7 +585,7 @@ TEST_F(GotoServerTest, ASilentClientTimesOut)
 
 TEST_F(GotoServerTest, AClientSendingHeartbeatsStaysConnected)
 {
-  params_.heartbeat_timeout_s = 0.3;
+  options_.heartbeat_timeout_s = 0.3;
   options_.heartbeat_period_s = 0.1;
   start();
   auto client = handshake("agv_1");
@@ -612,7 +610,7 @@ TEST_F(GotoServerTest, BlankLinesBeforeHelloDoNotHoldTheConnectionSlots)
 {
   // Section 6: a connection that never says HELLO is closed after the timeout, even if it sends
   // blank lines (which count as received): otherwise max_connections of them lock every vehicle out.
-  params_.heartbeat_timeout_s = 0.3;
+  options_.heartbeat_timeout_s = 0.3;
   options_.heartbeat_period_s = 0.1;
   options_.max_connections = 64;
   start();
@@ -887,7 +885,7 @@ TEST_F(GotoClientServerTest, StartsAfreshWhenTheSchedulerRestarts)
   ASSERT_TRUE(pumpBoth(client, [&] { return client.connected(); }));
   server_.reset();
   client.sendArrived(ArrivedReport{1, 1});  // to a scheduler that is gone
-  params_.port = port;
+  options_.port = port;
   options_.session_epoch = "second";
   start();
   ASSERT_TRUE(pumpBoth(client, [&] { return server_->connected("agv_1") && vehicle.log.size() == 3; }));
@@ -1046,31 +1044,34 @@ TEST(GotoClientOptionsTest, InvalidOptionsAreNamed)
 
 TEST(GotoServerSetupTest, ABusyPortThrows)
 {
-  SchedulerParams params;
-  params.port = 0;
+  GotoServerOptions options;
+  options.port = 0;
   Recorder handler;
-  GotoServer first(params, kFleetKey, handler);
-  params.port = first.port();
-  EXPECT_THROW(GotoServer(params, kFleetKey, handler), std::runtime_error);
-  params.address = "not an address";
-  EXPECT_THROW(GotoServer(params, kFleetKey, handler), std::runtime_error);
+  GotoServer first(kFleetKey, handler, options);
+  options.port = first.port();
+  EXPECT_THROW(GotoServer(kFleetKey, handler, options), std::runtime_error);
+  options.address = "not an address";
+  EXPECT_THROW(GotoServer(kFleetKey, handler, options), std::runtime_error);
 }
 
 TEST(GotoServerSetupTest, InvalidSettingsThrow)
 {
-  SchedulerParams params;
-  params.port = 0;
-  Recorder handler;
   GotoServerOptions options;
-  options.heartbeat_period_s = params.heartbeat_timeout_s;
-  EXPECT_THROW(GotoServer(params, kFleetKey, handler, options), std::invalid_argument);
-  EXPECT_THROW(GotoServer(params, GotoKey{}, handler), std::invalid_argument) << "a zero fleet key";
-  params.max_line_bytes = 10;
-  EXPECT_THROW(GotoServer(params, kFleetKey, handler), std::invalid_argument);
-  params.max_line_bytes = 4096;
-  params.heartbeat_timeout_s = 0.0;
-  EXPECT_THROW(GotoServer(params, kFleetKey, handler), std::invalid_argument);
+  options.port = 0;
+  Recorder handler;
+  options.heartbeat_period_s = options.heartbeat_timeout_s;
+  EXPECT_THROW(GotoServer(kFleetKey, handler, options), std::invalid_argument);
+  options.heartbeat_period_s = 1.0;
+  EXPECT_THROW(GotoServer(GotoKey{}, handler, options), std::invalid_argument) << "a zero fleet key";
+  options.max_line_bytes = 10;
+  EXPECT_THROW(GotoServer(kFleetKey, handler, options), std::invalid_argument);
+  options.max_line_bytes = 4096;
+  options.heartbeat_timeout_s = 0.0;
+  EXPECT_THROW(GotoServer(kFleetKey, handler, options), std::invalid_argument);
+  options.heartbeat_timeout_s = 3.0;
+  options.port = 70000;
+  EXPECT_THROW(GotoServer(kFleetKey, handler, options), std::invalid_argument);
 }
 
 }  // namespace
-}  // namespace task_scheduler
+}  // namespace goto_protocol

@@ -1,4 +1,4 @@
-#include "task_scheduler/goto_server.h"
+#include "goto_protocol/server.h"
 
 #include <array>
 #include <boost/asio/io_context.hpp>
@@ -11,9 +11,9 @@
 #include <stdexcept>
 #include <utility>
 
-#include "task_scheduler/goto_session.h"
+#include "goto_protocol/session.h"
 
-namespace task_scheduler
+namespace goto_protocol
 {
 namespace
 {
@@ -53,17 +53,17 @@ struct ServerEvent
 };
 
 /// Empty if the server can run with these, else "field: what is wrong".
-std::string checkSetup(const SchedulerParams& params, const GotoServerOptions& options)
+std::string checkSetup(const GotoServerOptions& options)
 {
-  if (params.port < 0 || params.port > 65535)
+  if (options.port < 0 || options.port > 65535)
     return "port: must be in 0..65535 (0: ephemeral)";
-  if (!(params.heartbeat_timeout_s > 0.0))
+  if (!(options.heartbeat_timeout_s > 0.0))
     return "heartbeat_timeout_s: must be > 0";
-  if (params.max_line_bytes < 64)
+  if (options.max_line_bytes < 64)
     return "max_line_bytes: must be >= 64";
-  if (!(options.heartbeat_period_s > 0.0) || !(options.heartbeat_period_s < params.heartbeat_timeout_s))
+  if (!(options.heartbeat_period_s > 0.0) || !(options.heartbeat_period_s < options.heartbeat_timeout_s))
     return "heartbeat_period_s: must be in (0, heartbeat_timeout_s)";
-  if (options.max_output_bytes < static_cast<std::size_t>(params.max_line_bytes))
+  if (options.max_output_bytes < options.max_line_bytes)
     return "max_output_bytes: must be >= max_line_bytes";
   if (options.max_unacked < 1)
     return "max_unacked: must be >= 1";
@@ -91,30 +91,29 @@ std::string randomEpoch()
 class GotoServer::Impl
 {
 public:
-  Impl(const SchedulerParams& params, const GotoKey& fleet_key, GotoServerHandler& handler,
-       const GotoServerOptions& options)
+  Impl(const GotoKey& fleet_key, GotoServerHandler& handler, const GotoServerOptions& options)
     : handler_(handler),
       fleet_key_(fleet_key),
       options_(options),
-      max_line_bytes_(static_cast<std::size_t>(params.max_line_bytes)),
+      max_line_bytes_(options.max_line_bytes),
       epoch_(options.session_epoch.empty() ? randomEpoch() : options.session_epoch),
       acceptor_(io_)
   {
-    std::string problem = checkSetup(params, options);
+    std::string problem = checkSetup(options);
     if (problem.empty() && isZeroKey(fleet_key))
       problem = "fleet_key: not set (all zero)";
     if (!problem.empty())
       throw std::invalid_argument("GoTo server: " + problem);
     session_config_.max_line_bytes = max_line_bytes_;
     session_config_.heartbeat_period_s = options.heartbeat_period_s;
-    session_config_.heartbeat_timeout_s = params.heartbeat_timeout_s;
+    session_config_.heartbeat_timeout_s = options.heartbeat_timeout_s;
 
-    const std::string where = params.address + ":" + std::to_string(params.port);
+    const std::string where = options.address + ":" + std::to_string(options.port);
     error_code ec;
-    const asio::ip::address address = asio::ip::make_address(params.address, ec);
+    const asio::ip::address address = asio::ip::make_address(options.address, ec);
     if (ec)
-      throw std::runtime_error("GoTo server: bad address '" + params.address + "': " + ec.message());
-    const tcp::endpoint endpoint(address, static_cast<unsigned short>(params.port));
+      throw std::runtime_error("GoTo server: bad address '" + options.address + "': " + ec.message());
+    const tcp::endpoint endpoint(address, static_cast<unsigned short>(options.port));
     acceptor_.open(endpoint.protocol(), ec);
     if (!ec)
       acceptor_.set_option(tcp::acceptor::reuse_address(true), ec);
@@ -487,9 +486,8 @@ private:
   std::deque<ServerEvent> events_;
 };
 
-GotoServer::GotoServer(const SchedulerParams& params, const GotoKey& fleet_key, GotoServerHandler& handler,
-                       const GotoServerOptions& options)
-  : impl_(std::make_unique<Impl>(params, fleet_key, handler, options))
+GotoServer::GotoServer(const GotoKey& fleet_key, GotoServerHandler& handler, const GotoServerOptions& options)
+  : impl_(std::make_unique<Impl>(fleet_key, handler, options))
 {
 }
 
@@ -540,4 +538,4 @@ std::size_t GotoServer::connectionCount() const
   return impl_->connectionCount();
 }
 
-}  // namespace task_scheduler
+}  // namespace goto_protocol

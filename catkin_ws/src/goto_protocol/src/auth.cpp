@@ -1,4 +1,4 @@
-#include "task_scheduler/goto_auth.h"
+#include "goto_protocol/auth.h"
 
 #include <openssl/crypto.h>
 #include <openssl/evp.h>
@@ -11,7 +11,7 @@
 #include <fstream>
 #include <stdexcept>
 
-namespace task_scheduler
+namespace goto_protocol
 {
 namespace
 {
@@ -162,7 +162,7 @@ GotoKey loadKeyFile(const std::string& path)
   if (text.size() > kMaxKeyFileBytes || !parseKeyHex(trimmed(text), key))
     throw std::runtime_error(what +
                              ": not a key (expected 64 hex digits, 32 bytes, not all zero; create one with "
-                             "`rosrun task_scheduler goto_key new <file>`)");
+                             "`rosrun goto_protocol goto_key new <file>`)");
   return key;
 }
 
@@ -177,4 +177,4 @@ GotoKey loadVehicleKey(const std::string& key_file, const std::string& fleet_key
   return deriveVehicleKey(loadKeyFile(fleet_key_file), vehicle);
 }
 
-}  // namespace task_scheduler
+}  // namespace goto_protocol

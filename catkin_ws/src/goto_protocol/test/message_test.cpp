@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "task_scheduler/goto_message.h"
+#include "goto_protocol/message.h"
 
-namespace task_scheduler
+namespace goto_protocol
 {
 namespace
 {
@@ -442,4 +442,4 @@ TEST(GotoMessageTest, MutatedValidLinesNeverCrash)
 }
 
 }  // namespace
-}  // namespace task_scheduler
+}  // namespace goto_protocol

@@ -1,20 +1,20 @@
-#include "task_scheduler/goto_message.h"
+#include "goto_protocol/message.h"
 
-#include "task_scheduler/goto_auth.h"
+#include "goto_protocol/auth.h"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <string_view>
 
-namespace task_scheduler
+namespace goto_protocol
 {
 namespace
 {
 constexpr std::size_t kMaxTypeBytes = 32;
 constexpr std::size_t kMaxKeyBytes = 32;
 constexpr std::size_t kMaxQuotedBytes = 32;
-/// The protocol's longest number (docs/goto_protocol.md section 2), what parseNumber reads.
+/// The protocol's longest number (goto_protocol/README.md section 2), what parseNumber reads.
 constexpr std::size_t kMaxNumberBytes = 64;
 
 bool isUpper(char c)
@@ -894,4 +894,4 @@ std::string decodeFromScheduler(const GotoMessage& message, GotoPayload& payload
   return "unknown message type " + quote(message.type) + " from the scheduler";
 }
 
-}  // namespace task_scheduler
+}  // namespace goto_protocol

@@ -1,5 +1,5 @@
 #pragma once
-/// The vehicle's end of the GoTo link (docs/goto_protocol.md): connects to the scheduler with back-off,
+/// The vehicle's end of the GoTo link (goto_protocol/README.md): connects to the scheduler with back-off,
 /// says HELLO, resumes after a reconnect, acknowledges and heartbeats; polled from one thread. Used by
 /// goto_bridge and warehousim. Asio lives in the .cpp only.
 #include <cstddef>
@@ -7,10 +7,10 @@
 #include <memory>
 #include <string>
 
-#include "task_scheduler/goto_auth.h"
-#include "task_scheduler/goto_message.h"
+#include "goto_protocol/auth.h"
+#include "goto_protocol/message.h"
 
-namespace task_scheduler
+namespace goto_protocol
 {
 /// What a vehicle implements to hear from the scheduler. Every callback runs inside GotoClient::poll()
 /// after its network work, and may call the client's send functions.
@@ -101,4 +101,4 @@ private:
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace task_scheduler
+}  // namespace goto_protocol

@@ -9,13 +9,13 @@
 #include <utility>
 #include <vector>
 
-#include "task_scheduler/goto_auth.h"
+#include "goto_protocol/auth.h"
 
-namespace task_scheduler
+namespace goto_protocol
 {
 namespace
 {
-/// The fleet key 00 01 02 ... 1f: the example of docs/goto_protocol.md.
+/// The fleet key 00 01 02 ... 1f: the example of goto_protocol/README.md.
 GotoKey exampleFleetKey()
 {
   GotoKey key{};
@@ -52,7 +52,7 @@ std::string loadError(const std::string& path)
 
 TEST(GotoAuthTest, DerivationAndProofMatchTheDocumentedExample)
 {
-  // The numbers of docs/goto_protocol.md section 5, computed there with `openssl dgst`.
+  // The numbers of goto_protocol/README.md section 5, computed there with `openssl dgst`.
   const GotoKey agv_1 = deriveVehicleKey(exampleFleetKey(), "agv_1");
   EXPECT_EQ(keyHex(agv_1), "7087757cddb675a7513f47b4a04aa227286b36475208d22f1aa0267950aac494");
   const std::string nonce = "00112233445566778899aabbccddeeff";
@@ -145,4 +145,4 @@ TEST(GotoAuthTest, AVehicleKeyComesFromExactlyOneFile)
 }
 
 }  // namespace
-}  // namespace task_scheduler
+}  // namespace goto_protocol

@@ -1,4 +1,4 @@
-#include "task_scheduler/goto_client.h"
+#include "goto_protocol/client.h"
 
 #include <algorithm>
 #include <array>
@@ -11,9 +11,9 @@
 #include <stdexcept>
 #include <utility>
 
-#include "task_scheduler/goto_session.h"
+#include "goto_protocol/session.h"
 
-namespace task_scheduler
+namespace goto_protocol
 {
 namespace
 {
@@ -423,4 +423,4 @@ double GotoClient::reconnectDelay() const
   return impl_->reconnectDelay();
 }
 
-}  // namespace task_scheduler
+}  // namespace goto_protocol

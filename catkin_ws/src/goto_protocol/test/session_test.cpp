@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "task_scheduler/goto_session.h"
+#include "goto_protocol/session.h"
 
-namespace task_scheduler
+namespace goto_protocol
 {
 namespace
 {
@@ -770,4 +770,4 @@ TEST(GotoSessionTest, RandomBytesKeepAnEstablishedSessionAlive)
 }
 
 }  // namespace
-}  // namespace task_scheduler
+}  // namespace goto_protocol
