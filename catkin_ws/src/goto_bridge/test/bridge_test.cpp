@@ -109,8 +109,8 @@ BridgeParams bridgeParams(unsigned short port)
   p.link.vehicle_id = "agv_1";
   p.fleet_key_file = writeKeyFile("fleet", kFleetKey);
   p.link.port = port;
-  p.reconnect_min_s = 0.1;
-  p.reconnect_max_s = 0.4;
+  p.link.reconnect_min_s = 0.1;
+  p.link.reconnect_max_s = 0.4;
   p.pose_period_s = 0.1;
   return p;
 }
