@@ -14,6 +14,7 @@ find_package(catkin REQUIRED COMPONENTS
   sensor_msgs
   tf2_ros
   visualization_msgs
+  warehouse_model
   warehouse_msgs)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED ode)
@@ -21,14 +22,15 @@ pkg_check_modules(ODE REQUIRED ode)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS geometry_msgs map_processing nav_msgs roscpp rosgraph_msgs sensor_msgs tf2_ros visualization_msgs warehouse_msgs)
+  CATKIN_DEPENDS geometry_msgs map_processing nav_msgs roscpp rosgraph_msgs sensor_msgs tf2_ros visualization_msgs
+                 warehouse_model warehouse_msgs)
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${ODE_INCLUDE_DIRS})
 
 # The physics world: no ROS (only the map_processing core and ODE).
 add_library(${PROJECT_NAME}_core src/world.cpp src/world_params.cpp)
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${ODE_CFLAGS_OTHER})
-target_link_libraries(${PROJECT_NAME}_core ${map_processing_LIBRARIES} ${ODE_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_core ${map_processing_LIBRARIES} ${warehouse_model_LIBRARIES} ${ODE_LIBRARIES})
 
 # The node: messages in and out.
 add_executable(${PROJECT_NAME} src/node_main.cpp src/ode_simulator_ros.cpp)

@@ -12,8 +12,8 @@ find_package(catkin REQUIRED COMPONENTS
   roscpp
   std_msgs
   visualization_msgs
-  warehouse_msgs
-  warehousim)
+  warehouse_model
+  warehouse_msgs)
 find_package(yaml-cpp REQUIRED)
 
 catkin_python_setup()
@@ -21,8 +21,8 @@ catkin_python_setup()
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS geometry_msgs map_processing mission_planner roscpp std_msgs visualization_msgs warehouse_msgs
-                 warehousim)
+  CATKIN_DEPENDS geometry_msgs map_processing mission_planner roscpp std_msgs visualization_msgs warehouse_model
+                 warehouse_msgs)
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIR})
 

@@ -14,8 +14,8 @@
   <depend>roscpp</depend>
   <depend>std_msgs</depend>
   <depend>visualization_msgs</depend>
+  <depend>warehouse_model</depend>
   <depend>warehouse_msgs</depend>
-  <depend>warehousim</depend>
   <depend>yaml-cpp</depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-rosbag</exec_depend>

@@ -5,10 +5,10 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS goto_protocol map_processing mission_planner roscpp rosgraph_msgs task_scheduler warehouse_msgs)
+find_package(catkin REQUIRED COMPONENTS goto_protocol map_processing mission_planner roscpp rosgraph_msgs task_scheduler warehouse_model warehouse_msgs)
 find_package(Boost REQUIRED COMPONENTS program_options)
 
-catkin_package(INCLUDE_DIRS include LIBRARIES ${PROJECT_NAME}_core CATKIN_DEPENDS goto_protocol map_processing mission_planner roscpp rosgraph_msgs task_scheduler warehouse_msgs)
+catkin_package(INCLUDE_DIRS include LIBRARIES ${PROJECT_NAME}_core CATKIN_DEPENDS goto_protocol map_processing mission_planner roscpp rosgraph_msgs task_scheduler warehouse_model warehouse_msgs)
 
 include_directories(include ${catkin_INCLUDE_DIRS})
 
@@ -18,9 +18,7 @@ add_library(${PROJECT_NAME}_core
   src/footprint.cpp
   src/hall_check.cpp
   src/lock_step.cpp
-  src/lower_bound.cpp
   src/monitor.cpp
-  src/run_metrics.cpp
   src/sim_params.cpp
   src/sim_world.cpp
   src/vehicle_faults.cpp)
@@ -54,7 +52,6 @@ if(CATKIN_ENABLE_TESTING)
     test/command_line_test.cpp
     test/lock_step_test.cpp
     test/lower_bound_test.cpp
-    test/run_metrics_test.cpp
     test/sim_params_test.cpp
     test/sim_world_test.cpp
     test/vehicle_faults_test.cpp)

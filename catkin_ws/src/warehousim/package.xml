@@ -14,6 +14,7 @@
   <depend>roscpp</depend>
   <depend>rosgraph_msgs</depend>
   <depend>task_scheduler</depend>
+  <depend>warehouse_model</depend>
   <depend>warehouse_msgs</depend>
   <!-- maps/generate.py writes the generated-hall suite's halls (standard library only) -->
   <test_depend>python3</test_depend>

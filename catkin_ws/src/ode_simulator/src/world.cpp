@@ -1,6 +1,7 @@
 #include "ode_simulator/world.h"
 
 #include <ode/ode.h>
+#include <warehouse_model/lift_rules.h>
 
 #include <algorithm>
 #include <array>
@@ -239,7 +240,7 @@ struct World::Impl
   Approach closest;
   std::vector<LiftResult> lift_results;
   std::vector<PalletEvent> pallet_events;
-  std::vector<Delivery> deliveries;
+  std::vector<warehouse_model::Delivery> deliveries;
   std::map<std::pair<std::size_t, std::size_t>, double> touching;  ///< pair -> last contact time
   double time = 0.0;
   int next_pallet = 0;
@@ -546,11 +547,8 @@ struct World::Impl
         if (p >= 0 && std::hypot(pallets[p].x - here.x, pallets[p].y - here.y) <= params.lift_tolerance_m)
           found = p;
       }
-      if (vehicle.pallet >= 0)
-        reason = "already carrying a pallet";
-      else if (found < 0)
-        reason = "no pallet here";
-      else
+      reason = warehouse_model::liftRefusal(true, vehicle.pallet >= 0, found >= 0);
+      if (reason.empty())
       {
         Loading& station = loading[pallets[found].station];
         station.pallet = -1;
@@ -567,11 +565,8 @@ struct World::Impl
       for (const Truck& t : trucks)
         if (map_processing::distance(t.position, here) <= params.truck_tolerance_m)
           truck = &t;
-      if (vehicle.pallet < 0)
-        reason = "not carrying a pallet";
-      else if (truck == nullptr)
-        reason = "not at a truck";
-      else
+      reason = warehouse_model::liftRefusal(false, vehicle.pallet >= 0, truck != nullptr);
+      if (reason.empty())
       {
         Pallet& p = pallets[vehicle.pallet];
         dJointDestroy(p.joint);
@@ -879,7 +874,7 @@ std::vector<PalletEvent> World::takePalletEvents()
   return std::exchange(impl_->pallet_events, {});
 }
 
-const std::vector<Delivery>& World::deliveries() const
+const std::vector<warehouse_model::Delivery>& World::deliveries() const
 {
   return impl_->deliveries;
 }

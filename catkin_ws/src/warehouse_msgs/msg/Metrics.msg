@@ -11,6 +11,6 @@ uint32 deadlocks
 uint32 collisions
 uint32 order_violations
 float64 lb_s             # lower bound on time_s
-float64 lb_tight_s       # a lower bound a schedule can approach (warehousim lower_bound.h)
+float64 lb_tight_s       # a lower bound a schedule can approach (warehouse_model lower_bound.h)
 bool complete
 string[] loading         # per truck, its loading sequence grouped by stop, as in Table II ("Truck-2: BA-CCA-A")

@@ -8,7 +8,9 @@ std::string StatusParams::validate() const
     return "progress_period_s: must be > 0";
   if (!(publish_period_s > 0.0))
     return "publish_period_s: must be > 0";
-  return sim.validate();
+  if (!(deadlock_timeout_s > 0.0))
+    return "deadlock_timeout_s: must be > 0";
+  return timing.validate();
 }
 
 }  // namespace warehouse_status

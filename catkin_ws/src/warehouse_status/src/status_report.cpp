@@ -35,7 +35,7 @@ std::string progressLine(const WarehouseState& state, double sim_advanced_s, dou
 std::string reportYaml(const WarehouseState& state)
 {
   const LiveMetrics live = state.metrics();
-  const warehousim::RunMetrics& m = live.run;
+  const warehouse_model::RunMetrics& m = live.run;
   YAML::Emitter out;
   out.SetDoublePrecision(12);  // 1191.9, not 1191.9000000000001
   out << YAML::BeginMap;
@@ -84,7 +84,7 @@ std::string reportYaml(const WarehouseState& state)
 std::string reportMarkdown(const WarehouseState& state)
 {
   const LiveMetrics live = state.metrics();
-  const warehousim::RunMetrics& m = live.run;
+  const warehouse_model::RunMetrics& m = live.run;
   std::ostringstream out;
   char row[320];
   out << "# Run report: " << (state.mapName().empty() ? "(no map)" : state.mapName()) << "\n\n";

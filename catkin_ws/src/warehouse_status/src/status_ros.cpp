@@ -35,11 +35,12 @@ StatusNodeParams loadStatusNodeParams(const ros::NodeHandle& private_nh)
   private_nh.param("progress_period_s", s.progress_period_s, s.progress_period_s);
   private_nh.param("report_dir", s.report_dir, s.report_dir);
   private_nh.param("publish_period_s", s.publish_period_s, s.publish_period_s);
-  private_nh.param("speed", s.sim.speed, s.sim.speed);
-  private_nh.param("lift_up_s", s.sim.lift_up_s, s.sim.lift_up_s);
-  private_nh.param("lift_down_s", s.sim.lift_down_s, s.sim.lift_down_s);
-  private_nh.param("production_delay_s", s.sim.production_delay_s, s.sim.production_delay_s);
-  private_nh.param("deadlock_timeout_s", s.sim.deadlock_timeout_s, s.sim.deadlock_timeout_s);
+  private_nh.param("speed", s.timing.speed, s.timing.speed);
+  private_nh.param("yaw_rate", s.timing.yaw_rate, s.timing.yaw_rate);
+  private_nh.param("lift_up_s", s.timing.lift_up_s, s.timing.lift_up_s);
+  private_nh.param("lift_down_s", s.timing.lift_down_s, s.timing.lift_down_s);
+  private_nh.param("production_delay_s", s.timing.production_delay_s, s.timing.production_delay_s);
+  private_nh.param("deadlock_timeout_s", s.deadlock_timeout_s, s.deadlock_timeout_s);
   private_nh.param("headless", params.headless, params.headless);
   private_nh.param("exit_when_done", params.exit_when_done, params.exit_when_done);
   private_nh.param("report_name", params.report_name, params.report_name);
@@ -54,7 +55,7 @@ StatusNodeParams loadStatusNodeParams(const ros::NodeHandle& private_nh)
 
 warehouse_msgs::Metrics toMessage(const LiveMetrics& live, const ros::Time& stamp)
 {
-  const warehousim::RunMetrics& m = live.run;
+  const warehouse_model::RunMetrics& m = live.run;
   warehouse_msgs::Metrics message;
   message.header.stamp = stamp;
   message.distance_m = m.distance_m;
@@ -179,7 +180,7 @@ warehouse_msgs::WarehouseStatus toMessage(const WarehouseState& state, const ros
 }
 
 StatusRos::StatusRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
-  : params_(loadStatusNodeParams(private_nh)), state_(params_.status.sim), nh_(nh)
+  : params_(loadStatusNodeParams(private_nh)), state_(params_.status.timing, params_.status.deadlock_timeout_s), nh_(nh)
 {
   status_pub_ = nh.advertise<warehouse_msgs::WarehouseStatus>("warehouse_status", 1, true);
   // Not "metrics": warehousim's fleet node publishes the run's final figures there.
@@ -350,7 +351,7 @@ void StatusRos::report()
 {
   // Written again only if a late event changed the figures.
   const LiveMetrics live = state_.metrics();
-  const std::string row = warehousim::metricsLine(live.run);
+  const std::string row = warehouse_model::metricsLine(live.run);
   if (row == reported_)
     return;
   reported_ = row;

@@ -1,6 +1,7 @@
 #include "warehouse_status/warehouse_state.h"
 
-#include <warehousim/lower_bound.h>
+#include <warehouse_model/loading_order.h>
+#include <warehouse_model/lower_bound.h>
 
 #include <algorithm>
 #include <cmath>
@@ -73,7 +74,10 @@ const char* phaseName(MissionPhase phase)
   return "?";
 }
 
-WarehouseState::WarehouseState(const warehousim::SimParams& sim) : sim_(sim) {}
+WarehouseState::WarehouseState(const warehouse_model::TimingModel& timing, double deadlock_timeout_s)
+  : timing_(timing), deadlock_timeout_s_(deadlock_timeout_s)
+{
+}
 
 std::string WarehouseState::reject(const std::string& why)
 {
@@ -205,7 +209,7 @@ std::string WarehouseState::applyVehicleState(const VehicleReport& report, doubl
 void WarehouseState::checkDeadlock(double time)
 {
   const bool missions_left = palletsOrdered() > 0 && !allDone();
-  const bool stuck = missions_left && time - last_activity_ > sim_.deadlock_timeout_s;
+  const bool stuck = missions_left && time - last_activity_ > deadlock_timeout_s_;
   if (stuck && !in_deadlock_)
     ++deadlocks_;
   in_deadlock_ = stuck;
@@ -295,7 +299,7 @@ std::string WarehouseState::applyPalletEvent(const PalletReport& reported, doubl
       truck.name = event.truck;
       truck.loaded.push_back(
         {id, event.pallet_type, mission != missions_.end() ? mission->second.stop : 0, time, event.vehicle});
-      warehousim::Delivery delivery;
+      warehouse_model::Delivery delivery;
       delivery.truck = event.truck;
       delivery.pallet_type = event.pallet_type;
       delivery.pallet = static_cast<int>(id);
@@ -379,55 +383,37 @@ mission_planner::MissionPlan WarehouseState::plan() const
 
 std::map<std::string, int> WarehouseState::orderViolations() const
 {
-  // warehousim Monitor's rule: each delivery must be of a type its truck's first unfinished group still lacks.
-  std::map<std::string, std::vector<std::map<std::string, int>>> expected;
-  for (const auto& [truck, groups] : plan().groups)
-    for (const mission_planner::LoadingGroup& group : groups)
-    {
-      std::map<std::string, int> counts;
-      for (mission_planner::MissionId id : group.missions)
-        ++counts[missions_.at(id).pallet_type];
-      expected[truck].push_back(counts);
-    }
+  // The monitor's rule (warehouse_model::LoadingOrder): each delivery must be of a type its truck's first
+  // unfinished group still lacks; a mission reported undeliverable is no longer expected.
+  warehouse_model::LoadingOrder order(plan());
+  for (const auto& [id, phase] : phases_)
+    if (phase == MissionPhase::Undeliverable)
+      order.giveUp(id);
   std::map<std::string, int> violations;
-  for (const warehousim::Delivery& delivery : deliveries_)
+  for (const warehouse_model::Delivery& delivery : deliveries_)
   {
-    violations[delivery.truck] += 0;
-    auto truck = expected.find(delivery.truck);
-    if (truck == expected.end())
-    {
-      ++violations[delivery.truck];
-      continue;
-    }
-    std::vector<std::map<std::string, int>>& groups = truck->second;
-    while (!groups.empty() && groups.front().empty())
-      groups.erase(groups.begin());
-    if (groups.empty() || !groups.front().count(delivery.pallet_type))
-    {
-      ++violations[delivery.truck];
-      continue;
-    }
-    if (--groups.front()[delivery.pallet_type] == 0)
-      groups.front().erase(delivery.pallet_type);
+    int& count = violations[delivery.truck];
+    if (order.deliver(delivery.truck, delivery.pallet_type) != warehouse_model::LoadingOrder::Verdict::Taken)
+      ++count;
   }
   return violations;
 }
 
 std::map<std::string, std::string> WarehouseState::loadingSequences() const
 {
-  return warehousim::loadingSequences(deliveries_, plan());
+  return warehouse_model::loadingSequences(deliveries_, plan());
 }
 
 LiveMetrics WarehouseState::metrics() const
 {
   LiveMetrics live;
-  warehousim::RunMetrics& m = live.run;
+  warehouse_model::RunMetrics& m = live.run;
   m.pallets = static_cast<int>(deliveries_.size());
   m.time_s = now_;
   if (!deliveries_.empty())
   {
     m.time_s = 0.0;
-    for (const warehousim::Delivery& delivery : deliveries_)
+    for (const warehouse_model::Delivery& delivery : deliveries_)
       m.time_s = std::max(m.time_s, delivery.time);
   }
   const double n = static_cast<double>(vehicles_.size());
@@ -441,11 +427,7 @@ LiveMetrics WarehouseState::metrics() const
     if (!at)
       continue;
     m.distance_m += at->distance_m;
-    if (m.time_s > 0.0)
-    {
-      m.idle_pct += 100.0 * at->idle_s / m.time_s / n;
-      m.waiting_pct += 100.0 * at->waiting_s / m.time_s / n;
-    }
+    warehouse_model::addVehicleShares(m, at->idle_s, at->waiting_s, n);
   }
   m.collisions = collisions_;
   m.deadlocks = deadlocks_;
@@ -453,12 +435,12 @@ LiveMetrics WarehouseState::metrics() const
     m.order_violations += count;
   if (graph_ && !missions_.empty() && !vehicles_.empty())
   {
-    m.lb_s = warehousim::timeLowerBound(*graph_, plan(), sim_, vehicles_.size());
+    m.lb_s = warehouse_model::timeLowerBound(*graph_, plan(), timing_, vehicles_.size());
     // Depends on the order and the fleet only: computed once for each.
     const std::pair<std::size_t, std::size_t> key{missions_.size(), vehicles_.size()};
     if (tight_for_ != key)
     {
-      tight_ = warehousim::tightTimeLowerBound(*graph_, plan(), sim_, vehicles_.size()).value();
+      tight_ = warehouse_model::tightTimeLowerBound(*graph_, plan(), timing_, vehicles_.size()).value();
       tight_for_ = key;
     }
     m.lb_tight_s = tight_;

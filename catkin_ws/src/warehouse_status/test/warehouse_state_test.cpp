@@ -214,9 +214,7 @@ TEST(WarehouseStateTest, DeliveryOutOfLoadingOrderIsAViolation)
 
 TEST(WarehouseStateTest, NoProgressWithMissionsLeftIsOneDeadlockPerEpisode)
 {
-  warehousim::SimParams sim;
-  sim.deadlock_timeout_s = 100.0;
-  WarehouseState s(sim);
+  WarehouseState s({}, 100.0);
   s.applyGraph(testGraph(), "test");
   s.applyMissionStatus(allPending(), 0.0);
   VehicleReport r = at("agv_1", 0, VehicleMode::Waiting);

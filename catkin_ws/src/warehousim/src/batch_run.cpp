@@ -13,7 +13,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "warehousim/lower_bound.h"
+#include <warehouse_model/lower_bound.h>
 #include "warehousim/monitor.h"
 #include "warehousim/sim_world.h"
 #include "warehousim/vehicle_faults.h"
@@ -322,7 +322,7 @@ RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner
   tellMonitor();
   monitor.finish(world);
 
-  RunMetrics& m = result.metrics;
+  warehouse_model::RunMetrics& m = result.metrics;
   result.complete = planner.book().complete();
   m.time_s = world.deliveries().empty() ? world.now() : world.deliveries().back().time;
   m.pallets = static_cast<int>(world.deliveries().size());
@@ -338,19 +338,15 @@ RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner
       report.id.c_str(), t.moving_s, t.waiting_s, t.idle_s, t.grants, t.denials, t.longest_wait_s,
       world.distance(index.at(report.id)));
     result.vehicles.push_back(line);
-    if (m.time_s > 0)
-    {
-      m.idle_pct += 100.0 * report.metrics.idle_s / m.time_s / static_cast<double>(count);
-      m.waiting_pct += 100.0 * report.metrics.waiting_s / m.time_s / static_cast<double>(count);
-    }
+    warehouse_model::addVehicleShares(m, t.idle_s, t.waiting_s, static_cast<double>(count));
   }
   m.deadlocks = monitor.deadlocks();
   m.collisions = monitor.collisions();
   m.order_violations = monitor.orderViolations();
   m.lost_or_duplicated = monitor.lostOrDuplicated();
-  m.lb_s = timeLowerBound(graph, plan, config.sim, count);
-  m.lb_tight_s = tightTimeLowerBound(graph, plan, config.sim, count).value();
-  m.loading = loadingSequences(world.deliveries(), plan);
+  m.lb_s = warehouse_model::timeLowerBound(graph, plan, config.sim.timing(), count);
+  m.lb_tight_s = warehouse_model::tightTimeLowerBound(graph, plan, config.sim.timing(), count).value();
+  m.loading = warehouse_model::loadingSequences(world.deliveries(), plan);
   result.report = monitor.report();
   if (monitor.deadlocks() > 0)
   {

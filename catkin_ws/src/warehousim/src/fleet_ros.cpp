@@ -1,7 +1,7 @@
 #include "warehousim/fleet_ros.h"
 
+#include <warehouse_model/lower_bound.h>
 #include "warehousim/lock_step.h"
-#include "warehousim/lower_bound.h"
 #include "warehousim/vehicle_faults.h"
 
 #include <map_processing/graph_conversion.h>
@@ -523,7 +523,7 @@ void FleetRos::finish(const std::string& why)
 {
   done_ = true;
   monitor_->finish(*world_);
-  RunMetrics m;
+  warehouse_model::RunMetrics m;
   m.time_s = world_->deliveries().empty() ? world_->now() : world_->deliveries().back().time;
   m.pallets = static_cast<int>(world_->deliveries().size());
   for (std::size_t v = 0; v < world_->vehicleCount(); ++v)
@@ -533,19 +533,16 @@ void FleetRos::finish(const std::string& why)
   {
     ROS_INFO("warehousim: %s moving_s=%.1f waiting_s=%.1f idle_s=%.1f (scheduler, at t=%.2f s)", state.vehicle.c_str(),
              state.moving_s, state.waiting_s, state.idle_s, last_states_.header.stamp.toSec());
-    if (m.time_s > 0)
-    {
-      m.idle_pct += 100.0 * state.idle_s / m.time_s / n;
-      m.waiting_pct += 100.0 * state.waiting_s / m.time_s / n;
-    }
+    warehouse_model::addVehicleShares(m, state.idle_s, state.waiting_s, n);
   }
   m.deadlocks = monitor_->deadlocks();
   m.collisions = monitor_->collisions();
   m.order_violations = monitor_->orderViolations();
   m.lost_or_duplicated = monitor_->lostOrDuplicated();
-  m.lb_s = timeLowerBound(*graph_, orders_, params_.sim, world_->vehicleCount());
-  m.lb_tight_s = tightTimeLowerBound(*graph_, orders_, params_.sim, world_->vehicleCount()).value();
-  m.loading = loadingSequences(world_->deliveries(), orders_);
+  m.lb_s = warehouse_model::timeLowerBound(*graph_, orders_, params_.sim.timing(), world_->vehicleCount());
+  m.lb_tight_s =
+    warehouse_model::tightTimeLowerBound(*graph_, orders_, params_.sim.timing(), world_->vehicleCount()).value();
+  m.loading = warehouse_model::loadingSequences(world_->deliveries(), orders_);
   for (const std::string& line : monitor_->report())
     ROS_ERROR_STREAM("warehousim: " << line);
   for (std::size_t k = 0; k < last_status_.undeliverable_ids.size(); ++k)
@@ -554,7 +551,7 @@ void FleetRos::finish(const std::string& why)
                     << (k < last_status_.undeliverable_reasons.size() ? last_status_.undeliverable_reasons[k]
                                                                       : std::string("(no reason given)")));
   ROS_INFO_STREAM("warehousim: " << why);
-  std::printf("%s\n", metricsLine(m).c_str());
+  std::printf("%s\n", warehouse_model::metricsLine(m).c_str());
   for (const auto& [truck, sequence] : m.loading)
     std::printf("%s: %s\n", truck.c_str(), sequence.c_str());
   std::fflush(stdout);

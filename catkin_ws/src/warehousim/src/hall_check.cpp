@@ -79,7 +79,7 @@ void checkClearance(const map_processing::LaneBuildResult& built, const map_proc
 
 bool runOk(const RunResult& run, std::size_t pallets, std::string& problem)
 {
-  const RunMetrics& m = run.metrics;
+  const warehouse_model::RunMetrics& m = run.metrics;
   std::ostringstream why;
   if (!run.complete)
     why << " incomplete (" << m.pallets << " of " << pallets << " pallets)";

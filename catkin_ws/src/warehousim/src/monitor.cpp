@@ -18,59 +18,29 @@ std::string at(double time)
 }  // namespace
 
 Monitor::Monitor(const mission_planner::MissionPlan& orders, double deadlock_timeout_s)
-  : deadlock_timeout_s_(deadlock_timeout_s)
+  : loading_(orders), deadlock_timeout_s_(deadlock_timeout_s)
 {
-  for (const auto& [truck, groups] : orders.groups)
-    for (const mission_planner::LoadingGroup& group : groups)
-    {
-      std::map<std::string, int> counts;
-      for (mission_planner::MissionId id : group.missions)
-      {
-        ++counts[orders.missions[id].pallet_type];
-        group_of_[id] = {truck, expected_[truck].size()};
-        type_of_[id] = orders.missions[id].pallet_type;
-      }
-      expected_[truck].push_back(counts);
-    }
 }
 
 void Monitor::reported(mission_planner::MissionId mission)
 {
-  if (!reported_.insert(mission).second || group_of_.count(mission) == 0)
-    return;
-  const auto& [truck, group] = group_of_.at(mission);
-  std::map<std::string, int>& counts = expected_[truck][group];
-  const std::string& type = type_of_.at(mission);
-  if (counts.count(type) > 0 && --counts[type] == 0)
-    counts.erase(type);
+  loading_.giveUp(mission);
 }
 
-void Monitor::checkDelivery(const Delivery& delivery)
+void Monitor::checkDelivery(const warehouse_model::Delivery& delivery)
 {
   if (!pallets_seen_.insert(delivery.pallet).second)
   {
     ++lost_or_duplicated_;
     report_.push_back(at(delivery.time) + "pallet " + std::to_string(delivery.pallet) + " delivered twice");
   }
-  auto truck = expected_.find(delivery.truck);
-  if (truck == expected_.end())
+  const warehouse_model::LoadingOrder::Verdict verdict = loading_.deliver(delivery.truck, delivery.pallet_type);
+  if (verdict != warehouse_model::LoadingOrder::Verdict::Taken)
   {
     ++order_violations_;
-    report_.push_back(at(delivery.time) + delivery.truck + " ordered nothing but got a " + delivery.pallet_type);
-    return;
+    report_.push_back(at(delivery.time) +
+                      warehouse_model::describe(verdict, delivery.truck, delivery.pallet_type, delivery.vehicle));
   }
-  std::vector<std::map<std::string, int>>& groups = truck->second;
-  auto open =
-    std::find_if(groups.begin(), groups.end(), [](const std::map<std::string, int>& g) { return !g.empty(); });
-  if (open == groups.end() || !open->count(delivery.pallet_type))
-  {
-    ++order_violations_;
-    report_.push_back(at(delivery.time) + delivery.truck + " got a " + delivery.pallet_type + " from agv_" +
-                      std::to_string(delivery.vehicle + 1) + " out of its loading order");
-    return;
-  }
-  if (--(*open)[delivery.pallet_type] == 0)
-    open->erase(delivery.pallet_type);
 }
 
 void Monitor::check(const SimWorld& world, bool missions_left)
@@ -106,13 +76,12 @@ void Monitor::check(const SimWorld& world, bool missions_left)
 
 void Monitor::finish(const SimWorld& world)
 {
-  for (const auto& [truck, groups] : expected_)
-    for (const auto& group : groups)
-      for (const auto& [type, count] : group)
-      {
-        lost_or_duplicated_ += count;
-        report_.push_back(at(world.now()) + truck + " is still missing " + std::to_string(count) + " x " + type);
-      }
+  for (const warehouse_model::LoadingOrder::Missing& missing : loading_.missing())
+  {
+    lost_or_duplicated_ += missing.count;
+    report_.push_back(at(world.now()) + missing.truck + " is still missing " + std::to_string(missing.count) + " x " +
+                      missing.pallet_type);
+  }
 }
 
 }  // namespace warehousim

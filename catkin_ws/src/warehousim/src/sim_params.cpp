@@ -22,18 +22,16 @@ bool nonNegative(double value)
 
 }  // namespace
 
+warehouse_model::TimingModel SimParams::timing() const
+{
+  return {speed, yaw_rate, lift_up_s, lift_down_s, production_delay_s};
+}
+
 std::string SimParams::validate() const
 {
-  if (!positive(speed))
-    return "speed: must be a positive finite number of m/s";
-  if (!positive(yaw_rate))
-    return "yaw_rate: must be a positive finite number of rad/s";
-  if (!nonNegative(lift_up_s))
-    return "lift_up_s: must be a finite number >= 0";
-  if (!nonNegative(lift_down_s))
-    return "lift_down_s: must be a finite number >= 0";
-  if (!nonNegative(production_delay_s))
-    return "production_delay_s: must be a finite number >= 0";
+  const std::string timing_problem = timing().validate();
+  if (!timing_problem.empty())
+    return timing_problem;
   if (!positive(deadlock_timeout_s))
     return "deadlock_timeout_s: must be a positive finite number";
   if (!(step_s >= 1e-6 && step_s <= 0.5))  // the clock counts nanoseconds

@@ -1,5 +1,7 @@
 #include "warehousim/sim_world.h"
 
+#include <warehouse_model/lift_rules.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -231,33 +233,20 @@ void SimWorld::finishLift(std::size_t v, std::vector<SimEvent>& events)
   vehicle.lift.active = false;
   const map_processing::LaneNode& here = graph_.node(vehicle.last_node);
   const bool at_node = map_processing::distance(here.position, vehicle.pose.position) < kAtStation;
-  if (event.up)
+  Station* station = event.up ? stationAt(v) : nullptr;
+  const bool at_truck = at_node && here.kind == map_processing::NodeKind::Unloading;
+  event.reason = warehouse_model::liftRefusal(event.up, vehicle.pallet >= 0, event.up ? station != nullptr : at_truck);
+  event.ok = event.reason.empty();
+  if (event.ok && event.up)
   {
-    Station* station = stationAt(v);
-    if (vehicle.pallet >= 0)
-      event.reason = "already carrying a pallet";
-    else if (station == nullptr)
-      event.reason = "no pallet here: not at a loading station";
-    else
-    {
-      vehicle.pallet = next_pallet_++;
-      vehicle.pallet_type = graph_.node(station->node).pallet_type;
-      station->available_at = now_ + params_.production_delay_s;
-      event.ok = true;
-    }
+    vehicle.pallet = next_pallet_++;
+    vehicle.pallet_type = graph_.node(station->node).pallet_type;
+    station->available_at = now_ + params_.production_delay_s;
   }
-  else
+  else if (event.ok)
   {
-    if (vehicle.pallet < 0)
-      event.reason = "not carrying a pallet";
-    else if (!at_node || here.kind != map_processing::NodeKind::Unloading)
-      event.reason = "not at a truck";
-    else
-    {
-      // At the end of the step, when the lift's report goes out: Time is the instant the system learns it.
-      deliveries_.push_back({here.name, vehicle.pallet_type, vehicle.pallet, v, now_ + params_.step_s});
-      event.ok = true;
-    }
+    // At the end of the step, when the lift's report goes out: Time is the instant the system learns it.
+    deliveries_.push_back({here.name, vehicle.pallet_type, vehicle.pallet, v, now_ + params_.step_s});
   }
   event.pallet = vehicle.pallet;
   event.pallet_type = vehicle.pallet_type;

@@ -22,7 +22,7 @@ void writeJson(const std::string& path, const std::vector<RunResult>& runs)
   out << "[\n";
   for (std::size_t r = 0; r < runs.size(); ++r)
   {
-    const RunMetrics& m = runs[r].metrics;
+    const warehouse_model::RunMetrics& m = runs[r].metrics;
     out << "  {\"distance_m\": " << m.distance_m << ", \"time_s\": " << m.time_s << ", \"pallets\": " << m.pallets
         << ", \"idle_pct\": " << m.idle_pct << ", \"waiting_pct\": " << m.waiting_pct
         << ", \"deadlocks\": " << m.deadlocks << ", \"collisions\": " << m.collisions
@@ -37,15 +37,15 @@ void writeJson(const std::string& path, const std::vector<RunResult>& runs)
   out << "]\n";
 }
 
-RunMetrics mean(const std::vector<RunResult>& runs)
+warehouse_model::RunMetrics mean(const std::vector<RunResult>& runs)
 {
-  RunMetrics m = runs.front().metrics;
+  warehouse_model::RunMetrics m = runs.front().metrics;
   if (runs.size() == 1)
     return m;
-  m = RunMetrics();
+  m = warehouse_model::RunMetrics();
   for (const RunResult& run : runs)
   {
-    const RunMetrics& r = run.metrics;
+    const warehouse_model::RunMetrics& r = run.metrics;
     m.distance_m += r.distance_m / runs.size();
     m.time_s += r.time_s / runs.size();
     m.pallets += r.pallets;
@@ -125,8 +125,8 @@ int main(int argc, char** argv)
         for (const std::string& line : results.back().vehicles)
           std::cout << "seed " << config.sim.seed << ": " << line << "\n";
     }
-    const RunMetrics m = mean(results);
-    std::cout << metricsLine(m) << "\n";
+    const warehouse_model::RunMetrics m = mean(results);
+    std::cout << warehouse_model::metricsLine(m) << "\n";
     for (const auto& [truck, sequence] : m.loading)
       std::cout << truck << ": " << sequence << "\n";
     if (!json.empty())

@@ -1,6 +1,6 @@
-// lb_tight_s: hand-computed on a small hub, and never above the time of a run (random orders, fleets and
-// supervisors on the VMAC 2011 map and the hub).
-#include "warehousim/lower_bound.h"
+// warehouse_model's lb_tight_s for warehousim's vehicles: hand-computed on a small hub, and never above the time of a
+// run (random orders, fleets and supervisors on the VMAC 2011 map and the hub).
+#include <warehouse_model/lower_bound.h>
 
 #include <gtest/gtest.h>
 #include <map_processing/floorplan_reader.h>
@@ -48,7 +48,7 @@ TEST(LowerBoundTest, HubPartsByHand)
   const mission_planner::MissionPlan plan = order("Truck-1", "<pallet type=\"A\" quantity=\"4\"/>");
   SimParams params;  // 0.5 m/s, 1 rad/s, 2 s lifts, 5 s production
   const double turn = M_PI;
-  const TightBound bound = tightTimeLowerBound(graph, plan, params, 2);
+  const warehouse_model::TightBound bound = warehouse_model::tightTimeLowerBound(graph, plan, params.timing(), 2);
   // (a) two missions from the docks (40 s to A, lift, turn round, 40 s to the truck, lower), two from the truck
   // (turn round there first): over two vehicles.
   const double from_dock = 40 + 2 + turn + 40 + 2, from_truck = turn + from_dock;
@@ -65,10 +65,12 @@ TEST(LowerBoundTest, HubPartsByHand)
 TEST(LowerBoundTest, NoVehiclesOrNoMissionsBoundNothing)
 {
   const map_processing::LaneGraph graph = hub();
-  EXPECT_DOUBLE_EQ(tightTimeLowerBound(graph, order("Truck-1", "<pallet type=\"A\" quantity=\"1\"/>"), {}, 0).value(),
-                   0.0);
-  EXPECT_DOUBLE_EQ(tightTimeLowerBound(graph, order("Truck-9", "<pallet type=\"A\" quantity=\"1\"/>"), {}, 2).value(),
-                   0.0)
+  EXPECT_DOUBLE_EQ(
+    warehouse_model::tightTimeLowerBound(graph, order("Truck-1", "<pallet type=\"A\" quantity=\"1\"/>"), {}, 0).value(),
+    0.0);
+  EXPECT_DOUBLE_EQ(
+    warehouse_model::tightTimeLowerBound(graph, order("Truck-9", "<pallet type=\"A\" quantity=\"1\"/>"), {}, 2).value(),
+    0.0)
     << "a truck the map does not have: nothing that can be done";
 }
 

@@ -158,7 +158,7 @@ TEST(SimWorldTest, PicksWaitsForProductionAndDelivers)
   std::vector<SimEvent> events = runUntilEvent(world);
   ASSERT_EQ(events.size(), 1u);
   EXPECT_FALSE(events[0].ok);
-  EXPECT_NE(events[0].reason.find("not at a loading station"), std::string::npos);
+  EXPECT_EQ(events[0].reason, "no pallet here");
 
   world.goTo(0, {line.loading, {{10, 0}, {10, 5}}, true, 2});
   runUntilEvent(world);

@@ -4,6 +4,7 @@
 /// No ROS and no wall clock: time is the sum of the steps it is given.
 #include <map_processing/floorplan.h>
 #include <map_processing/lane_graph.h>
+#include <warehouse_model/delivery.h>
 
 #include <cstddef>
 #include <cstdint>
@@ -92,16 +93,6 @@ struct PalletEvent
   double time = 0.0;
 };
 
-/// One pallet counted by a truck.
-struct Delivery
-{
-  std::string truck;
-  std::string pallet_type;
-  int pallet = -1;
-  std::size_t vehicle = 0;
-  double time = 0.0;
-};
-
 /// A box for drawing: centre, heading, size.
 struct Box
 {
@@ -182,7 +173,8 @@ public:
   std::vector<LiftResult> takeLiftResults();
   std::vector<PalletEvent> takePalletEvents();
   /// Every pallet the trucks have counted, in order.
-  const std::vector<Delivery>& deliveries() const;
+  /// Each pallet a truck counted (warehouse_model's Delivery, as warehousim records them).
+  const std::vector<warehouse_model::Delivery>& deliveries() const;
   /// Contacts of a vehicle's chassis or carried pallet with walls or other vehicles in the last step.
   bool inContact(std::size_t v) const;
 

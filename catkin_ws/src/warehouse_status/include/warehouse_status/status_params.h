@@ -1,6 +1,6 @@
 #pragma once
 /// Parameters of warehouse_status, with their defaults (config/default.yaml mirrors them).
-#include <warehousim/sim_params.h>
+#include <warehouse_model/timing_model.h>
 
 #include <string>
 
@@ -11,9 +11,10 @@ struct StatusParams
   double progress_period_s = 10.0;  ///< s of wall time between headless progress lines
   std::string report_dir = "";      ///< where the final YAML and Markdown report go; empty: none
   double publish_period_s = 0.5;    ///< s of wall time between status, metrics and marker messages
-  /// The vehicles' nominal figures (speed, lift times, production delay) for the lower bound lb_s;
-  /// warehousim's defaults, which are also the simulator's.
-  warehousim::SimParams sim;
+  /// The vehicles' nominal figures (speed, yaw rate, lift times, production delay) for the lower
+  /// bounds lb_s and lb_tight_s; warehouse_model's defaults, which are also the simulators'.
+  warehouse_model::TimingModel timing;
+  double deadlock_timeout_s = 120.0;  ///< simulated s with missions left and no progress reported
 
   /// Empty if valid, else "field: what is wrong".
   std::string validate() const;

@@ -1,10 +1,10 @@
 #pragma once
 /// The state of the warehouse kept from the other modules' events (paper Fig. 2, "Warehouse
-/// status"), and the live Table III figures with warehousim's definitions (run_metrics.h).
+/// status"), and the live Table III figures with the simulators' definitions (warehouse_model/run_metrics.h).
 #include <map_processing/lane_graph.h>
 #include <mission_planner/mission.h>
-#include <warehousim/run_metrics.h>
-#include <warehousim/sim_params.h>
+#include <warehouse_model/run_metrics.h>
+#include <warehouse_model/timing_model.h>
 
 #include <map>
 #include <memory>
@@ -66,10 +66,10 @@ struct TruckView
   std::vector<LoadedPallet> loaded;  ///< in loading order
 };
 
-/// Table III as warehousim defines it, plus what a live run knows.
+/// Table III as warehouse_model defines it, plus what a live run knows.
 struct LiveMetrics
 {
-  warehousim::RunMetrics run;
+  warehouse_model::RunMetrics run;
   int pallets_ordered = 0;
   bool complete = false;  ///< every mission settled (planner) and every ordered pallet delivered cleanly
 };
@@ -77,8 +77,9 @@ struct LiveMetrics
 class WarehouseState
 {
 public:
-  /// sim: the vehicles' nominal figures, for the lower bound lb_s.
-  explicit WarehouseState(const warehousim::SimParams& sim = {});
+  /// timing: the vehicles' nominal figures, for the lower bounds; deadlock_timeout_s: simulated s with missions
+  /// left and no progress reported before it counts a deadlock.
+  explicit WarehouseState(const warehouse_model::TimingModel& timing = {}, double deadlock_timeout_s = 120.0);
 
   /// Every apply returns an empty string if the event was taken, else a warning saying why it was
   /// ignored (out of order: older than the last for that entity; duplicate; unknown). Never throws.
@@ -111,9 +112,9 @@ public:
   /// Table III now: time_s is the last delivery (the latest event if none), and the vehicles'
   /// figures are their last reports at or before it.
   LiveMetrics metrics() const;
-  /// Per truck, Table II's notation (warehousim::loadingSequences).
+  /// Per truck, Table II's notation (warehouse_model::loadingSequences).
   std::map<std::string, std::string> loadingSequences() const;
-  /// Per truck, deliveries out of its loading order (warehousim Monitor's rule) so far.
+  /// Per truck, deliveries out of its loading order (warehouse_model::LoadingOrder, as the monitors check it) so far.
   std::map<std::string, int> orderViolations() const;
   /// Missions seen so far as a plan (groups by truck), for the lower bound and the loading order.
   mission_planner::MissionPlan plan() const;
@@ -124,7 +125,8 @@ private:
   void fillFromMission(PalletReport& event) const;
   double graphDistance(map_processing::NodeId from, map_processing::NodeId to) const;
 
-  warehousim::SimParams sim_;
+  warehouse_model::TimingModel timing_;
+  double deadlock_timeout_s_;
   std::unique_ptr<map_processing::LaneGraph> graph_;
   std::string map_name_;
   std::map<std::string, VehicleView> vehicles_;
@@ -141,10 +143,10 @@ private:
   std::map<long, double> pallet_stamps_;
   std::map<long, std::pair<std::string, double>> last_returned_;
   std::map<std::pair<std::string, std::string>, double> collision_stamps_;
-  std::vector<warehousim::Delivery> deliveries_;
+  std::vector<warehouse_model::Delivery> deliveries_;
   int collisions_ = 0;
   /// warehousim's deadlock as the scheduler's reports show it: missions left and, for
-  /// sim.deadlock_timeout_s, no vehicle reached a node or moved and no pallet changed hands.
+  /// deadlock_timeout_s_, no vehicle reached a node or moved and no pallet changed hands.
   double last_activity_ = 0.0;
   bool in_deadlock_ = false;
   int deadlocks_ = 0;

@@ -1,5 +1,5 @@
 """Table III and the trucks' loading sequences recomputed from a recorded run, with the definitions of
-warehouse_status's core (warehouse_state.cpp), which are warehousim's (run_metrics.cpp).
+warehouse_status's core (warehouse_state.cpp), which are warehouse_model's (run_metrics.cpp).
 
 Only the events are read (warehouse_graph, assignments, mission_status, vehicle_states, pallet_events,
 collisions, and the truck orders' missions warehouse_status publishes latched), never
@@ -315,7 +315,7 @@ class RunAnalysis:
         return violations
 
     def loading_sequences(self):
-        """Table II's notation (warehousim::loadingSequences)."""
+        """Table II's notation (warehouse_model::loadingSequences)."""
         groups = self.groups()
         sequences, delivered = {}, {}
         for d in self.deliveries:
@@ -330,7 +330,7 @@ class RunAnalysis:
         return {truck: sequence[::-1] for truck, sequence in sequences.items()}
 
     def lower_bound(self):
-        """warehousim::timeLowerBound."""
+        """warehouse_model::timeLowerBound."""
         g = self.graph
         if g is None or not self.missions or not self.vehicles:
             return 0.0
@@ -394,7 +394,7 @@ class RunAnalysis:
         return dict(distance_m=distance, time_s=time_s, pallets=pallets, pallets_ordered=ordered, idle_pct=idle,
                     waiting_pct=waiting, deadlocks=self.deadlocks, collisions=self.collisions, order_violations=violations,
                     lb_s=self.lower_bound(),
-                    # The tight bound (a matching of the work, warehousim/lower_bound.h) is C++ only: as the
+                    # The tight bound (a matching of the work, warehouse_model/lower_bound.h) is C++ only: as the
                     # run's warehouse_status computed it, if the bag has its figures.
                     lb_tight_s=getattr(getattr(self, "live_metrics", None), "lb_tight_s", float("nan")),
                     complete=(self.all_done() and pallets == ordered and self.collisions == 0 and violations == 0
@@ -402,7 +402,7 @@ class RunAnalysis:
 
 
 def metrics_line(m):
-    """warehousim::metricsLine."""
+    """warehouse_model::metricsLine."""
     return ("distance_m=%.1f time_s=%.1f pallets=%d idle_pct=%.2f waiting_pct=%.2f deadlocks=%d collisions=%d "
             "order_violations=%d lb_s=%.1f lb_tight_s=%.1f" % (m["distance_m"], m["time_s"], m["pallets"],
                                                                 m["idle_pct"], m["waiting_pct"], m["deadlocks"],

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "warehousim/run_metrics.h"
+#include <warehouse_model/run_metrics.h>
 #include "warehousim/sim_params.h"
 
 namespace warehousim
@@ -35,7 +35,7 @@ void feedVehicles(mission_planner::MissionPlanner& planner, const std::vector<ta
 
 struct RunResult
 {
-  RunMetrics metrics;
+  warehouse_model::RunMetrics metrics;
   bool complete = false;                   ///< every pallet delivered
   std::vector<std::string> report;         ///< the monitor's findings, and why a run stopped early
   std::vector<std::string> undeliverable;  ///< missions reported not deliverable, with the reason

@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
+#include <warehouse_model/run_metrics.h>
 #include "warehousim/monitor.h"
-#include "warehousim/run_metrics.h"
 #include "warehousim/sim_world.h"
 
 namespace warehousim

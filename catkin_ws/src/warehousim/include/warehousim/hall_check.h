@@ -31,7 +31,7 @@ struct HallRun
   std::string supervisor;
   std::size_t vehicles = 0;
   bool ok = false;  ///< complete, in loading order, no deadlock, collision or loss; no exception
-  RunMetrics metrics;
+  warehouse_model::RunMetrics metrics;
   std::string problem;  ///< why not ok, with the run's report
 };
 

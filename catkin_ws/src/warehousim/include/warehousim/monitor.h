@@ -2,8 +2,8 @@
 /// The independent monitor: it trusts nothing the scheduler says and watches the world itself
 /// for collisions, deadlocks, loading-order violations and lost or duplicated pallets.
 #include <mission_planner/mission.h>
+#include <warehouse_model/loading_order.h>
 
-#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -35,13 +35,9 @@ public:
   const std::vector<std::string>& report() const { return report_; }
 
 private:
-  void checkDelivery(const Delivery& delivery);
+  void checkDelivery(const warehouse_model::Delivery& delivery);
 
-  /// Per truck, per loading group (in order; finished ones empty), the pallets of each type still expected.
-  std::map<std::string, std::vector<std::map<std::string, int>>> expected_;
-  std::map<mission_planner::MissionId, std::pair<std::string, std::size_t>> group_of_;  ///< truck, group index
-  std::map<mission_planner::MissionId, std::string> type_of_;
-  std::set<mission_planner::MissionId> reported_;
+  warehouse_model::LoadingOrder loading_;  ///< what the trucks still expect, in their order
   double deadlock_timeout_s_;
   std::size_t deliveries_seen_ = 0;
   std::set<int> pallets_seen_;

@@ -1,5 +1,7 @@
 #pragma once
 /// Parameters of warehousim, with their defaults (config/default.yaml mirrors them).
+#include <warehouse_model/timing_model.h>
+
 #include <optional>
 #include <string>
 #include <utility>
@@ -39,6 +41,8 @@ struct SimParams
 
   /// Empty if valid, else "field: what is wrong".
   std::string validate() const;
+  /// The timing the lower bounds assume: speed, yaw_rate, lift and production times.
+  warehouse_model::TimingModel timing() const;
 };
 
 /// Every field of SimParams once, by its parameter name: visit(name, field) for each, in the order of

@@ -3,6 +3,7 @@
 /// pallets at stations, loading stations producing pallets, trucks counting them. Virtual time,
 /// fixed step, deterministic.
 #include <map_processing/lane_graph.h>
+#include <warehouse_model/delivery.h>
 
 #include <cstdint>
 #include <optional>
@@ -45,16 +46,6 @@ struct SimEvent
   double time = 0.0;
 };
 
-/// One pallet handed to a truck.
-struct Delivery
-{
-  std::string truck;
-  std::string pallet_type;
-  int pallet = -1;
-  std::size_t vehicle = 0;
-  double time = 0.0;
-};
-
 class SimWorld
 {
 public:
@@ -89,7 +80,7 @@ public:
   bool loaded(std::size_t v) const { return vehicles_.at(v).pallet >= 0; }
   /// Virtual time of the last change of anyone's position, heading or lift.
   double lastActivity() const { return last_activity_; }
-  const std::vector<Delivery>& deliveries() const { return deliveries_; }
+  const std::vector<warehouse_model::Delivery>& deliveries() const { return deliveries_; }
   /// One line per vehicle: where it stands and whom it is stopped behind (for a deadlock's report).
   std::vector<std::string> describe() const;
 
@@ -147,7 +138,7 @@ private:
   SimParams params_;
   std::vector<Vehicle> vehicles_;
   std::vector<Station> loading_;
-  std::vector<Delivery> deliveries_;
+  std::vector<warehouse_model::Delivery> deliveries_;
   /// The clock counts whole nanoseconds, and now_ is what ros::Time::toSec() makes of them: the scheduler
   /// behind ROS (time from /clock) then computes with the very doubles the batch run does, and a tie in its
   /// planning breaks the same way in both (a sum of 0.05 s steps would differ from it in the last bits).

@@ -1,8 +1,9 @@
 #include <gtest/gtest.h>
+#include <mission_planner/truck_order.h>
 
-#include "warehousim/run_metrics.h"
+#include "warehouse_model/run_metrics.h"
 
-namespace warehousim
+namespace warehouse_model
 {
 namespace
 {
@@ -35,6 +36,18 @@ TEST(RunMetricsTest, MetricsLineHasEveryField)
             "order_violations=0 lb_s=0.0 lb_tight_s=0.0");
 }
 
+TEST(RunMetricsTest, VehicleSharesAreMeansOverTheFleet)
+{
+  RunMetrics m;
+  addVehicleShares(m, 10.0, 20.0, 2.0);
+  EXPECT_EQ(m.idle_pct, 0.0) << "no time yet";
+  m.time_s = 100.0;
+  addVehicleShares(m, 10.0, 20.0, 2.0);
+  addVehicleShares(m, 30.0, 0.0, 2.0);
+  EXPECT_DOUBLE_EQ(m.idle_pct, 20.0);
+  EXPECT_DOUBLE_EQ(m.waiting_pct, 10.0);
+}
+
 TEST(RunMetricsTest, LowerBoundCoversLoadedWork)
 {
   map_processing::LaneGraph graph;
@@ -46,11 +59,11 @@ TEST(RunMetricsTest, LowerBoundCoversLoadedWork)
   graph.addArc(loading, truck, {}, 1, false);
   const mission_planner::MissionPlan plan = mission_planner::makeMissions({mission_planner::parseTruckOrder(
     "<truckOrder truck=\"Truck-1\"><stop id=\"1\"><pallet type=\"A\" quantity=\"4\"/></stop></truckOrder>", "t.xml")});
-  SimParams params;  // 0.5 m/s, 2 s lifts, 5 s production
+  TimingModel params;  // 0.5 m/s, 2 s lifts, 5 s production
   // (a) 4 x (20 m / 0.5 + 4 s) over 2 vehicles = 88 s; (b) 30 m / 0.5 + 4 = 64 s; (c) 3 x 7 + 2 = 23 s.
   EXPECT_DOUBLE_EQ(timeLowerBound(graph, plan, params, 2), 88.0);
   EXPECT_DOUBLE_EQ(timeLowerBound(graph, plan, params, 8), 64.0);
 }
 
 }  // namespace
-}  // namespace warehousim
+}  // namespace warehouse_model

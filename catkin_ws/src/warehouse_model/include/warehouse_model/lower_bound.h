@@ -1,8 +1,8 @@
 #pragma once
 /// A lower bound on the time of any schedule of an order that a good schedule can approach (lb_tight_s), for
-/// vehicles that drive as warehousim's do (nominal speed, turning in place, lifts, stations producing one pallet a
-/// while after the last was taken). The largest of:
-/// (a) the work: every mission's approach (the first of each vehicle from its dock, the others from the truck of
+/// vehicles that drive as the timing model says (nominal speed, turning in place, lifts, stations producing one pallet
+/// a while after the last was taken). The largest of: (a) the work: every mission's approach (the first of each vehicle
+/// from its dock, the others from the truck of
 ///     another mission, matched so that the total is least: any schedule is such a matching) plus its loaded leg,
 ///     its lifts and the turns it cannot avoid (turning round in a dead end), spread evenly over the vehicles; and
 ///     the longest single mission from the nearest dock;
@@ -13,9 +13,9 @@
 #include <map_processing/lane_graph.h>
 #include <mission_planner/mission.h>
 
-#include "warehousim/sim_params.h"
+#include "warehouse_model/timing_model.h"
 
-namespace warehousim
+namespace warehouse_model
 {
 /// The three parts, for reports and tests.
 struct TightBound
@@ -26,8 +26,8 @@ struct TightBound
   double value() const;
 };
 
-/// Vehicle i starts at the i-th dock (as SimWorld places them). Missions no station can serve are left out.
+/// Vehicle i starts at the i-th dock (as both simulators place them). Missions no station can serve are left out.
 TightBound tightTimeLowerBound(const map_processing::LaneGraph& graph, const mission_planner::MissionPlan& plan,
-                               const SimParams& params, std::size_t vehicles);
+                               const TimingModel& params, std::size_t vehicles);
 
-}  // namespace warehousim
+}  // namespace warehouse_model

@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "warehousim/sim_params.h"
-#include "warehousim/sim_world.h"
+#include "warehouse_model/delivery.h"
+#include "warehouse_model/timing_model.h"
 
-namespace warehousim
+namespace warehouse_model
 {
 struct RunMetrics
 {
@@ -30,6 +30,10 @@ struct RunMetrics
   std::map<std::string, std::string> loading;
 };
 
+/// Table III's shares for one vehicle: its idle and waiting seconds up to m.time_s, each as a share of
+/// m.time_s over a fleet of `fleet` vehicles (summed over the fleet, the means). Nothing while time_s is 0.
+void addVehicleShares(RunMetrics& m, double idle_s, double waiting_s, double fleet);
+
 /// "distance_m=<> time_s=<> pallets=<> idle_pct=<> waiting_pct=<> deadlocks=<> collisions=<> order_violations=<>
 /// lb_s=<> lb_tight_s=<>"
 std::string metricsLine(const RunMetrics& metrics);
@@ -43,6 +47,6 @@ std::map<std::string, std::string> loadingSequences(const std::vector<Delivery>&
 /// spread evenly over the vehicles, (b) the longest single mission from the nearest dock, (c) each
 /// loading station's pallets produced one after another.
 double timeLowerBound(const map_processing::LaneGraph& graph, const mission_planner::MissionPlan& plan,
-                      const SimParams& params, std::size_t vehicles);
+                      const TimingModel& params, std::size_t vehicles);
 
-}  // namespace warehousim
+}  // namespace warehouse_model

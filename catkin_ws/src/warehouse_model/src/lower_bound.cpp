@@ -1,4 +1,4 @@
-#include "warehousim/lower_bound.h"
+#include "warehouse_model/lower_bound.h"
 
 #include <map_processing/spur.h>
 #include <mission_planner/linear_assignment.h>
@@ -9,7 +9,7 @@
 #include <map>
 #include <vector>
 
-namespace warehousim
+namespace warehouse_model
 {
 namespace
 {
@@ -21,7 +21,7 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 class Map
 {
 public:
-  Map(const map_processing::LaneGraph& graph, const SimParams& params) : graph_(graph), params_(params)
+  Map(const map_processing::LaneGraph& graph, const TimingModel& params) : graph_(graph), params_(params)
   {
     degree_.assign(graph.nodes().size(), 0);
     for (const map_processing::LaneArc& arc : graph.arcs())
@@ -45,7 +45,7 @@ public:
 
 private:
   const map_processing::LaneGraph& graph_;
-  const SimParams& params_;
+  const TimingModel& params_;
   std::vector<std::size_t> degree_;
   std::map<NodeId, std::vector<double>> from_;
 };
@@ -65,7 +65,7 @@ double TightBound::value() const
 }
 
 TightBound tightTimeLowerBound(const map_processing::LaneGraph& graph, const mission_planner::MissionPlan& plan,
-                               const SimParams& params, std::size_t vehicles)
+                               const TimingModel& params, std::size_t vehicles)
 {
   TightBound out;
   Map map(graph, params);
@@ -202,4 +202,4 @@ TightBound tightTimeLowerBound(const map_processing::LaneGraph& graph, const mis
   return out;
 }
 
-}  // namespace warehousim
+}  // namespace warehouse_model

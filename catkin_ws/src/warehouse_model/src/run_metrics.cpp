@@ -1,12 +1,21 @@
-#include "warehousim/run_metrics.h"
+#include "warehouse_model/run_metrics.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
-namespace warehousim
+namespace warehouse_model
 {
+void addVehicleShares(RunMetrics& m, double idle_s, double waiting_s, double fleet)
+{
+  if (m.time_s > 0.0)
+  {
+    m.idle_pct += 100.0 * idle_s / m.time_s / fleet;
+    m.waiting_pct += 100.0 * waiting_s / m.time_s / fleet;
+  }
+}
+
 std::string metricsLine(const RunMetrics& m)
 {
   char line[320];
@@ -48,7 +57,7 @@ std::map<std::string, std::string> loadingSequences(const std::vector<Delivery>&
 }
 
 double timeLowerBound(const map_processing::LaneGraph& graph, const mission_planner::MissionPlan& plan,
-                      const SimParams& params, std::size_t vehicles)
+                      const TimingModel& params, std::size_t vehicles)
 {
   using map_processing::NodeId;
   using map_processing::NodeKind;
@@ -87,4 +96,4 @@ double timeLowerBound(const map_processing::LaneGraph& graph, const mission_plan
   return std::max({vehicles ? loaded_work / static_cast<double>(vehicles) : 0.0, longest_single, production});
 }
 
-}  // namespace warehousim
+}  // namespace warehouse_model
