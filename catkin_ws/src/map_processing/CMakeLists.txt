@@ -37,6 +37,7 @@ add_library(${PROJECT_NAME}_core
   src/network_cleanup.cpp
   src/open_area_roadmap.cpp
   src/polyline_simplify.cpp
+  src/rectangle.cpp
   src/skeleton.cpp
   src/spur.cpp
   src/station_attachment.cpp
@@ -81,6 +82,7 @@ if(CATKIN_ENABLE_TESTING)
     test/open_area_roadmap_test.cpp
     test/two_lane_aisles_test.cpp
     test/random_floorplan_test.cpp
+    test/rectangle_test.cpp
     test/well_formed_test.cpp)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_ros GTest::gtest_main)
   target_compile_definitions(${PROJECT_NAME}_test PRIVATE

@@ -1,5 +1,6 @@
 #include "ode_simulator/world.h"
 
+#include <map_processing/rectangle.h>
 #include <ode/ode.h>
 #include <warehouse_model/lift_rules.h>
 
@@ -39,11 +40,6 @@ constexpr double kLaserHeight = 0.3;
 constexpr double kCollisionRelease = 0.25;
 constexpr std::size_t kWallOther = std::numeric_limits<std::size_t>::max();
 
-double wrap(double angle)
-{
-  return std::atan2(std::sin(angle), std::cos(angle));
-}
-
 void initOde()
 {
   static std::once_flag once;
@@ -80,52 +76,6 @@ double headingFrom(const map_processing::LaneGraph& graph, map_processing::ArcId
   const Point2 d = arc.from == n ? arc.points[1] - arc.points[0]
                                  : arc.points[arc.points.size() - 2] - arc.points[arc.points.size() - 1];
   return std::atan2(d.y, d.x);
-}
-
-/// Corners of a length x width rectangle centred at (x, y), turned by yaw.
-std::array<std::pair<double, double>, 4> corners(double x, double y, double yaw, double length, double width)
-{
-  const double c = std::cos(yaw), s = std::sin(yaw), l = 0.5 * length, w = 0.5 * width;
-  return {{{x + c * l - s * w, y + s * l + c * w},
-           {x - c * l - s * w, y - s * l + c * w},
-           {x - c * l + s * w, y - s * l - c * w},
-           {x + c * l + s * w, y + s * l - c * w}}};
-}
-
-/// Distance between two convex quadrilaterals: 0 if they overlap (no separating edge), else the least distance
-/// from a corner of one to an edge of the other.
-double gapBetween(const std::array<std::pair<double, double>, 4>& a, const std::array<std::pair<double, double>, 4>& b)
-{
-  const auto separated = [](const auto& p, const auto& q)
-  {
-    for (std::size_t i = 0; i < 4; ++i)
-    {
-      const auto& [x0, y0] = p[i];
-      const auto& [x1, y1] = p[(i + 1) % 4];
-      const double nx = y1 - y0, ny = x0 - x1;  // outward for counter-clockwise corners
-      bool all_out = true;
-      for (const auto& [x, y] : q)
-        all_out = all_out && (x - x0) * nx + (y - y0) * ny > 0.0;
-      if (all_out)
-        return true;
-    }
-    return false;
-  };
-  if (!separated(a, b) && !separated(b, a))
-    return 0.0;
-  double best = std::numeric_limits<double>::infinity();
-  for (const auto* p : {&a, &b})
-    for (const auto& [px, py] : *p)
-      for (std::size_t i = 0; i < 4; ++i)
-      {
-        const auto& q = p == &a ? b : a;
-        const auto& [x0, y0] = q[i];
-        const auto& [x1, y1] = q[(i + 1) % 4];
-        const double dx = x1 - x0, dy = y1 - y0;
-        const double t = std::clamp(((px - x0) * dx + (py - y0) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
-        best = std::min(best, std::hypot(x0 + t * dx - px, y0 + t * dy - py));
-      }
-  return best;
 }
 
 }  // namespace
@@ -443,8 +393,9 @@ struct World::Impl
           continue;
         const dReal* rj = dGeomGetRotation(vehicles[j].box);
         const auto [lj, wj] = footprint(j);
-        const double gap = gapBetween(corners(pi[0], pi[1], std::atan2(ri[4], ri[0]), li, wi),
-                                      corners(pj[0], pj[1], std::atan2(rj[4], rj[0]), lj, wj));
+        const double gap =
+          map_processing::rectangleGap(map_processing::rectangleAt({pi[0], pi[1]}, std::atan2(ri[4], ri[0]), li, wi),
+                                       map_processing::rectangleAt({pj[0], pj[1]}, std::atan2(rj[4], rj[0]), lj, wj));
         if (gap < closest.gap)
           closest = {gap, i, j, 0.5 * (pi[0] + pj[0]), 0.5 * (pi[1] + pj[1]), time};
       }
@@ -602,7 +553,7 @@ struct World::Impl
       const double mid = v.odom.yaw + 0.5 * v.odom_twist.angular * h;
       v.odom.x += v.odom_twist.linear * std::cos(mid) * h;
       v.odom.y += v.odom_twist.linear * std::sin(mid) * h;
-      v.odom.yaw = wrap(v.odom.yaw + v.odom_twist.angular * h);
+      v.odom.yaw = map_processing::wrapAngle(v.odom.yaw + v.odom_twist.angular * h);
     }
   }
 

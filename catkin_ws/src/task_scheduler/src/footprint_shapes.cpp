@@ -14,41 +14,6 @@ constexpr double kTurnStep = 5.0 * M_PI / 180.0;  ///< footprints of a turn this
 /// Turns within this of half a turn may go either way.
 constexpr double kHalfTurnSlack = 0.02;
 
-Point2 across(Point2 axis)
-{
-  return {-axis.y, axis.x};
-}
-
-std::array<Point2, 4> corners(const Shape& s)
-{
-  const Point2 a = s.half_length * s.axis, b = s.half_width * across(s.axis);
-  return {s.centre + a + b, s.centre + a - b, s.centre - a - b, s.centre - a + b};
-}
-
-/// Distance from p to the rectangle of s (its pad not counted), 0 inside.
-double pointDistance(Point2 p, const Shape& s)
-{
-  const Point2 d = p - s.centre;
-  const double u = std::max(0.0, std::fabs(map_processing::dot(d, s.axis)) - s.half_length);
-  const double v = std::max(0.0, std::fabs(map_processing::dot(d, across(s.axis))) - s.half_width);
-  return std::hypot(u, v);
-}
-
-/// Whether the rectangles' projections on axis are apart.
-bool apartOn(const std::array<Point2, 4>& p, const std::array<Point2, 4>& q, Point2 axis)
-{
-  double p_min = 1e300, p_max = -1e300, q_min = 1e300, q_max = -1e300;
-  for (int k = 0; k < 4; ++k)
-  {
-    const double u = map_processing::dot(p[k], axis), v = map_processing::dot(q[k], axis);
-    p_min = std::min(p_min, u);
-    p_max = std::max(p_max, u);
-    q_min = std::min(q_min, v);
-    q_max = std::max(q_max, v);
-  }
-  return p_max < q_min || q_max < p_min;
-}
-
 }  // namespace
 
 Bounds bounds(const Shape& s)
@@ -69,21 +34,7 @@ double shapeDistance(const Shape& a, const Shape& b)
     if (lower > 1.0)
       return lower;
   }
-  const std::array<Point2, 4> p = corners(a), q = corners(b);
-  bool apart = false;
-  for (const Point2 axis : {a.axis, across(a.axis), b.axis, across(b.axis)})
-    apart = apart || apartOn(p, q, axis);
-  double gap = 0.0;
-  if (apart)
-  {
-    // Disjoint convex rectangles: the nearest points include a corner of one of them.
-    gap = 1e300;
-    for (const Point2& c : p)
-      gap = std::min(gap, pointDistance(c, b));
-    for (const Point2& c : q)
-      gap = std::min(gap, pointDistance(c, a));
-  }
-  return std::max(0.0, gap - a.pad - b.pad);
+  return std::max(0.0, map_processing::rectangleGap(a, b) - a.pad - b.pad);
 }
 
 double headingOf(Point2 d)
@@ -91,24 +42,16 @@ double headingOf(Point2 d)
   return std::atan2(d.y, d.x);
 }
 
-double angleBetween(double a, double b)
-{
-  double d = std::remainder(b - a, 2.0 * M_PI);
-  if (d <= -M_PI)
-    d += 2.0 * M_PI;
-  return d;
-}
-
 Shape footprintAt(Point2 p, double heading, double length, double width)
 {
-  return {p, {std::cos(heading), std::sin(heading)}, 0.5 * length, 0.5 * width, 0.0};
+  return {map_processing::rectangleAt(p, heading, length, width), 0.0};
 }
 
 Shape travelShape(Point2 a, Point2 b, double length, double width)
 {
   const double d = map_processing::distance(a, b);
   const Point2 axis = d > 1e-12 ? (1.0 / d) * (b - a) : Point2{1.0, 0.0};
-  return {0.5 * (a + b), axis, 0.5 * (d + length), 0.5 * width, 0.0};
+  return {{0.5 * (a + b), axis, 0.5 * (d + length), 0.5 * width}, 0.0};
 }
 
 std::vector<Shape> turnShapes(Point2 p, double from, double to, double length, double width)
@@ -116,7 +59,7 @@ std::vector<Shape> turnShapes(Point2 p, double from, double to, double length, d
   const double half_diagonal = 0.5 * std::hypot(length, width);
   const double turn = angleBetween(from, to);
   if (std::fabs(turn) > M_PI - kHalfTurnSlack)
-    return {{p, {1.0, 0.0}, 0.0, 0.0, half_diagonal}};
+    return {{{p, {1.0, 0.0}, 0.0, 0.0}, half_diagonal}};
   const int steps = std::max(1, static_cast<int>(std::ceil(std::fabs(turn) / kTurnStep)));
   // Between two footprints delta apart a point at radius r stays within 2 r sin(delta / 4) of one of them.
   const double pad = 2.0 * half_diagonal * std::sin(std::fabs(turn) / steps / 4.0);

@@ -33,7 +33,7 @@ TEST(FootprintShapesTest, DistancesBetweenFootprints)
   EXPECT_NEAR(shapeDistance(a, footprintAt({0, 0.8}, M_PI / 2, kLength, kWidth)), 0.8 - 0.381 - 0.3175, 1e-9);
   EXPECT_EQ(shapeDistance(a, footprintAt({0.5, 0.2}, 0.7, kLength, kWidth)), 0.0);
   // A disk (turning vehicle) against a footprint.
-  const Shape disk{{0, 1.2}, {1, 0}, 0, 0, 0.5};
+  const Shape disk{{{0, 1.2}, {1, 0}, 0, 0}, 0.5};
   EXPECT_NEAR(shapeDistance(a, disk), 1.2 - 0.3175 - 0.5, 1e-9);
   // Driving along a segment covers the footprint stretched by it.
   const Shape along = travelShape({0, 0}, {3, 0}, kLength, kWidth);
@@ -51,7 +51,7 @@ TEST(FootprintShapesTest, TurnShapesCoverEveryHeadingBetween)
       for (double v : {-1.0, 1.0})
       {
         const Point2 corner = (0.5 * kLength * u) * along + (0.5 * kWidth * v) * across;
-        const Shape point{corner, {1, 0}, 0, 0, 0};
+        const Shape point{{corner, {1, 0}, 0, 0}, 0};
         double nearest = 1e9;
         for (const Shape& s : turn)
           nearest = std::min(nearest, shapeDistance(s, point));

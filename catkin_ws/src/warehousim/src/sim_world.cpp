@@ -22,12 +22,6 @@ const double kAligned = std::cos(M_PI / 4) - 1e-3;
 const double kFollowing = std::cos(M_PI / 3);
 constexpr double kSweepMargin = 0.05;  ///< m kept beyond a turning neighbour's corners by the bumper
 
-/// Into [-pi, pi], exactly and without trigonometry (this runs every step of every vehicle).
-double wrap(double angle)
-{
-  return std::remainder(angle, 2.0 * M_PI);
-}
-
 }  // namespace
 
 SimWorld::SimWorld(const map_processing::LaneGraph& graph, const SimParams& params, std::size_t vehicles)
@@ -341,7 +335,7 @@ void SimWorld::move(std::size_t v, std::vector<SimEvent>& events)
       continue;
     }
     const double heading = std::atan2(to_goal.y, to_goal.x);
-    const double error = wrap(heading - vehicle.pose.yaw);
+    const double error = map_processing::wrapAngle(heading - vehicle.pose.yaw);
     if (std::fabs(error) > params_.turn_threshold)
     {
       if (params_.accel > 0.0 && drove)
@@ -354,7 +348,7 @@ void SimWorld::move(std::size_t v, std::vector<SimEvent>& events)
                               least, top_yaw_rate);
       }
       const double turn = std::min(std::fabs(error), yaw_rate * budget);
-      vehicle.pose.yaw = wrap(vehicle.pose.yaw + std::copysign(turn, error));
+      vehicle.pose.yaw = map_processing::wrapAngle(vehicle.pose.yaw + std::copysign(turn, error));
       vehicle.turning = turned = true;
       mid_turn = turn < std::fabs(error);
       budget -= turn / yaw_rate;

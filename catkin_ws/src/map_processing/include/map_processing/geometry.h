@@ -40,6 +40,12 @@ inline double distance(Point2 a, Point2 b)
 {
   return norm(a - b);
 }
+/// The angle in (-pi, pi].
+inline double wrapAngle(double a)
+{
+  a = std::remainder(a, 2.0 * M_PI);
+  return a <= -M_PI ? a + 2.0 * M_PI : a;
+}
 
 /// Open chain of points.
 using Polyline = std::vector<Point2>;

@@ -5,16 +5,13 @@
 #include <vector>
 
 #include "map_processing/geometry.h"
+#include "map_processing/rectangle.h"
 
 namespace task_scheduler
 {
-/// An oriented rectangle grown by pad: every point within pad of it.
-struct Shape
+/// An oriented rectangle (map_processing's) grown by pad: every point within pad of it.
+struct Shape : map_processing::Rectangle
 {
-  map_processing::Point2 centre;
-  map_processing::Point2 axis{1.0, 0.0};  ///< unit vector along the half_length side
-  double half_length = 0.0;
-  double half_width = 0.0;
   double pad = 0.0;
 };
 
@@ -44,6 +41,9 @@ std::vector<Shape> turnShapes(map_processing::Point2 p, double from, double to, 
 double headingOf(map_processing::Point2 d);
 
 /// Smallest signed angle from a to b, in (-pi, pi].
-double angleBetween(double a, double b);
+inline double angleBetween(double a, double b)
+{
+  return map_processing::wrapAngle(b - a);
+}
 
 }  // namespace task_scheduler
