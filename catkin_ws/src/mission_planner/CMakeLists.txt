@@ -10,7 +10,8 @@ find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TINYXML2 REQUIRED tinyxml2)
 
-catkin_package(INCLUDE_DIRS include LIBRARIES ${PROJECT_NAME}_core CATKIN_DEPENDS map_processing roscpp warehouse_msgs)
+catkin_package(INCLUDE_DIRS include LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_conversion
+               CATKIN_DEPENDS map_processing roscpp warehouse_msgs)
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS} ${TINYXML2_INCLUDE_DIRS})
 
@@ -30,8 +31,13 @@ add_library(${PROJECT_NAME}_core
   src/truck_order.cpp)
 target_link_libraries(${PROJECT_NAME}_core ${catkin_LIBRARIES} ${TINYXML2_LIBRARIES})
 
+# Missions to and from their message (the node's and warehouse_status's one conversion).
+add_library(${PROJECT_NAME}_conversion src/mission_conversion.cpp)
+target_link_libraries(${PROJECT_NAME}_conversion ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_conversion ${catkin_EXPORTED_TARGETS})
+
 add_executable(${PROJECT_NAME}_node src/mission_planner_node.cpp src/mission_planner_ros.cpp)
-target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_conversion ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
 
 foreach(tool assign_tool order_tool)
@@ -61,6 +67,8 @@ if(CATKIN_ENABLE_TESTING)
     test/strategy_test.cpp
     test/truck_order_test.cpp)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core GTest::gtest_main)
+  catkin_add_gtest(${PROJECT_NAME}_conversion_test test/mission_conversion_test.cpp)
+  target_link_libraries(${PROJECT_NAME}_conversion_test ${PROJECT_NAME}_conversion GTest::gtest_main)
   find_package(rostest REQUIRED)
   add_rostest(test/node.test)
   target_compile_definitions(${PROJECT_NAME}_test PRIVATE
@@ -68,7 +76,7 @@ if(CATKIN_ENABLE_TESTING)
     MISSION_PLANNER_MAPS="${CMAKE_CURRENT_SOURCE_DIR}/../../../maps")
 endif()
 
-install(TARGETS ${PROJECT_NAME}_core
+install(TARGETS ${PROJECT_NAME}_conversion ${PROJECT_NAME}_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(TARGETS ${PROJECT_NAME}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -1,5 +1,7 @@
 #include "mission_planner/mission_planner_ros.h"
 
+#include "mission_planner/mission_conversion.h"
+
 #include <map_processing/graph_conversion.h>
 #include <warehouse_msgs/AssignmentArray.h>
 #include <warehouse_msgs/MissionStatus.h>
@@ -48,22 +50,6 @@ VehicleStatus fromMessage(const warehouse_msgs::VehicleState& state)
   status.takes_next = state.mission_id >= 0 && state.next_mission_id < 0 && working;
   return status;
 }
-
-namespace
-{
-warehouse_msgs::Mission toMessage(const Mission& mission)
-{
-  warehouse_msgs::Mission out;
-  out.id = static_cast<std::uint32_t>(mission.id);
-  out.pallet_type = mission.pallet_type;
-  out.input_station = "Loading-" + mission.pallet_type;
-  out.output_station = mission.truck;
-  out.stop = static_cast<std::uint32_t>(mission.stop);
-  out.group = static_cast<std::uint32_t>(mission.group);
-  return out;
-}
-
-}  // namespace
 
 MissionPlannerRos::MissionPlannerRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
   : params_(loadPlannerNodeParams(private_nh)),

@@ -6,6 +6,8 @@
 //   supervisor=modified_banker vehicles=N nodes=M median_us=.. p99_us=..
 // followed by a comment line with the counts, the time spent in advance() (which re-checks waiting vehicles) and,
 // under tpg, planning per leg. Never fails on time. Usage: supervisor_bench [missions per vehicle, default 2]
+#include <map_processing/fleet.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -127,7 +129,7 @@ void run(std::size_t vehicles, int side, const std::string& test, std::size_t mi
   };
   for (std::size_t v = 0; v < vehicles; ++v)
   {
-    ids.push_back("agv_" + std::to_string(v + 1));
+    ids.push_back(map_processing::vehicleName(v));
     supervisor.addVehicle(ids.back(), grid.docks[v], now);
   }
   std::uniform_int_distribution<std::size_t> station(0, grid.stations.size() - 1);

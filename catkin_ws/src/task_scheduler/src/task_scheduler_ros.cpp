@@ -3,6 +3,7 @@
 #include "task_scheduler/resource_well_formed.h"
 #include "task_scheduler/route_markers.h"
 
+#include <map_processing/fleet.h>
 #include <map_processing/graph_conversion.h>
 #include <ros/file_log.h>
 #include <warehouse_msgs/PalletEvent.h>
@@ -148,8 +149,8 @@ void TaskSchedulerRos::addFleet()
                                 std::to_string(docks.size()) + " docks");
   for (std::size_t v = 0; v < count; ++v)
   {
-    scheduler_->addVehicle("agv_" + std::to_string(v + 1), docks[v], now());
-    scheduler_->setOnline("agv_" + std::to_string(v + 1), false, now());  // until its GoTo session starts
+    scheduler_->addVehicle(map_processing::vehicleName(v), docks[v], now());
+    scheduler_->setOnline(map_processing::vehicleName(v), false, now());  // until its GoTo session starts
   }
 }
 

@@ -7,6 +7,8 @@
 // "tpg+rests" a vehicle stays at the truck it delivered to, where that is a free dead end (the task scheduler's
 // tpg_rest_at_work), and one resting where another must go is sent home first.
 // Shared by test/stress_test.cpp and bench/supervisor_stress.cpp.
+#include <map_processing/fleet.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <deque>
@@ -79,7 +81,7 @@ public:
     for (std::size_t v = 0; v < vehicles; ++v)
     {
       Agent a;
-      a.id = "agv_" + std::to_string(v + 1);
+      a.id = map_processing::vehicleName(v);
       a.dock = layout.docks[v];
       const std::size_t n = count(rng_);
       for (std::size_t m = 0; m < n; ++m)

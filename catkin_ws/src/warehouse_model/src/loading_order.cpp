@@ -1,5 +1,7 @@
 #include "warehouse_model/loading_order.h"
 
+#include <map_processing/fleet.h>
+
 #include <algorithm>
 
 namespace warehouse_model
@@ -70,7 +72,8 @@ std::string describe(LoadingOrder::Verdict verdict, const std::string& truck, co
     case LoadingOrder::Verdict::NotOrdered:
       return truck + " ordered nothing but got a " + pallet_type;
     case LoadingOrder::Verdict::OutOfOrder:
-      return truck + " got a " + pallet_type + " from agv_" + std::to_string(vehicle + 1) + " out of its loading order";
+      return truck + " got a " + pallet_type + " from " + map_processing::vehicleName(vehicle) +
+             " out of its loading order";
     case LoadingOrder::Verdict::Taken:
       break;
   }

@@ -1,8 +1,10 @@
 #include "warehouse_status/status_ros.h"
 
 #include <map_processing/graph_conversion.h>
+#include <mission_planner/mission_conversion.h>
 #include <mission_planner/truck_order.h>
 #include <visualization_msgs/MarkerArray.h>
+#include <warehouse_model/metrics_conversion.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -13,20 +15,6 @@
 
 namespace warehouse_status
 {
-namespace
-{
-mission_planner::Mission fromMessage(const warehouse_msgs::Mission& m)
-{
-  mission_planner::Mission mission;
-  mission.id = static_cast<mission_planner::MissionId>(m.id);
-  mission.pallet_type = m.pallet_type;
-  mission.truck = m.output_station;
-  mission.stop = static_cast<int>(m.stop);
-  mission.group = static_cast<int>(m.group);
-  return mission;
-}
-
-}  // namespace
 
 StatusNodeParams loadStatusNodeParams(const ros::NodeHandle& private_nh)
 {
@@ -55,23 +43,10 @@ StatusNodeParams loadStatusNodeParams(const ros::NodeHandle& private_nh)
 
 warehouse_msgs::Metrics toMessage(const LiveMetrics& live, const ros::Time& stamp)
 {
-  const warehouse_model::RunMetrics& m = live.run;
-  warehouse_msgs::Metrics message;
+  warehouse_msgs::Metrics message = warehouse_model::toMessage(live.run);
   message.header.stamp = stamp;
-  message.distance_m = m.distance_m;
-  message.time_s = m.time_s;
-  message.pallets = static_cast<std::uint32_t>(m.pallets);
   message.pallets_ordered = static_cast<std::uint32_t>(live.pallets_ordered);
-  message.idle_pct = m.idle_pct;
-  message.waiting_pct = m.waiting_pct;
-  message.deadlocks = static_cast<std::uint32_t>(m.deadlocks);
-  message.collisions = static_cast<std::uint32_t>(m.collisions);
-  message.order_violations = static_cast<std::uint32_t>(m.order_violations);
-  message.lb_s = m.lb_s;
-  message.lb_tight_s = m.lb_tight_s;
   message.complete = live.complete;
-  for (const auto& [truck, sequence] : m.loading)
-    message.loading.push_back(truck + ": " + sequence);
   return message;
 }
 
@@ -196,14 +171,7 @@ StatusRos::StatusRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
     list.header.stamp = ros::Time::now();
     for (const mission_planner::Mission& m : plan.missions)
     {
-      warehouse_msgs::Mission mission;
-      mission.id = static_cast<std::uint32_t>(m.id);
-      mission.pallet_type = m.pallet_type;
-      mission.input_station = "Loading-" + m.pallet_type;
-      mission.output_station = m.truck;
-      mission.stop = static_cast<std::uint32_t>(m.stop);
-      mission.group = static_cast<std::uint32_t>(m.group);
-      list.missions.push_back(mission);
+      list.missions.push_back(mission_planner::toMessage(m));
     }
     missions_pub_ = nh.advertise<warehouse_msgs::MissionList>("warehouse_status/missions", 1, true);
     missions_pub_.publish(list);
@@ -252,14 +220,14 @@ void StatusRos::onMissions(const warehouse_msgs::MissionList& message)
 {
   std::vector<mission_planner::Mission> missions;
   for (const warehouse_msgs::Mission& m : message.missions)
-    missions.push_back(fromMessage(m));
+    missions.push_back(mission_planner::fromMessage(m));
   warnIf(state_.applyPlan(missions));
 }
 
 void StatusRos::onAssignments(const warehouse_msgs::AssignmentArray& message)
 {
   for (const warehouse_msgs::Assignment& a : message.assignments)
-    warnIf(state_.applyAssignment({a.vehicle, fromMessage(a.mission)}, message.header.stamp.toSec()));
+    warnIf(state_.applyAssignment({a.vehicle, mission_planner::fromMessage(a.mission)}, message.header.stamp.toSec()));
 }
 
 void StatusRos::onMissionStatus(const warehouse_msgs::MissionStatus& message)
@@ -271,7 +239,7 @@ void StatusRos::onMissionStatus(const warehouse_msgs::MissionStatus& message)
   progress.done = message.done;
   progress.undeliverable = message.undeliverable;
   for (const warehouse_msgs::Mission& m : message.missions_pending)
-    progress.missions_pending.push_back(fromMessage(m));
+    progress.missions_pending.push_back(mission_planner::fromMessage(m));
   warnIf(state_.applyMissionStatus(progress, message.header.stamp.toSec()));
 }
 

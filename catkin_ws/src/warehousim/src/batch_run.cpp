@@ -4,6 +4,7 @@
 #include <mission_planner/mission_planner.h>
 #include <task_scheduler/resource_well_formed.h>
 #include <task_scheduler/task_scheduler.h>
+#include <warehouse_model/lower_bound.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -13,7 +14,6 @@
 #include <stdexcept>
 #include <utility>
 
-#include <warehouse_model/lower_bound.h>
 #include "warehousim/monitor.h"
 #include "warehousim/sim_world.h"
 #include "warehousim/vehicle_faults.h"

@@ -1,11 +1,12 @@
 #include "warehousim/fleet_ros.h"
 
-#include <warehouse_model/lower_bound.h>
 #include "warehousim/lock_step.h"
 #include "warehousim/vehicle_faults.h"
 
 #include <map_processing/graph_conversion.h>
 #include <rosgraph_msgs/Clock.h>
+#include <warehouse_model/lower_bound.h>
+#include <warehouse_model/metrics_conversion.h>
 #include <warehouse_msgs/Metrics.h>
 
 #include <algorithm>
@@ -556,24 +557,13 @@ void FleetRos::finish(const std::string& why)
     std::printf("%s: %s\n", truck.c_str(), sequence.c_str());
   std::fflush(stdout);
 
-  warehouse_msgs::Metrics metrics;
+  warehouse_msgs::Metrics metrics = warehouse_model::toMessage(m);
   metrics.header.stamp = ros::Time::now();
-  metrics.distance_m = m.distance_m;
-  metrics.time_s = m.time_s;
-  metrics.pallets = static_cast<std::uint32_t>(m.pallets);
   metrics.pallets_ordered = static_cast<std::uint32_t>(orders_.missions.size());
   metrics.pallets_undeliverable = static_cast<std::uint32_t>(last_status_.undeliverable_ids.size());
-  metrics.idle_pct = m.idle_pct;
-  metrics.waiting_pct = m.waiting_pct;
-  metrics.deadlocks = static_cast<std::uint32_t>(m.deadlocks);
-  metrics.collisions = static_cast<std::uint32_t>(m.collisions);
-  metrics.order_violations = static_cast<std::uint32_t>(m.order_violations + m.lost_or_duplicated);
-  metrics.lb_s = m.lb_s;
-  metrics.lb_tight_s = m.lb_tight_s;
+  metrics.order_violations += static_cast<std::uint32_t>(m.lost_or_duplicated);  // the monitor's too
   metrics.complete = m.pallets + metrics.pallets_undeliverable == static_cast<std::uint32_t>(orders_.missions.size()) &&
                      monitor_->clean();
-  for (const auto& [truck, sequence] : m.loading)
-    metrics.loading.push_back(truck + ": " + sequence);
   metrics_pub_.publish(metrics);
   if (params_.exit_when_done)  // a moment for the latched figures to reach recorders and listeners
     exit_timer_ = nh_.createWallTimer(

@@ -10,8 +10,8 @@ namespace map_processing
 {
 struct GraphParams
 {
-  double vehicle_length = 0.762;  ///< m, Table I
-  double vehicle_width = 0.635;   ///< m, Table I
+  double vehicle_length = kTableIVehicleLength;  ///< m
+  double vehicle_width = kTableIVehicleWidth;    ///< m
   /// The load, centred on the vehicle with its length along the vehicle's (a EUR pallet: 1.2 x 0.8); 0 = none.
   /// Lanes keep the larger of vehicle and load clear (footprint()).
   double load_length = 0.0;

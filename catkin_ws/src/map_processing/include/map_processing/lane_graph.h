@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "map_processing/fleet.h"
 #include "map_processing/geometry.h"
 
 namespace map_processing
@@ -47,10 +48,10 @@ struct LaneArc
 /// carried with the graph so that the scheduler spaces vehicles for the same footprint the lanes keep clear.
 struct VehicleFootprint
 {
-  double vehicle_length = 0.762;  ///< m, Table I
-  double vehicle_width = 0.635;   ///< m, Table I
-  double load_length = 0.0;       ///< m; 0 = no load beyond the vehicle
-  double load_width = 0.0;        ///< m
+  double vehicle_length = kTableIVehicleLength;  ///< m
+  double vehicle_width = kTableIVehicleWidth;    ///< m
+  double load_length = 0.0;                      ///< m; 0 = no load beyond the vehicle
+  double load_width = 0.0;                       ///< m
   /// What a vehicle covers, empty or loaded.
   double length(bool loaded) const { return loaded ? std::max(vehicle_length, load_length) : vehicle_length; }
   double width(bool loaded) const { return loaded ? std::max(vehicle_width, load_width) : vehicle_width; }

@@ -2,6 +2,7 @@
 /// The physics world of ode_simulator (ODE): floor, walls and obstacles of a floorplan, Kiva-like
 /// differential-drive AGVs with a lift, pallets appearing at loading stations and counted by trucks.
 /// No ROS and no wall clock: time is the sum of the steps it is given.
+#include <map_processing/fleet.h>
 #include <map_processing/floorplan.h>
 #include <map_processing/lane_graph.h>
 #include <warehouse_model/delivery.h>
@@ -140,7 +141,7 @@ public:
   World& operator=(const World&) = delete;
 
   std::size_t vehicleCount() const;
-  static std::string vehicleName(std::size_t v) { return "agv_" + std::to_string(v + 1); }
+  static std::string vehicleName(std::size_t v) { return map_processing::vehicleName(v); }
   const WorldParams& params() const { return params_; }
 
   /// Wheel motor targets in rad/s (positive drives forward), clamped to +-max_wheel_speed.

@@ -1,5 +1,7 @@
 #pragma once
 /// Parameters of ode_simulator's physics world, with their defaults (config/default.yaml mirrors them).
+#include <map_processing/fleet.h>
+
 #include <string>
 
 namespace ode_simulator
@@ -19,8 +21,8 @@ struct WorldParams
   double pose_fix_noise_m = 0.02;   ///< pose fix standard deviation
 
   // Added with the world (world.cpp); the defaults suit the Table I vehicle.
-  double chassis_length_m = 0.762;    ///< Table I
-  double chassis_width_m = 0.635;     ///< Table I
+  double chassis_length_m = map_processing::kTableIVehicleLength;
+  double chassis_width_m = map_processing::kTableIVehicleWidth;
   double chassis_height_m = 0.406;    ///< Table I
   double wheel_track_m = 0.46;        ///< distance between the two driven wheels
   double wheel_friction = 0.9;        ///< Coulomb friction of a wheel on the floor (contact normal force times this)

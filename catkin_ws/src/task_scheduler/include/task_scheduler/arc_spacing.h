@@ -19,8 +19,8 @@ struct ArcSpacing
     return spacing;
   }
 
-  double vehicle_length = 0.762;
-  double vehicle_width = 0.635;
+  double vehicle_length = map_processing::kTableIVehicleLength;
+  double vehicle_width = map_processing::kTableIVehicleWidth;
   /// Kept between vehicles queued one behind the other on an arc (the simulators' bumper keeps 0.3 m).
   double gap = 0.3;
   /// Kept between the footprints of vehicles on different resources, whatever they do there: stand, turn in

@@ -7,11 +7,11 @@
 #include <mission_planner/planner_params.h>
 #include <task_scheduler/scheduler_params.h>
 #include <task_scheduler/task_scheduler.h>
+#include <warehouse_model/run_metrics.h>
 
 #include <string>
 #include <vector>
 
-#include <warehouse_model/run_metrics.h>
 #include "warehousim/sim_params.h"
 
 namespace warehousim

@@ -11,6 +11,7 @@
 /// caused them and the run takes the same decisions as the batch run for the same seed.
 #include <goto_protocol/client.h>
 #include <ros/ros.h>
+#include <warehouse_model/run_metrics.h>
 #include <warehouse_msgs/MissionStatus.h>
 #include <warehouse_msgs/VehicleStateArray.h>
 #include <warehouse_msgs/WarehouseGraph.h>
@@ -20,7 +21,6 @@
 #include <string>
 #include <vector>
 
-#include <warehouse_model/run_metrics.h>
 #include "warehousim/monitor.h"
 #include "warehousim/sim_world.h"
 

@@ -1,5 +1,6 @@
 #pragma once
 /// Vehicle footprints as oriented rectangles, and their overlap (separating axis test).
+#include <map_processing/fleet.h>
 #include <map_processing/geometry.h>
 
 namespace warehousim
@@ -13,8 +14,8 @@ struct Pose
 struct Footprint
 {
   Pose pose;
-  double length = 0.762;
-  double width = 0.635;
+  double length = map_processing::kTableIVehicleLength;
+  double width = map_processing::kTableIVehicleWidth;
 };
 
 /// True if the two rectangles share interior points (touching edges do not count).

@@ -1,5 +1,6 @@
 #pragma once
 /// Parameters of warehousim, with their defaults (config/default.yaml mirrors them).
+#include <map_processing/fleet.h>
 #include <warehouse_model/timing_model.h>
 
 #include <optional>
@@ -19,8 +20,8 @@ struct SimParams
   double deadlock_timeout_s = 120.0;  ///< virtual s with missions pending and nobody moving
   int seed = 1;                       ///< random seed
   double step_s = 0.05;               ///< fixed virtual time step
-  double vehicle_length = 0.762;      ///< m, Table I: footprint for the collision monitor
-  double vehicle_width = 0.635;       ///< m, Table I
+  double vehicle_length = map_processing::kTableIVehicleLength;  ///< m: footprint for the collision monitor
+  double vehicle_width = map_processing::kTableIVehicleWidth;    ///< m
   /// m: the load a vehicle carries, centred with its length along the vehicle's (1.2 x 0.8: a EUR pallet); 0 = none.
   /// A loaded vehicle's footprint is the larger of the two (the monitor and the bumper use it); the lanes are
   /// built for it too (map_processing's load_length and load_width).

@@ -2,6 +2,7 @@
 /// The discrete-time world of warehousim: vehicles following the paths they are sent, lifting
 /// pallets at stations, loading stations producing pallets, trucks counting them. Virtual time,
 /// fixed step, deterministic.
+#include <map_processing/fleet.h>
 #include <map_processing/lane_graph.h>
 #include <warehouse_model/delivery.h>
 
@@ -54,7 +55,7 @@ public:
   SimWorld(const map_processing::LaneGraph& graph, const SimParams& params, std::size_t vehicles);
 
   std::size_t vehicleCount() const { return vehicles_.size(); }
-  std::string vehicleName(std::size_t v) const { return "agv_" + std::to_string(v + 1); }
+  std::string vehicleName(std::size_t v) const { return map_processing::vehicleName(v); }
   /// The vehicle named so, if there is one.
   std::optional<std::size_t> vehicleIndex(const std::string& name) const;
   NodeId dock(std::size_t v) const { return vehicles_.at(v).dock; }

@@ -1,0 +1,15 @@
+#pragma once
+/// Table III's row as its message (warehouse_msgs/Metrics): the one conversion warehousim's fleet
+/// node and warehouse_status publish with. Not in the ROS-free library: warehouse_model_conversion.
+#include <warehouse_msgs/Metrics.h>
+
+#include "warehouse_model/run_metrics.h"
+
+namespace warehouse_model
+{
+/// Every figure of the row (order_violations as counted there), the loading sequences as
+/// "Truck-2: BA-CCA-A". The caller sets what a row does not know: header, pallets_ordered,
+/// pallets_undeliverable, complete.
+warehouse_msgs::Metrics toMessage(const RunMetrics& m);
+
+}  // namespace warehouse_model

@@ -1,0 +1,41 @@
+// Table III's row as its message, without a master.
+#include "warehouse_model/metrics_conversion.h"
+
+#include <gtest/gtest.h>
+
+namespace warehouse_model
+{
+namespace
+{
+TEST(MetricsConversionTest, EveryFigureOfTheRowAndTheLoadingSequences)
+{
+  RunMetrics m;
+  m.distance_m = 818.5;
+  m.time_s = 411.25;
+  m.pallets = 12;
+  m.idle_pct = 1.5;
+  m.waiting_pct = 11.64;
+  m.deadlocks = 1;
+  m.collisions = 2;
+  m.order_violations = 3;
+  m.lb_s = 176.8;
+  m.lb_tight_s = 350.9;
+  m.loading = {{"Truck-1", "ABABBC"}, {"Truck-2", "BA-CCA-A"}};
+  const warehouse_msgs::Metrics message = toMessage(m);
+  EXPECT_EQ(message.distance_m, 818.5);
+  EXPECT_EQ(message.time_s, 411.25);
+  EXPECT_EQ(message.pallets, 12u);
+  EXPECT_EQ(message.idle_pct, 1.5);
+  EXPECT_EQ(message.waiting_pct, 11.64);
+  EXPECT_EQ(message.deadlocks, 1u);
+  EXPECT_EQ(message.collisions, 2u);
+  EXPECT_EQ(message.order_violations, 3u);
+  EXPECT_EQ(message.lb_s, 176.8);
+  EXPECT_EQ(message.lb_tight_s, 350.9);
+  EXPECT_EQ(message.loading, (std::vector<std::string>{"Truck-1: ABABBC", "Truck-2: BA-CCA-A"}));
+  EXPECT_EQ(message.pallets_ordered, 0u) << "the caller's";
+  EXPECT_FALSE(message.complete) << "the caller's";
+}
+
+}  // namespace
+}  // namespace warehouse_model
