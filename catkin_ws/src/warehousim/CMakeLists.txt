@@ -5,10 +5,10 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS goto_protocol map_processing mission_planner roscpp rosgraph_msgs task_scheduler warehouse_model warehouse_msgs)
+find_package(catkin REQUIRED COMPONENTS goto_protocol map_processing mission_planner roscpp rosgraph_msgs task_scheduler warehouse_model warehouse_msgs warehouse_params)
 find_package(Boost REQUIRED COMPONENTS program_options)
 
-catkin_package(INCLUDE_DIRS include LIBRARIES ${PROJECT_NAME}_core CATKIN_DEPENDS goto_protocol map_processing mission_planner roscpp rosgraph_msgs task_scheduler warehouse_model warehouse_msgs)
+catkin_package(INCLUDE_DIRS include LIBRARIES ${PROJECT_NAME}_core CATKIN_DEPENDS goto_protocol map_processing mission_planner roscpp rosgraph_msgs task_scheduler warehouse_model warehouse_msgs warehouse_params)
 
 include_directories(include ${catkin_INCLUDE_DIRS})
 

@@ -16,6 +16,7 @@
   <depend>task_scheduler</depend>
   <depend>warehouse_model</depend>
   <depend>warehouse_msgs</depend>
+  <depend>warehouse_params</depend>
   <!-- maps/generate.py writes the generated-hall suite's halls (standard library only) -->
   <test_depend>python3</test_depend>
   <test_depend>rosunit</test_depend>

@@ -8,6 +8,7 @@
 #include <warehouse_model/lower_bound.h>
 #include <warehouse_model/metrics_conversion.h>
 #include <warehouse_msgs/Metrics.h>
+#include <warehouse_params/ros_source.h>
 
 #include <algorithm>
 #include <chrono>
@@ -122,23 +123,12 @@ private:
 FleetNodeParams loadFleetNodeParams(const ros::NodeHandle& private_nh)
 {
   FleetNodeParams params;
-  if (!private_nh.getParam("scenario_dir", params.scenario_dir) || params.scenario_dir.empty())
+  // Every field, SimParams's (config/default.yaml's) too, strictly: a key set here and read by no field is an error
+  // (seed, the footprint, following_gap and turn_threshold were once set in the yaml and read nowhere).
+  warehouse_params::readStrictly(private_nh, params, {});
+  if (params.scenario_dir.empty())
     throw std::invalid_argument(private_nh.resolveName("scenario_dir") + ": required parameter missing");
-  private_nh.param("vehicles", params.vehicles, params.vehicles);
-  private_nh.param("host", params.host, params.host);
-  private_nh.param("port", params.port, params.port);
-  private_nh.param("port_param", params.port_param, params.port_param);
-  private_nh.param("fleet_key_file", params.fleet_key_file, params.fleet_key_file);
-  private_nh.param("key_dir", params.key_dir, params.key_dir);
-  private_nh.param("sync_timeout_s", params.sync_timeout_s, params.sync_timeout_s);
-  private_nh.param("max_time_s", params.max_time_s, params.max_time_s);
-  private_nh.param("exit_when_done", params.exit_when_done, params.exit_when_done);
-  private_nh.param("real_time_factor", params.real_time_factor, params.real_time_factor);
-  SimParams& s = params.sim;
-  // All of them, config/default.yaml's too (seed, the footprint, following_gap and turn_threshold were once
-  // set there and read nowhere).
-  visitFields(s, [&](const char* name, auto& field) { private_nh.param(name, field, field); });
-  std::string invalid = s.validate();
+  std::string invalid = params.sim.validate();
   if (invalid.empty() && params.vehicles < 0)
     invalid = "vehicles: must be >= 0";
   if (invalid.empty() && (params.port < 0 || params.port > 65535))

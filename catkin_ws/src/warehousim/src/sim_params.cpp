@@ -1,9 +1,7 @@
 #include "warehousim/sim_params.h"
 
 #include <cmath>
-#include <fstream>
 #include <stdexcept>
-#include <type_traits>
 
 namespace warehousim
 {
@@ -61,82 +59,14 @@ std::string SimParams::validate() const
   return "";
 }
 
-std::vector<ParamLine> readParamsFile(const std::string& path)
-{
-  std::ifstream in(path);
-  if (!in)
-    throw std::invalid_argument(path + ": cannot be read");
-  std::vector<ParamLine> lines;
-  std::string text;
-  for (int number = 1; std::getline(in, text); ++number)
-  {
-    text = text.substr(0, text.find('#'));
-    if (text.find_first_not_of(" \t\r") == std::string::npos)
-      continue;
-    const std::size_t colon = text.find(':');
-    const auto trim = [](std::string t)
-    {
-      t.erase(0, t.find_first_not_of(" \t"));
-      t.erase(t.find_last_not_of(" \t\r") + 1);
-      return t;
-    };
-    ParamLine line{number, trim(text.substr(0, colon == std::string::npos ? 0 : colon)),
-                   colon == std::string::npos ? "" : trim(text.substr(colon + 1))};
-    if (colon == std::string::npos || line.name.empty())
-      throw std::invalid_argument(path + ":" + std::to_string(number) + ": not `name: value`");
-    if (line.value.size() >= 2 && line.value.front() == '"' && line.value.back() == '"')
-      line.value = line.value.substr(1, line.value.size() - 2);
-    lines.push_back(line);
-  }
-  return lines;
-}
-
-std::optional<double> wholeNumber(const std::string& text)
-{
-  std::size_t used = 0;
-  double value = 0.0;
-  try
-  {
-    value = std::stod(text, &used);
-  }
-  catch (const std::exception&)
-  {
-    return std::nullopt;
-  }
-  if (used == 0 || used != text.size())
-    return std::nullopt;
-  return value;
-}
-
 void setParam(SimParams& params, const std::string& name, const std::string& value)
 {
-  bool found = false;
-  visitFields(
-    params,
-    [&](const char* field_name, auto& field)
-    {
-      if (name != field_name)
-        return;
-      found = true;
-      using Field = std::decay_t<decltype(field)>;
-      if constexpr (std::is_same_v<Field, std::string>)
-        field = value;
-      else
-      {
-        const std::optional<double> number = wholeNumber(value);
-        if (!number || (std::is_integral_v<Field> && !(std::fabs(*number) < 2e9 && *number == std::trunc(*number))))
-          throw std::invalid_argument(name + ": \"" + value + "\" is not " +
-                                      (std::is_integral_v<Field> ? "a whole number" : "a number"));
-        field = static_cast<Field>(*number);
-      }
-    });
-  if (!found)
-    throw std::invalid_argument(name + ": no such parameter");
+  warehouse_params::setField(params, name, value);
 }
 
 void loadParamsFile(const std::string& path, SimParams& params)
 {
-  for (const ParamLine& line : readParamsFile(path))
+  for (const warehouse_params::ParamLine& line : warehouse_params::readParamsFile(path))
   {
     try
     {

@@ -13,7 +13,7 @@ namespace
 /// The whole of text as a finite number, or throws naming the entry.
 double number(const std::string& text, const std::string& entry)
 {
-  const std::optional<double> value = wholeNumber(text);
+  const std::optional<double> value = warehouse_params::wholeNumber(text);
   if (!value || !std::isfinite(*value))
     throw std::invalid_argument("faults: '" + entry + "': '" + text + "' is not a finite number");
   return *value;

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
-#include <map>
 #include <sstream>
-#include <type_traits>
+
+#include <warehouse_params/config_check.h>
 
 #include "warehousim/sim_params.h"
 
@@ -58,36 +58,11 @@ TEST(SimParamsTest, InvalidFieldsAreNamed)
   expectRejected([](auto& p) { p.approach_speed = 0.0; }, "approach_speed");
 }
 
-/// config/default.yaml as key -> value text.
-std::map<std::string, std::string> configFile()
-{
-  std::map<std::string, std::string> values;
-  for (const ParamLine& line : readParamsFile(WAREHOUSIM_CONFIG))
-    values[line.name] = line.value;
-  return values;
-}
-
 TEST(SimParamsTest, TheConfigFileHoldsEveryFieldWithItsDefaultAndNothingElse)
 {
   // The drift this guards against: the yaml set seed, the footprint, following_gap and turn_threshold, and the
   // node read none of them.
-  std::map<std::string, std::string> config = configFile();
-  ASSERT_FALSE(config.empty()) << WAREHOUSIM_CONFIG;
-  SimParams defaults;
-  visitFields(defaults,
-              [&](const char* name, const auto& field)
-              {
-                const auto found = config.find(name);
-                ASSERT_NE(found, config.end()) << name << " is not in " << WAREHOUSIM_CONFIG;
-                using Field = std::decay_t<decltype(field)>;
-                if constexpr (std::is_same_v<Field, std::string>)
-                  EXPECT_EQ(found->second, field) << name;
-                else
-                  EXPECT_EQ(std::stod(found->second), static_cast<double>(field)) << name;
-                config.erase(found);
-              });
-  for (const auto& [name, value] : config)
-    ADD_FAILURE() << WAREHOUSIM_CONFIG << " sets " << name << ", which is no field of SimParams";
+  EXPECT_EQ(warehouse_params::configMismatches(WAREHOUSIM_CONFIG, SimParams()), std::vector<std::string>{});
 }
 
 TEST(SimParamsTest, TheCalibratedProfileLoadsAndModelsThePhysicalVehicle)

@@ -15,6 +15,7 @@
 #include <warehouse_msgs/MissionStatus.h>
 #include <warehouse_msgs/VehicleStateArray.h>
 #include <warehouse_msgs/WarehouseGraph.h>
+#include <warehouse_params/fields.h>
 
 #include <deque>
 #include <memory>
@@ -51,6 +52,24 @@ struct FleetNodeParams
   double real_time_factor = 0.0;
   SimParams sim;
 };
+
+/// Every parameter of the node once, by name (SimParams's by theirs): what loadFleetNodeParams reads, strictly.
+template <typename P, typename Visit, warehouse_params::IsParams<P, FleetNodeParams> = 0>
+void visitFields(P& p, Visit&& visit)
+{
+  visit("scenario_dir", p.scenario_dir);
+  visit("vehicles", p.vehicles);
+  visit("host", p.host);
+  visit("port", p.port);
+  visit("port_param", p.port_param);
+  visit("fleet_key_file", p.fleet_key_file);
+  visit("key_dir", p.key_dir);
+  visit("sync_timeout_s", p.sync_timeout_s);
+  visit("max_time_s", p.max_time_s);
+  visit("exit_when_done", p.exit_when_done);
+  visit("real_time_factor", p.real_time_factor);
+  visitFields(p.sim, visit);
+}
 
 /// @throws std::invalid_argument naming the parameter that is missing or invalid (and the file, for the key)
 FleetNodeParams loadFleetNodeParams(const ros::NodeHandle& private_nh);

@@ -2,6 +2,8 @@
 /// Parameters of warehousim, with their defaults (config/default.yaml mirrors them).
 #include <map_processing/fleet.h>
 #include <warehouse_model/timing_model.h>
+#include <warehouse_params/fields.h>
+#include <warehouse_params/flat_yaml.h>
 
 #include <optional>
 #include <string>
@@ -49,8 +51,8 @@ struct SimParams
 /// Every field of SimParams once, by its parameter name: visit(name, field) for each, in the order of
 /// config/default.yaml. The node's loader reads them all through it, and a test holds the yaml to it,
 /// so that a field cannot be in one and missing from the other.
-template <typename Params, typename Visit>
-void visitFields(Params& p, Visit&& visit)
+template <typename P, typename Visit, warehouse_params::IsParams<P, SimParams> = 0>
+void visitFields(P& p, Visit&& visit)
 {
   visit("speed", p.speed);
   visit("yaw_rate", p.yaw_rate);
@@ -74,26 +76,13 @@ void visitFields(Params& p, Visit&& visit)
   visit("faults", p.faults);
 }
 
-/// One `name: value  # comment` line of a flat parameter file (config/*.yaml), with its line number.
-struct ParamLine
-{
-  int line = 0;
-  std::string name, value;  ///< value without quotes or comment
-};
-
-/// The settings of a flat parameter file, in order. @throws std::invalid_argument "FILE:LINE: ..." if it cannot be
-/// read or a line is not `name: value`.
-std::vector<ParamLine> readParamsFile(const std::string& path);
-
-/// The whole of text as a number (std::stod's syntax, so "inf" and "nan" too), nullopt if it is not one.
-std::optional<double> wholeNumber(const std::string& text);
-
 /// Sets the field called name from its text. @throws std::invalid_argument naming the field: no such field, or the
 /// text is not a number (for a number field). Does not validate() the result.
 void setParam(SimParams& params, const std::string& name, const std::string& value);
 
-/// Sets every field the file names (readParamsFile, setParam), then validates. @throws std::invalid_argument naming
-/// the file and line of the setting that failed, or the file and the field validate() rejects.
+/// Sets every field the file names (warehouse_params::readParamsFile, setParam), then validates. @throws
+/// std::invalid_argument naming the file and line of the setting that failed, or the file and the field validate()
+/// rejects.
 void loadParamsFile(const std::string& path, SimParams& params);
 
 }  // namespace warehousim
