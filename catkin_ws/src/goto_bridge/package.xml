@@ -13,5 +13,6 @@
   <depend>goto_protocol</depend>
   <depend>roscpp</depend>
   <depend>warehouse_msgs</depend>
+  <depend>warehouse_params</depend>
   <test_depend>rosunit</test_depend>
 </package>

@@ -5,13 +5,13 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS map_processing roscpp warehouse_msgs)
+find_package(catkin REQUIRED COMPONENTS map_processing roscpp warehouse_msgs warehouse_params)
 find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TINYXML2 REQUIRED tinyxml2)
 
 catkin_package(INCLUDE_DIRS include LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_conversion
-               CATKIN_DEPENDS map_processing roscpp warehouse_msgs)
+               CATKIN_DEPENDS map_processing roscpp warehouse_msgs warehouse_params)
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS} ${TINYXML2_INCLUDE_DIRS})
 
@@ -66,12 +66,13 @@ if(CATKIN_ENABLE_TESTING)
     test/recovery_test.cpp
     test/strategy_test.cpp
     test/truck_order_test.cpp)
-  target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core GTest::gtest_main)
+  target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core ${warehouse_params_LIBRARIES} GTest::gtest_main)
   catkin_add_gtest(${PROJECT_NAME}_conversion_test test/mission_conversion_test.cpp)
   target_link_libraries(${PROJECT_NAME}_conversion_test ${PROJECT_NAME}_conversion GTest::gtest_main)
   find_package(rostest REQUIRED)
   add_rostest(test/node.test)
   target_compile_definitions(${PROJECT_NAME}_test PRIVATE
+    MISSION_PLANNER_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/default.yaml"
     MISSION_PLANNER_ORDERS="${CMAKE_CURRENT_SOURCE_DIR}/../../../orders"
     MISSION_PLANNER_MAPS="${CMAKE_CURRENT_SOURCE_DIR}/../../../maps")
 endif()

@@ -13,6 +13,7 @@
   <depend>roscpp</depend>
   <depend>tinyxml2</depend>
   <depend>warehouse_msgs</depend>
+  <depend>warehouse_params</depend>
   <test_depend>rospy</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>

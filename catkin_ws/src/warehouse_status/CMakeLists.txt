@@ -13,7 +13,8 @@ find_package(catkin REQUIRED COMPONENTS
   std_msgs
   visualization_msgs
   warehouse_model
-  warehouse_msgs)
+  warehouse_msgs
+  warehouse_params)
 find_package(yaml-cpp REQUIRED)
 
 catkin_python_setup()
@@ -22,7 +23,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
   CATKIN_DEPENDS geometry_msgs map_processing mission_planner roscpp std_msgs visualization_msgs warehouse_model
-                 warehouse_msgs)
+                 warehouse_msgs warehouse_params)
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIR})
 
@@ -44,7 +45,9 @@ catkin_install_python(PROGRAMS scripts/analyze_bag test/bag_check.py test/analyz
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test test/status_params_test.cpp test/status_report_test.cpp
     test/warehouse_state_test.cpp)
-  target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core GTest::gtest_main)
+  target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core ${warehouse_params_LIBRARIES} GTest::gtest_main)
+  target_compile_definitions(${PROJECT_NAME}_test PRIVATE
+    WAREHOUSE_STATUS_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/default.yaml")
   # The markers are the node's (they need roscpp's time and visualization_msgs), tested beside it.
   catkin_add_gtest(${PROJECT_NAME}_markers_test test/status_markers_test.cpp src/status_markers.cpp)
   target_link_libraries(${PROJECT_NAME}_markers_test ${PROJECT_NAME}_core ${catkin_LIBRARIES} GTest::gtest_main)

@@ -16,6 +16,7 @@
   <depend>visualization_msgs</depend>
   <depend>warehouse_model</depend>
   <depend>warehouse_msgs</depend>
+  <depend>warehouse_params</depend>
   <depend>yaml-cpp</depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-rosbag</exec_depend>

@@ -1,5 +1,7 @@
 #include "goto_bridge/bridge_ros.h"
 
+#include <warehouse_params/ros_source.h>
+
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -39,22 +41,9 @@ std::string lastName(const std::string& ns)
 BridgeParams loadBridgeParams(const ros::NodeHandle& private_nh)
 {
   BridgeParams p;
-  p.link.vehicle_id = lastName(ros::this_node::getNamespace());
-  private_nh.param("vehicle_id", p.link.vehicle_id, p.link.vehicle_id);
+  warehouse_params::readStrictly(private_nh, p, {});
   if (p.link.vehicle_id.empty())
     p.link.vehicle_id = lastName(ros::this_node::getNamespace());
-  private_nh.param("host", p.link.host, p.link.host);
-  private_nh.param("port", p.link.port, p.link.port);
-  private_nh.param("port_param", p.port_param, p.port_param);
-  private_nh.param("key_file", p.key_file, p.key_file);
-  private_nh.param("fleet_key_file", p.fleet_key_file, p.fleet_key_file);
-  private_nh.param("heartbeat_period_s", p.link.heartbeat_period_s, p.link.heartbeat_period_s);
-  private_nh.param("heartbeat_timeout_s", p.link.heartbeat_timeout_s, p.link.heartbeat_timeout_s);
-  private_nh.param("reconnect_min_s", p.link.reconnect_min_s, p.link.reconnect_min_s);
-  private_nh.param("reconnect_max_s", p.link.reconnect_max_s, p.link.reconnect_max_s);
-  private_nh.param("pose_period_s", p.pose_period_s, p.pose_period_s);
-  private_nh.param("arrive_margin_m", p.arrive_margin_m, p.arrive_margin_m);
-  private_nh.param("poll_rate_hz", p.poll_rate_hz, p.poll_rate_hz);
   const std::string problem = p.validate();
   if (!problem.empty())
     throw std::invalid_argument(private_nh.resolveName(problem.substr(0, problem.find(':'))) +

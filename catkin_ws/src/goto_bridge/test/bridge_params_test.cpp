@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <warehouse_params/config_check.h>
+
 #include "goto_bridge/bridge_params.h"
 
 namespace goto_bridge
@@ -33,6 +35,11 @@ TEST(BridgeParamsTest, DefaultsAreValid)
   own_key.fleet_key_file = "";
   own_key.key_file = "/etc/goto/agv_1.key";  // what a real robot holds
   EXPECT_EQ(own_key.validate(), "");
+}
+
+TEST(BridgeParamsTest, TheConfigFileHoldsEveryFieldWithItsDefaultAndNothingElse)
+{
+  EXPECT_EQ(warehouse_params::configMismatches(GOTO_BRIDGE_CONFIG, BridgeParams()), std::vector<std::string>{});
 }
 
 TEST(BridgeParamsTest, InvalidFieldsAreNamed)

@@ -1,36 +1,24 @@
 #include "mission_planner/mission_planner_ros.h"
 
-#include "mission_planner/mission_conversion.h"
-
 #include <map_processing/graph_conversion.h>
 #include <warehouse_msgs/AssignmentArray.h>
 #include <warehouse_msgs/MissionStatus.h>
+#include <warehouse_params/ros_source.h>
 
 #include <algorithm>
 #include <stdexcept>
+
+#include "mission_planner/mission_conversion.h"
 
 namespace mission_planner
 {
 PlannerNodeParams loadPlannerNodeParams(const ros::NodeHandle& private_nh)
 {
   PlannerNodeParams params;
-  if (!private_nh.getParam("scenario_dir", params.scenario_dir) || params.scenario_dir.empty())
+  warehouse_params::readStrictly(private_nh, params, {});
+  if (params.scenario_dir.empty())
     throw std::invalid_argument(private_nh.resolveName("scenario_dir") + ": required parameter missing");
-  PlannerParams& p = params.planner;
-  private_nh.param("method", p.method, p.method);
-  private_nh.param("release", p.release, p.release);
-  private_nh.param("sa_temperature", p.sa_temperature, p.sa_temperature);
-  private_nh.param("sa_cooling", p.sa_cooling, p.sa_cooling);
-  private_nh.param("sa_iterations", p.sa_iterations, p.sa_iterations);
-  private_nh.param("seed", p.seed, p.seed);
-  private_nh.param("dispatch_busy", p.dispatch_busy, p.dispatch_busy);
-  private_nh.param("cost", p.cost, p.cost);
-  private_nh.param("speed", p.speed, p.speed);
-  private_nh.param("yaw_rate", p.yaw_rate, p.yaw_rate);
-  private_nh.param("lift_s", p.lift_s, p.lift_s);
-  private_nh.param("production_delay_s", p.production_delay_s, p.production_delay_s);
-  private_nh.param("max_pallets_per_order", p.max_pallets_per_order, p.max_pallets_per_order);
-  private_nh.param("fleet_wait_s", params.fleet_wait_s, params.fleet_wait_s);
+  const PlannerParams& p = params.planner;
   std::string invalid = p.validate();
   if (invalid.empty() && !(params.fleet_wait_s >= 0.0))
     invalid = "fleet_wait_s: must be >= 0";

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <warehouse_params/config_check.h>
+
 #include "mission_planner/planner_params.h"
 
 namespace mission_planner
@@ -20,6 +22,14 @@ void expectRejected(Change change, const std::string& field)
   change(p);
   const std::string error = p.validate();
   EXPECT_EQ(error.rfind(field + ":", 0), 0u) << "expected an error naming " << field << ", got '" << error << "'";
+}
+
+TEST(PlannerParamsTest, TheConfigFileHoldsEveryFieldWithItsDefaultAndNothingElse)
+{
+  // The node's own two (PlannerNodeParams) beside the struct's.
+  EXPECT_EQ(
+    warehouse_params::configMismatches(MISSION_PLANNER_CONFIG, PlannerParams(), {"scenario_dir", "fleet_wait_s"}),
+    std::vector<std::string>{});
 }
 
 TEST(PlannerParamsTest, DefaultsAreValid)

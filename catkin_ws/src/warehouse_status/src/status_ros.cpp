@@ -5,6 +5,7 @@
 #include <mission_planner/truck_order.h>
 #include <visualization_msgs/MarkerArray.h>
 #include <warehouse_model/metrics_conversion.h>
+#include <warehouse_params/ros_source.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -19,20 +20,8 @@ namespace warehouse_status
 StatusNodeParams loadStatusNodeParams(const ros::NodeHandle& private_nh)
 {
   StatusNodeParams params;
-  StatusParams& s = params.status;
-  private_nh.param("progress_period_s", s.progress_period_s, s.progress_period_s);
-  private_nh.param("report_dir", s.report_dir, s.report_dir);
-  private_nh.param("publish_period_s", s.publish_period_s, s.publish_period_s);
-  private_nh.param("speed", s.timing.speed, s.timing.speed);
-  private_nh.param("yaw_rate", s.timing.yaw_rate, s.timing.yaw_rate);
-  private_nh.param("lift_up_s", s.timing.lift_up_s, s.timing.lift_up_s);
-  private_nh.param("lift_down_s", s.timing.lift_down_s, s.timing.lift_down_s);
-  private_nh.param("production_delay_s", s.timing.production_delay_s, s.timing.production_delay_s);
-  private_nh.param("deadlock_timeout_s", s.deadlock_timeout_s, s.deadlock_timeout_s);
-  private_nh.param("headless", params.headless, params.headless);
-  private_nh.param("exit_when_done", params.exit_when_done, params.exit_when_done);
-  private_nh.param("report_name", params.report_name, params.report_name);
-  private_nh.param("scenario_dir", params.scenario_dir, params.scenario_dir);
+  warehouse_params::readStrictly(private_nh, params, {});
+  const StatusParams& s = params.status;
   std::string invalid = s.validate();
   if (invalid.empty() && params.report_name.empty())
     invalid = "report_name: must not be empty";

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <warehouse_params/config_check.h>
+
 #include "warehouse_status/status_params.h"
 
 namespace warehouse_status
@@ -25,6 +27,11 @@ void expectRejected(Change change, const std::string& field)
 TEST(StatusParamsTest, DefaultsAreValid)
 {
   EXPECT_EQ(validParams().validate(), "");
+}
+
+TEST(StatusParamsTest, TheConfigFileHoldsEveryFieldWithItsDefaultAndNothingElse)
+{
+  EXPECT_EQ(warehouse_params::configMismatches(WAREHOUSE_STATUS_CONFIG, StatusParams()), std::vector<std::string>{});
 }
 
 TEST(StatusParamsTest, InvalidFieldsAreNamed)

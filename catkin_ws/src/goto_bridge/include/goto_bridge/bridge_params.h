@@ -2,6 +2,8 @@
 /// Parameters of goto_bridge, with their defaults (config/default.yaml mirrors them).
 #include <string>
 
+#include <warehouse_params/fields.h>
+
 #include "goto_protocol/client.h"
 
 namespace goto_bridge
@@ -29,5 +31,24 @@ struct BridgeParams
   /// Empty if valid, else "field: what is wrong".
   std::string validate() const;
 };
+
+/// Every field once, by its parameter name (config/default.yaml's).
+template <typename P, typename Visit, warehouse_params::IsParams<P, BridgeParams> = 0>
+void visitFields(P& p, Visit&& visit)
+{
+  visit("vehicle_id", p.link.vehicle_id);
+  visit("host", p.link.host);
+  visit("port", p.link.port);
+  visit("port_param", p.port_param);
+  visit("key_file", p.key_file);
+  visit("fleet_key_file", p.fleet_key_file);
+  visit("heartbeat_period_s", p.link.heartbeat_period_s);
+  visit("heartbeat_timeout_s", p.link.heartbeat_timeout_s);
+  visit("reconnect_min_s", p.link.reconnect_min_s);
+  visit("reconnect_max_s", p.link.reconnect_max_s);
+  visit("pose_period_s", p.pose_period_s);
+  visit("arrive_margin_m", p.arrive_margin_m);
+  visit("poll_rate_hz", p.poll_rate_hz);
+}
 
 }  // namespace goto_bridge

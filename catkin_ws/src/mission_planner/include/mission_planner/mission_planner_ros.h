@@ -30,7 +30,16 @@ struct PlannerNodeParams
   double fleet_wait_s = 5.0;
 };
 
-/// Reads ~scenario_dir and the PlannerParams fields (same names).
+/// Every parameter of the node once (PlannerParams's by theirs).
+template <typename P, typename Visit, warehouse_params::IsParams<P, PlannerNodeParams> = 0>
+void visitFields(P& p, Visit&& visit)
+{
+  visit("scenario_dir", p.scenario_dir);
+  visitFields(p.planner, visit);
+  visit("fleet_wait_s", p.fleet_wait_s);
+}
+
+/// Reads ~scenario_dir and the PlannerParams fields (same names), strictly (warehouse_params).
 /// @throws std::invalid_argument naming the parameter that is missing or invalid.
 PlannerNodeParams loadPlannerNodeParams(const ros::NodeHandle& private_nh);
 

@@ -1,5 +1,7 @@
 #pragma once
 /// Parameters of mission_planner, with their defaults (config/default.yaml mirrors them).
+#include <warehouse_params/fields.h>
+
 #include <string>
 
 #include "mission_planner/truck_order.h"
@@ -31,5 +33,24 @@ struct PlannerParams
   /// Empty if valid, else "field: what is wrong".
   std::string validate() const;
 };
+
+/// Every field once, by its parameter name (config/default.yaml's).
+template <typename P, typename Visit, warehouse_params::IsParams<P, PlannerParams> = 0>
+void visitFields(P& p, Visit&& visit)
+{
+  visit("method", p.method);
+  visit("release", p.release);
+  visit("sa_temperature", p.sa_temperature);
+  visit("sa_cooling", p.sa_cooling);
+  visit("sa_iterations", p.sa_iterations);
+  visit("seed", p.seed);
+  visit("dispatch_busy", p.dispatch_busy);
+  visit("cost", p.cost);
+  visit("speed", p.speed);
+  visit("yaw_rate", p.yaw_rate);
+  visit("lift_s", p.lift_s);
+  visit("production_delay_s", p.production_delay_s);
+  visit("max_pallets_per_order", p.max_pallets_per_order);
+}
 
 }  // namespace mission_planner

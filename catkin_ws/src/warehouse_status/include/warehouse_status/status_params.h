@@ -1,6 +1,7 @@
 #pragma once
 /// Parameters of warehouse_status, with their defaults (config/default.yaml mirrors them).
 #include <warehouse_model/timing_model.h>
+#include <warehouse_params/fields.h>
 
 #include <string>
 
@@ -19,5 +20,20 @@ struct StatusParams
   /// Empty if valid, else "field: what is wrong".
   std::string validate() const;
 };
+
+/// Every field once, by its parameter name (config/default.yaml's).
+template <typename P, typename Visit, warehouse_params::IsParams<P, StatusParams> = 0>
+void visitFields(P& p, Visit&& visit)
+{
+  visit("progress_period_s", p.progress_period_s);
+  visit("report_dir", p.report_dir);
+  visit("publish_period_s", p.publish_period_s);
+  visit("speed", p.timing.speed);
+  visit("yaw_rate", p.timing.yaw_rate);
+  visit("lift_up_s", p.timing.lift_up_s);
+  visit("lift_down_s", p.timing.lift_down_s);
+  visit("production_delay_s", p.timing.production_delay_s);
+  visit("deadlock_timeout_s", p.deadlock_timeout_s);
+}
 
 }  // namespace warehouse_status

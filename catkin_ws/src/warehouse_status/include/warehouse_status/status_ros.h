@@ -30,7 +30,18 @@ struct StatusNodeParams
   std::string scenario_dir;
 };
 
-/// Reads ~ parameters. @throws std::invalid_argument naming the parameter.
+/// Every parameter of the node once (StatusParams's by theirs).
+template <typename P, typename Visit, warehouse_params::IsParams<P, StatusNodeParams> = 0>
+void visitFields(P& p, Visit&& visit)
+{
+  visitFields(p.status, visit);
+  visit("headless", p.headless);
+  visit("exit_when_done", p.exit_when_done);
+  visit("report_name", p.report_name);
+  visit("scenario_dir", p.scenario_dir);
+}
+
+/// Reads ~ parameters, strictly (warehouse_params). @throws std::invalid_argument naming the parameter.
 StatusNodeParams loadStatusNodeParams(const ros::NodeHandle& private_nh);
 
 warehouse_msgs::Metrics toMessage(const LiveMetrics& live, const ros::Time& stamp);
