@@ -5,7 +5,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS geometry_msgs nav_msgs roscpp visualization_msgs warehouse_msgs)
+find_package(catkin REQUIRED COMPONENTS geometry_msgs nav_msgs roscpp visualization_msgs warehouse_msgs warehouse_params)
 find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(yaml-cpp REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -14,7 +14,7 @@ pkg_check_modules(CAIRO REQUIRED cairo)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
-  CATKIN_DEPENDS geometry_msgs nav_msgs roscpp visualization_msgs warehouse_msgs)
+  CATKIN_DEPENDS geometry_msgs nav_msgs roscpp visualization_msgs warehouse_msgs warehouse_params)
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS} ${CAIRO_INCLUDE_DIRS})
 
@@ -79,13 +79,15 @@ if(CATKIN_ENABLE_TESTING)
     test/load_footprint_test.cpp
     test/map_test.cpp
     test/mif_reader_test.cpp
+    test/node_params_test.cpp
     test/open_area_roadmap_test.cpp
     test/two_lane_aisles_test.cpp
     test/random_floorplan_test.cpp
     test/rectangle_test.cpp
     test/well_formed_test.cpp)
-  target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_ros GTest::gtest_main)
+  target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_ros ${warehouse_params_LIBRARIES} GTest::gtest_main)
   target_compile_definitions(${PROJECT_NAME}_test PRIVATE
+    MAP_PROCESSING_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/default.yaml"
     MAP_PROCESSING_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     MAP_PROCESSING_MAPS="${CMAKE_CURRENT_SOURCE_DIR}/../../../maps")
   add_rostest(test/node.test)

@@ -16,6 +16,7 @@
   <depend>roscpp</depend>
   <depend>visualization_msgs</depend>
   <depend>warehouse_msgs</depend>
+  <depend>warehouse_params</depend>
   <depend>yaml-cpp</depend>
   <test_depend>rospy</test_depend>
   <test_depend>rostest</test_depend>

@@ -5,12 +5,13 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS goto_protocol map_processing roscpp visualization_msgs warehouse_msgs)
+find_package(catkin REQUIRED COMPONENTS goto_protocol map_processing roscpp visualization_msgs warehouse_msgs
+                                        warehouse_params)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS goto_protocol map_processing roscpp visualization_msgs warehouse_msgs)
+  CATKIN_DEPENDS goto_protocol map_processing roscpp visualization_msgs warehouse_msgs warehouse_params)
 
 include_directories(include ${catkin_INCLUDE_DIRS})
 
@@ -85,6 +86,7 @@ if(CATKIN_ENABLE_TESTING)
     test/tpg_verification_test.cpp)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core GTest::gtest_main)
   target_compile_definitions(${PROJECT_NAME}_test PRIVATE
+    TASK_SCHEDULER_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/default.yaml"
     TASK_SCHEDULER_MAPS="${CMAKE_CURRENT_SOURCE_DIR}/../../../maps" TASK_SCHEDULER_STRESS_SETS=10000)
   # The whole exhaustive verification of tpg (minutes, gigabytes): a benchmark, run by `make bench`.
   add_executable(tpg_verification_bench EXCLUDE_FROM_ALL test/tpg_verification_test.cpp)

@@ -12,5 +12,6 @@
   <depend>roscpp</depend>
   <depend>visualization_msgs</depend>
   <depend>warehouse_msgs</depend>
+  <depend>warehouse_params</depend>
   <test_depend>rosunit</test_depend>
 </package>

@@ -1,7 +1,7 @@
 # map_processing: every parameter with its default (GraphParams).
 map_file: ""             # required: the floorplan, a .mif with its .mid beside it
 max_room_size_m: 10000.0 # m, largest width or height of the Rooms' bounding box (walls, obstacles, lanes lie inside it)
-max_coordinate_m: 1.0e8  # m, largest |x| or |y| of a Room vertex
+max_coordinate_m: 1.0e+8 # m, largest |x| or |y| of a Room vertex
 vehicle_length: 0.762    # m, Table I
 vehicle_width: 0.635     # m, Table I
 load_length: 0.0         # m, the load carried centred and along the vehicle (1.2 x 0.8: a EUR pallet); 0 = none

@@ -2,6 +2,7 @@
 
 #include <nav_msgs/OccupancyGrid.h>
 #include <visualization_msgs/MarkerArray.h>
+#include <warehouse_params/ros_source.h>
 
 #include <stdexcept>
 
@@ -15,26 +16,11 @@ namespace map_processing
 MapNodeParams loadMapNodeParams(const ros::NodeHandle& private_nh)
 {
   MapNodeParams params;
-  if (!private_nh.getParam("map_file", params.map_file) || params.map_file.empty())
+  warehouse_params::readStrictly(private_nh, params, {});
+  if (params.map_file.empty())
     throw std::invalid_argument(private_nh.resolveName("map_file") + ": required parameter missing");
-  FloorplanLimits& f = params.floorplan;
-  private_nh.param("max_room_size_m", f.max_room_size_m, f.max_room_size_m);
-  private_nh.param("max_coordinate_m", f.max_coordinate_m, f.max_coordinate_m);
-  GraphParams& g = params.graph;
-  private_nh.param("vehicle_length", g.vehicle_length, g.vehicle_length);
-  private_nh.param("vehicle_width", g.vehicle_width, g.vehicle_width);
-  private_nh.param("load_length", g.load_length, g.load_length);
-  private_nh.param("load_width", g.load_width, g.load_width);
-  private_nh.param("safety_margin", g.safety_margin, g.safety_margin);
-  private_nh.param("resolution", g.resolution, g.resolution);
-  private_nh.param("vehicle_gap", g.vehicle_gap, g.vehicle_gap);
-  private_nh.param("min_spur_length", g.min_spur_length, g.min_spur_length);
-  private_nh.param("simplify_tolerance", g.simplify_tolerance, g.simplify_tolerance);
-  private_nh.param("two_lane_aisles", g.two_lane_aisles, g.two_lane_aisles);
-  private_nh.param("two_lane_min_width", g.two_lane_min_width, g.two_lane_min_width);
-  private_nh.param("open_area_roadmaps", g.open_area_roadmaps, g.open_area_roadmaps);
-  private_nh.param("open_area_clearance", g.open_area_clearance, g.open_area_clearance);
-  private_nh.param("roadmap_pitch", g.roadmap_pitch, g.roadmap_pitch);
+  const FloorplanLimits& f = params.floorplan;
+  const GraphParams& g = params.graph;
   std::string invalid = f.validate();
   if (invalid.empty())
     invalid = g.validate();

@@ -8,6 +8,7 @@
 #include <ros/file_log.h>
 #include <warehouse_msgs/PalletEvent.h>
 #include <warehouse_msgs/VehicleStateArray.h>
+#include <warehouse_params/ros_source.h>
 
 #include <chrono>
 #include <cmath>
@@ -42,29 +43,9 @@ std::uint8_t toStateCode(const VehicleReport& report)
 SchedulerNodeParams loadSchedulerNodeParams(const ros::NodeHandle& private_nh)
 {
   SchedulerNodeParams params;
-  SchedulerParams& s = params.scheduler;
-  private_nh.param("supervisor", s.supervisor, s.supervisor);
-  private_nh.param("k_routes", s.k_routes, s.k_routes);
-  private_nh.param("breakdown_timeout_s", s.breakdown_timeout_s, s.breakdown_timeout_s);
-  private_nh.param("trapped_timeout_s", s.trapped_timeout_s, s.trapped_timeout_s);
-  private_nh.param("tpg_headway_s", s.tpg_headway_s, s.tpg_headway_s);
-  private_nh.param("tpg_slack_s", s.tpg_slack_s, s.tpg_slack_s);
-  private_nh.param("tpg_orders", s.tpg_orders, s.tpg_orders);
-  private_nh.param("tpg_rest_at_work", s.tpg_rest_at_work, s.tpg_rest_at_work);
-  private_nh.param("motion_speed", s.motion.speed, s.motion.speed);
-  private_nh.param("motion_yaw_rate", s.motion.yaw_rate, s.motion.yaw_rate);
-  private_nh.param("motion_turn_threshold", s.motion.turn_threshold, s.motion.turn_threshold);
-  private_nh.param("motion_lift_s", s.motion.lift_s, s.motion.lift_s);
-  private_nh.param("address", s.address, s.address);
-  private_nh.param("port", s.port, s.port);
-  private_nh.param("heartbeat_timeout_s", s.heartbeat_timeout_s, s.heartbeat_timeout_s);
-  private_nh.param("max_line_bytes", s.max_line_bytes, s.max_line_bytes);
-  private_nh.param("vehicles", params.vehicles, params.vehicles);
-  private_nh.param("poll_rate_hz", params.poll_rate_hz, params.poll_rate_hz);
-  private_nh.param("status_period_s", params.status_period_s, params.status_period_s);
-  private_nh.param("report_time_tolerance_s", params.report_time_tolerance_s, params.report_time_tolerance_s);
-  private_nh.param("fleet_key_file", params.fleet_key_file, params.fleet_key_file);
-  private_nh.param("journal_file", params.journal_file, params.journal_file);
+  // bound_port: what a node that died set (it sets it once it listens), seen by the one started again.
+  warehouse_params::readStrictly(private_nh, params, {"bound_port"});
+  const SchedulerParams& s = params.scheduler;
   if (!params.journal_file.empty() && params.journal_file.front() != '/')
     params.journal_file = ros::file_log::getLogDirectory() + "/" + params.journal_file;
   std::string invalid = s.validate();

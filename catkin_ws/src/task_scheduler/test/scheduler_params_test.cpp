@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include <warehouse_params/config_check.h>
+
 #include "task_scheduler/scheduler_params.h"
 
 namespace task_scheduler
@@ -23,6 +25,13 @@ void expectRejected(Change change, const std::string& field)
   change(p);
   const std::string error = p.validate();
   EXPECT_EQ(error.rfind(field + ":", 0), 0u) << "expected an error naming " << field << ", got '" << error << "'";
+}
+
+TEST(SchedulerParamsTest, TheConfigFileHoldsEveryFieldWithItsDefaultAndNothingElse)
+{
+  // report_time_tolerance_s is the node's own (SchedulerNodeParams).
+  EXPECT_EQ(warehouse_params::configMismatches(TASK_SCHEDULER_CONFIG, SchedulerParams(), {"report_time_tolerance_s"}),
+            std::vector<std::string>{});
 }
 
 TEST(SchedulerParamsTest, DefaultsAreValid)

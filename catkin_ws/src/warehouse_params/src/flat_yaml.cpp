@@ -1,6 +1,7 @@
 #include "warehouse_params/flat_yaml.h"
 
 #include <fstream>
+#include <regex>
 
 namespace warehouse_params
 {
@@ -32,6 +33,14 @@ std::vector<ParamLine> readParamsFile(const std::string& path)
     lines.push_back(line);
   }
   return lines;
+}
+
+bool yamlNumber(const std::string& text)
+{
+  // YAML 1.1's int and float (PyYAML's resolver), without the base-60 and binary forms nobody writes here.
+  static const std::regex number(
+    R"([-+]?(0|[1-9][0-9_]*)|[-+]?([0-9][0-9_]*)?\.[0-9_]*([eE][-+][0-9]+)?|[-+]?\.(inf|Inf|INF)|\.(nan|NaN|NAN))");
+  return std::regex_match(text, number);
 }
 
 std::optional<double> wholeNumber(const std::string& text)

@@ -124,11 +124,20 @@ TEST(ConfigCheckTest, AgreeingFileAndEveryKindOfDrift)
                              defaults, {"headless"}),
             std::vector<std::string>{});
   const std::string path =
-    writeFile("drift.yaml", "speed: 0.6\nseed: one\ncount: 3\nenabled: false\nname: a b\nturn_threshold: 0.1\n");
+    writeFile("drift.yaml", "speed: 0.6\nseed: 1.5\ncount: 3\nenabled: false\nname: a b\nturn_threshold: 0.1\n");
   EXPECT_EQ(configMismatches(path, defaults),
             (std::vector<std::string>{path + ":1: speed is \"0.6\", its default is another",
-                                      path + ":2: seed: \"one\" is not a whole number",
+                                      path + ":2: seed: \"1.5\" is not a whole number",
                                       path + ":6: turn_threshold is set, but no field reads it"}));
+  const std::string exponent = writeFile("exp.yaml", "speed: 5.0e-1\nseed: 1\ncount: 3e0\nenabled: false\nname: a b\n");
+  EXPECT_EQ(configMismatches(exponent, defaults),
+            std::vector<std::string>{exponent + ":3: count: \"3e0\" is a string to rosparam (YAML 1.1), not a number"});
+  EXPECT_TRUE(yamlNumber("1.0e+8"));
+  EXPECT_TRUE(yamlNumber("-2"));
+  EXPECT_TRUE(yamlNumber(".5"));
+  EXPECT_FALSE(yamlNumber("1.0e8"));
+  EXPECT_FALSE(yamlNumber("1e8"));
+  EXPECT_FALSE(yamlNumber("fast"));
   EXPECT_EQ(configMismatches(writeFile("short.yaml", "speed: 0.5\nseed: 1\ncount: 3\nenabled: false\n"), defaults),
             std::vector<std::string>{"name is a field but not in " + ::testing::TempDir() + "params_test_" +
                                      std::to_string(::getpid()) + "_short.yaml"});

@@ -3,6 +3,7 @@
 /// and publishes it (latched) with the occupancy grid and rviz markers.
 #include <ros/ros.h>
 #include <warehouse_msgs/GetGraph.h>
+#include <warehouse_params/fields.h>
 
 #include <string>
 
@@ -19,8 +20,32 @@ struct MapNodeParams
   GraphParams graph;
 };
 
+/// Every parameter of the node once, by its name (config/default.yaml's): the map, the floorplan's limits and the
+/// lane builder's parameters (not its derived ones, which have no parameter).
+template <typename P, typename Visit, warehouse_params::IsParams<P, MapNodeParams> = 0>
+void visitFields(P& p, Visit&& visit)
+{
+  visit("map_file", p.map_file);
+  visit("max_room_size_m", p.floorplan.max_room_size_m);
+  visit("max_coordinate_m", p.floorplan.max_coordinate_m);
+  visit("vehicle_length", p.graph.vehicle_length);
+  visit("vehicle_width", p.graph.vehicle_width);
+  visit("load_length", p.graph.load_length);
+  visit("load_width", p.graph.load_width);
+  visit("safety_margin", p.graph.safety_margin);
+  visit("resolution", p.graph.resolution);
+  visit("vehicle_gap", p.graph.vehicle_gap);
+  visit("min_spur_length", p.graph.min_spur_length);
+  visit("simplify_tolerance", p.graph.simplify_tolerance);
+  visit("two_lane_aisles", p.graph.two_lane_aisles);
+  visit("two_lane_min_width", p.graph.two_lane_min_width);
+  visit("open_area_roadmaps", p.graph.open_area_roadmaps);
+  visit("open_area_clearance", p.graph.open_area_clearance);
+  visit("roadmap_pitch", p.graph.roadmap_pitch);
+}
+
 /// Reads ~map_file, the FloorplanLimits and the GraphParams fields (same names) from the private
-/// node handle.
+/// node handle, strictly (warehouse_params).
 /// @throws std::invalid_argument naming the parameter that is missing or invalid.
 MapNodeParams loadMapNodeParams(const ros::NodeHandle& private_nh);
 

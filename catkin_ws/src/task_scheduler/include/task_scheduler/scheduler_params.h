@@ -1,5 +1,7 @@
 #pragma once
 /// Parameters of task_scheduler, with their defaults (config/default.yaml mirrors them).
+#include <warehouse_params/fields.h>
+
 #include <string>
 
 namespace task_scheduler
@@ -40,5 +42,27 @@ struct SchedulerParams
   /// Empty if valid, else "field: what is wrong".
   std::string validate() const;
 };
+
+/// Every field once, by its parameter name (config/default.yaml's; motion's as motion_<field>).
+template <typename P, typename Visit, warehouse_params::IsParams<P, SchedulerParams> = 0>
+void visitFields(P& p, Visit&& visit)
+{
+  visit("supervisor", p.supervisor);
+  visit("tpg_headway_s", p.tpg_headway_s);
+  visit("tpg_slack_s", p.tpg_slack_s);
+  visit("tpg_orders", p.tpg_orders);
+  visit("tpg_rest_at_work", p.tpg_rest_at_work);
+  visit("motion_speed", p.motion.speed);
+  visit("motion_yaw_rate", p.motion.yaw_rate);
+  visit("motion_turn_threshold", p.motion.turn_threshold);
+  visit("motion_lift_s", p.motion.lift_s);
+  visit("k_routes", p.k_routes);
+  visit("address", p.address);
+  visit("port", p.port);
+  visit("heartbeat_timeout_s", p.heartbeat_timeout_s);
+  visit("max_line_bytes", p.max_line_bytes);
+  visit("breakdown_timeout_s", p.breakdown_timeout_s);
+  visit("trapped_timeout_s", p.trapped_timeout_s);
+}
 
 }  // namespace task_scheduler

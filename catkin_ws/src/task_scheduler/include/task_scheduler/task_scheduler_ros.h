@@ -7,6 +7,7 @@
 #include <warehouse_msgs/MissionStatus.h>
 #include <warehouse_msgs/PalletEvent.h>
 #include <warehouse_msgs/WarehouseGraph.h>
+#include <warehouse_params/fields.h>
 
 #include <algorithm>
 #include <deque>
@@ -48,8 +49,21 @@ struct SchedulerNodeParams
   std::string journal_file;
 };
 
-/// Reads the SchedulerParams fields (same names) and the node's own from the private node handle,
-/// and the fleet key from its file.
+/// Every parameter of the node once (SchedulerParams's by theirs).
+template <typename P, typename Visit, warehouse_params::IsParams<P, SchedulerNodeParams> = 0>
+void visitFields(P& p, Visit&& visit)
+{
+  visitFields(p.scheduler, visit);
+  visit("vehicles", p.vehicles);
+  visit("poll_rate_hz", p.poll_rate_hz);
+  visit("status_period_s", p.status_period_s);
+  visit("report_time_tolerance_s", p.report_time_tolerance_s);
+  visit("fleet_key_file", p.fleet_key_file);
+  visit("journal_file", p.journal_file);
+}
+
+/// Reads the SchedulerParams fields (same names) and the node's own from the private node handle, strictly
+/// (warehouse_params; ~bound_port, which the node itself sets, is known too), and the fleet key from its file.
 /// @throws std::invalid_argument naming the parameter that is invalid (and the file, for the key)
 SchedulerNodeParams loadSchedulerNodeParams(const ros::NodeHandle& private_nh);
 

@@ -31,6 +31,14 @@ std::vector<std::string> configMismatches(const std::string& path, const Params&
                 }
                 using Field = std::decay_t<decltype(field)>;
                 Field from_file = field;
+                if constexpr (std::is_arithmetic_v<Field> && !std::is_same_v<Field, bool>)
+                  if (!yamlNumber(found->second.value))
+                  {
+                    out.push_back(path + ":" + std::to_string(found->second.line) + ": " + name + ": \"" +
+                                  found->second.value + "\" is a string to rosparam (YAML 1.1), not a number");
+                    config.erase(found);
+                    return;
+                  }
                 try
                 {
                   setFromText(name, found->second.value, from_file);

@@ -24,6 +24,10 @@ std::vector<ParamLine> readParamsFile(const std::string& path);
 /// The whole of text as a number (std::stod's syntax, so "inf" and "nan" too), nullopt if it is not one.
 std::optional<double> wholeNumber(const std::string& text);
 
+/// Whether rosparam (YAML 1.1) reads text as a number: "1e8" and "1.0e8" it reads as strings, so that a number
+/// parameter written so silently keeps its default (it wants "1.0e+8").
+bool yamlNumber(const std::string& text);
+
 /// The text of a field's value as the yaml writes it: "true"/"false", a string as it is, a number as parsed.
 /// Sets field from it. @throws std::invalid_argument "<name>: \"<text>\" is not a number" (or whole number, or
 /// true or false).
