@@ -5,13 +5,14 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS actionlib geometry_msgs move_base_msgs nav_msgs roscpp tf2_ros warehouse_msgs)
+find_package(catkin REQUIRED COMPONENTS actionlib geometry_msgs move_base_msgs nav_msgs roscpp tf2_ros warehouse_msgs
+                                        warehouse_params)
 find_package(Eigen3 REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS actionlib geometry_msgs move_base_msgs nav_msgs roscpp tf2_ros warehouse_msgs
+  CATKIN_DEPENDS actionlib geometry_msgs move_base_msgs nav_msgs roscpp tf2_ros warehouse_msgs warehouse_params
   DEPENDS EIGEN3)
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
@@ -38,7 +39,9 @@ if(CATKIN_ENABLE_TESTING)
     test/grid_planner_test.cpp
     test/lift_tracker_test.cpp
     test/odom_history_test.cpp)
-  target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core GTest::gtest_main)
+  target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core ${warehouse_params_LIBRARIES} GTest::gtest_main)
+  target_compile_definitions(${PROJECT_NAME}_test PRIVATE
+    AGV_CONTROLLER_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/default.yaml")
 
   # One vehicle end to end under roslaunch: launch/vehicle.launch over a kinematic stand-in driver,
   # the test node playing the scheduler with goto_protocol's GotoServer.

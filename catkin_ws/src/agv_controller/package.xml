@@ -15,6 +15,7 @@
   <depend>roscpp</depend>
   <depend>tf2_ros</depend>
   <depend>warehouse_msgs</depend>
+  <depend>warehouse_params</depend>
   <exec_depend>goto_bridge</exec_depend>
   <exec_depend>goto_protocol</exec_depend>
   <test_depend>goto_protocol</test_depend>

@@ -15,7 +15,8 @@ find_package(catkin REQUIRED COMPONENTS
   tf2_ros
   visualization_msgs
   warehouse_model
-  warehouse_msgs)
+  warehouse_msgs
+  warehouse_params)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED ode)
 
@@ -23,7 +24,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
   CATKIN_DEPENDS geometry_msgs map_processing nav_msgs roscpp rosgraph_msgs sensor_msgs tf2_ros visualization_msgs
-                 warehouse_model warehouse_msgs)
+                 warehouse_model warehouse_msgs warehouse_params)
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${ODE_INCLUDE_DIRS})
 
@@ -49,8 +50,9 @@ add_dependencies(benchmarks ode_bench)
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   catkin_add_gtest(${PROJECT_NAME}_test test/world_params_test.cpp test/world_test.cpp)
-  target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core GTest::gtest_main)
-  target_compile_definitions(${PROJECT_NAME}_test PRIVATE ODE_SIMULATOR_MAPS="${CMAKE_CURRENT_SOURCE_DIR}/../../../maps")
+  target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core ${warehouse_params_LIBRARIES} GTest::gtest_main)
+  target_compile_definitions(${PROJECT_NAME}_test PRIVATE ODE_SIMULATOR_MAPS="${CMAKE_CURRENT_SOURCE_DIR}/../../../maps"
+                                                          ODE_SIMULATOR_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/default.yaml")
   add_rostest(test/drive.test)
 endif()
 

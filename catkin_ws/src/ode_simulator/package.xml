@@ -19,6 +19,7 @@
   <depend>visualization_msgs</depend>
   <depend>warehouse_model</depend>
   <depend>warehouse_msgs</depend>
+  <depend>warehouse_params</depend>
   <exec_depend>roslaunch</exec_depend>
   <test_depend>rospy</test_depend>
   <test_depend>rostest</test_depend>

@@ -3,6 +3,7 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <warehouse_msgs/LiftCommand.h>
+#include <warehouse_params/ros_source.h>
 
 #include <cmath>
 #include <stdexcept>
@@ -32,34 +33,7 @@ double stampOf(const std_msgs::Header& header)
 ControllerParams loadControllerParams(const ros::NodeHandle& private_nh)
 {
   ControllerParams p;
-  private_nh.param("max_speed", p.max_speed, p.max_speed);
-  private_nh.param("max_accel", p.max_accel, p.max_accel);
-  private_nh.param("max_yaw_rate", p.max_yaw_rate, p.max_yaw_rate);
-  private_nh.param("max_yaw_accel", p.max_yaw_accel, p.max_yaw_accel);
-  private_nh.param("max_lateral_accel", p.max_lateral_accel, p.max_lateral_accel);
-  private_nh.param("turn_in_place_angle", p.turn_in_place_angle, p.turn_in_place_angle);
-  private_nh.param("lookahead", p.lookahead, p.lookahead);
-  private_nh.param("bend_radius", p.bend_radius, p.bend_radius);
-  private_nh.param("approach_speed", p.approach_speed, p.approach_speed);
-  private_nh.param("min_yaw_rate", p.min_yaw_rate, p.min_yaw_rate);
-  private_nh.param("position_tolerance", p.position_tolerance, p.position_tolerance);
-  private_nh.param("heading_tolerance", p.heading_tolerance, p.heading_tolerance);
-  private_nh.param("coarse_position_tolerance", p.coarse_position_tolerance, p.coarse_position_tolerance);
-  private_nh.param("max_reposition_attempts", p.max_reposition_attempts, p.max_reposition_attempts);
-  private_nh.param("odom_trans_noise", p.odom_trans_noise, p.odom_trans_noise);
-  private_nh.param("odom_rot_noise", p.odom_rot_noise, p.odom_rot_noise);
-  private_nh.param("odom_rot_per_m_noise", p.odom_rot_per_m_noise, p.odom_rot_per_m_noise);
-  private_nh.param("min_fix_sigma", p.min_fix_sigma, p.min_fix_sigma);
-  private_nh.param("unknown_fix_sigma", p.unknown_fix_sigma, p.unknown_fix_sigma);
-  private_nh.param("fix_gate", p.fix_gate, p.fix_gate);
-  private_nh.param("fix_gate_max_rejects", p.fix_gate_max_rejects, p.fix_gate_max_rejects);
-  private_nh.param("odom_timeout_s", p.odom_timeout_s, p.odom_timeout_s);
-  private_nh.param("fix_timeout_s", p.fix_timeout_s, p.fix_timeout_s);
-  private_nh.param("lift_timeout_s", p.lift_timeout_s, p.lift_timeout_s);
-  private_nh.param("control_rate_hz", p.control_rate_hz, p.control_rate_hz);
-  private_nh.param("map_frame", p.map_frame, p.map_frame);
-  private_nh.param("map_topic", p.map_topic, p.map_topic);
-  private_nh.param("move_base_cushion_m", p.move_base_cushion_m, p.move_base_cushion_m);
+  warehouse_params::readStrictly(private_nh, p, {});
   const std::string problem = p.validate();
   if (!problem.empty())
     throw std::invalid_argument(private_nh.resolveName(problem.substr(0, problem.find(':'))) +

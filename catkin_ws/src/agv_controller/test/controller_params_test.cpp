@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <warehouse_params/config_check.h>
+
 #include "agv_controller/controller_params.h"
 
 namespace agv_controller
@@ -20,6 +22,11 @@ void expectRejected(Change change, const std::string& field)
   change(p);
   const std::string error = p.validate();
   EXPECT_EQ(error.rfind(field + ":", 0), 0u) << "expected an error naming " << field << ", got '" << error << "'";
+}
+
+TEST(ControllerParamsTest, TheConfigFileHoldsEveryFieldWithItsDefaultAndNothingElse)
+{
+  EXPECT_EQ(warehouse_params::configMismatches(AGV_CONTROLLER_CONFIG, ControllerParams()), std::vector<std::string>{});
 }
 
 TEST(ControllerParamsTest, DefaultsAreValid)

@@ -12,6 +12,8 @@
 #include <warehouse_msgs/LiftState.h>
 #include <warehouse_msgs/PalletEvent.h>
 
+#include <warehouse_params/ros_source.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -21,14 +23,6 @@ namespace ode_simulator
 namespace
 {
 constexpr double kMarkersRateHz = 5.0;
-
-/// Reads an optional parameter; present with the wrong type is an error, not a silent default.
-template <typename T>
-void optional(const ros::NodeHandle& nh, const std::string& name, T& value)
-{
-  if (nh.hasParam(name) && !nh.getParam(name, value))
-    throw std::invalid_argument(nh.resolveName(name) + ": wrong type");
-}
 
 geometry_msgs::Quaternion yawQuaternion(double yaw)
 {
@@ -82,50 +76,11 @@ std::string NodeParams::validate() const
 NodeParams loadNodeParams(const ros::NodeHandle& private_nh)
 {
   NodeParams p;
-  optional(private_nh, "map", p.map);
-  optional(private_nh, "vehicles", p.vehicles);
-  optional(private_nh, "max_time_s", p.max_time_s);
-  optional(private_nh, "wait_for_controllers", p.wait_for_controllers);
-  optional(private_nh, "max_control_lag_s", p.max_control_lag_s);
-  optional(private_nh, "controller_heartbeat", p.controller_heartbeat);
-  optional(private_nh, "clock_rate_hz", p.clock_rate_hz);
-  optional(private_nh, "control_wait_timeout_s", p.control_wait_timeout_s);
-  WorldParams& w = p.world;
-  optional(private_nh, "step_s", w.step_s);
-  optional(private_nh, "real_time_factor", w.real_time_factor);
-  optional(private_nh, "chassis_mass_kg", w.chassis_mass_kg);
-  optional(private_nh, "wheel_radius_m", w.wheel_radius_m);
-  optional(private_nh, "max_wheel_speed", w.max_wheel_speed);
-  optional(private_nh, "wheel_torque_nm", w.wheel_torque_nm);
-  optional(private_nh, "pallet_mass_kg", w.pallet_mass_kg);
-  optional(private_nh, "production_delay_s", w.production_delay_s);
-  optional(private_nh, "laser", w.laser);
-  optional(private_nh, "pose_fix_rate_hz", w.pose_fix_rate_hz);
-  optional(private_nh, "pose_fix_noise_m", w.pose_fix_noise_m);
-  optional(private_nh, "chassis_length_m", w.chassis_length_m);
-  optional(private_nh, "chassis_width_m", w.chassis_width_m);
-  optional(private_nh, "chassis_height_m", w.chassis_height_m);
-  optional(private_nh, "wheel_track_m", w.wheel_track_m);
-  optional(private_nh, "wheel_friction", w.wheel_friction);
-  optional(private_nh, "lift_time_s", w.lift_time_s);
-  optional(private_nh, "lift_tolerance_m", w.lift_tolerance_m);
-  optional(private_nh, "truck_tolerance_m", w.truck_tolerance_m);
   if (private_nh.hasParam("pallet_size_m"))
     throw std::invalid_argument(
       private_nh.resolveName("pallet_size_m") +
       ": no longer read: pallets are pallet_length_m x pallet_width_m (1.2 x 0.8 by default)");
-  optional(private_nh, "pallet_length_m", w.pallet_length_m);
-  optional(private_nh, "pallet_width_m", w.pallet_width_m);
-  optional(private_nh, "wall_height_m", w.wall_height_m);
-  optional(private_nh, "laser_beams", w.laser_beams);
-  optional(private_nh, "laser_fov_rad", w.laser_fov_rad);
-  optional(private_nh, "laser_range_m", w.laser_range_m);
-  optional(private_nh, "laser_rate_hz", w.laser_rate_hz);
-  optional(private_nh, "pose_fix_noise_rad", w.pose_fix_noise_rad);
-  optional(private_nh, "odom_rate_hz", w.odom_rate_hz);
-  optional(private_nh, "cmd_vel_timeout_s", w.cmd_vel_timeout_s);
-  optional(private_nh, "seed", w.seed);
-  optional(private_nh, "solver_iterations", w.solver_iterations);
+  warehouse_params::readStrictly(private_nh, p, {});
   const std::string invalid = p.validate();
   if (!invalid.empty())
     throw std::invalid_argument(private_nh.resolveName(invalid.substr(0, invalid.find(':'))) +

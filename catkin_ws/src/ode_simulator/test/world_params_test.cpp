@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <warehouse_params/config_check.h>
+
 #include "ode_simulator/world_params.h"
 
 namespace ode_simulator
@@ -20,6 +22,11 @@ void expectRejected(Change change, const std::string& field)
   change(p);
   const std::string error = p.validate();
   EXPECT_EQ(error.rfind(field + ":", 0), 0u) << "expected an error naming " << field << ", got '" << error << "'";
+}
+
+TEST(WorldParamsTest, TheConfigFileHoldsEveryFieldWithItsDefaultAndNothingElse)
+{
+  EXPECT_EQ(warehouse_params::configMismatches(ODE_SIMULATOR_CONFIG, WorldParams()), std::vector<std::string>{});
 }
 
 TEST(WorldParamsTest, DefaultsAreValid)

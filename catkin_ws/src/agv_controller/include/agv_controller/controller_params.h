@@ -1,5 +1,7 @@
 #pragma once
 /// Parameters of agv_controller, with their defaults (config/default.yaml mirrors them).
+#include <warehouse_params/fields.h>
+
 #include <string>
 
 namespace agv_controller
@@ -47,5 +49,39 @@ struct ControllerParams
   /// Empty if valid, else "field: what is wrong".
   std::string validate() const;
 };
+
+/// Every field once, by its parameter name (config/default.yaml's).
+template <typename P, typename Visit, warehouse_params::IsParams<P, ControllerParams> = 0>
+void visitFields(P& p, Visit&& visit)
+{
+  visit("max_speed", p.max_speed);
+  visit("max_accel", p.max_accel);
+  visit("max_yaw_rate", p.max_yaw_rate);
+  visit("max_yaw_accel", p.max_yaw_accel);
+  visit("max_lateral_accel", p.max_lateral_accel);
+  visit("turn_in_place_angle", p.turn_in_place_angle);
+  visit("lookahead", p.lookahead);
+  visit("bend_radius", p.bend_radius);
+  visit("approach_speed", p.approach_speed);
+  visit("min_yaw_rate", p.min_yaw_rate);
+  visit("position_tolerance", p.position_tolerance);
+  visit("heading_tolerance", p.heading_tolerance);
+  visit("coarse_position_tolerance", p.coarse_position_tolerance);
+  visit("max_reposition_attempts", p.max_reposition_attempts);
+  visit("odom_trans_noise", p.odom_trans_noise);
+  visit("odom_rot_noise", p.odom_rot_noise);
+  visit("odom_rot_per_m_noise", p.odom_rot_per_m_noise);
+  visit("min_fix_sigma", p.min_fix_sigma);
+  visit("unknown_fix_sigma", p.unknown_fix_sigma);
+  visit("fix_gate", p.fix_gate);
+  visit("fix_gate_max_rejects", p.fix_gate_max_rejects);
+  visit("odom_timeout_s", p.odom_timeout_s);
+  visit("fix_timeout_s", p.fix_timeout_s);
+  visit("lift_timeout_s", p.lift_timeout_s);
+  visit("control_rate_hz", p.control_rate_hz);
+  visit("map_frame", p.map_frame);
+  visit("map_topic", p.map_topic);
+  visit("move_base_cushion_m", p.move_base_cushion_m);
+}
 
 }  // namespace agv_controller

@@ -6,6 +6,7 @@
 #include <ros/ros.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <warehouse_msgs/LiftCommand.h>
+#include <warehouse_params/fields.h>
 
 #include <cstdint>
 #include <map>
@@ -43,7 +44,23 @@ struct NodeParams
   std::string validate() const;
 };
 
-/// Reads the private parameters (every WorldParams field by its name, map, vehicles, max_time_s).
+/// Every parameter of the node once (WorldParams's by theirs).
+template <typename P, typename Visit, warehouse_params::IsParams<P, NodeParams> = 0>
+void visitFields(P& p, Visit&& visit)
+{
+  visit("map", p.map);
+  visit("vehicles", p.vehicles);
+  visit("max_time_s", p.max_time_s);
+  visit("wait_for_controllers", p.wait_for_controllers);
+  visit("max_control_lag_s", p.max_control_lag_s);
+  visit("controller_heartbeat", p.controller_heartbeat);
+  visit("clock_rate_hz", p.clock_rate_hz);
+  visit("control_wait_timeout_s", p.control_wait_timeout_s);
+  visitFields(p.world, visit);
+}
+
+/// Reads the private parameters (every WorldParams field by its name, map, vehicles, max_time_s), strictly
+/// (warehouse_params: a wrong type or a key no field reads is an error).
 /// @throws std::invalid_argument naming the parameter at fault.
 NodeParams loadNodeParams(const ros::NodeHandle& private_nh);
 

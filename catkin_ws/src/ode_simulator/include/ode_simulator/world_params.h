@@ -1,6 +1,7 @@
 #pragma once
 /// Parameters of ode_simulator's physics world, with their defaults (config/default.yaml mirrors them).
 #include <map_processing/fleet.h>
+#include <warehouse_params/fields.h>
 
 #include <string>
 
@@ -46,5 +47,42 @@ struct WorldParams
   /// Empty if valid, else "field: what is wrong".
   std::string validate() const;
 };
+
+/// Every field once, by its parameter name (config/default.yaml's).
+template <typename P, typename Visit, warehouse_params::IsParams<P, WorldParams> = 0>
+void visitFields(P& p, Visit&& visit)
+{
+  visit("step_s", p.step_s);
+  visit("real_time_factor", p.real_time_factor);
+  visit("chassis_mass_kg", p.chassis_mass_kg);
+  visit("wheel_radius_m", p.wheel_radius_m);
+  visit("max_wheel_speed", p.max_wheel_speed);
+  visit("wheel_torque_nm", p.wheel_torque_nm);
+  visit("pallet_mass_kg", p.pallet_mass_kg);
+  visit("production_delay_s", p.production_delay_s);
+  visit("laser", p.laser);
+  visit("pose_fix_rate_hz", p.pose_fix_rate_hz);
+  visit("pose_fix_noise_m", p.pose_fix_noise_m);
+  visit("chassis_length_m", p.chassis_length_m);
+  visit("chassis_width_m", p.chassis_width_m);
+  visit("chassis_height_m", p.chassis_height_m);
+  visit("wheel_track_m", p.wheel_track_m);
+  visit("wheel_friction", p.wheel_friction);
+  visit("lift_time_s", p.lift_time_s);
+  visit("lift_tolerance_m", p.lift_tolerance_m);
+  visit("truck_tolerance_m", p.truck_tolerance_m);
+  visit("pallet_length_m", p.pallet_length_m);
+  visit("pallet_width_m", p.pallet_width_m);
+  visit("wall_height_m", p.wall_height_m);
+  visit("laser_beams", p.laser_beams);
+  visit("laser_fov_rad", p.laser_fov_rad);
+  visit("laser_range_m", p.laser_range_m);
+  visit("laser_rate_hz", p.laser_rate_hz);
+  visit("pose_fix_noise_rad", p.pose_fix_noise_rad);
+  visit("odom_rate_hz", p.odom_rate_hz);
+  visit("cmd_vel_timeout_s", p.cmd_vel_timeout_s);
+  visit("seed", p.seed);
+  visit("solver_iterations", p.solver_iterations);
+}
 
 }  // namespace ode_simulator
