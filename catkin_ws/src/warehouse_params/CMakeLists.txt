@@ -19,6 +19,10 @@ add_library(${PROJECT_NAME} src/flat_yaml.cpp)
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test test/params_test.cpp)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME} GTest::gtest_main)
+  # ros_source.h against a parameter server.
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(${PROJECT_NAME}_rostest test/ros_source.test test/ros_source_rostest.cpp)
+  target_link_libraries(${PROJECT_NAME}_rostest ${catkin_LIBRARIES} GTest::gtest)
 endif()
 
 install(TARGETS ${PROJECT_NAME}

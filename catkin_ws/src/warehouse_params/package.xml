@@ -8,5 +8,6 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>roscpp</depend>
+  <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
 </package>
