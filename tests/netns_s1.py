@@ -151,10 +151,10 @@ class S1AcrossHosts:
         for role in ["master", "control", "sim"] + (VEHICLES if sim == "ode" else []) + ["operator"]:
             self.net.add_host(role)
         self.key_file = os.path.join(work, "goto_fleet.key")
-        subprocess.run(["rosrun", "task_scheduler", "goto_key", "new", self.key_file], check=True)
+        subprocess.run(["rosrun", "goto_protocol", "goto_key", "new", self.key_file], check=True)
         if sim == "ode":  # a robot holds its own key, never the fleet key
             for vehicle in VEHICLES:
-                subprocess.run(["rosrun", "task_scheduler", "goto_key", "derive", self.key_file, vehicle,
+                subprocess.run(["rosrun", "goto_protocol", "goto_key", "derive", self.key_file, vehicle,
                                 self.vehicle_key(vehicle)], check=True)
         print("netns_s1: hosts %s on the switch %s; fleet key %s" % (
             ", ".join("%s=%s (%s)" % (h.role, h.address, h.netns) for h in self.net.hosts.values()),

@@ -166,6 +166,19 @@ GotoKey loadKeyFile(const std::string& path)
   return key;
 }
 
+std::string loadKeyParameter(const std::string& parameter, const std::string& path, GotoKey& key)
+{
+  try
+  {
+    key = loadKeyFile(path);
+  }
+  catch (const std::exception& e)
+  {
+    return parameter + ": " + e.what();
+  }
+  return "";
+}
+
 GotoKey loadVehicleKey(const std::string& key_file, const std::string& fleet_key_file, const std::string& vehicle)
 {
   if (key_file.empty() == fleet_key_file.empty())

@@ -132,6 +132,18 @@ TEST(GotoAuthTest, KeyFileErrorsNameTheFile)
   EXPECT_THROW(loadKeyFile(""), std::runtime_error);
 }
 
+TEST(GotoAuthTest, AKeyParameterIsReadOrNamedWithItsFile)
+{
+  GotoKey key{};
+  EXPECT_EQ(loadKeyParameter("fleet_key_file", writeFile("param.key", keyHex(exampleFleetKey()) + "\n"), key), "");
+  EXPECT_EQ(key, exampleFleetKey());
+  const std::string missing = tempPath("param_missing.key");
+  std::remove(missing.c_str());
+  const std::string error = loadKeyParameter("fleet_key_file", missing, key);
+  EXPECT_EQ(error.rfind("fleet_key_file: ", 0), 0u) << error;
+  EXPECT_NE(error.find("'" + missing + "'"), std::string::npos) << error;
+}
+
 TEST(GotoAuthTest, AVehicleKeyComesFromExactlyOneFile)
 {
   const GotoKey fleet = exampleFleetKey();

@@ -61,16 +61,7 @@ SchedulerNodeParams loadSchedulerNodeParams(const ros::NodeHandle& private_nh)
   if (invalid.empty() && params.fleet_key_file.empty())
     invalid = "fleet_key_file: required (the GoTo fleet key; `rosrun goto_protocol goto_key new <file>` makes one)";
   if (invalid.empty())
-  {
-    try
-    {
-      params.fleet_key = goto_protocol::loadKeyFile(params.fleet_key_file);
-    }
-    catch (const std::exception& e)
-    {
-      invalid = std::string("fleet_key_file: ") + e.what();
-    }
-  }
+    invalid = goto_protocol::loadKeyParameter("fleet_key_file", params.fleet_key_file, params.fleet_key);
   if (!invalid.empty())
     throw std::invalid_argument(private_nh.getNamespace() + "/" + invalid);
   return params;

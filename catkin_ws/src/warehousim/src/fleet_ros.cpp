@@ -143,16 +143,7 @@ FleetNodeParams loadFleetNodeParams(const ros::NodeHandle& private_nh)
     invalid = params.key_dir.empty() ? "fleet_key_file: required (the GoTo fleet key the scheduler holds), or key_dir"
                                      : "fleet_key_file: give fleet_key_file or key_dir, not both";
   if (invalid.empty() && !params.fleet_key_file.empty())
-  {
-    try
-    {
-      params.fleet_key = goto_protocol::loadKeyFile(params.fleet_key_file);
-    }
-    catch (const std::exception& e)
-    {
-      invalid = std::string("fleet_key_file: ") + e.what();
-    }
-  }
+    invalid = goto_protocol::loadKeyParameter("fleet_key_file", params.fleet_key_file, params.fleet_key);
   if (!invalid.empty())
     throw std::invalid_argument(private_nh.getNamespace() + "/" + invalid);
   return params;

@@ -50,6 +50,8 @@ bool isZeroKey(const GotoKey& key);
 /// Reads a key file: 64 hex digits (32 bytes), optionally surrounded by white space (a newline).
 /// @throws std::runtime_error naming the file: missing, unreadable, or not one such key
 GotoKey loadKeyFile(const std::string& path);
+/// loadKeyFile for a node's parameter check: "" with key read, else "<parameter>: <why>".
+std::string loadKeyParameter(const std::string& parameter, const std::string& path, GotoKey& key);
 
 /// A vehicle's key from its files: its own key file (key_file), or the fleet key file and its id.
 /// Exactly one of the two may be given; a real robot should get key_file only.
