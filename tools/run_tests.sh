@@ -12,6 +12,8 @@ checks=()
 if tools/lint.sh; then checks+=("lint=pass"); else checks+=("lint=fail"); fi
 # That the layering check does fail on a ROS include in a ROS-free library (and passes on this workspace).
 if /usr/bin/python3 tools/check_layering_test.py; then checks+=("layering_test=pass"); else checks+=("layering_test=fail"); fi
+# Each package README's ROS API table is what its node's code and config yaml say (tools/ros_api.py rewrites them).
+if /usr/bin/python3 tools/ros_api.py --check; then checks+=("ros_api=pass"); else checks+=("ros_api=fail"); fi
 # A short run of each fuzzer on its committed corpus (about 2-3 min with the build): a crash,
 # sanitizer report, hang or uncaught exception fails it. `make fuzz` runs them longer.
 if FUZZ_SECONDS=${FUZZ_SECONDS:-30} tools/fuzz.sh run; then checks+=("fuzz=pass"); else checks+=("fuzz=fail"); fi
