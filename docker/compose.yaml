@@ -4,7 +4,7 @@
 #   docker compose -f docker/compose.yaml up --build --abort-on-container-exit
 # control: warehouse_bringup's control.launch (the control side of warehouse.launch: map_processing,
 # mission_planner, task_scheduler with its GoTo server on 0.0.0.0, warehouse_status, which ends it at
-# completion); simulator: ode_simulator.launch; agv_N: agv_controller's vehicle.launch (goto_bridge
+# completion); simulator: ode_simulator.launch; agv_N: vehicle_bringup's vehicle.launch (goto_bridge
 # and agv_controller), as on the vehicle's own computer. One vehicle per dock of vmac2011: the
 # simulator starts time once all four controllers listen.
 # keys makes the fleet key and each vehicle's own key (goto_key derive) once, into the keys volume:
@@ -74,7 +74,7 @@ services:
 
   agv_1:     # one vehicle: goto_bridge + agv_controller, as on its own computer, with its own key
     <<: *vehicle
-    command: ["roslaunch", "agv_controller", "vehicle.launch", "vehicle:=agv_1", "host:=control", "port:=7373",
+    command: ["roslaunch", "vehicle_bringup", "vehicle.launch", "vehicle:=agv_1", "host:=control", "port:=7373",
               "key_file:=/keys/agv_1.key"]
     environment:
       ROS_MASTER_URI: http://master:11311
@@ -82,7 +82,7 @@ services:
 
   agv_2:
     <<: *vehicle
-    command: ["roslaunch", "agv_controller", "vehicle.launch", "vehicle:=agv_2", "host:=control", "port:=7373",
+    command: ["roslaunch", "vehicle_bringup", "vehicle.launch", "vehicle:=agv_2", "host:=control", "port:=7373",
               "key_file:=/keys/agv_2.key"]
     environment:
       ROS_MASTER_URI: http://master:11311
@@ -90,7 +90,7 @@ services:
 
   agv_3:
     <<: *vehicle
-    command: ["roslaunch", "agv_controller", "vehicle.launch", "vehicle:=agv_3", "host:=control", "port:=7373",
+    command: ["roslaunch", "vehicle_bringup", "vehicle.launch", "vehicle:=agv_3", "host:=control", "port:=7373",
               "key_file:=/keys/agv_3.key"]
     environment:
       ROS_MASTER_URI: http://master:11311
@@ -98,7 +98,7 @@ services:
 
   agv_4:
     <<: *vehicle
-    command: ["roslaunch", "agv_controller", "vehicle.launch", "vehicle:=agv_4", "host:=control", "port:=7373",
+    command: ["roslaunch", "vehicle_bringup", "vehicle.launch", "vehicle:=agv_4", "host:=control", "port:=7373",
               "key_file:=/keys/agv_4.key"]
     environment:
       ROS_MASTER_URI: http://master:11311

@@ -25,7 +25,7 @@ Two runs of S1 (maps/vmac2011, orders/s1, 4 AGVs), each on a fresh master:
 
 --sim ode (by hand, not in make test: about 4 minutes a run) lays out what docker/compose.yaml
 does instead: the ODE world on the simulator's host and each vehicle (agv_controller and
-goto_bridge, agv_controller/launch/vehicle.launch) on a host of its own with its own derived key
+goto_bridge, vehicle_bringup/launch/vehicle.launch) on a host of its own with its own derived key
 (goto_key derive), 8 hosts in all; its runs assert the outcome as tests/ode_check.py does (the
 trucks' own count agreeing with warehouse_status, no ODE contact), and the cut takes agv_2's link
 down: agv_2 goes offline and comes back, and the run completes.
@@ -253,7 +253,7 @@ class S1AcrossHosts:
                                "pallet_width_m:=" + PALLET[1]],
                        self.host_env("sim", uri, name), self.log(name, "sim"))
         for vehicle in VEHICLES:
-            self.net.start(vehicle, ["roslaunch", "--screen", "agv_controller", "vehicle.launch", "vehicle:=" + vehicle,
+            self.net.start(vehicle, ["roslaunch", "--screen", "vehicle_bringup", "vehicle.launch", "vehicle:=" + vehicle,
                                      "host:=" + control_address, "port:=0", "key_file:=" + self.vehicle_key(vehicle)],
                            self.host_env(vehicle, uri, name), self.log(name, vehicle))
 

@@ -42,14 +42,6 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core ${warehouse_params_LIBRARIES} GTest::gtest_main)
   target_compile_definitions(${PROJECT_NAME}_test PRIVATE
     AGV_CONTROLLER_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/default.yaml")
-
-  # One vehicle end to end under roslaunch: launch/vehicle.launch over a kinematic stand-in driver,
-  # the test node playing the scheduler with goto_protocol's GotoServer.
-  find_package(rostest REQUIRED)
-  find_package(goto_protocol REQUIRED)
-  add_rostest_gtest(${PROJECT_NAME}_rostest test/vehicle.test test/vehicle_rostest.cpp)
-  target_include_directories(${PROJECT_NAME}_rostest PRIVATE ${goto_protocol_INCLUDE_DIRS})
-  target_link_libraries(${PROJECT_NAME}_rostest ${goto_protocol_LIBRARIES} ${catkin_LIBRARIES} GTest::gtest)
 endif()
 
 install(TARGETS ${PROJECT_NAME}_core
@@ -57,4 +49,4 @@ install(TARGETS ${PROJECT_NAME}_core
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(TARGETS ${PROJECT_NAME}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -16,10 +16,5 @@
   <depend>tf2_ros</depend>
   <depend>warehouse_msgs</depend>
   <depend>warehouse_params</depend>
-  <exec_depend>goto_bridge</exec_depend>
-  <exec_depend>goto_protocol</exec_depend>
-  <test_depend>goto_protocol</test_depend>
-  <test_depend>rospy</test_depend>
-  <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
 </package>

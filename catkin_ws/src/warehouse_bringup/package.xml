@@ -8,6 +8,7 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <exec_depend>agv_controller</exec_depend>
+  <exec_depend>vehicle_bringup</exec_depend>
   <exec_depend>goto_bridge</exec_depend>
   <exec_depend>map_processing</exec_depend>
   <exec_depend>mission_planner</exec_depend>

@@ -1,6 +1,6 @@
 <!-- The control system on its own: map_processing, mission_planner, task_scheduler (the GoTo server)
      and warehouse_status, for a host of its own; the fleet (warehousim's fleet.launch, or
-     ode_simulator.launch and one agv_controller/launch/vehicle.launch per vehicle, or real robots)
+     ode_simulator.launch and one vehicle_bringup/launch/vehicle.launch per vehicle, or real robots)
      connects to the GoTo port from wherever it runs. warehouse.launch is this plus a simulator.
      Across hosts: goto_address:= an address the vehicles reach (0.0.0.0: every interface; the
      default stays loopback only), and fleet_key_file:= the fleet key file every GoTo client's key

@@ -1,6 +1,6 @@
 <!-- One vehicle's on-board stack: agv_controller and goto_bridge in namespace /$(arg vehicle).
      The driver (ode_simulator or a real robot's) offers the topics of docs/vehicle_topics.md there.
-     Include once per vehicle: <include file="$(find agv_controller)/launch/vehicle.launch">
+     Include once per vehicle: <include file="$(find vehicle_bringup)/launch/vehicle.launch">
      <arg name="vehicle" value="agv_1"/></include> -->
 <launch>
   <arg name="vehicle" doc="the vehicle id the scheduler knows (agv_1, agv_2, ...); also the namespace"/>
