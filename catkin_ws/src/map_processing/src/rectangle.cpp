@@ -41,11 +41,12 @@ Spans spansOn(const std::array<Point2, 4>& p, const std::array<Point2, 4>& q, Po
   return s;
 }
 
-/// Separating axis test on the four edge directions of two rectangles; apart(spans) says whether spans separate.
+/// Separating axis test on the four edge directions of two rectangles (p, q: their corners); apart(spans) says
+/// whether spans separate.
 template <typename Apart>
-bool separated(const Rectangle& a, const Rectangle& b, Apart apart)
+bool separated(const Rectangle& a, const Rectangle& b, const std::array<Point2, 4>& p, const std::array<Point2, 4>& q,
+               Apart apart)
 {
-  const std::array<Point2, 4> p = corners(a), q = corners(b);
   for (const Point2 axis : {a.axis, across(a.axis), b.axis, across(b.axis)})
     if (apart(spansOn(p, q, axis)))
       return true;
@@ -67,9 +68,9 @@ std::array<Point2, 4> corners(const Rectangle& r)
 
 double rectangleGap(const Rectangle& a, const Rectangle& b)
 {
-  if (!separated(a, b, [](const Spans& s) { return s.p_max < s.q_min || s.q_max < s.p_min; }))
-    return 0.0;
   const std::array<Point2, 4> p = corners(a), q = corners(b);
+  if (!separated(a, b, p, q, [](const Spans& s) { return s.p_max < s.q_min || s.q_max < s.p_min; }))
+    return 0.0;
   // Disjoint convex rectangles: the nearest points include a corner of one of them.
   double gap = 1e300;
   for (const Point2& c : p)
@@ -87,7 +88,8 @@ bool rectanglesOverlap(const Rectangle& a, const Rectangle& b)
   if (dot(gap, gap) > reach * reach)
     return false;
   // Projections that only touch (within 1e-9 m) separate: touching edges do not overlap.
-  return !separated(a, b, [](const Spans& s) { return s.p_max <= s.q_min + 1e-9 || s.q_max <= s.p_min + 1e-9; });
+  return !separated(a, b, corners(a), corners(b),
+                    [](const Spans& s) { return s.p_max <= s.q_min + 1e-9 || s.q_max <= s.p_min + 1e-9; });
 }
 
 }  // namespace map_processing

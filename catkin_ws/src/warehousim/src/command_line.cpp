@@ -124,7 +124,7 @@ CommandLine parseCommandLine(int argc, const char* const argv[])
       const std::size_t equals = set.find('=');
       if (equals == std::string::npos)
         throw std::invalid_argument("--set " + set + ": not NAME=VALUE");
-      setParam(sim, set.substr(0, equals), set.substr(equals + 1));
+      warehouse_params::setField(sim, set.substr(0, equals), set.substr(equals + 1));
     }
   }
   catch (const std::invalid_argument& e)

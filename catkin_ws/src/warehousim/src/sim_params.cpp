@@ -59,18 +59,13 @@ std::string SimParams::validate() const
   return "";
 }
 
-void setParam(SimParams& params, const std::string& name, const std::string& value)
-{
-  warehouse_params::setField(params, name, value);
-}
-
 void loadParamsFile(const std::string& path, SimParams& params)
 {
   for (const warehouse_params::ParamLine& line : warehouse_params::readParamsFile(path))
   {
     try
     {
-      setParam(params, line.name, line.value);
+      warehouse_params::setField(params, line.name, line.value);
     }
     catch (const std::invalid_argument& e)
     {

@@ -19,9 +19,8 @@ std::vector<std::string> configMismatches(const std::string& path, const Params&
   std::vector<std::string> out;
   for (const ParamLine& line : readParamsFile(path))
     config[line.name] = line;
-  Params copy = defaults;
-  visitFields(copy,
-              [&](const char* name, auto& field)
+  visitFields(defaults,
+              [&](const char* name, const auto& field)
               {
                 const auto found = config.find(name);
                 if (found == config.end())

@@ -40,17 +40,15 @@ private:
   const ros::NodeHandle& nh_;
 };
 
-/// Reads params's fields (its visitFields) and extra's (each a visitFields-like callable over the same reader,
-/// for fields outside the struct) from the node's private parameters, strictly.
+/// Reads params's fields (its visitFields) from the node's private parameters, strictly; also: keys the node reads
+/// or sets by hand, not through the struct.
 /// @throws std::invalid_argument "<full name>: what is wrong"
-template <typename Params, typename... Extra>
-void readStrictly(const ros::NodeHandle& private_nh, Params& params, std::initializer_list<const char*> also,
-                  Extra&&... extra)
+template <typename Params>
+void readStrictly(const ros::NodeHandle& private_nh, Params& params, std::initializer_list<const char*> also)
 {
   const RosSource source(private_nh);
   StrictReader<RosSource> reader(source);
   visitFields(params, reader);
-  (extra(reader), ...);
   reader.also(also);
   const std::string problem = reader.problem();
   if (!problem.empty())

@@ -76,11 +76,7 @@ void visitFields(P& p, Visit&& visit)
   visit("faults", p.faults);
 }
 
-/// Sets the field called name from its text. @throws std::invalid_argument naming the field: no such field, or the
-/// text is not a number (for a number field). Does not validate() the result.
-void setParam(SimParams& params, const std::string& name, const std::string& value);
-
-/// Sets every field the file names (warehouse_params::readParamsFile, setParam), then validates. @throws
+/// Sets every field the file names (warehouse_params::readParamsFile and setField), then validates. @throws
 /// std::invalid_argument naming the file and line of the setting that failed, or the file and the field validate()
 /// rejects.
 void loadParamsFile(const std::string& path, SimParams& params);
