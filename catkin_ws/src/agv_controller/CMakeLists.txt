@@ -5,14 +5,14 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS actionlib geometry_msgs move_base_msgs nav_msgs roscpp tf2_ros warehouse_msgs
+find_package(catkin REQUIRED COMPONENTS actionlib geometry_msgs move_base_msgs nav_msgs roscpp tf2_ros warehouse_geometry warehouse_msgs
                                         warehouse_params)
 find_package(Eigen3 REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS actionlib geometry_msgs move_base_msgs nav_msgs roscpp tf2_ros warehouse_msgs warehouse_params
+  CATKIN_DEPENDS actionlib geometry_msgs move_base_msgs nav_msgs roscpp tf2_ros warehouse_geometry warehouse_msgs warehouse_params
   DEPENDS EIGEN3)
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})

@@ -14,6 +14,7 @@
   <depend>nav_msgs</depend>
   <depend>roscpp</depend>
   <depend>tf2_ros</depend>
+  <depend>warehouse_geometry</depend>
   <depend>warehouse_msgs</depend>
   <depend>warehouse_params</depend>
   <test_depend>rosunit</test_depend>

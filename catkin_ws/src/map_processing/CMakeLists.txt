@@ -5,7 +5,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS geometry_msgs nav_msgs roscpp visualization_msgs warehouse_msgs warehouse_params)
+find_package(catkin REQUIRED COMPONENTS geometry_msgs nav_msgs roscpp visualization_msgs warehouse_geometry warehouse_msgs warehouse_params)
 find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(yaml-cpp REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -14,7 +14,7 @@ pkg_check_modules(CAIRO REQUIRED cairo)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
-  CATKIN_DEPENDS geometry_msgs nav_msgs roscpp visualization_msgs warehouse_msgs warehouse_params)
+  CATKIN_DEPENDS geometry_msgs nav_msgs roscpp visualization_msgs warehouse_geometry warehouse_msgs warehouse_params)
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS} ${CAIRO_INCLUDE_DIRS})
 

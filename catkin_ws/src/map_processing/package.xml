@@ -15,6 +15,7 @@
   <depend>nav_msgs</depend>
   <depend>roscpp</depend>
   <depend>visualization_msgs</depend>
+  <depend>warehouse_geometry</depend>
   <depend>warehouse_msgs</depend>
   <depend>warehouse_params</depend>
   <depend>yaml-cpp</depend>

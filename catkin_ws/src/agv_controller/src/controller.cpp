@@ -36,7 +36,7 @@ Controller::Controller(const ControllerParams& params)
 {
 }
 
-void Controller::odometry(double time, const Pose2D& odom_pose, double stamp)
+void Controller::odometry(double time, const Pose2& odom_pose, double stamp)
 {
   ekf_.predictOdom(odom_pose);
   odom_history_.add(std::isnan(stamp) ? time : stamp, odom_pose);
@@ -51,10 +51,10 @@ bool Controller::silent(double time, double since, double since_wall, double tim
   return std::isnan(wall_now_) || std::isnan(since_wall) || wall_now_ - since_wall > timeout;
 }
 
-Ekf::FixResult Controller::poseFix(double time, const Pose2D& fix, const Eigen::Matrix3d& covariance, double stamp)
+Ekf::FixResult Controller::poseFix(double time, const Pose2& fix, const Eigen::Matrix3d& covariance, double stamp)
 {
-  Pose2D now = fix;
-  if (const std::optional<Pose2D> then = odom_history_.at(std::isnan(stamp) ? time : stamp))
+  Pose2 now = fix;
+  if (const std::optional<Pose2> then = odom_history_.at(std::isnan(stamp) ? time : stamp))
     now = compose(fix, between(*then, ekf_.lastOdom()));
   else if (last_odom_time_ >= 0.0)
     return Ekf::FixResult::Stale;
@@ -69,7 +69,7 @@ Ekf::FixResult Controller::poseFix(double time, const Pose2D& fix, const Eigen::
   return result;
 }
 
-std::string Controller::followPath(double time, const std::vector<Point2D>& points, double final_yaw, bool precise)
+std::string Controller::followPath(double time, const std::vector<Point2>& points, double final_yaw, bool precise)
 {
   if (!ekf_.initialised())
     return "lost: not localised (no pose fix yet)";

@@ -17,7 +17,7 @@ double yawOf(const geometry_msgs::Quaternion& q)
   return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
 }
 
-Pose2D poseOf(const geometry_msgs::Pose& pose)
+Pose2 poseOf(const geometry_msgs::Pose& pose)
 {
   return {pose.position.x, pose.position.y, yawOf(pose.orientation)};
 }
@@ -145,7 +145,7 @@ void ControllerRos::onFollowGoal()
     follow_server_->setAborted(result, result.reason);
     return;
   }
-  std::vector<Point2D> points;
+  std::vector<Point2> points;
   for (const auto& p : goal->points)
     points.push_back({p.x, p.y});
   controller_.setWallTime(ros::WallTime::now().toSec());
@@ -178,8 +178,8 @@ void ControllerRos::onMoveBaseGoal()
   else
   {
     // Through the free cells of the map from where the vehicle is, a precise stop with the goal's heading.
-    const Pose2D target = poseOf(goal->target_pose.pose);
-    const Pose2D here = controller_.pose();
+    const Pose2 target = poseOf(goal->target_pose.pose);
+    const Pose2 here = controller_.pose();
     const GridPlan plan =
       planOnGrid(*map_, {here.x, here.y}, {target.x, target.y}, 0.5, controller_.params().move_base_cushion_m);
     controller_.setWallTime(ros::WallTime::now().toSec());
@@ -223,12 +223,12 @@ void ControllerRos::onMap(const nav_msgs::OccupancyGrid& msg)
   map_ = std::move(view);
 }
 
-void ControllerRos::publishPlan(const std::vector<Point2D>& points)
+void ControllerRos::publishPlan(const std::vector<Point2>& points)
 {
   nav_msgs::Path path;
   path.header.stamp = ros::Time::now();
   path.header.frame_id = controller_.params().map_frame;
-  for (const Point2D& p : points)
+  for (const Point2& p : points)
   {
     geometry_msgs::PoseStamped pose;
     pose.header = path.header;
@@ -364,7 +364,7 @@ void ControllerRos::onTimer(const ros::TimerEvent&)
       else
       {
         move_base_msgs::MoveBaseFeedback feedback;
-        const Pose2D pose = controller_.pose();
+        const Pose2 pose = controller_.pose();
         feedback.base_position.header.stamp = now;
         feedback.base_position.header.frame_id = controller_.params().map_frame;
         feedback.base_position.pose.position.x = pose.x;
@@ -392,7 +392,7 @@ void ControllerRos::onTimer(const ros::TimerEvent&)
 
   if (controller_.localised())
   {
-    const Pose2D pose = controller_.pose();
+    const Pose2 pose = controller_.pose();
     geometry_msgs::PoseWithCovarianceStamped msg;
     msg.header.stamp = now;
     msg.header.frame_id = controller_.params().map_frame;
@@ -410,7 +410,7 @@ void ControllerRos::onTimer(const ros::TimerEvent&)
 
   if (controller_.localised() && !odom_frame_.empty())
   {
-    const Pose2D t = controller_.mapToOdom();
+    const Pose2 t = controller_.mapToOdom();
     geometry_msgs::TransformStamped tf;
     tf.header.stamp = now;
     tf.header.frame_id = controller_.params().map_frame;

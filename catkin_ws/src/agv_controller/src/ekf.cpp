@@ -6,14 +6,14 @@
 
 namespace agv_controller
 {
-void Ekf::reset(const Pose2D& pose, double sigma_xy, double sigma_yaw)
+void Ekf::reset(const Pose2& pose, double sigma_xy, double sigma_yaw)
 {
   x_ << pose.x, pose.y, wrapAngle(pose.yaw);
   p_ = Eigen::Vector3d(sigma_xy * sigma_xy, sigma_xy * sigma_xy, sigma_yaw * sigma_yaw).asDiagonal();
   initialised_ = true;
 }
 
-void Ekf::predictOdom(const Pose2D& odom_pose)
+void Ekf::predictOdom(const Pose2& odom_pose)
 {
   if (!have_odom_)
   {
@@ -22,7 +22,7 @@ void Ekf::predictOdom(const Pose2D& odom_pose)
     return;
   }
   // The increment in the body frame at the previous reading: independent of odometry's drifted frame.
-  const Pose2D d = between(last_odom_, odom_pose);
+  const Pose2 d = between(last_odom_, odom_pose);
   last_odom_ = odom_pose;
   if (!initialised_)
     return;
@@ -40,7 +40,7 @@ void Ekf::predictOdom(const Pose2D& odom_pose)
   p_ += Eigen::Vector3d(q_xy, q_xy, q_yaw).asDiagonal();
 }
 
-Ekf::FixResult Ekf::updateFix(const Pose2D& fix, const Eigen::Matrix3d& cov)
+Ekf::FixResult Ekf::updateFix(const Pose2& fix, const Eigen::Matrix3d& cov)
 {
   if (!cov.allFinite() || !std::isfinite(fix.x) || !std::isfinite(fix.y) || !std::isfinite(fix.yaw))
     return FixResult::Unusable;
@@ -90,7 +90,7 @@ Ekf::FixResult Ekf::updateFix(const Pose2D& fix, const Eigen::Matrix3d& cov)
   return FixResult::Fused;
 }
 
-Pose2D Ekf::mapToOdom() const
+Pose2 Ekf::mapToOdom() const
 {
   return compose(pose(), inverse(last_odom_));
 }

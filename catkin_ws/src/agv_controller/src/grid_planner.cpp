@@ -18,7 +18,7 @@ struct Cell
   long j = 0;
 };
 
-std::string where(const Point2D& p)
+std::string where(const Point2& p)
 {
   char text[64];
   std::snprintf(text, sizeof text, "(%.2f, %.2f)", p.x, p.y);
@@ -45,19 +45,19 @@ public:
   }
   int value(const Cell& c) const { return view_.data[index(c)]; }
   bool free(const Cell& c) const { return inside(c) && value(c) == 0; }
-  Cell cellOf(const Point2D& p) const
+  Cell cellOf(const Point2& p) const
   {
     return {static_cast<long>(std::floor((p.x - view_.origin.x) / view_.resolution)),
             static_cast<long>(std::floor((p.y - view_.origin.y) / view_.resolution))};
   }
-  Point2D centre(const Cell& c) const
+  Point2 centre(const Cell& c) const
   {
     return {view_.origin.x + (static_cast<double>(c.i) + 0.5) * view_.resolution,
             view_.origin.y + (static_cast<double>(c.j) + 0.5) * view_.resolution};
   }
   /// Every cell the segment passes through is free: an exact traversal of the cells (Amanatides and Woo),
   /// where it passes a corner exactly both cells beside it count.
-  bool clear(const Point2D& a, const Point2D& b) const
+  bool clear(const Point2& a, const Point2& b) const
   {
     Cell c = cellOf(a);
     const Cell last = cellOf(b);
@@ -234,7 +234,7 @@ OccupancyView cushioned(const OccupancyView& view, double cushion_m)
   return out;
 }
 
-GridPlan planFree(const OccupancyView& view, const Point2D& start, const Point2D& goal, double max_start_offset_m)
+GridPlan planFree(const OccupancyView& view, const Point2& start, const Point2& goal, double max_start_offset_m)
 {
   GridPlan plan;
   plan.error = view.validate();
@@ -273,7 +273,7 @@ GridPlan planFree(const OccupancyView& view, const Point2D& start, const Point2D
   }
   // Few straight legs that stay free: from each point on along the cells while the next is still in sight.
   // The vehicle leaves a start outside free space straight for the first free cell.
-  std::vector<Point2D> waypoints;
+  std::vector<Point2> waypoints;
   for (const Cell& c : cells)
     waypoints.push_back(grid.centre(c));
   waypoints.back() = goal;
@@ -281,7 +281,7 @@ GridPlan planFree(const OccupancyView& view, const Point2D& start, const Point2D
   std::size_t at = 0;
   if (!grid.free(grid.cellOf(start)))
     plan.points.push_back(waypoints[0]);
-  Point2D from = plan.points.back();
+  Point2 from = plan.points.back();
   while (at + 1 < waypoints.size())
   {
     std::size_t next = at + 1;
@@ -298,7 +298,7 @@ GridPlan planFree(const OccupancyView& view, const Point2D& start, const Point2D
 
 }  // namespace
 
-GridPlan planOnGrid(const OccupancyView& view, const Point2D& start, const Point2D& goal, double max_start_offset_m,
+GridPlan planOnGrid(const OccupancyView& view, const Point2& start, const Point2& goal, double max_start_offset_m,
                     double cushion_m)
 {
   if (cushion_m > 0.0 && view.validate().empty())

@@ -2,7 +2,7 @@
 
 namespace agv_controller
 {
-void OdomHistory::add(double stamp, const Pose2D& odom_pose)
+void OdomHistory::add(double stamp, const Pose2& odom_pose)
 {
   if (!readings_.empty() && stamp < readings_.back().stamp)
     readings_.clear();  // a clock restarted (a bag looped, a simulator reset): the old stamps mean nothing now
@@ -11,7 +11,7 @@ void OdomHistory::add(double stamp, const Pose2D& odom_pose)
     readings_.pop_front();
 }
 
-std::optional<Pose2D> OdomHistory::at(double stamp) const
+std::optional<Pose2> OdomHistory::at(double stamp) const
 {
   if (readings_.empty() || stamp < readings_.front().stamp)
     return std::nullopt;
@@ -23,8 +23,8 @@ std::optional<Pose2D> OdomHistory::at(double stamp) const
   const Reading& a = readings_[i - 1];
   const Reading& b = readings_[i];
   const double t = b.stamp > a.stamp ? (stamp - a.stamp) / (b.stamp - a.stamp) : 1.0;
-  return Pose2D{a.pose.x + t * (b.pose.x - a.pose.x), a.pose.y + t * (b.pose.y - a.pose.y),
-                wrapAngle(a.pose.yaw + t * wrapAngle(b.pose.yaw - a.pose.yaw))};
+  return Pose2{a.pose.x + t * (b.pose.x - a.pose.x), a.pose.y + t * (b.pose.y - a.pose.y),
+               wrapAngle(a.pose.yaw + t * wrapAngle(b.pose.yaw - a.pose.yaw))};
 }
 
 }  // namespace agv_controller

@@ -16,7 +16,7 @@ constexpr double kReached = 0.002;
 /// swing the footprint out by less than 0.03 m with the full look-ahead.
 constexpr double kTightBend = 0.15;
 
-double headingOf(const Point2D& a, const Point2D& b)
+double headingOf(const Point2& a, const Point2& b)
 {
   return std::atan2(b.y - a.y, b.x - a.x);
 }
@@ -30,22 +30,21 @@ double clampAbs(double value, double limit)
 
 PathFollower::PathFollower(const ControllerParams& params) : params_(params) {}
 
-std::string PathFollower::setPath(const std::vector<Point2D>& points, double final_yaw, bool precise,
-                                  const Pose2D& pose)
+std::string PathFollower::setPath(const std::vector<Point2>& points, double final_yaw, bool precise, const Pose2& pose)
 {
   if (points.empty())
     return "path: no points";
-  for (const Point2D& p : points)
+  for (const Point2& p : points)
     if (!std::isfinite(p.x) || !std::isfinite(p.y))
       return "path: a point is not finite";
   if (std::isinf(final_yaw))
     return "final_yaw: must be finite or NaN";
 
-  std::vector<Point2D> kept;
+  std::vector<Point2> kept;
   // A single point (or one where the vehicle stands) is a path from the vehicle to it.
   if (points.size() == 1)
     kept.push_back({pose.x, pose.y});
-  for (const Point2D& p : points)
+  for (const Point2& p : points)
     if (kept.empty() || std::hypot(p.x - kept.back().x, p.y - kept.back().y) > kMinSegment)
       kept.push_back(p);
   if (kept.size() == 1)
@@ -129,15 +128,15 @@ double PathFollower::crossTrackRms() const
   return sq_count_ == 0 ? 0.0 : std::sqrt(sq_sum_ / static_cast<double>(sq_count_));
 }
 
-void PathFollower::project(const Point2D& p)
+void PathFollower::project(const Point2& p)
 {
   const std::size_t leg_end = legs_[leg_];
   const double window_end = s_proj_ + 2.0 * params_.lookahead + 0.5;
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = segment_; i < leg_end && s_[i] <= window_end; ++i)
   {
-    const Point2D& a = points_[i];
-    const Point2D& b = points_[i + 1];
+    const Point2& a = points_[i];
+    const Point2& b = points_[i + 1];
     const double len = s_[i + 1] - s_[i];
     const double dx = b.x - a.x, dy = b.y - a.y;
     double t = len > 0.0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / (len * len) : 0.0;
@@ -199,7 +198,7 @@ VelocityCommand PathFollower::stopWith(FollowState state, const std::string& fai
   return last_;
 }
 
-VelocityCommand PathFollower::update(const Pose2D& pose, double dt)
+VelocityCommand PathFollower::update(const Pose2& pose, double dt)
 {
   if (!(dt > 0.0))
     return last_;
@@ -228,7 +227,7 @@ VelocityCommand PathFollower::update(const Pose2D& pose, double dt)
   return last_;
 }
 
-VelocityCommand PathFollower::drive(const Pose2D& pose, double dt)
+VelocityCommand PathFollower::drive(const Pose2& pose, double dt)
 {
   project({pose.x, pose.y});
   const std::size_t leg_end = legs_[leg_];
@@ -259,11 +258,11 @@ VelocityCommand PathFollower::drive(const Pose2D& pose, double dt)
   for (const double b : bends_)
     lookahead = std::min(lookahead, std::max(params_.bend_radius, std::abs(b - s_proj_)));
   const double s_target = s_proj_ + lookahead;
-  Point2D target;
+  Point2 target;
   if (s_target >= s_[leg_end])
   {
-    const Point2D& a = points_[leg_end - 1];
-    const Point2D& b = points_[leg_end];
+    const Point2& a = points_[leg_end - 1];
+    const Point2& b = points_[leg_end];
     const double len = s_[leg_end] - s_[leg_end - 1];
     const double beyond = s_target - s_[leg_end];
     target = {b.x + (b.x - a.x) / len * beyond, b.y + (b.y - a.y) / len * beyond};
@@ -278,7 +277,7 @@ VelocityCommand PathFollower::drive(const Pose2D& pose, double dt)
     target = {points_[i].x + t * (points_[i + 1].x - points_[i].x),
               points_[i].y + t * (points_[i + 1].y - points_[i].y)};
   }
-  const Pose2D local = between(pose, {target.x, target.y, 0.0});
+  const Pose2 local = between(pose, {target.x, target.y, 0.0});
   const double alpha = std::atan2(local.y, local.x);
   if (std::abs(alpha) > params_.turn_in_place_angle ||
       (turning_ && std::abs(alpha) > 0.5 * params_.turn_in_place_angle))
@@ -304,9 +303,9 @@ VelocityCommand PathFollower::drive(const Pose2D& pose, double dt)
   return {v, clampAbs(v * curvature, params_.max_yaw_rate)};
 }
 
-void PathFollower::arrived(const Pose2D& pose)
+void PathFollower::arrived(const Pose2& pose)
 {
-  const Point2D& end = points_.back();
+  const Point2& end = points_.back();
   const double error = std::hypot(pose.x - end.x, pose.y - end.y);
   const double tolerance = precise_ ? params_.position_tolerance : params_.coarse_position_tolerance;
   if (error > tolerance)
@@ -329,12 +328,12 @@ void PathFollower::arrived(const Pose2D& pose)
   phase_ = Phase::Align;
 }
 
-VelocityCommand PathFollower::reposition(const Pose2D& pose, double dt)
+VelocityCommand PathFollower::reposition(const Pose2& pose, double dt)
 {
   // Straight to the end point, forwards or backwards, whichever needs the smaller turn: turning in
   // place keeps the position, so driving straight after it is exact.
-  const Point2D& end = points_.back();
-  const Pose2D local = between(pose, {end.x, end.y, 0.0});
+  const Point2& end = points_.back();
+  const Pose2 local = between(pose, {end.x, end.y, 0.0});
   const double tolerance = precise_ ? params_.position_tolerance : params_.coarse_position_tolerance;
   const double close = 0.3 * tolerance;
   if (std::hypot(local.x, local.y) < close || (std::abs(local.x) < kReached && std::abs(local.y) <= close))
@@ -352,7 +351,7 @@ VelocityCommand PathFollower::reposition(const Pose2D& pose, double dt)
   return {backwards ? -v : v, 0.0};
 }
 
-VelocityCommand PathFollower::align(const Pose2D& pose, double dt)
+VelocityCommand PathFollower::align(const Pose2& pose, double dt)
 {
   const double err = wrapAngle(final_yaw_ - pose.yaw);
   if (std::abs(err) < 0.5 * params_.heading_tolerance)

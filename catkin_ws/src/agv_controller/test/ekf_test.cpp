@@ -9,7 +9,7 @@ namespace agv_controller
 {
 namespace
 {
-double positionError(const Pose2D& a, const Pose2D& b)
+double positionError(const Pose2& a, const Pose2& b)
 {
   return std::hypot(a.x - b.x, a.y - b.y);
 }
@@ -98,7 +98,7 @@ TEST(EkfTest, MapToOdomPlacesTheOdometryPoseAtTheEstimate)
   Ekf ekf;
   ekf.predictOdom({1.0, -2.0, 0.7});
   ekf.updateFix({4.0, 3.0, -2.0}, Eigen::Matrix3d::Identity() * 0.01);
-  const Pose2D placed = compose(ekf.mapToOdom(), ekf.lastOdom());
+  const Pose2 placed = compose(ekf.mapToOdom(), ekf.lastOdom());
   EXPECT_NEAR(placed.x, 4.0, 1e-9);
   EXPECT_NEAR(placed.y, 3.0, 1e-9);
   EXPECT_NEAR(wrapAngle(placed.yaw + 2.0), 0.0, 1e-9);

@@ -12,7 +12,7 @@ namespace agv_controller
 namespace
 {
 /// Distance from p to the polyline, and the arc length of the nearest point.
-double distanceToPath(const std::vector<Point2D>& path, const Pose2D& p)
+double distanceToPath(const std::vector<Point2>& path, const Pose2& p)
 {
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i + 1 < path.size(); ++i)
@@ -26,9 +26,9 @@ double distanceToPath(const std::vector<Point2D>& path, const Pose2D& p)
   return best;
 }
 
-std::vector<Point2D> arc(Point2D centre, double radius, double from, double to, int samples)
+std::vector<Point2> arc(Point2 centre, double radius, double from, double to, int samples)
 {
-  std::vector<Point2D> points;
+  std::vector<Point2> points;
   for (int i = 0; i <= samples; ++i)
   {
     const double a = from + (to - from) * i / samples;
@@ -56,9 +56,9 @@ struct RunResult
 /// Follows path with the controller (EKF in the loop) on the kinematic model: odometry 50 Hz, fixes
 /// 5 Hz, control 25 Hz.
 /// observe, if given, sees the true pose after every step.
-RunResult run(const std::vector<Point2D>& path, double final_yaw, bool precise, unsigned seed, const Pose2D& start,
+RunResult run(const std::vector<Point2>& path, double final_yaw, bool precise, unsigned seed, const Pose2& start,
               const ControllerParams& params = ControllerParams(), double limit_s = 120.0,
-              const std::function<void(const Pose2D&)>& observe = {})
+              const std::function<void(const Pose2&)>& observe = {})
 {
   KinematicModel model(seed, start);
   Controller controller(params);
@@ -107,8 +107,8 @@ RunResult run(const std::vector<Point2D>& path, double final_yaw, bool precise, 
   r.duration = t;
   if (path.size() >= 2)
   {
-    const Point2D& a = path[path.size() - 2];
-    const Point2D& b = path.back();
+    const Point2& a = path[path.size() - 2];
+    const Point2& b = path.back();
     const double len = std::hypot(b.x - a.x, b.y - a.y);
     r.overshoot = ((model.truth.x - b.x) * (b.x - a.x) + (model.truth.y - b.y) * (b.y - a.y)) / len;
   }
@@ -129,7 +129,7 @@ void report(const std::string& name, const std::vector<RunResult>& runs)
             << max << " m; stop error <= " << stop << " m, heading error <= " << heading << " rad\n";
 }
 
-std::vector<RunResult> runSeeds(const std::vector<Point2D>& path, double final_yaw, bool precise, const Pose2D& start)
+std::vector<RunResult> runSeeds(const std::vector<Point2>& path, double final_yaw, bool precise, const Pose2& start)
 {
   std::vector<RunResult> runs;
   for (unsigned seed = 1; seed <= 8; ++seed)
@@ -139,7 +139,7 @@ std::vector<RunResult> runSeeds(const std::vector<Point2D>& path, double final_y
 
 TEST(FollowerTest, TracksAStraightPath)
 {
-  const std::vector<Point2D> path{{0.0, 0.0}, {8.0, 0.0}};
+  const std::vector<Point2> path{{0.0, 0.0}, {8.0, 0.0}};
   const auto runs = runSeeds(path, std::nan(""), false, {0.0, 0.05, 0.1});
   const ControllerParams p;
   for (const RunResult& r : runs)
@@ -162,8 +162,8 @@ TEST(FollowerTest, TracksAStraightPath)
 TEST(FollowerTest, TracksACurvedPathAndSlowsOnIt)
 {
   // Straight, a quarter circle of 1.2 m radius sampled every ~0.1 m (as arcs' polylines are), straight.
-  std::vector<Point2D> path{{0.0, 0.0}, {3.0, 0.0}};
-  for (const Point2D& p : arc({3.0, 1.2}, 1.2, -M_PI / 2, 0.0, 19))
+  std::vector<Point2> path{{0.0, 0.0}, {3.0, 0.0}};
+  for (const Point2& p : arc({3.0, 1.2}, 1.2, -M_PI / 2, 0.0, 19))
     path.push_back(p);
   path.push_back({4.2, 4.0});
   const auto runs = runSeeds(path, std::nan(""), false, {0.0, 0.0, 0.0});
@@ -196,7 +196,7 @@ TEST(FollowerTest, TracksACurvedPathAndSlowsOnIt)
 TEST(FollowerTest, TracksAPolylineWithCornersTurningInPlace)
 {
   // A 90 degree corner (turn in place), a 25 degree bend (driven through), a U-turn-like 135 degrees.
-  const std::vector<Point2D> path{{0.0, 0.0}, {4.0, 0.0}, {4.0, 3.0}, {5.5, 3.7}, {5.5, 6.0}, {3.0, 3.5}};
+  const std::vector<Point2> path{{0.0, 0.0}, {4.0, 0.0}, {4.0, 3.0}, {5.5, 3.7}, {5.5, 6.0}, {3.0, 3.5}};
   const auto runs = runSeeds(path, std::nan(""), false, {0.0, 0.0, 0.0});
   for (const RunResult& r : runs)
   {
@@ -210,7 +210,7 @@ TEST(FollowerTest, TracksAPolylineWithCornersTurningInPlace)
 /// How far the footprint (length x width at pose) reaches beyond the floor the task scheduler reserves for driving
 /// the polyline (task_scheduler's footprint_shapes.h): along each segment the footprint stretched by the segment,
 /// heading along it, and at each inner point the disk a turn in place there covers.
-double beyondReservedFloor(const std::vector<Point2D>& path, const Pose2D& pose, double length, double width)
+double beyondReservedFloor(const std::vector<Point2>& path, const Pose2& pose, double length, double width)
 {
   const double hl = 0.5 * length, hw = 0.5 * width;
   const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
@@ -218,7 +218,7 @@ double beyondReservedFloor(const std::vector<Point2D>& path, const Pose2D& pose,
   for (const double along : {-hl, hl})
     for (const double across : {-hw, hw})
     {
-      const Point2D corner{pose.x + c * along - s * across, pose.y + s * along + c * across};
+      const Point2 corner{pose.x + c * along - s * across, pose.y + s * along + c * across};
       double inside = std::numeric_limits<double>::infinity();
       for (std::size_t i = 0; i + 1 < path.size(); ++i)
       {
@@ -247,13 +247,13 @@ TEST(FollowerTest, StaysOnTheFloorTheSchedulerReserves)
   double worst_all = 0.0;
   for (double bend = 0.05; bend < 1.6; bend += 0.05)
   {
-    const std::vector<Point2D> path{{0.0, 0.0}, {3.0, 0.0}, {3.0 + 2.0 * std::cos(bend), -2.0 * std::sin(bend)}};
+    const std::vector<Point2> path{{0.0, 0.0}, {3.0, 0.0}, {3.0 + 2.0 * std::cos(bend), -2.0 * std::sin(bend)}};
     double worst = 0.0;
     for (unsigned seed = 1; seed <= 4; ++seed)
     {
       const RunResult r =
         run(path, std::nan(""), false, seed, {0.0, 0.0, 0.0}, ControllerParams(), 120.0,
-            [&](const Pose2D& truth) { worst = std::max(worst, beyondReservedFloor(path, truth, length, width)); });
+            [&](const Pose2& truth) { worst = std::max(worst, beyondReservedFloor(path, truth, length, width)); });
       EXPECT_EQ(r.state, FollowState::Done) << r.failure;
     }
     EXPECT_LT(worst, 0.07) << "bend " << bend << " rad";
@@ -265,7 +265,7 @@ TEST(FollowerTest, StaysOnTheFloorTheSchedulerReserves)
 TEST(FollowerTest, StopsPreciselyAtAStation)
 {
   const ControllerParams p;
-  const std::vector<Point2D> path{{0.0, 0.0}, {3.0, 0.0}, {3.0, 2.5}};
+  const std::vector<Point2> path{{0.0, 0.0}, {3.0, 0.0}, {3.0, 2.5}};
   std::vector<RunResult> runs;
   for (unsigned seed = 1; seed <= 12; ++seed)
   {
@@ -285,7 +285,7 @@ TEST(FollowerTest, CorrectsAMissedStationStop)
   // A path ending at a point the vehicle reaches well off the line (no room to converge): the
   // follower corrects until within the tolerance.
   const ControllerParams p;
-  const std::vector<Point2D> path{{0.0, 0.0}, {0.3, 0.0}};
+  const std::vector<Point2> path{{0.0, 0.0}, {0.3, 0.0}};
   const RunResult r = run(path, 0.0, true, 5, {0.0, 0.12, 0.0});
   EXPECT_EQ(r.state, FollowState::Done) << r.failure;
   EXPECT_LT(r.stop_error, p.position_tolerance);
@@ -296,7 +296,7 @@ TEST(FollowerTest, ExtendingThePathOnTheMoveDoesNotStop)
 {
   ControllerParams p;
   PathFollower follower(p);
-  Pose2D pose;
+  Pose2 pose;
   ASSERT_EQ(follower.setPath({{0.0, 0.0}, {4.0, 0.0}}, std::nan(""), false, pose), "");
   double min_speed = 1e9;
   bool extended = false;
@@ -343,9 +343,9 @@ TEST(FollowerTest, ProgressRunsAlongThePath)
 TEST(FollowerTest, BadPathsAreRefused)
 {
   PathFollower follower{ControllerParams()};
-  EXPECT_NE(follower.setPath({}, 0.0, false, Pose2D()), "");
-  EXPECT_NE(follower.setPath({{0.0, std::nan("")}}, 0.0, false, Pose2D()), "");
-  EXPECT_NE(follower.setPath({{1.0, 1.0}}, INFINITY, false, Pose2D()), "");
+  EXPECT_NE(follower.setPath({}, 0.0, false, Pose2()), "");
+  EXPECT_NE(follower.setPath({{0.0, std::nan("")}}, 0.0, false, Pose2()), "");
+  EXPECT_NE(follower.setPath({{1.0, 1.0}}, INFINITY, false, Pose2()), "");
   EXPECT_EQ(follower.state(), FollowState::Idle);
 }
 
@@ -360,9 +360,9 @@ TEST(FollowerTest, ASinglePointIsAPathFromTheVehicle)
 TEST(ControllerTest, RefusesPathsUntilLocalised)
 {
   Controller controller{ControllerParams()};
-  controller.odometry(0.0, Pose2D());
+  controller.odometry(0.0, Pose2());
   EXPECT_EQ(controller.followPath(0.0, {{1.0, 0.0}}, 0.0, false).rfind("lost:", 0), 0u);
-  controller.poseFix(0.0, Pose2D(), Eigen::Matrix3d::Identity() * 1e-4);
+  controller.poseFix(0.0, Pose2(), Eigen::Matrix3d::Identity() * 1e-4);
   EXPECT_EQ(controller.followPath(0.0, {{1.0, 0.0}}, 0.0, false), "");
 }
 
@@ -370,13 +370,13 @@ TEST(ControllerTest, FailsWhenOdometryStops)
 {
   ControllerParams p;
   Controller controller(p);
-  controller.odometry(0.0, Pose2D());
-  controller.poseFix(0.0, Pose2D(), Eigen::Matrix3d::Identity() * 1e-4);
+  controller.odometry(0.0, Pose2());
+  controller.poseFix(0.0, Pose2(), Eigen::Matrix3d::Identity() * 1e-4);
   ASSERT_EQ(controller.followPath(0.0, {{0.0, 0.0}, {3.0, 0.0}}, std::nan(""), false), "");
   VelocityCommand c;
   for (double t = 0.04; t < 0.4; t += 0.04)
   {
-    controller.odometry(t, Pose2D());
+    controller.odometry(t, Pose2());
     c = controller.update(t, 0.04);
   }
   EXPECT_GT(c.v, 0.0);
@@ -394,8 +394,8 @@ TEST(ControllerTest, InAFastSimulationOdometryLateInWallTimeIsNotLost)
   ControllerParams p;
   Controller controller(p);
   controller.setWallTime(100.0);
-  controller.odometry(0.0, Pose2D());
-  controller.poseFix(0.0, Pose2D(), Eigen::Matrix3d::Identity() * 1e-4);
+  controller.odometry(0.0, Pose2());
+  controller.poseFix(0.0, Pose2(), Eigen::Matrix3d::Identity() * 1e-4);
   ASSERT_EQ(controller.followPath(0.0, {{0.0, 0.0}, {3.0, 0.0}}, std::nan(""), false), "");
   controller.setWallTime(100.05);
   controller.update(0.6, 0.04);

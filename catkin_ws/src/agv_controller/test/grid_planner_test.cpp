@@ -34,7 +34,7 @@ void block(OccupancyView& grid, double x0, double y0, double x1, double y1, std:
 }
 
 /// Every point of every leg, sampled finely, is on a free cell.
-bool keepsToFreeCells(const OccupancyView& grid, const std::vector<Point2D>& points, std::size_t from_leg = 0)
+bool keepsToFreeCells(const OccupancyView& grid, const std::vector<Point2>& points, std::size_t from_leg = 0)
 {
   for (std::size_t k = from_leg; k + 1 < points.size(); ++k)
     for (int s = 0; s <= 1000; ++s)
@@ -125,7 +125,7 @@ TEST(GridPlannerTest, RandomRackHallsGivePathsThatStayFree)
       const double x0 = x(random), y0 = y(random);
       block(grid, x0, y0, x0 + 0.4, y0 + 2.5);
     }
-    const Point2D start{x(random), y(random)}, goal{x(random), y(random)};
+    const Point2 start{x(random), y(random)}, goal{x(random), y(random)};
     const GridPlan plan = planOnGrid(grid, start, goal, 0.0);
     if (!plan.error.empty())
       continue;
@@ -137,7 +137,7 @@ TEST(GridPlannerTest, RandomRackHallsGivePathsThatStayFree)
 }
 
 /// The distance from p to the nearest cell that is not free, in m (centre to centre).
-double clearanceAt(const OccupancyView& grid, const Point2D& p)
+double clearanceAt(const OccupancyView& grid, const Point2& p)
 {
   double best = 1e9;
   for (std::size_t j = 0; j < grid.height; ++j)

@@ -6,17 +6,17 @@
 #include <random>
 
 #include "agv_controller/path_follower.h"
-#include "agv_controller/pose2d.h"
+#include "agv_controller/planar.h"
 
 namespace agv_controller
 {
 struct KinematicModel
 {
-  explicit KinematicModel(unsigned seed, const Pose2D& start = Pose2D()) : rng(seed), truth(start) {}
+  explicit KinematicModel(unsigned seed, const Pose2& start = Pose2()) : rng(seed), truth(start) {}
 
   std::mt19937 rng;
-  Pose2D truth;                   ///< where the vehicle really is (map frame)
-  Pose2D odom;                    ///< what its odometry says (odom frame, starts at 0)
+  Pose2 truth;                    ///< where the vehicle really is (map frame)
+  Pose2 odom;                     ///< what its odometry says (odom frame, starts at 0)
   double velocity_noise = 0.03;   ///< relative sigma of the executed velocities
   double yaw_rate_noise = 0.01;   ///< rad/s sigma added to the executed yaw rate
   double odom_scale = 1.02;       ///< odometry overestimates distance by 2 %
@@ -35,7 +35,7 @@ struct KinematicModel
     odom = integrate(odom, v * odom_scale, w * odom_yaw_scale + odom_yaw_drift, dt);
   }
 
-  Pose2D fix()
+  Pose2 fix()
   {
     std::normal_distribution<double> unit(0.0, 1.0);
     return {truth.x + fix_sigma * unit(rng), truth.y + fix_sigma * unit(rng),
@@ -47,7 +47,7 @@ struct KinematicModel
     return Eigen::Vector3d(fix_sigma * fix_sigma, fix_sigma * fix_sigma, fix_yaw_sigma * fix_yaw_sigma).asDiagonal();
   }
 
-  static Pose2D integrate(const Pose2D& p, double v, double w, double dt)
+  static Pose2 integrate(const Pose2& p, double v, double w, double dt)
   {
     const double dyaw = w * dt;
     if (std::abs(dyaw) < 1e-9)

@@ -43,8 +43,8 @@ TEST(ControllerTest, ALateFixIsFusedAtItsStampNotWhenItArrives)
   // outliers while the vehicle drives on with its heading wrong.
   Controller controller{ControllerParams()};
   const double dt = 0.02, delay = 0.15, rate = 1.0;
-  controller.odometry(0.0, Pose2D(), 0.0);
-  controller.poseFix(0.0, Pose2D(), Eigen::Matrix3d::Identity() * 4e-4, 0.0);
+  controller.odometry(0.0, Pose2(), 0.0);
+  controller.poseFix(0.0, Pose2(), Eigen::Matrix3d::Identity() * 4e-4, 0.0);
   double worst = 0.0;
   int fused = 0;
   for (int i = 1; i <= 300; ++i)
@@ -64,7 +64,7 @@ TEST(ControllerTest, ALateFixIsFusedAtItsStampNotWhenItArrives)
   EXPECT_EQ(fused, 12);
   EXPECT_LT(worst, 0.01);
   // One taken before the odometry kept is refused as stale.
-  EXPECT_EQ(controller.poseFix(6.0, Pose2D(), Eigen::Matrix3d::Identity() * 4e-4, 1.0), Ekf::FixResult::Stale);
+  EXPECT_EQ(controller.poseFix(6.0, Pose2(), Eigen::Matrix3d::Identity() * 4e-4, 1.0), Ekf::FixResult::Stale);
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include "map_processing/geometry.h"
+#include "map_processing/fleet.h"
 
 #include <gtest/gtest.h>
 
@@ -166,6 +167,16 @@ TEST(Geometry, DistanceToDegeneratePolygons)
   EXPECT_EQ(distanceToPolygonBoundary({0, 0}, {}), std::numeric_limits<double>::infinity());
   EXPECT_NEAR(distanceToPolygonBoundary({3, 4}, {{0, 0}}), 5.0, kTol);
   EXPECT_NEAR(distanceToPolygonBoundary({0.5, 2}, {{0, 0}, {1, 0}}), 2.0, kTol);
+}
+
+// The vehicles' names both ways: what the scheduler calls agv_3 is the simulators' vehicle 2.
+TEST(Fleet, VehicleIndexInvertsVehicleName)
+{
+  for (std::size_t i = 0; i < 12; ++i)
+    EXPECT_EQ(vehicleIndex(vehicleName(i), 12), i);
+  EXPECT_EQ(vehicleIndex("agv_12", 11), std::nullopt);
+  for (const char* nobody : {"agv_0", "agv_01", "agv_", "agv_x", "AGV_1", "agv_1 ", "agv_-1", "agv_99999999999"})
+    EXPECT_EQ(vehicleIndex(nobody, 12), std::nullopt) << nobody;
 }
 
 }  // namespace

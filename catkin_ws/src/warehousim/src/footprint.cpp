@@ -8,7 +8,7 @@ namespace
 {
 map_processing::Rectangle rectangleOf(const Footprint& f)
 {
-  return map_processing::rectangleAt(f.pose.position, f.pose.yaw, f.length, f.width);
+  return map_processing::rectangleAt(f.pose.position(), f.pose.yaw, f.length, f.width);
 }
 
 }  // namespace

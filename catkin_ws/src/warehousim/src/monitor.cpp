@@ -54,7 +54,7 @@ void Monitor::check(const SimWorld& world, bool missions_left)
         ++collisions_;
         const Footprint f = world.footprint(a);
         std::ostringstream where;
-        where << std::fixed << std::setprecision(2) << "(" << f.pose.position.x << ", " << f.pose.position.y << ")";
+        where << std::fixed << std::setprecision(2) << "(" << f.pose.x << ", " << f.pose.y << ")";
         report_.push_back(at(world.now()) + "collision between " + world.vehicleName(a) + " and " +
                           world.vehicleName(b) + " at " + where.str());
       }

@@ -38,11 +38,12 @@ SimWorld::SimWorld(const map_processing::LaneGraph& graph, const SimParams& para
   {
     Vehicle vehicle;
     vehicle.dock = vehicle.last_node = docks[v];
-    vehicle.pose.position = vehicle.passed = graph.node(docks[v]).position;
+    vehicle.passed = graph.node(docks[v]).position;
+    vehicle.pose = map_processing::poseAt(vehicle.passed, 0.0);
     if (!graph.outArcs(docks[v]).empty())
     {
       const map_processing::ArcId arc = graph.outArcs(docks[v]).front();
-      const Point2 ahead = graph.node(graph.otherEnd(arc, docks[v])).position - vehicle.pose.position;
+      const Point2 ahead = graph.node(graph.otherEnd(arc, docks[v])).position - vehicle.pose.position();
       vehicle.pose.yaw = std::atan2(ahead.y, ahead.x);
     }
     vehicles_.push_back(vehicle);
@@ -76,9 +77,9 @@ void SimWorld::goTo(std::size_t v, PathCommand command)
     {
       const Point2 a = command.path[i], ab = command.path[i + 1] - a;
       const double length2 = ab.x * ab.x + ab.y * ab.y;
-      const Point2 ap = vehicle.pose.position - a;
+      const Point2 ap = vehicle.pose.position() - a;
       const double t = length2 > 0.0 ? std::clamp((ap.x * ab.x + ap.y * ab.y) / length2, 0.0, 1.0) : 0.0;
-      const double d = map_processing::distance(vehicle.pose.position, a + t * ab);
+      const double d = map_processing::distance(vehicle.pose.position(), a + t * ab);
       if (d < best - 1e-9)
       {
         best = d;
@@ -102,7 +103,7 @@ void SimWorld::restart(std::size_t v)
 SimWorld::Station* SimWorld::stationAt(std::size_t v)
 {
   for (Station& station : loading_)
-    if (map_processing::distance(graph_.node(station.node).position, vehicles_[v].pose.position) < kAtStation)
+    if (map_processing::distance(graph_.node(station.node).position, vehicles_[v].pose.position()) < kAtStation)
       return &station;
   return nullptr;
 }
@@ -144,7 +145,7 @@ std::size_t SimWorld::blocker(std::size_t v, Point2 direction) const
   // stuck for good). But never less than what keeps us out of the sweep of the one ahead turning in place, nor
   // it out of ours (generated hall 42 with a slow vehicle ahead: it turned into the follower).
   const Vehicle& vehicle = vehicles_[v];
-  const Point2 p = vehicle.pose.position;
+  const Point2 p = vehicle.pose.position();
   const double heading = std::atan2(direction.y, direction.x);
   const Point2 goal = vehicle.queue.front().path[vehicle.next_point];
   const Footprint own = footprint(v);
@@ -155,7 +156,7 @@ std::size_t SimWorld::blocker(std::size_t v, Point2 direction) const
   const double look_ahead = continuesStraight(v)
                               ? params_.following_gap
                               : std::min(params_.following_gap, std::max(sweep, map_processing::distance(p, goal)));
-  const Footprint advanced{{p + look_ahead * direction, heading}, own.length, own.width};
+  const Footprint advanced{map_processing::poseAt(p + look_ahead * direction, heading), own.length, own.width};
   // Whether q lies on the rest of our path, from where we are through the points still ahead (no copy of it:
   // this runs for every vehicle at every step).
   const map_processing::Polyline& path = vehicle.queue.front().path;
@@ -185,7 +186,7 @@ std::size_t SimWorld::blocker(std::size_t v, Point2 direction) const
     if (alignment >= kFollowing && overlap(advanced, footprint(u)) &&
         map_processing::distance(other.passed, p) > 1e-3 && onRestOfPath(other.passed))
       return u;
-    const Point2 rel = other.pose.position - p;
+    const Point2 rel = other.pose.position() - p;
     const double ahead = map_processing::dot(rel, direction);
     const Footprint theirs = footprint(u);
     if (ahead <= 1e-6 || ahead >= 0.5 * (own.length + theirs.length) + look_ahead ||
@@ -200,7 +201,7 @@ std::size_t SimWorld::blocker(std::size_t v, Point2 direction) const
 bool SimWorld::continuesStraight(std::size_t v) const
 {
   const Vehicle& vehicle = vehicles_[v];
-  const Point2 from = vehicle.pose.position;
+  const Point2 from = vehicle.pose.position();
   const Point2 goal = vehicle.queue.front().path[vehicle.next_point];
   // The first point after the goal that is not the goal itself, in this path or the next one queued.
   for (std::size_t c = 0; c < vehicle.queue.size(); ++c)
@@ -226,7 +227,7 @@ void SimWorld::finishLift(std::size_t v, std::vector<SimEvent>& events)
   event.time = now_;
   vehicle.lift.active = false;
   const map_processing::LaneNode& here = graph_.node(vehicle.last_node);
-  const bool at_node = map_processing::distance(here.position, vehicle.pose.position) < kAtStation;
+  const bool at_node = map_processing::distance(here.position, vehicle.pose.position()) < kAtStation;
   Station* station = event.up ? stationAt(v) : nullptr;
   const bool at_truck = at_node && here.kind == map_processing::NodeKind::Unloading;
   event.reason = warehouse_model::liftRefusal(event.up, vehicle.pallet >= 0, event.up ? station != nullptr : at_truck);
@@ -259,7 +260,7 @@ double SimWorld::brakingLimit(std::size_t v, double speed) const
   const double a = params_.accel;
   const double horizon = speed * speed / (2.0 * a) + 1.0;  // nothing farther can slow it now
   double limit = speed, ahead = 0.0;
-  Point2 at = vehicle.pose.position, along{0.0, 0.0};
+  Point2 at = vehicle.pose.position(), along{0.0, 0.0};
   bool first = true;
   // The speed from which it can still come down to end_speed within ahead, keeping it for one more step first.
   const double lag = a * params_.step_s;
@@ -326,7 +327,7 @@ void SimWorld::move(std::size_t v, std::vector<SimEvent>& events)
       continue;
     }
     const Point2 goal = command.path[vehicle.next_point];
-    const Point2 to_goal = goal - vehicle.pose.position;
+    const Point2 to_goal = goal - vehicle.pose.position();
     const double gap = map_processing::norm(to_goal);
     if (gap < 1e-9)
     {
@@ -365,15 +366,14 @@ void SimWorld::move(std::size_t v, std::vector<SimEvent>& events)
       return;
     }
     const double advance = std::min(gap, pace * budget);
-    vehicle.pose.position = vehicle.pose.position + advance * direction;
-    vehicle.pose.yaw = heading;
+    vehicle.pose = map_processing::poseAt(vehicle.pose.position() + advance * direction, heading);
     vehicle.distance += advance;
     budget -= advance / pace;
     drove = true;
     last_activity_ = now_;
     if (advance >= gap - 1e-12)
     {
-      vehicle.pose.position = goal;
+      vehicle.pose = map_processing::poseAt(goal, vehicle.pose.yaw);
       vehicle.passed = goal;
       ++vehicle.next_point;
     }
@@ -423,8 +423,7 @@ std::vector<std::string> SimWorld::describe() const
   {
     const Vehicle& vehicle = vehicles_[v];
     char pose[96];
-    std::snprintf(pose, sizeof pose, " at (%.2f, %.2f) yaw %.2f", vehicle.pose.position.x, vehicle.pose.position.y,
-                  vehicle.pose.yaw);
+    std::snprintf(pose, sizeof pose, " at (%.2f, %.2f) yaw %.2f", vehicle.pose.x, vehicle.pose.y, vehicle.pose.yaw);
     std::string line = vehicleName(v) + pose + ", " + std::to_string(vehicle.queue.size()) + " paths queued";
     if (vehicle.following != SIZE_MAX)
       line += ", stopped behind " + vehicleName(vehicle.following);
@@ -435,14 +434,7 @@ std::vector<std::string> SimWorld::describe() const
 
 std::optional<std::size_t> SimWorld::vehicleIndex(const std::string& name) const
 {
-  const std::string prefix = "agv_";
-  if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0 || name.size() > prefix.size() + 9 ||
-      name.find_first_not_of("0123456789", prefix.size()) != std::string::npos)
-    return std::nullopt;
-  const std::size_t number = std::stoul(name.substr(prefix.size()));
-  if (number == 0 || number > vehicleCount() || vehicleName(number - 1) != name)  // "agv_01" is nobody
-    return std::nullopt;
-  return number - 1;
+  return map_processing::vehicleIndex(name, vehicleCount());
 }
 
 }  // namespace warehousim

@@ -1,6 +1,9 @@
 #include "warehousim/vehicle_faults.h"
 
+#include <map_processing/fleet.h>
+
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -21,13 +24,11 @@ double number(const std::string& text, const std::string& entry)
 
 std::size_t vehicleOf(const std::string& name, std::size_t vehicles, const std::string& entry)
 {
-  const std::string prefix = "agv_";
-  const std::string digits = name.substr(std::min(name.size(), prefix.size()));
-  if (name.compare(0, prefix.size(), prefix) != 0 || digits.empty() || digits.size() > 9 ||
-      digits.find_first_not_of("0123456789") != std::string::npos || digits[0] == '0' || std::stoul(digits) > vehicles)
+  const std::optional<std::size_t> index = map_processing::vehicleIndex(name, vehicles);
+  if (!index)
     throw std::invalid_argument("faults: '" + entry + "': no vehicle '" + name + "' among agv_1..agv_" +
                                 std::to_string(vehicles));
-  return std::stoul(digits) - 1;
+  return *index;
 }
 
 }  // namespace

@@ -209,7 +209,7 @@ TEST(SimWorldTest, ALoadedVehicleIsAsLargeAsItsLoadAndTheOneBehindStopsShortOfIt
   runUntilEvent(world);
   world.goTo(1, {line.truck, {{0, 0}, {10, 0}, {15, 0}}, false, 4});
   ASSERT_TRUE(keepApart(world, 4000));
-  const double gap = world.footprint(0).pose.position.x - world.footprint(1).pose.position.x;
+  const double gap = world.footprint(0).pose.x - world.footprint(1).pose.x;
   EXPECT_GE(gap, 0.5 * (1.2 + 0.762));
   EXPECT_LT(gap, 0.5 * (1.2 + 0.762) + params.following_gap + 0.1);
 }
@@ -242,7 +242,7 @@ TEST(SimWorldTest, AVehicleStopsBehindTheOneAhead)
   world.goTo(1, {line.cross, {{0, 0}, {10, 0}}, false, 2});
   for (int k = 0; k < 2000; ++k)
     world.step();
-  const double gap = map_processing::distance(world.footprint(0).pose.position, world.footprint(1).pose.position);
+  const double gap = map_processing::distance(world.footprint(0).pose.position(), world.footprint(1).pose.position());
   EXPECT_GE(gap, params.vehicle_length);
   EXPECT_LT(gap, params.vehicle_length + params.following_gap + 0.1);
   EXPECT_FALSE(overlap(world.footprint(0), world.footprint(1)));
@@ -261,12 +261,12 @@ TEST(SimWorldTest, AFollowerKeepsClearOfTheOneAheadRoundABend)
   world.goTo(1, {line.cross, {{0, -2}, {0, 0}, {10, 0}}, false, 2});
   for (int k = 0; k < 2000; ++k)
     world.step();
-  ASSERT_LT(map_processing::distance(world.footprint(0).pose.position, world.footprint(1).pose.position),
+  ASSERT_LT(map_processing::distance(world.footprint(0).pose.position(), world.footprint(1).pose.position()),
             params.vehicle_length + params.following_gap + 0.1);
   world.goTo(0, {line.loading, {{10, 0}, {10, 5}}, false, 3});
   world.goTo(1, {line.loading, {{10, 0}, {10, 5}}, false, 4});
   ASSERT_TRUE(keepApart(world, 4000));
-  EXPECT_NEAR(world.footprint(1).pose.position.y, 5.0 - params.vehicle_length - params.following_gap, 0.1);
+  EXPECT_NEAR(world.footprint(1).pose.y, 5.0 - params.vehicle_length - params.following_gap, 0.1);
 }
 
 TEST(SimWorldTest, AVehicleTurningAwayDrivesUpToItsNodeBehindTheOneAhead)
@@ -292,7 +292,7 @@ TEST(SimWorldTest, AVehicleTurningAwayDrivesUpToItsNodeBehindTheOneAhead)
   world.goTo(1, {line.truck, {{20, 0}}, false, 5});
   for (int k = 0; k < 2000; ++k)
     world.step();
-  EXPECT_NEAR(world.footprint(1).pose.position.x, 11.1 - params.vehicle_length - params.following_gap, 0.1);
+  EXPECT_NEAR(world.footprint(1).pose.x, 11.1 - params.vehicle_length - params.following_gap, 0.1);
 }
 
 TEST(SimWorldTest, AFollowerStopsBehindOneBeyondABendOfExactlyFortyFiveDegrees)
@@ -341,7 +341,7 @@ TEST(SimWorldTest, AFollowerStoppingAtItsGoalStaysOutOfTheSweepOfOneTurningAhead
   for (int k = 0; k < 2000; ++k)
     world.step();
   const double sweep = std::hypot(params.vehicle_length, params.vehicle_width) / 2.0;
-  EXPECT_GE(5.0 - world.footprint(1).pose.position.x, sweep + params.vehicle_length / 2.0);
+  EXPECT_GE(5.0 - world.footprint(1).pose.x, sweep + params.vehicle_length / 2.0);
   world.goTo(0, {line.loading, {{5, 0}, {5, 5}}, false, 3});
   ASSERT_TRUE(keepApart(world, 400));
 }
@@ -425,12 +425,12 @@ TEST(SimWorldTest, MoreVehiclesThanDocksIsAnError)
 
 TEST(FootprintTest, OverlapOfOrientedRectangles)
 {
-  const Footprint a{{{0, 0}, 0.0}, 0.762, 0.635};
-  EXPECT_TRUE(overlap(a, {{{0.7, 0}, 0.0}, 0.762, 0.635}));
-  EXPECT_FALSE(overlap(a, {{{0.8, 0}, 0.0}, 0.762, 0.635}));
-  EXPECT_FALSE(overlap(a, {{{0, 0.7}, 0.0}, 0.762, 0.635}));
-  EXPECT_TRUE(overlap(a, {{{0.6, 0.3}, M_PI / 4}, 0.762, 0.635}));
-  EXPECT_FALSE(overlap(a, {{{0.9, 0.6}, M_PI / 4}, 0.762, 0.635}));
+  const Footprint a{{0, 0, 0.0}, 0.762, 0.635};
+  EXPECT_TRUE(overlap(a, {{0.7, 0, 0.0}, 0.762, 0.635}));
+  EXPECT_FALSE(overlap(a, {{0.8, 0, 0.0}, 0.762, 0.635}));
+  EXPECT_FALSE(overlap(a, {{0, 0.7, 0.0}, 0.762, 0.635}));
+  EXPECT_TRUE(overlap(a, {{0.6, 0.3, M_PI / 4}, 0.762, 0.635}));
+  EXPECT_FALSE(overlap(a, {{0.9, 0.6, M_PI / 4}, 0.762, 0.635}));
 }
 
 mission_planner::MissionPlan twoGroupOrder()

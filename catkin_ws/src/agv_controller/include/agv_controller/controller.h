@@ -27,16 +27,15 @@ public:
   void setWallTime(double wall) { wall_now_ = wall; }
 
   /// Wheel odometry received at time (s): the pose in the odom frame, measured at stamp (NaN: at time).
-  void odometry(double time, const Pose2D& odom_pose, double stamp = std::nan(""));
+  void odometry(double time, const Pose2& odom_pose, double stamp = std::nan(""));
   /// An absolute pose fix in the map frame with its (x, y, yaw) covariance (see Ekf::updateFix), received at time
   /// and taken at stamp (NaN: at time). It is fused as of stamp: moved on by the odometry since (OdomHistory).
   /// Stale if taken before the odometry kept.
-  Ekf::FixResult poseFix(double time, const Pose2D& fix, const Eigen::Matrix3d& covariance,
-                         double stamp = std::nan(""));
+  Ekf::FixResult poseFix(double time, const Pose2& fix, const Eigen::Matrix3d& covariance, double stamp = std::nan(""));
 
   /// Follows points (map frame), replacing any path (see PathFollower::setPath). "" if accepted, else
   /// the reason, starting with a fault code ("lost: ...", "path: ...").
-  std::string followPath(double time, const std::vector<Point2D>& points, double final_yaw, bool precise);
+  std::string followPath(double time, const std::vector<Point2>& points, double final_yaw, bool precise);
   /// Stops following; brakes to a stop.
   void cancel();
 
@@ -54,9 +53,9 @@ public:
 
   bool localised() const { return ekf_.initialised(); }
   /// The estimate, map frame.
-  Pose2D pose() const { return ekf_.pose(); }
+  Pose2 pose() const { return ekf_.pose(); }
   /// map -> odom for tf.
-  Pose2D mapToOdom() const { return ekf_.mapToOdom(); }
+  Pose2 mapToOdom() const { return ekf_.mapToOdom(); }
   const Ekf& ekf() const { return ekf_; }
   const ControllerParams& params() const { return params_; }
 

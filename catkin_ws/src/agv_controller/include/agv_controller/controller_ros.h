@@ -52,7 +52,7 @@ private:
   /// The map move_base plans on (latched: it comes once).
   void onMap(const nav_msgs::OccupancyGrid& msg);
   /// A move_base plan, as move_base publishes its own (rviz, tests).
-  void publishPlan(const std::vector<Point2D>& points);
+  void publishPlan(const std::vector<Point2>& points);
   void onFollowGoal();
   void onMoveBaseGoal();
   void onLiftGoal();

@@ -5,7 +5,7 @@
 /// and the latest odometry pose (mapToOdom).
 #include <Eigen/Core>
 
-#include "agv_controller/pose2d.h"
+#include "agv_controller/planar.h"
 
 namespace agv_controller
 {
@@ -34,12 +34,12 @@ public:
   explicit Ekf(const EkfNoise& noise = EkfNoise()) : noise_(noise) {}
 
   /// Starts from pose with covariance diag(sigma_xy^2, sigma_xy^2, sigma_yaw^2).
-  void reset(const Pose2D& pose, double sigma_xy, double sigma_yaw);
+  void reset(const Pose2& pose, double sigma_xy, double sigma_yaw);
   /// Has been reset (or initialised by a fix).
   bool initialised() const { return initialised_; }
 
   /// An odometry reading (odom frame). The first one after construction only sets the reference.
-  void predictOdom(const Pose2D& odom_pose);
+  void predictOdom(const Pose2& odom_pose);
   /// What updateFix did with a fix.
   enum class FixResult
   {
@@ -51,21 +51,21 @@ public:
   };
   /// An absolute pose fix; cov: row-major 3x3 of (x, y, yaw) as in PoseWithCovariance's x, y, yaw
   /// rows/columns. The first fix of an uninitialised filter initialises it.
-  FixResult updateFix(const Pose2D& fix, const Eigen::Matrix3d& cov);
+  FixResult updateFix(const Pose2& fix, const Eigen::Matrix3d& cov);
 
   /// The estimate in the map frame.
-  Pose2D pose() const { return {x_(0), x_(1), x_(2)}; }
+  Pose2 pose() const { return {x_(0), x_(1), x_(2)}; }
   const Eigen::Matrix3d& covariance() const { return p_; }
   /// map -> odom: the transform that places the latest odometry pose at the estimate.
-  Pose2D mapToOdom() const;
+  Pose2 mapToOdom() const;
   /// The latest odometry pose given to predictOdom.
-  const Pose2D& lastOdom() const { return last_odom_; }
+  const Pose2& lastOdom() const { return last_odom_; }
 
 private:
   EkfNoise noise_;
   Eigen::Vector3d x_ = Eigen::Vector3d::Zero();
   Eigen::Matrix3d p_ = Eigen::Matrix3d::Identity();
-  Pose2D last_odom_;
+  Pose2 last_odom_;
   bool have_odom_ = false;
   bool initialised_ = false;
   int rejects_ = 0;

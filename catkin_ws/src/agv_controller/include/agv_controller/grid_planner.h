@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "agv_controller/pose2d.h"
+#include "agv_controller/planar.h"
 
 namespace agv_controller
 {
@@ -19,7 +19,7 @@ struct OccupancyView
   std::size_t width = 0;
   std::size_t height = 0;
   double resolution = 0.0;  ///< m per cell
-  Point2D origin;           ///< the lower left corner of cell (0, 0); the grid is not rotated
+  Point2 origin;            ///< the lower left corner of cell (0, 0); the grid is not rotated
   std::vector<std::int8_t> data;
 
   /// "" if the fields fit together, else what is wrong.
@@ -28,8 +28,8 @@ struct OccupancyView
 
 struct GridPlan
 {
-  std::vector<Point2D> points;  ///< from the start to the goal; empty if none
-  std::string error;            ///< why there is none ("" if there is)
+  std::vector<Point2> points;  ///< from the start to the goal; empty if none
+  std::string error;           ///< why there is none ("" if there is)
 };
 
 /// A free path from start to goal. The start may lie in a cell that is not free (the vehicle stands a
@@ -39,7 +39,7 @@ struct GridPlan
 /// can (a path follower is a few cm off its path): it is planned first with the free cells that near
 /// a cell not free taken as not free, and only if that finds none (a narrow passage, a goal or start
 /// close to the margin) on the free cells themselves.
-GridPlan planOnGrid(const OccupancyView& grid, const Point2D& start, const Point2D& goal,
-                    double max_start_offset_m = 0.5, double cushion_m = 0.0);
+GridPlan planOnGrid(const OccupancyView& grid, const Point2& start, const Point2& goal, double max_start_offset_m = 0.5,
+                    double cushion_m = 0.0);
 
 }  // namespace agv_controller

@@ -6,7 +6,7 @@
 #include <deque>
 #include <optional>
 
-#include "agv_controller/pose2d.h"
+#include "agv_controller/planar.h"
 
 namespace agv_controller
 {
@@ -16,16 +16,16 @@ public:
   explicit OdomHistory(double span_s = 2.0) : span_s_(span_s) {}
 
   /// An odometry pose stamped stamp (s); stamps going back in time restart the history.
-  void add(double stamp, const Pose2D& odom_pose);
+  void add(double stamp, const Pose2& odom_pose);
   /// The odometry pose at stamp: interpolated between the two readings around it, the latest for a stamp after it;
   /// nothing for a stamp before the oldest reading kept, or with no reading yet.
-  std::optional<Pose2D> at(double stamp) const;
+  std::optional<Pose2> at(double stamp) const;
 
 private:
   struct Reading
   {
     double stamp;
-    Pose2D pose;
+    Pose2 pose;
   };
   double span_s_;
   std::deque<Reading> readings_;

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "agv_controller/controller_params.h"
-#include "agv_controller/pose2d.h"
+#include "agv_controller/planar.h"
 
 namespace agv_controller
 {
@@ -36,14 +36,14 @@ public:
   /// Follows points (map frame) from pose; replaces any path, keeping the current speed so a path
   /// extended on the move is driven on without stopping. final_yaw NaN: any heading. precise: stop
   /// within position_tolerance (else coarse_position_tolerance). Returns "" or why the path is refused.
-  std::string setPath(const std::vector<Point2D>& points, double final_yaw, bool precise, const Pose2D& pose);
+  std::string setPath(const std::vector<Point2>& points, double final_yaw, bool precise, const Pose2& pose);
   /// Drops the path and brakes to a stop.
   void cancel();
   /// Fails the path being followed (state Failed, failure()) and brakes to a stop.
   void abort(const std::string& failure);
 
   /// One control step at the estimated pose; dt: the step, s.
-  VelocityCommand update(const Pose2D& pose, double dt);
+  VelocityCommand update(const Pose2& pose, double dt);
 
   FollowState state() const { return state_; }
   const std::string& failure() const { return failure_; }
@@ -65,20 +65,20 @@ private:
   };
 
   /// Projects pose on the current leg, moving the projection forward only.
-  void project(const Point2D& p);
-  VelocityCommand drive(const Pose2D& pose, double dt);
-  VelocityCommand reposition(const Pose2D& pose, double dt);
-  VelocityCommand align(const Pose2D& pose, double dt);
+  void project(const Point2& p);
+  VelocityCommand drive(const Pose2& pose, double dt);
+  VelocityCommand reposition(const Pose2& pose, double dt);
+  VelocityCommand align(const Pose2& pose, double dt);
   /// Turns in place toward heading error err.
   VelocityCommand turn(double err, double dt) const;
   /// The speed allowed at s by the curvature and stop points ahead on the current leg.
   double profileSpeed(double s) const;
   /// At the last leg's end: check the position, then align or finish.
-  void arrived(const Pose2D& pose);
+  void arrived(const Pose2& pose);
   VelocityCommand stopWith(FollowState state, const std::string& failure = "");
 
   ControllerParams params_;
-  std::vector<Point2D> points_;
+  std::vector<Point2> points_;
   std::vector<double> s_;          ///< cumulative length at each point
   std::vector<double> v_limit_;    ///< speed limit at each point (curvature; 0 at leg ends)
   std::vector<std::size_t> legs_;  ///< the point index where each leg ends (sharp corners, the end)

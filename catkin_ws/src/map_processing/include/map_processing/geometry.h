@@ -1,51 +1,22 @@
 #pragma once
 /// Plain 2-D geometry shared by the floorplan reader, the lane graph and its users.
+#include <warehouse_geometry/planar.h>
+
 #include <cmath>
 #include <vector>
 
 namespace map_processing
 {
-/// A point or vector in the map frame, metres.
-struct Point2
-{
-  double x = 0.0;
-  double y = 0.0;
-};
-
-inline Point2 operator+(Point2 a, Point2 b)
-{
-  return {a.x + b.x, a.y + b.y};
-}
-inline Point2 operator-(Point2 a, Point2 b)
-{
-  return {a.x - b.x, a.y - b.y};
-}
-inline Point2 operator*(double s, Point2 a)
-{
-  return {s * a.x, s * a.y};
-}
-inline double dot(Point2 a, Point2 b)
-{
-  return a.x * b.x + a.y * b.y;
-}
-inline double cross(Point2 a, Point2 b)
-{
-  return a.x * b.y - a.y * b.x;
-}
-inline double norm(Point2 a)
-{
-  return std::hypot(a.x, a.y);
-}
-inline double distance(Point2 a, Point2 b)
-{
-  return norm(a - b);
-}
-/// The angle in (-pi, pi].
-inline double wrapAngle(double a)
-{
-  a = std::remainder(a, 2.0 * M_PI);
-  return a <= -M_PI ? a + 2.0 * M_PI : a;
-}
+// The plane's types and operations are warehouse_geometry's, brought into this namespace: one Point2 for the
+// map pipeline, its users and the on-vehicle controller.
+using warehouse_geometry::cross;
+using warehouse_geometry::distance;
+using warehouse_geometry::dot;
+using warehouse_geometry::norm;
+using warehouse_geometry::Point2;
+using warehouse_geometry::Pose2;
+using warehouse_geometry::poseAt;
+using warehouse_geometry::wrapAngle;
 
 /// Open chain of points.
 using Polyline = std::vector<Point2>;

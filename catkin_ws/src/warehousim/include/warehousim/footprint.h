@@ -5,15 +5,9 @@
 
 namespace warehousim
 {
-struct Pose
-{
-  map_processing::Point2 position;
-  double yaw = 0.0;  ///< rad, heading of the vehicle's length axis
-};
-
 struct Footprint
 {
-  Pose pose;
+  map_processing::Pose2 pose;  ///< yaw: the heading of the vehicle's length axis
   double length = map_processing::kTableIVehicleLength;
   double width = map_processing::kTableIVehicleWidth;
 };

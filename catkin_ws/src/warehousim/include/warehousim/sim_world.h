@@ -97,7 +97,7 @@ private:
   {
     NodeId dock = map_processing::kNoNode;
     NodeId last_node = map_processing::kNoNode;
-    Pose pose;
+    map_processing::Pose2 pose;
     std::vector<PathCommand> queue;  ///< front is being followed
     std::size_t next_point = 0;      ///< in queue.front().path
     Lift lift;
