@@ -1,7 +1,6 @@
 #include "goto_protocol/client.h"
 
 #include <algorithm>
-#include <array>
 #include <boost/asio/connect.hpp>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
@@ -12,6 +11,7 @@
 #include <utility>
 
 #include "goto_protocol/session.h"
+#include "socket_buffers.h"
 
 namespace goto_protocol
 {
@@ -21,21 +21,14 @@ namespace asio = boost::asio;
 using boost::asio::ip::tcp;
 using boost::system::error_code;
 
-constexpr int kMaxHandlersPerPoll = 1000;
-constexpr std::size_t kReadBufferBytes = 8192;
-
 /// One connection attempt and, once connected, its socket's buffers. Handlers hold it, so a late
 /// completion of an abandoned attempt finds it dead instead of touching the current one.
-struct Link
+struct Link : SocketBuffers
 {
   explicit Link(asio::io_context& io) : socket(io), resolver(io) {}
 
   tcp::socket socket;
   tcp::resolver resolver;
-  std::array<char, kReadBufferBytes> read_buffer{};
-  std::string pending;
-  std::string writing;
-  bool write_in_flight = false;
   bool dead = false;
 };
 
@@ -112,11 +105,7 @@ public:
   void poll(double now)
   {
     now_ = now;
-    if (io_.stopped())
-      io_.restart();
-    for (int i = 0; i < kMaxHandlersPerPoll && io_.poll_one() > 0; ++i)
-    {
-    }
+    runReadyHandlers(io_);
     if (!link_ && now >= next_attempt_)
       startConnect();
     else if (link_ && !session_ && now >= connect_deadline_)
@@ -239,11 +228,8 @@ private:
   void startWrite()
   {
     Link& link = *link_;
-    if (link.write_in_flight || link.pending.empty())
+    if (!link.beginWrite())
       return;
-    link.writing.swap(link.pending);
-    link.pending.clear();
-    link.write_in_flight = true;
     auto held = link_;
     asio::async_write(link.socket, asio::buffer(link.writing),
                       [this, held](const error_code& ec, std::size_t)
@@ -267,7 +253,7 @@ private:
       return;
     collect();
     link_->pending += session_->takeOutput();
-    if (link_->pending.size() + link_->writing.size() > options_.max_output_bytes)
+    if (link_->unwrittenBytes() > options_.max_output_bytes)
     {
       fail("more than " + std::to_string(options_.max_output_bytes) + " bytes of output pending");
       return;

@@ -1,6 +1,5 @@
 #include "goto_protocol/server.h"
 
-#include <array>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/write.hpp>
@@ -12,6 +11,7 @@
 #include <utility>
 
 #include "goto_protocol/session.h"
+#include "socket_buffers.h"
 
 namespace goto_protocol
 {
@@ -21,12 +21,8 @@ namespace asio = boost::asio;
 using boost::asio::ip::tcp;
 using boost::system::error_code;
 
-/// Handlers run per poll() at most: a peer that floods must not keep poll() from returning.
-constexpr int kMaxHandlersPerPoll = 1000;
-constexpr std::size_t kReadBufferBytes = 8192;
-
 /// One TCP connection and its session.
-struct Connection
+struct Connection : SocketBuffers
 {
   explicit Connection(asio::io_context& io) : socket(io) {}
 
@@ -34,10 +30,6 @@ struct Connection
   tcp::socket socket;
   std::unique_ptr<GotoSession> session;
   std::string peer;  ///< "address:port", for notices
-  std::array<char, kReadBufferBytes> read_buffer{};
-  std::string pending;  ///< queued output, not yet handed to the socket
-  std::string writing;  ///< output handed to async_write
-  bool write_in_flight = false;
   bool read_in_flight = false;
   bool lingering = false;  ///< session closed: its last words drain, then shutdown, then EOF
   bool shut_down = false;
@@ -147,11 +139,7 @@ public:
     now_ = now;
     if (!accept_in_flight_)
       startAccept();
-    if (io_.stopped())
-      io_.restart();
-    for (int i = 0; i < kMaxHandlersPerPoll && io_.poll_one() > 0; ++i)
-    {
-    }
+    runReadyHandlers(io_);
     for (auto& entry : connections_)
     {
       const std::shared_ptr<Connection>& connection = entry.second;
@@ -318,15 +306,12 @@ private:
   {
     if (connection->dead || connection->write_in_flight)
       return;
-    if (connection->pending.empty())
+    if (!connection->beginWrite())
     {
       if (connection->lingering)
         shutDown(*connection);
       return;
     }
-    connection->writing.swap(connection->pending);
-    connection->pending.clear();
-    connection->write_in_flight = true;
     asio::async_write(connection->socket, asio::buffer(connection->writing),
                       [this, connection](const error_code& ec, std::size_t /*size*/)
                       {
@@ -351,7 +336,7 @@ private:
       return;
     collect(connection);
     connection.pending += connection.session->takeOutput();
-    if (connection.pending.size() + connection.writing.size() > options_.max_output_bytes)
+    if (connection.unwrittenBytes() > options_.max_output_bytes)
     {
       // It is not reading; buffering more would only grow without bound.
       connection.pending.clear();
