@@ -7,7 +7,8 @@ SRC_DIR (default catkin_ws/src) holds the packages. A package's ROS-free librari
 CMakeLists.txt builds with add_library(${PROJECT_NAME}_core ...) or add_library(${PROJECT_NAME} ...). Every
 source of those, and every header of the workspace they include (followed through the packages' include/
 directories), must include no ROS header: ros/, rosbag/, tf2_ros/, actionlib/, xmlrpcpp and message
-packages (*_msgs/, *_srvs/). With --libs, each such library built there must not link roscpp (ldd).
+packages (*_msgs/, *_srvs/). Their target_link_libraries name their dependencies one by one, never
+${catkin_LIBRARIES} (every package found, roscpp among them). With --libs, each such library built there must not link roscpp (ldd).
 Prints one line per violation, "file:line: ... (via a.cpp -> b.h)", and exits 1 if there is any.
 """
 import os
@@ -20,21 +21,36 @@ ROS_INCLUDE = re.compile(
     r"[a-z0-9_]+_msgs|[a-z0-9_]+_srvs)(/|$)")
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([^>"]+)[>"]')
 ADD_LIBRARY = re.compile(r"add_library\(\s*(\$\{PROJECT_NAME\}(?:_core)?)\s+([^)]*)\)", re.S)
+LINK = re.compile(r"target_link_libraries\(\s*(\$\{PROJECT_NAME\}(?:_core)?)\s+([^)]*)\)", re.S)
 ROS_LIBRARIES = re.compile(r"\blib(roscpp|rosconsole|roscpp_serialization|xmlrpcpp)\.so")
+
+
+def cmake_text(package_dir):
+    """The package's CMakeLists.txt without its comments ("" if it has none)."""
+    cmake = os.path.join(package_dir, "CMakeLists.txt")
+    if not os.path.exists(cmake):
+        return ""
+    with open(cmake) as f:
+        return re.sub(r"#[^\n]*", "", f.read())
 
 
 def ros_free_libraries(package_dir):
     """(library name suffix, [source paths]) of the package's ROS-free libraries."""
-    cmake = os.path.join(package_dir, "CMakeLists.txt")
-    if not os.path.exists(cmake):
-        return []
-    with open(cmake) as f:
-        text = re.sub(r"#[^\n]*", "", f.read())
     libraries = []
-    for target, body in ADD_LIBRARY.findall(text):
+    for target, body in ADD_LIBRARY.findall(cmake_text(package_dir)):
         sources = [os.path.join(package_dir, token) for token in body.split() if token.endswith((".cpp", ".cc", ".h"))]
         libraries.append((target.replace("${PROJECT_NAME}", ""), sources))
     return libraries
+
+
+def catch_all_links(package_dir, package):
+    """The ROS-free libraries of the package that link ${catkin_LIBRARIES} instead of naming their dependencies."""
+    ros_free = {suffix for suffix, _ in ros_free_libraries(package_dir)}
+    return ["%s/CMakeLists.txt: %s, a ROS-free library, links ${catkin_LIBRARIES} (roscpp with every package found): "
+            "name its dependencies, ${<package>_LIBRARIES}" % (package, package + suffix)
+            for target, body in LINK.findall(cmake_text(package_dir))
+            for suffix in [target.replace("${PROJECT_NAME}", "")]
+            if suffix in ros_free and "${catkin_LIBRARIES}" in body.split()]
 
 
 def header_path(include, include_dirs, including_file):
@@ -78,6 +94,7 @@ def check_sources(src_dir):
                     if os.path.isdir(os.path.join(src_dir, p, "include"))]
     problems, libraries = [], []
     for package in packages:
+        problems += catch_all_links(os.path.join(src_dir, package), package)
         for suffix, sources in ros_free_libraries(os.path.join(src_dir, package)):
             libraries.append(package + suffix)
             for source in sources:

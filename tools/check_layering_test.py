@@ -25,12 +25,14 @@ def run(src):
 
 
 class CheckLayeringTest(unittest.TestCase):
-    def workspace(self, header_include):
+    def workspace(self, header_include, core_links="${map_processing_LIBRARIES}"):
         root = tempfile.mkdtemp(prefix="layering_")
         write(root, "demo/CMakeLists.txt",
               "project(demo)\n# add_library(${PROJECT_NAME}_core src/commented_out.cpp)\n"
               "add_library(${PROJECT_NAME}_core\n  src/core.cpp)\n"
-              "add_executable(${PROJECT_NAME}_node src/node.cpp)\n")
+              "target_link_libraries(${PROJECT_NAME}_core %s)\n"
+              "add_executable(${PROJECT_NAME}_node src/node.cpp)\n"
+              "target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_core ${catkin_LIBRARIES})\n" % core_links)
         write(root, "demo/src/core.cpp", '#include "demo/core.h"\n\n#include <vector>\n')
         write(root, "demo/include/demo/core.h", "#pragma once\n#include <%s>\n" % header_include)
         write(root, "demo/src/node.cpp", "#include <ros/ros.h>\n#include <std_msgs/String.h>\n")
@@ -52,6 +54,12 @@ class CheckLayeringTest(unittest.TestCase):
         code, out = run(self.workspace("cmath"))
         self.assertEqual(code, 0, out)
         self.assertIn("1 ROS-free libraries", out)
+
+    def test_a_core_linking_every_catkin_library_fails(self):
+        code, out = run(self.workspace("cmath", "${map_processing_LIBRARIES}\n  ${catkin_LIBRARIES}"))
+        self.assertEqual(code, 1, out)
+        self.assertIn("demo/CMakeLists.txt: demo_core, a ROS-free library, links ${catkin_LIBRARIES}", out)
+        self.assertEqual(out.count("links ${catkin_LIBRARIES}"), 1, "the node may link ROS")
 
     def test_the_workspace_keeps_its_layering(self):
         code, out = run(os.path.join(os.path.dirname(SCRIPT), "..", "catkin_ws", "src"))

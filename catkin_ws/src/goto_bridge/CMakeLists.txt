@@ -17,7 +17,7 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS})
 
 # ROS-free core: the command queue and reports on goto_protocol's GotoClient.
 add_library(${PROJECT_NAME}_core src/bridge.cpp src/bridge_params.cpp)
-target_link_libraries(${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_core ${goto_protocol_LIBRARIES} ${warehouse_params_LIBRARIES})
 
 add_executable(${PROJECT_NAME}_node src/bridge_ros.cpp src/node_main.cpp)
 target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_core ${catkin_LIBRARIES})

@@ -29,7 +29,7 @@ add_library(${PROJECT_NAME}_core
   src/order_book.cpp
   src/planner_params.cpp
   src/truck_order.cpp)
-target_link_libraries(${PROJECT_NAME}_core ${catkin_LIBRARIES} ${TINYXML2_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_core ${map_processing_LIBRARIES} ${warehouse_params_LIBRARIES} ${TINYXML2_LIBRARIES})
 
 # Missions to and from their message (the node's and warehouse_status's one conversion).
 add_library(${PROJECT_NAME}_conversion src/mission_conversion.cpp)

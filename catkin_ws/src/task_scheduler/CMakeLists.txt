@@ -45,7 +45,7 @@ add_library(${PROJECT_NAME}_core
   src/tpg_rule.cpp
   src/vehicle_metrics.cpp
   src/verdict.cpp)
-target_link_libraries(${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_core ${goto_protocol_LIBRARIES} ${map_processing_LIBRARIES} ${warehouse_params_LIBRARIES})
 
 # The resources of a floorplan from the command line: counts, well-formedness, endpoints without room of their own.
 add_executable(resource_tool src/resource_tool.cpp)

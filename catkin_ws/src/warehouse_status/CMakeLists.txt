@@ -32,7 +32,8 @@ add_library(${PROJECT_NAME}_core
   src/status_params.cpp
   src/status_report.cpp
   src/warehouse_state.cpp)
-target_link_libraries(${PROJECT_NAME}_core ${catkin_LIBRARIES} ${YAML_CPP_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_core ${map_processing_LIBRARIES} ${mission_planner_LIBRARIES} ${warehouse_model_LIBRARIES}
+                      ${warehouse_params_LIBRARIES} ${YAML_CPP_LIBRARIES})
 
 # The thin node: messages in, status, metrics and markers out.
 add_executable(${PROJECT_NAME}_node src/node_main.cpp src/status_markers.cpp src/status_ros.cpp)

@@ -22,7 +22,8 @@ add_library(${PROJECT_NAME}_core
   src/sim_params.cpp
   src/sim_world.cpp
   src/vehicle_faults.cpp)
-target_link_libraries(${PROJECT_NAME}_core ${catkin_LIBRARIES} ${Boost_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_core ${goto_protocol_LIBRARIES} ${map_processing_LIBRARIES} ${mission_planner_LIBRARIES}
+                      ${task_scheduler_LIBRARIES} ${warehouse_model_LIBRARIES} ${warehouse_params_LIBRARIES} ${Boost_LIBRARIES})
 
 add_executable(${PROJECT_NAME} src/warehousim_main.cpp)
 target_link_libraries(${PROJECT_NAME} ${PROJECT_NAME}_core)
