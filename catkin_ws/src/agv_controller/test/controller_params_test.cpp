@@ -8,20 +8,10 @@ namespace agv_controller
 {
 namespace
 {
-ControllerParams validParams()
-{
-  ControllerParams p;
-
-  return p;
-}
-
 template <typename Change>
 void expectRejected(Change change, const std::string& field)
 {
-  ControllerParams p = validParams();
-  change(p);
-  const std::string error = p.validate();
-  EXPECT_EQ(error.rfind(field + ":", 0), 0u) << "expected an error naming " << field << ", got '" << error << "'";
+  EXPECT_EQ(warehouse_params::refusalMismatch(ControllerParams(), change, field), "");
 }
 
 TEST(ControllerParamsTest, TheConfigFileHoldsEveryFieldWithItsDefaultAndNothingElse)
@@ -31,7 +21,7 @@ TEST(ControllerParamsTest, TheConfigFileHoldsEveryFieldWithItsDefaultAndNothingE
 
 TEST(ControllerParamsTest, DefaultsAreValid)
 {
-  EXPECT_EQ(validParams().validate(), "");
+  EXPECT_EQ(ControllerParams().validate(), "");
 }
 
 TEST(ControllerParamsTest, InvalidFieldsAreNamed)

@@ -19,10 +19,7 @@ BridgeParams validParams()
 template <typename Change>
 void expectRejected(Change change, const std::string& field)
 {
-  BridgeParams p = validParams();
-  change(p);
-  const std::string error = p.validate();
-  EXPECT_EQ(error.rfind(field + ":", 0), 0u) << "expected an error naming " << field << ", got '" << error << "'";
+  EXPECT_EQ(warehouse_params::refusalMismatch(validParams(), change, field), "");
 }
 
 TEST(BridgeParamsTest, DefaultsAreValid)

@@ -8,20 +8,10 @@ namespace mission_planner
 {
 namespace
 {
-PlannerParams validParams()
-{
-  PlannerParams p;
-
-  return p;
-}
-
 template <typename Change>
 void expectRejected(Change change, const std::string& field)
 {
-  PlannerParams p = validParams();
-  change(p);
-  const std::string error = p.validate();
-  EXPECT_EQ(error.rfind(field + ":", 0), 0u) << "expected an error naming " << field << ", got '" << error << "'";
+  EXPECT_EQ(warehouse_params::refusalMismatch(PlannerParams(), change, field), "");
 }
 
 TEST(PlannerParamsTest, TheConfigFileHoldsEveryFieldWithItsDefaultAndNothingElse)
@@ -34,7 +24,7 @@ TEST(PlannerParamsTest, TheConfigFileHoldsEveryFieldWithItsDefaultAndNothingElse
 
 TEST(PlannerParamsTest, DefaultsAreValid)
 {
-  EXPECT_EQ(validParams().validate(), "");
+  EXPECT_EQ(PlannerParams().validate(), "");
 }
 
 TEST(PlannerParamsTest, InvalidFieldsAreNamed)

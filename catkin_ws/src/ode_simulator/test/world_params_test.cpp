@@ -8,20 +8,10 @@ namespace ode_simulator
 {
 namespace
 {
-WorldParams validParams()
-{
-  WorldParams p;
-
-  return p;
-}
-
 template <typename Change>
 void expectRejected(Change change, const std::string& field)
 {
-  WorldParams p = validParams();
-  change(p);
-  const std::string error = p.validate();
-  EXPECT_EQ(error.rfind(field + ":", 0), 0u) << "expected an error naming " << field << ", got '" << error << "'";
+  EXPECT_EQ(warehouse_params::refusalMismatch(WorldParams(), change, field), "");
 }
 
 TEST(WorldParamsTest, TheConfigFileHoldsEveryFieldWithItsDefaultAndNothingElse)
@@ -31,7 +21,7 @@ TEST(WorldParamsTest, TheConfigFileHoldsEveryFieldWithItsDefaultAndNothingElse)
 
 TEST(WorldParamsTest, DefaultsAreValid)
 {
-  EXPECT_EQ(validParams().validate(), "");
+  EXPECT_EQ(WorldParams().validate(), "");
 }
 
 TEST(WorldParamsTest, InvalidFieldsAreNamed)

@@ -11,20 +11,10 @@ namespace task_scheduler
 {
 namespace
 {
-SchedulerParams validParams()
-{
-  SchedulerParams p;
-
-  return p;
-}
-
 template <typename Change>
 void expectRejected(Change change, const std::string& field)
 {
-  SchedulerParams p = validParams();
-  change(p);
-  const std::string error = p.validate();
-  EXPECT_EQ(error.rfind(field + ":", 0), 0u) << "expected an error naming " << field << ", got '" << error << "'";
+  EXPECT_EQ(warehouse_params::refusalMismatch(SchedulerParams(), change, field), "");
 }
 
 TEST(SchedulerParamsTest, TheConfigFileHoldsEveryFieldWithItsDefaultAndNothingElse)
@@ -36,8 +26,8 @@ TEST(SchedulerParamsTest, TheConfigFileHoldsEveryFieldWithItsDefaultAndNothingEl
 
 TEST(SchedulerParamsTest, DefaultsAreValid)
 {
-  EXPECT_EQ(validParams().validate(), "");
-  SchedulerParams any_port = validParams();
+  EXPECT_EQ(SchedulerParams().validate(), "");
+  SchedulerParams any_port = SchedulerParams();
   any_port.port = 0;  // the OS picks a free one: two systems on one host do not collide
   EXPECT_EQ(any_port.validate(), "");
 }

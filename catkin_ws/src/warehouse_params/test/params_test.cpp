@@ -18,6 +18,8 @@ struct DemoParams
   std::size_t count = 3;
   bool enabled = false;
   std::string name = "a b";
+
+  std::string validate() const { return speed > 0.0 ? "" : "speed: must be > 0, got " + std::to_string(speed); }
 };
 
 template <typename P, typename Visit, warehouse_params::IsParams<P, DemoParams> = 0>
@@ -141,6 +143,20 @@ TEST(ConfigCheckTest, AgreeingFileAndEveryKindOfDrift)
   EXPECT_EQ(configMismatches(writeFile("short.yaml", "speed: 0.5\nseed: 1\ncount: 3\nenabled: false\n"), defaults),
             std::vector<std::string>{"name is a field but not in " + ::testing::TempDir() + "params_test_" +
                                      std::to_string(::getpid()) + "_short.yaml"});
+}
+
+TEST(ConfigCheckTest, ARefusalMustNameItsField)
+{
+  const demo::DemoParams valid;
+  EXPECT_EQ(refusalMismatch(
+              valid, [](auto& p) { p.speed = 0.0; }, "speed"),
+            "");
+  EXPECT_EQ(refusalMismatch(
+              valid, [](auto& p) { p.speed = 0.0; }, "spee"),
+            "expected an error naming spee, got 'speed: must be > 0, got 0.000000'");
+  EXPECT_EQ(refusalMismatch(
+              valid, [](auto& p) { p.seed = -1; }, "seed"),
+            "expected an error naming seed, got ''");
 }
 
 TEST(FlatYamlTest, FieldsSetByNameAndBadLinesNamed)

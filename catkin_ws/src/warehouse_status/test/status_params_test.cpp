@@ -8,25 +8,15 @@ namespace warehouse_status
 {
 namespace
 {
-StatusParams validParams()
-{
-  StatusParams p;
-
-  return p;
-}
-
 template <typename Change>
 void expectRejected(Change change, const std::string& field)
 {
-  StatusParams p = validParams();
-  change(p);
-  const std::string error = p.validate();
-  EXPECT_EQ(error.rfind(field + ":", 0), 0u) << "expected an error naming " << field << ", got '" << error << "'";
+  EXPECT_EQ(warehouse_params::refusalMismatch(StatusParams(), change, field), "");
 }
 
 TEST(StatusParamsTest, DefaultsAreValid)
 {
-  EXPECT_EQ(validParams().validate(), "");
+  EXPECT_EQ(StatusParams().validate(), "");
 }
 
 TEST(StatusParamsTest, TheConfigFileHoldsEveryFieldWithItsDefaultAndNothingElse)

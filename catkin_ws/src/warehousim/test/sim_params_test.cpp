@@ -13,25 +13,15 @@ namespace warehousim
 {
 namespace
 {
-SimParams validParams()
-{
-  SimParams p;
-
-  return p;
-}
-
 template <typename Change>
 void expectRejected(Change change, const std::string& field)
 {
-  SimParams p = validParams();
-  change(p);
-  const std::string error = p.validate();
-  EXPECT_EQ(error.rfind(field + ":", 0), 0u) << "expected an error naming " << field << ", got '" << error << "'";
+  EXPECT_EQ(warehouse_params::refusalMismatch(SimParams(), change, field), "");
 }
 
 TEST(SimParamsTest, DefaultsAreValid)
 {
-  EXPECT_EQ(validParams().validate(), "");
+  EXPECT_EQ(SimParams().validate(), "");
 }
 
 TEST(SimParamsTest, InvalidFieldsAreNamed)

@@ -1,6 +1,7 @@
 #pragma once
-/// The check every package's params test makes: its config yaml and its params struct agree (every field
-/// in the yaml with its default, nothing else), so that the two cannot drift apart. ROS-free.
+/// The checks every package's params test makes: its config yaml and its params struct agree (every field
+/// in the yaml with its default, nothing else), so that the two cannot drift apart; and validate() refuses each
+/// invalid value by the name of its field. ROS-free.
 #include <map>
 #include <string>
 #include <vector>
@@ -56,6 +57,16 @@ std::vector<std::string> configMismatches(const std::string& path, const Params&
   for (const auto& [name, line] : config)
     out.push_back(path + ":" + std::to_string(line.line) + ": " + name + " is set, but no field reads it");
   return out;
+}
+
+/// "" if params, changed by change(params), fail validate() with an error that names field first ("field: ...");
+/// else what validate() said instead.
+template <typename Params, typename Change>
+std::string refusalMismatch(Params params, Change change, const std::string& field)
+{
+  change(params);
+  const std::string error = params.validate();
+  return error.rfind(field + ":", 0) == 0 ? "" : "expected an error naming " + field + ", got '" + error + "'";
 }
 
 }  // namespace warehouse_params
