@@ -2,7 +2,6 @@
 
 #include <warehouse_params/ros_source.h>
 
-#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -16,11 +15,6 @@ using actionlib::SimpleClientGoalState;
 
 /// A pose older than this is not reported.
 constexpr double kPoseStaleS = 2.0;
-
-double steadyNow()
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 void rosLog(int level, const std::string& text)
 {
@@ -212,7 +206,7 @@ void BridgeRos::onTimer(const ros::SteadyTimerEvent&)
                                             << params_.link.port);
     bridge_ = std::make_unique<Bridge>(params_, vehicle_, rosLog);
   }
-  bridge_->poll(steadyNow());
+  bridge_->poll(ros::SteadyTime::now().toSec());
 }
 
 }  // namespace goto_bridge

@@ -11,7 +11,6 @@
 #include <warehouse_params/ros_source.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <set>
 #include <stdexcept>
@@ -19,15 +18,6 @@
 
 namespace warehousim
 {
-namespace
-{
-double steadyNow()
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-}  // namespace
-
 /// One vehicle's GoTo session: commands go into the world, the world's reports go out.
 class FleetRos::VehicleSession : public goto_protocol::GotoClientHandler
 {
@@ -443,7 +433,7 @@ void FleetRos::onTick(const ros::WallTimerEvent&)
 {
   if (done_ || !connectFleet())
     return;
-  const double wall = steadyNow();
+  const double wall = ros::SteadyTime::now().toSec();
   // The states are compared with the links as this poll left them: the commands they count must
   // all be in, and a connection the poll completed must show in them too.
   std::size_t commands = 0;
