@@ -28,8 +28,18 @@ catkin_package(
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${ODE_INCLUDE_DIRS})
 
-# The physics world: no ROS (only the map_processing core and ODE).
-add_library(${PROJECT_NAME}_core src/world.cpp src/world_params.cpp)
+# The physics world: no ROS (only the map_processing core and ODE). World's files, one concern each, share
+# src/world_impl.h.
+add_library(${PROJECT_NAME}_core
+  src/contacts.cpp
+  src/odometry.cpp
+  src/pallets.cpp
+  src/ray_cast.cpp
+  src/start_poses.cpp
+  src/vehicles.cpp
+  src/walls.cpp
+  src/world.cpp
+  src/world_params.cpp)
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${ODE_CFLAGS_OTHER})
 target_link_libraries(${PROJECT_NAME}_core ${map_processing_LIBRARIES} ${warehouse_model_LIBRARIES} ${ODE_LIBRARIES})
 
