@@ -28,10 +28,11 @@ catkin_package(
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${ODE_INCLUDE_DIRS})
 
-# The physics world: no ROS (only the map_processing core and ODE). World's files, one concern each, share
-# src/world_impl.h.
+# The physics world and the node's parameters: no ROS (only the map_processing core and ODE). World's files, one
+# concern each, share src/world_impl.h.
 add_library(${PROJECT_NAME}_core
   src/contacts.cpp
+  src/node_params.cpp
   src/odometry.cpp
   src/pallets.cpp
   src/ray_cast.cpp
