@@ -28,14 +28,15 @@ catkin_package(
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${ODE_INCLUDE_DIRS})
 
-# The physics world and the node's parameters: no ROS (only the map_processing core and ODE). World's files, one
-# concern each, share src/world_impl.h.
+# The physics world and what the node does with it (Simulation): no ROS (only the map_processing core and ODE).
+# World's files, one concern each, share src/world_impl.h.
 add_library(${PROJECT_NAME}_core
   src/contacts.cpp
   src/node_params.cpp
   src/odometry.cpp
   src/pallets.cpp
   src/ray_cast.cpp
+  src/simulation.cpp
   src/start_poses.cpp
   src/vehicles.cpp
   src/walls.cpp
@@ -60,7 +61,7 @@ add_dependencies(benchmarks ode_bench)
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  catkin_add_gtest(${PROJECT_NAME}_test test/world_params_test.cpp test/world_test.cpp)
+  catkin_add_gtest(${PROJECT_NAME}_test test/simulation_test.cpp test/world_params_test.cpp test/world_test.cpp)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core ${warehouse_params_LIBRARIES} GTest::gtest_main)
   target_compile_definitions(${PROJECT_NAME}_test PRIVATE ODE_SIMULATOR_MAPS="${CMAKE_CURRENT_SOURCE_DIR}/../../../maps"
                                                           ODE_SIMULATOR_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/default.yaml")

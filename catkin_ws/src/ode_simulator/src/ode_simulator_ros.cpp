@@ -2,8 +2,6 @@
 
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <geometry_msgs/TransformStamped.h>
-#include <map_processing/floorplan_reader.h>
-#include <map_processing/lane_builder.h>
 #include <nav_msgs/Odometry.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/LaserScan.h>
@@ -22,8 +20,6 @@ namespace ode_simulator
 {
 namespace
 {
-constexpr double kMarkersRateHz = 5.0;
-
 geometry_msgs::Quaternion yawQuaternion(double yaw)
 {
   geometry_msgs::Quaternion q;
@@ -72,27 +68,14 @@ NodeParams loadNodeParams(const ros::NodeHandle& private_nh)
 }
 
 OdeSimulatorRos::OdeSimulatorRos(ros::NodeHandle& nh, ros::NodeHandle& private_nh, const NodeParams& params)
-  : params_(params), rng_(static_cast<std::uint32_t>(params.world.seed))
+  : simulation_(params)
 {
-  const std::string invalid = params.validate();
-  if (!invalid.empty())
-    throw std::invalid_argument(invalid);
-  const map_processing::Floorplan plan = map_processing::readFloorplan(params.map);
-  // The lanes map_processing publishes for this world's vehicles and pallets (start poses face along them).
-  map_processing::GraphParams lanes;
-  lanes.vehicle_length = params.world.chassis_length_m;
-  lanes.vehicle_width = params.world.chassis_width_m;
-  lanes.load_length = params.world.pallet_length_m;
-  lanes.load_width = params.world.pallet_width_m;
-  const map_processing::LaneGraph graph = map_processing::buildLaneGraph(plan, lanes);
-  world_ =
-    std::make_unique<World>(plan, graph, params.world, startPoses(graph, static_cast<std::size_t>(params.vehicles)));
-
+  const World& world = simulation_.world();
   clock_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
   collisions_ = nh.advertise<warehouse_msgs::CollisionEvent>("/collisions", 100);
   pallet_events_ = nh.advertise<warehouse_msgs::PalletEvent>("/sim_pallet_events", 100);
   markers_ = private_nh.advertise<visualization_msgs::MarkerArray>("markers", 2);
-  vehicles_.resize(world_->vehicleCount());
+  vehicles_.resize(world.vehicleCount());
   for (std::size_t v = 0; v < vehicles_.size(); ++v)
   {
     Vehicle& vehicle = vehicles_[v];
@@ -105,18 +88,17 @@ OdeSimulatorRos::OdeSimulatorRos(ros::NodeHandle& nh, ros::NodeHandle& private_n
     vehicle.ground_truth = vnh.advertise<nav_msgs::Odometry>("ground_truth", 10);
     vehicle.lift_state = vnh.advertise<warehouse_msgs::LiftState>("lift_state", 10, true);
     if (params.max_control_lag_s > 0.0 && !params.controller_heartbeat.empty())
-      vehicle.heartbeat_sub = vnh.subscribe<geometry_msgs::PoseWithCovarianceStamped>(
+      vehicle.heartbeat = vnh.subscribe<geometry_msgs::PoseWithCovarianceStamped>(
         params.controller_heartbeat, 10,
         [this, v](const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg)
-        { vehicles_[v].heartbeat = std::max(vehicles_[v].heartbeat, msg->header.stamp.toSec()); });
+        { simulation_.heartbeat(v, msg->header.stamp.toSec()); });
     vehicle.cmd_vel = vnh.subscribe<geometry_msgs::Twist>(
       "cmd_vel", 10, [this, v](const geometry_msgs::Twist::ConstPtr& msg) { onCmdVel(v, *msg); });
     vehicle.lift_cmd = vnh.subscribe<warehouse_msgs::LiftCommand>(
       "lift_cmd", 10, [this, v](const warehouse_msgs::LiftCommand::ConstPtr& msg) { onLiftCmd(v, *msg); });
-    vehicle.published = world_->liftState(v);
-    publishLiftState(v);
+    publishLiftState(simulation_.liftReport(v), world.time());
   }
-  ROS_INFO_STREAM("ode_simulator: " << params.map << ", " << vehicles_.size() << " vehicles, " << world_->walls().size()
+  ROS_INFO_STREAM("ode_simulator: " << params.map << ", " << vehicles_.size() << " vehicles, " << world.walls().size()
                                     << " wall boxes, step " << params.world.step_s << " s, real_time_factor "
                                     << params.world.real_time_factor
                                     << (params.world.laser ? ", laser on" : ", laser off"));
@@ -127,7 +109,7 @@ OdeSimulatorRos::~OdeSimulatorRos() = default;
 void OdeSimulatorRos::logClosestApproach()
 {
   // At every delivery, so the last one is logged before the run's end takes the node down.
-  const Approach& a = world_->closestApproach();
+  const Approach& a = simulation_.world().closestApproach();
   if (!std::isfinite(a.gap))
     return;
   ROS_INFO("ode_simulator: closest approach %.3f m (%s - %s at (%.2f, %.2f), t = %.1f)", a.gap,
@@ -136,79 +118,36 @@ void OdeSimulatorRos::logClosestApproach()
 
 void OdeSimulatorRos::onCmdVel(std::size_t v, const geometry_msgs::Twist& msg)
 {
-  if (!std::isfinite(msg.linear.x) || !std::isfinite(msg.angular.z))
-  {
+  if (!simulation_.command(v, {msg.linear.x, msg.angular.z}))
     ROS_WARN_STREAM_THROTTLE(5.0, vehicles_[v].name << "/cmd_vel: not finite, ignored");
-    return;
-  }
-  world_->setTwist(v, {msg.linear.x, msg.angular.z});
-  vehicles_[v].last_cmd = world_->time();
 }
 
 void OdeSimulatorRos::onLiftCmd(std::size_t v, const warehouse_msgs::LiftCommand& msg)
 {
-  world_->lift(v, msg.up, ++vehicles_[v].received);
+  simulation_.lift(v, msg.up);
 }
 
-void OdeSimulatorRos::publishLiftState(std::size_t v)
+void OdeSimulatorRos::publishLiftState(const LiftReport& report, double time)
 {
-  const Vehicle& vehicle = vehicles_[v];
+  const Vehicle& vehicle = vehicles_[report.vehicle];
   warehouse_msgs::LiftState msg;
-  msg.header.stamp = ros::Time(world_->time());
+  msg.header.stamp = ros::Time(time);
   msg.header.frame_id = vehicle.name + "/base_link";
-  msg.command_count = vehicle.answered;
-  msg.up = vehicle.published.up;
-  msg.busy = vehicle.published.busy;
-  msg.loaded = vehicle.published.loaded;
-  msg.pallet_type = vehicle.published.pallet_type;
-  msg.ok = vehicle.last_ok;
-  msg.reason = vehicle.last_reason;
+  msg.command_count = report.command_count;
+  msg.up = report.lift.up;
+  msg.busy = report.lift.busy;
+  msg.loaded = report.lift.loaded;
+  msg.pallet_type = report.lift.pallet_type;
+  msg.ok = report.lift.ok;
+  msg.reason = report.lift.reason;
   vehicle.lift_state.publish(msg);
 }
 
-void OdeSimulatorRos::afterStep()
+void OdeSimulatorRos::publish(const Outputs& out)
 {
-  const double now = world_->time();
-  const ros::Time stamp(now);
-
-  for (std::size_t v = 0; v < vehicles_.size(); ++v)
-  {
-    Vehicle& vehicle = vehicles_[v];
-    if (vehicle.last_cmd >= 0.0 && now - vehicle.last_cmd > params_.world.cmd_vel_timeout_s)
-    {
-      world_->setTwist(v, {0.0, 0.0});
-      vehicle.last_cmd = -1.0;
-    }
-  }
-
-  // Lift answers in command order: command_count n is published only with the answer to command n.
-  for (const LiftResult& r : world_->takeLiftResults())
-    vehicles_[r.vehicle].results[static_cast<std::uint32_t>(r.ref)] = r;
-  for (std::size_t v = 0; v < vehicles_.size(); ++v)
-  {
-    Vehicle& vehicle = vehicles_[v];
-    bool changed = false;
-    for (auto it = vehicle.results.find(vehicle.answered + 1); it != vehicle.results.end();
-         it = vehicle.results.find(vehicle.answered + 1))
-    {
-      ++vehicle.answered;
-      vehicle.last_ok = it->second.ok;
-      vehicle.last_reason = it->second.reason;
-      vehicle.results.erase(it);
-      vehicle.published = world_->liftState(v);
-      publishLiftState(v);
-      changed = true;
-    }
-    const LiftState& state = world_->liftState(v);
-    if (!changed && (state.up != vehicle.published.up || state.busy != vehicle.published.busy ||
-                     state.loaded != vehicle.published.loaded || state.pallet_type != vehicle.published.pallet_type))
-    {
-      vehicle.published = state;
-      publishLiftState(v);
-    }
-  }
-
-  for (const Collision& c : world_->takeCollisions())
+  for (const LiftReport& report : out.lift_reports)
+    publishLiftState(report, out.time);
+  for (const Collision& c : out.collisions)
   {
     warehouse_msgs::CollisionEvent msg;
     msg.header.stamp = ros::Time(c.time);
@@ -221,7 +160,7 @@ void OdeSimulatorRos::afterStep()
     ROS_WARN_STREAM("ode_simulator: collision " << msg.a << " - " << msg.b << " at (" << c.x << ", " << c.y
                                                 << "), t = " << c.time);
   }
-  for (const PalletEvent& e : world_->takePalletEvents())
+  for (const PalletEvent& e : out.pallet_events)
   {
     warehouse_msgs::PalletEvent msg;
     msg.header.stamp = ros::Time(e.time);
@@ -241,57 +180,41 @@ void OdeSimulatorRos::afterStep()
     if (e.kind == PalletEvent::Kind::Delivered)
       logClosestApproach();
   }
-
-  const double eps = 1e-9;
-  const bool odom = now >= next_odom_ - eps, fix = now >= next_fix_ - eps;
-  const bool scan = params_.world.laser && now >= next_scan_ - eps;
-  if (odom)
-    next_odom_ += 1.0 / params_.world.odom_rate_hz;
-  if (fix)
-    next_fix_ += 1.0 / params_.world.pose_fix_rate_hz;
-  if (scan)
-    next_scan_ += 1.0 / params_.world.laser_rate_hz;
-  if (odom || fix || scan)
-    publishVehicles(odom, fix, scan);
-  // After the odometry of the instant, so a controller whose clock reads t has had t's odometry sent.
-  if (params_.clock_rate_hz <= 0.0 || now >= next_clock_ - eps)
+  publishVehicles(out);
+  if (out.clock)
   {
-    next_clock_ += params_.clock_rate_hz > 0.0 ? 1.0 / params_.clock_rate_hz : 0.0;
     rosgraph_msgs::Clock clock;
-    clock.clock = stamp;
+    clock.clock = ros::Time(out.time);
     clock_.publish(clock);
   }
-  if (now >= next_markers_ - eps)
-  {
-    next_markers_ += 1.0 / kMarkersRateHz;
-    if (markers_.getNumSubscribers() > 0)
-      publishMarkers();
-  }
+  if (out.markers && markers_.getNumSubscribers() > 0)
+    publishMarkers();
 }
 
-void OdeSimulatorRos::publishVehicles(bool odom, bool fix, bool scan)
+void OdeSimulatorRos::publishVehicles(const Outputs& out)
 {
-  const ros::Time stamp(world_->time());
-  std::normal_distribution<double> position_noise(0.0, params_.world.pose_fix_noise_m);
-  std::normal_distribution<double> yaw_noise(0.0, params_.world.pose_fix_noise_rad);
+  if (out.odometry.empty() && out.pose_fixes.empty() && !out.scans)
+    return;
+  const World& world = simulation_.world();
+  const WorldParams& params = simulation_.params().world;
+  const ros::Time stamp(out.time);
   std::vector<geometry_msgs::TransformStamped> transforms;
   for (std::size_t v = 0; v < vehicles_.size(); ++v)
   {
     const Vehicle& vehicle = vehicles_[v];
     const std::string base = vehicle.name + "/base_link";
-    if (odom)
+    if (!out.odometry.empty())
     {
-      const Pose2 pose = world_->odomPose(v);
-      const Twist2 twist = world_->odomTwist(v);
+      const Odometry& o = out.odometry[v];
       nav_msgs::Odometry msg;
       msg.header.stamp = stamp;
       msg.header.frame_id = vehicle.name + "/odom";
       msg.child_frame_id = base;
-      msg.pose.pose.position.x = pose.x;
-      msg.pose.pose.position.y = pose.y;
-      msg.pose.pose.orientation = yawQuaternion(pose.yaw);
-      msg.twist.twist.linear.x = twist.linear;
-      msg.twist.twist.angular.z = twist.angular;
+      msg.pose.pose.position.x = o.odom.x;
+      msg.pose.pose.position.y = o.odom.y;
+      msg.pose.pose.orientation = yawQuaternion(o.odom.yaw);
+      msg.twist.twist.linear.x = o.odom_twist.linear;
+      msg.twist.twist.angular.z = o.odom_twist.angular;
       for (int i : {0, 7, 35})  // x, y, yaw: grows with distance in truth; a nominal figure here
         msg.pose.covariance[i] = 0.01;
       for (int i : {14, 21, 28})
@@ -301,49 +224,47 @@ void OdeSimulatorRos::publishVehicles(bool odom, bool fix, bool scan)
       geometry_msgs::TransformStamped tf;
       tf.header = msg.header;
       tf.child_frame_id = base;
-      tf.transform.translation.x = pose.x;
-      tf.transform.translation.y = pose.y;
+      tf.transform.translation.x = o.odom.x;
+      tf.transform.translation.y = o.odom.y;
       tf.transform.rotation = msg.pose.pose.orientation;
       transforms.push_back(tf);
 
-      const Pose2 truth = world_->truePose(v);
-      const Twist2 true_twist = world_->trueTwist(v);
       nav_msgs::Odometry gt;
       gt.header.stamp = stamp;
       gt.header.frame_id = "map";
       gt.child_frame_id = base;
-      gt.pose.pose.position.x = truth.x;
-      gt.pose.pose.position.y = truth.y;
-      gt.pose.pose.orientation = yawQuaternion(truth.yaw);
-      gt.twist.twist.linear.x = true_twist.linear;
-      gt.twist.twist.angular.z = true_twist.angular;
+      gt.pose.pose.position.x = o.truth.x;
+      gt.pose.pose.position.y = o.truth.y;
+      gt.pose.pose.orientation = yawQuaternion(o.truth.yaw);
+      gt.twist.twist.linear.x = o.true_twist.linear;
+      gt.twist.twist.angular.z = o.true_twist.angular;
       vehicle.ground_truth.publish(gt);
     }
-    if (fix)
+    if (!out.pose_fixes.empty())
     {
-      const Pose2 truth = world_->truePose(v);
+      const Pose2& fix = out.pose_fixes[v];
       geometry_msgs::PoseWithCovarianceStamped msg;
       msg.header.stamp = stamp;
       msg.header.frame_id = "map";
-      msg.pose.pose.position.x = truth.x + position_noise(rng_);
-      msg.pose.pose.position.y = truth.y + position_noise(rng_);
-      msg.pose.pose.orientation = yawQuaternion(truth.yaw + yaw_noise(rng_));
-      const double sp = params_.world.pose_fix_noise_m, sy = params_.world.pose_fix_noise_rad;
+      msg.pose.pose.position.x = fix.x;
+      msg.pose.pose.position.y = fix.y;
+      msg.pose.pose.orientation = yawQuaternion(fix.yaw);
+      const double sp = params.pose_fix_noise_m, sy = params.pose_fix_noise_rad;
       msg.pose.covariance[0] = msg.pose.covariance[7] = sp * sp;
       msg.pose.covariance[35] = sy * sy;
       msg.pose.covariance[14] = msg.pose.covariance[21] = msg.pose.covariance[28] = 1e6;
       vehicle.pose_fix.publish(msg);
     }
-    if (scan && vehicle.scan.getNumSubscribers() > 0)
+    if (out.scans && vehicle.scan.getNumSubscribers() > 0)
     {
-      const Scan s = world_->scan(v);
+      const Scan s = world.scan(v);
       sensor_msgs::LaserScan msg;
       msg.header.stamp = stamp;
       msg.header.frame_id = base;
       msg.angle_min = static_cast<float>(s.angle_min);
       msg.angle_increment = static_cast<float>(s.angle_increment);
       msg.angle_max = static_cast<float>(s.angle_min + s.angle_increment * (s.ranges.size() - 1));
-      msg.scan_time = static_cast<float>(1.0 / params_.world.laser_rate_hz);
+      msg.scan_time = static_cast<float>(1.0 / params.laser_rate_hz);
       msg.range_min = 0.05f;
       msg.range_max = static_cast<float>(s.range_max);
       msg.ranges = s.ranges;
@@ -356,6 +277,7 @@ void OdeSimulatorRos::publishVehicles(bool odom, bool fix, bool scan)
 
 void OdeSimulatorRos::publishMarkers()
 {
+  const World& world = simulation_.world();
   visualization_msgs::MarkerArray array;
   visualization_msgs::Marker clear;
   clear.header.frame_id = "map";
@@ -371,7 +293,7 @@ void OdeSimulatorRos::publishMarkers()
   walls.scale.x = 0.1;
   walls.color.r = walls.color.g = walls.color.b = 0.4f;
   walls.color.a = 1.0f;
-  for (const Box& box : world_->walls())
+  for (const Box& box : world.walls())
   {
     const double c = std::cos(box.yaw) * 0.5 * box.length, s = std::sin(box.yaw) * 0.5 * box.length;
     geometry_msgs::Point a, b;
@@ -387,40 +309,28 @@ void OdeSimulatorRos::publishMarkers()
 
   for (std::size_t v = 0; v < vehicles_.size(); ++v)
   {
-    const bool hit = world_->inContact(v);
+    const bool hit = world.inContact(v);
     array.markers.push_back(
-      boxMarker("vehicles", static_cast<int>(v), world_->chassis(v), hit ? 1.0f : 0.9f, hit ? 0.1f : 0.6f, 0.1f));
-    visualization_msgs::Marker label = boxMarker("names", static_cast<int>(v), world_->chassis(v), 1, 1, 1);
+      boxMarker("vehicles", static_cast<int>(v), world.chassis(v), hit ? 1.0f : 0.9f, hit ? 0.1f : 0.6f, 0.1f));
+    visualization_msgs::Marker label = boxMarker("names", static_cast<int>(v), world.chassis(v), 1, 1, 1);
     label.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
     label.text = vehicles_[v].name;
     label.pose.position.z = 1.0;
     label.scale.x = label.scale.y = label.scale.z = 0.4;
     array.markers.push_back(label);
   }
-  for (const PalletView& p : world_->pallets())
+  for (const PalletView& p : world.pallets())
     array.markers.push_back(boxMarker("pallets", p.pallet, p.box, 0.55f, 0.35f, 0.15f));
-  const ros::Time stamp(world_->time());
+  const ros::Time stamp(world.time());
   for (auto& m : array.markers)
     m.header.stamp = stamp;
   markers_.publish(array);
 }
 
-bool OdeSimulatorRos::controllerLags() const
-{
-  if (params_.max_control_lag_s <= 0.0)
-    return false;
-  for (const Vehicle& vehicle : vehicles_)
-    if (vehicle.heartbeat >= 0.0 && world_->time() - vehicle.heartbeat > params_.max_control_lag_s)
-      return true;
-  return false;
-}
-
 void OdeSimulatorRos::run()
 {
-  const double step = params_.world.step_s;
-  const double rtf = params_.world.real_time_factor;
-  afterStep();  // time 0: clock, initial odometry, the first pallets
-  if (params_.wait_for_controllers)
+  publish(simulation_.start());  // time 0: clock, initial odometry, the first pallets
+  if (simulation_.params().wait_for_controllers)
   {
     ROS_INFO("ode_simulator: time starts once every vehicle's controller listens");
     const auto ready = [this]
@@ -435,39 +345,31 @@ void OdeSimulatorRos::run()
     }
   }
   const ros::WallTime start = ros::WallTime::now();
-  ros::WallTime lagging_since;
+  const auto wall = [&start] { return (ros::WallTime::now() - start).toSec(); };
   while (ros::ok())
   {
     ros::spinOnce();
-    if (controllerLags())
+    const Simulation::Hold hold = simulation_.hold(wall());
+    if (hold == Simulation::Hold::Wait)
     {
-      const ros::WallTime wall = ros::WallTime::now();
-      if (lagging_since.isZero())
-        lagging_since = wall;
-      if ((wall - lagging_since).toSec() < params_.control_wait_timeout_s)
-      {
-        ros::WallDuration(0.0002).sleep();
-        continue;
-      }
+      ros::WallDuration(0.0002).sleep();
+      continue;
+    }
+    if (hold == Simulation::Hold::Expired)
       ROS_WARN_THROTTLE(10.0, "ode_simulator: a controller has not answered for %.1f s of wall time; time goes on",
-                        params_.control_wait_timeout_s);
-    }
-    lagging_since = ros::WallTime();
-    world_->step(step);
-    afterStep();
-    if (params_.max_time_s > 0.0 && world_->time() >= params_.max_time_s)
+                        simulation_.params().control_wait_timeout_s);
+    publish(simulation_.step());
+    if (simulation_.finished())
       break;
-    if (rtf > 0.0)
-    {
-      const double ahead = world_->time() / rtf - (ros::WallTime::now() - start).toSec();
-      if (ahead > 0.0)
-        ros::WallDuration(ahead).sleep();
-    }
+    const double delay = simulation_.pacingDelay(wall());
+    if (delay > 0.0)
+      ros::WallDuration(delay).sleep();
   }
-  const double wall = (ros::WallTime::now() - start).toSec();
-  ROS_INFO_STREAM("ode_simulator: " << world_->time() << " s simulated in " << wall << " s wall ("
-                                    << (wall > 0.0 ? world_->time() / wall : 0.0) << "x real time), "
-                                    << world_->deliveries().size() << " pallets delivered");
+  const double seconds = wall();
+  const World& world = simulation_.world();
+  ROS_INFO_STREAM("ode_simulator: " << world.time() << " s simulated in " << seconds << " s wall ("
+                                    << (seconds > 0.0 ? world.time() / seconds : 0.0) << "x real time), "
+                                    << world.deliveries().size() << " pallets delivered");
 }
 
 }  // namespace ode_simulator
