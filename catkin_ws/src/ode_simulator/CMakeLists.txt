@@ -14,6 +14,7 @@ find_package(catkin REQUIRED COMPONENTS
   sensor_msgs
   tf2_ros
   visualization_msgs
+  warehouse_geometry
   warehouse_model
   warehouse_msgs
   warehouse_params)
@@ -24,7 +25,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
   CATKIN_DEPENDS geometry_msgs map_processing nav_msgs roscpp rosgraph_msgs sensor_msgs tf2_ros visualization_msgs
-                 warehouse_model warehouse_msgs warehouse_params)
+                 warehouse_geometry warehouse_model warehouse_msgs warehouse_params)
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${ODE_INCLUDE_DIRS})
 

@@ -17,6 +17,7 @@
   <depend>sensor_msgs</depend>
   <depend>tf2_ros</depend>
   <depend>visualization_msgs</depend>
+  <depend>warehouse_geometry</depend>
   <depend>warehouse_model</depend>
   <depend>warehouse_msgs</depend>
   <depend>warehouse_params</depend>

@@ -29,7 +29,7 @@ using task_scheduler::ResourceModel;
 using task_scheduler::Supervisor;
 using task_scheduler::Verdict;
 
-constexpr double kVehicleLength = 0.762;
+constexpr double kVehicleLength = map_processing::kTableIVehicleLength;
 constexpr double kVehicleGap = 0.5;
 constexpr double kSpacing = 2.0;
 

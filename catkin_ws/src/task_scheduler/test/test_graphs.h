@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "map_processing/fleet.h"
 #include "map_processing/lane_graph.h"
 
 namespace task_scheduler
@@ -22,7 +23,7 @@ using map_processing::NodeKind;
 using map_processing::Point2;
 
 /// Table I vehicle, as map_processing's GraphParams: nodes closer than 1.262 m merge.
-constexpr double kVehicleLength = 0.762;
+constexpr double kVehicleLength = map_processing::kTableIVehicleLength;
 constexpr double kVehicleGap = 0.5;
 
 /// Hand-made layouts with named nodes.

@@ -5,6 +5,7 @@
 #include <map_processing/fleet.h>
 #include <map_processing/floorplan.h>
 #include <map_processing/lane_graph.h>
+#include <warehouse_geometry/planar.h>
 #include <warehouse_model/delivery.h>
 
 #include <cstddef>
@@ -19,12 +20,7 @@
 namespace ode_simulator
 {
 /// A pose in the map frame: position of the chassis centre on the floor, heading.
-struct Pose2
-{
-  double x = 0.0;
-  double y = 0.0;
-  double yaw = 0.0;
-};
+using warehouse_geometry::Pose2;
 
 /// Velocities in the vehicle's frame.
 struct Twist2
@@ -125,7 +121,7 @@ struct Scan
 /// node order, at least two vehicle lengths from every other start, facing along their first arc.
 /// @param count 0 = one per dock
 /// @throws std::invalid_argument if the graph has not enough room for count vehicles.
-std::vector<Pose2> startPoses(const map_processing::LaneGraph& graph, std::size_t count, double spacing = 2.0 * 0.762);
+std::vector<Pose2> startPoses(const map_processing::LaneGraph& graph, std::size_t count, double spacing = 2.0 * map_processing::kTableIVehicleLength);
 
 class World
 {
