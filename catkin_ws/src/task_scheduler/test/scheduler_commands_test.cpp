@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "scheduler_fixtures.h"
 #include "task_scheduler/task_scheduler.h"
 #include "test_graphs.h"
 
@@ -15,8 +16,9 @@ namespace task_scheduler
 {
 namespace
 {
-using map_processing::LaneGraph;
 using map_processing::NodeKind;
+using testing::CountingListener;
+using testing::Line;
 
 struct RecordingLink : VehicleLink
 {
@@ -41,30 +43,6 @@ struct RecordingLink : VehicleLink
   }
   std::uint64_t last = 0;
   std::vector<Sent> sent;
-};
-
-struct CountingListener : SchedulerListener
-{
-  void onPicked(const std::string&, int, double) override { ++picked; }
-  void onDelivered(const std::string&, int, double) override { ++delivered; }
-  void onMissionFailed(const std::string&, int, const std::string&, double) override { ++failed; }
-  void onStranded(const std::string&, int, const std::string&, double) override { ++stranded; }
-  int picked = 0, delivered = 0, failed = 0, stranded = 0;
-};
-
-/// Dock - loading station - truck in a line, 8 m apart.
-struct Line
-{
-  Line()
-  {
-    dock = graph.addNode({0, 0}, NodeKind::Dock, "Dock-1");
-    loading = graph.addNode({8, 0}, NodeKind::Loading, "Loading-A", "A");
-    truck = graph.addNode({16, 0}, NodeKind::Unloading, "Truck-1");
-    graph.addArc(dock, loading, {}, 1, false);
-    graph.addArc(loading, truck, {}, 1, false);
-  }
-  LaneGraph graph;
-  map_processing::NodeId dock, loading, truck;
 };
 
 /// Answers every command the vehicle has been sent, in order, until nothing is outstanding (or until says so);
