@@ -74,6 +74,14 @@ std::uint64_t JournalRecord::count(std::size_t i) const
   return value;
 }
 
+bool JournalRecord::flag(std::size_t i) const
+{
+  const std::uint64_t value = count(i);
+  if (value > 1)
+    throw std::runtime_error(where + ": field " + std::to_string(i + 1) + " must be 0 or 1");
+  return value == 1;
+}
+
 std::string journalNumber(double value)
 {
   char buffer[32];

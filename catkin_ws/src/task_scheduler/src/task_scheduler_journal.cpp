@@ -12,14 +12,6 @@ namespace
 /// numbers that high. They last until the vehicle's new session, which sends everything under way again.
 constexpr std::uint64_t kUnsentRef = std::uint64_t{1} << 62;
 
-bool flag(const JournalRecord& record, std::size_t i)
-{
-  const std::uint64_t value = record.count(i);
-  if (value > 1)
-    throw std::runtime_error(record.where + ": field " + std::to_string(i + 1) + " must be 0 or 1");
-  return value == 1;
-}
-
 goto_protocol::GotoServerOptions serverOptions(const SchedulerParams& params)
 {
   goto_protocol::GotoServerOptions options;
@@ -139,7 +131,7 @@ void TaskSchedulerRos::replayInput(const JournalRecord& record)
       a.mission.id = static_cast<std::uint32_t>(record.count(f + 1));
       a.mission.input_station = record.text(f + 2);
       a.mission.output_station = record.text(f + 3);
-      a.deliverable = flag(record, f + 4);
+      a.deliverable = record.flag(f + 4);
       message.assignments.push_back(a);
     }
     takeAssignmentsMessage(message);
@@ -156,7 +148,7 @@ void TaskSchedulerRos::replayInput(const JournalRecord& record)
   else if (kind == "connect")
   {
     record.expectFields(3);
-    takeConnected(record.text(1), flag(record, 2));
+    takeConnected(record.text(1), record.flag(2));
   }
   else if (kind == "disconnect")
   {
@@ -172,7 +164,7 @@ void TaskSchedulerRos::replayInput(const JournalRecord& record)
   {
     record.expectFields(6);
     takeLifted(record.text(1),
-               goto_protocol::LiftedReport{record.count(2), flag(record, 3), record.text(5), record.number(4)});
+               goto_protocol::LiftedReport{record.count(2), record.flag(3), record.text(5), record.number(4)});
   }
   else if (kind == "fault")
   {

@@ -131,5 +131,21 @@ TEST(SchedulerJournalTest, BadRecordsAreNamedByFileAndLine)
   std::remove(path.c_str());
 }
 
+TEST(SchedulerJournalTest, FlagsAreZeroOrOne)
+{
+  const JournalRecord record{"connect", {"0", "1", "2"}, "journal:3"};
+  EXPECT_FALSE(record.flag(0));
+  EXPECT_TRUE(record.flag(1));
+  try
+  {
+    record.flag(2);
+    FAIL() << "2 was read as a flag";
+  }
+  catch (const std::runtime_error& e)
+  {
+    EXPECT_EQ(std::string(e.what()), "journal:3: field 3 must be 0 or 1");
+  }
+}
+
 }  // namespace
 }  // namespace task_scheduler

@@ -25,6 +25,8 @@ struct JournalRecord
   /// not one.
   double number(std::size_t i) const;
   std::uint64_t count(std::size_t i) const;
+  /// A field 0 or 1, @throws std::runtime_error naming where and which field when it is neither.
+  bool flag(std::size_t i) const;
   const std::string& text(std::size_t i) const;
   /// @throws std::runtime_error naming where unless the record has exactly n fields.
   void expectFields(std::size_t n) const;
