@@ -15,11 +15,12 @@ catkin_package(
 
 include_directories(include ${catkin_INCLUDE_DIRS})
 
-# ROS-free core: resources, fleet state, safety tests, supervisor, routing and the task scheduler, and the
-# node's journal (scheduler_journal.h), written in the GoTo wire's text encoding.
+# ROS-free core: resources, fleet state, safety tests, supervisor, routing, the task scheduler and its GoTo side
+# (fleet_link.h), and the node's journal (scheduler_journal.h), written in the GoTo wire's text encoding.
 add_library(${PROJECT_NAME}_core
   src/banker_safety.cpp
   src/conflict_zones.cpp
+  src/fleet_link.cpp
   src/fleet_planner.cpp
   src/fleet_state.cpp
   src/footprint_shapes.cpp
@@ -73,6 +74,7 @@ if(CATKIN_ENABLE_TESTING)
     test/banker_safety_test.cpp
     test/conflict_zones_test.cpp
     test/exhaustive_verification_test.cpp
+    test/fleet_link_test.cpp
     test/fleet_state_test.cpp
     test/plan_graph_test.cpp
     test/planner_sync_test.cpp
