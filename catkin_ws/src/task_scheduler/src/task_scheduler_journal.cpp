@@ -1,4 +1,5 @@
-// TaskSchedulerRos's journal: written as the inputs come, replayed by a node that starts mid-run.
+// TaskSchedulerRos's journal, FleetLink's inputs and sends included (FleetLinkHost): written as the inputs come,
+// replayed by a node that starts mid-run.
 #include "task_scheduler/task_scheduler_ros.h"
 
 #include <algorithm>
@@ -11,16 +12,6 @@ namespace
 /// Refs for commands the process that died never sent (it died taking the input that sent them): no session
 /// numbers that high. They last until the vehicle's new session, which sends everything under way again.
 constexpr std::uint64_t kUnsentRef = std::uint64_t{1} << 62;
-
-goto_protocol::GotoServerOptions serverOptions(const SchedulerParams& params)
-{
-  goto_protocol::GotoServerOptions options;
-  options.address = params.address;
-  options.port = params.port;
-  options.heartbeat_timeout_s = params.heartbeat_timeout_s;
-  options.max_line_bytes = static_cast<std::size_t>(std::max(0, params.max_line_bytes));
-  return options;
-}
 
 }  // namespace
 
@@ -40,21 +31,23 @@ void TaskSchedulerRos::startRun()
     throw std::runtime_error(records.front().where +
                              ": the journal is of another run (vehicles/supervisor/nodes x arcs " +
                              records.front().text(2) + ", here " + fleet + "): remove it to start afresh");
-  goto_protocol::GotoServerOptions server_options = serverOptions(params_.scheduler);
-  if (!records.empty() && server_options.port == 0)
+  int port = params_.scheduler.port;
+  if (!records.empty() && port == 0)
   {
     // The vehicles reconnect where they were connected.
-    const std::uint64_t port = records.front().count(1);
-    if (port == 0 || port > 65535)
-      throw std::runtime_error(records.front().where + ": port " + std::to_string(port) + " is not a port");
-    server_options.port = static_cast<int>(port);
+    const std::uint64_t journaled = records.front().count(1);
+    if (journaled == 0 || journaled > 65535)
+      throw std::runtime_error(records.front().where + ": port " + std::to_string(journaled) + " is not a port");
+    port = static_cast<int>(journaled);
   }
-  server_ = std::make_unique<goto_protocol::GotoServer>(params_.fleet_key, *this, server_options);
+  link_ = std::make_unique<FleetLink>(
+    *graph_, params_.scheduler, port, params_.fleet_key, params_.report_time_tolerance_s, *this,
+    [this](int mission) { return deliverable_.count(mission) > 0; }, sync_, *this);
   if (!params_.journal_file.empty())
     journal_ = std::make_unique<JournalWriter>(params_.journal_file);
   if (records.empty())
   {
-    std::vector<std::string> fields{std::to_string(server_->port()), fleet, std::to_string(deliverable_.size())};
+    std::vector<std::string> fields{std::to_string(link_->server().port()), fleet, std::to_string(deliverable_.size())};
     for (const int id : deliverable_)
       fields.push_back(std::to_string(id));
     const InputTime input = journalInput("start", std::move(fields));
@@ -78,7 +71,7 @@ void TaskSchedulerRos::startRun()
   ROS_WARN_STREAM("task_scheduler: restarted from its journal "
                   << params_.journal_file << " (" << count << " records): " << events_.size()
                   << " pallet events, states revision " << sync_.revision());
-  sessionsLost();
+  link_->sessionsLost();
 }
 
 TaskSchedulerRos::InputTime TaskSchedulerRos::journalInput(const std::string& kind, std::vector<std::string> fields)
@@ -145,45 +138,7 @@ void TaskSchedulerRos::replayInput(const JournalRecord& record)
       message.deliverable.push_back(static_cast<std::uint32_t>(record.count(i)));
     takeStatus(message);
   }
-  else if (kind == "connect")
-  {
-    record.expectFields(3);
-    takeConnected(record.text(1), record.flag(2));
-  }
-  else if (kind == "disconnect")
-  {
-    record.expectFields(3);
-    takeDisconnected(record.text(1), record.text(2));
-  }
-  else if (kind == "arrived")
-  {
-    record.expectFields(4);
-    takeArrived(record.text(1), goto_protocol::ArrivedReport{record.count(2), 0, record.number(3)});
-  }
-  else if (kind == "lifted")
-  {
-    record.expectFields(6);
-    takeLifted(record.text(1),
-               goto_protocol::LiftedReport{record.count(2), record.flag(3), record.text(5), record.number(4)});
-  }
-  else if (kind == "fault")
-  {
-    record.expectFields(4);
-    takeFault(record.text(1), goto_protocol::FaultReport{record.text(2), record.text(3)});
-  }
-  else if (kind == "silence")
-  {
-    record.expectFields(1);
-    try
-    {
-      scheduler_->checkSilence(now());
-    }
-    catch (const std::exception& e)  // as when it was taken
-    {
-      ROS_ERROR_STREAM("task_scheduler: the breakdown check: " << e.what());
-    }
-  }
-  else  // a "sent" here is one the replay did not make: the journal is of other parameters, or another build
+  else if (!link_->replay(record))  // a "sent" here is one the replay did not make: other parameters or build
     throw std::runtime_error(record.where + ": '" + kind + "' does not follow from the inputs before it");
 }
 
@@ -214,30 +169,30 @@ std::uint64_t TaskSchedulerRos::journalSent(std::uint64_t seq)
   return seq;
 }
 
-bool TaskSchedulerRos::checkSilence()
+void TaskSchedulerRos::takeInput(const std::string& kind, std::vector<std::string> fields,
+                                 const std::function<void()>& take)
+{
+  const InputTime input = journalInput(kind, std::move(fields));
+  take();
+}
+
+void TaskSchedulerRos::takeCheck(const std::string& kind, const std::function<bool()>& check)
 {
   const double time = std::max(ros::Time::now().toSec(), input_time_floor_);
-  bool retired = false;
+  bool acted = false;
   {
     InputTime input{input_time_};
     input_time_ = time;
     deferring_ = true;
-    try
-    {
-      retired = scheduler_->checkSilence(now());
-    }
-    catch (const std::exception& e)  // as every call into the core: logged, the node goes on
-    {
-      ROS_ERROR_STREAM("task_scheduler: the breakdown check: " << e.what());
-    }
+    acted = check();
     deferring_ = false;
   }
   // Whatever it did is journaled, so that a replay does it too.
-  if (retired || !deferred_sends_.empty() || !deferred_events_.empty())
+  if (acted || !deferred_sends_.empty() || !deferred_events_.empty())
   {
     if (journal_)
     {
-      journal_->write({"silence", {journalNumber(time)}, ""});
+      journal_->write({kind, {journalNumber(time)}, ""});
       for (const JournalRecord& sent : deferred_sends_)
         journal_->write(sent);
     }
@@ -246,14 +201,12 @@ bool TaskSchedulerRos::checkSilence()
   }
   deferred_sends_.clear();
   deferred_events_.clear();
-  return retired;
 }
 
-void TaskSchedulerRos::sessionsLost()
+std::uint64_t TaskSchedulerRos::takeSend(const std::function<std::uint64_t()>& send)
 {
-  for (const VehicleReport& report : scheduler_->reports(now()))
-    if (!report.broken && report.activity != Activity::Offline)
-      onDisconnected(report.id, "the task scheduler restarted: its session is gone");
+  // In a replay the process that died sent it: nothing goes on the wire.
+  return journalSent(replay_ ? 0 : send());
 }
 
 }  // namespace task_scheduler

@@ -10,6 +10,7 @@
 #include <warehouse_msgs/VehicleStateArray.h>
 #include <warehouse_params/ros_source.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
@@ -68,10 +69,7 @@ SchedulerNodeParams loadSchedulerNodeParams(const ros::NodeHandle& private_nh)
 }
 
 TaskSchedulerRos::TaskSchedulerRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
-  : params_(loadSchedulerNodeParams(private_nh)),
-    nh_(nh),
-    private_nh_(private_nh),
-    clock_(params_.report_time_tolerance_s)
+  : params_(loadSchedulerNodeParams(private_nh)), nh_(nh), private_nh_(private_nh)
 {
   // Set once the server listens: a client of a server on port 0 waits for it, never for a stale one.
   private_nh_.deleteParam("bound_port");
@@ -87,27 +85,25 @@ TaskSchedulerRos::TaskSchedulerRos(ros::NodeHandle& nh, const ros::NodeHandle& p
 
 void TaskSchedulerRos::onGraph(const warehouse_msgs::WarehouseGraph& message)
 {
-  if (scheduler_)
+  if (link_)
     return;
   graph_ = std::make_unique<map_processing::LaneGraph>(map_processing::fromMessage(message));
-  scheduler_ = std::make_unique<TaskScheduler>(*graph_, params_.scheduler, *this, *this,
-                                               [this](int mission) { return deliverable_.count(mission) > 0; });
+  startRun();  // the scheduler, its GoTo server, the vehicles, and what a journal says of them
   // Where the resources are not well-formed, a vehicle waiting at some endpoint holds others up: say which.
-  const ResourceWellFormedness well_formed = wellFormed(scheduler_->model());
+  const ResourceWellFormedness well_formed = wellFormed(scheduler().model());
   if (well_formed.well_formed)
     ROS_INFO_STREAM("task_scheduler: resources " << well_formed.line);
   else
     ROS_WARN_STREAM("task_scheduler: resources " << well_formed.line);
   for (const std::string& detail : well_formed.details)
     ROS_WARN_STREAM("task_scheduler:   " << detail);
-  for (const CrampedEndpoint& cramped : scheduler_->physical().cramped)
+  for (const CrampedEndpoint& cramped : scheduler().physical().cramped)
     ROS_WARN_STREAM("task_scheduler: " << cramped.text);
-  startRun();  // the GoTo server, the vehicles, and what a journal says of them
   // Where the vehicles find the port, the OS's choice when ~port is 0 (several systems on one host).
-  private_nh_.setParam("bound_port", static_cast<int>(server_->port()));
-  ROS_INFO_STREAM("task_scheduler: " << scheduler_->vehicles().size() << " vehicles, supervisor "
-                                     << scheduler_->supervisor().safetyTestName() << ", GoTo server on "
-                                     << params_.scheduler.address << ":" << server_->port());
+  private_nh_.setParam("bound_port", static_cast<int>(link_->server().port()));
+  ROS_INFO_STREAM("task_scheduler: " << scheduler().vehicles().size() << " vehicles, supervisor "
+                                     << scheduler().supervisor().safetyTestName() << ", GoTo server on "
+                                     << params_.scheduler.address << ":" << link_->server().port());
   poll_timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / params_.poll_rate_hz), &TaskSchedulerRos::onPoll, this);
   publishStates();
 }
@@ -121,14 +117,14 @@ void TaskSchedulerRos::addFleet()
                                 std::to_string(docks.size()) + " docks");
   for (std::size_t v = 0; v < count; ++v)
   {
-    scheduler_->addVehicle(map_processing::vehicleName(v), docks[v], now());
-    scheduler_->setOnline(map_processing::vehicleName(v), false, now());  // until its GoTo session starts
+    scheduler().addVehicle(map_processing::vehicleName(v), docks[v], now());
+    scheduler().setOnline(map_processing::vehicleName(v), false, now());  // until its GoTo session starts
   }
 }
 
 void TaskSchedulerRos::onAssignments(const warehouse_msgs::AssignmentArray& message)
 {
-  if (!scheduler_)
+  if (!link_)
     return;
   const InputTime input = journalInput("assign", journalFields(message));
   takeAssignmentsMessage(message);
@@ -151,7 +147,7 @@ void TaskSchedulerRos::takeAssignmentsMessage(const warehouse_msgs::AssignmentAr
   }
   const bool poke = takeAssignments(message);
   if (poke)
-    scheduler_->poke(now());
+    scheduler().poke(now());
   publishStates();
 }
 
@@ -173,7 +169,7 @@ bool TaskSchedulerRos::takeAssignments(const warehouse_msgs::AssignmentArray& me
     }
     // A mission held or delivered already is never taken twice: the answer of a planner that died, still in
     // flight when its successor (which recovered the missions held) answered the same states.
-    const std::string holder = scheduler_->holderOf(order.id);
+    const std::string holder = scheduler().holderOf(order.id);
     if (!holder.empty() || delivered_.count(order.id) > 0)
     {
       ROS_ERROR_STREAM("task_scheduler: mission " << order.id << " is "
@@ -186,7 +182,7 @@ bool TaskSchedulerRos::takeAssignments(const warehouse_msgs::AssignmentArray& me
       deliverable_.insert(order.id);
     try
     {
-      scheduler_->assign(a.vehicle, order, now());
+      scheduler().assign(a.vehicle, order, now());
     }
     catch (const std::exception& e)  // unknown vehicle or one already busy: give the mission back
     {
@@ -201,7 +197,7 @@ bool TaskSchedulerRos::takeAssignments(const warehouse_msgs::AssignmentArray& me
 
 void TaskSchedulerRos::onMissionStatus(const warehouse_msgs::MissionStatus& message)
 {
-  if (!scheduler_)  // the journal's first record keeps what this says
+  if (!link_)  // the journal's first record keeps what this says
   {
     deliverable_.clear();
     deliverable_.insert(message.deliverable.begin(), message.deliverable.end());
@@ -224,7 +220,7 @@ void TaskSchedulerRos::takeStatus(const warehouse_msgs::MissionStatus& message)
     held_assignments_.pop_front();
   }
   if (poke)
-    scheduler_->poke(now());
+    scheduler().poke(now());
   publishStates();
 }
 
@@ -235,9 +231,9 @@ bool TaskSchedulerRos::onMissionRecord(warehouse_msgs::GetMissionRecord::Request
   const std::size_t after = static_cast<std::size_t>(std::min<std::uint64_t>(request.after, events_.size()));
   response.events.assign(events_.begin() + static_cast<std::ptrdiff_t>(after), events_.end());
   response.pallet_events = sync_.events();
-  if (!scheduler_)
+  if (!link_)
     return true;
-  for (const auto& [vehicle, order] : scheduler_->heldMissions())
+  for (const auto& [vehicle, order] : scheduler().heldMissions())
   {
     warehouse_msgs::Assignment held;
     held.vehicle = vehicle;
@@ -252,12 +248,10 @@ bool TaskSchedulerRos::onMissionRecord(warehouse_msgs::GetMissionRecord::Request
 
 void TaskSchedulerRos::onPoll(const ros::WallTimerEvent&)
 {
-  server_->poll(steadyNow());
-  // A vehicle silent past breakdown_timeout_s (or trapped by those) is retired on ROS time, poked or not.
-  if (checkSilence())
+  if (link_->poll(steadyNow()))
     states_due_ = true;
   // Never states ahead of the commands they follow: a lock-stepped simulator counts on it.
-  if (server_->outputPending())
+  if (link_->server().outputPending())
     return;
   // Wall time for the steady re-send: under a paused simulated clock the states must still go out.
   if (states_due_ || (ros::WallTime::now() - last_states_).toSec() >= params_.status_period_s)
@@ -273,7 +267,7 @@ void TaskSchedulerRos::sendStates()
   states.revision = sync_.revision();
   states.pallet_events = sync_.events();
   states.answered = sync_.answered();
-  for (const VehicleReport& report : scheduler_->reports(now()))
+  for (const VehicleReport& report : scheduler().reports(now()))
   {
     warehouse_msgs::VehicleState state;
     state.header.stamp = states.header.stamp;
@@ -297,8 +291,8 @@ void TaskSchedulerRos::sendStates()
     state.fault = report.fault;
     state.blocked_nodes.assign(report.blocked_nodes.begin(), report.blocked_nodes.end());
     state.blocked_arcs.assign(report.blocked_arcs.begin(), report.blocked_arcs.end());
-    state.reports = reports_[report.id];
-    state.commands = server_->commandsSent(report.id);
+    state.reports = link_->reports(report.id);
+    state.commands = link_->server().commandsSent(report.id);
     states.vehicles.push_back(state);
   }
   states_pub_.publish(states);
@@ -325,179 +319,6 @@ void TaskSchedulerRos::publishEvent(std::uint8_t kind, const std::string& vehicl
     events_pub_.publish(event);
 }
 
-bool TaskSchedulerRos::knownVehicle(const std::string& vehicle)
-{
-  const std::vector<std::string> ids = scheduler_->vehicles();
-  return std::find(ids.begin(), ids.end(), vehicle) != ids.end();
-}
-
-namespace
-{
-/// A vehicle report the scheduler cannot use is logged, never allowed to stop the node.
-template <typename Call>
-void guarded(const std::string& what, Call call)
-{
-  try
-  {
-    call();
-  }
-  catch (const std::exception& e)
-  {
-    ROS_ERROR_STREAM("task_scheduler: " << what << ": " << e.what());
-  }
-}
-
-}  // namespace
-
-void TaskSchedulerRos::onConnected(const std::string& vehicle, bool resumed)
-{
-  const InputTime input = journalInput("connect", {vehicle, resumed ? "1" : "0"});
-  takeConnected(vehicle, resumed);
-}
-
-void TaskSchedulerRos::takeConnected(const std::string& vehicle, bool resumed)
-{
-  ROS_INFO_STREAM("task_scheduler: " << vehicle << (resumed ? " resumed its session" : " connected"));
-  sync_.changed();
-  if (!resumed)
-    clock_.forget(vehicle);  // it may have restarted, and its clock with it
-  guarded("connect of " + vehicle, [&] { scheduler_->reconnect(vehicle, resumed, now()); });
-  publishStates();
-}
-
-void TaskSchedulerRos::onDisconnected(const std::string& vehicle, const std::string& reason)
-{
-  const InputTime input = journalInput("disconnect", {vehicle, reason});
-  takeDisconnected(vehicle, reason);
-}
-
-void TaskSchedulerRos::takeDisconnected(const std::string& vehicle, const std::string& reason)
-{
-  // It stops where it is and keeps what it holds; the rest of the fleet drives around it safely.
-  ROS_WARN_STREAM("task_scheduler: " << vehicle << " is offline: " << reason);
-  sync_.changed();
-  guarded("disconnect of " + vehicle, [&] { scheduler_->setOnline(vehicle, false, now()); });
-  publishStates();
-}
-
-std::string TaskSchedulerRos::checkReport(const std::string& vehicle, const std::string& what, std::uint64_t ref,
-                                          bool lift, double time) const
-{
-  std::string refusal;
-  if (!scheduler_->awaitsReport(vehicle, ref, lift))
-    refusal =
-      what + " " + std::to_string(ref) + " is not under way for " + vehicle + " (never sent, or reported already)";
-  else
-    refusal = clock_.check(vehicle, time, ros::Time::now().toSec());
-  if (!refusal.empty())
-    ROS_WARN_STREAM("task_scheduler: report of " << vehicle << " refused: " << refusal);
-  return refusal;
-}
-
-void TaskSchedulerRos::takeReport(const std::string& vehicle, double time)
-{
-  ++reports_[vehicle];
-  clock_.take(vehicle, time);
-  publishStates();
-}
-
-std::string TaskSchedulerRos::onArrived(const std::string& vehicle, const goto_protocol::ArrivedReport& report)
-{
-  const std::string refusal = checkReport(vehicle, "ARRIVED: GOTO", report.goto_seq, false, report.time);
-  if (!refusal.empty())
-    return refusal;
-  const InputTime input =
-    journalInput("arrived", {vehicle, std::to_string(report.goto_seq), journalNumber(report.time)});
-  takeArrived(vehicle, report);
-  return "";
-}
-
-void TaskSchedulerRos::takeArrived(const std::string& vehicle, const goto_protocol::ArrivedReport& report)
-{
-  takeReport(vehicle, report.time);
-  guarded("arrival report of " + vehicle, [&] { scheduler_->onArrived(vehicle, report.goto_seq, now()); });
-}
-
-std::string TaskSchedulerRos::onLifted(const std::string& vehicle, const goto_protocol::LiftedReport& report)
-{
-  const std::string refusal = checkReport(vehicle, "LIFTED: LIFT", report.lift_seq, true, report.time);
-  if (!refusal.empty())
-    return refusal;
-  const InputTime input = journalInput("lifted", {vehicle, std::to_string(report.lift_seq), report.ok ? "1" : "0",
-                                                  journalNumber(report.time), report.reason});
-  takeLifted(vehicle, report);
-  return "";
-}
-
-void TaskSchedulerRos::takeLifted(const std::string& vehicle, const goto_protocol::LiftedReport& report)
-{
-  takeReport(vehicle, report.time);
-  guarded("lift report of " + vehicle,
-          [&] { scheduler_->onLifted(vehicle, report.lift_seq, report.ok, report.reason, now()); });
-  publishStates();
-}
-
-void TaskSchedulerRos::onFault(const std::string& vehicle, const goto_protocol::FaultReport& report)
-{
-  const InputTime input = journalInput("fault", {vehicle, report.code, report.text});
-  takeFault(vehicle, report);
-}
-
-void TaskSchedulerRos::takeFault(const std::string& vehicle, const goto_protocol::FaultReport& report)
-{
-  ROS_ERROR_STREAM("task_scheduler: " << vehicle << " reports fault " << report.code << ": " << report.text
-                                      << "; it is retired: its missions go to the others");
-  // It stopped and dropped its commands (goto_protocol/README.md section 7): taken as broken down for good.
-  const std::string reason = "FAULT " + report.code + (report.text.empty() ? "" : ": " + report.text);
-  guarded("fault of " + vehicle, [&] { scheduler_->retire(vehicle, reason, now()); });
-  publishStates();
-}
-
-void TaskSchedulerRos::onNotice(const std::string& peer, const std::string& text)
-{
-  // An impostor, or a vehicle with the wrong key: worth an operator's attention (peer: its address).
-  const std::size_t failed = text.find("authentication failed");
-  if (failed != std::string::npos)
-  {
-    ROS_WARN_STREAM("task_scheduler: GoTo HELLO from " << peer << " refused, " << text.substr(failed));
-    return;
-  }
-  ROS_INFO_STREAM("task_scheduler: " << peer << ": " << text);
-}
-
-std::uint64_t TaskSchedulerRos::sendGoto(const GotoCommand& command)
-{
-  if (replay_)
-    return journalSent(0);
-  goto_protocol::MoveCommand move;
-  move.node = command.node;
-  for (const map_processing::Point2& p : command.path)
-    move.path.push_back({p.x, p.y});
-  if (move.path.empty())
-    move.path.push_back({graph_->node(command.node).position.x, graph_->node(command.node).position.y});
-  move.x = move.path.back().x;
-  move.y = move.path.back().y;
-  move.stop = command.stop;
-  std::string error;
-  const std::uint64_t seq = server_->send(command.vehicle, move, &error);
-  if (seq == 0)
-    ROS_ERROR_STREAM("task_scheduler: GOTO for " << command.vehicle << " not sent: " << error);
-  return journalSent(seq);
-}
-
-std::uint64_t TaskSchedulerRos::sendLift(const std::string& vehicle, bool up)
-{
-  if (replay_)
-    return journalSent(0);
-  goto_protocol::LiftCommand lift;
-  lift.up = up;
-  std::string error;
-  const std::uint64_t seq = server_->send(vehicle, lift, &error);
-  if (seq == 0)
-    ROS_ERROR_STREAM("task_scheduler: LIFT for " << vehicle << " not sent: " << error);
-  return journalSent(seq);
-}
-
 void TaskSchedulerRos::onPicked(const std::string& vehicle, int mission, double)
 {
   publishEvent(warehouse_msgs::PalletEvent::PICKED, vehicle, mission, "");
@@ -521,6 +342,16 @@ void TaskSchedulerRos::onStranded(const std::string& vehicle, int mission, const
 {
   ROS_WARN_STREAM("task_scheduler: the pallet of mission " << mission << " is stranded: " << reason);
   publishEvent(warehouse_msgs::PalletEvent::STRANDED, vehicle, mission, reason);
+}
+
+void TaskSchedulerRos::log(Level level, const std::string& text)
+{
+  if (level == Level::Error)
+    ROS_ERROR_STREAM("task_scheduler: " << text);
+  else if (level == Level::Warning)
+    ROS_WARN_STREAM("task_scheduler: " << text);
+  else
+    ROS_INFO_STREAM("task_scheduler: " << text);
 }
 
 }  // namespace task_scheduler

@@ -1,6 +1,6 @@
 #pragma once
-/// The task_scheduler node: assignments in, the GoTo TCP server out to the vehicles, pallet events
-/// and vehicle states out to the rest. Callbacks translate and call TaskScheduler and GotoServer.
+/// The task_scheduler node: assignments in, pallet events and vehicle states out, the GoTo side (FleetLink) polled
+/// on a wall timer on ROS time, every input journaled. Callbacks translate and call TaskScheduler and FleetLink.
 #include <ros/ros.h>
 #include <warehouse_msgs/AssignmentArray.h>
 #include <warehouse_msgs/GetMissionRecord.h>
@@ -9,9 +9,9 @@
 #include <warehouse_msgs/WarehouseGraph.h>
 #include <warehouse_params/fields.h>
 
-#include <algorithm>
+#include <cstdint>
 #include <deque>
-#include <map>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <set>
@@ -19,9 +19,8 @@
 #include <vector>
 
 #include "goto_protocol/auth.h"
-#include "goto_protocol/server.h"
+#include "task_scheduler/fleet_link.h"
 #include "task_scheduler/planner_sync.h"
-#include "task_scheduler/report_clock.h"
 #include "task_scheduler/scheduler_journal.h"
 #include "task_scheduler/scheduler_params.h"
 #include "task_scheduler/task_scheduler.h"
@@ -67,27 +66,23 @@ void visitFields(P& p, Visit&& visit)
 /// @throws std::invalid_argument naming the parameter that is invalid (and the file, for the key)
 SchedulerNodeParams loadSchedulerNodeParams(const ros::NodeHandle& private_nh);
 
-class TaskSchedulerRos : public goto_protocol::GotoServerHandler, public VehicleLink, public SchedulerListener
+class TaskSchedulerRos : public SchedulerListener, public FleetLinkHost
 {
 public:
   TaskSchedulerRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh);
 
-  // goto_protocol::GotoServerHandler
-  bool knownVehicle(const std::string& vehicle) override;
-  void onConnected(const std::string& vehicle, bool resumed) override;
-  void onDisconnected(const std::string& vehicle, const std::string& reason) override;
-  std::string onArrived(const std::string& vehicle, const goto_protocol::ArrivedReport& report) override;
-  std::string onLifted(const std::string& vehicle, const goto_protocol::LiftedReport& report) override;
-  void onFault(const std::string& vehicle, const goto_protocol::FaultReport& report) override;
-  void onNotice(const std::string& peer, const std::string& text) override;
-  // VehicleLink
-  std::uint64_t sendGoto(const GotoCommand& command) override;
-  std::uint64_t sendLift(const std::string& vehicle, bool up) override;
   // SchedulerListener
   void onPicked(const std::string& vehicle, int mission, double now) override;
   void onDelivered(const std::string& vehicle, int mission, double now) override;
   void onMissionFailed(const std::string& vehicle, int mission, const std::string& reason, double now) override;
   void onStranded(const std::string& vehicle, int mission, const std::string& reason, double now) override;
+  // FleetLinkHost: ROS time and the journal (task_scheduler_journal.cpp)
+  /// ROS time is the input's while one is taken (journaled with it, so that its replay decides as it did).
+  double time() const override { return input_time_ ? *input_time_ : ros::Time::now().toSec(); }
+  void takeInput(const std::string& kind, std::vector<std::string> fields, const std::function<void()>& take) override;
+  void takeCheck(const std::string& kind, const std::function<bool()>& check) override;
+  std::uint64_t takeSend(const std::function<std::uint64_t()>& send) override;
+  void log(Level level, const std::string& text) override;
 
 private:
   void onGraph(const warehouse_msgs::WarehouseGraph& message);
@@ -104,30 +99,19 @@ private:
   void publishStates() { states_due_ = true; }
   void sendStates();
   void publishEvent(std::uint8_t kind, const std::string& vehicle, int mission, const std::string& reason);
-  /// "" if a report for command ref (the lift, or a GOTO) with this time may be taken in, else why
-  /// not. Checked before the report counts: a lock-stepped simulator counts on `reports` meaning
-  /// reports taken in, so a bogus one (a GOTO never sent, a clock far off) must not count.
-  std::string checkReport(const std::string& vehicle, const std::string& what, std::uint64_t ref, bool lift,
-                          double time) const;
-  /// Counts a checked report (vehicle_states' `reports`) and takes its time.
-  void takeReport(const std::string& vehicle, double time);
-  /// A report's own time (a simulator's virtual time) if it is later than the clock we have heard. ROS time is
-  /// the input's while one is taken (journaled with it, so that its replay decides as it did).
-  double now() const { return std::max(input_time_ ? *input_time_ : ros::Time::now().toSec(), clock_.latest()); }
+  /// The scheduler's time (FleetLink::now).
+  double now() const { return link_->now(); }
+  TaskScheduler& scheduler() { return link_->scheduler(); }
 
-  // The inputs: each taken live (journaled first) and in a replay, with input_time_ set by the caller.
+  // The planner's inputs: each taken live (journaled first) and in a replay, with input_time_ set by the caller.
   void takeAssignmentsMessage(const warehouse_msgs::AssignmentArray& message);
   void takeStatus(const warehouse_msgs::MissionStatus& message);
-  void takeConnected(const std::string& vehicle, bool resumed);
-  void takeDisconnected(const std::string& vehicle, const std::string& reason);
-  void takeArrived(const std::string& vehicle, const goto_protocol::ArrivedReport& report);
-  void takeLifted(const std::string& vehicle, const goto_protocol::LiftedReport& report);
-  void takeFault(const std::string& vehicle, const goto_protocol::FaultReport& report);
   /// The vehicles, idle at their docks and offline until their sessions start.
   void addFleet();
 
   // The journal (task_scheduler_journal.cpp).
-  /// Opens the journal and starts the run: afresh (the first record), or by replaying the one found.
+  /// Opens the journal and starts the run, with the scheduler and its GoTo side: afresh (the first record), or by
+  /// replaying the one found.
   void startRun();
   /// Holds the input's ROS time while it is taken.
   struct InputTime
@@ -144,27 +128,18 @@ private:
   void replayInput(const JournalRecord& record);
   /// The seq a command send got: journaled live, taken from the journal in a replay.
   std::uint64_t journalSent(std::uint64_t seq);
-  /// The core's silence check, journaled only when it retires a vehicle (it runs on every poll): what it sends
-  /// and publishes waits for its record. Whether it retired one.
-  bool checkSilence();
-  /// Every session died with the process that ran them: after a replay the vehicles online then are offline.
-  void sessionsLost();
 
   SchedulerNodeParams params_;
   ros::NodeHandle nh_;
   ros::NodeHandle private_nh_;
   std::unique_ptr<map_processing::LaneGraph> graph_;
-  std::unique_ptr<TaskScheduler> scheduler_;
-  std::unique_ptr<goto_protocol::GotoServer> server_;
   std::set<int> deliverable_;
   PlannerSync sync_;
   /// Assignments that came before the mission status of the same answer (held until it comes).
   std::deque<warehouse_msgs::AssignmentArray> held_assignments_;
   /// Every pallet event published, in seq order: a planner that restarts gets those it missed.
   std::vector<warehouse_msgs::PalletEvent> events_;
-  std::set<int> delivered_;                       ///< missions delivered: never assigned again
-  std::map<std::string, std::uint64_t> reports_;  ///< per vehicle, reports taken in
-  ReportClock clock_;                             ///< the reports' times
+  std::set<int> delivered_;  ///< missions delivered: never assigned again
   bool states_due_ = false;
   ros::WallTime last_states_;
   ros::Subscriber graph_sub_, assignments_sub_, status_sub_;
@@ -178,12 +153,14 @@ private:
   /// After a replay, the time of the last input replayed: a process that has not heard /clock yet (0) must not
   /// take its first inputs before the ones the dead process took.
   double input_time_floor_ = 0.0;
-  /// While the silence check runs: whether it retires anyone is known only after, so its record (and the
+  /// While a check (takeCheck) runs: whether it does anything is known only after, so its record (and the
   /// sends and events it made) is written then, and its events published.
   bool deferring_ = false;
   std::vector<JournalRecord> deferred_sends_;
   std::vector<warehouse_msgs::PalletEvent> deferred_events_;
   std::uint64_t unsent_ = 0;  ///< refs handed out in a replay for commands never sent
+  /// The scheduler and its GoTo side, once the graph is in; last: its server calls back into the members above.
+  std::unique_ptr<FleetLink> link_;
 };
 
 }  // namespace task_scheduler
