@@ -11,7 +11,6 @@
 #include <warehouse_params/ros_source.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <stdexcept>
@@ -20,12 +19,6 @@ namespace task_scheduler
 {
 namespace
 {
-/// Seconds on a steady clock, for the network layer's heartbeats and timeouts only.
-double steadyNow()
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
 std::uint8_t toStateCode(const VehicleReport& report)
 {
   if (report.broken)
@@ -248,7 +241,8 @@ bool TaskSchedulerRos::onMissionRecord(warehouse_msgs::GetMissionRecord::Request
 
 void TaskSchedulerRos::onPoll(const ros::WallTimerEvent&)
 {
-  if (link_->poll(steadyNow()))
+  // The network's heartbeats and timeouts run on a steady clock, not ROS time.
+  if (link_->poll(ros::SteadyTime::now().toSec()))
     states_due_ = true;
   // Never states ahead of the commands they follow: a lock-stepped simulator counts on it.
   if (link_->server().outputPending())

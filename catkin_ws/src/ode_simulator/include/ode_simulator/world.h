@@ -121,7 +121,8 @@ struct Scan
 /// node order, at least two vehicle lengths from every other start, facing along their first arc.
 /// @param count 0 = one per dock
 /// @throws std::invalid_argument if the graph has not enough room for count vehicles.
-std::vector<Pose2> startPoses(const map_processing::LaneGraph& graph, std::size_t count, double spacing = 2.0 * map_processing::kTableIVehicleLength);
+std::vector<Pose2> startPoses(const map_processing::LaneGraph& graph, std::size_t count,
+                              double spacing = 2.0 * map_processing::kTableIVehicleLength);
 
 class World
 {
