@@ -136,16 +136,15 @@ def main():
     os.unlink(trial)
     write(OUT, values, "Measured from %d lifts and %.3f s per metre moving in ODE; speed fitted to it "
           "(warehousim S1: %.3f s per metre)." % (lifts, ode_spm, spm))
-    lift = max(lift_up, lift_down)
     with open(MOTION) as f:
         header = "".join(line for line in f if line.startswith("#"))
     with open(MOTION, "w") as f:
         f.write(header)
-        f.write("task_scheduler:\n  motion_speed: %.3f  # m/s: the cruise speed at which warehousim moves as many "
-                "seconds per metre as ODE\n  motion_turn_threshold: %.1f  # rad: the controller drives through bends "
-                "up to this\n  motion_lift_s: %.3f  # s, lifting and lowering as the scheduler sees them\n"
-                "mission_planner:\n  speed: %.3f\n  lift_s: %.3f\n" %
-                (values["speed"], controller["turn_threshold"], lift, values["speed"], lift))
+        f.write("map_processing:\n  vehicle_speed: %.3f  # m/s: the cruise speed at which warehousim moves as many "
+                "seconds per metre as ODE\n  vehicle_turn_threshold: %.1f  # rad: the controller drives through bends "
+                "up to this\n  lift_up_s: %.3f  # s, lifting as the scheduler sees it (GoTo round trips included)\n"
+                "  lift_down_s: %.3f  # s, lowering\n" %
+                (values["speed"], controller["turn_threshold"], lift_up, lift_down))
     print("calibrate: speed %.3f m/s gives warehousim %.3f s per metre; wrote %s and %s" %
           (values["speed"], spm, OUT, MOTION))
 

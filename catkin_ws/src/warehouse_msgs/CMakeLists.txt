@@ -9,3 +9,11 @@ add_action_files(DIRECTORY action)
 generate_messages(DEPENDENCIES actionlib_msgs geometry_msgs std_msgs)
 
 catkin_package(CATKIN_DEPENDS actionlib_msgs geometry_msgs message_runtime std_msgs)
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  add_rostest(test/migration_rules.test)
+endif()
+
+catkin_install_python(PROGRAMS test/migration_rules_test.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY migration_rules DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

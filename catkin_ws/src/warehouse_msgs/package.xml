@@ -13,4 +13,6 @@
   <depend>geometry_msgs</depend>
   <depend>std_msgs</depend>
   <exec_depend>message_runtime</exec_depend>
+  <test_depend>rosbag</test_depend>
+  <test_depend>rostest</test_depend>
 </package>

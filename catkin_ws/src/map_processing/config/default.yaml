@@ -6,6 +6,13 @@ vehicle_length: 0.762    # m, Table I
 vehicle_width: 0.635     # m, Table I
 load_length: 0.0         # m, the load carried centred and along the vehicle (1.2 x 0.8: a EUR pallet); 0 = none
 load_width: 0.0          # m; lanes, spacing and holds keep the larger of vehicle and load clear
+# How the vehicles move, published with the lanes (WarehouseGraph): the scheduler's timed plans, the planner's time
+# costs and warehouse_status's lower bounds all take it from there (warehouse_bringup's config/ode_motion.yaml: ODE's).
+vehicle_speed: 0.5       # m/s, cruising
+vehicle_yaw_rate: 1.0    # rad/s, turning in place
+vehicle_turn_threshold: 0.05 # rad of heading change below which a vehicle drives on instead of turning in place
+lift_up_s: 2.0           # s to lift a pallet
+lift_down_s: 2.0         # s to lower one
 safety_margin: 0.10      # m added to the half-width when growing obstacles
 resolution: 0.05         # m per cell of the clearance grid
 vehicle_gap: 0.5         # m between queued vehicles, for arc capacity

@@ -61,6 +61,11 @@ warehouse_msgs::WarehouseGraph toMessage(const LaneGraph& graph, const std::stri
   message.vehicle_width = graph.footprint().vehicle_width;
   message.load_length = graph.footprint().load_length;
   message.load_width = graph.footprint().load_width;
+  message.vehicle_speed = graph.motion().speed;
+  message.vehicle_yaw_rate = graph.motion().yaw_rate;
+  message.vehicle_turn_threshold = graph.motion().turn_threshold;
+  message.lift_up_s = graph.motion().lift_up_s;
+  message.lift_down_s = graph.motion().lift_down_s;
   for (const LaneNode& node : graph.nodes())
   {
     warehouse_msgs::GraphNode out;
@@ -102,6 +107,12 @@ LaneGraph fromMessage(const warehouse_msgs::WarehouseGraph& message)
   graph.setFootprint(
     {metres("vehicle_length", message.vehicle_length, false), metres("vehicle_width", message.vehicle_width, false),
      metres("load_length", message.load_length, true), metres("load_width", message.load_width, true)});
+  const VehicleMotion motion{message.vehicle_speed, message.vehicle_yaw_rate, message.vehicle_turn_threshold,
+                             message.lift_up_s, message.lift_down_s};
+  const std::string motion_error = motion.validate();
+  if (!motion_error.empty())
+    throw std::invalid_argument("graph message: " + motion_error + " (how the vehicles move)");
+  graph.setMotion(motion);
   for (std::size_t i = 0; i < message.nodes.size(); ++i)
   {
     const warehouse_msgs::GraphNode& node = message.nodes[i];

@@ -15,17 +15,17 @@ std::string number(double value)
 }
 
 // The checks are written as "!(value > 0)" rather than "value <= 0" so that NaN fails them too.
-std::string mustBePositive(const char* field, double value)
+std::string mustBePositive(const char* field, double value, const char* unit = "metres")
 {
   if (!(value > 0.0) || !std::isfinite(value))
-    return std::string(field) + ": must be a positive finite number of metres (got " + number(value) + ")";
+    return std::string(field) + ": must be a positive finite number of " + unit + " (got " + number(value) + ")";
   return "";
 }
 
-std::string mustBeNonNegative(const char* field, double value)
+std::string mustBeNonNegative(const char* field, double value, const char* unit = "metres")
 {
   if (!(value >= 0.0) || !std::isfinite(value))
-    return std::string(field) + ": must be a non-negative finite number of metres (got " + number(value) + ")";
+    return std::string(field) + ": must be a non-negative finite number of " + unit + " (got " + number(value) + ")";
   return "";
 }
 
@@ -38,8 +38,24 @@ std::string GraphParams::footprintName() const
   return "the vehicle with its " + number(load_length) + " x " + number(load_width) + " m load";
 }
 
+std::string VehicleMotion::validate() const
+{
+  for (const std::string& check :
+       {mustBePositive("vehicle_speed", speed, "m/s"), mustBePositive("vehicle_yaw_rate", yaw_rate, "rad/s"),
+        mustBeNonNegative("vehicle_turn_threshold", turn_threshold, "radians"),
+        mustBeNonNegative("lift_up_s", lift_up_s, "seconds"), mustBeNonNegative("lift_down_s", lift_down_s, "seconds")})
+    if (!check.empty())
+      return check;
+  if (turn_threshold >= M_PI)
+    return "vehicle_turn_threshold: must be below pi (a vehicle turns in place for a sharper bend)";
+  return "";
+}
+
 std::string GraphParams::validate() const
 {
+  const std::string motion_error = motion.validate();
+  if (!motion_error.empty())
+    return motion_error;
   const std::string checks[] = {
     mustBePositive("vehicle_length", vehicle_length),
     mustBePositive("vehicle_width", vehicle_width),

@@ -227,6 +227,7 @@ LaneGraph LaneNetwork::toLaneGraph(const GraphParams& params) const
 
   LaneGraph graph;
   graph.setFootprint(params.footprint());
+  graph.setMotion(params.motion);
   std::vector<NodeId> id(nodes_.size(), kNoNode);
   for (int n : order)
   {

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "map_processing/graph_conversion.h"
 
 namespace map_processing
@@ -34,6 +36,38 @@ TEST(GraphConversionTest, RoundTripKeepsEverything)
   EXPECT_EQ(back.arc(0).capacity, 2u);
   EXPECT_TRUE(back.arc(1).oneway);
   EXPECT_NEAR(back.shortestPath(0, 2).length, graph.shortestPath(0, 2).length, 1e-12);
+}
+
+// The vehicle spec travels with the lanes: the footprint they were built for and how the vehicles move.
+TEST(GraphConversionTest, TheVehicleSpecGoesWithTheGraph)
+{
+  LaneGraph graph = smallGraph();
+  graph.setFootprint({0.9, 0.7, 1.2, 0.8});
+  graph.setMotion({0.417, 1.5, 0.6, 2.5, 3.0});
+  const LaneGraph back = fromMessage(toMessage(graph, "small"));
+  EXPECT_DOUBLE_EQ(back.footprint().vehicle_length, 0.9);
+  EXPECT_DOUBLE_EQ(back.footprint().load_width, 0.8);
+  EXPECT_DOUBLE_EQ(back.motion().speed, 0.417);
+  EXPECT_DOUBLE_EQ(back.motion().yaw_rate, 1.5);
+  EXPECT_DOUBLE_EQ(back.motion().turn_threshold, 0.6);
+  EXPECT_DOUBLE_EQ(back.motion().lift_up_s, 2.5);
+  EXPECT_DOUBLE_EQ(back.motion().liftS(), 3.0);
+
+  // A graph without it (a publisher that never set it: zeros) is refused by the field's name.
+  warehouse_msgs::WarehouseGraph message = toMessage(graph, "small");
+  message.vehicle_speed = 0.0;
+  try
+  {
+    fromMessage(message);
+    FAIL() << "a graph with speed 0 was accepted";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_EQ(std::string(e.what()).rfind("graph message: vehicle_speed: must be a positive", 0), 0u) << e.what();
+  }
+  message = toMessage(graph, "small");
+  message.lift_down_s = std::nan("");
+  EXPECT_THROW(fromMessage(message), std::invalid_argument);
 }
 
 TEST(GraphConversionTest, BadMessagesAreNamed)

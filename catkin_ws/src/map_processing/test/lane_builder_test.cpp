@@ -530,6 +530,11 @@ TEST(GraphParams, ValidateAcceptsDefaultsAndRejectsBadValues)
   EXPECT_EQ(field(problem([](GraphParams& p) { p.vehicle_width = -1; })), "vehicle_width");
   EXPECT_EQ(field(problem([](GraphParams& p) { p.vehicle_width = std::nan(""); })), "vehicle_width");
   EXPECT_EQ(field(problem([](GraphParams& p) { p.safety_margin = -0.1; })), "safety_margin");
+  EXPECT_EQ(field(problem([](GraphParams& p) { p.motion.speed = 0; })), "vehicle_speed");
+  EXPECT_EQ(field(problem([](GraphParams& p) { p.motion.yaw_rate = -1; })), "vehicle_yaw_rate");
+  EXPECT_EQ(field(problem([](GraphParams& p) { p.motion.turn_threshold = 4.0; })), "vehicle_turn_threshold");
+  EXPECT_EQ(field(problem([](GraphParams& p) { p.motion.lift_up_s = -1; })), "lift_up_s");
+  EXPECT_EQ(field(problem([](GraphParams& p) { p.motion.lift_down_s = std::nan(""); })), "lift_down_s");
   EXPECT_EQ(field(problem([](GraphParams& p) { p.resolution = 0; })), "resolution");
   EXPECT_EQ(field(problem([](GraphParams& p) { p.resolution = 0.25; })), "resolution");  // > clearance / 2
   EXPECT_EQ(field(problem([](GraphParams& p) { p.vehicle_gap = -1; })), "vehicle_gap");

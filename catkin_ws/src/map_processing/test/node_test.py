@@ -24,6 +24,11 @@ class MapProcessingNodeTest(unittest.TestCase):
             self.assertGreaterEqual(arc.capacity, 1)
             self.assertGreater(arc.length, 0.0)
             self.assertGreaterEqual(len(arc.points), 2)
+        # The vehicle spec the graph was built for and that every planner takes from it: the footprint (the
+        # launch's defaults) and the motion this test set.
+        self.assertEqual((graph.vehicle_length, graph.vehicle_width, graph.load_length), (0.762, 0.635, 0.0))
+        self.assertEqual((graph.vehicle_speed, graph.vehicle_yaw_rate, graph.vehicle_turn_threshold), (0.417, 1.0, 0.6))
+        self.assertEqual((graph.lift_up_s, graph.lift_down_s), (2.988, 2.993))
 
     def test_grid_and_markers(self):
         grid = rospy.wait_for_message("map", OccupancyGrid, timeout=60.0)

@@ -8,9 +8,6 @@ sa_iterations: 10  # I_max, >= 0
 seed: 1  # random seed, deterministic for a seed
 dispatch_busy: false  # also give a busy vehicle without a next mission its next one (true: no trip home between missions)
 cost: "distance"  # what a pair costs: distance (the paper's, m) or time (s until delivered, station queues counted)
-speed: 0.5  # m/s, for time costs
-yaw_rate: 1.0  # rad/s turning in place, for time costs
-lift_s: 2.0  # s per lift, for time costs
 production_delay_s: 5.0  # s between a pallet taken and the next one, for time costs
 max_pallets_per_order: 1000  # most pallets one truck order may ask for: each is a mission to keep and plan; more is an error at its line
 fleet_wait_s: 5.0  # at start, s (of ROS time and of wall time alike: vehicles connect at their own pace) to wait for the whole fleet online before dispatching to part of it

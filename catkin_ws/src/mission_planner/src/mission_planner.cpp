@@ -22,14 +22,16 @@ MissionPlanner::MissionPlanner(const map_processing::LaneGraph& graph, MissionPl
   if (params.cost == "time")
   {
     // A station serves one pallet per production interval; one in a dead end also one vehicle at a time.
+    // How the vehicles move is the lane graph's (map_processing's parameters, or the simulated world's in a batch).
+    const map_processing::VehicleMotion& motion = graph.motion();
     time_.emplace();
-    time_->speed = params.speed;
-    time_->lift_s = params.lift_s;
+    time_->speed = motion.speed;
+    time_->lift_s = motion.liftS();
     for (map_processing::NodeId s : graph.stations(map_processing::NodeKind::Loading))
     {
-      double service = params.lift_s + params.production_delay_s;
+      double service = motion.liftS() + params.production_delay_s;
       if (const std::optional<map_processing::Spur> spur = map_processing::spurAt(graph, s))
-        service = std::max(service, 2.0 * spur->length / params.speed + params.lift_s + M_PI / params.yaw_rate);
+        service = std::max(service, 2.0 * spur->length / motion.speed + motion.liftS() + M_PI / motion.yaw_rate);
       time_->service_s[s] = service;
     }
   }

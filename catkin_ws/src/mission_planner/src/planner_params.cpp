@@ -20,13 +20,8 @@ std::string PlannerParams::validate() const
     return "sa_iterations: must be >= 0";
   if (cost != "distance" && cost != "time")
     return "cost: unknown cost '" + cost + "' (distance, time)";
-  for (const auto& [name, value] : {std::pair<const char*, double>{"speed", speed}, {"yaw_rate", yaw_rate}})
-    if (!(value > 0.0) || !std::isfinite(value))
-      return std::string(name) + ": must be > 0 and finite";
-  for (const auto& [name, value] :
-       {std::pair<const char*, double>{"lift_s", lift_s}, {"production_delay_s", production_delay_s}})
-    if (!(value >= 0.0) || !std::isfinite(value))
-      return std::string(name) + ": must be >= 0 and finite";
+  if (!(production_delay_s >= 0.0) || !std::isfinite(production_delay_s))
+    return "production_delay_s: must be >= 0 and finite";
   if (max_pallets_per_order < 1)
     return "max_pallets_per_order: must be >= 1";
   return "";

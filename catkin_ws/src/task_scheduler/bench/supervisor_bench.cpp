@@ -98,7 +98,7 @@ void run(std::size_t vehicles, int side, const std::string& test, std::size_t mi
   std::vector<double> request_us, advance_us;
   std::vector<std::size_t> missions_left(vehicles, missions_per_vehicle);
   double now = 0.0;
-  const task_scheduler::MotionModel motion(model, nullptr, params.motion);
+  const task_scheduler::MotionModel motion(model, nullptr, grid.graph.motion());
   const task_scheduler::TimedPlanner planner(motion, params.tpg_headway_s, params.tpg_slack_s);
   std::vector<double> plan_us;
   std::size_t unplanned = 0;

@@ -4,10 +4,6 @@ tpg_headway_s: 2.0  # tpg: predicted gap behind the vehicle ahead on an arc, s
 tpg_slack_s: 3.0  # tpg: how long a new plan may keep a planned visit waiting, s
 tpg_orders: 6  # tpg: priority orders a joint re-plan tries, >= 1
 tpg_rest_at_work: true  # tpg: stay where the last work was (a dead-end station or truck) instead of going back to the dock
-motion_speed: 0.5  # tpg planning: m/s
-motion_yaw_rate: 1.0  # tpg planning: rad/s turning in place
-motion_turn_threshold: 0.05  # tpg planning: rad of heading change below which a vehicle does not stop to turn
-motion_lift_s: 2.0  # tpg planning: s to lift or lower a pallet
 k_routes: 5  # alternative routes tried (k shortest), >= 1
 address: "127.0.0.1"  # GoTo server address (loopback by default)
 port: 7373  # GoTo server TCP port, 1..65535; 0: a free one the OS picks, published as ~bound_port

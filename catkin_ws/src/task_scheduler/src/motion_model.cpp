@@ -36,7 +36,7 @@ double drivePolyline(const Polyline& points, double& heading, const MotionModel&
 
 }  // namespace
 
-MotionModel::MotionModel(const ResourceModel& model, const ArcHolds* holds, const MotionParams& params)
+MotionModel::MotionModel(const ResourceModel& model, const ArcHolds* holds, const map_processing::VehicleMotion& params)
   : model_(&model), holds_(holds), params_(params)
 {
   const std::string invalid = params.validate();

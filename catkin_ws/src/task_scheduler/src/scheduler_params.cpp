@@ -4,19 +4,6 @@
 
 namespace task_scheduler
 {
-std::string MotionParams::validate() const
-{
-  if (!(speed > 0.0) || !std::isfinite(speed))
-    return "speed: must be > 0 and finite";
-  if (!(yaw_rate > 0.0) || !std::isfinite(yaw_rate))
-    return "yaw_rate: must be > 0 and finite";
-  if (!(turn_threshold >= 0.0) || !std::isfinite(turn_threshold))
-    return "turn_threshold: must be >= 0 and finite";
-  if (!(lift_s >= 0.0) || !std::isfinite(lift_s))
-    return "lift_s: must be >= 0 and finite";
-  return "";
-}
-
 std::string SchedulerParams::validate() const
 {
   if (supervisor != "tpg" && supervisor != "banker" && supervisor != "modified_banker" && supervisor != "lookahead")
@@ -27,9 +14,6 @@ std::string SchedulerParams::validate() const
     return "tpg_slack_s: must be >= 0 and finite";
   if (tpg_orders < 1)
     return "tpg_orders: must be >= 1";
-  const std::string motion_error = motion.validate();
-  if (!motion_error.empty())
-    return "motion_" + motion_error;
   if (k_routes < 1)
     return "k_routes: must be >= 1";
   if (address.empty())

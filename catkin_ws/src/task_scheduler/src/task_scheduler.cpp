@@ -29,7 +29,7 @@ TaskScheduler::TaskScheduler(const map_processing::LaneGraph& graph, const Sched
     physical_(buildPhysicalModel(graph, spacing_)),
     model_(*physical_.model),
     holds_(*physical_.holds),
-    motion_(model_, &holds_, params.motion),
+    motion_(model_, &holds_, graph.motion()),
     planner_(motion_, params.tpg_headway_s, params.tpg_slack_s),
     fleet_planner_(motion_, planner_, static_cast<std::size_t>(params.tpg_orders), 1),
     supervisor_(model_, params),
@@ -231,7 +231,7 @@ bool TaskScheduler::planRequest(const Vehicle& v, const PlanGraph::Prediction& p
       return false;
     request.start.came_by = v.arrived_by;
     if (v.lift_ref != 0)
-      request.start.ready = now + params_.motion.lift_s;
+      request.start.ready = now + motion_.params().liftS();
   }
   missionGoals(v, request);
   static const int ranks[] = {3, 2, 0, 1, 0};  // idle, to pick, picking, carrying, dropping: who frees work first
@@ -244,7 +244,7 @@ void TaskScheduler::missionGoals(const Vehicle& v, PlanRequest& request) const
   // The whole mission at once, so that the station's visit is planned with its way out: to the station, to
   // the truck if it may take the pallet, then the next mission if there is one, and on to the dock, where the
   // vehicle parks unless a next mission replaces that last leg first.
-  const double lift = params_.motion.lift_s;
+  const double lift = motion_.params().liftS();
   const auto work = [&](NodeId node)
   {
     request.goals.push_back({node, lift});

@@ -71,7 +71,7 @@ public:
     : layout_(layout),
       supervisor_(*layout.model, params(test)),
       rests_(test == "tpg+rests"),
-      motion_(*layout.model, nullptr, MotionParams()),
+      motion_(*layout.model, nullptr, layout.model->graph().motion()),
       planner_(motion_, 0.5, 3.0),
       faults_(faults),
       rng_(rng)

@@ -32,7 +32,8 @@
   <arg name="use_sim_time" default="true" doc="both simulators publish /clock; a real fleet: false"/>
   <arg name="headless" default="true"/>
   <arg name="motion_file" default="" doc="how the vehicles move, measured (config/ode_motion.yaml, which make calibrate
-       writes): the scheduler's timed plans and the planner's time costs use it; empty: the nominal 0.5 m/s, 2 s lifts"/>
+       writes): map_processing's vehicle_speed, lift times ..., published with the lane graph, from which the
+       scheduler's timed plans, the planner's time costs and the lower bounds take it; empty: the nominal 0.5 m/s, 2 s lifts"/>
   <arg name="load_length" default="1.2" doc="m, the load the vehicles carry, centred along them (a EUR pallet: 1.2 x
        0.8); lanes, spacing and holds keep the larger of vehicle and load clear (0 x 0: the bare vehicle)"/>
   <arg name="load_width" default="0.8" doc="m, across the vehicle"/>

@@ -38,10 +38,10 @@ public:
     auto it = from_.find(a);
     if (it == from_.end())
       it = from_.emplace(a, graph_.distancesFrom(a)).first;
-    return it->second[b] / params_.speed;
+    return it->second[b] / params_.vehicle.speed;
   }
   /// Seconds of turning round that a visit of node forces: a dead end is left the way it was entered.
-  double turnRound(NodeId node) const { return degree_[node] == 1 ? M_PI / params_.yaw_rate : 0.0; }
+  double turnRound(NodeId node) const { return degree_[node] == 1 ? M_PI / params_.vehicle.yaw_rate : 0.0; }
 
 private:
   const map_processing::LaneGraph& graph_;
@@ -100,8 +100,8 @@ TightBound tightTimeLowerBound(const map_processing::LaneGraph& graph, const mis
   {
     double best = kInfinity;
     for (NodeId s : job.stations)
-      best = std::min(
-        best, map.drive(from, s) + params.lift_up_s + map.turnRound(s) + map.drive(s, job.truck) + params.lift_down_s);
+      best = std::min(best, map.drive(from, s) + params.vehicle.lift_up_s + map.turnRound(s) + map.drive(s, job.truck) +
+                              params.vehicle.lift_down_s);
     return best;
   };
 
@@ -166,9 +166,9 @@ TightBound tightTimeLowerBound(const map_processing::LaneGraph& graph, const mis
         bound = 0.0;  // that station can take them all without a spur's limit
         break;
       }
-      const double visit = 2.0 * spur->length / params.speed + params.lift_up_s + map.turnRound(s);
+      const double visit = 2.0 * spur->length / params.vehicle.speed + params.vehicle.lift_up_s + map.turnRound(s);
       bound = std::min(bound, earliest(spur->mouth) + static_cast<double>(share) * visit +
-                                nearestTruck(spur->mouth, type) + params.lift_down_s);
+                                nearestTruck(spur->mouth, type) + params.vehicle.lift_down_s);
     }
     if (std::isfinite(bound))
       out.cul_de_sac_s = std::max(out.cul_de_sac_s, bound);
@@ -176,9 +176,9 @@ TightBound tightTimeLowerBound(const map_processing::LaneGraph& graph, const mis
     // (c) The station's pallets one after another: each appears production_delay after the last was taken.
     double produced = kInfinity;
     for (NodeId s : stations)
-      produced = std::min(produced, earliest(s) + static_cast<double>(share) * params.lift_up_s +
+      produced = std::min(produced, earliest(s) + static_cast<double>(share) * params.vehicle.lift_up_s +
                                       static_cast<double>(share - 1) * params.production_delay_s + map.turnRound(s) +
-                                      nearestTruck(s, type) + params.lift_down_s);
+                                      nearestTruck(s, type) + params.vehicle.lift_down_s);
     if (std::isfinite(produced))
       out.production_s = std::max(out.production_s, produced);
   }
@@ -192,9 +192,10 @@ TightBound tightTimeLowerBound(const map_processing::LaneGraph& graph, const mis
     for (const Job& job : jobs)
       if (job.truck == truck)
         for (NodeId s : job.stations)
-          first = std::min(first, earliest(s) + params.lift_up_s + map.turnRound(s) + map.drive(s, spur->mouth));
-    const double drive = spur->length / params.speed;
-    const double visit = 2.0 * drive + params.lift_down_s + map.turnRound(truck);
+          first =
+            std::min(first, earliest(s) + params.vehicle.lift_up_s + map.turnRound(s) + map.drive(s, spur->mouth));
+    const double drive = spur->length / params.vehicle.speed;
+    const double visit = 2.0 * drive + params.vehicle.lift_down_s + map.turnRound(truck);
     const double bound = first + static_cast<double>(count) * visit - drive - map.turnRound(truck);
     if (std::isfinite(bound))
       out.cul_de_sac_s = std::max(out.cul_de_sac_s, bound);

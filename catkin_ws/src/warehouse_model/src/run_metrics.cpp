@@ -62,7 +62,7 @@ double timeLowerBound(const map_processing::LaneGraph& graph, const mission_plan
   using map_processing::NodeId;
   using map_processing::NodeKind;
   const std::vector<NodeId> docks = graph.stations(NodeKind::Dock);
-  const double lifts = params.lift_up_s + params.lift_down_s;
+  const double lifts = params.vehicle.lift_up_s + params.vehicle.lift_down_s;
   double loaded_work = 0.0, longest_single = 0.0, production = 0.0;
   std::map<NodeId, int> pallets_at;
   for (const mission_planner::Mission& mission : plan.missions)
@@ -87,12 +87,13 @@ double timeLowerBound(const map_processing::LaneGraph& graph, const mission_plan
     }
     if (best_station == map_processing::kNoNode || !std::isfinite(best_single))
       continue;  // undeliverable: bounds only what can be done
-    loaded_work += best_loaded / params.speed + lifts;
-    longest_single = std::max(longest_single, best_single / params.speed + lifts);
+    loaded_work += best_loaded / params.vehicle.speed + lifts;
+    longest_single = std::max(longest_single, best_single / params.vehicle.speed + lifts);
     ++pallets_at[best_station];
   }
   for (const auto& [station, count] : pallets_at)
-    production = std::max(production, (count - 1) * (params.lift_up_s + params.production_delay_s) + params.lift_up_s);
+    production = std::max(
+      production, (count - 1) * (params.vehicle.lift_up_s + params.production_delay_s) + params.vehicle.lift_up_s);
   return std::max({vehicles ? loaded_work / static_cast<double>(vehicles) : 0.0, longest_single, production});
 }
 

@@ -92,11 +92,11 @@ TEST(TimingModelTest, InvalidFieldsAreNamed)
     const std::string error = t.validate();
     EXPECT_EQ(error.rfind(field + ":", 0), 0u) << "expected an error naming " << field << ", got '" << error << "'";
   };
-  rejected([](TimingModel& t) { t.speed = 0.0; }, "speed");
-  rejected([](TimingModel& t) { t.yaw_rate = -1.0; }, "yaw_rate");
-  rejected([](TimingModel& t) { t.speed = INFINITY; }, "speed");
-  rejected([](TimingModel& t) { t.lift_up_s = -1.0; }, "lift_up_s");
-  rejected([](TimingModel& t) { t.lift_down_s = std::nan(""); }, "lift_down_s");
+  rejected([](TimingModel& t) { t.vehicle.speed = 0.0; }, "vehicle_speed");
+  rejected([](TimingModel& t) { t.vehicle.yaw_rate = -1.0; }, "vehicle_yaw_rate");
+  rejected([](TimingModel& t) { t.vehicle.speed = INFINITY; }, "vehicle_speed");
+  rejected([](TimingModel& t) { t.vehicle.lift_up_s = -1.0; }, "lift_up_s");
+  rejected([](TimingModel& t) { t.vehicle.lift_down_s = std::nan(""); }, "lift_down_s");
   rejected([](TimingModel& t) { t.production_delay_s = -0.1; }, "production_delay_s");
 }
 

@@ -1,5 +1,7 @@
 #include "warehouse_status/status_params.h"
 
+#include <cmath>
+
 namespace warehouse_status
 {
 std::string StatusParams::validate() const
@@ -10,7 +12,9 @@ std::string StatusParams::validate() const
     return "publish_period_s: must be > 0";
   if (!(deadlock_timeout_s > 0.0))
     return "deadlock_timeout_s: must be > 0";
-  return timing.validate();
+  if (!(production_delay_s >= 0.0) || !std::isfinite(production_delay_s))
+    return "production_delay_s: must be a finite number >= 0";
+  return "";
 }
 
 }  // namespace warehouse_status

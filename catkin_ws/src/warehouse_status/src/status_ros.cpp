@@ -144,7 +144,9 @@ warehouse_msgs::WarehouseStatus toMessage(const WarehouseState& state, const ros
 }
 
 StatusRos::StatusRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
-  : params_(loadStatusNodeParams(private_nh)), state_(params_.status.timing, params_.status.deadlock_timeout_s), nh_(nh)
+  : params_(loadStatusNodeParams(private_nh)),
+    state_(params_.status.production_delay_s, params_.status.deadlock_timeout_s),
+    nh_(nh)
 {
   status_pub_ = nh.advertise<warehouse_msgs::WarehouseStatus>("warehouse_status", 1, true);
   // Not "metrics": warehousim's fleet node publishes the run's final figures there.

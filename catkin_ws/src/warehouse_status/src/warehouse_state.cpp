@@ -74,9 +74,10 @@ const char* phaseName(MissionPhase phase)
   return "?";
 }
 
-WarehouseState::WarehouseState(const warehouse_model::TimingModel& timing, double deadlock_timeout_s)
-  : timing_(timing), deadlock_timeout_s_(deadlock_timeout_s)
+WarehouseState::WarehouseState(double production_delay_s, double deadlock_timeout_s)
+  : deadlock_timeout_s_(deadlock_timeout_s)
 {
+  timing_.production_delay_s = production_delay_s;
 }
 
 std::string WarehouseState::reject(const std::string& why)
@@ -90,6 +91,7 @@ std::string WarehouseState::applyGraph(const map_processing::LaneGraph& graph, c
   if (graph_)
     return reject("graph: already known (" + map_name_ + "), ignored");
   graph_ = std::make_unique<map_processing::LaneGraph>(graph);
+  timing_.vehicle = graph.motion();
   map_name_ = map_name;
   for (const map_processing::LaneNode& node : graph_->nodes())
     if (node.kind == map_processing::NodeKind::Loading)

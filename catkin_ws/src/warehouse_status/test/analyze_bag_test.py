@@ -24,7 +24,8 @@ COUNTS = ["pallets", "pallets_ordered", "deadlocks", "collisions", "order_violat
 
 def small_graph():
     """Dock-1(0) --2-- Loading-A(1) --3-- Truck-1(2)."""
-    g = WarehouseGraph()
+    g = WarehouseGraph(vehicle_length=0.762, vehicle_width=0.635, vehicle_speed=0.5, vehicle_yaw_rate=1.0,
+                       vehicle_turn_threshold=0.05, lift_up_s=2.0, lift_down_s=2.0)
     g.map_name = "/maps/small.mif"
     for i, (x, kind, name, pallet) in enumerate([(0, 3, "Dock-1", ""), (2, 1, "Loading-A", "A"),
                                                   (5, 2, "Truck-1", "")]):
@@ -75,6 +76,16 @@ class AnalyzeBagTest(unittest.TestCase):
         self.assertAlmostEqual(m["lb_s"], 14.0)
         self.assertEqual(run.loading_sequences(), {"Truck-1": "A"})
         self.assertTrue(metrics_line(m).startswith("distance_m=5.0 time_s=10.0 pallets=1 idle_pct=10.00"))
+
+    def test_the_lower_bound_takes_the_graphs_motion_and_refuses_a_graph_without_it(self):
+        slow = small_graph()
+        slow.vehicle_speed, slow.lift_up_s = 0.25, 3.0
+        run = RunAnalysis()
+        run.apply("/warehouse_graph", slow)
+        self.assertEqual((run.speed, run.lift_up_s, run.lift_down_s), (0.25, 3.0, 2.0))
+        slow.vehicle_speed = 0.0
+        with self.assertRaisesRegex(ValueError, "vehicle_speed 0.0"):
+            RunAnalysis().apply("/warehouse_graph", slow)
 
     def test_no_progress_with_missions_left_is_one_deadlock_per_episode(self):
         run = RunAnalysis(deadlock_timeout_s=100.0)

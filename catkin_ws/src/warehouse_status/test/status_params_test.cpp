@@ -28,8 +28,7 @@ TEST(StatusParamsTest, InvalidFieldsAreNamed)
 {
   expectRejected([](auto& p) { p.progress_period_s = 0.0; }, "progress_period_s");
   expectRejected([](auto& p) { p.publish_period_s = -1.0; }, "publish_period_s");
-  expectRejected([](auto& p) { p.timing.speed = 0.0; }, "speed");
-  expectRejected([](auto& p) { p.timing.yaw_rate = 0.0; }, "yaw_rate");
+  expectRejected([](auto& p) { p.production_delay_s = -1.0; }, "production_delay_s");
   expectRejected([](auto& p) { p.deadlock_timeout_s = 0.0; }, "deadlock_timeout_s");
 }
 

@@ -214,7 +214,7 @@ TEST(WarehouseStateTest, DeliveryOutOfLoadingOrderIsAViolation)
 
 TEST(WarehouseStateTest, NoProgressWithMissionsLeftIsOneDeadlockPerEpisode)
 {
-  WarehouseState s({}, 100.0);
+  WarehouseState s(5.0, 100.0);
   s.applyGraph(testGraph(), "test");
   s.applyMissionStatus(allPending(), 0.0);
   VehicleReport r = at("agv_1", 0, VehicleMode::Waiting);

@@ -153,17 +153,18 @@ void selectSupervisor(RunConfig& config, const std::string& supervisor)
   config.planner.release = tpg ? "on_pickup" : "on_group_done";
 }
 
-RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner::MissionPlan& plan,
+RunResult runBatch(const map_processing::LaneGraph& lanes, const mission_planner::MissionPlan& plan,
                    const RunConfig& config)
 {
+  // The planner and the scheduler plan with the motion the world simulates: the lane graph carries it to them, as
+  // map_processing's message does in the ROS graph.
+  map_processing::LaneGraph graph = lanes;
+  graph.setMotion(config.sim.motion());
   const std::size_t count = config.vehicles ? config.vehicles : graph.stations(map_processing::NodeKind::Dock).size();
   SimWorld world(graph, config.sim, count);
   Monitor monitor(plan, config.sim.deadlock_timeout_s);
   mission_planner::PlannerParams planner_params = config.planner;
   planner_params.seed = config.sim.seed;
-  planner_params.speed = config.sim.speed;
-  planner_params.yaw_rate = config.sim.yaw_rate;
-  planner_params.lift_s = std::max(config.sim.lift_up_s, config.sim.lift_down_s);
   planner_params.production_delay_s = config.sim.production_delay_s;
   mission_planner::MissionPlanner planner(graph, plan, planner_params);
   std::map<std::string, std::size_t> index;
@@ -171,16 +172,10 @@ RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner
     index[world.vehicleName(v)] = v;
   InProcessLink link(world, index);
   PlannerFeed feed(planner);
-  // The scheduler plans with the motion the world simulates.
-  task_scheduler::SchedulerParams scheduler_params = config.scheduler;
-  scheduler_params.motion.speed = config.sim.speed;
-  scheduler_params.motion.yaw_rate = config.sim.yaw_rate;
-  scheduler_params.motion.turn_threshold = config.sim.turn_threshold;
-  scheduler_params.motion.lift_s = std::max(config.sim.lift_up_s, config.sim.lift_down_s);
   // What the trucks may take, as the scheduler learns it through ROS: from the planner's answers (its status, and
   // the flag of each assignment), not at the delivery that releases the next loading group.
   std::set<int> deliverable;
-  task_scheduler::TaskScheduler scheduler(graph, scheduler_params, link, feed,
+  task_scheduler::TaskScheduler scheduler(graph, config.scheduler, link, feed,
                                           [&](int mission) { return deliverable.count(mission) > 0; });
   RunResult result;
   const task_scheduler::ResourceWellFormedness well_formed = task_scheduler::wellFormed(scheduler.model());

@@ -20,16 +20,28 @@ bool nonNegative(double value)
 
 }  // namespace
 
+map_processing::VehicleMotion SimParams::motion() const
+{
+  return {speed, yaw_rate, turn_threshold, lift_up_s, lift_down_s};
+}
+
 warehouse_model::TimingModel SimParams::timing() const
 {
-  return {speed, yaw_rate, lift_up_s, lift_down_s, production_delay_s};
+  return {motion(), production_delay_s};
 }
 
 std::string SimParams::validate() const
 {
-  const std::string timing_problem = timing().validate();
-  if (!timing_problem.empty())
-    return timing_problem;
+  if (!positive(speed))
+    return "speed: must be a positive finite number of m/s";
+  if (!positive(yaw_rate))
+    return "yaw_rate: must be a positive finite number of rad/s";
+  if (!nonNegative(lift_up_s))
+    return "lift_up_s: must be a finite number >= 0";
+  if (!nonNegative(lift_down_s))
+    return "lift_down_s: must be a finite number >= 0";
+  if (!nonNegative(production_delay_s))
+    return "production_delay_s: must be a finite number >= 0";
   if (!positive(deadlock_timeout_s))
     return "deadlock_timeout_s: must be a positive finite number";
   if (!(step_s >= 1e-6 && step_s <= 0.5))  // the clock counts nanoseconds

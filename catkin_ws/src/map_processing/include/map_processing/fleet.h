@@ -1,6 +1,8 @@
 #pragma once
 /// The fleet's conventions every module shares: the paper's vehicle (Table I), the default of every
-/// footprint parameter, and how vehicles are named (vehicle i is the one that starts at the i-th dock).
+/// footprint parameter, how the vehicles move, and how they are named (vehicle i is the one that starts at the
+/// i-th dock).
+#include <algorithm>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -9,6 +11,23 @@ namespace map_processing
 {
 constexpr double kTableIVehicleLength = 0.762;  ///< m, the paper's Table I
 constexpr double kTableIVehicleWidth = 0.635;   ///< m, the paper's Table I
+
+/// How the vehicles move, as every plan and figure of the control side assumes it: the scheduler's timed plans,
+/// the planner's time costs, warehouse_status's lower bounds. It travels with the lane graph (LaneGraph::motion,
+/// the WarehouseGraph message), like the footprint, so that it is set once, in map_processing's parameters. The
+/// defaults are warehousim's vehicle (the paper's discrete model at 0.5 m/s).
+struct VehicleMotion
+{
+  double speed = 0.5;            ///< m/s, cruising
+  double yaw_rate = 1.0;         ///< rad/s, turning in place
+  double turn_threshold = 0.05;  ///< rad of heading change below which a vehicle drives on instead of turning
+  double lift_up_s = 2.0;        ///< s to lift a pallet
+  double lift_down_s = 2.0;      ///< s to lower one
+  /// The longer of the two: what a plan allows for either.
+  double liftS() const { return std::max(lift_up_s, lift_down_s); }
+  /// Empty if valid, else "parameter: what is wrong", by map_processing's parameter names (vehicle_speed, ...).
+  std::string validate() const;
+};
 
 /// "agv_1" for index 0: the name the scheduler, the simulators and the vehicles' namespaces use.
 inline std::string vehicleName(std::size_t index)

@@ -16,6 +16,8 @@ struct GraphParams
   /// Lanes keep the larger of vehicle and load clear (footprint()).
   double load_length = 0.0;
   double load_width = 0.0;
+  /// How the vehicles move: not used to build the lanes, carried with them to every module that plans (fleet.h).
+  VehicleMotion motion;
   double safety_margin = 0.10;       ///< m, added to the half-width when growing obstacles
   double resolution = 0.05;          ///< m per cell of the clearance grid
   double vehicle_gap = 0.5;          ///< m between queued vehicles, for arc capacity

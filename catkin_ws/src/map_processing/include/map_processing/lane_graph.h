@@ -88,6 +88,9 @@ public:
   /// The footprint the lanes were built for (GraphParams' vehicle and load).
   const VehicleFootprint& footprint() const { return footprint_; }
   void setFootprint(const VehicleFootprint& footprint) { footprint_ = footprint; }
+  /// How the vehicles the lanes are built for move (GraphParams' motion).
+  const VehicleMotion& motion() const { return motion_; }
+  void setMotion(const VehicleMotion& motion) { motion_ = motion; }
 
   /// Arcs leaving a node in the direction of travel allowed (two-way arcs count both ways).
   const std::vector<ArcId>& outArcs(NodeId id) const { return out_.at(id); }
@@ -123,6 +126,7 @@ private:
   std::vector<LaneArc> arcs_;
   std::vector<std::vector<ArcId>> out_;
   VehicleFootprint footprint_;
+  VehicleMotion motion_;
   /// Arcs that may be traversed arriving at a node; the reverse graph for Yen's heuristic.
   std::vector<std::vector<ArcId>> in_;
 };

@@ -32,6 +32,11 @@ void visitFields(P& p, Visit&& visit)
   visit("vehicle_width", p.graph.vehicle_width);
   visit("load_length", p.graph.load_length);
   visit("load_width", p.graph.load_width);
+  visit("vehicle_speed", p.graph.motion.speed);
+  visit("vehicle_yaw_rate", p.graph.motion.yaw_rate);
+  visit("vehicle_turn_threshold", p.graph.motion.turn_threshold);
+  visit("lift_up_s", p.graph.motion.lift_up_s);
+  visit("lift_down_s", p.graph.motion.lift_down_s);
   visit("safety_margin", p.graph.safety_margin);
   visit("resolution", p.graph.resolution);
   visit("vehicle_gap", p.graph.vehicle_gap);

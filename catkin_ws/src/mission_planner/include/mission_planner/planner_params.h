@@ -21,11 +21,9 @@ struct PlannerParams
   /// only, false).
   bool dispatch_busy = false;
   /// What a pair costs: "distance" (the paper's c_t(i, k), metres) or "time" (seconds until the pallet is
-  /// delivered, the queues at the loading stations counted, with the figures below).
+  /// delivered, the queues at the loading stations counted: with the vehicles' motion the lane graph carries,
+  /// LaneGraph::motion, and the production delay below).
   std::string cost = "distance";
-  double speed = 0.5;               ///< m/s, for time costs
-  double yaw_rate = 1.0;            ///< rad/s turning in place, for time costs
-  double lift_s = 2.0;              ///< s per lift, for time costs
   double production_delay_s = 5.0;  ///< s between a pallet taken and the next one, for time costs
   /// Most pallets one truck's order may ask for (each is a mission the planner keeps and plans)
   int max_pallets_per_order = kDefaultMaxPalletsPerOrder;
@@ -46,9 +44,6 @@ void visitFields(P& p, Visit&& visit)
   visit("seed", p.seed);
   visit("dispatch_busy", p.dispatch_busy);
   visit("cost", p.cost);
-  visit("speed", p.speed);
-  visit("yaw_rate", p.yaw_rate);
-  visit("lift_s", p.lift_s);
   visit("production_delay_s", p.production_delay_s);
   visit("max_pallets_per_order", p.max_pallets_per_order);
 }

@@ -9,18 +9,18 @@
 #include "task_scheduler/plan_graph.h"
 #include "task_scheduler/resource_model.h"
 #include "task_scheduler/route_geometry.h"
-#include "task_scheduler/scheduler_params.h"
 
 namespace task_scheduler
 {
 class MotionModel
 {
 public:
-  /// holds may be null (node zones as points: a vehicle leaves a node as soon as it moves).
-  /// @throws std::invalid_argument if params are invalid
-  MotionModel(const ResourceModel& model, const ArcHolds* holds, const MotionParams& params);
+  /// holds may be null (node zones as points: a vehicle leaves a node as soon as it moves). motion: how the
+  /// vehicles move (the lane graph's, LaneGraph::motion).
+  /// @throws std::invalid_argument if motion is invalid
+  MotionModel(const ResourceModel& model, const ArcHolds* holds, const map_processing::VehicleMotion& motion);
 
-  const MotionParams& params() const { return params_; }
+  const map_processing::VehicleMotion& params() const { return params_; }
   const ResourceModel& model() const { return *model_; }
 
   /// Seconds to turn in place from one heading to another (0 below the threshold).
@@ -49,7 +49,7 @@ private:
 
   const ResourceModel* model_;
   const ArcHolds* holds_;
-  MotionParams params_;
+  map_processing::VehicleMotion params_;
   std::vector<ArcDrive> forward_, backward_;  ///< per arc
 };
 

@@ -6,18 +6,6 @@
 
 namespace task_scheduler
 {
-/// How vehicles move, for planning in time (tpg): as warehousim moves them by default.
-struct MotionParams
-{
-  double speed = 0.5;            ///< m/s
-  double yaw_rate = 1.0;         ///< rad/s, turning in place
-  double turn_threshold = 0.05;  ///< rad of heading change below which a vehicle does not stop to turn
-  double lift_s = 2.0;           ///< s to lift or lower a pallet
-
-  /// Empty if valid, else "field: what is wrong".
-  std::string validate() const;
-};
-
 struct SchedulerParams
 {
   std::string supervisor = "tpg";  ///< tpg, or a safety test: banker, modified_banker or lookahead
@@ -27,7 +15,6 @@ struct SchedulerParams
   /// tpg: a vehicle stays where its last work was (a station or truck at a dead end, free of other plans) instead of
   /// driving back to its dock, and is moved on when another plan needs the place.
   bool tpg_rest_at_work = true;
-  MotionParams motion;                ///< tpg: how vehicles move (parameters motion_speed, ...)
   int k_routes = 5;                   ///< alternative routes tried (k shortest), >= 1
   std::string address = "127.0.0.1";  ///< GoTo server address (loopback by default)
   int port = 7373;                    ///< GoTo server TCP port, 1..65535; 0: a free one (~bound_port)
@@ -43,7 +30,8 @@ struct SchedulerParams
   std::string validate() const;
 };
 
-/// Every field once, by its parameter name (config/default.yaml's; motion's as motion_<field>).
+/// Every field once, by its parameter name (config/default.yaml's). How the vehicles move is not among them: tpg
+/// plans with the motion the lane graph carries (LaneGraph::motion, map_processing's parameters).
 template <typename P, typename Visit, warehouse_params::IsParams<P, SchedulerParams> = 0>
 void visitFields(P& p, Visit&& visit)
 {
@@ -52,10 +40,6 @@ void visitFields(P& p, Visit&& visit)
   visit("tpg_slack_s", p.tpg_slack_s);
   visit("tpg_orders", p.tpg_orders);
   visit("tpg_rest_at_work", p.tpg_rest_at_work);
-  visit("motion_speed", p.motion.speed);
-  visit("motion_yaw_rate", p.motion.yaw_rate);
-  visit("motion_turn_threshold", p.motion.turn_threshold);
-  visit("motion_lift_s", p.motion.lift_s);
   visit("k_routes", p.k_routes);
   visit("address", p.address);
   visit("port", p.port);

@@ -1,6 +1,5 @@
 #pragma once
 /// Parameters of warehouse_status, with their defaults (config/default.yaml mirrors them).
-#include <warehouse_model/timing_model.h>
 #include <warehouse_params/fields.h>
 
 #include <string>
@@ -12,9 +11,9 @@ struct StatusParams
   double progress_period_s = 10.0;  ///< s of wall time between headless progress lines
   std::string report_dir = "";      ///< where the final YAML and Markdown report go; empty: none
   double publish_period_s = 0.5;    ///< s of wall time between status, metrics and marker messages
-  /// The vehicles' nominal figures (speed, yaw rate, lift times, production delay) for the lower
-  /// bounds lb_s and lb_tight_s; warehouse_model's defaults, which are also the simulators'.
-  warehouse_model::TimingModel timing;
+  /// s a station takes to put out its next pallet, for the lower bounds lb_s and lb_tight_s (the vehicles' motion
+  /// they assume comes with the lane graph).
+  double production_delay_s = 5.0;
   double deadlock_timeout_s = 120.0;  ///< simulated s with missions left and no progress reported
 
   /// Empty if valid, else "field: what is wrong".
@@ -28,11 +27,7 @@ void visitFields(P& p, Visit&& visit)
   visit("progress_period_s", p.progress_period_s);
   visit("report_dir", p.report_dir);
   visit("publish_period_s", p.publish_period_s);
-  visit("speed", p.timing.speed);
-  visit("yaw_rate", p.timing.yaw_rate);
-  visit("lift_up_s", p.timing.lift_up_s);
-  visit("lift_down_s", p.timing.lift_down_s);
-  visit("production_delay_s", p.timing.production_delay_s);
+  visit("production_delay_s", p.production_delay_s);
   visit("deadlock_timeout_s", p.deadlock_timeout_s);
 }
 

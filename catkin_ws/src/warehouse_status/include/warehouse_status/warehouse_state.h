@@ -77,9 +77,9 @@ struct LiveMetrics
 class WarehouseState
 {
 public:
-  /// timing: the vehicles' nominal figures, for the lower bounds; deadlock_timeout_s: simulated s with missions
-  /// left and no progress reported before it counts a deadlock.
-  explicit WarehouseState(const warehouse_model::TimingModel& timing = {}, double deadlock_timeout_s = 120.0);
+  /// production_delay_s: a station's, for the lower bounds (which take the vehicles' motion from the graph);
+  /// deadlock_timeout_s: simulated s with missions left and no progress reported before it counts a deadlock.
+  explicit WarehouseState(double production_delay_s = 5.0, double deadlock_timeout_s = 120.0);
 
   /// Every apply returns an empty string if the event was taken, else a warning saying why it was
   /// ignored (out of order: older than the last for that entity; duplicate; unknown). Never throws.
@@ -125,7 +125,7 @@ private:
   void fillFromMission(PalletReport& event) const;
   double graphDistance(map_processing::NodeId from, map_processing::NodeId to) const;
 
-  warehouse_model::TimingModel timing_;
+  warehouse_model::TimingModel timing_;  ///< the graph's vehicle motion (once known) and the production delay
   double deadlock_timeout_s_;
   std::unique_ptr<map_processing::LaneGraph> graph_;
   std::string map_name_;

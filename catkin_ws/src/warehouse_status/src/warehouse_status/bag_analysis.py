@@ -109,12 +109,13 @@ class Mission:
 class RunAnalysis:
     """The run's events applied as WarehouseState applies them, out-of-order and duplicate ones ignored."""
 
-    def __init__(self, speed=0.5, lift_up_s=2.0, lift_down_s=2.0, production_delay_s=5.0, deadlock_timeout_s=120.0):
+    def __init__(self, production_delay_s=5.0, deadlock_timeout_s=120.0):
         self.deadlock_timeout_s = deadlock_timeout_s
         self.last_activity = 0.0
         self.in_deadlock = False
         self.deadlocks = 0
-        self.speed, self.lift_up_s, self.lift_down_s = speed, lift_up_s, lift_down_s
+        # How the vehicles move: the graph's (WarehouseGraph's vehicle_speed, lift_up_s, lift_down_s), once it comes.
+        self.speed, self.lift_up_s, self.lift_down_s = 0.5, 2.0, 2.0
         self.production_delay_s = production_delay_s
         self.graph = None
         self.missions = {}
@@ -138,7 +139,12 @@ class RunAnalysis:
         topic = topic.lstrip("/")
         if topic == "warehouse_graph":
             if self.graph is None:
+                if not message.vehicle_speed > 0 or not message.lift_up_s >= 0 or not message.lift_down_s >= 0:
+                    raise ValueError("warehouse_graph: vehicle_speed %s, lift_up_s %s, lift_down_s %s: not how vehicles "
+                                     "move (a bag older than these fields wants warehouse_msgs' migration rules)" %
+                                     (message.vehicle_speed, message.lift_up_s, message.lift_down_s))
                 self.graph = LaneGraph(message)
+                self.speed, self.lift_up_s, self.lift_down_s = message.vehicle_speed, message.lift_up_s, message.lift_down_s
             else:
                 self.rejected += 1
         elif topic == "warehouse_status/missions":

@@ -46,6 +46,8 @@ struct SimParams
   std::string validate() const;
   /// The timing the lower bounds assume: speed, yaw_rate, lift and production times.
   warehouse_model::TimingModel timing() const;
+  /// How these vehicles move, as the control side's lane graph carries it (LaneGraph::motion).
+  map_processing::VehicleMotion motion() const;
 };
 
 /// Every field of SimParams once, by its parameter name: visit(name, field) for each, in the order of
