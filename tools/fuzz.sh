@@ -50,7 +50,7 @@ sources_of() {
 
 flags_of() {
   case $1 in
-    mif) echo "-I$src/map_processing/include $(pkg-config --cflags cairo) -I/usr/include/eigen3" ;;
+    mif) echo "-I$src/map_processing/include -I$src/warehouse_geometry/include $(pkg-config --cflags cairo) -I/usr/include/eigen3" ;;
     order) echo "-I$src/mission_planner/include $(pkg-config --cflags tinyxml2)" ;;
     goto_*) echo "-I$src/goto_protocol/include" ;;
   esac
