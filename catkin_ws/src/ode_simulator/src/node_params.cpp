@@ -14,6 +14,8 @@ std::string NodeParams::validate() const
     return "max_control_lag_s: must be >= 0";
   if (!(control_wait_timeout_s > 0.0))
     return "control_wait_timeout_s: must be > 0";
+  if (!(graph_wait_s > 0.0))
+    return "graph_wait_s: must be > 0";
   if (!(clock_rate_hz >= 0.0))
     return "clock_rate_hz: must be >= 0";
   return world.validate();

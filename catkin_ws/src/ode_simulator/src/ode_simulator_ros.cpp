@@ -9,7 +9,9 @@
 #include <warehouse_msgs/CollisionEvent.h>
 #include <warehouse_msgs/LiftState.h>
 #include <warehouse_msgs/PalletEvent.h>
+#include <warehouse_msgs/WarehouseGraph.h>
 
+#include <map_processing/graph_conversion.h>
 #include <warehouse_params/ros_source.h>
 
 #include <algorithm>
@@ -20,6 +22,28 @@ namespace ode_simulator
 {
 namespace
 {
+/// The lane graph the control side plans on, as map_processing publishes it (latched), waited for in wall time:
+/// this node is the clock, so simulated time has not started and a ROS-time wait would never end.
+/// @throws std::runtime_error when none comes within wait_s, std::invalid_argument for a malformed one
+map_processing::LaneGraph waitForLanes(ros::NodeHandle& nh, double wait_s)
+{
+  warehouse_msgs::WarehouseGraph::ConstPtr graph;
+  const ros::Subscriber sub = nh.subscribe<warehouse_msgs::WarehouseGraph>(
+    "warehouse_graph", 1, [&graph](const warehouse_msgs::WarehouseGraph::ConstPtr& message) { graph = message; });
+  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(wait_s);
+  while (!graph && ros::ok() && ros::WallTime::now() < until)
+  {
+    ros::spinOnce();
+    ros::WallDuration(0.02).sleep();
+  }
+  if (!graph)
+    throw std::runtime_error("no lane graph on " + sub.getTopic() + " within graph_wait_s = " + std::to_string(wait_s) +
+                             " s of wall time: the world takes its stations and start poses from map_processing's "
+                             "graph; start map_processing (control.launch) first, or give it longer");
+  ROS_INFO_STREAM("ode_simulator: the lane graph of " << graph->map_name << ", " << graph->nodes.size() << " nodes");
+  return map_processing::fromMessage(*graph);
+}
+
 geometry_msgs::Quaternion yawQuaternion(double yaw)
 {
   geometry_msgs::Quaternion q;
@@ -68,7 +92,7 @@ NodeParams loadNodeParams(const ros::NodeHandle& private_nh)
 }
 
 OdeSimulatorRos::OdeSimulatorRos(ros::NodeHandle& nh, ros::NodeHandle& private_nh, const NodeParams& params)
-  : simulation_(params)
+  : simulation_(params, waitForLanes(nh, params.graph_wait_s))
 {
   const World& world = simulation_.world();
   clock_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);

@@ -1,10 +1,10 @@
 #include "ode_simulator/simulation.h"
 
 #include <map_processing/floorplan_reader.h>
-#include <map_processing/lane_builder.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace ode_simulator
@@ -27,21 +27,37 @@ bool Simulation::Periodic::due(double now, double period)
   return true;
 }
 
-Simulation::Simulation(const NodeParams& params) : params_(params), rng_(static_cast<std::uint32_t>(params.world.seed))
+std::string footprintMismatch(const map_processing::VehicleFootprint& lanes, const WorldParams& world)
+{
+  const auto differs = [](double a, double b) { return std::abs(a - b) > 1e-6; };
+  if (!differs(lanes.vehicle_length, world.chassis_length_m) && !differs(lanes.vehicle_width, world.chassis_width_m) &&
+      !differs(lanes.load_length, world.pallet_length_m) && !differs(lanes.load_width, world.pallet_width_m))
+    return "";
+  const auto size = [](double length, double width)
+  {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.3f x %.3f m", length, width);
+    return std::string(text);
+  };
+  return "the lane graph is built for a " + size(lanes.vehicle_length, lanes.vehicle_width) + " vehicle with a " +
+         size(lanes.load_length, lanes.load_width) + " load (map_processing's vehicle_length ... load_width), " +
+         "this world's vehicles are " + size(world.chassis_length_m, world.chassis_width_m) + " with " +
+         size(world.pallet_length_m, world.pallet_width_m) + " pallets (chassis_length_m ... pallet_width_m): " +
+         "give both the same vehicle and load (warehouse.launch's pallet_length, pallet_width)";
+}
+
+Simulation::Simulation(const NodeParams& params, const map_processing::LaneGraph& lanes)
+  : params_(params), rng_(static_cast<std::uint32_t>(params.world.seed))
 {
   const std::string invalid = params.validate();
   if (!invalid.empty())
     throw std::invalid_argument(invalid);
+  const std::string mismatch = footprintMismatch(lanes.footprint(), params.world);
+  if (!mismatch.empty())
+    throw std::invalid_argument(mismatch);
   const map_processing::Floorplan plan = map_processing::readFloorplan(params.map);
-  // The lanes map_processing publishes for this world's vehicles and pallets (start poses face along them).
-  map_processing::GraphParams lanes;
-  lanes.vehicle_length = params.world.chassis_length_m;
-  lanes.vehicle_width = params.world.chassis_width_m;
-  lanes.load_length = params.world.pallet_length_m;
-  lanes.load_width = params.world.pallet_width_m;
-  const map_processing::LaneGraph graph = map_processing::buildLaneGraph(plan, lanes);
   world_ =
-    std::make_unique<World>(plan, graph, params.world, startPoses(graph, static_cast<std::size_t>(params.vehicles)));
+    std::make_unique<World>(plan, lanes, params.world, startPoses(lanes, static_cast<std::size_t>(params.vehicles)));
   vehicles_.resize(world_->vehicleCount());
   for (std::size_t v = 0; v < vehicles_.size(); ++v)
   {

@@ -1,6 +1,8 @@
 #include "ode_simulator/simulation.h"
 
 #include <gtest/gtest.h>
+#include <map_processing/floorplan_reader.h>
+#include <map_processing/lane_builder.h>
 
 #include <cmath>
 #include <functional>
@@ -16,6 +18,17 @@ NodeParams twoRooms()
   NodeParams params;
   params.map = ODE_SIMULATOR_MAPS "/two_rooms.mif";
   return params;
+}
+
+/// The lane graph map_processing would publish for this world: its map, built for its vehicle and pallet.
+map_processing::LaneGraph lanesFor(const NodeParams& params)
+{
+  map_processing::GraphParams lanes;
+  lanes.vehicle_length = params.world.chassis_length_m;
+  lanes.vehicle_width = params.world.chassis_width_m;
+  lanes.load_length = params.world.pallet_length_m;
+  lanes.load_width = params.world.pallet_width_m;
+  return map_processing::buildLaneGraph(map_processing::readFloorplan(params.map), lanes);
 }
 
 /// Steps until simulated time reaches t, handing each step's outputs to look.
@@ -36,7 +49,7 @@ double speed(const Simulation& sim, std::size_t v)
 
 TEST(SimulationTest, TheWatchdogStopsAVehicleWhoseCommandIsOlderThanTheTimeout)
 {
-  Simulation sim(twoRooms());
+  Simulation sim(twoRooms(), lanesFor(twoRooms()));
   const double timeout = sim.params().world.cmd_vel_timeout_s;
   sim.start();
   EXPECT_FALSE(sim.command(0, {std::nan(""), 0.0})) << "not finite: ignored";
@@ -63,7 +76,7 @@ TEST(SimulationTest, TheWatchdogStopsAVehicleWhoseCommandIsOlderThanTheTimeout)
 
 TEST(SimulationTest, LiftAnswersAreReportedInCommandOrderWhenALaterOneIsAnsweredFirst)
 {
-  Simulation sim(twoRooms());
+  Simulation sim(twoRooms(), lanesFor(twoRooms()));
   sim.start();
   const LiftReport& initial = sim.liftReport(0);
   EXPECT_EQ(initial.command_count, 0u);
@@ -103,7 +116,7 @@ TEST(SimulationTest, SensorsAreDueAtTheirRatesOnSimulatedTime)
 {
   NodeParams params = twoRooms();
   params.clock_rate_hz = 100.0;
-  Simulation sim(params);
+  Simulation sim(params, lanesFor(params));
   const std::size_t vehicles = sim.world().vehicleCount();
   ASSERT_EQ(vehicles, 4u);
   int odometry = 0, fixes = 0, scans = 0, clocks = 0, markers = 0;
@@ -144,7 +157,7 @@ TEST(SimulationTest, SensorsAreDueAtTheirRatesOnSimulatedTime)
   // Without a clock rate, the clock goes with every step; without the laser, no scans.
   params.clock_rate_hz = 0.0;
   params.world.laser = false;
-  Simulation every(params);
+  Simulation every(params, lanesFor(params));
   clocks = 0;
   scans = 0;
   for (int i = 0; i < 100; ++i)
@@ -160,7 +173,7 @@ TEST(SimulationTest, SensorsAreDueAtTheirRatesOnSimulatedTime)
 /// Every pose fix of `steps` steps (at pose_fix_rate_hz 200: one per step) minus the true pose of its instant.
 std::vector<Pose2> fixErrors(const NodeParams& params, int steps)
 {
-  Simulation sim(params);
+  Simulation sim(params, lanesFor(params));
   std::vector<Pose2> errors;
   for (int i = 0; i < steps; ++i)
   {
@@ -220,7 +233,7 @@ TEST(SimulationTest, TimeWaitsForALaggingControllerUntilTheTimeout)
   NodeParams params = twoRooms();
   params.max_control_lag_s = 0.1;
   params.control_wait_timeout_s = 30.0;
-  Simulation sim(params);
+  Simulation sim(params, lanesFor(params));
   sim.start();
   const auto stepWhileFree = [&sim](double wall)
   {
@@ -259,7 +272,7 @@ TEST(SimulationTest, TimeWaitsForALaggingControllerUntilTheTimeout)
 
   // With max_control_lag_s 0 the rule is off.
   params.max_control_lag_s = 0.0;
-  Simulation off(params);
+  Simulation off(params, lanesFor(params));
   off.heartbeat(0, 0.0);
   runUntil(off, 1.0);
   EXPECT_FALSE(off.controllerLags());
@@ -271,7 +284,7 @@ TEST(SimulationTest, PacingKeepsTheRealTimeFactorAndTheRunEndsAtMaxTime)
   NodeParams params = twoRooms();
   params.world.real_time_factor = 2.0;
   params.max_time_s = 0.5;
-  Simulation sim(params);
+  Simulation sim(params, lanesFor(params));
   sim.start();
   runUntil(sim, 0.45);
   EXPECT_FALSE(sim.finished());
@@ -280,16 +293,43 @@ TEST(SimulationTest, PacingKeepsTheRealTimeFactorAndTheRunEndsAtMaxTime)
   runUntil(sim, 0.5);
   EXPECT_TRUE(sim.finished());
   params.world.real_time_factor = 0.0;
-  EXPECT_EQ(Simulation(params).pacingDelay(-5.0), 0.0) << "as fast as possible";
+  EXPECT_EQ(Simulation(params, lanesFor(params)).pacingDelay(-5.0), 0.0) << "as fast as possible";
 }
 
 TEST(SimulationTest, InvalidParametersAreRejected)
 {
+  const map_processing::LaneGraph lanes = lanesFor(twoRooms());
   NodeParams params = twoRooms();
   params.control_wait_timeout_s = 0.0;
-  EXPECT_THROW(Simulation{params}, std::invalid_argument);
+  EXPECT_THROW(Simulation(params, lanes), std::invalid_argument);
+  params = twoRooms();
+  params.graph_wait_s = 0.0;
+  EXPECT_THROW(Simulation(params, lanes), std::invalid_argument);
   params = NodeParams();
-  EXPECT_THROW(Simulation{params}, std::invalid_argument) << "no map";
+  EXPECT_THROW(Simulation(params, lanes), std::invalid_argument) << "no map";
+}
+
+// The world and the scheduler must mean the same vehicle: a graph built for another footprint is refused, naming
+// both sides' parameters.
+TEST(SimulationTest, AGraphBuiltForAnotherFootprintIsRefused)
+{
+  NodeParams bare = twoRooms();
+  bare.world.pallet_length_m = bare.world.pallet_width_m = 0.0;
+  try
+  {
+    Simulation sim(twoRooms(), lanesFor(bare));
+    FAIL() << "a graph for the bare vehicle was taken by a world of EUR pallets";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("0.000 x 0.000 m load (map_processing's vehicle_length ... load_width)"),
+              std::string::npos)
+      << e.what();
+    EXPECT_NE(std::string(e.what()).find("1.200 x 0.800 m pallets (chassis_length_m ... pallet_width_m)"),
+              std::string::npos)
+      << e.what();
+  }
+  EXPECT_EQ(footprintMismatch(lanesFor(twoRooms()).footprint(), twoRooms().world), "");
 }
 
 }  // namespace

@@ -22,6 +22,9 @@ struct NodeParams
   /// the controller publishes every control period (agv_controller's `pose`).
   double max_control_lag_s = 0.0;
   std::string controller_heartbeat = "pose";
+  /// Wall s to wait at start for the lane graph on /warehouse_graph (map_processing's, latched), which gives the
+  /// world its stations and start poses; then the node stops, saying so.
+  double graph_wait_s = 60.0;
   /// /clock messages per simulated second; 0: every step. Every node of the graph takes each one,
   /// so a fast simulation with many nodes wants fewer.
   double clock_rate_hz = 0.0;
@@ -44,6 +47,7 @@ void visitFields(P& p, Visit&& visit)
   visit("wait_for_controllers", p.wait_for_controllers);
   visit("max_control_lag_s", p.max_control_lag_s);
   visit("controller_heartbeat", p.controller_heartbeat);
+  visit("graph_wait_s", p.graph_wait_s);
   visit("clock_rate_hz", p.clock_rate_hz);
   visit("control_wait_timeout_s", p.control_wait_timeout_s);
   visitFields(p.world, visit);

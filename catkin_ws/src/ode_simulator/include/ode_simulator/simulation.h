@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "ode_simulator/node_params.h"
@@ -50,6 +51,10 @@ struct Outputs
   bool markers = false;            ///< drawings are due (Simulation::kMarkersRateHz)
 };
 
+/// "" if a lane graph built for footprint fits a world of these parameters (the same vehicle and load), else
+/// what differs, naming both sides' parameters.
+std::string footprintMismatch(const map_processing::VehicleFootprint& lanes, const WorldParams& world);
+
 class Simulation
 {
 public:
@@ -64,10 +69,13 @@ public:
     Expired  ///< one has lagged control_wait_timeout_s of wall time: step anyway (it may have died)
   };
 
-  /// The World of params.map: its lane graph (built for the world's vehicle and pallet, as map_processing builds
-  /// it for them) gives the stations and the vehicles' start poses (startPoses, params.vehicles of them).
-  /// @throws std::invalid_argument (parameters, no room for the vehicles), std::runtime_error (the map).
-  explicit Simulation(const NodeParams& params);
+  /// The World of params.map. lanes: the lane graph the control side plans on (map_processing's, as published),
+  /// which gives the stations and the vehicles' start poses (startPoses, params.vehicles of them); it must be
+  /// built for this world's vehicle and pallet (its footprint), else the scheduler's spacing would not be what
+  /// the vehicles here cover.
+  /// @throws std::invalid_argument (parameters, a graph for another footprint, no room for the vehicles),
+  /// std::runtime_error (the map).
+  Simulation(const NodeParams& params, const map_processing::LaneGraph& lanes);
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
