@@ -69,7 +69,7 @@ MotionModel::MotionModel(const ResourceModel& model, const ArcHolds* holds, cons
 
 double MotionModel::turn(double from, double to) const
 {
-  const double angle = std::fabs(std::remainder(to - from, 2.0 * M_PI));
+  const double angle = std::fabs(map_processing::wrapAngle(to - from));
   return angle > params_.turn_threshold ? angle / params_.yaw_rate : 0.0;
 }
 
