@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 namespace map_processing
 {
@@ -49,6 +50,23 @@ std::string VehicleMotion::validate() const
   if (turn_threshold >= M_PI)
     return "vehicle_turn_threshold: must be below pi (a vehicle turns in place for a sharper bend)";
   return "";
+}
+
+std::string VehicleMotion::differences(const VehicleMotion& other) const
+{
+  std::string out;
+  const std::pair<const char*, std::pair<double, double>> fields[] = {
+    {"vehicle_speed", {speed, other.speed}},
+    {"vehicle_yaw_rate", {yaw_rate, other.yaw_rate}},
+    {"vehicle_turn_threshold", {turn_threshold, other.turn_threshold}},
+    {"lift_up_s", {lift_up_s, other.lift_up_s}},
+    {"lift_down_s", {lift_down_s, other.lift_down_s}},
+  };
+  for (const auto& [name, values] : fields)
+    if (!(std::abs(values.first - values.second) <= 1e-6))
+      out += (out.empty() ? "" : ", ") + std::string(name) + " " + number(values.first) + " against " +
+             number(values.second);
+  return out;
 }
 
 std::string GraphParams::validate() const

@@ -53,6 +53,11 @@ TEST(GraphConversionTest, TheVehicleSpecGoesWithTheGraph)
   EXPECT_DOUBLE_EQ(back.motion().lift_up_s, 2.5);
   EXPECT_DOUBLE_EQ(back.motion().liftS(), 3.0);
 
+  EXPECT_EQ(back.motion().differences(graph.motion()), "");
+  EXPECT_EQ(back.motion().differences(map_processing::VehicleMotion()),
+            "vehicle_speed 0.417 against 0.5, vehicle_yaw_rate 1.5 against 1, vehicle_turn_threshold 0.6 against 0.05, "
+            "lift_up_s 2.5 against 2, lift_down_s 3 against 2");
+
   // A graph without it (a publisher that never set it: zeros) is refused by the field's name.
   warehouse_msgs::WarehouseGraph message = toMessage(graph, "small");
   message.vehicle_speed = 0.0;

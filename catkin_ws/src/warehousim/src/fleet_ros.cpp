@@ -171,6 +171,12 @@ void FleetRos::onGraph(const warehouse_msgs::WarehouseGraph& message)
                     << " m footprint, the simulated vehicles with their load are " << length << " x " << width
                     << " m: they may touch (give map_processing the same "
                        "load_length and load_width)");
+  const std::string motion = graph_->motion().differences(sim.motion());
+  if (!motion.empty())
+    ROS_WARN_STREAM("warehousim: the control side plans with another motion than these vehicles have ("
+                    << motion
+                    << ", the graph's against the world's): its timed plans will run early or late (give "
+                       "map_processing this world's, control.launch's motion_file)");
   for (std::size_t v = 0; v < count; ++v)
   {
     const std::string name = world_->vehicleName(v);

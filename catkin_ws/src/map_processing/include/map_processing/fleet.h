@@ -27,6 +27,8 @@ struct VehicleMotion
   double liftS() const { return std::max(lift_up_s, lift_down_s); }
   /// Empty if valid, else "parameter: what is wrong", by map_processing's parameter names (vehicle_speed, ...).
   std::string validate() const;
+  /// Empty if other is the same motion (to 1e-6), else its fields that differ, "vehicle_speed 0.5 against 0.417, ...".
+  std::string differences(const VehicleMotion& other) const;
 };
 
 /// "agv_1" for index 0: the name the scheduler, the simulators and the vehicles' namespaces use.
