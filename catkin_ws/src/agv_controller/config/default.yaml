@@ -22,6 +22,8 @@ odom_rot_per_m_noise: 0.001  # rad^2 of yaw variance added per metre driven
 min_fix_sigma: 0.005  # m and rad: fixes claiming less are taken as this
 fix_gate: 16.27  # squared Mahalanobis distance beyond which a fix is an outlier (3 dof, p = 0.001); 0: none
 fix_gate_max_rejects: 10  # outliers in a row after which the next fix re-localises
+fix_agree_count: 3  # outliers in a row that agree with each other re-localise; 0: off
+fix_doubt_hold: 2  # outliers in a row that stop a path being followed until one fuses; 0: off
 unknown_fix_sigma: 0.05  # m and rad: for fixes whose covariance says 0 (unknown)
 # Watchdogs and the node
 odom_timeout_s: 0.5  # no odometry for this long: a path being followed fails ("lost")

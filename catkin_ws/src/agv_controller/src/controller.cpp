@@ -26,6 +26,7 @@ EkfNoise noiseOf(const ControllerParams& p)
   noise.unknown_fix_sigma_rad = p.unknown_fix_sigma;
   noise.fix_gate = p.fix_gate;
   noise.fix_gate_max_rejects = p.fix_gate_max_rejects;
+  noise.fix_agree_count = p.fix_agree_count;
   return noise;
 }
 
@@ -100,6 +101,10 @@ VelocityCommand Controller::update(double time, double period)
     if (!lost.empty())
       follower_.abort(lost);
   }
+  // A run of outliers: the estimate or the fixes are wrong, and driving on the estimate has put a vehicle
+  // into a wall (it had slipped in a turn; ten refused fixes, 5 s, until it re-localised). Stand until
+  // a fix is fused or the agreeing fixes re-localise (a vehicle standing still gives agreeing fixes).
+  follower_.hold(params_.fix_doubt_hold > 0 && ekf_.rejects() >= params_.fix_doubt_hold);
   return follower_.update(ekf_.pose(), period);
 }
 

@@ -44,6 +44,10 @@ std::string ControllerParams::validate() const
     return "fix_gate: must be >= 0 (0: no gate)";
   if (fix_gate_max_rejects < 0)
     return "fix_gate_max_rejects: must be >= 0";
+  if (fix_agree_count < 0 || fix_agree_count == 1)
+    return "fix_agree_count: must be 0 (off) or >= 2 (one outlier agrees only with itself)";
+  if (fix_doubt_hold < 0)
+    return "fix_doubt_hold: must be >= 0 (0: off)";
   if (!(unknown_fix_sigma >= min_fix_sigma))
     return "unknown_fix_sigma: must be >= min_fix_sigma";
   if (!(odom_timeout_s > 0.0))

@@ -99,7 +99,8 @@ void ControllerRos::onFix(const geometry_msgs::PoseWithCovarianceStamped& msg)
       ROS_WARN_THROTTLE(10.0, "pose_fix far from the estimate: ignored as an outlier");
       break;
     case Ekf::FixResult::Relocalised:
-      ROS_WARN("pose_fix: %d outliers in a row, re-localised at the fix", controller_.params().fix_gate_max_rejects);
+      ROS_WARN("pose_fix: a run of outliers that agree with each other (or %d in a row): re-localised at the fix",
+               controller_.params().fix_gate_max_rejects);
       break;
     case Ekf::FixResult::Stale:
       ROS_WARN_THROTTLE(10.0, "pose_fix stamped before the odometry kept (2 s): ignored as stale");

@@ -63,24 +63,30 @@ Ekf::FixResult Ekf::updateFix(const Pose2& fix, const Eigen::Matrix3d& cov)
   }
   if (r.llt().info() != Eigen::Success)
     return FixResult::Unusable;
-  const bool relocalise = rejects_ >= noise_.fix_gate_max_rejects;
-  if (!initialised_ || relocalise)
+  if (!initialised_)
   {
-    x_ << fix.x, fix.y, wrapAngle(fix.yaw);
-    p_ = r;
-    initialised_ = true;
-    rejects_ = 0;
-    return relocalise ? FixResult::Relocalised : FixResult::Fused;
+    relocalise(fix, r);
+    return FixResult::Fused;
   }
   Eigen::Vector3d innovation(fix.x - x_(0), fix.y - x_(1), wrapAngle(fix.yaw - x_(2)));
   const Eigen::Matrix3d s = p_ + r;
   const Eigen::Matrix3d s_inv = s.inverse();
   if (noise_.fix_gate > 0.0 && innovation.dot(s_inv * innovation) > noise_.fix_gate)
   {
-    ++rejects_;
+    if (static_cast<int>(streak_.size()) >= noise_.fix_gate_max_rejects)
+    {
+      relocalise(fix, r);
+      return FixResult::Relocalised;
+    }
+    streak_.push_back({fix, r, last_odom_});
+    if (streakAgrees())
+    {
+      relocalise(fix, r);
+      return FixResult::Relocalised;
+    }
     return FixResult::Outlier;
   }
-  rejects_ = 0;
+  streak_.clear();
   const Eigen::Matrix3d k = p_ * s_inv;
   x_ += k * innovation;
   x_(2) = wrapAngle(x_(2));
@@ -88,6 +94,37 @@ Ekf::FixResult Ekf::updateFix(const Pose2& fix, const Eigen::Matrix3d& cov)
   const Eigen::Matrix3d ik = Eigen::Matrix3d::Identity() - k;
   p_ = ik * p_ * ik.transpose() + k * r * k.transpose();
   return FixResult::Fused;
+}
+
+void Ekf::relocalise(const Pose2& fix, const Eigen::Matrix3d& cov)
+{
+  x_ << fix.x, fix.y, wrapAngle(fix.yaw);
+  p_ = cov;
+  initialised_ = true;
+  streak_.clear();
+}
+
+bool Ekf::streakAgrees() const
+{
+  const int n = noise_.fix_agree_count;
+  if (n <= 0 || static_cast<int>(streak_.size()) < n || noise_.fix_gate <= 0.0)
+    return false;
+  const Rejected& newest = streak_.back();
+  for (std::size_t i = streak_.size() - n; i + 1 < streak_.size(); ++i)
+  {
+    const Rejected& older = streak_[i];
+    // Moved on by the odometry since it came; the odometry's own uncertainty over that stretch is added.
+    const Pose2 d = between(older.odom, newest.odom);
+    const Pose2 moved = compose(older.fix, d);
+    const double dist = std::hypot(d.x, d.y);
+    const double q_xy = noise_.trans_per_m * dist;
+    const double q_yaw = noise_.rot_per_rad * std::abs(d.yaw) + noise_.rot_per_m * dist;
+    const Eigen::Matrix3d s = older.cov + newest.cov + Eigen::Vector3d(q_xy, q_xy, q_yaw).asDiagonal().toDenseMatrix();
+    const Eigen::Vector3d diff(newest.fix.x - moved.x, newest.fix.y - moved.y, wrapAngle(newest.fix.yaw - moved.yaw));
+    if (diff.dot(s.inverse() * diff) > noise_.fix_gate)
+      return false;
+  }
+  return true;
 }
 
 Pose2 Ekf::mapToOdom() const

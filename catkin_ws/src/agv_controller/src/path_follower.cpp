@@ -202,14 +202,9 @@ VelocityCommand PathFollower::update(const Pose2& pose, double dt)
 {
   if (!(dt > 0.0))
     return last_;
-  if (state_ != FollowState::Following)
-  {
-    // Idle, done or failed: brake to a stop within the acceleration limits.
-    const double dv = params_.max_accel * dt, dw = params_.max_yaw_accel * dt;
-    last_.v = std::abs(last_.v) <= dv ? 0.0 : last_.v - std::copysign(dv, last_.v);
-    last_.w = std::abs(last_.w) <= dw ? 0.0 : last_.w - std::copysign(dw, last_.w);
-    return last_;
-  }
+  // Idle, done, failed or held: brake to a stop within the acceleration limits.
+  if (state_ != FollowState::Following || held_)
+    return brake(dt);
   switch (phase_)
   {
     case Phase::Drive:
@@ -224,6 +219,14 @@ VelocityCommand PathFollower::update(const Pose2& pose, double dt)
   }
   if (state_ != FollowState::Following)
     last_ = {};
+  return last_;
+}
+
+VelocityCommand PathFollower::brake(double dt)
+{
+  const double dv = params_.max_accel * dt, dw = params_.max_yaw_accel * dt;
+  last_.v = std::abs(last_.v) <= dv ? 0.0 : last_.v - std::copysign(dv, last_.v);
+  last_.w = std::abs(last_.w) <= dw ? 0.0 : last_.w - std::copysign(dw, last_.w);
   return last_;
 }
 

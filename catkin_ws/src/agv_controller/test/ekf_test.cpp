@@ -126,7 +126,7 @@ TEST(EkfTest, AZeroCovarianceMeansUnknownNotExact)
   EXPECT_NEAR(ekf.pose().yaw, 0.05, 1e-6);
 }
 
-TEST(EkfTest, AnOutlierIsIgnoredAndARunOfThemRelocalises)
+TEST(EkfTest, AnOutlierIsIgnoredAndOutliersThatAgreeRelocalise)
 {
   EkfNoise noise;
   Ekf ekf(noise);
@@ -136,11 +136,65 @@ TEST(EkfTest, AnOutlierIsIgnoredAndARunOfThemRelocalises)
   EXPECT_EQ(ekf.updateFix({3.0, 1.0, 0.0}, cov), Ekf::FixResult::Outlier);
   EXPECT_DOUBLE_EQ(ekf.pose().x, 1.0);
   EXPECT_EQ(ekf.updateFix({1.01, 1.0, 0.0}, cov), Ekf::FixResult::Fused);
-  // The vehicle was pushed 2 m: after a run of outliers the filter believes the fixes.
+  EXPECT_EQ(ekf.rejects(), 0);
+  // The vehicle was pushed 2 m: fixes that agree with each other are believed at the third.
+  EXPECT_EQ(ekf.updateFix({3.0, 1.0, 0.0}, cov), Ekf::FixResult::Outlier);
+  EXPECT_EQ(ekf.updateFix({3.01, 0.99, 0.0}, cov), Ekf::FixResult::Outlier);
+  EXPECT_EQ(ekf.rejects(), 2);
+  EXPECT_EQ(ekf.updateFix({2.99, 1.0, 0.01}, cov), Ekf::FixResult::Relocalised);
+  EXPECT_DOUBLE_EQ(ekf.pose().x, 2.99);
+  EXPECT_EQ(ekf.rejects(), 0);
+}
+
+TEST(EkfTest, OutliersThatDisagreeRelocaliseOnlyAfterTheLongRun)
+{
+  EkfNoise noise;
+  Ekf ekf(noise);
+  const Eigen::Matrix3d cov = Eigen::Matrix3d::Identity() * 0.02 * 0.02;
+  ekf.reset({1.0, 1.0, 0.0}, 0.02, 0.02);
+  // Glitches all over the place: no two in a row agree, so none of them is believed...
+  const Pose2 glitches[] = {{3.0, 1.0, 0.0}, {1.0, 3.0, 0.0}, {-1.0, 1.0, 0.0}, {1.0, 1.0, 1.5}};
   for (int i = 0; i < noise.fix_gate_max_rejects; ++i)
-    EXPECT_EQ(ekf.updateFix({3.0, 1.0, 0.0}, cov), Ekf::FixResult::Outlier);
-  EXPECT_EQ(ekf.updateFix({3.0, 1.0, 0.0}, cov), Ekf::FixResult::Relocalised);
-  EXPECT_DOUBLE_EQ(ekf.pose().x, 3.0);
+    EXPECT_EQ(ekf.updateFix(glitches[i % 4], cov), Ekf::FixResult::Outlier) << i;
+  EXPECT_DOUBLE_EQ(ekf.pose().x, 1.0);
+  // ...until fix_gate_max_rejects of them say the estimate cannot be trusted either.
+  EXPECT_EQ(ekf.updateFix({5.0, 5.0, 0.0}, cov), Ekf::FixResult::Relocalised);
+  EXPECT_DOUBLE_EQ(ekf.pose().x, 5.0);
+  // With the agreement rule off, agreeing outliers wait for the long run as well.
+  EkfNoise off = noise;
+  off.fix_agree_count = 0;
+  Ekf plain(off);
+  plain.reset({1.0, 1.0, 0.0}, 0.02, 0.02);
+  for (int i = 0; i < off.fix_gate_max_rejects; ++i)
+    EXPECT_EQ(plain.updateFix({3.0, 1.0, 0.0}, cov), Ekf::FixResult::Outlier) << i;
+  EXPECT_EQ(plain.updateFix({3.0, 1.0, 0.0}, cov), Ekf::FixResult::Relocalised);
+}
+
+TEST(EkfTest, OutliersAgreeOnceMovedOnByTheOdometry)
+{
+  // The estimate is 0.5 m off to the side; the vehicle drives on at 1 m per fix. The fixes lie far apart, but each
+  // moved on by the odometry since it came lands on the next: they agree.
+  EkfNoise noise;
+  Ekf ekf(noise);
+  const Eigen::Matrix3d cov = Eigen::Matrix3d::Identity() * 0.02 * 0.02;
+  ekf.predictOdom({0.0, 0.0, 0.0});
+  ekf.reset({0.0, 0.5, 0.0}, 0.02, 0.02);
+  for (int i = 1; i <= 3; ++i)
+  {
+    ekf.predictOdom({1.0 * i, 0.0, 0.0});
+    const Ekf::FixResult result = ekf.updateFix({1.0 * i, 0.0, 0.0}, cov);
+    EXPECT_EQ(result, i < 3 ? Ekf::FixResult::Outlier : Ekf::FixResult::Relocalised) << i;
+  }
+  EXPECT_NEAR(ekf.pose().y, 0.0, 1e-9);
+  // Fixes that stand still while the odometry says the vehicle drives 1 m each time do not agree.
+  Ekf other(noise);
+  other.predictOdom({0.0, 0.0, 0.0});
+  other.reset({0.0, 0.5, 0.0}, 0.02, 0.02);
+  for (int i = 1; i <= 3; ++i)
+  {
+    other.predictOdom({1.0 * i, 0.0, 0.0});
+    EXPECT_EQ(other.updateFix({0.0, -1.0, 0.0}, cov), Ekf::FixResult::Outlier) << i;
+  }
 }
 
 TEST(EkfTest, UnusableFixesAreIgnored)

@@ -34,6 +34,8 @@ struct ControllerParams
   double unknown_fix_sigma = 0.05;      ///< m and rad: for fixes whose covariance says 0 (unknown)
   double fix_gate = 16.27;              ///< squared Mahalanobis distance beyond which a fix is an outlier; 0: none
   int fix_gate_max_rejects = 10;        ///< outliers in a row after which the next fix re-localises
+  int fix_agree_count = 3;              ///< outliers in a row that agree with each other re-localise; 0: off
+  int fix_doubt_hold = 2;               ///< outliers in a row that stop a path being followed until one fuses; 0: off
   double min_fix_sigma = 0.005;         ///< m and rad: fixes claiming less are taken as this
   // Watchdogs and the node.
   double odom_timeout_s = 0.5;    ///< no odometry for this long: a path being followed fails ("lost")
@@ -75,6 +77,8 @@ void visitFields(P& p, Visit&& visit)
   visit("unknown_fix_sigma", p.unknown_fix_sigma);
   visit("fix_gate", p.fix_gate);
   visit("fix_gate_max_rejects", p.fix_gate_max_rejects);
+  visit("fix_agree_count", p.fix_agree_count);
+  visit("fix_doubt_hold", p.fix_doubt_hold);
   visit("odom_timeout_s", p.odom_timeout_s);
   visit("fix_timeout_s", p.fix_timeout_s);
   visit("lift_timeout_s", p.lift_timeout_s);

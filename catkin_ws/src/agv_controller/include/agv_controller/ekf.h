@@ -4,6 +4,7 @@
 /// pose fix as a measurement with its covariance. The map -> odom correction follows from the estimate
 /// and the latest odometry pose (mapToOdom).
 #include <Eigen/Core>
+#include <vector>
 
 #include "agv_controller/planar.h"
 
@@ -26,6 +27,11 @@ struct EkfNoise
   /// This many outliers in a row: the estimate is what is wrong (the vehicle was moved, or started
   /// overconfident): re-localise at the next fix.
   int fix_gate_max_rejects = 10;
+  /// This many outliers in a row that agree with each other (each moved on by the odometry since it came,
+  /// within fix_gate of the newest) also say the estimate is wrong: re-localise at the newest at once. A
+  /// glitch of the positioning system does not repeat itself; a vehicle pushed, or an odometry that slipped in
+  /// a turn, gives fixes that agree. 0: only fix_gate_max_rejects.
+  int fix_agree_count = 3;
 };
 
 class Ekf
@@ -44,7 +50,7 @@ public:
   enum class FixResult
   {
     Fused,        ///< a measurement update (or the initialisation)
-    Relocalised,  ///< after fix_gate_max_rejects outliers: the estimate restarts at this fix
+    Relocalised,  ///< after fix_agree_count agreeing or fix_gate_max_rejects outliers: restarts at this fix
     Outlier,      ///< outside the gate: ignored
     Unusable,     ///< NaN, or a covariance that is not one: ignored
     Stale         ///< (Controller::poseFix) taken before the odometry kept: ignored
@@ -60,6 +66,8 @@ public:
   Pose2 mapToOdom() const;
   /// The latest odometry pose given to predictOdom.
   const Pose2& lastOdom() const { return last_odom_; }
+  /// Outliers in a row since the last fix fused (or re-localisation): how much the estimate is in doubt.
+  int rejects() const { return static_cast<int>(streak_.size()); }
 
 private:
   EkfNoise noise_;
@@ -68,7 +76,18 @@ private:
   Pose2 last_odom_;
   bool have_odom_ = false;
   bool initialised_ = false;
-  int rejects_ = 0;
+  /// The current run of outliers, each with its covariance and the odometry pose it came at.
+  struct Rejected
+  {
+    Pose2 fix;
+    Eigen::Matrix3d cov;
+    Pose2 odom;
+  };
+  std::vector<Rejected> streak_;
+
+  /// Whether the last fix_agree_count outliers, moved on to the latest odometry, agree with the newest.
+  bool streakAgrees() const;
+  void relocalise(const Pose2& fix, const Eigen::Matrix3d& cov);
 };
 
 }  // namespace agv_controller

@@ -42,6 +42,12 @@ public:
   /// Fails the path being followed (state Failed, failure()) and brakes to a stop.
   void abort(const std::string& failure);
 
+  /// While held, a path being followed is kept but not driven: the vehicle brakes to a stop within the
+  /// acceleration limits and stands, and drives on from there once released (the controller holds while its
+  /// position is in doubt).
+  void hold(bool held) { held_ = held; }
+  bool held() const { return held_; }
+
   /// One control step at the estimated pose; dt: the step, s.
   VelocityCommand update(const Pose2& pose, double dt);
 
@@ -75,6 +81,8 @@ private:
   double profileSpeed(double s) const;
   /// At the last leg's end: check the position, then align or finish.
   void arrived(const Pose2& pose);
+  /// last_ brought towards a stop by one step of the acceleration limits.
+  VelocityCommand brake(double dt);
   VelocityCommand stopWith(FollowState state, const std::string& failure = "");
 
   ControllerParams params_;
@@ -96,6 +104,7 @@ private:
   bool turning_ = false;     ///< turning in place (hysteresis)
   int attempts_ = 0;
   VelocityCommand last_;
+  bool held_ = false;
   double sq_sum_ = 0.0;
   std::size_t sq_count_ = 0;
 };
