@@ -50,7 +50,9 @@ def name_of(expression):
 
 
 def callback_type(texts, method):
-    pattern = re.compile(r'\b%s\(\s*const\s+([\w:]+?)(?:::ConstPtr)?\s*&' % re.escape(method))
+    # const T&, const T::ConstPtr&, or const ros::MessageEvent<const T>& (for the connection header).
+    pattern = re.compile(r'\b%s\(\s*const\s+(?:ros::MessageEvent<\s*const\s+)?([\w:]+?)(?:::ConstPtr)?\s*>?\s*&'
+                         % re.escape(method))
     for text in texts:
         match = pattern.search(text)
         if match:

@@ -17,6 +17,7 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS} ${TINYX
 
 # ROS-free core: orders, missions, loading order, assignment strategies.
 add_library(${PROJECT_NAME}_core
+  src/accepted_orders.cpp
   src/annealing.cpp
   src/assignment_problem.cpp
   src/assignment_strategy.cpp
@@ -65,6 +66,7 @@ if(CATKIN_ENABLE_TESTING)
     test/planner_test.cpp
     test/recovery_test.cpp
     test/strategy_test.cpp
+    test/submit_order_test.cpp
     test/truck_order_test.cpp)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core ${warehouse_params_LIBRARIES} GTest::gtest_main)
   catkin_add_gtest(${PROJECT_NAME}_conversion_test test/mission_conversion_test.cpp)
@@ -80,6 +82,7 @@ endif()
 install(TARGETS ${PROJECT_NAME}_conversion ${PROJECT_NAME}_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+catkin_install_python(PROGRAMS scripts/submit_order DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS ${PROJECT_NAME}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS assign_tool order_tool RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS munkres_bench OPTIONAL RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -14,7 +14,7 @@
   <depend>tinyxml2</depend>
   <depend>warehouse_msgs</depend>
   <depend>warehouse_params</depend>
-  <test_depend>rospy</test_depend>
+  <exec_depend>rospy</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
 </package>

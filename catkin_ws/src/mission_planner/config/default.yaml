@@ -11,3 +11,4 @@ cost: "distance"  # what a pair costs: distance (the paper's, m) or time (s unti
 production_delay_s: 5.0  # s between a pallet taken and the next one, for time costs
 max_pallets_per_order: 1000  # most pallets one truck order may ask for: each is a mission to keep and plan; more is an error at its line
 fleet_wait_s: 5.0  # at start, s (of ROS time and of wall time alike: vehicles connect at their own pace) to wait for the whole fleet online before dispatching to part of it
+accepted_orders_file: ""  # where orders accepted while running are kept for a planner started again mid-run (relative: in the ROS log directory); "": not kept

@@ -17,5 +17,7 @@
     <param name="release" value="$(arg release)"/>
     <param name="dispatch_busy" value="$(arg dispatch_busy)"/>
     <param name="cost" value="$(arg cost)"/>
+    <!-- One file per launch: a planner started again (respawn) plans the orders accepted while running again. -->
+    <param name="accepted_orders_file" value="mission_planner-$(anon accepted_orders).orders"/>
   </node>
 </launch>

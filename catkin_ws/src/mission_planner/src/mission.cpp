@@ -11,28 +11,34 @@ MissionPlan makeMissions(const std::vector<TruckOrder>& orders)
 {
   MissionPlan plan;
   for (const TruckOrder& order : orders)
-  {
-    std::vector<LoadingGroup>& groups = plan.groups[order.truck];
-    for (auto stop = order.stops.rbegin(); stop != order.stops.rend(); ++stop)
-    {
-      LoadingGroup group;
-      group.stop = stop->id;
-      for (const PalletRequest& request : stop->pallets)
-        for (int k = 0; k < request.quantity; ++k)
-        {
-          Mission mission;
-          mission.id = static_cast<MissionId>(plan.missions.size());
-          mission.pallet_type = request.type;
-          mission.truck = order.truck;
-          mission.stop = stop->id;
-          mission.group = static_cast<int>(groups.size());
-          group.missions.push_back(mission.id);
-          plan.missions.push_back(mission);
-        }
-      groups.push_back(group);
-    }
-  }
+    appendMissions(plan, order);
   return plan;
+}
+
+std::vector<MissionId> appendMissions(MissionPlan& plan, const TruckOrder& order)
+{
+  std::vector<MissionId> added;
+  std::vector<LoadingGroup>& groups = plan.groups[order.truck];
+  for (auto stop = order.stops.rbegin(); stop != order.stops.rend(); ++stop)
+  {
+    LoadingGroup group;
+    group.stop = stop->id;
+    for (const PalletRequest& request : stop->pallets)
+      for (int k = 0; k < request.quantity; ++k)
+      {
+        Mission mission;
+        mission.id = static_cast<MissionId>(plan.missions.size());
+        mission.pallet_type = request.type;
+        mission.truck = order.truck;
+        mission.stop = stop->id;
+        mission.group = static_cast<int>(groups.size());
+        group.missions.push_back(mission.id);
+        added.push_back(mission.id);
+        plan.missions.push_back(mission);
+      }
+    groups.push_back(group);
+  }
+  return added;
 }
 
 std::string loadingGroupsLine(const MissionPlan& plan, const std::string& truck)

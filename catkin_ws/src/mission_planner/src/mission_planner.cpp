@@ -13,6 +13,7 @@ MissionPlanner::MissionPlanner(const map_processing::LaneGraph& graph, MissionPl
   : full_graph_(graph),
     graph_(&graph),
     dispatch_busy_(params.dispatch_busy),
+    max_pallets_per_order_(params.max_pallets_per_order),
     book_(std::move(plan), parseReleasePolicy(params.release)),
     strategy_(makeStrategy(params))
 {
@@ -35,6 +36,13 @@ MissionPlanner::MissionPlanner(const map_processing::LaneGraph& graph, MissionPl
       time_->service_s[s] = service;
     }
   }
+}
+
+TruckOrder MissionPlanner::checkOrder(const std::string& xml, const std::string& source) const
+{
+  TruckOrder order = parseTruckOrder(xml, source, max_pallets_per_order_);
+  validateAgainstMap({order}, full_graph_);  // the whole map: a station blocked now may open again
+  return order;
 }
 
 TimeCosts MissionPlanner::timeCosts() const

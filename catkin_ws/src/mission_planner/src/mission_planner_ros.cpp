@@ -5,6 +5,8 @@
 #include <warehouse_msgs/MissionStatus.h>
 #include <warehouse_params/ros_source.h>
 
+#include <ros/file_log.h>
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -24,6 +26,8 @@ PlannerNodeParams loadPlannerNodeParams(const ros::NodeHandle& private_nh)
     invalid = "fleet_wait_s: must be >= 0";
   if (!invalid.empty())
     throw std::invalid_argument(private_nh.getNamespace() + "/" + invalid);
+  if (!params.accepted_orders_file.empty() && params.accepted_orders_file.front() != '/')
+    params.accepted_orders_file = ros::file_log::getLogDirectory() + "/" + params.accepted_orders_file;
   return params;
 }
 
@@ -50,6 +54,121 @@ MissionPlannerRos::MissionPlannerRos(ros::NodeHandle& nh, const ros::NodeHandle&
   graph_sub_ = nh.subscribe("warehouse_graph", 1, &MissionPlannerRos::onGraph, this);
   vehicles_sub_ = nh.subscribe("vehicle_states", 16, &MissionPlannerRos::onVehicles, this);
   events_sub_ = nh.subscribe("pallet_events", 64, &MissionPlannerRos::onPalletEvent, this);
+  if (!params_.accepted_orders_file.empty())
+  {
+    std::string warning;
+    kept_ = readAcceptedOrders(params_.accepted_orders_file, &warning);
+    if (!warning.empty())
+      ROS_WARN_STREAM("mission_planner: " << warning);
+  }
+  accepted_pub_ = nh.advertise<warehouse_msgs::AcceptedOrders>("accepted_orders", 1, true);
+  results_pub_ = nh.advertise<warehouse_msgs::OrderResult>("order_results", 16);
+  orders_sub_ = nh.subscribe("orders", 16, &MissionPlannerRos::onOrder, this);
+  submit_srv_ = nh.advertiseService("submit_order", &MissionPlannerRos::onSubmitOrder, this);
+}
+
+void MissionPlannerRos::takeKeptOrders()
+{
+  for (const SubmittedOrder& kept : kept_)
+  {
+    // Accepted once on this map: refused now, the missions after it would be numbered otherwise than the
+    // scheduler's record has them. Fatal, naming the file.
+    std::vector<MissionId> ids;
+    try
+    {
+      ids = planner_->submitOrder(kept.xml, kept.source);
+    }
+    catch (const std::exception& e)
+    {
+      throw std::runtime_error(params_.accepted_orders_file + ": an order kept there is refused now: " + e.what());
+    }
+    warehouse_msgs::TruckOrder order;
+    order.source = kept.source;
+    order.xml = kept.xml;
+    accepted_.orders.push_back(order);
+    accepted_.first_mission.push_back(static_cast<std::uint32_t>(ids.empty() ? 0 : ids.front()));
+    accepted_.missions.push_back(static_cast<std::uint32_t>(ids.size()));
+  }
+  if (!kept_.empty())
+    ROS_WARN_STREAM("mission_planner: planned again the " << kept_.size() << " orders accepted while running before ("
+                                                          << params_.accepted_orders_file << ")");
+  kept_.clear();
+  accepted_.header.stamp = ros::Time::now();
+  accepted_pub_.publish(accepted_);
+}
+
+warehouse_msgs::OrderResult MissionPlannerRos::submit(const warehouse_msgs::TruckOrder& order)
+{
+  warehouse_msgs::OrderResult result;
+  result.source = order.source.empty() ? std::string("submitted order") : order.source;
+  if (!planner_)
+  {
+    result.reason = result.source + ": refused: the planner has no lane graph yet (try again once it has)";
+    return result;
+  }
+  try
+  {
+    const TruckOrder checked = planner_->checkOrder(order.xml, result.source);
+    // Kept before it counts: a planner started again after this plans it too.
+    if (!params_.accepted_orders_file.empty())
+      appendAcceptedOrder(params_.accepted_orders_file, {result.source, order.xml});
+    for (const MissionId id : planner_->addOrder(checked))
+      result.mission_ids.push_back(static_cast<std::uint32_t>(id));
+  }
+  catch (const std::exception& e)  // OrderError names source and line; a file that cannot be written, itself
+  {
+    result.reason = e.what();
+    ROS_WARN_STREAM("mission_planner: truck order refused: " << result.reason);
+    return result;
+  }
+  result.accepted = true;
+  warehouse_msgs::TruckOrder accepted = order;
+  accepted.source = result.source;
+  accepted_.orders.push_back(accepted);
+  accepted_.first_mission.push_back(result.mission_ids.empty() ? 0 : result.mission_ids.front());
+  accepted_.missions.push_back(static_cast<std::uint32_t>(result.mission_ids.size()));
+  accepted_.header.stamp = ros::Time::now();
+  accepted_pub_.publish(accepted_);
+  const Mission& first = planner_->book().plan().missions.at(result.mission_ids.front());
+  ROS_INFO_STREAM("mission_planner: truck order " << result.source << " accepted: " << result.mission_ids.size()
+                                                  << " missions from " << first.id << ", "
+                                                  << loadingGroupsLine(planner_->book().plan(), first.truck));
+  // Planned with the live fleet now: idle vehicles get its missions at once (an unnumbered answer, which the
+  // scheduler takes as it comes), and everyone sees them in the status.
+  const std::vector<Dispatch> dispatched = fleet_complete_ ? planner_->dispatch() : std::vector<Dispatch>{};
+  if (!dispatched.empty())
+    publishAssignments(dispatched, 0);
+  publishStatus();
+  return result;
+}
+
+bool MissionPlannerRos::onSubmitOrder(warehouse_msgs::SubmitOrder::Request& request,
+                                      warehouse_msgs::SubmitOrder::Response& response)
+{
+  const warehouse_msgs::OrderResult result = submit(request.order);
+  response.accepted = result.accepted;
+  response.reason = result.reason;
+  response.mission_ids = result.mission_ids;
+  return true;
+}
+
+void MissionPlannerRos::onOrder(const ros::MessageEvent<const warehouse_msgs::TruckOrder>& event)
+{
+  // A latched order comes again to every planner that subscribes, one started again after taking it included:
+  // it would be loaded twice.
+  const auto latching = event.getConnectionHeader().find("latching");
+  if (latching != event.getConnectionHeader().end() && latching->second == "1")
+  {
+    warehouse_msgs::OrderResult result;
+    result.source = event.getMessage()->source;
+    result.reason = result.source +
+                    ": refused: sent latched, it would come again to a planner started again and be "
+                    "loaded twice (publish it unlatched, or call submit_order)";
+    ROS_WARN_STREAM("mission_planner: truck order refused: " << result.reason);
+    results_pub_.publish(result);
+    return;
+  }
+  results_pub_.publish(submit(*event.getMessage()));
 }
 
 void MissionPlannerRos::onGraph(const warehouse_msgs::WarehouseGraph& message)
@@ -62,6 +181,7 @@ void MissionPlannerRos::onGraph(const warehouse_msgs::WarehouseGraph& message)
   graph_ = std::make_unique<map_processing::LaneGraph>(map_processing::fromMessage(message));
   validateAgainstMap(orders_, *graph_);
   planner_ = std::make_unique<MissionPlanner>(*graph_, makeMissions(orders_), params_.planner);
+  takeKeptOrders();
   ROS_INFO_STREAM("mission_planner: " << planner_->book().plan().missions.size() << " missions, method "
                                       << planner_->strategy().name() << ", release " << params_.planner.release);
   // A planner that restarts mid-run takes the scheduler's record first, and its first status is an answer: an

@@ -44,6 +44,14 @@ OrderBook::OrderBook(MissionPlan plan, ReleasePolicy policy)
 {
 }
 
+std::vector<MissionId> OrderBook::add(const TruckOrder& order)
+{
+  const std::vector<MissionId> added = appendMissions(plan_, order);
+  state_.resize(plan_.missions.size(), MissionState::Pending);
+  reason_.resize(plan_.missions.size());
+  return added;
+}
+
 bool OrderBook::finished(MissionId id) const
 {
   return state_[id] == MissionState::Delivered || state_[id] == MissionState::Undeliverable;

@@ -16,10 +16,10 @@ void expectRejected(Change change, const std::string& field)
 
 TEST(PlannerParamsTest, TheConfigFileHoldsEveryFieldWithItsDefaultAndNothingElse)
 {
-  // The node's own two (PlannerNodeParams) beside the struct's.
-  EXPECT_EQ(
-    warehouse_params::configMismatches(MISSION_PLANNER_CONFIG, PlannerParams(), {"scenario_dir", "fleet_wait_s"}),
-    std::vector<std::string>{});
+  // The node's own three (PlannerNodeParams) beside the struct's.
+  EXPECT_EQ(warehouse_params::configMismatches(MISSION_PLANNER_CONFIG, PlannerParams(),
+                                               {"scenario_dir", "fleet_wait_s", "accepted_orders_file"}),
+            std::vector<std::string>{});
 }
 
 TEST(PlannerParamsTest, DefaultsAreValid)

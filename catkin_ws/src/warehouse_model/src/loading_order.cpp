@@ -8,13 +8,18 @@ namespace warehouse_model
 {
 LoadingOrder::LoadingOrder(const mission_planner::MissionPlan& orders)
 {
+  extend(orders);
+}
+
+void LoadingOrder::extend(const mission_planner::MissionPlan& orders)
+{
   for (const mission_planner::Mission& mission : orders.missions)
-    type_of_[mission.id] = mission.pallet_type;
+    type_of_.emplace(mission.id, mission.pallet_type);
   for (const auto& [truck, groups] : orders.groups)
-    for (const mission_planner::LoadingGroup& group : groups)
+    for (std::size_t g = expected_[truck].size(); g < groups.size(); ++g)
     {
       std::map<std::string, int> counts;
-      for (mission_planner::MissionId id : group.missions)
+      for (mission_planner::MissionId id : groups[g].missions)
       {
         const auto type = type_of_.find(id);
         if (type == type_of_.end())

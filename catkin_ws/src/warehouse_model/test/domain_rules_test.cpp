@@ -74,6 +74,36 @@ TEST(LoadingOrderTest, AMissionGivenUpCountsAsLoadedOnce)
   EXPECT_EQ(order.missing()[0].count, 1);
 }
 
+TEST(LoadingOrderTest, AnOrderAddedWhileRunningIsExpectedAfterTheTrucksEarlierOnes)
+{
+  mission_planner::MissionPlan plan = orders();
+  LoadingOrder order(plan);
+  EXPECT_EQ(order.deliver("Truck-2", "A"), LoadingOrder::Verdict::Taken);
+  EXPECT_EQ(order.deliver("Truck-2", "B"), LoadingOrder::Verdict::OutOfOrder) << "not ordered yet";
+  const std::vector<mission_planner::MissionId> added = mission_planner::appendMissions(
+    plan, mission_planner::parseTruckOrder(
+            "<truckOrder truck=\"Truck-2\"><stop id=\"1\"><pallet type=\"B\" quantity=\"2\"/></stop></truckOrder>",
+            "late.xml"));
+  order.extend(plan);
+  order.extend(plan);  // twice: the same groups, not twice as many
+  EXPECT_EQ(order.deliver("Truck-2", "B"), LoadingOrder::Verdict::Taken);
+  EXPECT_EQ(order.deliver("Truck-2", "B"), LoadingOrder::Verdict::Taken);
+  EXPECT_EQ(order.deliver("Truck-2", "B"), LoadingOrder::Verdict::OutOfOrder);
+  // Truck-1's new group waits behind its first order's.
+  mission_planner::appendMissions(
+    plan, mission_planner::parseTruckOrder(
+            "<truckOrder truck=\"Truck-1\"><stop id=\"1\"><pallet type=\"A\" quantity=\"1\"/></stop></truckOrder>",
+            "late1.xml"));
+  order.extend(plan);
+  EXPECT_EQ(order.deliver("Truck-1", "B"), LoadingOrder::Verdict::Taken);
+  EXPECT_EQ(order.deliver("Truck-1", "A"), LoadingOrder::Verdict::Taken);
+  EXPECT_EQ(order.deliver("Truck-1", "A"), LoadingOrder::Verdict::OutOfOrder) << "stop 1's C comes first";
+  EXPECT_EQ(order.deliver("Truck-1", "C"), LoadingOrder::Verdict::Taken);
+  EXPECT_EQ(order.deliver("Truck-1", "A"), LoadingOrder::Verdict::Taken);
+  order.giveUp(added[0]);  // given up after delivery: changes nothing
+  EXPECT_TRUE(order.missing().empty());
+}
+
 TEST(LoadingOrderTest, VerdictsAreDescribedWithTruckTypeAndVehicle)
 {
   EXPECT_EQ(describe(LoadingOrder::Verdict::NotOrdered, "Truck-9", "A", 0), "Truck-9 ordered nothing but got a A");

@@ -4,6 +4,7 @@
 #include "warehousim/vehicle_faults.h"
 
 #include <map_processing/graph_conversion.h>
+#include <mission_planner/truck_order.h>
 #include <rosgraph_msgs/Clock.h>
 #include <warehouse_model/lower_bound.h>
 #include <warehouse_model/metrics_conversion.h>
@@ -12,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <stdexcept>
 #include <utility>
@@ -149,6 +151,34 @@ FleetRos::FleetRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
   graph_sub_ = nh.subscribe("warehouse_graph", 1, &FleetRos::onGraph, this);
   states_sub_ = nh.subscribe("vehicle_states", 64, &FleetRos::onVehicleStates, this);
   status_sub_ = nh.subscribe("mission_status", 16, &FleetRos::onMissionStatus, this);
+  accepted_sub_ = nh.subscribe("accepted_orders", 1, &FleetRos::onAcceptedOrders, this);
+}
+
+void FleetRos::onAcceptedOrders(const warehouse_msgs::AcceptedOrders& message)
+{
+  for (; accepted_orders_ < message.orders.size(); ++accepted_orders_)
+  {
+    const warehouse_msgs::TruckOrder& order = message.orders[accepted_orders_];
+    std::vector<mission_planner::MissionId> ids;
+    try
+    {
+      ids = mission_planner::appendMissions(
+        orders_, mission_planner::parseTruckOrder(order.xml, order.source, std::numeric_limits<int>::max()));
+    }
+    catch (const std::exception& e)  // the planner accepted it: a planner that parses otherwise
+    {
+      ROS_ERROR_STREAM("warehousim: an order the planner accepted does not parse here, left out: " << e.what());
+      continue;
+    }
+    if (accepted_orders_ < message.first_mission.size() && !ids.empty() &&
+        static_cast<std::uint32_t>(ids.front()) != message.first_mission[accepted_orders_])
+      ROS_ERROR_STREAM("warehousim: the planner numbers the missions of "
+                       << order.source << " from " << message.first_mission[accepted_orders_] << ", this monitor from "
+                       << ids.front() << ": do both read the same order files?");
+    ROS_INFO_STREAM("warehousim: " << ids.size() << " more pallets ordered (" << order.source << ")");
+  }
+  if (monitor_)
+    monitor_->extend(orders_);
 }
 
 FleetRos::~FleetRos() = default;
@@ -239,7 +269,10 @@ void FleetRos::onVehicleStates(const warehouse_msgs::VehicleStateArray& message)
 
 void FleetRos::onMissionStatus(const warehouse_msgs::MissionStatus& message)
 {
+  const std::uint64_t answers = last_status_.answers;
   last_status_ = message;
+  if (message.answers == 0)  // unnumbered (the planner took an order while running): it answers no states
+    last_status_.answers = answers;
   if (monitor_)
     for (std::uint32_t id : message.undeliverable_ids)
       monitor_->reported(static_cast<mission_planner::MissionId>(id));

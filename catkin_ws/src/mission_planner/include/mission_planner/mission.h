@@ -41,6 +41,10 @@ struct MissionPlan
 
 /// One mission per pallet, ids in file order of trucks, stops (n..1) and pallets.
 MissionPlan makeMissions(const std::vector<TruckOrder>& orders);
+/// Adds one more truck order's missions, numbered on from the plan's last, its loading groups after those its truck
+/// has (a truck loads the orders it is given one after another). Everyone who follows the plan (planner, status,
+/// simulators' monitors) numbers an order submitted at run time the same way. @return the new missions' ids.
+std::vector<MissionId> appendMissions(MissionPlan& plan, const TruckOrder& order);
 
 /// "Truck-2: [A] [A C C] [A B]": the truck's groups in loading order.
 std::string loadingGroupsLine(const MissionPlan& plan, const std::string& truck);

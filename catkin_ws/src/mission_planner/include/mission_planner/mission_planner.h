@@ -72,6 +72,17 @@ public:
   /// @return what changed ("" if nothing). @throws std::out_of_range for a mission no order has.
   std::string adopt(const HeldMission& held);
 
+  /// A truck order submitted while the fleet runs (an order file's XML; source names it in errors), parsed and
+  /// checked against the map as a file is. Changes nothing. @throws OrderError "source:line: what is wrong".
+  TruckOrder checkOrder(const std::string& xml, const std::string& source) const;
+  /// A checked order's missions join the plan, pending, loaded after its truck's (OrderBook::add). @return their ids.
+  std::vector<MissionId> addOrder(const TruckOrder& order) { return book_.add(order); }
+  /// checkOrder, then addOrder: refused as a whole, changing nothing, if anything is wrong.
+  std::vector<MissionId> submitOrder(const std::string& xml, const std::string& source)
+  {
+    return addOrder(checkOrder(xml, source));
+  }
+
   const OrderBook& book() const { return book_; }
   const AssignmentStrategy& strategy() const { return *strategy_; }
 
@@ -97,6 +108,7 @@ private:
   std::vector<map_processing::NodeId> blocked_nodes_;  ///< closed in closed_, sorted
   std::vector<map_processing::ArcId> blocked_arcs_;
   bool dispatch_busy_;
+  int max_pallets_per_order_;
   std::optional<TimeCosts> time_;                         ///< cost "time": the service times
   std::map<MissionId, map_processing::NodeId> input_of_;  ///< the station each dispatched mission goes to
   OrderBook book_;

@@ -2,10 +2,13 @@
 /// The mission_planner node: orders in, assignments out. Callbacks translate and call MissionPlanner.
 #include <map_processing/lane_graph.h>
 #include <ros/ros.h>
+#include <warehouse_msgs/AcceptedOrders.h>
 #include <warehouse_msgs/AssignmentArray.h>
 #include <warehouse_msgs/GetMissionRecord.h>
 #include <warehouse_msgs/MissionStatus.h>
+#include <warehouse_msgs/OrderResult.h>
 #include <warehouse_msgs/PalletEvent.h>
+#include <warehouse_msgs/SubmitOrder.h>
 #include <warehouse_msgs/VehicleStateArray.h>
 #include <warehouse_msgs/WarehouseGraph.h>
 
@@ -16,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "mission_planner/accepted_orders.h"
 #include "mission_planner/mission_planner.h"
 
 namespace mission_planner
@@ -28,6 +32,9 @@ struct PlannerNodeParams
   /// At start, how long (from the first vehicle states, in ROS time and in wall time alike) to wait for the whole
   /// fleet to be online before dispatching to part of it. Under a simulator's paused clock: until all are in.
   double fleet_wait_s = 5.0;
+  /// Where the orders accepted while running are kept (accepted_orders.h), so that the planner started again mid-run
+  /// plans them too; relative: in the ROS log directory (the launch gives each run its own). "": not kept.
+  std::string accepted_orders_file;
 };
 
 /// Every parameter of the node once (PlannerParams's by theirs).
@@ -37,6 +44,7 @@ void visitFields(P& p, Visit&& visit)
   visit("scenario_dir", p.scenario_dir);
   visitFields(p.planner, visit);
   visit("fleet_wait_s", p.fleet_wait_s);
+  visit("accepted_orders_file", p.accepted_orders_file);
 }
 
 /// Reads ~scenario_dir and the PlannerParams fields (same names), strictly (warehouse_params).
@@ -79,6 +87,12 @@ private:
   warehouse_msgs::MissionStatus publishStatus(std::uint64_t answers = 0);
   /// States of our last answer's revision that show it not taken: the answer is sent again.
   void resendLostAnswer(const warehouse_msgs::VehicleStateArray& message);
+  /// A truck order while running (service submit_order, topic orders): checked, kept, planned; or refused.
+  warehouse_msgs::OrderResult submit(const warehouse_msgs::TruckOrder& order);
+  bool onSubmitOrder(warehouse_msgs::SubmitOrder::Request& request, warehouse_msgs::SubmitOrder::Response& response);
+  void onOrder(const ros::MessageEvent<const warehouse_msgs::TruckOrder>& event);
+  /// The orders kept by a planner before this one, planned again in the same order (the same mission ids).
+  void takeKeptOrders();
 
   PlannerNodeParams params_;
   ros::NodeHandle nh_;
@@ -98,8 +112,11 @@ private:
   std::optional<std::pair<ros::Time, ros::WallTime>> first_states_;
   bool fleet_complete_ = false;
   std::set<MissionId> logged_undeliverable_;  ///< already logged with their reasons
-  ros::Subscriber graph_sub_, vehicles_sub_, events_sub_;
-  ros::Publisher assignments_pub_, status_pub_;
+  std::vector<SubmittedOrder> kept_;          ///< read from accepted_orders_file at start, planned with the graph
+  warehouse_msgs::AcceptedOrders accepted_;   ///< every order accepted while running, as published (latched)
+  ros::Subscriber graph_sub_, vehicles_sub_, events_sub_, orders_sub_;
+  ros::Publisher assignments_pub_, status_pub_, accepted_pub_, results_pub_;
+  ros::ServiceServer submit_srv_;
   ros::ServiceClient record_client_;
 };
 

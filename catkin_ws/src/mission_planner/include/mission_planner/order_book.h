@@ -45,6 +45,10 @@ public:
   /// The truck's current loading group: the first with a mission not yet finished; groups.size() when done.
   int currentGroup(const std::string& truck) const;
 
+  /// A truck order that came while the fleet runs: its missions join the plan, pending, its loading groups after
+  /// its truck's (appendMissions). @return their ids.
+  std::vector<MissionId> add(const TruckOrder& order);
+
   /// @throws std::logic_error naming the mission on a transition out of order.
   void assign(MissionId id);
   /// A vehicle gave its mission back before picking (fault, re-plan): Assigned -> Pending.

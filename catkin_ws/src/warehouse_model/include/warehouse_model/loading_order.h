@@ -16,6 +16,10 @@ public:
   /// orders: what the trucks ordered (read from the order files, not from a planner's output).
   explicit LoadingOrder(const mission_planner::MissionPlan& orders);
 
+  /// orders has grown (truck orders accepted while running, mission_planner::appendMissions): the loading groups
+  /// it has beyond those known are expected after them.
+  void extend(const mission_planner::MissionPlan& orders);
+
   enum class Verdict
   {
     Taken,       ///< the pallet was next, and is counted as loaded

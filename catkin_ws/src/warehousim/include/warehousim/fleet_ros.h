@@ -12,6 +12,7 @@
 #include <goto_protocol/client.h>
 #include <ros/ros.h>
 #include <warehouse_model/run_metrics.h>
+#include <warehouse_msgs/AcceptedOrders.h>
 #include <warehouse_msgs/MissionStatus.h>
 #include <warehouse_msgs/VehicleStateArray.h>
 #include <warehouse_msgs/WarehouseGraph.h>
@@ -85,6 +86,9 @@ private:
   void onGraph(const warehouse_msgs::WarehouseGraph& message);
   void onVehicleStates(const warehouse_msgs::VehicleStateArray& message);
   void onMissionStatus(const warehouse_msgs::MissionStatus& message);
+  /// Truck orders the planner accepted while running: their pallets are ordered too (the monitor expects them, and
+  /// the run is not over before they are delivered), numbered as the planner numbered them.
+  void onAcceptedOrders(const warehouse_msgs::AcceptedOrders& message);
   /// A vehicle whose break= fault is due reports its FAULT (one per call); whether one did.
   bool breakDown();
   /// A vehicle whose restart= fault is due loses its session, or gets a new one (one per call); whether one did.
@@ -121,6 +125,7 @@ private:
   FleetNodeParams params_;
   ros::NodeHandle nh_;
   mission_planner::MissionPlan orders_;
+  std::size_t accepted_orders_ = 0;  ///< of the planner's accepted_orders, those in orders_
   std::unique_ptr<map_processing::LaneGraph> graph_;
   std::unique_ptr<SimWorld> world_;
   std::unique_ptr<Monitor> monitor_;
@@ -145,7 +150,7 @@ private:
   double paced_from_ = -1.0;                 ///< with real_time_factor: the wall time virtual time 0 is paced from
   std::string over_;                         ///< why the run is over, once it is (finished when the outbox is sent)
   bool done_ = false;
-  ros::Subscriber graph_sub_, states_sub_, status_sub_;
+  ros::Subscriber graph_sub_, states_sub_, status_sub_, accepted_sub_;
   ros::Publisher metrics_pub_, clock_pub_;
   ros::WallTimer tick_, exit_timer_;
 };

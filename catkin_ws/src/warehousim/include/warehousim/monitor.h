@@ -18,6 +18,10 @@ public:
   /// orders: what the trucks ordered, read from the order files, not from the planner.
   Monitor(const mission_planner::MissionPlan& orders, double deadlock_timeout_s);
 
+  /// orders has grown by truck orders accepted while running (mission_planner's accepted_orders): their pallets are
+  /// expected too, after what their trucks expected already.
+  void extend(const mission_planner::MissionPlan& orders) { loading_.extend(orders); }
+
   /// Checks the world after a step. missions_left: whether the run is still supposed to progress.
   void check(const SimWorld& world, bool missions_left);
   /// The planner reported the mission undeliverable, with its reason: its pallet is no longer expected (and counts
