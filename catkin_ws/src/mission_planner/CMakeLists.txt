@@ -28,6 +28,7 @@ add_library(${PROJECT_NAME}_core
   src/mission_planner.cpp
   src/optimal_strategies.cpp
   src/order_book.cpp
+  src/order_stream.cpp
   src/planner_params.cpp
   src/truck_order.cpp)
 target_link_libraries(${PROJECT_NAME}_core ${map_processing_LIBRARIES} ${warehouse_params_LIBRARIES} ${TINYXML2_LIBRARIES})
@@ -62,6 +63,7 @@ if(CATKIN_ENABLE_TESTING)
     test/linear_assignment_test.cpp
     test/mission_test.cpp
     test/order_book_test.cpp
+    test/order_stream_test.cpp
     test/planner_params_test.cpp
     test/planner_test.cpp
     test/recovery_test.cpp

@@ -15,6 +15,7 @@ catkin_package(INCLUDE_DIRS include LIBRARIES ${PROJECT_NAME} ${PROJECT_NAME}_co
 include_directories(include ${catkin_INCLUDE_DIRS})
 
 add_library(${PROJECT_NAME}
+  src/lifelong_metrics.cpp
   src/lift_rules.cpp
   src/loading_order.cpp
   src/lower_bound.cpp
@@ -28,7 +29,7 @@ target_link_libraries(${PROJECT_NAME}_conversion ${PROJECT_NAME} ${catkin_LIBRAR
 add_dependencies(${PROJECT_NAME}_conversion ${catkin_EXPORTED_TARGETS})
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(${PROJECT_NAME}_test test/domain_rules_test.cpp test/run_metrics_test.cpp)
+  catkin_add_gtest(${PROJECT_NAME}_test test/domain_rules_test.cpp test/lifelong_metrics_test.cpp test/run_metrics_test.cpp)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME} GTest::gtest_main)
   catkin_add_gtest(${PROJECT_NAME}_conversion_test test/metrics_conversion_test.cpp)
   target_link_libraries(${PROJECT_NAME}_conversion_test ${PROJECT_NAME}_conversion GTest::gtest_main)

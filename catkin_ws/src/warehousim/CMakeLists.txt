@@ -50,6 +50,7 @@ endforeach()
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test
     test/batch_run_test.cpp
+    test/lifelong_test.cpp
     test/command_line_test.cpp
     test/lock_step_test.cpp
     test/lower_bound_test.cpp

@@ -74,8 +74,7 @@ const char* phaseName(MissionPhase phase)
   return "?";
 }
 
-WarehouseState::WarehouseState(double production_delay_s, double deadlock_timeout_s)
-  : deadlock_timeout_s_(deadlock_timeout_s)
+WarehouseState::WarehouseState(double production_delay_s, double deadlock_timeout_s) : stall_(deadlock_timeout_s)
 {
   timing_.production_delay_s = production_delay_s;
 }
@@ -210,11 +209,8 @@ std::string WarehouseState::applyVehicleState(const VehicleReport& report, doubl
 
 void WarehouseState::checkDeadlock(double time)
 {
-  const bool missions_left = palletsOrdered() > 0 && !allDone();
-  const bool stuck = missions_left && time - last_activity_ > deadlock_timeout_s_;
-  if (stuck && !in_deadlock_)
+  if (stall_.check(time, palletsOrdered() > 0 && !allDone(), last_activity_))
     ++deadlocks_;
-  in_deadlock_ = stuck;
 }
 
 void WarehouseState::fillFromMission(PalletReport& event) const

@@ -97,10 +97,11 @@ class PlannerFeed : public task_scheduler::SchedulerListener
 public:
   explicit PlannerFeed(mission_planner::MissionPlanner& planner) : planner_(planner) {}
   void onPicked(const std::string&, int mission, double) override { planner_.picked(mission); }
-  void onDelivered(const std::string&, int mission, double) override
+  void onDelivered(const std::string&, int mission, double time) override
   {
     planner_.delivered(mission);
     delivered_ = true;
+    delivered_at_[mission] = time;
   }
   void onMissionFailed(const std::string&, int mission, const std::string&, double) override
   {
@@ -112,10 +113,13 @@ public:
   }
   /// Whether a delivery happened since the last call (a loading group may have advanced).
   bool takeDelivered() { return std::exchange(delivered_, false); }
+  /// Every mission delivered, and when.
+  const std::map<int, double>& deliveredAt() const { return delivered_at_; }
 
 private:
   mission_planner::MissionPlanner& planner_;
   bool delivered_ = false;
+  std::map<int, double> delivered_at_;
 };
 
 }  // namespace
@@ -211,7 +215,7 @@ RunResult runBatch(const map_processing::LaneGraph& lanes, const mission_planner
     const std::vector<mission_planner::Dispatch> dispatched = planner.dispatch();
     // The status first (mission_planner_ros: active missions whose truck may take the pallet), then the assignments.
     deliverable.clear();
-    for (const mission_planner::Mission& mission : plan.missions)
+    for (const mission_planner::Mission& mission : planner.book().plan().missions)
     {
       const mission_planner::MissionState state = planner.book().state(mission.id);
       if ((state == mission_planner::MissionState::Assigned || state == mission_planner::MissionState::Picked) &&
@@ -292,13 +296,49 @@ RunResult runBatch(const map_processing::LaneGraph& lanes, const mission_planner
   const auto tellMonitor = [&]()
   {
     if (!faults.empty())
-      for (const mission_planner::Mission& mission : plan.missions)
+      for (const mission_planner::Mission& mission : planner.book().plan().missions)
         if (planner.book().state(mission.id) == mission_planner::MissionState::Undeliverable)
           monitor.reported(mission.id);
   };
-  answer(0.0, false);
-  while (!planner.book().complete() && world.now() < config.max_time_s && monitor.deadlocks() == 0)
+  // Lifelong: orders join the plan as they arrive (as submit_order does through ROS), and the run lasts its time.
+  const bool lifelong = config.duration_s > 0.0;
+  std::size_t arrived = 0;
+  std::vector<warehouse_model::OrderRecord> records;
+  double idle_at_warmup = -1.0;
+  const auto fleetIdle = [&](double now)
   {
+    double idle = 0.0;
+    for (const task_scheduler::VehicleReport& report : scheduler.reports(now))
+      idle += report.metrics.idle_s;
+    return idle;
+  };
+  const auto arrivals = [&]()
+  {
+    bool news = false;
+    for (; arrived < config.arrivals.size() && config.arrivals[arrived].at <= world.now() + 1e-9; ++arrived)
+    {
+      mission_planner::validateAgainstMap({config.arrivals[arrived].order}, graph);
+      const std::vector<mission_planner::MissionId> ids = planner.addOrder(config.arrivals[arrived].order);
+      records.push_back({config.arrivals[arrived].at, std::vector<int>(ids.begin(), ids.end())});
+      news = true;
+    }
+    if (!news)
+      return;
+    monitor.extend(planner.book().plan());
+    answer(world.now(), true);
+  };
+  const auto going = [&]()
+  {
+    if (world.now() >= config.max_time_s || monitor.deadlocks() > 0)
+      return false;
+    return lifelong ? world.now() < config.duration_s : !planner.book().complete();
+  };
+  answer(0.0, false);
+  while (going())
+  {
+    if (lifelong && idle_at_warmup < 0.0 && world.now() >= config.warmup_s - 1e-9)
+      idle_at_warmup = fleetIdle(world.now());
+    arrivals();
     links();
     for (const SimEvent& event : world.step())
     {
@@ -315,10 +355,15 @@ RunResult runBatch(const map_processing::LaneGraph& lanes, const mission_planner
       answer(world.now(), false);
   }
   tellMonitor();
-  monitor.finish(world);
+  if (!lifelong)
+    monitor.finish(world);  // a lifelong run ends with orders under way: they are in lifelong->orders_open
 
+  const mission_planner::MissionPlan& final_plan = planner.book().plan();
   warehouse_model::RunMetrics& m = result.metrics;
   result.complete = planner.book().complete();
+  if (lifelong)
+    result.lifelong = warehouse_model::lifelongMetrics(records, feed.deliveredAt(), config.warmup_s, world.now(),
+                                                       fleetIdle(world.now()) - std::max(idle_at_warmup, 0.0), count);
   m.time_s = world.deliveries().empty() ? world.now() : world.deliveries().back().time;
   m.pallets = static_cast<int>(world.deliveries().size());
   for (std::size_t v = 0; v < count; ++v)
@@ -339,9 +384,12 @@ RunResult runBatch(const map_processing::LaneGraph& lanes, const mission_planner
   m.collisions = monitor.collisions();
   m.order_violations = monitor.orderViolations();
   m.lost_or_duplicated = monitor.lostOrDuplicated();
-  m.lb_s = warehouse_model::timeLowerBound(graph, plan, config.sim.timing(), count);
-  m.lb_tight_s = warehouse_model::tightTimeLowerBound(graph, plan, config.sim.timing(), count).value();
-  m.loading = warehouse_model::loadingSequences(world.deliveries(), plan);
+  if (!lifelong)  // bounds on a makespan: a lifelong run has none
+  {
+    m.lb_s = warehouse_model::timeLowerBound(graph, plan, config.sim.timing(), count);
+    m.lb_tight_s = warehouse_model::tightTimeLowerBound(graph, plan, config.sim.timing(), count).value();
+  }
+  m.loading = warehouse_model::loadingSequences(world.deliveries(), final_plan);
   result.report = monitor.report();
   if (monitor.deadlocks() > 0)
   {
@@ -350,14 +398,14 @@ RunResult runBatch(const map_processing::LaneGraph& lanes, const mission_planner
     for (const std::string& line : world.describe())
       result.report.push_back("  " + line);
   }
-  if (!result.complete && monitor.deadlocks() == 0)
+  if (!result.complete && monitor.deadlocks() == 0 && !lifelong)
     result.report.push_back("stopped at the time limit of " + std::to_string(config.max_time_s) + " s");
   for (const task_scheduler::VehicleReport& report : scheduler.reports(world.now()))
     if (report.broken)
       result.broken.push_back(report.id + ": " + report.fault);
   for (const auto& [mission, where] : planner.book().stranded())
     result.stranded.push_back("mission " + std::to_string(mission) + ": " + where);
-  for (const mission_planner::Mission& mission : plan.missions)
+  for (const mission_planner::Mission& mission : final_plan.missions)
     if (planner.book().state(mission.id) == mission_planner::MissionState::Undeliverable)
       result.undeliverable.push_back("mission " + std::to_string(mission.id) + " (" + mission.pallet_type + " for " +
                                      mission.truck + "): " + planner.book().reason(mission.id));

@@ -1,5 +1,6 @@
 #include "warehousim/command_line.h"
 
+#include <algorithm>
 #include <boost/program_options.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -27,7 +28,7 @@ po::options_description describe(CommandLine& line, Extra& extra)
     "warehousim --map MAP.mif --orders DIR [--planner NAME] [--supervisor NAME] [--release NAME] [--vehicles N] "
     "[--speed V] [--seed S] [--runs R] [--json OUT] [--cost NAME] [--dispatch-busy 0|1] [--tpg-orders N] "
     "[--tpg-slack S] [--tpg-rest 0|1] [--single-lane] [--roadmaps] [--faults SPEC] [--params FILE] "
-    "[--set NAME=VALUE]...");
+    "[--set NAME=VALUE]... [--stream PALLETS_PER_HOUR --duration S [--warmup S]]");
   // --vehicles is read as a signed number: a size_t would take "-1" as 18446744073709551615.
   options.add_options()("help,h", "this help")("map", po::value(&line.map), "floorplan")(
     "orders", po::value(&line.orders), "scenario directory")(
@@ -58,7 +59,13 @@ po::options_description describe(CommandLine& line, Extra& extra)
     "params", po::value(&extra.params_file),
     "the simulator's parameters from a flat yaml file (config/default.yaml's names), e.g. "
     "config/ode_calibrated.yaml: vehicles that accelerate and slow in bends as the ODE runs do")(
-    "set", po::value(&extra.sets)->composing(), "one simulator parameter, after --params: --set accel=0.5");
+    "set", po::value(&extra.sets)->composing(), "one simulator parameter, after --params: --set accel=0.5")(
+    "stream", po::value(&line.stream.pallets_per_hour),
+    "lifelong: truck orders arriving at random over the run, this many pallets per hour on average (1-2 stops "
+    "of 1-3 pallets, trucks and types from the map; --orders then optional, its orders at the start)")(
+    "duration", po::value(&line.stream.duration_s), "lifelong: how long the run lasts, virtual s")(
+    "warmup", po::value(&line.warmup_s),
+    "lifelong: s left out of the rates at the start (default: a sixth of the run)");
   return options;
 }
 
@@ -96,8 +103,24 @@ CommandLine parseCommandLine(int argc, const char* const argv[])
     throw std::invalid_argument("warehousim: --single-lane and --roadmaps exclude each other");
   if (line.help)
     return line;
-  if (line.map.empty() || line.orders.empty())
-    throw std::invalid_argument("warehousim: --map and --orders are required");
+  const bool stream = vm.count("stream") > 0;
+  if (line.map.empty() || (line.orders.empty() && !stream))
+    throw std::invalid_argument("warehousim: --map and --orders (or --stream) are required");
+  if (stream != (vm.count("duration") > 0) || (vm.count("warmup") > 0 && !stream))
+    throw std::invalid_argument("warehousim: --stream and --duration go together (--warmup with them)");
+  if (stream)
+  {
+    const std::string invalid = line.stream.validate();
+    if (!invalid.empty())
+      throw std::invalid_argument("warehousim: --stream: " + invalid);
+    if (line.warmup_s < 0.0)
+      line.warmup_s = line.stream.duration_s / 6.0;
+    if (!(line.warmup_s < line.stream.duration_s))
+      throw std::invalid_argument("warehousim: --warmup must be shorter than --duration");
+    line.config.duration_s = line.stream.duration_s;
+    line.config.warmup_s = line.warmup_s;
+    line.config.max_time_s = std::max(line.config.max_time_s, line.stream.duration_s + 1.0);
+  }
   if (extra.vehicles < 0)
     throw std::invalid_argument("warehousim: --vehicles must be >= 0 (0: one per dock), not " +
                                 std::to_string(extra.vehicles));

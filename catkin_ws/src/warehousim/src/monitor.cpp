@@ -1,6 +1,5 @@
 #include "warehousim/monitor.h"
 
-#include <algorithm>
 #include <iomanip>
 #include <sstream>
 
@@ -18,7 +17,7 @@ std::string at(double time)
 }  // namespace
 
 Monitor::Monitor(const mission_planner::MissionPlan& orders, double deadlock_timeout_s)
-  : loading_(orders), deadlock_timeout_s_(deadlock_timeout_s)
+  : loading_(orders), deadlock_timeout_s_(deadlock_timeout_s), stall_(deadlock_timeout_s)
 {
 }
 
@@ -64,14 +63,12 @@ void Monitor::check(const SimWorld& world, bool missions_left)
   for (; deliveries_seen_ < world.deliveries().size(); ++deliveries_seen_)
     checkDelivery(world.deliveries()[deliveries_seen_]);
 
-  const bool stuck = missions_left && world.now() - world.lastActivity() > deadlock_timeout_s_;
-  if (stuck && !in_deadlock_)
+  if (stall_.check(world.now(), missions_left, world.lastActivity()))
   {
     ++deadlocks_;
     report_.push_back(at(world.now()) + "deadlock: missions left and no vehicle has moved for " +
                       std::to_string(static_cast<int>(deadlock_timeout_s_)) + " s");
   }
-  in_deadlock_ = stuck;
 }
 
 void Monitor::finish(const SimWorld& world)

@@ -3,6 +3,7 @@
 #include <map_processing/lane_builder.h>
 #include <mission_planner/mission.h>
 
+#include <cmath>
 #include <fstream>
 #include <iostream>
 
@@ -28,7 +29,15 @@ void writeJson(const std::string& path, const std::vector<RunResult>& runs)
         << ", \"deadlocks\": " << m.deadlocks << ", \"collisions\": " << m.collisions
         << ", \"order_violations\": " << m.order_violations << ", \"lost_or_duplicated\": " << m.lost_or_duplicated
         << ", \"lb_s\": " << m.lb_s << ", \"lb_tight_s\": " << m.lb_tight_s
-        << ", \"complete\": " << (runs[r].complete ? "true" : "false") << ", \"loading\": {";
+        << ", \"complete\": " << (runs[r].complete ? "true" : "false");
+    if (const auto& l = runs[r].lifelong)  // NaN latencies (no order done) as null: JSON has no NaN
+    {
+      const auto number = [](double x) { return std::isnan(x) ? std::string("null") : std::to_string(x); };
+      out << ", \"throughput_per_h\": " << l->throughput_per_h << ", \"latency_mean_s\": " << number(l->latency_mean_s)
+          << ", \"latency_p95_s\": " << number(l->latency_p95_s) << ", \"utilisation_pct\": " << l->utilisation_pct
+          << ", \"orders\": " << l->orders << ", \"orders_open\": " << l->orders_open;
+    }
+    out << ", \"loading\": {";
     std::size_t k = 0;
     for (const auto& [truck, sequence] : m.loading)
       out << (k++ ? ", " : "") << "\"" << truck << "\": \"" << sequence << "\"";
@@ -59,6 +68,27 @@ warehouse_model::RunMetrics mean(const std::vector<RunResult>& runs)
   }
   m.pallets /= static_cast<int>(runs.size());
   m.loading = runs.front().metrics.loading;
+  return m;
+}
+
+warehouse_model::LifelongMetrics meanLifelong(const std::vector<RunResult>& runs)
+{
+  warehouse_model::LifelongMetrics m;
+  const double n = static_cast<double>(runs.size());
+  for (const RunResult& run : runs)
+  {
+    const warehouse_model::LifelongMetrics& r = *run.lifelong;
+    m.warmup_s = r.warmup_s;
+    m.window_s = r.window_s;
+    m.throughput_per_h += r.throughput_per_h / n;
+    m.latency_mean_s += r.latency_mean_s / n;
+    m.latency_p95_s += r.latency_p95_s / n;
+    m.utilisation_pct += r.utilisation_pct / n;
+    m.orders += r.orders;
+    m.orders_open += r.orders_open;
+  }
+  m.orders = static_cast<int>(std::lround(m.orders / n));  // the mean run's, as the rest
+  m.orders_open = static_cast<int>(std::lround(m.orders_open / n));
   return m;
 }
 
@@ -98,7 +128,8 @@ int main(int argc, char** argv)
     lanes.load_length = config.sim.load_length;
     lanes.load_width = config.sim.load_width;
     const map_processing::LaneGraph graph = map_processing::buildLaneGraph(map_processing::readFloorplan(map), lanes);
-    const std::vector<mission_planner::TruckOrder> truck_orders = mission_planner::readScenario(orders);
+    const std::vector<mission_planner::TruckOrder> truck_orders =
+      orders.empty() ? std::vector<mission_planner::TruckOrder>{} : mission_planner::readScenario(orders);
     mission_planner::validateAgainstMap(truck_orders, graph);
     const mission_planner::MissionPlan plan = mission_planner::makeMissions(truck_orders);
 
@@ -108,6 +139,12 @@ int main(int argc, char** argv)
     for (int r = 0; r < runs; ++r)
     {
       config.sim.seed = first_seed + r;
+      if (config.duration_s > 0.0)
+      {
+        mission_planner::StreamParams stream = cli.stream;
+        stream.seed = static_cast<unsigned>(config.sim.seed);
+        config.arrivals = mission_planner::generateStream(graph, stream);
+      }
       results.push_back(runBatch(graph, plan, config));
       if (r == 0)
         for (const std::string& line : results.back().notes)
@@ -120,13 +157,19 @@ int main(int argc, char** argv)
         std::cerr << "warehousim: broken down: " << line << "\n";
       for (const std::string& line : results.back().stranded)
         std::cerr << "warehousim: stranded: " << line << "\n";
-      clean = clean && results.back().complete && results.back().report.empty();
+      // A lifelong run ends with orders under way: it is clean when nothing went wrong.
+      clean = clean && (results.back().complete || results.back().lifelong) && results.back().report.empty();
+      if (results.back().lifelong)
+        std::cout << "seed " << config.sim.seed << ": " << warehouse_model::lifelongLine(*results.back().lifelong)
+                  << "\n";
       if (cli.vehicle_stats)
         for (const std::string& line : results.back().vehicles)
           std::cout << "seed " << config.sim.seed << ": " << line << "\n";
     }
     const warehouse_model::RunMetrics m = mean(results);
     std::cout << warehouse_model::metricsLine(m) << "\n";
+    if (results.front().lifelong)
+      std::cout << warehouse_model::lifelongLine(meanLifelong(results)) << "\n";
     for (const auto& [truck, sequence] : m.loading)
       std::cout << truck << ": " << sequence << "\n";
     if (!json.empty())

@@ -3,14 +3,8 @@
 // loading order and nothing the monitor objects to.
 #include <gtest/gtest.h>
 
-#include <map_processing/floorplan_reader.h>
-#include <map_processing/lane_builder.h>
+#include "batch_fixtures.h"
 
-#include "warehousim/batch_run.h"
-
-#ifndef WAREHOUSIM_MAPS
-#define WAREHOUSIM_MAPS "maps"
-#endif
 #ifndef WAREHOUSIM_ORDERS
 #define WAREHOUSIM_ORDERS "orders"
 #endif
@@ -19,13 +13,6 @@ namespace warehousim
 {
 namespace
 {
-const map_processing::LaneGraph& vmac2011()
-{
-  static const map_processing::LaneGraph graph = map_processing::buildLaneGraph(
-    map_processing::readFloorplan(std::string(WAREHOUSIM_MAPS) + "/vmac2011.mif"), map_processing::GraphParams());
-  return graph;
-}
-
 mission_planner::MissionPlan scenario(const std::string& name)
 {
   return mission_planner::makeMissions(mission_planner::readScenario(std::string(WAREHOUSIM_ORDERS) + "/" + name));
@@ -35,12 +22,7 @@ mission_planner::MissionPlan scenario(const std::string& name)
 void expectNoIncident(const RunResult& result)
 {
   EXPECT_TRUE(result.complete);
-  EXPECT_EQ(result.metrics.deadlocks, 0);
-  EXPECT_EQ(result.metrics.collisions, 0);
-  EXPECT_EQ(result.metrics.order_violations, 0);
-  EXPECT_EQ(result.metrics.lost_or_duplicated, 0);
-  for (const std::string& line : result.report)
-    ADD_FAILURE() << line;
+  expectNothingAmiss(result);
 }
 
 void expectClean(const RunResult& result, std::size_t pallets)

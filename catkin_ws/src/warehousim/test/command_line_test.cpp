@@ -60,6 +60,26 @@ TEST(CommandLineTest, BadValuesAreNamed)
   EXPECT_TRUE(parseCommandLine(2, help).help);
 }
 
+TEST(CommandLineTest, ALifelongStream)
+{
+  const CommandLine cli = parse({"--stream", "120", "--duration", "7200"});
+  EXPECT_DOUBLE_EQ(cli.stream.pallets_per_hour, 120.0);
+  EXPECT_DOUBLE_EQ(cli.config.duration_s, 7200.0);
+  EXPECT_DOUBLE_EQ(cli.config.warmup_s, 1200.0);  // a sixth by default
+  EXPECT_GE(cli.config.max_time_s, 7200.0);
+  EXPECT_DOUBLE_EQ(parse({"--stream", "60", "--duration", "3600", "--warmup", "300"}).config.warmup_s, 300.0);
+  // No orders at the start: a stream alone.
+  const char* alone[] = {"warehousim", "--map", "m.mif", "--stream", "60", "--duration", "3600"};
+  EXPECT_TRUE(parseCommandLine(7, alone).orders.empty());
+  const char* neither[] = {"warehousim", "--map", "m.mif"};
+  EXPECT_THROW(parseCommandLine(3, neither), std::invalid_argument);
+  EXPECT_NE(errorOf({"--stream", "60"}).find("--stream and --duration go together"), std::string::npos);
+  EXPECT_NE(errorOf({"--duration", "60"}).find("--stream and --duration go together"), std::string::npos);
+  EXPECT_NE(errorOf({"--stream", "0", "--duration", "60"}).find("--stream: pallets_per_hour"), std::string::npos);
+  EXPECT_NE(errorOf({"--stream", "60", "--duration", "600", "--warmup", "600"}).find("--warmup"), std::string::npos);
+  EXPECT_EQ(parse({}).config.duration_s, 0.0);  // a batch run as before
+}
+
 TEST(CommandLineTest, ParamsFromAFileThenSetThenSpeed)
 {
   // config/ode_calibrated.yaml's kind of file, a --set after it, and --speed winning over both.

@@ -4,6 +4,7 @@
 #include <map_processing/lane_graph.h>
 #include <mission_planner/mission.h>
 #include <warehouse_model/run_metrics.h>
+#include <warehouse_model/stall_watch.h>
 #include <warehouse_model/timing_model.h>
 
 #include <map>
@@ -126,7 +127,6 @@ private:
   double graphDistance(map_processing::NodeId from, map_processing::NodeId to) const;
 
   warehouse_model::TimingModel timing_;  ///< the graph's vehicle motion (once known) and the production delay
-  double deadlock_timeout_s_;
   std::unique_ptr<map_processing::LaneGraph> graph_;
   std::string map_name_;
   std::map<std::string, VehicleView> vehicles_;
@@ -145,10 +145,10 @@ private:
   std::map<std::pair<std::string, std::string>, double> collision_stamps_;
   std::vector<warehouse_model::Delivery> deliveries_;
   int collisions_ = 0;
-  /// warehousim's deadlock as the scheduler's reports show it: missions left and, for
-  /// deadlock_timeout_s_, no vehicle reached a node or moved and no pallet changed hands.
+  /// warehousim's deadlock as the scheduler's reports show it (StallWatch): missions left and, for the deadlock
+  /// timeout, no vehicle reached a node or moved and no pallet changed hands.
   double last_activity_ = 0.0;
-  bool in_deadlock_ = false;
+  warehouse_model::StallWatch stall_;
   int deadlocks_ = 0;
   void checkDeadlock(double time);
   int rejected_ = 0;

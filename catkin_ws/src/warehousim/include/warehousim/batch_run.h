@@ -4,11 +4,14 @@
 #include <map_processing/lane_graph.h>
 #include <mission_planner/mission.h>
 #include <mission_planner/mission_planner.h>
+#include <mission_planner/order_stream.h>
 #include <mission_planner/planner_params.h>
 #include <task_scheduler/scheduler_params.h>
 #include <task_scheduler/task_scheduler.h>
+#include <warehouse_model/lifelong_metrics.h>
 #include <warehouse_model/run_metrics.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +26,11 @@ struct RunConfig
   SimParams sim;
   std::size_t vehicles = 0;   ///< 0: one per dock
   double max_time_s = 36000;  ///< virtual time after which an unfinished run stops
+  /// Lifelong: truck orders that arrive while the fleet runs (mission_planner order_stream.h), each planned with the
+  /// live fleet when its time comes, after the plan's. The run then lasts duration_s, however many are done.
+  std::vector<mission_planner::TimedOrder> arrivals;
+  double duration_s = 0.0;  ///< > 0: a lifelong run of this length (virtual s)
+  double warmup_s = 0.0;    ///< the first seconds of a lifelong run, left out of its rates
 };
 
 /// Sets the supervisor and the planner's settings that go with it, as the launch files do: with tpg the planner
@@ -45,9 +53,13 @@ struct RunResult
   std::vector<std::string> notes;
   /// Per vehicle: "agv_1 moving_s=.. waiting_s=.. idle_s=.. grants=.. denials=.. longest_wait_s=.. distance_m=.."
   std::vector<std::string> vehicles;
+  /// A lifelong run's rates (RunConfig::duration_s > 0). Its metrics then count every pallet delivered, and
+  /// complete says whether every order that arrived was done by the end.
+  std::optional<warehouse_model::LifelongMetrics> lifelong;
 };
 
-/// Runs the orders to completion (or until the monitor sees a deadlock, or max_time_s).
+/// Runs the orders to completion (or until the monitor sees a deadlock, or max_time_s); a lifelong run (duration_s >
+/// 0) for duration_s, taking config.arrivals as they come.
 /// @throws std::invalid_argument on invalid parameters
 RunResult runBatch(const map_processing::LaneGraph& graph, const mission_planner::MissionPlan& plan,
                    const RunConfig& config);

@@ -3,6 +3,7 @@
 /// for collisions, deadlocks, loading-order violations and lost or duplicated pallets.
 #include <mission_planner/mission.h>
 #include <warehouse_model/loading_order.h>
+#include <warehouse_model/stall_watch.h>
 
 #include <set>
 #include <string>
@@ -46,7 +47,7 @@ private:
   std::size_t deliveries_seen_ = 0;
   std::set<int> pallets_seen_;
   std::set<std::pair<std::size_t, std::size_t>> touching_;  ///< pairs overlapping at the last check
-  bool in_deadlock_ = false;
+  warehouse_model::StallWatch stall_;
   int collisions_ = 0, deadlocks_ = 0, order_violations_ = 0, lost_or_duplicated_ = 0;
   std::vector<std::string> report_;
 };
