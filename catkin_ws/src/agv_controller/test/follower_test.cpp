@@ -407,9 +407,15 @@ TEST(ControllerTest, InAFastSimulationOdometryLateInWallTimeIsNotLost)
   EXPECT_EQ(controller.failure().rfind("lost: no odometry", 0), 0u) << controller.failure();
 }
 
-/// A vehicle driving along 8 m of straight path is pushed 0.4 m sideways at 2 s (its odometry does not see it).
-/// Returns how far it drove (true distance) from the push until the estimate was right again.
-double drivenOnAWrongEstimate(const ControllerParams& params, FollowState* end, double* stood_s)
+struct Pushed
+{
+  double blind_m = 0.0;  ///< true distance driven from the push until the estimate was right again
+  double stood_s = 0.0;  ///< of that time, how long it stood
+};
+
+/// A vehicle driving along 8 m of straight path is pushed 0.4 m sideways at 2 s (its odometry does not see it); it
+/// must still reach the end of its path.
+Pushed drivenOnAWrongEstimate(const ControllerParams& params)
 {
   KinematicModel model(3, Pose2());
   Controller controller(params);
@@ -418,20 +424,19 @@ double drivenOnAWrongEstimate(const ControllerParams& params, FollowState* end, 
   controller.poseFix(0.0, model.fix(), model.fixCovariance());
   EXPECT_EQ(controller.followPath(0.0, {{0.0, 0.0}, {8.0, 0.0}}, std::nan(""), false), "");
   VelocityCommand cmd;
-  double blind = 0.0;
-  bool pushed = false, wrong = false;
-  *stood_s = 0.0;
+  Pushed pushed;
+  bool done_push = false, wrong = false;
   for (int i = 1; i * dt < 60.0 && controller.state() == FollowState::Following; ++i)
   {
     const double t = i * dt;
     const Pose2 before = model.truth;
     model.step(cmd, dt);
     if (wrong)
-      blind += std::hypot(model.truth.x - before.x, model.truth.y - before.y);
-    if (!pushed && t >= 2.0)
+      pushed.blind_m += std::hypot(model.truth.x - before.x, model.truth.y - before.y);
+    if (!done_push && t >= 2.0)
     {
       model.truth.y += 0.4;
-      pushed = wrong = true;
+      done_push = wrong = true;
     }
     controller.odometry(t, model.odom);
     if (i % 10 == 0 && controller.poseFix(t, model.fix(), model.fixCovariance()) == Ekf::FixResult::Relocalised)
@@ -439,40 +444,34 @@ double drivenOnAWrongEstimate(const ControllerParams& params, FollowState* end, 
     if (i % 2 == 0)
       cmd = controller.update(t, 2 * dt);
     if (wrong && cmd.v == 0.0 && cmd.w == 0.0)
-      *stood_s += dt;
+      pushed.stood_s += dt;
   }
-  *end = controller.state();
-  return blind;
+  EXPECT_EQ(controller.state(), FollowState::Done);
+  return pushed;
 }
 
 TEST(ControllerTest, APushedVehicleStandsUntilItIsRelocalised)
 {
   // Fixes at 5 Hz. With both rules, two outliers (0.4 s at 0.5 m/s) start the braking and the third re-localises
   // it; then it drives back onto the path and to its end.
-  ControllerParams p;
-  FollowState end;
-  double stood = 0.0;
-  const double blind = drivenOnAWrongEstimate(p, &end, &stood);
-  EXPECT_EQ(end, FollowState::Done);
-  EXPECT_LT(blind, 0.35);
+  ControllerParams both;
+  const Pushed with_both = drivenOnAWrongEstimate(both);
+  EXPECT_LT(with_both.blind_m, 0.35);
   // The hold alone: it stops and stands until the tenth outlier re-localises it.
-  ControllerParams hold_only = p;
+  ControllerParams hold_only = both;
   hold_only.fix_agree_count = 0;
-  double stood_hold = 0.0;
-  const double blind_hold = drivenOnAWrongEstimate(hold_only, &end, &stood_hold);
-  EXPECT_EQ(end, FollowState::Done);
-  EXPECT_LT(blind_hold, 0.6);
-  EXPECT_GT(stood_hold, 0.5);
+  const Pushed with_hold = drivenOnAWrongEstimate(hold_only);
+  EXPECT_LT(with_hold.blind_m, 0.6);
+  EXPECT_GT(with_hold.stood_s, 0.5);
   // Neither: ten refused fixes, 2 s, driven on the wrong estimate.
-  ControllerParams off = hold_only;
-  off.fix_doubt_hold = 0;
-  double stood_off = 0.0;
-  const double blind_off = drivenOnAWrongEstimate(off, &end, &stood_off);
-  EXPECT_EQ(end, FollowState::Done);
-  EXPECT_GT(blind_off, 0.8);
-  EXPECT_EQ(stood_off, 0.0);
-  std::cout << "[ figures  ] pushed 0.4 m, driven on the wrong estimate: " << blind << " m; " << blind_hold
-            << " m with the hold alone (stood " << stood_hold << " s); " << blind_off << " m with neither\n";
+  ControllerParams neither = hold_only;
+  neither.fix_doubt_hold = 0;
+  const Pushed with_neither = drivenOnAWrongEstimate(neither);
+  EXPECT_GT(with_neither.blind_m, 0.8);
+  EXPECT_EQ(with_neither.stood_s, 0.0);
+  std::cout << "[ figures  ] pushed 0.4 m, driven on the wrong estimate: " << with_both.blind_m << " m; "
+            << with_hold.blind_m << " m with the hold alone (stood " << with_hold.stood_s << " s); "
+            << with_neither.blind_m << " m with neither\n";
 }
 
 TEST(ControllerTest, FixAgreementAndHoldParamsAreChecked)
