@@ -67,6 +67,17 @@ MissionPlannerRos::MissionPlannerRos(ros::NodeHandle& nh, const ros::NodeHandle&
   submit_srv_ = nh.advertiseService("submit_order", &MissionPlannerRos::onSubmitOrder, this);
 }
 
+void MissionPlannerRos::noteAccepted(const std::string& source, const std::string& xml,
+                                     const std::vector<MissionId>& ids)
+{
+  warehouse_msgs::TruckOrder order;
+  order.source = source;
+  order.xml = xml;
+  accepted_.orders.push_back(order);
+  accepted_.first_mission.push_back(static_cast<std::uint32_t>(ids.empty() ? 0 : ids.front()));
+  accepted_.missions.push_back(static_cast<std::uint32_t>(ids.size()));
+}
+
 void MissionPlannerRos::takeKeptOrders()
 {
   for (const SubmittedOrder& kept : kept_)
@@ -82,12 +93,7 @@ void MissionPlannerRos::takeKeptOrders()
     {
       throw std::runtime_error(params_.accepted_orders_file + ": an order kept there is refused now: " + e.what());
     }
-    warehouse_msgs::TruckOrder order;
-    order.source = kept.source;
-    order.xml = kept.xml;
-    accepted_.orders.push_back(order);
-    accepted_.first_mission.push_back(static_cast<std::uint32_t>(ids.empty() ? 0 : ids.front()));
-    accepted_.missions.push_back(static_cast<std::uint32_t>(ids.size()));
+    noteAccepted(kept.source, kept.xml, ids);
   }
   if (!kept_.empty())
     ROS_WARN_STREAM("mission_planner: planned again the " << kept_.size() << " orders accepted while running before ("
@@ -112,8 +118,9 @@ warehouse_msgs::OrderResult MissionPlannerRos::submit(const warehouse_msgs::Truc
     // Kept before it counts: a planner started again after this plans it too.
     if (!params_.accepted_orders_file.empty())
       appendAcceptedOrder(params_.accepted_orders_file, {result.source, order.xml});
-    for (const MissionId id : planner_->addOrder(checked))
-      result.mission_ids.push_back(static_cast<std::uint32_t>(id));
+    const std::vector<MissionId> ids = planner_->addOrder(checked);
+    result.mission_ids.assign(ids.begin(), ids.end());
+    noteAccepted(result.source, order.xml, ids);
   }
   catch (const std::exception& e)  // OrderError names source and line; a file that cannot be written, itself
   {
@@ -122,11 +129,6 @@ warehouse_msgs::OrderResult MissionPlannerRos::submit(const warehouse_msgs::Truc
     return result;
   }
   result.accepted = true;
-  warehouse_msgs::TruckOrder accepted = order;
-  accepted.source = result.source;
-  accepted_.orders.push_back(accepted);
-  accepted_.first_mission.push_back(result.mission_ids.empty() ? 0 : result.mission_ids.front());
-  accepted_.missions.push_back(static_cast<std::uint32_t>(result.mission_ids.size()));
   accepted_.header.stamp = ros::Time::now();
   accepted_pub_.publish(accepted_);
   const Mission& first = planner_->book().plan().missions.at(result.mission_ids.front());
