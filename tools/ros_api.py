@@ -141,7 +141,7 @@ def parameters(package):
             if name in named:
                 continue
             named.add(name)
-            value, comment = field_default(headers, field)
+            value, comment = field_default([text] + headers, field)  # the struct next to its visitFields first
             out.append((name, value or "(none)", (comment or "set by the launch files").replace("|", "/")))
     return out
 

@@ -42,6 +42,11 @@ add_executable(${PROJECT_NAME}_node src/mission_planner_node.cpp src/mission_pla
 target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_conversion ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
 
+# Truck orders over time, submitted as a user would (lifelong runs through the ROS graph).
+add_executable(order_stream src/order_stream_node.cpp)
+target_link_libraries(order_stream ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(order_stream ${catkin_EXPORTED_TARGETS})
+
 foreach(tool assign_tool order_tool)
   add_executable(${tool} src/${tool}.cpp)
   target_link_libraries(${tool} ${PROJECT_NAME}_core ${Boost_LIBRARIES})
@@ -85,7 +90,7 @@ install(TARGETS ${PROJECT_NAME}_conversion ${PROJECT_NAME}_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 catkin_install_python(PROGRAMS scripts/submit_order DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(TARGETS ${PROJECT_NAME}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS ${PROJECT_NAME}_node order_stream RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS assign_tool order_tool RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS munkres_bench OPTIONAL RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})

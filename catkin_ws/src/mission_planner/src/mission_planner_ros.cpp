@@ -67,13 +67,13 @@ MissionPlannerRos::MissionPlannerRos(ros::NodeHandle& nh, const ros::NodeHandle&
   submit_srv_ = nh.advertiseService("submit_order", &MissionPlannerRos::onSubmitOrder, this);
 }
 
-void MissionPlannerRos::noteAccepted(const std::string& source, const std::string& xml,
-                                     const std::vector<MissionId>& ids)
+void MissionPlannerRos::noteAccepted(const SubmittedOrder& accepted, const std::vector<MissionId>& ids)
 {
   warehouse_msgs::TruckOrder order;
-  order.source = source;
-  order.xml = xml;
+  order.source = accepted.source;
+  order.xml = accepted.xml;
   accepted_.orders.push_back(order);
+  accepted_.accepted_s.push_back(accepted.accepted_s);
   accepted_.first_mission.push_back(static_cast<std::uint32_t>(ids.empty() ? 0 : ids.front()));
   accepted_.missions.push_back(static_cast<std::uint32_t>(ids.size()));
 }
@@ -93,7 +93,7 @@ void MissionPlannerRos::takeKeptOrders()
     {
       throw std::runtime_error(params_.accepted_orders_file + ": an order kept there is refused now: " + e.what());
     }
-    noteAccepted(kept.source, kept.xml, ids);
+    noteAccepted(kept, ids);
   }
   if (!kept_.empty())
     ROS_WARN_STREAM("mission_planner: planned again the " << kept_.size() << " orders accepted while running before ("
@@ -116,11 +116,12 @@ warehouse_msgs::OrderResult MissionPlannerRos::submit(const warehouse_msgs::Truc
   {
     const TruckOrder checked = planner_->checkOrder(order.xml, result.source);
     // Kept before it counts: a planner started again after this plans it too.
+    const SubmittedOrder accepted{result.source, order.xml, ros::Time::now().toSec()};
     if (!params_.accepted_orders_file.empty())
-      appendAcceptedOrder(params_.accepted_orders_file, {result.source, order.xml});
+      appendAcceptedOrder(params_.accepted_orders_file, accepted);
     const std::vector<MissionId> ids = planner_->addOrder(checked);
     result.mission_ids.assign(ids.begin(), ids.end());
-    noteAccepted(result.source, order.xml, ids);
+    noteAccepted(accepted, ids);
   }
   catch (const std::exception& e)  // OrderError names source and line; a file that cannot be written, itself
   {

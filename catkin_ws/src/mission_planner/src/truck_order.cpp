@@ -164,4 +164,27 @@ std::vector<TruckOrder> readScenario(const std::string& directory, int max_palle
   return orders;
 }
 
+std::string toXml(const TruckOrder& order)
+{
+  tinyxml2::XMLDocument doc;
+  doc.InsertEndChild(doc.NewDeclaration());
+  tinyxml2::XMLElement* root = doc.NewElement("truckOrder");
+  root->SetAttribute("truck", order.truck.c_str());
+  doc.InsertEndChild(root);
+  for (const TruckStop& stop : order.stops)
+  {
+    tinyxml2::XMLElement* element = root->InsertNewChildElement("stop");
+    element->SetAttribute("id", stop.id);
+    for (const PalletRequest& pallet : stop.pallets)
+    {
+      tinyxml2::XMLElement* request = element->InsertNewChildElement("pallet");
+      request->SetAttribute("type", pallet.type.c_str());
+      request->SetAttribute("quantity", pallet.quantity);
+    }
+  }
+  tinyxml2::XMLPrinter printer;
+  doc.Print(&printer);
+  return printer.CStr();
+}
+
 }  // namespace mission_planner

@@ -73,6 +73,36 @@ TEST(OrderStreamTest, ASeedGivesTheSameStreamAndAnotherAnother)
   EXPECT_TRUE(c.size() != a.size() || c.front().at != a.front().at);
 }
 
+TEST(OrderStreamTest, AnOrderAsTextParsesBackToItself)
+{
+  // The order_stream node sends its orders as order files' text, as a user would.
+  StreamParams params;
+  params.max_stops = 4;
+  for (const TimedOrder& timed : generateStream(vmac2011(), params))
+  {
+    const TruckOrder back = parseTruckOrder(toXml(timed.order), timed.order.file);
+    EXPECT_EQ(back.truck, timed.order.truck);
+    ASSERT_EQ(back.stops.size(), timed.order.stops.size());
+    for (std::size_t s = 0; s < back.stops.size(); ++s)
+    {
+      EXPECT_EQ(back.stops[s].id, timed.order.stops[s].id);
+      ASSERT_EQ(back.stops[s].pallets.size(), timed.order.stops[s].pallets.size());
+      for (std::size_t k = 0; k < back.stops[s].pallets.size(); ++k)
+      {
+        EXPECT_EQ(back.stops[s].pallets[k].type, timed.order.stops[s].pallets[k].type);
+        EXPECT_EQ(back.stops[s].pallets[k].quantity, timed.order.stops[s].pallets[k].quantity);
+      }
+    }
+  }
+  // Names that need escaping in XML stay what they were.
+  TruckOrder odd;
+  odd.truck = "Dock <3> & \"B\"";
+  odd.stops.push_back({1, {{"A&B", 2, 0}}, 0});
+  const TruckOrder back = parseTruckOrder(toXml(odd), "odd");
+  EXPECT_EQ(back.truck, odd.truck);
+  EXPECT_EQ(back.stops.at(0).pallets.at(0).type, "A&B");
+}
+
 TEST(OrderStreamTest, BadParamsAreNamed)
 {
   const auto refused = [](auto change, const std::string& field)

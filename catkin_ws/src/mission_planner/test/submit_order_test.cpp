@@ -186,7 +186,8 @@ TEST(AcceptedOrdersTest, RecordsComeBackAsWrittenAndACutLastOneIsLeftOut)
   std::remove(path.c_str());
   std::string warning;
   EXPECT_TRUE(readAcceptedOrders(path, &warning).empty());  // no file yet: none
-  const SubmittedOrder first{"late.xml", kTruck1Order}, second{"a client\nwith a newline", "order 3 4\n\n<x/>"};
+  const SubmittedOrder first{"late.xml", kTruck1Order, 117.25},
+    second{"a client\nwith a newline", "order 3 4\n\n<x/>", 1.0 / 3.0};
   appendAcceptedOrder(path, first);
   appendAcceptedOrder(path, second);
   std::vector<SubmittedOrder> read = readAcceptedOrders(path, &warning);
@@ -195,6 +196,8 @@ TEST(AcceptedOrdersTest, RecordsComeBackAsWrittenAndACutLastOneIsLeftOut)
   EXPECT_EQ(read[0].xml, first.xml);
   EXPECT_EQ(read[1].source, second.source);
   EXPECT_EQ(read[1].xml, second.xml);
+  EXPECT_EQ(read[0].accepted_s, first.accepted_s);
+  EXPECT_EQ(read[1].accepted_s, second.accepted_s);  // to the last bit
   EXPECT_TRUE(warning.empty());
   // Died while writing the third: the two before it stay.
   {
@@ -204,20 +207,32 @@ TEST(AcceptedOrdersTest, RecordsComeBackAsWrittenAndACutLastOneIsLeftOut)
   read = readAcceptedOrders(path, &warning);
   EXPECT_EQ(read.size(), 2u);
   EXPECT_NE(warning.find("cut short"), std::string::npos) << warning;
-  // Not a record at all: an error naming the file and the byte.
+  // A record without its time (as the first planners wrote them) reads with 0.
   {
     std::ofstream out(path, std::ios::trunc);
-    out << "hello\n";
+    out << "order 1 2\nabc\n";
   }
-  try
+  read = readAcceptedOrders(path, &warning);
+  ASSERT_EQ(read.size(), 1u);
+  EXPECT_EQ(read[0].xml, "bc");
+  EXPECT_EQ(read[0].accepted_s, 0.0);
+  // Not a record at all: an error naming the file and the byte.
+  for (const char* garbage : {"hello\n", "order 1 2 x\nabcd\n", "order -1 2\nabcd\n", "order 1 2 3 4\nabcd\n"})
   {
-    readAcceptedOrders(path, &warning);
-    ADD_FAILURE() << "read";
-  }
-  catch (const std::runtime_error& e)
-  {
-    EXPECT_NE(std::string(e.what()).find(path + ": not a record of accepted orders at byte 0"), std::string::npos)
-      << e.what();
+    {
+      std::ofstream out(path, std::ios::trunc);
+      out << garbage;
+    }
+    try
+    {
+      readAcceptedOrders(path, &warning);
+      ADD_FAILURE() << "read " << garbage;
+    }
+    catch (const std::runtime_error& e)
+    {
+      EXPECT_NE(std::string(e.what()).find(path + ": not a record of accepted orders at byte 0"), std::string::npos)
+        << e.what();
+    }
   }
   std::remove(path.c_str());
 }

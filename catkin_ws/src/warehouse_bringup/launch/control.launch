@@ -29,6 +29,11 @@
   <arg name="fleet_key_file" default="" doc="the GoTo fleet key file; empty: a local one, $ROS_HOME/goto_fleet.key,
        created if absent (goto_protocol/scripts/goto_key): give the path whenever the fleet runs elsewhere"/>
   <arg name="exit_when_done" default="true" doc="warehouse_status ends the launch once every pallet is delivered"/>
+  <arg name="stream" default="0" doc="a lifelong run: truck orders arriving at random, this many pallets per hour on
+       average (mission_planner's order_stream, submitted as a user would); 0: the order files only"/>
+  <arg name="duration" default="0" doc="with stream: the run's simulated s (orders arrive until then, and it ends then)"/>
+  <arg name="warmup" default="-1" doc="with stream: s left out of the rates at the start; -1: a sixth of the run"/>
+  <arg name="stream_seed" default="1"/>
   <arg name="use_sim_time" default="true" doc="both simulators publish /clock; a real fleet: false"/>
   <arg name="headless" default="true"/>
   <arg name="motion_file" default="" doc="how the vehicles move, measured (config/ode_motion.yaml, which make calibrate
@@ -49,6 +54,8 @@
     <arg name="report_name" value="$(arg map_name)_$(arg scenario)"/>
     <arg name="scenario" value="$(arg orders)"/>
     <arg name="exit_when_done" value="$(arg exit_when_done)"/>
+    <arg name="duration" value="$(arg duration)"/>
+    <arg name="warmup" value="$(arg warmup)"/>
   </include>
 
   <include file="$(find map_processing)/launch/map_processing.launch">
@@ -74,4 +81,12 @@
   </include>
   <!-- After the nodes' own defaults, so that it wins over them. -->
   <rosparam if="$(eval motion_file != '')" command="load" file="$(arg motion_file)"/>
+  <group if="$(eval float(stream) > 0)">
+    <!-- Required: a bad parameter (no duration) ends the launch with its reason. -->
+    <node pkg="mission_planner" type="order_stream" name="order_stream" output="screen" required="true">
+      <param name="pallets_per_hour" value="$(arg stream)"/>
+      <param name="duration_s" value="$(arg duration)"/>
+      <param name="seed" value="$(arg stream_seed)"/>
+    </node>
+  </group>
 </launch>

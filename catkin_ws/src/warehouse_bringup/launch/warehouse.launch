@@ -14,6 +14,11 @@
   <arg name="scenario" default="s1"/>
   <arg name="orders" default="$(find warehouse_bringup)/../../../orders/$(arg scenario)"/>
   <arg name="vehicles" default="0"/>
+  <arg name="stream" default="0" doc="a lifelong run: truck orders arriving at random, this many pallets per hour on
+       average, after the order files' (mission_planner's order_stream); 0: the order files only"/>
+  <arg name="duration" default="0" doc="with stream: the run's simulated s; it ends then, with its rates"/>
+  <arg name="warmup" default="-1" doc="with stream: s left out of the rates at the start; -1: a sixth of the run"/>
+  <arg name="stream_seed" default="1"/>
   <arg name="planner" default="munkres_sa"/>
   <arg name="supervisor" default="tpg" doc="tpg, or the paper's family: modified_banker, banker, lookahead"/>
   <!-- With tpg the planner weighs time, with the Banker family distances (the paper's); it dispatches idle
@@ -67,7 +72,8 @@
        control system, so it is listening when the others start: roslaunch starts nodes in order. -->
   <arg name="record_topics" default="/clock /rosout /warehouse_graph /map /lane_markers /assignments /mission_status
        /vehicle_states /pallet_events /collisions /sim_pallet_events /metrics /status_metrics /warehouse_status
-       /warehouse_status/markers /warehouse_status/missions"/>
+       /warehouse_status/markers /warehouse_status/missions /accepted_orders /order_results /lifelong_metrics
+       /status_lifelong"/>
   <node if="$(eval record and not record_scans)" pkg="rosbag" type="record" name="record"
         args="-o $(env PWD)/warehouse_$(arg map_name)_$(arg scenario) $(arg record_topics)"/>
   <node if="$(eval record and record_scans)" pkg="rosbag" type="record" name="record"
@@ -79,6 +85,10 @@
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="orders" value="$(arg orders)"/>
     <arg name="vehicles" value="$(arg vehicles)"/>
+    <arg name="stream" value="$(arg stream)"/>
+    <arg name="duration" value="$(arg duration)"/>
+    <arg name="warmup" value="$(arg warmup)"/>
+    <arg name="stream_seed" value="$(arg stream_seed)"/>
     <arg name="planner" value="$(arg planner)"/>
     <arg name="supervisor" value="$(arg supervisor)"/>
     <arg name="dispatch_busy" value="$(arg dispatch_busy)"/>
@@ -107,6 +117,8 @@
       <arg name="exit_when_done" value="$(arg exit_when_done)"/>
       <arg name="fleet_key_file" value="$(arg fleet_key_file)"/>
       <arg name="faults" value="$(arg faults)"/>
+      <arg name="duration" value="$(arg duration)"/>
+      <arg name="warmup" value="$(arg warmup)"/>
       <arg name="real_time_factor" value="$(arg des_real_time_factor)"/>
       <arg name="sync_timeout_s" value="$(arg des_sync_timeout_s)"/>
       <arg name="params" value="$(arg des_params)"/>

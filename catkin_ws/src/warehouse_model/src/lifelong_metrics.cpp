@@ -59,6 +59,45 @@ LifelongMetrics lifelongMetrics(const std::vector<OrderRecord>& orders, const st
   return m;
 }
 
+std::string settleLifelongWindow(double duration_s, double& warmup_s)
+{
+  if (!(duration_s >= 0.0) || !std::isfinite(duration_s))
+    return "duration_s: must be a finite number >= 0 (0: not a lifelong run)";
+  if (warmup_s < 0.0)
+    warmup_s = duration_s / 6.0;
+  if (duration_s > 0.0 && !(warmup_s < duration_s))
+    return "warmup_s: must be less than duration_s";
+  return "";
+}
+
+std::map<int, double> deliveredByLoadingOrder(const std::vector<Delivery>& deliveries,
+                                              const mission_planner::MissionPlan& plan, const std::set<int>& given_up)
+{
+  std::map<int, double> filled;
+  for (const Delivery& delivery : deliveries)
+  {
+    const auto groups = plan.groups.find(delivery.truck);
+    if (groups == plan.groups.end())
+      continue;
+    bool taken = false;
+    for (const mission_planner::LoadingGroup& group : groups->second)
+    {
+      for (mission_planner::MissionId id : group.missions)
+        if (!filled.count(id) && !given_up.count(id) && id >= 0 &&
+            static_cast<std::size_t>(id) < plan.missions.size() &&
+            plan.missions[static_cast<std::size_t>(id)].pallet_type == delivery.pallet_type)
+        {
+          filled[id] = delivery.time;
+          taken = true;
+          break;
+        }
+      if (taken)
+        break;
+    }
+  }
+  return filled;
+}
+
 std::string lifelongLine(const LifelongMetrics& m)
 {
   char line[320];

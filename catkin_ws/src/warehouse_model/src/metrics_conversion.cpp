@@ -20,4 +20,18 @@ warehouse_msgs::Metrics toMessage(const RunMetrics& m)
   return message;
 }
 
+warehouse_msgs::LifelongMetrics toMessage(const LifelongMetrics& m)
+{
+  warehouse_msgs::LifelongMetrics message;
+  message.warmup_s = m.warmup_s;
+  message.window_s = m.window_s;
+  message.throughput_per_h = m.throughput_per_h;
+  message.latency_mean_s = m.latency_mean_s;
+  message.latency_p95_s = m.latency_p95_s;
+  message.orders = static_cast<std::uint32_t>(m.orders);
+  message.orders_open = static_cast<std::uint32_t>(m.orders_open);
+  message.utilisation_pct = m.utilisation_pct;
+  return message;
+}
+
 }  // namespace warehouse_model

@@ -29,6 +29,45 @@ TEST(LifelongMetricsTest, RatesOfTheWindowAfterTheWarmUp)
             "orders_open=1 warmup_s=100 window_s=900");
 }
 
+TEST(LifelongMetricsTest, TheWindowOfARunAsItsParametersGiveIt)
+{
+  double warmup = -1.0;
+  EXPECT_EQ(settleLifelongWindow(600.0, warmup), "");
+  EXPECT_DOUBLE_EQ(warmup, 100.0);  // a sixth
+  warmup = 0.0;
+  EXPECT_EQ(settleLifelongWindow(0.0, warmup), "");  // not lifelong
+  warmup = 600.0;
+  EXPECT_EQ(settleLifelongWindow(600.0, warmup).rfind("warmup_s:", 0), 0u);
+  EXPECT_EQ(settleLifelongWindow(-1.0, warmup).rfind("duration_s:", 0), 0u);
+  EXPECT_EQ(settleLifelongWindow(std::nan(""), warmup).rfind("duration_s:", 0), 0u);
+}
+
+TEST(LifelongMetricsTest, DeliveriesFillTheMissionsInLoadingOrder)
+{
+  // Truck-1: an order of two groups (an A, then an A and a B), then a later order's A; Truck-2 a B given up.
+  mission_planner::MissionPlan plan;
+  plan.missions = {{0, "A", "Truck-1", 2, 0}, {1, "A", "Truck-1", 1, 1}, {2, "B", "Truck-1", 1, 1},
+                   {3, "A", "Truck-1", 1, 2}, {4, "B", "Truck-2", 1, 0}, {5, "B", "Truck-2", 1, 0}};
+  plan.groups["Truck-1"] = {{2, {0}}, {1, {1, 2}}, {1, {3}}};
+  plan.groups["Truck-2"] = {{1, {4, 5}}};
+  const auto delivery = [](const std::string& truck, const std::string& type, double time)
+  {
+    Delivery d;
+    d.truck = truck;
+    d.pallet_type = type;
+    d.time = time;
+    return d;
+  };
+  const std::map<int, double> filled = deliveredByLoadingOrder(
+    {delivery("Truck-1", "B", 10.0), delivery("Truck-1", "A", 20.0), delivery("Truck-1", "A", 30.0),
+     delivery("Truck-2", "B", 40.0), delivery("Truck-1", "A", 50.0), delivery("Truck-1", "A", 60.0),
+     delivery("Truck-3", "A", 70.0), delivery("Truck-1", "C", 80.0)},
+    plan, {4});
+  // The B fills its group's B (out of order, but it is that truck's one B), the As fill 0, 1 and 3 in turn, the
+  // fourth A and the C find nothing; Truck-2's B fills 5, its given-up 4 stays unfilled; Truck-3 ordered nothing.
+  EXPECT_EQ(filled, (std::map<int, double>{{0, 20.0}, {1, 30.0}, {2, 10.0}, {3, 50.0}, {5, 40.0}}));
+}
+
 TEST(LifelongMetricsTest, NearestRankP95AndNothingToMeasure)
 {
   std::vector<OrderRecord> orders;

@@ -37,5 +37,27 @@ TEST(MetricsConversionTest, EveryFigureOfTheRowAndTheLoadingSequences)
   EXPECT_FALSE(message.complete) << "the caller's";
 }
 
+TEST(MetricsConversionTest, EveryLifelongFigure)
+{
+  LifelongMetrics m;
+  m.warmup_s = 300.0;
+  m.window_s = 1500.0;
+  m.throughput_per_h = 61.5;
+  m.latency_mean_s = 410.25;
+  m.latency_p95_s = 900.5;
+  m.orders = 17;
+  m.orders_open = 3;
+  m.utilisation_pct = 72.5;
+  const warehouse_msgs::LifelongMetrics message = toMessage(m);
+  EXPECT_EQ(message.warmup_s, 300.0);
+  EXPECT_EQ(message.window_s, 1500.0);
+  EXPECT_EQ(message.throughput_per_h, 61.5);
+  EXPECT_EQ(message.latency_mean_s, 410.25);
+  EXPECT_EQ(message.latency_p95_s, 900.5);
+  EXPECT_EQ(message.orders, 17u);
+  EXPECT_EQ(message.orders_open, 3u);
+  EXPECT_EQ(message.utilisation_pct, 72.5);
+  EXPECT_FALSE(message.final);
+}
 }  // namespace
 }  // namespace warehouse_model

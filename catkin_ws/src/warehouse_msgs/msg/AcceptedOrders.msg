@@ -5,3 +5,4 @@ Header header
 TruckOrder[] orders
 uint32[] first_mission   # per order, the id of its first mission
 uint32[] missions        # per order, how many missions it added
+float64[] accepted_s     # per order, the planner's time (s) when it accepted it: its truck is announced then

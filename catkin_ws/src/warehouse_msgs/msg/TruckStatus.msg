@@ -9,3 +9,4 @@ uint32[] stops
 float64[] times          # s, when each was delivered
 string loading           # Table II notation, from the door (stop 1 first), '-' between stops
 uint32 order_violations
+TruckVisit[] visits      # the orders it loads one after another, in that order: those gone, the one loading, those waiting

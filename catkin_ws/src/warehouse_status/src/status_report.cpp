@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 namespace warehouse_status
@@ -29,7 +30,14 @@ std::string progressLine(const WarehouseState& state, double sim_advanced_s, dou
   char line[160];
   std::snprintf(line, sizeof line, "progress: %d/%d pallets delivered, sim %.1f s, real-time factor %s",
                 state.palletsDelivered(), state.palletsOrdered(), state.now(), factor);
-  return line;
+  std::string text = line;
+  if (const std::optional<warehouse_model::LifelongMetrics> lifelong = state.lifelongMetrics())
+  {
+    std::snprintf(line, sizeof line, ", %.1f pallets/h, %d of %d orders open", lifelong->throughput_per_h,
+                  lifelong->orders_open, lifelong->orders);
+    text += line;
+  }
+  return text;
 }
 
 std::string reportYaml(const WarehouseState& state)
@@ -54,6 +62,21 @@ std::string reportYaml(const WarehouseState& state)
   out << YAML::Key << "lb_tight_s" << YAML::Value << rounded(m.lb_tight_s, 1);
   out << YAML::Key << "complete" << YAML::Value << live.complete;
   out << YAML::EndMap;
+  if (const std::optional<warehouse_model::LifelongMetrics> lifelong = state.lifelongMetrics())
+  {
+    const warehouse_model::LifelongMetrics& l = *lifelong;
+    out << YAML::Key << "lifelong" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "warmup_s" << YAML::Value << rounded(l.warmup_s, 1);
+    out << YAML::Key << "window_s" << YAML::Value << rounded(l.window_s, 1);
+    out << YAML::Key << "throughput_per_h" << YAML::Value << rounded(l.throughput_per_h, 1);
+    // NaN (no order finished) as YAML's .nan
+    out << YAML::Key << "latency_mean_s" << YAML::Value << rounded(l.latency_mean_s, 1);
+    out << YAML::Key << "latency_p95_s" << YAML::Value << rounded(l.latency_p95_s, 1);
+    out << YAML::Key << "utilisation_pct" << YAML::Value << rounded(l.utilisation_pct, 1);
+    out << YAML::Key << "orders" << YAML::Value << l.orders;
+    out << YAML::Key << "orders_open" << YAML::Value << l.orders_open;
+    out << YAML::EndMap;
+  }
   out << YAML::Key << "trucks" << YAML::Value << YAML::BeginMap;
   for (const auto& [name, truck] : state.trucks())
   {
@@ -66,6 +89,21 @@ std::string reportYaml(const WarehouseState& state)
           << "type" << YAML::Value << pallet.pallet_type << YAML::Key << "stop" << YAML::Value << pallet.stop
           << YAML::Key << "time_s" << YAML::Value << rounded(pallet.time, 2) << YAML::Key << "vehicle" << YAML::Value
           << pallet.vehicle << YAML::EndMap;
+    out << YAML::EndSeq;
+    out << YAML::Key << "visits" << YAML::Value << YAML::BeginSeq;
+    const std::vector<VisitProgress> progress = state.visitProgress(truck);
+    for (std::size_t k = 0; k < truck.visits.size(); ++k)
+    {
+      out << YAML::Flow << YAML::BeginMap << YAML::Key << "order" << YAML::Value << truck.visits[k].source << YAML::Key
+          << "state" << YAML::Value << visitStateName(progress[k].state) << YAML::Key << "announced_s" << YAML::Value
+          << rounded(truck.visits[k].announced_s, 2) << YAML::Key << "pallets" << YAML::Value
+          << truck.visits[k].missions.size() << YAML::Key << "loaded" << YAML::Value << progress[k].loaded;
+      if (progress[k].undeliverable > 0)
+        out << YAML::Key << "undeliverable" << YAML::Value << progress[k].undeliverable;
+      if (progress[k].state == VisitState::Left)
+        out << YAML::Key << "left_s" << YAML::Value << rounded(progress[k].left_s, 2);
+      out << YAML::EndMap;
+    }
     out << YAML::EndSeq << YAML::EndMap;
   }
   out << YAML::EndMap;
@@ -95,9 +133,28 @@ std::string reportMarkdown(const WarehouseState& state)
                 m.time_s, m.pallets, live.pallets_ordered, m.idle_pct, m.waiting_pct, m.deadlocks, m.collisions,
                 m.order_violations, m.lb_s, m.lb_tight_s);
   out << row << "\n";
+  if (const std::optional<warehouse_model::LifelongMetrics> lifelong = state.lifelongMetrics())
+    out << "Lifelong: " << warehouse_model::lifelongLine(*lifelong) << "\n\n";
   out << "| truck | loading (from the door) |\n|---|---|\n";
   for (const auto& [truck, sequence] : m.loading)
     out << "| " << truck << " | " << sequence << " |\n";
+  out << "\n| truck | order | state | announced (s) | loaded | left (s) |\n|---|---|---|---|---|---|\n";
+  for (const auto& [name, truck] : state.trucks())
+  {
+    const std::vector<VisitProgress> progress = state.visitProgress(truck);
+    for (std::size_t k = 0; k < truck.visits.size(); ++k)
+    {
+      std::snprintf(row, sizeof row, " | %.1f | %d/%zu | ", truck.visits[k].announced_s, progress[k].loaded,
+                    truck.visits[k].missions.size());
+      out << "| " << name << " | " << truck.visits[k].source << " | " << visitStateName(progress[k].state) << row;
+      if (progress[k].state == VisitState::Left)
+      {
+        std::snprintf(row, sizeof row, "%.1f", progress[k].left_s);
+        out << row;
+      }
+      out << " |\n";
+    }
+  }
   return out.str();
 }
 

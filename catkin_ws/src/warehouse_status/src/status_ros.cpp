@@ -4,11 +4,14 @@
 #include <mission_planner/mission_conversion.h>
 #include <mission_planner/truck_order.h>
 #include <visualization_msgs/MarkerArray.h>
+#include <warehouse_model/lifelong_metrics.h>
 #include <warehouse_model/metrics_conversion.h>
 #include <warehouse_params/ros_source.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 
 #include "warehouse_status/status_markers.h"
@@ -25,6 +28,8 @@ StatusNodeParams loadStatusNodeParams(const ros::NodeHandle& private_nh)
   std::string invalid = s.validate();
   if (invalid.empty() && params.report_name.empty())
     invalid = "report_name: must not be empty";
+  if (invalid.empty())
+    invalid = warehouse_model::settleLifelongWindow(params.duration_s, params.warmup_s);
   if (!invalid.empty())
     throw std::invalid_argument(private_nh.getNamespace() + "/" + invalid);
   return params;
@@ -115,6 +120,19 @@ warehouse_msgs::WarehouseStatus toMessage(const WarehouseState& state, const ros
     const auto violation = violations.find(name);
     if (violation != violations.end())
       t.order_violations = static_cast<std::uint32_t>(violation->second);
+    const std::vector<VisitProgress> progress = state.visitProgress(truck);
+    for (std::size_t k = 0; k < truck.visits.size(); ++k)
+    {
+      warehouse_msgs::TruckVisit v;
+      v.source = truck.visits[k].source;
+      v.announced_s = truck.visits[k].announced_s;
+      v.pallets = static_cast<std::uint32_t>(truck.visits[k].missions.size());
+      v.state = static_cast<std::uint8_t>(progress[k].state);
+      v.left_s = progress[k].left_s;
+      v.loaded = static_cast<std::uint32_t>(progress[k].loaded);
+      v.undeliverable = static_cast<std::uint32_t>(progress[k].undeliverable);
+      t.visits.push_back(v);
+    }
     message.trucks.push_back(t);
   }
   const MissionProgress& progress = state.missionProgress();
@@ -148,6 +166,7 @@ StatusRos::StatusRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
     state_(params_.status.production_delay_s, params_.status.deadlock_timeout_s),
     nh_(nh)
 {
+  state_.setLifelong(params_.duration_s, params_.warmup_s);
   status_pub_ = nh.advertise<warehouse_msgs::WarehouseStatus>("warehouse_status", 1, true);
   // Not "metrics": warehousim's fleet node publishes the run's final figures there.
   metrics_pub_ = nh.advertise<warehouse_msgs::Metrics>("status_metrics", 1, true);
@@ -155,9 +174,12 @@ StatusRos::StatusRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
   if (!params_.scenario_dir.empty())
   {
     // Known from the start: a mission whose assignment we miss (joined late) still counts.
-    const mission_planner::MissionPlan plan =
-      mission_planner::makeMissions(mission_planner::readScenario(params_.scenario_dir));
-    warnIf(state_.applyPlan(plan.missions));
+    const std::vector<mission_planner::TruckOrder> orders = mission_planner::readScenario(params_.scenario_dir);
+    std::map<std::string, std::string> sources;  // each truck's first visit is named after its order file
+    for (const mission_planner::TruckOrder& order : orders)
+      sources[order.truck] = std::filesystem::path(order.file).filename().string();
+    const mission_planner::MissionPlan plan = mission_planner::makeMissions(orders);
+    warnIf(state_.applyPlan(plan.missions, sources));
     warehouse_msgs::MissionList list;
     list.header.stamp = ros::Time::now();
     for (const mission_planner::Mission& m : plan.missions)
@@ -175,6 +197,9 @@ StatusRos::StatusRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
   states_sub_ = nh.subscribe("vehicle_states", 256, &StatusRos::onVehicleStates, this);
   events_sub_ = nh.subscribe("pallet_events", 256, &StatusRos::onPalletEvent, this);
   collisions_sub_ = nh.subscribe("collisions", 64, &StatusRos::onCollision, this);
+  accepted_sub_ = nh.subscribe("accepted_orders", 1, &StatusRos::onAcceptedOrders, this);
+  if (state_.lifelong())
+    lifelong_pub_ = nh.advertise<warehouse_msgs::LifelongMetrics>("status_lifelong", 1, true);
   publish_timer_ = nh.createWallTimer(ros::WallDuration(params_.status.publish_period_s), &StatusRos::onPublish, this);
   if (params_.headless)
     progress_timer_ =
@@ -184,7 +209,7 @@ StatusRos::StatusRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
 StatusRos::~StatusRos()
 {
   // roslaunch may stop us right after the last delivery: the report must not be lost.
-  if (state_.allDone())
+  if (state_.runOver())
     report();
 }
 
@@ -283,13 +308,50 @@ void StatusRos::onCollision(const warehouse_msgs::CollisionEvent& message)
                                message.header.stamp.toSec()));
 }
 
+void StatusRos::onAcceptedOrders(const warehouse_msgs::AcceptedOrders& message)
+{
+  // The list grows; a planner started again publishes it whole again: the ones not yet seen are the new ones.
+  for (; accepted_orders_ < message.orders.size(); ++accepted_orders_)
+  {
+    const std::size_t k = accepted_orders_;
+    const warehouse_msgs::TruckOrder& order = message.orders[k];
+    TruckVisitView visit;
+    visit.source = order.source;
+    visit.announced_s = k < message.accepted_s.size() ? message.accepted_s[k] : message.header.stamp.toSec();
+    const std::uint32_t count = k < message.missions.size() ? message.missions[k] : 0;
+    const std::uint32_t first = k < message.first_mission.size() ? message.first_mission[k] : 0;
+    for (std::uint32_t m = 0; m < count; ++m)
+      visit.missions.push_back(static_cast<long>(first) + m);
+    std::string truck;
+    try
+    {
+      truck = mission_planner::parseTruckOrder(order.xml, order.source, std::numeric_limits<int>::max()).truck;
+    }
+    catch (const std::exception& e)  // the planner accepted it: a planner that parses otherwise
+    {
+      warnIf(std::string("accepted_orders: an order the planner accepted does not parse here, ignored: ") + e.what());
+      continue;
+    }
+    warnIf(state_.applyOrder(truck, visit));
+  }
+}
+
 void StatusRos::onPublish(const ros::WallTimerEvent&)
 {
   const ros::Time stamp = ros::Time::now();
+  state_.applyClock(stamp.toSec());
   status_pub_.publish(toMessage(state_, stamp));
   metrics_pub_.publish(toMessage(state_.metrics(), stamp));
   markers_pub_.publish(statusMarkers(state_, stamp));
-  if (!state_.allDone())
+  const std::optional<warehouse_model::LifelongMetrics> lifelong = state_.lifelongMetrics();
+  if (lifelong)
+  {
+    warehouse_msgs::LifelongMetrics figures = warehouse_model::toMessage(*lifelong);
+    figures.header.stamp = stamp;
+    figures.final = state_.runOver();
+    lifelong_pub_.publish(figures);
+  }
+  if (!state_.runOver())
     return;
   report();
   if (params_.exit_when_done && !exit_timer_.isValid())  // a moment for the last figures to reach listeners
@@ -315,6 +377,8 @@ void StatusRos::report()
     return;
   reported_ = row;
   std::printf("warehouse_status: %s\n", row.c_str());
+  if (const std::optional<warehouse_model::LifelongMetrics> lifelong = state_.lifelongMetrics())
+    std::printf("warehouse_status: %s\n", warehouse_model::lifelongLine(*lifelong).c_str());
   for (const auto& [truck, sequence] : live.run.loading)
     std::printf("warehouse_status: %s: %s\n", truck.c_str(), sequence.c_str());
   std::fflush(stdout);

@@ -74,6 +74,20 @@ const char* phaseName(MissionPhase phase)
   return "?";
 }
 
+const char* visitStateName(VisitState state)
+{
+  switch (state)
+  {
+    case VisitState::Waiting:
+      return "waiting";
+    case VisitState::Loading:
+      return "loading";
+    case VisitState::Left:
+      return "left";
+  }
+  return "?";
+}
+
 WarehouseState::WarehouseState(double production_delay_s, double deadlock_timeout_s) : stall_(deadlock_timeout_s)
 {
   timing_.production_delay_s = production_delay_s;
@@ -117,14 +131,124 @@ void WarehouseState::learnMission(const mission_planner::Mission& mission)
     trucks_[mission.truck].name = mission.truck;
 }
 
-std::string WarehouseState::applyPlan(const std::vector<mission_planner::Mission>& missions)
+std::string WarehouseState::applyPlan(const std::vector<mission_planner::Mission>& missions,
+                                      const std::map<std::string, std::string>& sources)
 {
   if (missions.empty())
     return reject("missions: an empty plan, ignored");
+  std::set<long> in_visits;
+  for (const auto& [name, truck] : trucks_)
+    for (const TruckVisitView& visit : truck.visits)
+      in_visits.insert(visit.missions.begin(), visit.missions.end());
+  std::map<std::string, TruckVisitView> first;
   for (const mission_planner::Mission& mission : missions)
+  {
     learnMission(mission);
+    if (in_visits.count(mission.id))
+      continue;
+    TruckVisitView& visit = first[mission.truck];
+    const auto source = sources.find(mission.truck);
+    visit.source = source != sources.end() ? source->second : "orders at start";
+    visit.missions.push_back(mission.id);
+  }
+  for (auto& [truck, visit] : first)
+  {
+    std::vector<TruckVisitView>& visits = trucks_[truck].visits;
+    visits.insert(visits.begin(), std::move(visit));  // the orders a run starts with load first
+  }
   ordered_ = std::max(ordered_, static_cast<int>(missions.size()));
   return "";
+}
+
+std::string WarehouseState::applyOrder(const std::string& truck, const TruckVisitView& visit)
+{
+  if (truck.empty() || visit.missions.empty())
+    return reject("accepted_orders: " + visit.source + ": no truck or no mission, ignored");
+  if (!std::isfinite(visit.announced_s))
+    return reject("accepted_orders: " + visit.source + ": no time it was accepted, ignored");
+  for (const auto& [name, view] : trucks_)
+    for (const TruckVisitView& known : view.visits)
+      for (long id : visit.missions)
+        if (std::find(known.missions.begin(), known.missions.end(), id) != known.missions.end())
+          return reject("accepted_orders: " + visit.source + ": " + missionName(id) + " is already in " + known.source +
+                        " (" + name + "), ignored");
+  TruckView& view = trucks_[truck];
+  view.name = truck;
+  view.visits.push_back(visit);
+  now_ = std::max(now_, visit.announced_s);
+  return "";
+}
+
+std::vector<VisitProgress> WarehouseState::visitProgress(const TruckView& truck) const
+{
+  std::vector<VisitProgress> progress;
+  bool earlier_open = false;
+  for (const TruckVisitView& visit : truck.visits)
+  {
+    VisitProgress p;
+    double last = 0.0;
+    bool all_settled = true;
+    for (long id : visit.missions)
+    {
+      const MissionPhase state = phase(id);
+      p.loaded += state == MissionPhase::Done;
+      p.undeliverable += state == MissionPhase::Undeliverable;
+      const auto at = settled_at_.find(id);
+      if (state == MissionPhase::Done || state == MissionPhase::Undeliverable)
+        last = std::max(last, at != settled_at_.end() ? at->second : now_);
+      else
+        all_settled = false;
+    }
+    if (all_settled)
+    {
+      p.state = VisitState::Left;
+      p.left_s = last;
+    }
+    else
+      p.state = earlier_open ? VisitState::Waiting : VisitState::Loading;
+    earlier_open = earlier_open || !all_settled;
+    progress.push_back(p);
+  }
+  return progress;
+}
+
+void WarehouseState::setLifelong(double duration_s, double warmup_s)
+{
+  duration_s_ = duration_s;
+  warmup_s_ = warmup_s;
+}
+
+bool WarehouseState::runOver() const
+{
+  return lifelong() ? std::max(now_, clock_) >= duration_s_ : allDone();
+}
+
+std::optional<warehouse_model::LifelongMetrics> WarehouseState::lifelongMetrics() const
+{
+  const double end = std::min(std::max(now_, clock_), duration_s_);
+  if (!lifelong() || !(end > warmup_s_) || vehicles_.empty())
+    return std::nullopt;
+  std::vector<warehouse_model::OrderRecord> orders;
+  for (const auto& [name, truck] : trucks_)
+    for (const TruckVisitView& visit : truck.visits)
+      orders.push_back({visit.announced_s, std::vector<int>(visit.missions.begin(), visit.missions.end())});
+  std::map<int, double> delivered;
+  for (const warehouse_model::Delivery& delivery : deliveries_)
+    if (delivery.time <= end)
+      delivered[delivery.pallet] = delivery.time;
+  // Each vehicle's idle seconds within the window, from its last reports at or before the window's ends.
+  const auto idleAt = [](const VehicleView& view, double t)
+  {
+    double idle = 0.0;
+    for (const VehicleSample& sample : view.samples)
+      if (sample.time <= t)
+        idle = sample.idle_s;
+    return idle;
+  };
+  double idle = 0.0;
+  for (const auto& [name, view] : vehicles_)
+    idle += idleAt(view, end) - idleAt(view, warmup_s_);
+  return warehouse_model::lifelongMetrics(orders, delivered, warmup_s_, end, idle, vehicles_.size());
 }
 
 std::string WarehouseState::applyMissionStatus(const MissionProgress& status, double time)
@@ -304,6 +428,7 @@ std::string WarehouseState::applyPalletEvent(const PalletReport& reported, doubl
       delivery.vehicle = static_cast<std::size_t>(std::distance(vehicles_.begin(), vehicle));
       delivery.time = time;
       deliveries_.push_back(delivery);
+      settled_at_[id] = time;
       if (vehicle != vehicles_.end())
         vehicle->second.pallet = -1;
       phases_[id] = MissionPhase::Done;
@@ -311,6 +436,7 @@ std::string WarehouseState::applyPalletEvent(const PalletReport& reported, doubl
     }
     case PalletKind::Undeliverable:
       phases_[id] = MissionPhase::Undeliverable;
+      settled_at_[id] = time;
       break;
     case PalletKind::Returned:
       if (vehicle != vehicles_.end() && vehicle->second.pallet == id)
@@ -431,7 +557,7 @@ LiveMetrics WarehouseState::metrics() const
   m.deadlocks = deadlocks_;
   for (const auto& [truck, count] : orderViolations())
     m.order_violations += count;
-  if (graph_ && !missions_.empty() && !vehicles_.empty())
+  if (graph_ && !missions_.empty() && !vehicles_.empty() && !lifelong())  // bounds on a makespan: none in lifelong
   {
     m.lb_s = warehouse_model::timeLowerBound(*graph_, plan(), timing_, vehicles_.size());
     // Depends on the order and the fleet only: computed once for each.

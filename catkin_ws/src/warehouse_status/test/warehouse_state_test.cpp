@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "test_warehouse.h"
 
 namespace warehouse_status
@@ -232,6 +234,81 @@ TEST(WarehouseStateTest, NoProgressWithMissionsLeftIsOneDeadlockPerEpisode)
   s.applyVehicleState(r, 301.0);
   EXPECT_EQ(s.metrics().run.deadlocks, 2);
   EXPECT_FALSE(s.metrics().complete);
+}
+
+TEST(WarehouseStateTest, TrucksComeLoadAndLeaveOneAfterAnother)
+{
+  // Truck-1's order of the run's start (missions 0, 1), then two orders accepted while running (2; 3 and 4).
+  WarehouseState s;
+  s.applyGraph(testGraph(), "test");
+  EXPECT_EQ(s.applyPlan(allPending().missions_pending, {{"Truck-1", "truck1.xml"}}), "");
+  EXPECT_EQ(s.applyOrder("Truck-1", {"late:1", 40.0, {2}}), "");
+  EXPECT_EQ(s.applyOrder("Truck-1", {"late:2", 50.0, {3, 4}}), "");
+  EXPECT_TRUE(mentions(s.applyOrder("Truck-1", {"late:3", 60.0, {4, 5}}), "mission 4 is already in late:2"));
+  EXPECT_TRUE(mentions(s.applyOrder("", {"late:4", 60.0, {6}}), "no truck"));
+  EXPECT_TRUE(mentions(s.applyOrder("Truck-1", {"late:5", 60.0, {}}), "no mission"));
+  EXPECT_TRUE(mentions(s.applyOrder("Truck-1", {"late:6", std::nan(""), {7}}), "no time"));
+  const TruckView& truck = s.trucks().at("Truck-1");
+  ASSERT_EQ(truck.visits.size(), 3u);
+  EXPECT_EQ(truck.visits[0].source, "truck1.xml");
+  EXPECT_EQ(truck.visits[0].announced_s, 0.0);
+  std::vector<VisitProgress> v = s.visitProgress(truck);
+  EXPECT_EQ(v[0].state, VisitState::Loading);
+  EXPECT_EQ(v[1].state, VisitState::Waiting);
+  EXPECT_EQ(v[2].state, VisitState::Waiting);
+
+  s.applyPalletEvent(pallet(PalletKind::Delivered, 0, "agv_1"), 70.0);
+  s.applyPalletEvent(pallet(PalletKind::Delivered, 1, "agv_1"), 90.0);
+  v = s.visitProgress(truck);
+  EXPECT_EQ(v[0].state, VisitState::Left);
+  EXPECT_EQ(v[0].left_s, 90.0);
+  EXPECT_EQ(v[0].loaded, 2);
+  EXPECT_EQ(v[1].state, VisitState::Loading);  // the next truck docks
+  EXPECT_EQ(v[2].state, VisitState::Waiting);
+  // Its one pallet given up: it leaves without it, and the third loads.
+  s.applyPalletEvent(pallet(PalletKind::Undeliverable, 2, ""), 95.0);
+  v = s.visitProgress(truck);
+  EXPECT_EQ(v[1].state, VisitState::Left);
+  EXPECT_EQ(v[1].undeliverable, 1);
+  EXPECT_EQ(v[1].left_s, 95.0);
+  EXPECT_EQ(v[2].state, VisitState::Loading);
+  // A plan seen again (a bag's missions, another status) adds no visit for missions in one already.
+  EXPECT_EQ(s.applyPlan(allPending().missions_pending), "");
+  EXPECT_EQ(s.trucks().at("Truck-1").visits.size(), 3u);
+}
+
+TEST(WarehouseStateTest, ALifelongRunEndsAtItsDurationWithItsRates)
+{
+  WarehouseState s;
+  s.setLifelong(1000.0, 100.0);
+  s.applyGraph(testGraph(), "test");
+  s.applyVehicleState(at("agv_1", 0, VehicleMode::Idle, 0.0, 0.0), 0.0);
+  EXPECT_FALSE(s.lifelongMetrics());  // the warm-up is not over
+  s.applyVehicleState(at("agv_1", 0, VehicleMode::Idle, 100.0, 0.0), 100.0);
+  s.applyMissionStatus(allPending(), 150.0);
+  s.applyOrder("Truck-1", {"stream:1", 150.0, {0, 1}});
+  s.applyPalletEvent(pallet(PalletKind::Delivered, 0, "agv_1"), 300.0);
+  s.applyPalletEvent(pallet(PalletKind::Delivered, 1, "agv_1"), 400.0);
+  MissionProgress done;
+  done.done = 2;
+  s.applyMissionStatus(done, 400.0);
+  EXPECT_TRUE(s.allDone());
+  EXPECT_FALSE(s.runOver());  // every order in so far is done, but more will come
+  s.applyVehicleState(at("agv_1", 0, VehicleMode::Idle, 250.0, 0.0), 550.0);  // idle 150 s of the 450
+  std::optional<warehouse_model::LifelongMetrics> l = s.lifelongMetrics();
+  ASSERT_TRUE(l);
+  EXPECT_DOUBLE_EQ(l->window_s, 450.0);
+  EXPECT_DOUBLE_EQ(l->throughput_per_h, 2 * 3600.0 / 450.0);
+  EXPECT_DOUBLE_EQ(l->latency_mean_s, 250.0);
+  EXPECT_EQ(l->orders, 1);
+  EXPECT_EQ(l->orders_open, 0);
+  EXPECT_DOUBLE_EQ(l->utilisation_pct, 100.0 * 300.0 / 450.0);
+  EXPECT_EQ(s.metrics().run.lb_s, 0.0);  // no makespan, no bound on it
+  s.applyVehicleState(at("agv_1", 0, VehicleMode::Idle, 850.0, 0.0), 990.0);
+  EXPECT_FALSE(s.runOver());
+  s.applyClock(1200.0);  // the simulator's clock is past the end: so is the run, even if no event came at its end
+  EXPECT_TRUE(s.runOver());
+  EXPECT_DOUBLE_EQ(s.lifelongMetrics()->window_s, 900.0);  // the window ends with the run
 }
 
 TEST(WarehouseStateTest, NothingKnownGivesEmptyFigures)

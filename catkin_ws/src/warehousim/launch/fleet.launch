@@ -14,6 +14,8 @@
        before it goes on without (a node that died, say)"/>
   <arg name="params" default="" doc="a parameter file loaded over config/default.yaml: config/ode_calibrated.yaml
        for vehicles that accelerate and slow in bends as the ODE runs do (make calibrate)"/>
+  <arg name="duration" default="0" doc="a lifelong run: it ends at this virtual s, with its rates on lifelong_metrics; 0: once the order is delivered"/>
+  <arg name="warmup" default="-1" doc="lifelong: s left out of the rates at the start; -1: a sixth of the run"/>
   <arg name="load_length" default="0" doc="m, the load a vehicle carries, centred along it (map_processing's load_length)"/>
   <arg name="load_width" default="0" doc="m, across the vehicle"/>
   <arg name="local_key" value="$(eval fleet_key_file == '' and key_dir == '')"/>
@@ -30,6 +32,8 @@
     <param name="faults" value="$(arg faults)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="sync_timeout_s" value="$(arg sync_timeout_s)"/>
+    <param name="duration_s" value="$(arg duration)"/>
+    <param name="warmup_s" value="$(arg warmup)"/>
     <param name="load_length" value="$(arg load_length)"/>
     <param name="load_width" value="$(arg load_width)"/>
     <param if="$(arg local_key)" name="fleet_key_file" command="$(find goto_protocol)/scripts/goto_key local"/>

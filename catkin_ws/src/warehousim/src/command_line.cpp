@@ -1,5 +1,7 @@
 #include "warehousim/command_line.h"
 
+#include <warehouse_model/lifelong_metrics.h>
+
 #include <algorithm>
 #include <boost/program_options.hpp>
 #include <sstream>
@@ -113,9 +115,7 @@ CommandLine parseCommandLine(int argc, const char* const argv[])
     const std::string invalid = line.stream.validate();
     if (!invalid.empty())
       throw std::invalid_argument("warehousim: --stream: " + invalid);
-    if (line.warmup_s < 0.0)
-      line.warmup_s = line.stream.duration_s / 6.0;
-    if (!(line.warmup_s < line.stream.duration_s))
+    if (!warehouse_model::settleLifelongWindow(line.stream.duration_s, line.warmup_s).empty())
       throw std::invalid_argument("warehousim: --warmup must be shorter than --duration");
     line.config.duration_s = line.stream.duration_s;
     line.config.warmup_s = line.warmup_s;

@@ -131,6 +131,8 @@ FleetNodeParams loadFleetNodeParams(const ros::NodeHandle& private_nh)
     invalid = "real_time_factor: must be a finite number >= 0 (0: as fast as it goes)";
   if (invalid.empty() && !(params.sync_timeout_s > 0.0))
     invalid = "sync_timeout_s: must be > 0";
+  if (invalid.empty())
+    invalid = warehouse_model::settleLifelongWindow(params.duration_s, params.warmup_s);
   if (invalid.empty() && params.fleet_key_file.empty() == params.key_dir.empty())
     invalid = params.key_dir.empty() ? "fleet_key_file: required (the GoTo fleet key the scheduler holds), or key_dir"
                                      : "fleet_key_file: give fleet_key_file or key_dir, not both";
@@ -146,6 +148,14 @@ FleetRos::FleetRos(ros::NodeHandle& nh, const ros::NodeHandle& private_nh)
 {
   orders_ = mission_planner::makeMissions(mission_planner::readScenario(params_.scenario_dir));
   metrics_pub_ = nh.advertise<warehouse_msgs::Metrics>("metrics", 1, true);
+  if (params_.duration_s > 0.0)
+    lifelong_pub_ = nh.advertise<warehouse_msgs::LifelongMetrics>("lifelong_metrics", 1, true);
+  for (const auto& [truck, groups] : orders_.groups)  // each order file: one order, there at the start
+  {
+    warehouse_model::OrderRecord& record = order_records_.emplace_back();
+    for (const mission_planner::LoadingGroup& group : groups)
+      record.missions.insert(record.missions.end(), group.missions.begin(), group.missions.end());
+  }
   // Virtual time is the ROS time of the whole graph (use_sim_time), so the scheduler's figures are in it too.
   clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 16);
   graph_sub_ = nh.subscribe("warehouse_graph", 1, &FleetRos::onGraph, this);
@@ -176,6 +186,9 @@ void FleetRos::onAcceptedOrders(const warehouse_msgs::AcceptedOrders& message)
                        << order.source << " from " << message.first_mission[accepted_orders_] << ", this monitor from "
                        << ids.front() << ": do both read the same order files?");
     ROS_INFO_STREAM("warehousim: " << ids.size() << " more pallets ordered (" << order.source << ")");
+    const double arrived = accepted_orders_ < message.accepted_s.size() ? message.accepted_s[accepted_orders_]
+                                                                        : message.header.stamp.toSec();
+    order_records_.push_back({arrived, std::vector<int>(ids.begin(), ids.end())});
   }
   if (monitor_)
     monitor_->extend(orders_);
@@ -519,7 +532,16 @@ void FleetRos::advance(double wall)
     const bool ordered_all =
       world_->deliveries().size() + last_status_.undeliverable_ids.size() >= orders_.missions.size();
     monitor_->check(*world_, !ordered_all);
-    if (ordered_all)
+    const bool lifelong = params_.duration_s > 0.0;
+    if (lifelong && idle_at_warmup_ < 0.0 && world_->now() >= params_.warmup_s)
+    {
+      idle_at_warmup_ = 0.0;
+      for (const warehouse_msgs::VehicleState& state : last_states_.vehicles)
+        idle_at_warmup_ += state.idle_s;
+    }
+    if (lifelong && world_->now() >= params_.duration_s)
+      over_ = "the run's duration reached";
+    else if (!lifelong && ordered_all)
       over_ = last_status_.undeliverable_ids.empty() ? "every pallet delivered" : "every pallet delivered or reported";
     else if (monitor_->deadlocks() > 0)
       over_ = "deadlock";
@@ -530,10 +552,31 @@ void FleetRos::advance(double wall)
   }
 }
 
+void FleetRos::finishLifelong()
+{
+  // Which order each pallet filled, counted at the trucks as the monitor counts them (not from the control side).
+  const std::set<int> given_up(last_status_.undeliverable_ids.begin(), last_status_.undeliverable_ids.end());
+  const std::map<int, double> delivered =
+    warehouse_model::deliveredByLoadingOrder(world_->deliveries(), orders_, given_up);
+  double idle = 0.0;
+  for (const warehouse_msgs::VehicleState& state : last_states_.vehicles)
+    idle += state.idle_s;
+  const warehouse_model::LifelongMetrics figures =
+    warehouse_model::lifelongMetrics(order_records_, delivered, params_.warmup_s, world_->now(),
+                                     idle - std::max(idle_at_warmup_, 0.0), world_->vehicleCount());
+  std::printf("%s\n", warehouse_model::lifelongLine(figures).c_str());
+  warehouse_msgs::LifelongMetrics message = warehouse_model::toMessage(figures);
+  message.header.stamp = ros::Time::now();
+  message.final = true;
+  lifelong_pub_.publish(message);
+}
+
 void FleetRos::finish(const std::string& why)
 {
   done_ = true;
-  monitor_->finish(*world_);
+  const bool lifelong = params_.duration_s > 0.0;
+  if (!lifelong)
+    monitor_->finish(*world_);  // a lifelong run ends with orders under way: they are in its orders_open
   warehouse_model::RunMetrics m;
   m.time_s = world_->deliveries().empty() ? world_->now() : world_->deliveries().back().time;
   m.pallets = static_cast<int>(world_->deliveries().size());
@@ -550,9 +593,12 @@ void FleetRos::finish(const std::string& why)
   m.collisions = monitor_->collisions();
   m.order_violations = monitor_->orderViolations();
   m.lost_or_duplicated = monitor_->lostOrDuplicated();
-  m.lb_s = warehouse_model::timeLowerBound(*graph_, orders_, params_.sim.timing(), world_->vehicleCount());
-  m.lb_tight_s =
-    warehouse_model::tightTimeLowerBound(*graph_, orders_, params_.sim.timing(), world_->vehicleCount()).value();
+  if (!lifelong)  // bounds on a makespan: a lifelong run has none
+  {
+    m.lb_s = warehouse_model::timeLowerBound(*graph_, orders_, params_.sim.timing(), world_->vehicleCount());
+    m.lb_tight_s =
+      warehouse_model::tightTimeLowerBound(*graph_, orders_, params_.sim.timing(), world_->vehicleCount()).value();
+  }
   m.loading = warehouse_model::loadingSequences(world_->deliveries(), orders_);
   for (const std::string& line : monitor_->report())
     ROS_ERROR_STREAM("warehousim: " << line);
@@ -565,6 +611,8 @@ void FleetRos::finish(const std::string& why)
   std::printf("%s\n", warehouse_model::metricsLine(m).c_str());
   for (const auto& [truck, sequence] : m.loading)
     std::printf("%s: %s\n", truck.c_str(), sequence.c_str());
+  if (lifelong)
+    finishLifelong();
   std::fflush(stdout);
 
   warehouse_msgs::Metrics metrics = warehouse_model::toMessage(m);

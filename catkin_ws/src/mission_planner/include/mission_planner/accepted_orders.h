@@ -1,7 +1,8 @@
 #pragma once
 /// The truck orders a planner accepted while running, kept in a file so that a planner started again mid-run (it
 /// restarts from the order files) plans them too, numbered as before. One record per order, appended and flushed
-/// as it is accepted: "order <source bytes> <xml bytes>\n", the source, the XML, "\n". Any text fits.
+/// as it is accepted: "order <source bytes> <xml bytes> <accepted s>\n", the source, the XML, "\n". Any text fits.
+/// (A record without the time, as the first planners wrote them, reads with accepted_s 0.)
 #include <string>
 #include <vector>
 
@@ -9,8 +10,9 @@ namespace mission_planner
 {
 struct SubmittedOrder
 {
-  std::string source;  ///< names the order in errors: a file name, or who sent it
-  std::string xml;     ///< an order file's text
+  std::string source;       ///< names the order in errors: a file name, or who sent it
+  std::string xml;          ///< an order file's text
+  double accepted_s = 0.0;  ///< when the planner accepted it (its truck's announcement, for the order's latency)
 };
 
 /// Appends one record to path (created if missing). @throws std::runtime_error naming the file.

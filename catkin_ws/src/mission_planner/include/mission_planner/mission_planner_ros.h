@@ -94,7 +94,7 @@ private:
   /// The orders kept by a planner before this one, planned again in the same order (the same mission ids).
   void takeKeptOrders();
   /// An order accepted (now or by a planner before this one) into accepted_, not yet published.
-  void noteAccepted(const std::string& source, const std::string& xml, const std::vector<MissionId>& ids);
+  void noteAccepted(const SubmittedOrder& accepted, const std::vector<MissionId>& ids);
 
   PlannerNodeParams params_;
   ros::NodeHandle nh_;

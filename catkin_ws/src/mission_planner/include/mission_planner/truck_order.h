@@ -49,6 +49,10 @@ struct TruckOrder
 TruckOrder parseTruckOrder(const std::string& xml, const std::string& file,
                            int max_pallets_per_order = kDefaultMaxPalletsPerOrder);
 
+/// The order as an order file's text (tinyxml2 escapes the names), for sending it as a file would be:
+/// parseTruckOrder(toXml(order), ...) gives back its truck and stops.
+std::string toXml(const TruckOrder& order);
+
 /// Reads every *.xml file of a scenario directory, in file-name order.
 /// @throws OrderError on any file's error, an empty or unreadable directory, or two files for one truck.
 std::vector<TruckOrder> readScenario(const std::string& directory,

@@ -2,6 +2,7 @@
 /// The thin node: the other modules' messages into WarehouseState; status, live metrics and
 /// markers out; the headless progress line; the report at completion.
 #include <ros/ros.h>
+#include <warehouse_msgs/AcceptedOrders.h>
 #include <warehouse_msgs/AssignmentArray.h>
 #include <warehouse_msgs/CollisionEvent.h>
 #include <warehouse_msgs/Metrics.h>
@@ -28,6 +29,10 @@ struct StatusNodeParams
   /// The truck orders (as mission_planner and warehousim read them); published latched on
   /// warehouse_status/missions. Empty: the missions come from that topic (another instance, a bag).
   std::string scenario_dir;
+  /// A lifelong run (truck orders keep arriving, e.g. from order_stream): it ends at this simulated time, not when
+  /// the orders in so far are done, with its rates (LifelongMetrics on status_lifelong). 0: a run of one order.
+  double duration_s = 0.0;
+  double warmup_s = -1.0;  ///< s left out of the rates at the start; < 0: a sixth of duration_s
 };
 
 /// Every parameter of the node once (StatusParams's by theirs).
@@ -39,6 +44,8 @@ void visitFields(P& p, Visit&& visit)
   visit("exit_when_done", p.exit_when_done);
   visit("report_name", p.report_name);
   visit("scenario_dir", p.scenario_dir);
+  visit("duration_s", p.duration_s);
+  visit("warmup_s", p.warmup_s);
 }
 
 /// Reads ~ parameters, strictly (warehouse_params). @throws std::invalid_argument naming the parameter.
@@ -62,14 +69,17 @@ private:
   void onVehicleStates(const warehouse_msgs::VehicleStateArray& message);
   void onPalletEvent(const warehouse_msgs::PalletEvent& message);
   void onCollision(const warehouse_msgs::CollisionEvent& message);
+  void onAcceptedOrders(const warehouse_msgs::AcceptedOrders& message);
   void onPublish(const ros::WallTimerEvent&);
   void onProgress(const ros::WallTimerEvent&);
   void report();
 
   StatusNodeParams params_;
   WarehouseState state_;
-  ros::Publisher status_pub_, metrics_pub_, markers_pub_, missions_pub_;
-  ros::Subscriber missions_sub_, graph_sub_, assignments_sub_, status_sub_, states_sub_, events_sub_, collisions_sub_;
+  ros::Publisher status_pub_, metrics_pub_, markers_pub_, missions_pub_, lifelong_pub_;
+  ros::Subscriber missions_sub_, graph_sub_, assignments_sub_, status_sub_, states_sub_, events_sub_, collisions_sub_,
+    accepted_sub_;
+  std::size_t accepted_orders_ = 0;  ///< of the planner's accepted_orders, how many are in the state
   ros::NodeHandle nh_;
   ros::WallTimer publish_timer_, progress_timer_, exit_timer_;
   double progress_sim_ = 0.0;

@@ -3,12 +3,15 @@
 /// status"), and the live Table III figures with the simulators' definitions (warehouse_model/run_metrics.h).
 #include <map_processing/lane_graph.h>
 #include <mission_planner/mission.h>
+#include <warehouse_model/lifelong_metrics.h>
 #include <warehouse_model/run_metrics.h>
 #include <warehouse_model/stall_watch.h>
 #include <warehouse_model/timing_model.h>
 
+#include <algorithm>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -60,11 +63,35 @@ struct LoadedPallet
   std::string vehicle;
 };
 
+/// One truck order at its truck's place: a truck announced when the order is accepted (the orders a run starts
+/// with at 0), loading once the orders before it there are in, gone when its last pallet is in or given up.
+struct TruckVisitView
+{
+  std::string source;  ///< the order's file name, or who sent it
+  double announced_s = 0.0;
+  std::vector<long> missions;
+};
+
+enum class VisitState
+{
+  Waiting,  ///< behind another truck at the same place
+  Loading,
+  Left
+};
+
+struct VisitProgress
+{
+  VisitState state = VisitState::Waiting;
+  double left_s = -1.0;  ///< when its last pallet was loaded or given up
+  int loaded = 0, undeliverable = 0;
+};
+
 struct TruckView
 {
   std::string name;
   map_processing::NodeId node = 0;
-  std::vector<LoadedPallet> loaded;  ///< in loading order
+  std::vector<LoadedPallet> loaded;    ///< in loading order
+  std::vector<TruckVisitView> visits;  ///< in the order they load
 };
 
 /// Table III as warehouse_model defines it, plus what a live run knows.
@@ -85,8 +112,12 @@ public:
   /// Every apply returns an empty string if the event was taken, else a warning saying why it was
   /// ignored (out of order: older than the last for that entity; duplicate; unknown). Never throws.
   std::string applyGraph(const map_processing::LaneGraph& graph, const std::string& map_name);
-  /// Every mission of the truck orders, known before the planner assigns any.
-  std::string applyPlan(const std::vector<mission_planner::Mission>& missions);
+  /// Every mission of the truck orders, known before the planner assigns any. Each truck's missions not yet in a
+  /// visit become its first, announced at 0 and named sources[truck] ("orders at start" if not given).
+  std::string applyPlan(const std::vector<mission_planner::Mission>& missions,
+                        const std::map<std::string, std::string>& sources = {});
+  /// A truck order accepted while running (the planner's accepted_orders): the next visit at its truck.
+  std::string applyOrder(const std::string& truck, const TruckVisitView& visit);
   std::string applyAssignment(const AssignmentReport& assignment, double time);
   std::string applyMissionStatus(const MissionProgress& status, double time);
   std::string applyVehicleState(const VehicleReport& report, double time);
@@ -113,6 +144,19 @@ public:
   /// Table III now: time_s is the last delivery (the latest event if none), and the vehicles'
   /// figures are their last reports at or before it.
   LiveMetrics metrics() const;
+  /// Each of a truck's visits, as far as its missions have come (in visits' order).
+  std::vector<VisitProgress> visitProgress(const TruckView& truck) const;
+  /// A lifelong run (orders keep arriving): it is over at duration_s of simulated time, not when the orders in so
+  /// far are done, and its rates leave out the first warmup_s. duration_s 0: a run of one order (the default).
+  void setLifelong(double duration_s, double warmup_s);
+  bool lifelong() const { return duration_s_ > 0.0; }
+  /// The clock's time (the simulator's), for a lifelong run's end when no event comes at it.
+  void applyClock(double time) { clock_ = std::max(clock_, time); }
+  /// The run is over: its duration reached (lifelong), or every mission settled (allDone).
+  bool runOver() const;
+  /// The lifelong figures now (warehouse_model::lifelongMetrics over the visits): std::nullopt before the warm-up
+  /// is over or when the run is not lifelong.
+  std::optional<warehouse_model::LifelongMetrics> lifelongMetrics() const;
   /// Per truck, Table II's notation (warehouse_model::loadingSequences).
   std::map<std::string, std::string> loadingSequences() const;
   /// Per truck, deliveries out of its loading order (warehouse_model::LoadingOrder, as the monitors check it) so far.
@@ -149,6 +193,9 @@ private:
   /// timeout, no vehicle reached a node or moved and no pallet changed hands.
   double last_activity_ = 0.0;
   warehouse_model::StallWatch stall_;
+  std::map<long, double> settled_at_;  ///< per mission, when it was delivered or reported undeliverable
+  double duration_s_ = 0.0, warmup_s_ = 0.0;
+  double clock_ = 0.0;
   int deadlocks_ = 0;
   void checkDeadlock(double time);
   int rejected_ = 0;
@@ -159,5 +206,6 @@ private:
 
 const char* modeName(VehicleMode mode);
 const char* phaseName(MissionPhase phase);
+const char* visitStateName(VisitState state);
 
 }  // namespace warehouse_status

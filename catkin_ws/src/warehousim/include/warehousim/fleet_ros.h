@@ -11,6 +11,7 @@
 /// caused them and the run takes the same decisions as the batch run for the same seed.
 #include <goto_protocol/client.h>
 #include <ros/ros.h>
+#include <warehouse_model/lifelong_metrics.h>
 #include <warehouse_model/run_metrics.h>
 #include <warehouse_msgs/AcceptedOrders.h>
 #include <warehouse_msgs/MissionStatus.h>
@@ -51,6 +52,10 @@ struct FleetNodeParams
   /// virtual s per wall s at most, to watch a run (rviz, a screenshot); 0: as fast as the lock-step goes. Only
   /// when time advances changes, not what happens: the run's figures are the same.
   double real_time_factor = 0.0;
+  /// A lifelong run (truck orders keep arriving, e.g. from order_stream): it ends at this virtual time, not when the
+  /// orders in so far are delivered, with its rates on lifelong_metrics. 0: a run of one order.
+  double duration_s = 0.0;
+  double warmup_s = -1.0;  ///< virtual s left out of the rates at the start; < 0: a sixth of duration_s
   SimParams sim;
 };
 
@@ -69,6 +74,8 @@ void visitFields(P& p, Visit&& visit)
   visit("max_time_s", p.max_time_s);
   visit("exit_when_done", p.exit_when_done);
   visit("real_time_factor", p.real_time_factor);
+  visit("duration_s", p.duration_s);
+  visit("warmup_s", p.warmup_s);
   visitFields(p.sim, visit);
 }
 
@@ -121,11 +128,16 @@ private:
   /// Steps (a bounded number) until something happens or the run is over.
   void advance(double wall);
   void finish(const std::string& why);
+  /// A lifelong run's figures at its end: printed and published on lifelong_metrics.
+  void finishLifelong();
 
   FleetNodeParams params_;
   ros::NodeHandle nh_;
   mission_planner::MissionPlan orders_;
   std::size_t accepted_orders_ = 0;  ///< of the planner's accepted_orders, those in orders_
+  /// Every order with its arrival (those of the files at 0, accepted ones when the planner accepted them).
+  std::vector<warehouse_model::OrderRecord> order_records_;
+  double idle_at_warmup_ = -1.0;  ///< the fleet's idle s (the scheduler's) when the warm-up ended; -1: not yet
   std::unique_ptr<map_processing::LaneGraph> graph_;
   std::unique_ptr<SimWorld> world_;
   std::unique_ptr<Monitor> monitor_;
@@ -151,7 +163,7 @@ private:
   std::string over_;                         ///< why the run is over, once it is (finished when the outbox is sent)
   bool done_ = false;
   ros::Subscriber graph_sub_, states_sub_, status_sub_, accepted_sub_;
-  ros::Publisher metrics_pub_, clock_pub_;
+  ros::Publisher metrics_pub_, clock_pub_, lifelong_pub_;
   ros::WallTimer tick_, exit_timer_;
 };
 
