@@ -34,6 +34,7 @@ add_library(${PROJECT_NAME}_core
   src/mid_reader.cpp
   src/mif_lexer.cpp
   src/mif_reader.cpp
+  src/movingai.cpp
   src/network_cleanup.cpp
   src/open_area_roadmap.cpp
   src/polyline_simplify.cpp
@@ -79,6 +80,7 @@ if(CATKIN_ENABLE_TESTING)
     test/load_footprint_test.cpp
     test/map_test.cpp
     test/mif_reader_test.cpp
+    test/movingai_test.cpp
     test/node_params_test.cpp
     test/open_area_roadmap_test.cpp
     test/two_lane_aisles_test.cpp

@@ -53,6 +53,7 @@ if(CATKIN_ENABLE_TESTING)
     test/lifelong_test.cpp
     test/command_line_test.cpp
     test/lock_step_test.cpp
+    test/mapd_test.cpp
     test/lower_bound_test.cpp
     test/sim_params_test.cpp
     test/sim_world_test.cpp

@@ -4,12 +4,14 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include "map_processing/floorplan_reader.h"
 #include "map_processing/graph_export.h"
 #include "map_processing/lane_builder.h"
 #include "map_processing/map_render.h"
 #include "map_processing/mif_reader.h"
+#include "map_processing/movingai.h"
 #include "map_processing/parse_error.h"
 #include "map_processing/well_formed.h"
 
@@ -54,13 +56,45 @@ void printCosts(const LaneGraph& graph, const std::string& truck_name)
   }
 }
 
+std::string readText(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw std::runtime_error(path + ": cannot open");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// --movingai: the grid map (and its task marks) as a floorplan STEM.mif/.mid; returns STEM.mif.
+std::string importMovingAi(const std::string& map_file, const std::string& pd_file, double cell_m,
+                           const std::string& stem)
+{
+  const GridMap grid = readMovingAiMap(readText(map_file), map_file);
+  const std::vector<std::string> marks =
+    pd_file.empty() ? defaultTaskMarks(grid) : readTaskMarks(readText(pd_file), pd_file, grid);
+  const GridFloorplan plan = gridFloorplan(grid, marks, cell_m);
+  writeFile(stem + ".mif", [&](std::ostream& out) { out << plan.mif; });
+  writeFile(stem + ".mid", [&](std::ostream& out) { out << plan.mid; });
+  std::cout << "movingai: " << map_file << ": " << grid.width << " x " << grid.height << " cells of " << cell_m
+            << " m: " << plan.loading << " pickup (Loading-P*), " << plan.unloading << " delivery (D*), " << plan.docks
+            << " endpoint (Dock-*) cells";
+  if (plan.both_split > 0)
+    std::cout << "; " << plan.both_split << " pickup-and-delivery cells split between the two";
+  if (plan.cells_left_out > 0)
+    std::cout << "; " << plan.cells_left_out << " marked cells on no lane left out";
+  std::cout << " -> " << stem << ".mif/.mid\n";
+  return stem + ".mif";
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
 {
   GraphParams params;
   FloorplanLimits limits;
-  std::string map, yaml, dot, png, objects, costs;
+  std::string map, yaml, dot, png, objects, costs, movingai, pd, out;
+  double cell_m = 1.5;
   bool single_lane = false, roadmaps = false;
   po::options_description options("map_tool MAP.mif [--yaml OUT] [--dot OUT] [--png OUT] | --objects FILE.mif");
   options.add_options()("help,h", "this help")("map", po::value(&map), "floorplan (.mif with its .mid)")(
@@ -77,7 +111,12 @@ int main(int argc, char** argv)
     "the paper's network: one two-way lane per aisle, however wide, no roadmap in open areas")(
     "roadmaps", po::bool_switch(&roadmaps), "open areas as lattices of lanes (open_area_roadmaps)")(
     "max-room-size", po::value(&limits.max_room_size_m)->default_value(limits.max_room_size_m),
-    "largest width or height of the Rooms (m)");
+    "largest width or height of the Rooms (m)")("movingai", po::value(&movingai),
+                                                "a MovingAI grid map (.map) to import as a floorplan (with --out)")(
+    "pd", po::value(&pd),
+    "with --movingai: pibt2's task marks (.map.pd: p pickup, d delivery, s both, e endpoint, a all)")(
+    "cell", po::value(&cell_m)->default_value(cell_m), "with --movingai: m per grid cell")(
+    "out", po::value(&out), "with --movingai: the floorplan to write, OUT.mif and OUT.mid");
   po::positional_options_description positional;
   positional.add("map", 1);
   try
@@ -95,6 +134,14 @@ int main(int argc, char** argv)
       std::cout << describeObjects(readMif(objects));
       return 0;
     }
+    if (!movingai.empty())
+    {
+      if (out.empty() || !map.empty())
+        throw std::invalid_argument("--movingai takes --out STEM (the floorplan to write) and no MAP.mif");
+      map = importMovingAi(movingai, pd, cell_m, out);
+    }
+    else if (!pd.empty() || !out.empty())
+      throw std::invalid_argument("--pd and --out go with --movingai");
     if (map.empty())
     {
       std::cerr << "map_tool: no map given\n" << options << "\n";

@@ -24,11 +24,11 @@ std::string StreamParams::validate() const
   return "";
 }
 
-std::vector<TimedOrder> generateStream(const map_processing::LaneGraph& graph, const StreamParams& params)
+namespace
 {
-  const std::string invalid = params.validate();
-  if (!invalid.empty())
-    throw std::invalid_argument("stream: " + invalid);
+/// The map's trucks (in its order) and pallet types (sorted); throws if it has none of either.
+std::pair<std::vector<std::string>, std::vector<std::string>> trucksAndTypes(const map_processing::LaneGraph& graph)
+{
   std::vector<std::string> trucks;
   for (map_processing::NodeId id : graph.stations(map_processing::NodeKind::Unloading))
     trucks.push_back(graph.node(id).name);
@@ -38,6 +38,16 @@ std::vector<TimedOrder> generateStream(const map_processing::LaneGraph& graph, c
   const std::vector<std::string> types(type_set.begin(), type_set.end());
   if (trucks.empty() || types.empty())
     throw std::invalid_argument("stream: the map has no truck (Unloading station) or no Loading station to order from");
+  return {trucks, types};
+}
+}  // namespace
+
+std::vector<TimedOrder> generateStream(const map_processing::LaneGraph& graph, const StreamParams& params)
+{
+  const std::string invalid = params.validate();
+  if (!invalid.empty())
+    throw std::invalid_argument("stream: " + invalid);
+  const auto [trucks, types] = trucksAndTypes(graph);
 
   const double pallets_per_order = 0.5 * (1 + params.max_stops) * 0.5 * (1 + params.max_pallets_per_stop);
   const double mean_interval_s = 3600.0 / (params.pallets_per_hour / pallets_per_order);
@@ -65,6 +75,42 @@ std::vector<TimedOrder> generateStream(const map_processing::LaneGraph& graph, c
         stop.pallets.push_back({pallet_type, quantity, 0});
       order.stops.push_back(stop);
     }
+    stream.push_back(timed);
+  }
+  return stream;
+}
+
+std::string TaskStreamParams::validate() const
+{
+  if (tasks < 1 || tasks > 1000000)
+    return "tasks: must be in [1, 1000000]";
+  if (!(per_step > 0.0) || !std::isfinite(per_step))
+    return "per_step: must be a positive finite number of tasks per step";
+  if (!(step_s > 0.0) || !std::isfinite(step_s))
+    return "step_s: must be a positive finite number of seconds";
+  return "";
+}
+
+std::vector<TimedOrder> generateTaskStream(const map_processing::LaneGraph& graph, const TaskStreamParams& params)
+{
+  const std::string invalid = params.validate();
+  if (!invalid.empty())
+    throw std::invalid_argument("task stream: " + invalid);
+  const auto [trucks, types] = trucksAndTypes(graph);
+  std::mt19937 rng(params.seed);
+  std::uniform_int_distribution<std::size_t> truck(0, trucks.size() - 1), type(0, types.size() - 1);
+  std::vector<TimedOrder> stream;
+  for (int k = 0; k < params.tasks; ++k)
+  {
+    const long step = static_cast<long>(std::floor(k / params.per_step + 1e-9));
+    TimedOrder timed;
+    timed.at = static_cast<double>(step) * params.step_s;
+    timed.order.truck = trucks[truck(rng)];
+    timed.order.file = "task:" + std::to_string(k + 1) + "@" + std::to_string(step);
+    TruckStop stop;
+    stop.id = 1;
+    stop.pallets.push_back({types[type(rng)], 1, 0});
+    timed.order.stops.push_back(stop);
     stream.push_back(timed);
   }
   return stream;

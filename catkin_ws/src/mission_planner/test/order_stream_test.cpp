@@ -1,6 +1,7 @@
 // The lifelong order stream: its rate, its trucks and types from the map, valid orders, a seed's determinism.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 
 #include "mission_planner/order_stream.h"
@@ -101,6 +102,45 @@ TEST(OrderStreamTest, AnOrderAsTextParsesBackToItself)
   const TruckOrder back = parseTruckOrder(toXml(odd), "odd");
   EXPECT_EQ(back.truck, odd.truck);
   EXPECT_EQ(back.stops.at(0).pallets.at(0).type, "A&B");
+}
+
+TEST(OrderStreamTest, ATaskStreamIssuesItsTasksStepByStep)
+{
+  TaskStreamParams params;
+  params.tasks = 25;
+  params.per_step = 2.5;  // 2 or 3 a step: 2.5 on average
+  params.step_s = 3.0;
+  const std::vector<TimedOrder> tasks = generateTaskStream(vmac2011(), params);
+  ASSERT_EQ(tasks.size(), 25u);
+  std::set<std::string> trucks, types;
+  for (std::size_t k = 0; k < tasks.size(); ++k)
+  {
+    // Task k at step floor(k / 2.5): 0 0 0 1 1 2 2 2 3 3 ...
+    EXPECT_DOUBLE_EQ(tasks[k].at, 3.0 * std::floor(k / 2.5)) << k;
+    ASSERT_EQ(tasks[k].order.stops.size(), 1u);
+    ASSERT_EQ(tasks[k].order.stops[0].pallets.size(), 1u);
+    EXPECT_EQ(tasks[k].order.stops[0].pallets[0].quantity, 1);
+    trucks.insert(tasks[k].order.truck);
+    types.insert(tasks[k].order.stops[0].pallets[0].type);
+  }
+  EXPECT_EQ(tasks.back().at, 27.0);  // the 25th at step 9
+  EXPECT_EQ(tasks[3].order.file, "task:4@1");
+  EXPECT_EQ(trucks, std::set<std::string>({"Truck-1", "Truck-2"}));
+  EXPECT_EQ(types, std::set<std::string>({"A", "B", "C"}));
+  const std::vector<TimedOrder> again = generateTaskStream(vmac2011(), params);
+  for (std::size_t k = 0; k < tasks.size(); ++k)
+    EXPECT_EQ(again[k].order.truck + again[k].order.stops[0].pallets[0].type,
+              tasks[k].order.truck + tasks[k].order.stops[0].pallets[0].type);
+  const auto refused = [](auto change, const std::string& field)
+  {
+    TaskStreamParams bad;
+    change(bad);
+    EXPECT_EQ(bad.validate().rfind(field + ":", 0), 0u) << bad.validate();
+    EXPECT_THROW(generateTaskStream(vmac2011(), bad), std::invalid_argument);
+  };
+  refused([](TaskStreamParams& p) { p.tasks = 0; }, "tasks");
+  refused([](TaskStreamParams& p) { p.per_step = 0.0; }, "per_step");
+  refused([](TaskStreamParams& p) { p.step_s = std::nan(""); }, "step_s");
 }
 
 TEST(OrderStreamTest, BadParamsAreNamed)

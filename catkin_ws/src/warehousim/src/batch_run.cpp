@@ -331,7 +331,7 @@ RunResult runBatch(const map_processing::LaneGraph& lanes, const mission_planner
   {
     if (world.now() >= config.max_time_s || monitor.deadlocks() > 0)
       return false;
-    return lifelong ? world.now() < config.duration_s : !planner.book().complete();
+    return lifelong ? world.now() < config.duration_s : !planner.book().complete() || arrived < config.arrivals.size();
   };
   answer(0.0, false);
   while (going())

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <boost/program_options.hpp>
+#include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -67,11 +69,28 @@ po::options_description describe(CommandLine& line, Extra& extra)
     "of 1-3 pallets, trucks and types from the map; --orders then optional, its orders at the start)")(
     "duration", po::value(&line.stream.duration_s), "lifelong: how long the run lasts, virtual s")(
     "warmup", po::value(&line.warmup_s),
-    "lifelong: s left out of the rates at the start (default: a sixth of the run)");
+    "lifelong: s left out of the rates at the start (default: a sixth of the run)")(
+    "mapd", po::value(&line.mapd.tasks),
+    "a MAPD task stream: this many one-pallet tasks from a random loading station to a random truck, --task-rate "
+    "per step, run until all are delivered; prints tasks_per_step (--orders then optional)")(
+    "task-rate", po::value(&line.mapd.per_step)->default_value(line.mapd.per_step),
+    "with --mapd: tasks issued per step (pibt2's task frequency)")(
+    "cell", po::value(&line.cell_m)->default_value(line.cell_m),
+    "with --mapd: m per grid cell (map_tool --movingai's --cell); a step is a cell at --speed")(
+    "grid-comparable", "no turning, lifting or production time, as the MAPF solvers count (with --mapd)");
   return options;
 }
 
 }  // namespace
+
+std::string mapdLine(const warehouse_model::RunMetrics& m, const mission_planner::TaskStreamParams& tasks)
+{
+  const double steps = m.time_s / tasks.step_s;
+  char line[200];
+  std::snprintf(line, sizeof line, "tasks=%d makespan_s=%.1f steps=%.1f tasks_per_step=%.3f", m.pallets, m.time_s,
+                steps, steps > 0.0 ? m.pallets / steps : 0.0);
+  return line;
+}
 
 std::string usage()
 {
@@ -105,9 +124,14 @@ CommandLine parseCommandLine(int argc, const char* const argv[])
     throw std::invalid_argument("warehousim: --single-lane and --roadmaps exclude each other");
   if (line.help)
     return line;
-  const bool stream = vm.count("stream") > 0;
-  if (line.map.empty() || (line.orders.empty() && !stream))
-    throw std::invalid_argument("warehousim: --map and --orders (or --stream) are required");
+  const bool stream = vm.count("stream") > 0, mapd = vm.count("mapd") > 0;
+  if (line.map.empty() || (line.orders.empty() && !stream && !mapd))
+    throw std::invalid_argument("warehousim: --map and --orders (or --stream, or --mapd) are required");
+  if (stream && mapd)
+    throw std::invalid_argument("warehousim: --stream and --mapd exclude each other");
+  line.grid_comparable = vm.count("grid-comparable") > 0;
+  if (!mapd && (!vm["task-rate"].defaulted() || !vm["cell"].defaulted() || line.grid_comparable))
+    throw std::invalid_argument("warehousim: --task-rate, --cell and --grid-comparable go with --mapd");
   if (stream != (vm.count("duration") > 0) || (vm.count("warmup") > 0 && !stream))
     throw std::invalid_argument("warehousim: --stream and --duration go together (--warmup with them)");
   if (stream)
@@ -158,6 +182,22 @@ CommandLine parseCommandLine(int argc, const char* const argv[])
     sim.speed = speed;
   if (!vm["seed"].defaulted())
     sim.seed = seed;
+  if (line.grid_comparable)
+  {
+    sim.yaw_rate = 1000.0;  // a half turn in 3 ms: nothing a step of 3 s would notice
+    sim.yaw_accel = sim.accel = 0.0;
+    sim.lift_up_s = sim.lift_down_s = sim.production_delay_s = 0.0;
+    sim.bend_speed = sim.bend_angle = 0.0;
+  }
+  if (mapd)
+  {
+    if (!(line.cell_m > 0.0) || !std::isfinite(line.cell_m))
+      throw std::invalid_argument("warehousim: --cell must be a positive number of m");
+    line.mapd.step_s = line.cell_m / sim.speed;
+    const std::string task_invalid = line.mapd.validate();
+    if (!task_invalid.empty())
+      throw std::invalid_argument("warehousim: --mapd: " + task_invalid);
+  }
   const std::string invalid = line.config.sim.validate();
   if (!invalid.empty())
     throw std::invalid_argument("warehousim: --" + invalid);

@@ -139,6 +139,12 @@ int main(int argc, char** argv)
     for (int r = 0; r < runs; ++r)
     {
       config.sim.seed = first_seed + r;
+      if (cli.mapd.tasks > 0)
+      {
+        mission_planner::TaskStreamParams tasks = cli.mapd;
+        tasks.seed = static_cast<unsigned>(config.sim.seed);
+        config.arrivals = mission_planner::generateTaskStream(graph, tasks);
+      }
       if (config.duration_s > 0.0)
       {
         mission_planner::StreamParams stream = cli.stream;
@@ -162,6 +168,8 @@ int main(int argc, char** argv)
       if (results.back().lifelong)
         std::cout << "seed " << config.sim.seed << ": " << warehouse_model::lifelongLine(*results.back().lifelong)
                   << "\n";
+      if (cli.mapd.tasks > 0)
+        std::cout << "seed " << config.sim.seed << ": " << mapdLine(results.back().metrics, cli.mapd) << "\n";
       if (cli.vehicle_stats)
         for (const std::string& line : results.back().vehicles)
           std::cout << "seed " << config.sim.seed << ": " << line << "\n";
@@ -170,6 +178,8 @@ int main(int argc, char** argv)
     std::cout << warehouse_model::metricsLine(m) << "\n";
     if (results.front().lifelong)
       std::cout << warehouse_model::lifelongLine(meanLifelong(results)) << "\n";
+    if (cli.mapd.tasks > 0)
+      std::cout << mapdLine(m, cli.mapd) << "\n";
     for (const auto& [truck, sequence] : m.loading)
       std::cout << truck << ": " << sequence << "\n";
     if (!json.empty())

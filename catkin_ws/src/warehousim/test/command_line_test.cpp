@@ -80,6 +80,36 @@ TEST(CommandLineTest, ALifelongStream)
   EXPECT_EQ(parse({}).config.duration_s, 0.0);  // a batch run as before
 }
 
+TEST(CommandLineTest, AMapdTaskStreamAndTheGridComparableMode)
+{
+  const CommandLine cli = parse({"--mapd", "500", "--task-rate", "10", "--cell", "3", "--grid-comparable"});
+  EXPECT_EQ(cli.mapd.tasks, 500);
+  EXPECT_DOUBLE_EQ(cli.mapd.per_step, 10.0);
+  EXPECT_DOUBLE_EQ(cli.mapd.step_s, 6.0);  // a 3 m cell at 0.5 m/s
+  EXPECT_EQ(cli.config.duration_s, 0.0);   // until every task is delivered
+  EXPECT_TRUE(cli.grid_comparable);
+  EXPECT_EQ(cli.config.sim.lift_up_s, 0.0);
+  EXPECT_EQ(cli.config.sim.lift_down_s, 0.0);
+  EXPECT_EQ(cli.config.sim.production_delay_s, 0.0);
+  EXPECT_GE(cli.config.sim.yaw_rate, 1000.0);
+  // Without --grid-comparable the vehicles turn and lift as everywhere.
+  const CommandLine physical = parse({"--mapd", "50"});
+  EXPECT_DOUBLE_EQ(physical.config.sim.lift_up_s, SimParams().lift_up_s);
+  EXPECT_DOUBLE_EQ(physical.mapd.step_s, 3.0);  // the default 1.5 m cell
+  const char* alone[] = {"warehousim", "--map", "m.mif", "--mapd", "10"};
+  EXPECT_TRUE(parseCommandLine(5, alone).orders.empty());
+  EXPECT_NE(errorOf({"--mapd", "0"}).find("--mapd: tasks"), std::string::npos);
+  EXPECT_NE(errorOf({"--mapd", "10", "--task-rate", "0"}).find("--mapd: per_step"), std::string::npos);
+  EXPECT_NE(errorOf({"--mapd", "10", "--cell", "-1"}).find("--cell"), std::string::npos);
+  EXPECT_NE(errorOf({"--grid-comparable"}).find("go with --mapd"), std::string::npos);
+  EXPECT_NE(errorOf({"--mapd", "10", "--stream", "60", "--duration", "60"}).find("exclude each other"),
+            std::string::npos);
+  warehouse_model::RunMetrics m;
+  m.pallets = 500;
+  m.time_s = 1800.0;
+  EXPECT_EQ(mapdLine(m, cli.mapd), "tasks=500 makespan_s=1800.0 steps=300.0 tasks_per_step=1.667");
+}
+
 TEST(CommandLineTest, ParamsFromAFileThenSetThenSpeed)
 {
   // config/ode_calibrated.yaml's kind of file, a --set after it, and --speed winning over both.

@@ -38,4 +38,23 @@ struct TimedOrder
 /// Deterministic for a seed. @throws std::invalid_argument on invalid params or a map without trucks or stations.
 std::vector<TimedOrder> generateStream(const map_processing::LaneGraph& graph, const StreamParams& params);
 
+/// A MAPD-style task stream (the MAPF literature's pickup and delivery, pibt2's "task frequency"): `tasks` tasks,
+/// `per_step` of them issued at every step (the time to cross one cell at nominal speed), each a single pallet from a
+/// loading station drawn uniformly (its type) to a truck drawn uniformly. On a grid imported from MovingAI
+/// (map_processing movingai.h) every pickup cell has a type of its own, so a task goes from one cell to another.
+struct TaskStreamParams
+{
+  int tasks = 500;
+  double per_step = 10.0;  ///< tasks issued per step; fractions carry over (0.5: one every other step)
+  double step_s = 3.0;     ///< s per step: a cell's length over the speed
+  unsigned seed = 1;
+
+  /// Empty if valid, else "field: what is wrong".
+  std::string validate() const;
+};
+
+/// Task k arrives at step floor(k / per_step), in task order; its source is "task:<k + 1>@<step>".
+/// Deterministic for a seed. @throws std::invalid_argument on invalid params or a map without trucks or stations.
+std::vector<TimedOrder> generateTaskStream(const map_processing::LaneGraph& graph, const TaskStreamParams& params);
+
 }  // namespace mission_planner

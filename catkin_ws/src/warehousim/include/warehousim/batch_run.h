@@ -27,7 +27,8 @@ struct RunConfig
   std::size_t vehicles = 0;   ///< 0: one per dock
   double max_time_s = 36000;  ///< virtual time after which an unfinished run stops
   /// Lifelong: truck orders that arrive while the fleet runs (mission_planner order_stream.h), each planned with the
-  /// live fleet when its time comes, after the plan's. The run then lasts duration_s, however many are done.
+  /// live fleet when its time comes, after the plan's. The run then lasts duration_s, however many are done; without
+  /// a duration (a MAPD task stream), until every order that was to come has come and is delivered.
   std::vector<mission_planner::TimedOrder> arrivals;
   double duration_s = 0.0;  ///< > 0: a lifelong run of this length (virtual s)
   double warmup_s = 0.0;    ///< the first seconds of a lifelong run, left out of its rates

@@ -22,7 +22,18 @@ struct CommandLine
   /// run's seed seeding them too; pallets_per_hour 0: none.
   mission_planner::StreamParams stream{0.0};
   double warmup_s = -1.0;  ///< --warmup; < 0: a sixth of the duration
+  /// --mapd TASKS (--task-rate PER_STEP, --cell M): a MAPD task stream (order_stream.h generateTaskStream) run
+  /// until every task is delivered; tasks 0: none. step_s is --cell over the speed.
+  mission_planner::TaskStreamParams mapd{0};
+  double cell_m = 1.5;
+  /// --grid-comparable: what the MAPF solvers count and no more: no turning, lifting or production time (the
+  /// vehicles still drive, one cell per step at nominal speed, and keep their footprints apart).
+  bool grid_comparable = false;
 };
+
+/// A MAPD run's throughput as the MAPF literature gives it: "tasks=<delivered> makespan_s=<> steps=<makespan over
+/// the step> tasks_per_step=<delivered over steps>".
+std::string mapdLine(const warehouse_model::RunMetrics& m, const mission_planner::TaskStreamParams& tasks);
 
 /// The options' description, for --help and errors.
 std::string usage();

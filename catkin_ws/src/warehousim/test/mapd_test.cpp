@@ -1,0 +1,93 @@
+// MAPD task streams on grids imported from MovingAI maps (map_processing movingai.h): every task delivered, the run
+// lasting until the last one is, safe in both modes (the physical one and the grid-comparable one).
+#include <gtest/gtest.h>
+#include <map_processing/movingai.h>
+#include <unistd.h>
+
+#include <fstream>
+
+#include "batch_fixtures.h"
+
+namespace warehousim
+{
+namespace
+{
+/// A 12 x 7 grid with two shelves, its marks the default (shelf faces are task cells, the outer columns rest), at
+/// 3 m a cell: each cell and lane a resource of its own.
+const map_processing::LaneGraph& smallGrid()
+{
+  static const map_processing::LaneGraph graph = []
+  {
+    const map_processing::GridMap map = map_processing::readMovingAiMap(
+      "height 7\nwidth 12\nmap\n"
+      "............\n"
+      "............\n"
+      "...TTTTTT...\n"
+      "............\n"
+      "...TTTTTT...\n"
+      "............\n"
+      "............\n",
+      "small.map");
+    const map_processing::GridFloorplan plan =
+      map_processing::gridFloorplan(map, map_processing::defaultTaskMarks(map), 3.0);
+    const std::string stem = ::testing::TempDir() + "mapd_test_" + std::to_string(::getpid());
+    std::ofstream(stem + ".mif") << plan.mif;
+    std::ofstream(stem + ".mid") << plan.mid;
+    map_processing::LaneGraph built =
+      map_processing::buildLaneGraph(map_processing::readFloorplan(stem + ".mif"), map_processing::GraphParams());
+    std::remove((stem + ".mif").c_str());
+    std::remove((stem + ".mid").c_str());
+    return built;
+  }();
+  return graph;
+}
+
+RunResult runTasks(int tasks, double per_step, bool grid_comparable, std::size_t vehicles)
+{
+  RunConfig config;
+  selectSupervisor(config, "tpg");
+  config.vehicles = vehicles;
+  if (grid_comparable)  // as warehousim --grid-comparable sets it
+  {
+    config.sim.yaw_rate = 1000.0;
+    config.sim.lift_up_s = config.sim.lift_down_s = config.sim.production_delay_s = 0.0;
+  }
+  mission_planner::TaskStreamParams stream;
+  stream.tasks = tasks;
+  stream.per_step = per_step;
+  stream.step_s = 3.0 / config.sim.speed;
+  config.arrivals = mission_planner::generateTaskStream(smallGrid(), stream);
+  return runBatch(smallGrid(), mission_planner::MissionPlan(), config);
+}
+
+TEST(MapdTest, EveryTaskIsDeliveredInBothModes)
+{
+  for (const bool grid : {false, true})
+  {
+    SCOPED_TRACE(grid ? "grid-comparable" : "physical");
+    const RunResult result = runTasks(40, 2.0, grid, 6);
+    expectNothingAmiss(result);
+    EXPECT_TRUE(result.complete);
+    EXPECT_EQ(result.metrics.pallets, 40);
+    EXPECT_FALSE(result.lifelong);  // a MAPD run has a makespan, not a window
+  }
+}
+
+TEST(MapdTest, TasksThatComeLateAreWaitedFor)
+{
+  // One task every 20 steps: the fleet is idle (every task so far done) long before the next comes. The run must
+  // not end there, nor count the quiet as a deadlock.
+  const RunResult result = runTasks(4, 0.05, true, 3);
+  expectNothingAmiss(result);
+  EXPECT_EQ(result.metrics.pallets, 4);
+  EXPECT_GT(result.metrics.time_s, 3 * 20 * 6.0);  // the last is issued at step 60, 6 s a step
+}
+
+TEST(MapdTest, TheGridComparableModeIsFaster)
+{
+  const RunResult physical = runTasks(30, 5.0, false, 6), grid = runTasks(30, 5.0, true, 6);
+  EXPECT_LT(grid.metrics.time_s, physical.metrics.time_s);  // no turning, lifting or waiting for production
+}
+
+}  // namespace
+}  // namespace warehousim
