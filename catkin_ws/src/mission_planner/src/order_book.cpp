@@ -33,7 +33,9 @@ ReleasePolicy parseReleasePolicy(const std::string& name)
     return ReleasePolicy::OnGroupDone;
   if (name == "on_pickup")
     return ReleasePolicy::OnPickup;
-  throw std::invalid_argument("release: unknown release policy '" + name + "' (on_group_done, on_pickup)");
+  if (name == "unordered")
+    return ReleasePolicy::Unordered;
+  throw std::invalid_argument("release: unknown release policy '" + name + "' (on_group_done, on_pickup, unordered)");
 }
 
 OrderBook::OrderBook(MissionPlan plan, ReleasePolicy policy)
@@ -80,7 +82,7 @@ bool OrderBook::earlierPicked(const Mission& mission) const
 bool OrderBook::mayDeliver(MissionId id) const
 {
   const Mission& mission = plan_.missions.at(id);
-  return mission.group == currentGroup(mission.truck);
+  return policy_ == ReleasePolicy::Unordered || mission.group == currentGroup(mission.truck);
 }
 
 std::vector<MissionId> OrderBook::assignable() const

@@ -10,8 +10,8 @@ std::string PlannerParams::validate() const
   if (method != "munkres" && method != "munkres_sa" && method != "cyclic" && method != "max_demand" &&
       method != "greedy")
     return "method: unknown assignment method '" + method + "' (munkres, munkres_sa, cyclic, max_demand, greedy)";
-  if (release != "on_group_done" && release != "on_pickup")
-    return "release: unknown release policy '" + release + "' (on_group_done, on_pickup)";
+  if (release != "on_group_done" && release != "on_pickup" && release != "unordered")
+    return "release: unknown release policy '" + release + "' (on_group_done, on_pickup, unordered)";
   if (!(sa_temperature > 0.0))
     return "sa_temperature: must be > 0";
   if (!(sa_cooling > 0.0 && sa_cooling < 1.0))

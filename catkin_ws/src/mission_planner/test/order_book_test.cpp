@@ -135,10 +135,24 @@ TEST(OrderBookTest, AStrandedPalletsMissionIsDoneAgain)
   EXPECT_EQ(book.stranded().size(), 1u);  // the record stays
 }
 
+TEST(OrderBookTest, UnorderedFetchesAndDeliversEverythingAtOnce)
+{
+  OrderBook book = s2Book(ReleasePolicy::Unordered);
+  EXPECT_EQ(book.assignable().size(), 12u);  // all of S2's pallets
+  const MissionId last = groupOf(book, "Truck-2", 2)[0];
+  EXPECT_TRUE(book.mayDeliver(last));
+  book.assign(last);
+  book.pick(last);
+  book.deliver(last);  // Truck-2's last group first: no loading order
+  EXPECT_EQ(book.state(last), MissionState::Delivered);
+  EXPECT_EQ(book.assignable().size(), 11u);
+}
+
 TEST(OrderBookTest, ParsesPolicyNames)
 {
   EXPECT_EQ(parseReleasePolicy("on_group_done"), ReleasePolicy::OnGroupDone);
   EXPECT_EQ(parseReleasePolicy("on_pickup"), ReleasePolicy::OnPickup);
+  EXPECT_EQ(parseReleasePolicy("unordered"), ReleasePolicy::Unordered);
   EXPECT_THROW(parseReleasePolicy("eager"), std::invalid_argument);
 }
 

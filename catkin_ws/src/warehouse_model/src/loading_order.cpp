@@ -6,7 +6,7 @@
 
 namespace warehouse_model
 {
-LoadingOrder::LoadingOrder(const mission_planner::MissionPlan& orders)
+LoadingOrder::LoadingOrder(const mission_planner::MissionPlan& orders, bool in_order) : in_order_(in_order)
 {
   extend(orders);
 }
@@ -37,10 +37,12 @@ LoadingOrder::Verdict LoadingOrder::deliver(const std::string& truck, const std:
   if (expected == expected_.end())
     return Verdict::NotOrdered;
   std::vector<std::map<std::string, int>>& groups = expected->second;
-  auto open =
-    std::find_if(groups.begin(), groups.end(), [](const std::map<std::string, int>& g) { return !g.empty(); });
+  // In order: the first group not yet loaded; in any order, the first that still expects this type.
+  auto open = std::find_if(groups.begin(), groups.end(),
+                           [&](const std::map<std::string, int>& g)
+                           { return in_order_ ? !g.empty() : g.count(pallet_type) > 0; });
   if (open == groups.end() || !open->count(pallet_type))
-    return Verdict::OutOfOrder;
+    return in_order_ ? Verdict::OutOfOrder : Verdict::NotOrdered;
   if (--(*open)[pallet_type] == 0)
     open->erase(pallet_type);
   return Verdict::Taken;

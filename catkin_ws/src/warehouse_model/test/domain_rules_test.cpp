@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <mission_planner/truck_order.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "warehouse_model/lift_rules.h"
@@ -55,6 +56,19 @@ TEST(LoadingOrderTest, GroupsInOrderPalletsOfAGroupInAnyOrder)
   EXPECT_EQ(order.deliver("Truck-1", "C"), LoadingOrder::Verdict::Taken);
   EXPECT_EQ(order.deliver("Truck-1", "C"), LoadingOrder::Verdict::OutOfOrder) << "all loaded";
   EXPECT_EQ(order.deliver("Truck-2", "A"), LoadingOrder::Verdict::Taken);
+  EXPECT_EQ(order.deliver("Truck-9", "A"), LoadingOrder::Verdict::NotOrdered);
+}
+
+TEST(LoadingOrderTest, InAnyOrderOnlyWhatWasNotOrderedIsRefused)
+{
+  LoadingOrder order(orders(), false);
+  EXPECT_EQ(order.deliver("Truck-1", "C"), LoadingOrder::Verdict::Taken) << "stop 1 first is fine";
+  EXPECT_EQ(order.deliver("Truck-1", "C"), LoadingOrder::Verdict::NotOrdered) << "one C was ordered";
+  EXPECT_EQ(order.deliver("Truck-1", "B"), LoadingOrder::Verdict::Taken);
+  EXPECT_EQ(order.deliver("Truck-1", "A"), LoadingOrder::Verdict::Taken);
+  EXPECT_TRUE(order.missing().empty() ||
+              std::all_of(order.missing().begin(), order.missing().end(),
+                          [](const LoadingOrder::Missing& m) { return m.truck != "Truck-1"; }));
   EXPECT_EQ(order.deliver("Truck-9", "A"), LoadingOrder::Verdict::NotOrdered);
 }
 

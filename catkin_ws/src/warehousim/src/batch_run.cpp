@@ -166,7 +166,7 @@ RunResult runBatch(const map_processing::LaneGraph& lanes, const mission_planner
   graph.setMotion(config.sim.motion());
   const std::size_t count = config.vehicles ? config.vehicles : graph.stations(map_processing::NodeKind::Dock).size();
   SimWorld world(graph, config.sim, count);
-  Monitor monitor(plan, config.sim.deadlock_timeout_s);
+  Monitor monitor(plan, config.sim.deadlock_timeout_s, config.planner.release != "unordered");
   mission_planner::PlannerParams planner_params = config.planner;
   planner_params.seed = config.sim.seed;
   planner_params.production_delay_s = config.sim.production_delay_s;

@@ -39,8 +39,9 @@ po::options_description describe(CommandLine& line, Extra& extra)
     "planner", po::value(&config.planner.method)->default_value(config.planner.method),
     "munkres, munkres_sa, cyclic, max_demand, greedy")(
     "supervisor", po::value(&config.scheduler.supervisor)->default_value(config.scheduler.supervisor),
-    "tpg, banker, modified_banker, lookahead")("release", po::value(&extra.release),
-                                               "on_group_done, on_pickup (default: on_pickup with tpg)")(
+    "tpg, banker, modified_banker, lookahead")(
+    "release", po::value(&extra.release),
+    "on_group_done, on_pickup, unordered (default: on_pickup with tpg, unordered with --mapd)")(
     "cost", po::value(&extra.cost), "what a mission costs the planner: distance or time (default: time with tpg)")(
     "dispatch-busy", po::value(&extra.dispatch_busy),
     "give busy vehicles their next mission (default 0: idle ones only, the paper's)")(
@@ -158,6 +159,8 @@ CommandLine parseCommandLine(int argc, const char* const argv[])
     line.config.planner.cost = extra.cost;
   if (vm.count("release"))
     line.config.planner.release = extra.release;
+  else if (mapd)  // MAPD tasks have no loading order: a delivery cell takes what comes
+    line.config.planner.release = "unordered";
   // The file, then each --set; --speed and --seed when given win over both.
   SimParams& sim = line.config.sim;
   const double speed = sim.speed;
@@ -183,12 +186,7 @@ CommandLine parseCommandLine(int argc, const char* const argv[])
   if (!vm["seed"].defaulted())
     sim.seed = seed;
   if (line.grid_comparable)
-  {
-    sim.yaw_rate = 1000.0;  // a half turn in 3 ms: nothing a step of 3 s would notice
-    sim.yaw_accel = sim.accel = 0.0;
-    sim.lift_up_s = sim.lift_down_s = sim.production_delay_s = 0.0;
-    sim.bend_speed = sim.bend_angle = 0.0;
-  }
+    makeGridComparable(sim);
   if (mapd)
   {
     if (!(line.cell_m > 0.0) || !std::isfinite(line.cell_m))

@@ -16,8 +16,8 @@ std::string at(double time)
 
 }  // namespace
 
-Monitor::Monitor(const mission_planner::MissionPlan& orders, double deadlock_timeout_s)
-  : loading_(orders), deadlock_timeout_s_(deadlock_timeout_s), stall_(deadlock_timeout_s)
+Monitor::Monitor(const mission_planner::MissionPlan& orders, double deadlock_timeout_s, bool in_order)
+  : loading_(orders, in_order), deadlock_timeout_s_(deadlock_timeout_s), stall_(deadlock_timeout_s)
 {
 }
 

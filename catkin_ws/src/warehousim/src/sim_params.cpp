@@ -89,4 +89,12 @@ void loadParamsFile(const std::string& path, SimParams& params)
     throw std::invalid_argument(path + ": " + invalid);
 }
 
+void makeGridComparable(SimParams& sim)
+{
+  sim.yaw_rate = 1000.0;  // a half turn in 3 ms: nothing a step of seconds would notice
+  sim.yaw_accel = sim.accel = 0.0;
+  sim.lift_up_s = sim.lift_down_s = sim.production_delay_s = 0.0;
+  sim.bend_speed = sim.bend_angle = 0.0;
+}
+
 }  // namespace warehousim

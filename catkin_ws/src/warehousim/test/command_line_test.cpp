@@ -92,6 +92,8 @@ TEST(CommandLineTest, AMapdTaskStreamAndTheGridComparableMode)
   EXPECT_EQ(cli.config.sim.lift_down_s, 0.0);
   EXPECT_EQ(cli.config.sim.production_delay_s, 0.0);
   EXPECT_GE(cli.config.sim.yaw_rate, 1000.0);
+  EXPECT_EQ(cli.config.planner.release, "unordered");  // MAPD tasks have no loading order
+  EXPECT_EQ(parse({"--mapd", "5", "--release", "on_pickup"}).config.planner.release, "on_pickup");
   // Without --grid-comparable the vehicles turn and lift as everywhere.
   const CommandLine physical = parse({"--mapd", "50"});
   EXPECT_DOUBLE_EQ(physical.config.sim.lift_up_s, SimParams().lift_up_s);

@@ -42,16 +42,15 @@ const map_processing::LaneGraph& smallGrid()
   return graph;
 }
 
-RunResult runTasks(int tasks, double per_step, bool grid_comparable, std::size_t vehicles)
+RunResult runTasks(int tasks, double per_step, bool grid_comparable, std::size_t vehicles,
+                   const std::string& release = "unordered")
 {
   RunConfig config;
   selectSupervisor(config, "tpg");
+  config.planner.release = release;  // warehousim --mapd's default: MAPD tasks have no loading order
   config.vehicles = vehicles;
-  if (grid_comparable)  // as warehousim --grid-comparable sets it
-  {
-    config.sim.yaw_rate = 1000.0;
-    config.sim.lift_up_s = config.sim.lift_down_s = config.sim.production_delay_s = 0.0;
-  }
+  if (grid_comparable)
+    makeGridComparable(config.sim);
   mission_planner::TaskStreamParams stream;
   stream.tasks = tasks;
   stream.per_step = per_step;
@@ -81,6 +80,17 @@ TEST(MapdTest, TasksThatComeLateAreWaitedFor)
   expectNothingAmiss(result);
   EXPECT_EQ(result.metrics.pallets, 4);
   EXPECT_GT(result.metrics.time_s, 3 * 20 * 6.0);  // the last is issued at step 60, 6 s a step
+}
+
+TEST(MapdTest, WithoutALoadingOrderTheTasksToOneCellDoNotWaitForEachOther)
+{
+  // Many tasks per delivery cell (a 12 x 7 grid has few): in the trucks' loading order each waits until the one
+  // before it is picked; unordered, the cell takes them as they come. Both safe, the second sooner.
+  const RunResult ordered = runTasks(40, 4.0, true, 6, "on_pickup"), unordered = runTasks(40, 4.0, true, 6);
+  expectNothingAmiss(ordered);
+  expectNothingAmiss(unordered);
+  EXPECT_EQ(unordered.metrics.pallets, 40);
+  EXPECT_LT(unordered.metrics.time_s, ordered.metrics.time_s);
 }
 
 TEST(MapdTest, TheGridComparableModeIsFaster)

@@ -11,10 +11,13 @@ namespace mission_planner
 enum class ReleasePolicy
 {
   OnGroupDone,  ///< paper: group k+1 is assignable only when every pallet of group k is delivered
-  OnPickup      ///< later groups may be fetched early; their pallets wait until the truck may take them
+  OnPickup,     ///< later groups may be fetched early; their pallets wait until the truck may take them
+  /// No loading order: a truck takes its pallets in any order, all may be fetched at once. MAPD tasks are so
+  /// (a delivery cell takes what comes), and cross-docking; trucks that unload at stops are not.
+  Unordered
 };
 
-/// "on_group_done" or "on_pickup". @throws std::invalid_argument naming the value otherwise.
+/// "on_group_done", "on_pickup" or "unordered". @throws std::invalid_argument naming the value otherwise.
 ReleasePolicy parseReleasePolicy(const std::string& name);
 
 enum class MissionState

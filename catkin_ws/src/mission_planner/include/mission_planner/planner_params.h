@@ -10,12 +10,14 @@ namespace mission_planner
 {
 struct PlannerParams
 {
-  std::string method = "munkres_sa";      ///< assignment strategy: munkres, munkres_sa, cyclic, max_demand, greedy
-  std::string release = "on_group_done";  ///< when a later loading group may start: on_group_done (paper) or on_pickup
-  double sa_temperature = 5800.0;         ///< simulated annealing start temperature T
-  double sa_cooling = 0.6;                ///< cooling constant alpha, in (0, 1)
-  int sa_iterations = 10;                 ///< I_max, >= 0
-  int seed = 1;                           ///< random seed, deterministic for a seed
+  std::string method = "munkres_sa";  ///< assignment strategy: munkres, munkres_sa, cyclic, max_demand, greedy
+  /// when a later loading group may start: on_group_done (paper) or on_pickup; unordered (no loading order, MAPD
+  /// tasks) in warehousim's batch runs only
+  std::string release = "on_group_done";
+  double sa_temperature = 5800.0;  ///< simulated annealing start temperature T
+  double sa_cooling = 0.6;         ///< cooling constant alpha, in (0, 1)
+  int sa_iterations = 10;          ///< I_max, >= 0
+  int seed = 1;                    ///< random seed, deterministic for a seed
   /// Also dispatch a busy vehicle that has no next mission yet: its next one starts where the current one ends,
   /// so it goes from truck to station with no trip towards its dock between (the paper dispatches idle vehicles
   /// only, false).

@@ -13,8 +13,10 @@ namespace warehouse_model
 class LoadingOrder
 {
 public:
-  /// orders: what the trucks ordered (read from the order files, not from a planner's output).
-  explicit LoadingOrder(const mission_planner::MissionPlan& orders);
+  /// orders: what the trucks ordered (read from the order files, not from a planner's output). in_order false: the
+  /// trucks take their pallets in any order (mission_planner's unordered release, MAPD tasks), only what they did
+  /// not order is refused.
+  explicit LoadingOrder(const mission_planner::MissionPlan& orders, bool in_order = true);
 
   /// orders has grown (truck orders accepted while running, mission_planner::appendMissions): the loading groups
   /// it has beyond those known are expected after them.
@@ -46,6 +48,7 @@ private:
   std::map<std::string, std::vector<std::map<std::string, int>>> expected_;
   std::map<mission_planner::MissionId, std::pair<std::string, std::size_t>> group_of_;  ///< truck, group index
   std::map<mission_planner::MissionId, std::string> type_of_;
+  bool in_order_ = true;
 };
 
 /// The words for a verdict other than Taken, as the monitors report it: "ordered nothing but got a B",

@@ -17,7 +17,8 @@ class Monitor
 {
 public:
   /// orders: what the trucks ordered, read from the order files, not from the planner.
-  Monitor(const mission_planner::MissionPlan& orders, double deadlock_timeout_s);
+  /// in_order false: the trucks take their pallets in any order (mission_planner's unordered release).
+  Monitor(const mission_planner::MissionPlan& orders, double deadlock_timeout_s, bool in_order = true);
 
   /// orders has grown by truck orders accepted while running (mission_planner's accepted_orders): their pallets are
   /// expected too, after what their trucks expected already.

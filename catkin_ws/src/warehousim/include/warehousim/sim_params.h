@@ -83,4 +83,8 @@ void visitFields(P& p, Visit&& visit)
 /// rejects.
 void loadParamsFile(const std::string& path, SimParams& params);
 
+/// What the MAPF solvers count and no more (warehousim --grid-comparable): no turning, lifting or production time;
+/// the vehicles still drive at their speed, one cell per step, and keep their footprints apart.
+void makeGridComparable(SimParams& sim);
+
 }  // namespace warehousim

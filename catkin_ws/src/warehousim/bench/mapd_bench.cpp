@@ -1,0 +1,121 @@
+/// MAPD throughput on pibt2's warehouse map (maps/mapf), beside the published figures: 500 one-pallet tasks at task
+/// frequency 10 (ten issued per step), 10 and 50 vehicles, the grid-comparable mode (no turning, lifting or
+/// production time) and the physical one, and 50 vehicles with delays (a fifth of them at half speed, a tenth
+/// stopped for 20 steps, seeds apart). The grid at 3 m a cell (map_processing movingai.h: the pitch at which each
+/// cell and lane of the Table I vehicle is a resource of its own), a step a cell at 0.5 m/s. Prints one line per
+/// run; never fails on time or on the figure.
+#include <map_processing/floorplan_reader.h>
+#include <map_processing/lane_builder.h>
+#include <map_processing/movingai.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <vector>
+
+#include "warehousim/batch_run.h"
+#include "warehousim/command_line.h"
+
+#ifndef WAREHOUSIM_MAPS
+#define WAREHOUSIM_MAPS "maps"
+#endif
+
+namespace
+{
+constexpr double kCell = 3.0;
+
+std::string readText(const std::string& path)
+{
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+map_processing::LaneGraph pibt2Warehouse()
+{
+  const std::string dir = WAREHOUSIM_MAPS "/mapf/";
+  const map_processing::GridMap map = map_processing::readMovingAiMap(readText(dir + "warehouse.map"), "warehouse.map");
+  const map_processing::GridFloorplan plan = map_processing::gridFloorplan(
+    map, map_processing::readTaskMarks(readText(dir + "warehouse.map.pd"), "warehouse.map.pd", map), kCell);
+  const std::string stem = "/tmp/mapd_bench_" + std::to_string(::getpid());
+  std::ofstream(stem + ".mif") << plan.mif;
+  std::ofstream(stem + ".mid") << plan.mid;
+  map_processing::LaneGraph graph =
+    map_processing::buildLaneGraph(map_processing::readFloorplan(stem + ".mif"), map_processing::GraphParams());
+  std::remove((stem + ".mif").c_str());
+  std::remove((stem + ".mid").c_str());
+  return graph;
+}
+
+/// A fifth of the fleet at half speed, a tenth stopped for 20 steps somewhere in the first 200.
+std::string randomDelays(std::size_t vehicles, double step_s, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::vector<std::size_t> order(vehicles);
+  for (std::size_t v = 0; v < vehicles; ++v)
+    order[v] = v + 1;
+  std::shuffle(order.begin(), order.end(), rng);
+  std::uniform_real_distribution<double> when(0.0, 200.0 * step_s);
+  std::ostringstream faults;
+  for (std::size_t k = 0; k < vehicles / 5 + vehicles / 10; ++k)
+  {
+    faults << (k ? "," : "") << "agv_" << order[k] << ":";
+    if (k < vehicles / 5)
+      faults << "slow=0.5";
+    else
+      faults << "pause=" << static_cast<int>(when(rng)) << "+" << static_cast<int>(20 * step_s);
+  }
+  return faults.str();
+}
+
+}  // namespace
+
+int main()
+{
+  const map_processing::LaneGraph graph = pibt2Warehouse();
+  struct Case
+  {
+    std::size_t vehicles;
+    bool grid, delays;
+    const char* reference;
+  };
+  const Case cases[] = {{10, true, false, "pibt2 PIBT 0.44"},
+                        {50, true, false, "pibt2 PIBT 1.69, TP 1.32"},
+                        {50, true, true, "(PIBT and TP keep no guarantee when agents run late)"},
+                        {10, false, false, "-"},
+                        {50, false, false, "-"}};
+  for (const Case& c : cases)
+  {
+    warehousim::RunConfig config;
+    warehousim::selectSupervisor(config, "tpg");
+    config.planner.release = "unordered";
+    config.vehicles = c.vehicles;
+    if (c.grid)
+      warehousim::makeGridComparable(config.sim);
+    mission_planner::TaskStreamParams tasks;
+    tasks.tasks = 500;
+    tasks.per_step = 10.0;
+    tasks.step_s = kCell / config.sim.speed;
+    tasks.seed = 1;
+    config.arrivals = mission_planner::generateTaskStream(graph, tasks);
+    if (c.delays)
+      config.sim.faults = randomDelays(c.vehicles, tasks.step_s, 1);
+    const auto start = std::chrono::steady_clock::now();
+    const warehousim::RunResult result = warehousim::runBatch(graph, mission_planner::MissionPlan(), config);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf(
+      "warehousim mapd map=pibt2_warehouse cell_m=%.1f vehicles=%zu mode=%s delays=%s %s waiting_pct=%.1f "
+      "idle_pct=%.1f deadlocks=%d collisions=%d violations=%d complete=%s wall_s=%.0f reference: %s\n",
+      kCell, c.vehicles, c.grid ? "grid-comparable" : "physical", c.delays ? "yes" : "no",
+      warehousim::mapdLine(result.metrics, tasks).c_str(), result.metrics.waiting_pct, result.metrics.idle_pct,
+      result.metrics.deadlocks, result.metrics.collisions, result.metrics.order_violations,
+      result.complete ? "yes" : "no", wall, c.reference);
+    std::fflush(stdout);
+  }
+  return 0;
+}
