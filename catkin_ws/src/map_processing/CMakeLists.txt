@@ -37,6 +37,7 @@ add_library(${PROJECT_NAME}_core
   src/movingai.cpp
   src/network_cleanup.cpp
   src/open_area_roadmap.cpp
+  src/path_cache.cpp
   src/polyline_simplify.cpp
   src/rectangle.cpp
   src/skeleton.cpp

@@ -9,6 +9,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "map_processing/path_cache.h"
+
 namespace map_processing
 {
 namespace
@@ -743,6 +745,27 @@ TEST(LaneGraphYen, RandomGraphsMatchBruteForce)
       EXPECT_NEAR(g.distancesFrom(from)[to], expected.front(), 1e-6);
     }
   }
+}
+
+TEST(PathCacheTest, TheGraphsOwnAnswersKeptUntilTrimmed)
+{
+  // A grid has many shortest paths of one length: the cache must give the graph's, ties and all.
+  const LaneGraph g = makeGrid(5, 6);
+  PathCache cache(g, 10);
+  for (NodeId from = 0; from < g.nodes().size(); from += 7)
+    for (NodeId to = 0; to < g.nodes().size(); ++to)
+    {
+      const GraphPath& kept = cache.shortestPath(from, to);
+      const GraphPath fresh = g.shortestPath(from, to);
+      EXPECT_EQ(kept.arcs, fresh.arcs);
+      EXPECT_EQ(kept.nodes, fresh.nodes);
+      EXPECT_EQ(kept.length, fresh.length);
+    }
+  const GraphPath& first = cache.shortestPath(0, 29);
+  EXPECT_EQ(&cache.shortestPath(0, 29), &first);  // the same one: kept, and valid until trim()
+  EXPECT_EQ(cache.distancesFrom(3), g.distancesFrom(3));
+  cache.trim();  // 150 paths kept, more than 10: it starts over
+  EXPECT_EQ(cache.shortestPath(0, 29).arcs, g.shortestPath(0, 29).arcs);
 }
 
 }  // namespace

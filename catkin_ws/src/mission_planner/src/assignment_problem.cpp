@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 
 namespace mission_planner
 {
@@ -18,7 +19,7 @@ void appendArcs(const map_processing::GraphPath& path, std::vector<map_processin
 
 AssignmentProblem::AssignmentProblem(const map_processing::LaneGraph& graph, const MissionPlan& plan,
                                      std::vector<VehicleStatus> vehicles, std::vector<MissionId> missions,
-                                     const TimeCosts* time)
+                                     const TimeCosts* time, map_processing::PathCache* paths)
   : graph_(graph),
     plan_(plan),
     vehicles_(std::move(vehicles)),
@@ -39,18 +40,15 @@ AssignmentProblem::AssignmentProblem(const map_processing::LaneGraph& graph, con
       arrive_s = std::max(arrive_s, busy->second);
     return arrive_s + time->lift_s + loaded_m / time->speed + time->lift_s;
   };
-  // One Dijkstra per vehicle start and per station involved, not per pair.
+  // One Dijkstra per vehicle start and per station involved, not per pair, and none for what an earlier problem
+  // on the same graph has searched already.
   std::map<std::string, std::vector<NodeId>> loadings;
   for (NodeId id : graph.stations(map_processing::NodeKind::Loading))
     loadings[graph.node(id).pallet_type].push_back(id);
-  std::map<NodeId, std::vector<double>> from;
-  const auto distances = [&](NodeId node) -> const std::vector<double>&
-  {
-    auto it = from.find(node);
-    if (it == from.end())
-      it = from.emplace(node, graph.distancesFrom(node)).first;
-    return it->second;
-  };
+  std::optional<map_processing::PathCache> own;
+  if (!paths)
+    paths = &own.emplace(graph);
+  const auto distances = [&](NodeId node) -> const std::vector<double>& { return paths->distancesFrom(node); };
 
   for (std::size_t k = 0; k < missions_.size(); ++k)
   {
@@ -82,8 +80,8 @@ AssignmentProblem::AssignmentProblem(const map_processing::LaneGraph& graph, con
       }
       if (best.input == map_processing::kNoNode)
         continue;
-      appendArcs(graph.shortestPath(vehicles_[i].from, best.input), best.arcs);
-      appendArcs(graph.shortestPath(best.input, truck), best.arcs);
+      appendArcs(paths->shortestPath(vehicles_[i].from, best.input), best.arcs);
+      appendArcs(paths->shortestPath(best.input, truck), best.arcs);
       std::sort(best.arcs.begin(), best.arcs.end());
       best.arcs.erase(std::unique(best.arcs.begin(), best.arcs.end()), best.arcs.end());
       costs_(i, k) = best_cost;

@@ -12,6 +12,7 @@ namespace mission_planner
 MissionPlanner::MissionPlanner(const map_processing::LaneGraph& graph, MissionPlan plan, const PlannerParams& params)
   : full_graph_(graph),
     graph_(&graph),
+    paths_(std::make_unique<map_processing::PathCache>(graph)),
     dispatch_busy_(params.dispatch_busy),
     max_pallets_per_order_(params.max_pallets_per_order),
     book_(std::move(plan), parseReleasePolicy(params.release)),
@@ -70,10 +71,10 @@ double MissionPlanner::stillToDrive(const std::string& vehicle, map_processing::
   map_processing::NodeId from = at;
   if (!picked && input != map_processing::kNoNode)
   {
-    metres += graph_->shortestPath(from, input).length;
+    metres += paths_->shortestPath(from, input).length;
     from = input;
   }
-  metres += graph_->shortestPath(from, end->second).length;
+  metres += paths_->shortestPath(from, end->second).length;
   known = {at, mission->second, input, picked, std::isfinite(metres) ? metres : 0.0};
   return known.metres;
 }
@@ -153,10 +154,12 @@ void MissionPlanner::setBlocked(const std::vector<map_processing::NodeId>& nodes
   {
     closed_.reset();
     graph_ = &full_graph_;
+    paths_ = std::make_unique<map_processing::PathCache>(*graph_);
     return;
   }
   closed_ = std::make_unique<map_processing::LaneGraph>(full_graph_.closed(nodes, arcs));
   graph_ = closed_.get();
+  paths_ = std::make_unique<map_processing::PathCache>(*graph_);
 }
 
 void MissionPlanner::updateVehicle(const VehicleStatus& status)
@@ -227,7 +230,8 @@ std::vector<Dispatch> MissionPlanner::assignAmong(const std::vector<MissionId>& 
   if (candidates.empty())
     return dispatched;
   const std::optional<TimeCosts> time = time_ ? std::optional<TimeCosts>(timeCosts()) : std::nullopt;
-  const AssignmentProblem problem(*graph_, book_.plan(), candidates, missions, time ? &*time : nullptr);
+  paths_->trim();  // no answer of the cache is in use between dispatches
+  const AssignmentProblem problem(*graph_, book_.plan(), candidates, missions, time ? &*time : nullptr, paths_.get());
 
   // Nobody can ever do it: report rather than keep it pending forever.
   for (std::size_t k = 0; k < missions.size(); ++k)

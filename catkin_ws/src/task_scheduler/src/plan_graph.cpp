@@ -45,6 +45,7 @@ VisitId PlanGraph::allocate(VehicleIndex v, const Stage& stage, const VisitTimin
   {
     x = static_cast<VisitId>(visits_.size());
     visits_.emplace_back();
+    queue_pos_.push_back(0);
   }
   Visit& visit = visits_[x];
   visit = Visit();
@@ -57,8 +58,11 @@ VisitId PlanGraph::allocate(VehicleIndex v, const Stage& stage, const VisitTimin
 
 void PlanGraph::release(VisitId x)
 {
-  std::vector<VisitId>& queue = queues_[visits_[x].stage.resource];
-  queue.erase(std::find(queue.begin(), queue.end(), x));
+  const ResourceId r = visits_[x].stage.resource;
+  std::vector<VisitId>& queue = queues_[r];
+  const std::size_t at = position(x);
+  queue.erase(queue.begin() + static_cast<std::ptrdiff_t>(at));
+  reindex(r, at);
   visits_[x].used = false;
   free_.push_back(x);
 }
@@ -84,6 +88,14 @@ void PlanGraph::addVehicle(ResourceId parking, double now)
   visits_[x].entered_at = now;
   appendToChain(v, x);
   queues_[parking].push_back(x);
+  reindex(parking, queues_[parking].size() - 1);
+}
+
+void PlanGraph::reindex(ResourceId r, std::size_t from)
+{
+  const std::vector<VisitId>& queue = queues_[r];
+  for (std::size_t k = from; k < queue.size(); ++k)
+    queue_pos_[queue[k]] = static_cast<std::uint32_t>(k);
 }
 
 VisitId PlanGraph::nextOf(VehicleIndex v) const
@@ -97,7 +109,10 @@ VisitId PlanGraph::nextOf(VehicleIndex v) const
 std::size_t PlanGraph::position(VisitId x) const
 {
   const std::vector<VisitId>& queue = queues_[visits_[x].stage.resource];
-  return static_cast<std::size_t>(std::find(queue.begin(), queue.end(), x) - queue.begin());
+  const std::size_t at = queue_pos_[x];
+  if (at >= queue.size() || queue[at] != x)  // the order of visits is what keeps the fleet safe: never guess
+    throw std::logic_error("PlanGraph: visit " + std::to_string(x) + " is not where its queue index says");
+  return at;
 }
 
 void PlanGraph::dropPlanned(VehicleIndex v)
@@ -196,7 +211,9 @@ void PlanGraph::place(VehicleIndex v, const std::vector<PlannedStage>& stages, c
                           return !visits_[other].entered && (planned.placed || planned_enter[other] > planned.enter);
                         });
     }
+    const std::size_t index = static_cast<std::size_t>(at - queue.begin());
     queue.insert(at, x);
+    reindex(planned.stage.resource, index);
   }
 }
 
@@ -269,6 +286,7 @@ bool PlanGraph::promote(VehicleIndex v, double now)
       continue;
     q.erase(q.begin() + static_cast<std::ptrdiff_t>(at));
     q.insert(q.begin() + static_cast<std::ptrdiff_t>(to), x);
+    reindex(visits_[x].stage.resource, to);
     moves.push_back({x, at, to});
     moved.push_back(x);
   }
@@ -280,6 +298,7 @@ bool PlanGraph::promote(VehicleIndex v, double now)
     std::vector<VisitId>& q = queues_[visits_[it->visit].stage.resource];
     q.erase(q.begin() + static_cast<std::ptrdiff_t>(it->to));
     q.insert(q.begin() + static_cast<std::ptrdiff_t>(it->from), it->visit);
+    reindex(visits_[it->visit].stage.resource, std::min(it->from, it->to));
   }
   return false;
 }

@@ -2,6 +2,7 @@
 /// One instant's assignment problem (paper Section V.A): vehicles x active missions, with the
 /// cost c_t(i, k) of each pair and the route behind it (for the overlap penalty of Section V.B).
 #include <map_processing/lane_graph.h>
+#include <map_processing/path_cache.h>
 
 #include <map>
 #include <optional>
@@ -53,10 +54,11 @@ public:
   /// Costs of every (vehicle, mission) pair: the shortest distance from the vehicle over the best
   /// loading station of the pallet's type to the truck (plus remaining_m for busy vehicles);
   /// CostMatrix::kForbidden where no route exists.
-  /// With time, costs are the seconds of TimeCosts instead.
+  /// With time, costs are the seconds of TimeCosts instead. paths: the graph's paths kept from earlier problems
+  /// (the planner's; its graph must be graph), or null for a cache of this problem's own.
   AssignmentProblem(const map_processing::LaneGraph& graph, const MissionPlan& plan,
                     std::vector<VehicleStatus> vehicles, std::vector<MissionId> missions,
-                    const TimeCosts* time = nullptr);
+                    const TimeCosts* time = nullptr, map_processing::PathCache* paths = nullptr);
 
   const std::vector<VehicleStatus>& vehicles() const { return vehicles_; }
   const std::vector<MissionId>& missions() const { return missions_; }

@@ -2,6 +2,7 @@
 /// The planner's core: the orders' missions, the vehicles, and the decision of which idle vehicle
 /// takes which released mission now. Event-driven and ROS-free: the node and warehousim call it.
 #include <map_processing/lane_graph.h>
+#include <map_processing/path_cache.h>
 
 #include <map>
 #include <memory>
@@ -105,6 +106,7 @@ private:
   const map_processing::LaneGraph& full_graph_;
   std::unique_ptr<map_processing::LaneGraph> closed_;  ///< with what broken-down vehicles block closed, if any
   const map_processing::LaneGraph* graph_;             ///< what missions are planned on: closed_ or full_graph_
+  std::unique_ptr<map_processing::PathCache> paths_;   ///< graph_'s paths, kept from one dispatch to the next
   std::vector<map_processing::NodeId> blocked_nodes_;  ///< closed in closed_, sorted
   std::vector<map_processing::ArcId> blocked_arcs_;
   bool dispatch_busy_;

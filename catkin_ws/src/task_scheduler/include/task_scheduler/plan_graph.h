@@ -182,6 +182,11 @@ private:
   std::vector<Visit> visits_;
   std::vector<VisitId> free_;
   std::vector<std::vector<VisitId>> queues_;  ///< per resource
+  /// Per visit, its index in its resource's queue (position() is asked for on every edge of every prediction: a
+  /// search of the queue each time was a tenth of a 50-vehicle run). Kept by reindex() wherever a queue changes.
+  std::vector<std::uint32_t> queue_pos_;
+  /// Renumbers queue r's visits from index `from` on.
+  void reindex(ResourceId r, std::size_t from);
   std::vector<std::vector<VisitId>> chains_;  ///< per vehicle
   std::vector<char> retired_;                 ///< per vehicle
 };
