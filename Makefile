@@ -13,7 +13,7 @@ CATKIN_ARGS := -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release
 CATKIN_MAKE := cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS)
 DEVEL := source $(WS)/devel/setup.bash
 
-.PHONY: setup build test run bench table ode-table calibrate fidelity lint format clean fuzz fuzz-merge sanitize screenshot
+.PHONY: setup build test run bench bench-scale table ode-table calibrate fidelity lint format clean fuzz fuzz-merge sanitize screenshot
 
 setup:
 	@tools/setup.sh
@@ -30,6 +30,12 @@ run: build
 bench: build
 	@$(CATKIN_MAKE) benchmarks > $(CURDIR)/$(WS)/build/benchmarks.log 2>&1 || { cat $(CURDIR)/$(WS)/build/benchmarks.log; exit 1; }
 	@$(DEVEL) && tools/run_benchmarks.sh
+
+# The fleet grown until its map saturates (long, about an hour: not in make bench): per fleet size throughput,
+# latency, waiting, wall time per simulated hour, peak memory and the control loop's costs; docs/scale_mapd.svg.
+bench-scale: build
+	@$(CATKIN_MAKE) scale_benchmark > $(CURDIR)/$(WS)/build/benchmarks.log 2>&1 || { cat $(CURDIR)/$(WS)/build/benchmarks.log; exit 1; }
+	@$(DEVEL) && $(WS)/devel/lib/warehousim/scale_benchmark docs/scale_mapd.svg
 
 table: build
 	@tools/table3.py

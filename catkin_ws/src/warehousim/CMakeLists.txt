@@ -37,7 +37,8 @@ add_dependencies(${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
 if(NOT TARGET benchmarks)
   add_custom_target(benchmarks)
 endif()
-foreach(bench batch_bench hall_bench mapd_bench)
+# scale_benchmark (make bench-scale) is long: built with them, but not named *_bench, so make bench leaves it out.
+foreach(bench batch_bench hall_bench mapd_bench scale_benchmark)
   add_executable(${bench} EXCLUDE_FROM_ALL bench/${bench}.cpp)
   target_include_directories(${bench} PRIVATE test)
   target_link_libraries(${bench} ${PROJECT_NAME}_core)
@@ -73,7 +74,7 @@ if(CATKIN_ENABLE_TESTING)
 endif()
 
 install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(TARGETS batch_bench hall_bench mapd_bench OPTIONAL RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS batch_bench hall_bench mapd_bench scale_benchmark OPTIONAL RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS ${PROJECT_NAME}_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})

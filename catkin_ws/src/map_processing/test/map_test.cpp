@@ -72,6 +72,18 @@ TEST(Vmac2011MapTest, CostsMatchThePapersC0)
   }
 }
 
+TEST(XlMapTest, FiveHundredDocksInOneConnectedGraph)
+{
+  // maps/xl (make_xl.py), for fleets of hundreds: every dock its own place on the lanes.
+  const LaneBuildResult built = buildMap("xl.mif");
+  EXPECT_EQ(built.graph.stations(NodeKind::Dock).size(), 584u);
+  EXPECT_EQ(built.graph.stations(NodeKind::Loading).size(), 30u);
+  EXPECT_EQ(built.graph.stations(NodeKind::Unloading).size(), 20u);
+  EXPECT_EQ(built.graph.components(), 1);
+  expectStationsAttached(built.graph, readMap("xl.mif"));
+  expectSoundArcs(built, GraphParams());
+}
+
 TEST(LargeMapTest, OneConnectedGraphWithEveryStation)
 {
   const LaneBuildResult built = buildMap("large.mif");

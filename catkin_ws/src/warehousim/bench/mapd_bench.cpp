@@ -4,53 +4,21 @@
 /// stopped for 20 steps, seeds apart). The grid at 3 m a cell (map_processing movingai.h: the pitch at which each
 /// cell and lane of the Table I vehicle is a resource of its own), a step a cell at 0.5 m/s. Prints one line per
 /// run; never fails on time or on the figure.
-#include <map_processing/floorplan_reader.h>
-#include <map_processing/lane_builder.h>
-#include <map_processing/movingai.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <random>
 #include <sstream>
 #include <vector>
 
+#include "pibt2_warehouse.h"
 #include "warehousim/batch_run.h"
 #include "warehousim/command_line.h"
-
-#ifndef WAREHOUSIM_MAPS
-#define WAREHOUSIM_MAPS "maps"
-#endif
 
 namespace
 {
 constexpr double kCell = 3.0;
-
-std::string readText(const std::string& path)
-{
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-map_processing::LaneGraph pibt2Warehouse()
-{
-  const std::string dir = WAREHOUSIM_MAPS "/mapf/";
-  const map_processing::GridMap map = map_processing::readMovingAiMap(readText(dir + "warehouse.map"), "warehouse.map");
-  const map_processing::GridFloorplan plan = map_processing::gridFloorplan(
-    map, map_processing::readTaskMarks(readText(dir + "warehouse.map.pd"), "warehouse.map.pd", map), kCell);
-  const std::string stem = "/tmp/mapd_bench_" + std::to_string(::getpid());
-  std::ofstream(stem + ".mif") << plan.mif;
-  std::ofstream(stem + ".mid") << plan.mid;
-  map_processing::LaneGraph graph =
-    map_processing::buildLaneGraph(map_processing::readFloorplan(stem + ".mif"), map_processing::GraphParams());
-  std::remove((stem + ".mif").c_str());
-  std::remove((stem + ".mid").c_str());
-  return graph;
-}
 
 /// A fifth of the fleet at half speed, a tenth stopped for 20 steps somewhere in the first 200.
 std::string randomDelays(std::size_t vehicles, double step_s, unsigned seed)
@@ -77,7 +45,7 @@ std::string randomDelays(std::size_t vehicles, double step_s, unsigned seed)
 
 int main()
 {
-  const map_processing::LaneGraph graph = pibt2Warehouse();
+  const map_processing::LaneGraph graph = warehousim::pibt2Warehouse(kCell);
   struct Case
   {
     std::size_t vehicles;

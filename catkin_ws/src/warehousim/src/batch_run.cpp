@@ -7,6 +7,7 @@
 #include <warehouse_model/lower_bound.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <functional>
 #include <map>
@@ -165,6 +166,7 @@ RunResult runBatch(const map_processing::LaneGraph& lanes, const mission_planner
   map_processing::LaneGraph graph = lanes;
   graph.setMotion(config.sim.motion());
   const std::size_t count = config.vehicles ? config.vehicles : graph.stations(map_processing::NodeKind::Dock).size();
+  const auto started = std::chrono::steady_clock::now();
   SimWorld world(graph, config.sim, count);
   Monitor monitor(plan, config.sim.deadlock_timeout_s, config.planner.release != "unordered");
   mission_planner::PlannerParams planner_params = config.planner;
@@ -209,10 +211,17 @@ RunResult runBatch(const map_processing::LaneGraph& lanes, const mission_planner
   // freed) and with its own missions taken up, so it plans exactly when the ROS graph's planner
   // answers a new revision of the scheduler's states (PlannerSync): after a lift, and again after
   // each non-empty dispatch. The two ways of running take the same decisions in the same order.
+  const auto timed = [](std::vector<double>& into, auto&& call)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    call();
+    into.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  };
   const auto planAndAssign = [&](double now)
   {
     feedVehicles(planner, scheduler.reports(now));
-    const std::vector<mission_planner::Dispatch> dispatched = planner.dispatch();
+    std::vector<mission_planner::Dispatch> dispatched;
+    timed(result.assignment_s, [&] { dispatched = planner.dispatch(); });
     // The status first (mission_planner_ros: active missions whose truck may take the pallet), then the assignments.
     deliverable.clear();
     for (const mission_planner::Mission& mission : planner.book().plan().missions)
@@ -223,7 +232,7 @@ RunResult runBatch(const map_processing::LaneGraph& lanes, const mission_planner
         deliverable.insert(mission.id);
     }
     for (const mission_planner::Dispatch& d : dispatched)
-      scheduler.assign(d.vehicle, {d.mission, d.input, d.output}, now);
+      timed(result.scheduling_s, [&] { scheduler.assign(d.vehicle, {d.mission, d.input, d.output}, now); });
     return !dispatched.empty();
   };
   // After a delivery the vehicles the first answer left free head home before any further answer.
@@ -231,7 +240,7 @@ RunResult runBatch(const map_processing::LaneGraph& lanes, const mission_planner
   {
     bool more = planAndAssign(now);
     if (poke)
-      scheduler.poke(now);
+      timed(result.scheduling_s, [&] { scheduler.poke(now); });
     while (more)
       more = planAndAssign(now);
   };
@@ -240,8 +249,8 @@ RunResult runBatch(const map_processing::LaneGraph& lanes, const mission_planner
   {
     const std::string name = world.vehicleName(event.vehicle);
     if (event.kind == SimEvent::Kind::Arrived)
-      return scheduler.onArrived(name, event.ref, world.now());
-    scheduler.onLifted(name, event.ref, event.ok, event.reason, world.now());
+      return timed(result.scheduling_s, [&] { scheduler.onArrived(name, event.ref, world.now()); });
+    timed(result.scheduling_s, [&] { scheduler.onLifted(name, event.ref, event.ok, event.reason, world.now()); });
     answer(world.now(), feed.takeDelivered());
   };
   // Cut links (vehicle_faults.h offline): the scheduler sees the vehicle offline, its reports wait for the link.
@@ -409,6 +418,7 @@ RunResult runBatch(const map_processing::LaneGraph& lanes, const mission_planner
     if (planner.book().state(mission.id) == mission_planner::MissionState::Undeliverable)
       result.undeliverable.push_back("mission " + std::to_string(mission.id) + " (" + mission.pallet_type + " for " +
                                      mission.truck + "): " + planner.book().reason(mission.id));
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;
 }
 

@@ -231,5 +231,26 @@ TEST(BatchRunTest, LargeMapWithManyTrucks)
   expectClean(runBatch(graph, plan, config), plan.missions.size());
 }
 
+TEST(BatchRunTest, TwoHundredVehiclesOnTheXlMap)
+{
+  // maps/xl with 200 vehicles and a lifelong stream for ten minutes: everyone leaves a dock of its own, nothing
+  // collides or locks. (Its costs as the fleet grows are make bench-scale's.)
+  const map_processing::LaneGraph graph = map_processing::buildLaneGraph(
+    map_processing::readFloorplan(std::string(WAREHOUSIM_MAPS) + "/xl.mif"), map_processing::GraphParams());
+  RunConfig config;
+  selectSupervisor(config, "tpg");
+  config.vehicles = 200;
+  mission_planner::StreamParams stream;
+  stream.pallets_per_hour = 1200.0;
+  stream.duration_s = 600.0;
+  config.arrivals = mission_planner::generateStream(graph, stream);
+  config.duration_s = stream.duration_s;
+  config.warmup_s = 100.0;
+  const RunResult result = runBatch(graph, mission_planner::MissionPlan(), config);
+  expectNothingAmiss(result);
+  EXPECT_GT(result.metrics.pallets, 0);
+  EXPECT_GT(result.metrics.distance_m, 0.0);
+}
+
 }  // namespace
 }  // namespace warehousim

@@ -57,6 +57,11 @@ struct RunResult
   /// A lifelong run's rates (RunConfig::duration_s > 0). Its metrics then count every pallet delivered, and
   /// complete says whether every order that arrived was done by the end.
   std::optional<warehouse_model::LifelongMetrics> lifelong;
+  /// What the control loop cost, in wall seconds per call, for the scale benchmarks (what is decided never depends
+  /// on them): the planner's dispatches (assignment) and the scheduler's handling of each report, assignment and
+  /// poke (routing, timed planning, grants).
+  std::vector<double> assignment_s, scheduling_s;
+  double wall_s = 0.0;  ///< the whole run
 };
 
 /// Runs the orders to completion (or until the monitor sees a deadlock, or max_time_s); a lifelong run (duration_s >
