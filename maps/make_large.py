@@ -5,7 +5,11 @@ Rows of racks with 2.4 m aisles, two cross aisles, 24 docks in alcoves along the
 12 loading stations (types A..L) in alcoves along the top wall, 8 trucks along the right wall,
 and pillars in the cross aisles. Deterministic: `maps/make_large.py maps/large`.
 """
+import os
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from floorplan_mif import write_hall  # noqa: E402 (beside this script)
 
 W, H = 120.0, 80.0
 AISLE = 2.4
@@ -71,20 +75,7 @@ def main(stem):
     for k, c in enumerate(right):
         stations.append(("Unloading", f"Truck-{k + 1}", W - 1.5, c))
 
-    mif = ["Version 300", 'Charset "Neutral"', "Delimiter \",\"", 'CoordSys NonEarth Units "m"',
-           "Columns 2", "  Role Char(16)", "  Name Char(32)", "Data",
-           "Region 1", "  4", "0 0", f"{W:g} 0", f"{W:g} {H:g}", f"0 {H:g}"]
-    mid = ['"Room","Hall"']
-    for kind, name, (a, b, c, d) in obstacles:
-        mif.append(f"{kind} {a:.3f} {b:.3f} {c:.3f} {d:.3f}")
-        mid.append(f'"Obstacle","{name}"')
-    for role, name, sx, sy in stations:
-        mif.append(f"Point {sx:.3f} {sy:.3f}")
-        mid.append(f'"{role}","{name}"')
-    with open(stem + ".mif", "w") as f:
-        f.write("\n".join(mif) + "\n")
-    with open(stem + ".mid", "w") as f:
-        f.write("\n".join(mid) + "\n")
+    write_hall(stem, W, H, obstacles, stations)
 
 
 if __name__ == "__main__":

@@ -9,7 +9,11 @@ scale").
   middle cross aisle.
 Deterministic: `maps/make_xl.py maps/xl`.
 """
+import os
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from floorplan_mif import write_hall  # noqa: E402 (beside this script)
 
 W, H = 200.0, 150.0
 AISLE = 2.4
@@ -95,20 +99,7 @@ def main(stem):
     for px in range(14, 190, 16):
         obstacles.append(("Ellipse", "pillar", (px + 0.1, mid - 0.2, px + 0.5, mid + 0.2)))
 
-    mif = ["Version 300", 'Charset "Neutral"', "Delimiter \",\"", 'CoordSys NonEarth Units "m"',
-           "Columns 2", "  Role Char(16)", "  Name Char(32)", "Data",
-           "Region 1", "  4", "0 0", f"{W:g} 0", f"{W:g} {H:g}", f"0 {H:g}"]
-    mid_rows = ['"Room","Hall"']
-    for kind, name, (a, b, c, d) in obstacles:
-        mif.append(f"{kind} {a:.3f} {b:.3f} {c:.3f} {d:.3f}")
-        mid_rows.append(f'"Obstacle","{name}"')
-    for role, name, sx, sy in stations:
-        mif.append(f"Point {sx:.3f} {sy:.3f}")
-        mid_rows.append(f'"{role}","{name}"')
-    with open(stem + ".mif", "w") as f:
-        f.write("\n".join(mif) + "\n")
-    with open(stem + ".mid", "w") as f:
-        f.write("\n".join(mid_rows) + "\n")
+    write_hall(stem, W, H, obstacles, stations)
     print(f"{stem}.mif: {W:g} x {H:g} m, {docks} docks, {len(top)} loading stations, {len(right)} trucks")
 
 

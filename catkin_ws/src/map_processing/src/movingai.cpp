@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "map_processing/floorplan_reader.h"
+#include "map_processing/mif_reader.h"
 #include "map_processing/parse_error.h"
 
 namespace map_processing
@@ -279,6 +281,12 @@ GridFloorplan gridFloorplan(const GridMap& map, const std::vector<std::string>& 
   out.mif = mif.str();
   out.mid = mid.str();
   return out;
+}
+
+Floorplan toFloorplan(const GridFloorplan& plan, const std::string& name)
+{
+  std::istringstream mif(plan.mif), mid(plan.mid);
+  return floorplanFromMif(parseMif(mif, name + ".mif", &mid, name + ".mid"));
 }
 
 }  // namespace map_processing

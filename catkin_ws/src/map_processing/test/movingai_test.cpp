@@ -3,10 +3,8 @@
 #include "map_processing/movingai.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
-#include <fstream>
 
 #include "map_processing/floorplan_reader.h"
 #include "map_processing/lane_builder.h"
@@ -94,16 +92,9 @@ TEST(MovingAiTest, BadTaskMarksAreRefusedWithFileRowAndColumn)
             "test.map.pd:1: column 1: blocked here, free in the map");
 }
 
-/// The floorplan written to files and built as any floorplan is.
-LaneGraph built(const GridFloorplan& plan, const std::string& name)
+LaneGraph built(const GridFloorplan& plan)
 {
-  const std::string stem = ::testing::TempDir() + name + std::to_string(::getpid());
-  std::ofstream(stem + ".mif") << plan.mif;
-  std::ofstream(stem + ".mid") << plan.mid;
-  LaneGraph graph = buildLaneGraph(readFloorplan(stem + ".mif"), GraphParams());
-  std::remove((stem + ".mif").c_str());
-  std::remove((stem + ".mid").c_str());
-  return graph;
+  return buildLaneGraph(toFloorplan(plan, "movingai_test"), GraphParams());
 }
 
 TEST(MovingAiTest, TheFloorplanIsTheGridsGraphWithItsStationsOnTheirCells)
@@ -116,7 +107,7 @@ TEST(MovingAiTest, TheFloorplanIsTheGridsGraphWithItsStationsOnTheirCells)
   EXPECT_EQ(plan.docks, 2);
   EXPECT_EQ(plan.both_split, 4);
   EXPECT_EQ(plan.cells_left_out, 0);
-  const LaneGraph graph = built(plan, "movingai_test_");
+  const LaneGraph graph = built(plan);
   // A node per free cell but the two bottom corners: no station there and no crossing, a lane only bends there.
   EXPECT_EQ(graph.nodes().size(), 22u - 2u);
   // One arc per pair of free neighbours (4 rows of 5 pairs less the shelf's 3, 6 columns of 3 less the shelf's 4),

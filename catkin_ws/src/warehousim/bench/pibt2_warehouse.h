@@ -1,11 +1,8 @@
 #pragma once
 /// pibt2's warehouse (maps/mapf: a MovingAI map and its task marks) as a lane graph, for the MAPD benchmarks.
-#include <map_processing/floorplan_reader.h>
 #include <map_processing/lane_builder.h>
 #include <map_processing/movingai.h>
-#include <unistd.h>
 
-#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -31,14 +28,8 @@ inline map_processing::LaneGraph pibt2Warehouse(double cell_m)
   const map_processing::GridMap map = map_processing::readMovingAiMap(readText(dir + "warehouse.map"), "warehouse.map");
   const map_processing::GridFloorplan plan = map_processing::gridFloorplan(
     map, map_processing::readTaskMarks(readText(dir + "warehouse.map.pd"), "warehouse.map.pd", map), cell_m);
-  const std::string stem = "/tmp/pibt2_warehouse_" + std::to_string(::getpid());
-  std::ofstream(stem + ".mif") << plan.mif;
-  std::ofstream(stem + ".mid") << plan.mid;
-  map_processing::LaneGraph graph =
-    map_processing::buildLaneGraph(map_processing::readFloorplan(stem + ".mif"), map_processing::GraphParams());
-  std::remove((stem + ".mif").c_str());
-  std::remove((stem + ".mid").c_str());
-  return graph;
+  return map_processing::buildLaneGraph(map_processing::toFloorplan(plan, "pibt2_warehouse"),
+                                        map_processing::GraphParams());
 }
 
 }  // namespace warehousim

@@ -2,9 +2,6 @@
 // lasting until the last one is, safe in both modes (the physical one and the grid-comparable one).
 #include <gtest/gtest.h>
 #include <map_processing/movingai.h>
-#include <unistd.h>
-
-#include <fstream>
 
 #include "batch_fixtures.h"
 
@@ -30,14 +27,7 @@ const map_processing::LaneGraph& smallGrid()
       "small.map");
     const map_processing::GridFloorplan plan =
       map_processing::gridFloorplan(map, map_processing::defaultTaskMarks(map), 3.0);
-    const std::string stem = ::testing::TempDir() + "mapd_test_" + std::to_string(::getpid());
-    std::ofstream(stem + ".mif") << plan.mif;
-    std::ofstream(stem + ".mid") << plan.mid;
-    map_processing::LaneGraph built =
-      map_processing::buildLaneGraph(map_processing::readFloorplan(stem + ".mif"), map_processing::GraphParams());
-    std::remove((stem + ".mif").c_str());
-    std::remove((stem + ".mid").c_str());
-    return built;
+    return map_processing::buildLaneGraph(map_processing::toFloorplan(plan, "small"), map_processing::GraphParams());
   }();
   return graph;
 }

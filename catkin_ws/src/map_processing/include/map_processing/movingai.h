@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "map_processing/floorplan.h"
+
 namespace map_processing
 {
 struct GridMap
@@ -63,5 +65,9 @@ struct GridFloorplan
 /// (height - r - 0.5) * cell_m). @throws std::invalid_argument if cell_m is not positive, or the marks give no
 /// Loading, Unloading or Dock station (a floorplan needs one of each).
 GridFloorplan gridFloorplan(const GridMap& map, const std::vector<std::string>& marks, double cell_m);
+
+/// The floorplan as floorplan_reader.h reads it from files (named name.mif and name.mid in errors), without the
+/// files: what map_tool --movingai writes, for the tests and benchmarks that build it at once.
+Floorplan toFloorplan(const GridFloorplan& plan, const std::string& name);
 
 }  // namespace map_processing
