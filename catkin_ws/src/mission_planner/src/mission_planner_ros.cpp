@@ -21,11 +21,7 @@ PlannerNodeParams loadPlannerNodeParams(const ros::NodeHandle& private_nh)
   if (params.scenario_dir.empty())
     throw std::invalid_argument(private_nh.resolveName("scenario_dir") + ": required parameter missing");
   const PlannerParams& p = params.planner;
-  std::string invalid = p.validate();
-  if (invalid.empty() && p.release == "unordered")  // warehouse_status and the fleet's monitor check the order
-    invalid =
-      "release: unordered is for warehousim's batch runs (MAPD tasks): through ROS the trucks' loading order "
-      "is checked (on_group_done, on_pickup)";
+  std::string invalid = p.validateForNode();
   if (invalid.empty() && !(params.fleet_wait_s >= 0.0))
     invalid = "fleet_wait_s: must be >= 0";
   if (!invalid.empty())

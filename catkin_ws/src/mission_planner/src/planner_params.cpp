@@ -27,4 +27,13 @@ std::string PlannerParams::validate() const
   return "";
 }
 
+std::string PlannerParams::validateForNode() const
+{
+  const std::string invalid = validate();
+  if (invalid.empty() && release == "unordered")
+    return "release: unordered is for warehousim's batch runs (MAPD tasks): through ROS the trucks' loading order is "
+           "checked (on_group_done, on_pickup)";
+  return invalid;
+}
+
 }  // namespace mission_planner

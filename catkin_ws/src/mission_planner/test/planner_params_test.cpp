@@ -37,5 +37,17 @@ TEST(PlannerParamsTest, InvalidFieldsAreNamed)
   expectRejected([](auto& p) { p.max_pallets_per_order = 0; }, "max_pallets_per_order");
 }
 
+TEST(PlannerParamsTest, TheNodeRefusesDeliveriesWithoutALoadingOrder)
+{
+  PlannerParams p;
+  p.release = "unordered";
+  EXPECT_EQ(p.validate(), "");  // a batch run's (warehousim --mapd)
+  EXPECT_EQ(p.validateForNode().rfind("release: unordered is for warehousim's batch runs", 0), 0u);
+  p.release = "on_pickup";
+  EXPECT_EQ(p.validateForNode(), "");
+  p.release = "eager";
+  EXPECT_EQ(p.validateForNode(), p.validate());
+}
+
 }  // namespace
 }  // namespace mission_planner

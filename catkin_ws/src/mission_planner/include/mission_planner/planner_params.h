@@ -32,6 +32,9 @@ struct PlannerParams
 
   /// Empty if valid, else "field: what is wrong".
   std::string validate() const;
+  /// validate(), and what the ROS node cannot take: the release "unordered" (warehouse_status and the fleet's
+  /// monitor check the trucks' loading order there).
+  std::string validateForNode() const;
 };
 
 /// Every field once, by its parameter name (config/default.yaml's).
