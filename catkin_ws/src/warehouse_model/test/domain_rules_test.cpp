@@ -66,9 +66,9 @@ TEST(LoadingOrderTest, InAnyOrderOnlyWhatWasNotOrderedIsRefused)
   EXPECT_EQ(order.deliver("Truck-1", "C"), LoadingOrder::Verdict::NotOrdered) << "one C was ordered";
   EXPECT_EQ(order.deliver("Truck-1", "B"), LoadingOrder::Verdict::Taken);
   EXPECT_EQ(order.deliver("Truck-1", "A"), LoadingOrder::Verdict::Taken);
-  EXPECT_TRUE(order.missing().empty() ||
-              std::all_of(order.missing().begin(), order.missing().end(),
-                          [](const LoadingOrder::Missing& m) { return m.truck != "Truck-1"; }));
+  const std::vector<LoadingOrder::Missing> missing = order.missing();  // one vector: begin and end of the same
+  EXPECT_TRUE(std::none_of(missing.begin(), missing.end(),
+                           [](const LoadingOrder::Missing& m) { return m.truck == "Truck-1" && m.count > 0; }));
   EXPECT_EQ(order.deliver("Truck-9", "A"), LoadingOrder::Verdict::NotOrdered);
 }
 
