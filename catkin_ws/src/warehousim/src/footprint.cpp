@@ -13,8 +13,17 @@ map_processing::Rectangle rectangleOf(const Footprint& f)
 
 }  // namespace
 
+double reach(const Footprint& f)
+{
+  return 0.5 * (f.length + f.width);
+}
+
 bool overlap(const Footprint& a, const Footprint& b)
 {
+  const map_processing::Point2 d = a.pose.position() - b.pose.position();
+  const double r = reach(a) + reach(b);
+  if (map_processing::dot(d, d) >= r * r)
+    return false;  // the cheap test first: it runs for every pair of vehicles at every step
   return map_processing::rectanglesOverlap(rectangleOf(a), rectangleOf(b));
 }
 

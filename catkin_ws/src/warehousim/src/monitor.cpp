@@ -1,5 +1,6 @@
 #include "warehousim/monitor.h"
 
+#include <algorithm>
 #include <iomanip>
 #include <sstream>
 
@@ -44,22 +45,36 @@ void Monitor::checkDelivery(const warehouse_model::Delivery& delivery)
 
 void Monitor::check(const SimWorld& world, bool missions_left)
 {
-  for (std::size_t a = 0; a < world.vehicleCount(); ++a)
-    for (std::size_t b = a + 1; b < world.vehicleCount(); ++b)
+  // Every pair that touches, found by sweeping along x (only footprints within reach of each other can touch):
+  // all pairs of hundreds of vehicles at every step were most of a large run's time.
+  const std::size_t n = world.vehicleCount();
+  std::vector<Footprint> footprints(n);
+  std::vector<std::size_t> by_x(n);
+  double widest = 0.0;
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    footprints[v] = world.footprint(v);
+    by_x[v] = v;
+    widest = std::max(widest, reach(footprints[v]));
+  }
+  std::sort(by_x.begin(), by_x.end(),
+            [&](std::size_t a, std::size_t b) { return footprints[a].pose.x < footprints[b].pose.x; });
+  std::vector<std::pair<std::size_t, std::size_t>> touching;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n && footprints[by_x[j]].pose.x - footprints[by_x[i]].pose.x < 2.0 * widest; ++j)
+      if (overlap(footprints[by_x[i]], footprints[by_x[j]]))
+        touching.push_back(std::minmax(by_x[i], by_x[j]));
+  std::sort(touching.begin(), touching.end());  // the reports in the order of the vehicles' names
+  for (const auto& [a, b] : touching)
+    if (!std::binary_search(touching_.begin(), touching_.end(), std::make_pair(a, b)))
     {
-      const bool touching = overlap(world.footprint(a), world.footprint(b));
-      if (touching && touching_.insert({a, b}).second)
-      {
-        ++collisions_;
-        const Footprint f = world.footprint(a);
-        std::ostringstream where;
-        where << std::fixed << std::setprecision(2) << "(" << f.pose.x << ", " << f.pose.y << ")";
-        report_.push_back(at(world.now()) + "collision between " + world.vehicleName(a) + " and " +
-                          world.vehicleName(b) + " at " + where.str());
-      }
-      else if (!touching)
-        touching_.erase({a, b});
+      ++collisions_;
+      std::ostringstream where;
+      where << std::fixed << std::setprecision(2) << "(" << footprints[a].pose.x << ", " << footprints[a].pose.y << ")";
+      report_.push_back(at(world.now()) + "collision between " + world.vehicleName(a) + " and " + world.vehicleName(b) +
+                        " at " + where.str());
     }
+  touching_ = std::move(touching);
   for (; deliveries_seen_ < world.deliveries().size(); ++deliveries_seen_)
     checkDelivery(world.deliveries()[deliveries_seen_]);
 

@@ -168,11 +168,18 @@ std::size_t SimWorld::blocker(std::size_t v, Point2 direction) const
         return true;
     return false;
   };
+  // Each rule below needs the other's footprint within look_ahead of ours (the advanced one overlapping it, or it
+  // ahead within the lengths plus look_ahead and across within the widths): whoever is farther is skipped before
+  // any trigonometry, exactly as the rules would.
+  const double within = look_ahead + reach(own) + 0.5 * (length + std::max(params_.vehicle_width, params_.load_width));
   for (std::size_t u = 0; u < vehicles_.size(); ++u)
   {
     if (u == v)
       continue;
     const Vehicle& other = vehicles_[u];
+    const Point2 apart = other.pose.position() - p;
+    if (map_processing::dot(apart, apart) >= within * within)
+      continue;
     const double alignment = std::cos(other.pose.yaw - heading);
     const bool on_our_lane = map_processing::distance(other.passed, goal) < 1e-3 ||
                              (!other.queue.empty() && other.next_point < other.queue.front().path.size() &&
@@ -186,11 +193,10 @@ std::size_t SimWorld::blocker(std::size_t v, Point2 direction) const
     if (alignment >= kFollowing && overlap(advanced, footprint(u)) &&
         map_processing::distance(other.passed, p) > 1e-3 && onRestOfPath(other.passed))
       return u;
-    const Point2 rel = other.pose.position() - p;
-    const double ahead = map_processing::dot(rel, direction);
+    const double ahead = map_processing::dot(apart, direction);
     const Footprint theirs = footprint(u);
     if (ahead <= 1e-6 || ahead >= 0.5 * (own.length + theirs.length) + look_ahead ||
-        std::fabs(map_processing::cross(direction, rel)) >= 0.5 * (own.width + theirs.width))
+        std::fabs(map_processing::cross(direction, apart)) >= 0.5 * (own.width + theirs.width))
       continue;
     if (alignment >= kAligned || other.turning || (vehicle.following == u && alignment > -std::cos(M_PI / 4)))
       return u;

@@ -12,6 +12,10 @@ struct Footprint
   double width = map_processing::kTableIVehicleWidth;
 };
 
+/// No point of the footprint is farther than this from its centre (half its length plus half its width, which is
+/// more than half its diagonal, without a square root).
+double reach(const Footprint& f);
+
 /// True if the two rectangles share interior points (touching edges do not count).
 bool overlap(const Footprint& a, const Footprint& b);
 

@@ -47,7 +47,7 @@ private:
   double deadlock_timeout_s_;
   std::size_t deliveries_seen_ = 0;
   std::set<int> pallets_seen_;
-  std::set<std::pair<std::size_t, std::size_t>> touching_;  ///< pairs overlapping at the last check
+  std::vector<std::pair<std::size_t, std::size_t>> touching_;  ///< pairs overlapping at the last check, sorted
   warehouse_model::StallWatch stall_;
   int collisions_ = 0, deadlocks_ = 0, order_violations_ = 0, lost_or_duplicated_ = 0;
   std::vector<std::string> report_;
