@@ -75,6 +75,7 @@ if(CATKIN_ENABLE_TESTING)
     test/conflict_zones_test.cpp
     test/exhaustive_verification_test.cpp
     test/fleet_link_test.cpp
+    test/fleet_planner_test.cpp
     test/fleet_state_test.cpp
     test/plan_graph_test.cpp
     test/planner_sync_test.cpp

@@ -49,10 +49,44 @@ std::vector<char> ownedByOthers(const std::vector<VehicleIndex>& owners, Vehicle
   return avoid;
 }
 
-std::optional<JointPlan> FleetPlanner::planInOrder(const PlanGraph& graph, const std::vector<const PlanRequest*>& order,
-                                                   const std::vector<VehicleIndex>& owners, double now) const
+void keepCoupled(std::vector<PlanRequest>& requests, const PlanGraph& graph, const std::vector<VehicleIndex>& prompted,
+                 std::size_t max)
 {
-  JointPlan joint{{}, graph, 0.0};
+  if (max == 0 || requests.size() <= max)
+    return;
+  // Lower first: the prompting vehicles in their order, then the more resources shared the earlier.
+  std::vector<long> rank(graph.vehicleCount(), 0);
+  std::vector<char> used(graph.model().resources().size(), 0);
+  for (std::size_t i = 0; i < prompted.size(); ++i)
+  {
+    rank.at(prompted[i]) = std::numeric_limits<long>::min() + static_cast<long>(i);
+    for (VisitId x : graph.chain(prompted[i]))
+      used[graph.stageOf(x).resource] = 1;
+  }
+  for (const PlanRequest& request : requests)
+    if (rank[request.vehicle] == 0)
+      for (VisitId x : graph.chain(request.vehicle))
+        rank[request.vehicle] -= used[graph.stageOf(x).resource];
+  std::vector<std::pair<long, std::size_t>> order;
+  for (std::size_t i = 0; i < requests.size(); ++i)
+    order.emplace_back(rank[requests[i].vehicle], i);
+  std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<char> keep(requests.size(), 0);
+  for (std::size_t k = 0; k < max; ++k)
+    keep[order[k].second] = 1;
+  std::vector<PlanRequest> kept;
+  for (std::size_t i = 0; i < requests.size(); ++i)
+    if (keep[i])
+      kept.push_back(std::move(requests[i]));
+  requests = std::move(kept);
+}
+
+std::optional<JointPlan> FleetPlanner::planInOrder(const PlanGraph& graph, const std::vector<const PlanRequest*>& order,
+                                                   const std::vector<VehicleIndex>& owners, double now,
+                                                   std::size_t& failed) const
+{
+  failed = kNone;
+  JointPlan joint{{}, graph, 0.0, {}};
   // Until planned, each leaves what it holds when it is ready to: others waiting for it are predicted from then.
   std::vector<double> leave_at(graph.vehicleCount(), std::numeric_limits<double>::infinity());
   for (const PlanRequest* request : order)
@@ -66,11 +100,14 @@ std::optional<JointPlan> FleetPlanner::planInOrder(const PlanGraph& graph, const
     const PlanGraph::Prediction predicted = joint.graph.predict(now, &leave_at);
     const std::optional<TimedRoute> timed =
       planner_.plan(joint.graph, predicted, request->vehicle, request->start, request->goals, avoid);
-    if (!timed)
+    PlannedRoute planned;
+    if (timed)
+      planned = route(*request, *timed);
+    if (!timed || !joint.graph.commit(request->vehicle, planned.planned, predicted, false))
+    {
+      failed = joint.routes.size();
       return std::nullopt;
-    PlannedRoute planned = route(*request, *timed);
-    if (!joint.graph.commit(request->vehicle, planned.planned, predicted, false))
-      return std::nullopt;
+    }
     joint.score += planned.done_at;
     joint.routes.push_back(std::move(planned));
     leave_at[request->vehicle] = std::numeric_limits<double>::infinity();  // its chain says from now on
@@ -95,6 +132,8 @@ std::optional<JointPlan> FleetPlanner::plan(const PlanGraph& graph, const std::v
     seed = seed * 1000003u + request->vehicle + 1;
   std::mt19937 rng(static_cast<std::mt19937::result_type>(seed ^ (seed >> 32)));
   std::optional<JointPlan> best;
+  const std::vector<const PlanRequest*> ranked = order;
+  std::size_t failed = kNone, failed_ranked = kNone;
   for (std::size_t k = 0; k < orders_; ++k)
   {
     if (k > 0)
@@ -103,10 +142,41 @@ std::optional<JointPlan> FleetPlanner::plan(const PlanGraph& graph, const std::v
         break;
       std::shuffle(order.begin(), order.end(), rng);
     }
-    std::optional<JointPlan> joint = planInOrder(graph, order, owners, now);
+    std::optional<JointPlan> joint = planInOrder(graph, order, owners, now, failed);
+    if (k == 0)
+      failed_ranked = failed;
     if (joint && (!best || joint->score < best->score))
       best = std::move(joint);
   }
+  // No order planned everyone: the ranked order is repaired. The request that could not be planned goes first; if
+  // it cannot be planned even first, against only the vehicles not re-planned, no order would do, and it is left out
+  // (its vehicle keeps its committed plan). One vehicle whose work cannot be fitted yet (its truck is another's rest
+  // until that one moves on) used to fail every order, and the fleet kept plans gone stale: at 500 vehicles most
+  // joint re-plans failed so.
+  order = ranked;
+  failed = failed_ranked;
+  // Requests may also fail each other in turn: after as many moves to the front as there are requests, the one that
+  // fails is left out wherever it is.
+  std::vector<VehicleIndex> left_out;
+  for (std::size_t moves = 0; !best && failed != kNone;)  // kNone: the whole graph's check failed, nothing to repair
+  {
+    if (failed == 0 || moves >= requests.size())
+    {
+      left_out.push_back(order[failed]->vehicle);
+      order.erase(order.begin() + static_cast<std::ptrdiff_t>(failed));
+    }
+    else
+    {
+      std::rotate(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(failed),
+                  order.begin() + static_cast<std::ptrdiff_t>(failed) + 1);
+      ++moves;
+    }
+    if (order.empty())
+      return JointPlan{{}, graph, 0.0, left_out};
+    best = planInOrder(graph, order, owners, now, failed);
+  }
+  if (best)
+    best->left_out = std::move(left_out);
   return best;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 namespace task_scheduler
 {
@@ -110,6 +111,7 @@ void TaskScheduler::assign(const std::string& id, const MissionOrder& mission, d
     return;
   }
   v.reported_at = std::max(v.reported_at, now);
+  v.route_retry_at = 0.0;  // new work: planned now
   if (v.next_mission)
     throw std::logic_error("task_scheduler: " + id + " already has missions " + std::to_string(v.mission->id) +
                            " and " + std::to_string(v.next_mission->id));
@@ -399,8 +401,24 @@ bool TaskScheduler::moveOnResting(const std::vector<PlanRequest>& requests, doub
 
 bool TaskScheduler::planRoute(Vehicle& v, double now)
 {
-  // Everyone that can be is re-planned with it; if no order plans them all, it alone, around the others.
-  if (replanAll(now) && !v.want_route)
+  // Everyone that can be is re-planned with it; if no order plans them all, it alone, around the others. If that
+  // fails too in a fleet too large to be re-planned whole (more than tpg_joint_max could be), it tries again after
+  // tpg_retry_s (or at the next pick, delivery, mission or vehicle coming or going): each try re-plans its
+  // neighbours too, and a search that finds nothing explores all it can reach; one vehicle whose work cannot be
+  // fitted yet, trying at every step, cost a 500-vehicle fleet more than everything else. A smaller fleet tries at
+  // every change: waiting there took the 120 generated halls from 1.434 to 1.445 times lb_tight.
+  if (now < v.route_retry_at)
+    return false;
+  if (planRouteNow(v, now))
+    return true;
+  if (replan_capped_)
+    v.route_retry_at = now + params_.tpg_retry_s;
+  return false;
+}
+
+bool TaskScheduler::planRouteNow(Vehicle& v, double now)
+{
+  if (replanAll(now, promptedBy({supervisor_.index(v.id)})) && !v.want_route)
     return true;
   const PlanGraph& graph = *supervisor_.planGraph();
   PlanRequest request;
@@ -432,7 +450,20 @@ bool TaskScheduler::planRoute(Vehicle& v, double now)
   return true;
 }
 
-bool TaskScheduler::replanAll(double now)
+std::vector<VehicleIndex> TaskScheduler::promptedBy(std::vector<VehicleIndex> first) const
+{
+  // Then everyone else waiting for a route: one joint re-plan serves them all, not one each, each re-planning
+  // the same neighbours again.
+  for (const auto& [id, v] : vehicles_)
+  {
+    const VehicleIndex index = supervisor_.index(id);
+    if (v.want_route && std::find(first.begin(), first.end(), index) == first.end())
+      first.push_back(index);
+  }
+  return first;
+}
+
+bool TaskScheduler::replanAll(double now, const std::vector<VehicleIndex>& prompted)
 {
   const PlanGraph& graph = *supervisor_.planGraph();
   const PlanGraph::Prediction predicted = graph.predict(now);
@@ -450,7 +481,9 @@ bool TaskScheduler::replanAll(double now)
   gather(predicted);
   if (moveOnResting(requests, now))
     gather(graph.predict(now));
-  // A request that must work where a vehicle not re-planned now rests waits for it to move on.
+  replan_capped_ = params_.tpg_joint_max > 0 && requests.size() > static_cast<std::size_t>(params_.tpg_joint_max);
+  keepCoupled(requests, graph, prompted, static_cast<std::size_t>(params_.tpg_joint_max));
+  // A request that must work where a vehicle not re-planned now rests (or is to rest) waits for it to move on.
   std::vector<char> planned(supervisor_.state().vehicleCount(), 0);
   for (const PlanRequest& request : requests)
     planned[request.vehicle] = 1;
@@ -471,7 +504,7 @@ bool TaskScheduler::replanAll(double now)
     return false;
   const std::vector<VehicleIndex> owners = chooseRests(requests);
   std::optional<JointPlan> joint = fleet_planner_.plan(graph, requests, owners, now);
-  if (!joint)
+  if (!joint || joint->routes.empty())
     return false;
   // What each vehicle drives now, before the supervisor moves it onto the new routes.
   std::vector<std::pair<std::string, map_processing::GraphPath>> paths;
@@ -726,6 +759,12 @@ void TaskScheduler::reslotQueues()
   }
 }
 
+void TaskScheduler::retryRoutesNow()
+{
+  for (auto& [id, v] : vehicles_)
+    v.route_retry_at = 0.0;
+}
+
 void TaskScheduler::settle(double now)
 {
   // Planned in time, every pallet picked or delivered (and every mission taken up) is a moment to plan the
@@ -733,7 +772,8 @@ void TaskScheduler::settle(double now)
   if (replan_due_ && supervisor_.planGraph() != nullptr)
   {
     replan_due_ = false;
-    replanAll(now);
+    retryRoutesNow();  // a pick or delivery changes what can be fitted
+    replanAll(now, promptedBy(std::exchange(replan_for_, {})));
   }
   // Grants made by the supervisor's re-checks, and routes that could not be given before, until
   // nothing changes (bounded: each pass either grants, routes, or stops).
@@ -815,6 +855,7 @@ void TaskScheduler::onLifted(const std::string& id, std::uint64_t ref, bool ok, 
   v.reported_at = now;
   v.lift_ref = 0;
   replan_due_ = true;
+  replan_for_.push_back(supervisor_.index(id));
   const int mission = v.mission->id;
   if (!ok && v.loaded)
   {
@@ -886,6 +927,7 @@ void TaskScheduler::setOnline(const std::string& id, bool online, double now)
     return;
   v.offline_since = online ? -1.0 : (v.offline_since < 0.0 ? now : v.offline_since);
   supervisor_.setOnline(id, online, now);
+  retryRoutesNow();  // a vehicle that comes or goes changes what can be planned
   if (online)
     drive(vehicle(id), now);
   settle(now);

@@ -285,6 +285,11 @@ std::optional<TimedRoute> TimedPlanner::plan(const PlanGraph& graph, const PlanG
   if (goals.empty())
     return std::nullopt;
   const ResourceModel& model = motion_.model();
+  // A goal it may not enter is never reached: said at once, not after a search of everything reachable (a vehicle
+  // whose truck is another's rest asked again and again in a large fleet).
+  for (const RouteGoal& goal : goals)
+    if (goal.node != start.node && avoid[model.nodeResource(goal.node)])
+      return std::nullopt;
   const map_processing::LaneGraph& lanes = model.graph();
   const double speed = motion_.params().speed;
   Reservations reserved(graph, predicted, v, headway_s_, slack_s_);

@@ -45,6 +45,10 @@ TEST(SchedulerParamsTest, InvalidFieldsAreNamed)
   expectRejected([](auto& p) { p.breakdown_timeout_s = std::numeric_limits<double>::infinity(); },
                  "breakdown_timeout_s");
   expectRejected([](auto& p) { p.trapped_timeout_s = std::nan(""); }, "trapped_timeout_s");
+  expectRejected([](auto& p) { p.tpg_orders = 0; }, "tpg_orders");
+  expectRejected([](auto& p) { p.tpg_joint_max = -1; }, "tpg_joint_max");
+  expectRejected([](auto& p) { p.tpg_retry_s = -0.5; }, "tpg_retry_s");
+  expectRejected([](auto& p) { p.tpg_retry_s = std::numeric_limits<double>::infinity(); }, "tpg_retry_s");
 }
 
 }  // namespace

@@ -31,6 +31,7 @@ po::options_description describe(CommandLine& line, Extra& extra)
   po::options_description options(
     "warehousim --map MAP.mif --orders DIR [--planner NAME] [--supervisor NAME] [--release NAME] [--vehicles N] "
     "[--speed V] [--seed S] [--runs R] [--json OUT] [--cost NAME] [--dispatch-busy 0|1] [--tpg-orders N] "
+    "[--tpg-joint-max N] [--tpg-retry S] "
     "[--tpg-slack S] [--tpg-rest 0|1] [--single-lane] [--roadmaps] [--faults SPEC] [--params FILE] "
     "[--set NAME=VALUE]... [--stream PALLETS_PER_HOUR --duration S [--warmup S]]");
   // --vehicles is read as a signed number: a size_t would take "-1" as 18446744073709551615.
@@ -47,8 +48,13 @@ po::options_description describe(CommandLine& line, Extra& extra)
     "give busy vehicles their next mission (default 0: idle ones only, the paper's)")(
     "tpg-orders", po::value(&config.scheduler.tpg_orders)->default_value(config.scheduler.tpg_orders),
     "tpg: priority orders a joint re-plan tries (task_scheduler's ~tpg_orders)")(
-    "tpg-slack", po::value(&config.scheduler.tpg_slack_s)->default_value(config.scheduler.tpg_slack_s),
-    "tpg: how long a new plan may keep a planned visit waiting, s (~tpg_slack_s)")(
+    "tpg-joint-max", po::value(&config.scheduler.tpg_joint_max)->default_value(config.scheduler.tpg_joint_max),
+    "tpg: most vehicles a joint re-plan takes, 0: all (~tpg_joint_max)")(
+    "tpg-retry", po::value(&config.scheduler.tpg_retry_s)->default_value(config.scheduler.tpg_retry_s),
+    "tpg: in a fleet larger than --tpg-joint-max, a route that could not be planned is tried again this much "
+    "later, s (~tpg_retry_s)")("tpg-slack",
+                               po::value(&config.scheduler.tpg_slack_s)->default_value(config.scheduler.tpg_slack_s),
+                               "tpg: how long a new plan may keep a planned visit waiting, s (~tpg_slack_s)")(
     "tpg-rest", po::value(&config.scheduler.tpg_rest_at_work)->default_value(config.scheduler.tpg_rest_at_work),
     "tpg: 1 to stay where the last work was, 0 to go back to the dock (~tpg_rest_at_work)")(
     "vehicles", po::value(&extra.vehicles)->default_value(0), "vehicles (0: one per dock)")(

@@ -233,8 +233,9 @@ TEST(BatchRunTest, LargeMapWithManyTrucks)
 
 TEST(BatchRunTest, TwoHundredVehiclesOnTheXlMap)
 {
-  // maps/xl with 200 vehicles and a lifelong stream for ten minutes: everyone leaves a dock of its own, nothing
-  // collides or locks. (Its costs as the fleet grows are make bench-scale's.)
+  // maps/xl with 200 vehicles and a lifelong stream for fifteen minutes: everyone leaves a dock of its own, pallets
+  // are delivered (the first after about nine minutes: the docks are far from the work), nothing collides or locks.
+  // (Its costs as the fleet grows are make bench-scale's.)
   const map_processing::LaneGraph graph = map_processing::buildLaneGraph(
     map_processing::readFloorplan(std::string(WAREHOUSIM_MAPS) + "/xl.mif"), map_processing::GraphParams());
   RunConfig config;
@@ -242,7 +243,7 @@ TEST(BatchRunTest, TwoHundredVehiclesOnTheXlMap)
   config.vehicles = 200;
   mission_planner::StreamParams stream;
   stream.pallets_per_hour = 1200.0;
-  stream.duration_s = 600.0;
+  stream.duration_s = 900.0;
   config.arrivals = mission_planner::generateStream(graph, stream);
   config.duration_s = stream.duration_s;
   config.warmup_s = 100.0;

@@ -44,6 +44,8 @@ struct JointPlan
   std::vector<PlannedRoute> routes;
   PlanGraph graph;
   double score = 0.0;
+  /// Requests that could not be planned even first (FleetPlanner::plan): their vehicles keep their plans.
+  std::vector<VehicleIndex> left_out;
 };
 
 /// Per resource, the vehicle it is the parking of (FleetState::parkingOwner: a dock, or what a broken-down vehicle
@@ -52,6 +54,13 @@ std::vector<VehicleIndex> parkingOwners(const FleetState& state);
 /// What vehicle self must not enter: every resource another vehicle owns (owners as parkingOwners gives them).
 std::vector<char> ownedByOthers(const std::vector<VehicleIndex>& owners, VehicleIndex self);
 
+/// Keeps at most max requests (0: all) for a joint re-plan: those of the prompting vehicles (whose pick, delivery or
+/// new mission called for it) first, in their order, then those whose chains in graph share the most resources with the
+/// prompting vehicles' chains, in their given order where equal. The others keep their committed plans, which the new
+/// ones are fitted around, as for any vehicle not re-planned.
+void keepCoupled(std::vector<PlanRequest>& requests, const PlanGraph& graph, const std::vector<VehicleIndex>& prompted,
+                 std::size_t max);
+
 class FleetPlanner
 {
 public:
@@ -59,8 +68,10 @@ public:
   FleetPlanner(const MotionModel& motion, const TimedPlanner& planner, std::size_t orders, unsigned seed);
 
   /// Plans the requests together. owners: per resource, the vehicle it is the parking of (FleetState::parkingOwner;
-  /// a vehicle never enters another's: a dock, or where a broken-down vehicle stands).
-  /// @return nullopt if no order planned everyone
+  /// a vehicle never enters another's: a dock, or where a broken-down vehicle stands). If no order plans everyone, a
+  /// request that cannot be planned even first is left out of the result (JointPlan::left_out; its vehicle keeps the
+  /// plan it has), possibly all of them (no routes).
+  /// @return nullopt if no order planned everyone and nothing could be left out
   std::optional<JointPlan> plan(const PlanGraph& graph, const std::vector<PlanRequest>& requests,
                                 const std::vector<VehicleIndex>& owners, double now) const;
 
@@ -68,8 +79,10 @@ public:
   PlannedRoute route(const PlanRequest& request, const TimedRoute& timed) const;
 
 private:
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  /// failed: where in order the request is that could not be planned (kNone: none, or the final check failed).
   std::optional<JointPlan> planInOrder(const PlanGraph& graph, const std::vector<const PlanRequest*>& order,
-                                       const std::vector<VehicleIndex>& owners, double now) const;
+                                       const std::vector<VehicleIndex>& owners, double now, std::size_t& failed) const;
 
   const MotionModel& motion_;
   const TimedPlanner& planner_;

@@ -12,6 +12,14 @@ struct SchedulerParams
   double tpg_headway_s = 2.0;      ///< tpg: predicted gap behind the vehicle ahead on an arc, s
   double tpg_slack_s = 3.0;        ///< tpg: how long a new plan may keep a planned visit waiting, s
   int tpg_orders = 6;              ///< tpg: priority orders a joint re-plan tries, >= 1
+  /// tpg: most vehicles a joint re-plan takes (0: all that can be): the ones whose work prompted it, then those whose
+  /// plans share the most resources with theirs. Everyone re-planned at every pick and delivery costs the square of
+  /// the fleet; far apart in a large hall their plans do not touch.
+  int tpg_joint_max = 12;
+  /// tpg: in a fleet larger than tpg_joint_max, a vehicle whose route could not be planned (its work cannot be fitted
+  /// yet) tries again this much later, or at the next pick or delivery, s (0: at every change). Each try is a joint
+  /// re-plan: at every step of a large fleet, one such vehicle cost more than everything else.
+  double tpg_retry_s = 1.0;
   /// tpg: a vehicle stays where its last work was (a station or truck at a dead end, free of other plans) instead of
   /// driving back to its dock, and is moved on when another plan needs the place.
   bool tpg_rest_at_work = true;
@@ -39,6 +47,8 @@ void visitFields(P& p, Visit&& visit)
   visit("tpg_headway_s", p.tpg_headway_s);
   visit("tpg_slack_s", p.tpg_slack_s);
   visit("tpg_orders", p.tpg_orders);
+  visit("tpg_joint_max", p.tpg_joint_max);
+  visit("tpg_retry_s", p.tpg_retry_s);
   visit("tpg_rest_at_work", p.tpg_rest_at_work);
   visit("k_routes", p.k_routes);
   visit("address", p.address);

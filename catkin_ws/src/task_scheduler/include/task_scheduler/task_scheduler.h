@@ -156,6 +156,9 @@ private:
     VehiclePhase phase = VehiclePhase::Idle;
     bool loaded = false;
     bool want_route = false;
+    /// tpg: its route could not be planned; it tries again from this time on, or at the next pick, delivery, new
+    /// mission or vehicle coming or going (retryRoutesNow()).
+    double route_retry_at = 0.0;
     std::vector<StageGeometry> stages;  ///< the route; stages[i] is the supervisor's stage base + i
     std::size_t base = 0;
     std::vector<Expected> expected;  ///< GoTo commands under way, oldest first
@@ -187,8 +190,15 @@ private:
   bool tryRoute(Vehicle& v, double now);
   /// tpg: plans the rest of the mission in time and commits it, with everyone else that can be re-planned.
   bool planRoute(Vehicle& v, double now);
-  /// tpg: re-plans every vehicle that can be (FleetPlanner) and installs the plans; whether it did.
-  bool replanAll(double now);
+  /// planRoute() without waiting after a failed try.
+  bool planRouteNow(Vehicle& v, double now);
+  /// Routes that could not be planned are tried again at the next chance (something changed that may let them).
+  void retryRoutesNow();
+  /// tpg: re-plans every vehicle that can be (FleetPlanner), at most tpg_joint_max of them, the prompting ones and
+  /// those coupled with them first (keepCoupled), and installs the plans; whether it did.
+  bool replanAll(double now, const std::vector<VehicleIndex>& prompted);
+  /// The vehicles prompting a joint re-plan: first, then every other vehicle that wants a route.
+  std::vector<VehicleIndex> promptedBy(std::vector<VehicleIndex> first) const;
   /// tpg: what a vehicle is to be planned for now, if it can be re-planned now (not in transition, not inside a
   /// cluster or driving to its node).
   /// move_on: also for an idle vehicle at its parking (to be sent home from a rest another plan needs).
@@ -257,9 +267,11 @@ private:
   SchedulerListener& listener_;
   std::function<bool(int)> may_deliver_;
   std::map<std::string, Vehicle> vehicles_;
-  bool replan_due_ = false;  ///< tpg: re-plan the fleet at the next settle()
-  std::size_t retired_ = 0;  ///< vehicles broken down for good
-  double retired_at_ = 0.0;  ///< when the last was retired
+  bool replan_due_ = false;               ///< tpg: re-plan the fleet at the next settle()
+  std::vector<VehicleIndex> replan_for_;  ///< tpg: the vehicles whose work made the re-plan due
+  bool replan_capped_ = false;            ///< tpg: the last joint re-plan had more vehicles than tpg_joint_max
+  std::size_t retired_ = 0;               ///< vehicles broken down for good
+  double retired_at_ = 0.0;               ///< when the last was retired
 };
 
 }  // namespace task_scheduler
