@@ -18,6 +18,8 @@ std::string SchedulerParams::validate() const
     return "tpg_joint_max: must be >= 0 (0: every vehicle that can be re-planned)";
   if (!(tpg_retry_s >= 0.0) || !std::isfinite(tpg_retry_s))
     return "tpg_retry_s: must be >= 0 and finite";
+  if (tpg_retry_above < 0)
+    return "tpg_retry_above: must be >= 0 (0: always)";
   if (k_routes < 1)
     return "k_routes: must be >= 1";
   if (address.empty())

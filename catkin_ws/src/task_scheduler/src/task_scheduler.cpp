@@ -402,16 +402,16 @@ bool TaskScheduler::moveOnResting(const std::vector<PlanRequest>& requests, doub
 bool TaskScheduler::planRoute(Vehicle& v, double now)
 {
   // Everyone that can be is re-planned with it; if no order plans them all, it alone, around the others. If that
-  // fails too in a fleet too large to be re-planned whole (more than tpg_joint_max could be), it tries again after
-  // tpg_retry_s (or at the next pick, delivery, mission or vehicle coming or going): each try re-plans its
-  // neighbours too, and a search that finds nothing explores all it can reach; one vehicle whose work cannot be
-  // fitted yet, trying at every step, cost a 500-vehicle fleet more than everything else. A smaller fleet tries at
-  // every change: waiting there took the 120 generated halls from 1.434 to 1.445 times lb_tight.
+  // fails too where the re-plan was large (more than tpg_retry_above vehicles), it tries again after tpg_retry_s
+  // (or at the next pick, delivery, mission or vehicle coming or going): each try re-plans the others too, and a
+  // search that finds nothing explores all it can reach; a few vehicles whose work cannot be fitted yet, trying at
+  // every step, cost a 500-vehicle fleet more than everything else. A small fleet tries at every change: waiting
+  // there took the 120 generated halls from 1.434 to 1.445 times lb_tight.
   if (now < v.route_retry_at)
     return false;
   if (planRouteNow(v, now))
     return true;
-  if (replan_capped_)
+  if (replan_large_)
     v.route_retry_at = now + params_.tpg_retry_s;
   return false;
 }
@@ -481,7 +481,7 @@ bool TaskScheduler::replanAll(double now, const std::vector<VehicleIndex>& promp
   gather(predicted);
   if (moveOnResting(requests, now))
     gather(graph.predict(now));
-  replan_capped_ = params_.tpg_joint_max > 0 && requests.size() > static_cast<std::size_t>(params_.tpg_joint_max);
+  replan_large_ = requests.size() > static_cast<std::size_t>(params_.tpg_retry_above);
   keepCoupled(requests, graph, prompted, static_cast<std::size_t>(params_.tpg_joint_max));
   // A request that must work where a vehicle not re-planned now rests (or is to rest) waits for it to move on.
   std::vector<char> planned(supervisor_.state().vehicleCount(), 0);

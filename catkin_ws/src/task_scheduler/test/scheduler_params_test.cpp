@@ -48,6 +48,7 @@ TEST(SchedulerParamsTest, InvalidFieldsAreNamed)
   expectRejected([](auto& p) { p.tpg_orders = 0; }, "tpg_orders");
   expectRejected([](auto& p) { p.tpg_joint_max = -1; }, "tpg_joint_max");
   expectRejected([](auto& p) { p.tpg_retry_s = -0.5; }, "tpg_retry_s");
+  expectRejected([](auto& p) { p.tpg_retry_above = -1; }, "tpg_retry_above");
   expectRejected([](auto& p) { p.tpg_retry_s = std::numeric_limits<double>::infinity(); }, "tpg_retry_s");
 }
 

@@ -51,10 +51,10 @@ po::options_description describe(CommandLine& line, Extra& extra)
     "tpg-joint-max", po::value(&config.scheduler.tpg_joint_max)->default_value(config.scheduler.tpg_joint_max),
     "tpg: most vehicles a joint re-plan takes, 0: all (~tpg_joint_max)")(
     "tpg-retry", po::value(&config.scheduler.tpg_retry_s)->default_value(config.scheduler.tpg_retry_s),
-    "tpg: in a fleet larger than --tpg-joint-max, a route that could not be planned is tried again this much "
-    "later, s (~tpg_retry_s)")("tpg-slack",
-                               po::value(&config.scheduler.tpg_slack_s)->default_value(config.scheduler.tpg_slack_s),
-                               "tpg: how long a new plan may keep a planned visit waiting, s (~tpg_slack_s)")(
+    "tpg: where a joint re-plan takes more than ~tpg_retry_above (12) vehicles, a route that could not be planned "
+    "is tried again this much later, s (~tpg_retry_s)")(
+    "tpg-slack", po::value(&config.scheduler.tpg_slack_s)->default_value(config.scheduler.tpg_slack_s),
+    "tpg: how long a new plan may keep a planned visit waiting, s (~tpg_slack_s)")(
     "tpg-rest", po::value(&config.scheduler.tpg_rest_at_work)->default_value(config.scheduler.tpg_rest_at_work),
     "tpg: 1 to stay where the last work was, 0 to go back to the dock (~tpg_rest_at_work)")(
     "vehicles", po::value(&extra.vehicles)->default_value(0), "vehicles (0: one per dock)")(

@@ -13,13 +13,16 @@ struct SchedulerParams
   double tpg_slack_s = 3.0;        ///< tpg: how long a new plan may keep a planned visit waiting, s
   int tpg_orders = 6;              ///< tpg: priority orders a joint re-plan tries, >= 1
   /// tpg: most vehicles a joint re-plan takes (0: all that can be): the ones whose work prompted it, then those whose
-  /// plans share the most resources with theirs. Everyone re-planned at every pick and delivery costs the square of
-  /// the fleet; far apart in a large hall their plans do not touch.
-  int tpg_joint_max = 12;
-  /// tpg: in a fleet larger than tpg_joint_max, a vehicle whose route could not be planned (its work cannot be fitted
-  /// yet) tries again this much later, or at the next pick or delivery, s (0: at every change). Each try is a joint
-  /// re-plan: at every step of a large fleet, one such vehicle cost more than everything else.
+  /// plans share the most resources with theirs. Off by default: on maps/xl, 12 or 24 lowered the throughput of 100
+  /// vehicles (186 -> 156 and 168 pallets/h) and made their runs slower, the vehicles left out asking again.
+  int tpg_joint_max = 0;
+  /// tpg: where a joint re-plan takes more than tpg_retry_above vehicles, a vehicle whose route could not be planned
+  /// (its work cannot be fitted yet) tries again this much later, or at the next pick, delivery, mission or vehicle
+  /// coming or going, s (0: at every change). Each try is a joint re-plan: at every step of a large fleet, a few such
+  /// vehicles cost more than everything else.
   double tpg_retry_s = 1.0;
+  /// tpg: see tpg_retry_s (0: always). A small fleet tries at every change: waiting there cost the generated halls.
+  int tpg_retry_above = 12;
   /// tpg: a vehicle stays where its last work was (a station or truck at a dead end, free of other plans) instead of
   /// driving back to its dock, and is moved on when another plan needs the place.
   bool tpg_rest_at_work = true;
@@ -49,6 +52,7 @@ void visitFields(P& p, Visit&& visit)
   visit("tpg_orders", p.tpg_orders);
   visit("tpg_joint_max", p.tpg_joint_max);
   visit("tpg_retry_s", p.tpg_retry_s);
+  visit("tpg_retry_above", p.tpg_retry_above);
   visit("tpg_rest_at_work", p.tpg_rest_at_work);
   visit("k_routes", p.k_routes);
   visit("address", p.address);

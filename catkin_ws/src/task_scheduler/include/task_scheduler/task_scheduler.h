@@ -269,7 +269,7 @@ private:
   std::map<std::string, Vehicle> vehicles_;
   bool replan_due_ = false;               ///< tpg: re-plan the fleet at the next settle()
   std::vector<VehicleIndex> replan_for_;  ///< tpg: the vehicles whose work made the re-plan due
-  bool replan_capped_ = false;            ///< tpg: the last joint re-plan had more vehicles than tpg_joint_max
+  bool replan_large_ = false;             ///< tpg: the last joint re-plan had more vehicles than tpg_retry_above
   std::size_t retired_ = 0;               ///< vehicles broken down for good
   double retired_at_ = 0.0;               ///< when the last was retired
 };
