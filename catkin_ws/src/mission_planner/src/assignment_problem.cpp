@@ -17,6 +17,26 @@ void appendArcs(const map_processing::GraphPath& path, std::vector<map_processin
 
 }  // namespace
 
+void weighPaces(std::vector<VehicleStatus>& vehicles)
+{
+  constexpr double kMinDriven = 30.0, kSlow = 1.5, kMaxPace = 4.0;
+  std::vector<double> rates;
+  for (const VehicleStatus& v : vehicles)
+    if (v.driven_m >= kMinDriven)
+      rates.push_back(v.moving_s / v.driven_m);
+  if (rates.empty())
+    return;
+  // The lower median: of two vehicles, the faster is the usual one.
+  const auto usual_at = rates.begin() + static_cast<std::ptrdiff_t>((rates.size() - 1) / 2);
+  std::nth_element(rates.begin(), usual_at, rates.end());
+  const double usual = *usual_at;
+  for (VehicleStatus& v : vehicles)
+  {
+    const double pace = v.driven_m >= kMinDriven && usual > 0.0 ? v.moving_s / v.driven_m / usual : 1.0;
+    v.pace = pace >= kSlow ? std::min(pace, kMaxPace) : 1.0;
+  }
+}
+
 AssignmentProblem::AssignmentProblem(const map_processing::LaneGraph& graph, const MissionPlan& plan,
                                      std::vector<VehicleStatus> vehicles, std::vector<MissionId> missions,
                                      const TimeCosts* time, map_processing::PathCache* paths)
@@ -29,16 +49,16 @@ AssignmentProblem::AssignmentProblem(const map_processing::LaneGraph& graph, con
 {
   if (time)
     time_ = *time;
-  // Time: drive at speed, wait for the station to be free, lift, drive on, lower.
-  const auto value = [&](double approach_m, double loaded_m, NodeId input, double& arrive_s)
+  // Time: drive at speed (slowed by the vehicle's pace), wait for the station to be free, lift, drive on, lower.
+  const auto value = [&](double approach_m, double loaded_m, NodeId input, double pace, double& arrive_s)
   {
     if (!time)
-      return approach_m + loaded_m;
-    arrive_s = approach_m / time->speed;
+      return (approach_m + loaded_m) * pace;
+    arrive_s = approach_m * pace / time->speed;
     const auto busy = time->busy_s.find(input);
     if (busy != time->busy_s.end())
       arrive_s = std::max(arrive_s, busy->second);
-    return arrive_s + time->lift_s + loaded_m / time->speed + time->lift_s;
+    return arrive_s + time->lift_s + loaded_m * pace / time->speed + time->lift_s;
   };
   // One Dijkstra per vehicle start and per station involved, not per pair, and none for what an earlier problem
   // on the same graph has searched already.
@@ -68,7 +88,7 @@ AssignmentProblem::AssignmentProblem(const map_processing::LaneGraph& graph, con
       {
         double arrive_s = 0.0;
         const double approach = vehicles_[i].remaining_m + to_all[input];
-        const double cost = value(approach, distances(input)[truck], input, arrive_s);
+        const double cost = value(approach, distances(input)[truck], input, vehicles_[i].pace, arrive_s);
         if (cost < best_cost)
         {
           best_cost = cost;

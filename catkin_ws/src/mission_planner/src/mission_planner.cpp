@@ -221,11 +221,13 @@ std::vector<Dispatch> MissionPlanner::assignAmong(const std::vector<MissionId>& 
   // vehicles' pairs are dispatched now (X_t).
   std::vector<std::size_t> index;  // candidates[i] is vehicles_[index[i]]
   std::vector<VehicleStatus> candidates;
+  std::vector<VehicleStatus> weighed = vehicles_;  // each one's pace against the whole fleet's
+  weighPaces(weighed);
   for (std::size_t v = 0; v < vehicles_.size(); ++v)
     if (!holders_out || !holdsEarlyMission(vehicles_[v].name))
     {
       index.push_back(v);
-      candidates.push_back(vehicles_[v]);
+      candidates.push_back(weighed[v]);
     }
   if (candidates.empty())
     return dispatched;

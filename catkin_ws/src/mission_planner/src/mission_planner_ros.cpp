@@ -40,6 +40,8 @@ VehicleStatus fromMessage(const warehouse_msgs::VehicleState& state)
     state.state != warehouse_msgs::VehicleState::FAULT && state.state != warehouse_msgs::VehicleState::OFFLINE;
   status.idle = state.mission_id < 0 && working;
   status.takes_next = state.mission_id >= 0 && state.next_mission_id < 0 && working;
+  status.driven_m = state.distance_m;
+  status.moving_s = state.moving_s;
   return status;
 }
 

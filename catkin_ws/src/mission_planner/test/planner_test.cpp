@@ -247,6 +247,35 @@ TEST(MissionPlannerTest, WeighedInTimeABusyVehicleCountsWhatItStillDrives)
   EXPECT_EQ(next[0].vehicle, "agv_1");
 }
 
+TEST(MissionPlannerTest, TheLastPalletGoesToTheVehicleThatBringsItSoonestNotToTheNearestSlowOne)
+{
+  // One pallet of A for Truck-1, agv_1 at Dock-3 and agv_2 at Dock-1; agv_1, a little nearer, gets it at first
+  // (vmac2011: the docks are almost as far from the work). Once agv_1 has been driving at half the fleet's speed, agv_2
+  // does.
+  const auto& graph = vmac2011();
+  MissionPlan plan;
+  plan.missions = {{0, "A", "Truck-1", 1, 0}};
+  plan.groups["Truck-1"] = {{1, {0}}};
+  for (const double agv_1_moving_s : {200.0, 400.0})
+  {
+    MissionPlanner planner(graph, plan, PlannerParams());
+    VehicleStatus agv_1{"agv_1", graph.findStation("Dock-3"), 0.0, true};
+    VehicleStatus agv_2{"agv_2", graph.findStation("Dock-1"), 0.0, true};
+    agv_1.driven_m = agv_2.driven_m = 100.0;
+    agv_1.moving_s = agv_1_moving_s;
+    agv_2.moving_s = 200.0;
+    const double to_1 = AssignmentProblem(graph, plan, {agv_1}, {0}).costs()(0, 0);
+    const double to_2 = AssignmentProblem(graph, plan, {agv_2}, {0}).costs()(0, 0);
+    ASSERT_LT(to_1, to_2);
+    ASSERT_LT(to_2, 2.0 * to_1);
+    planner.updateVehicle(agv_1);
+    planner.updateVehicle(agv_2);
+    const std::vector<Dispatch> dispatched = planner.dispatch();
+    ASSERT_EQ(dispatched.size(), 1u);
+    EXPECT_EQ(dispatched[0].vehicle, agv_1_moving_s > 200.0 ? "agv_2" : "agv_1");
+  }
+}
+
 TEST(MissionPlannerTest, UnreachableMissionsAreReportedNotLost)
 {
   // A graph whose only loading station is cut off from the truck.

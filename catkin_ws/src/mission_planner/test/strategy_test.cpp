@@ -189,5 +189,57 @@ TEST(StrategyTest, CyclicVisitsEveryStationCombination)
   EXPECT_EQ(combinations.size(), 4u);  // four vehicles, four different combinations in turn
 }
 
+TEST(AssignmentProblemTest, ASlowVehiclesDrivingCountsByItsPace)
+{
+  const auto& graph = vmac2011();
+  const MissionPlan plan = scenarioPlan("s1");
+  std::vector<VehicleStatus> vehicles = idleAtDocks(graph);
+  const AssignmentProblem usual(graph, plan, vehicles, allMissions(plan));
+  vehicles[0].pace = 2.0;
+  const AssignmentProblem slow(graph, plan, vehicles, allMissions(plan));
+  TimeCosts time;
+  const AssignmentProblem timed_usual(graph, plan, idleAtDocks(graph), allMissions(plan), &time);
+  const AssignmentProblem timed_slow(graph, plan, vehicles, allMissions(plan), &time);
+  for (std::size_t k = 0; k < usual.missions().size(); ++k)
+  {
+    EXPECT_NEAR(slow.costs()(0, k), 2.0 * usual.costs()(0, k), 1e-9);
+    EXPECT_NEAR(slow.costs()(1, k), usual.costs()(1, k), 1e-9);
+    // In time the lifts take as long as ever: only the driving doubles.
+    const double driving = timed_usual.costs()(0, k) - 2.0 * time.lift_s;
+    EXPECT_NEAR(timed_slow.costs()(0, k), 2.0 * driving + 2.0 * time.lift_s, 1e-9);
+  }
+}
+
+TEST(AssignmentProblemTest, PacesAreAgainstTheFleetsUsualAndOnlyForTheClearlySlow)
+{
+  const auto vehicle = [](double driven_m, double moving_s)
+  {
+    VehicleStatus v;
+    v.driven_m = driven_m;
+    v.moving_s = moving_s;
+    return v;
+  };
+  // Moving seconds per metre 2, 2.5 (lifts and turns: not slow), 2, 4 (half speed), 2, 20 (capped), and one that
+  // has not driven enough to tell.
+  std::vector<VehicleStatus> fleet = {vehicle(100, 200), vehicle(100, 250), vehicle(100, 200), vehicle(50, 200),
+                                      vehicle(60, 120),  vehicle(40, 800),  vehicle(10, 100)};
+  weighPaces(fleet);
+  EXPECT_DOUBLE_EQ(fleet[0].pace, 1.0);
+  EXPECT_DOUBLE_EQ(fleet[1].pace, 1.0);
+  EXPECT_DOUBLE_EQ(fleet[2].pace, 1.0);
+  EXPECT_DOUBLE_EQ(fleet[3].pace, 2.0);
+  EXPECT_DOUBLE_EQ(fleet[4].pace, 1.0);
+  EXPECT_DOUBLE_EQ(fleet[5].pace, 4.0);
+  EXPECT_DOUBLE_EQ(fleet[6].pace, 1.0);
+  // Of two, the faster is the usual one; a fleet that has not driven yet is all usual.
+  std::vector<VehicleStatus> two = {vehicle(100, 400), vehicle(100, 200)};
+  weighPaces(two);
+  EXPECT_DOUBLE_EQ(two[0].pace, 2.0);
+  EXPECT_DOUBLE_EQ(two[1].pace, 1.0);
+  std::vector<VehicleStatus> fresh = {vehicle(0, 0), vehicle(0, 0)};
+  weighPaces(fresh);
+  EXPECT_DOUBLE_EQ(fresh[0].pace, 1.0);
+}
+
 }  // namespace
 }  // namespace mission_planner

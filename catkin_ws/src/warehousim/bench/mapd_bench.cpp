@@ -3,13 +3,16 @@
 /// production time) and the physical one, and 50 vehicles with delays (a fifth of them at half speed, a tenth
 /// stopped for 20 steps, seeds apart). The grid at 3 m a cell (map_processing movingai.h: the pitch at which each
 /// cell and lane of the Table I vehicle is a resource of its own), a step a cell at 0.5 m/s. Prints one line per
-/// run; never fails on time or on the figure.
+/// run; never fails on time or on the figure. `mapd_bench [--seed S] [N...]` runs only the cases numbered N (from 0,
+/// in the order below), with the tasks and delays of seed S (default 1).
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <random>
 #include <sstream>
+#include <string>
 #include <vector>
 
 #include "pibt2_warehouse.h"
@@ -43,7 +46,7 @@ std::string randomDelays(std::size_t vehicles, double step_s, unsigned seed)
 
 }  // namespace
 
-int main()
+int main(int argc, char** argv)
 {
   const map_processing::LaneGraph graph = warehousim::pibt2Warehouse(kCell);
   struct Case
@@ -57,8 +60,18 @@ int main()
                         {50, true, true, "(PIBT and TP keep no guarantee when agents run late)"},
                         {10, false, false, "-"},
                         {50, false, false, "-"}};
-  for (const Case& c : cases)
+  unsigned seed = 1;
+  std::vector<int> only;
+  for (int a = 1; a < argc; ++a)
+    if (std::string(argv[a]) == "--seed" && a + 1 < argc)
+      seed = static_cast<unsigned>(std::atoi(argv[++a]));
+    else
+      only.push_back(std::atoi(argv[a]));
+  for (std::size_t index = 0; index < sizeof(cases) / sizeof(cases[0]); ++index)
   {
+    const Case& c = cases[index];
+    if (!only.empty() && std::find(only.begin(), only.end(), static_cast<int>(index)) == only.end())
+      continue;
     warehousim::RunConfig config;
     warehousim::selectSupervisor(config, "tpg");
     config.planner.release = "unordered";
@@ -69,10 +82,10 @@ int main()
     tasks.tasks = 500;
     tasks.per_step = 10.0;
     tasks.step_s = kCell / config.sim.speed;
-    tasks.seed = 1;
+    tasks.seed = seed;
     config.arrivals = mission_planner::generateTaskStream(graph, tasks);
     if (c.delays)
-      config.sim.faults = randomDelays(c.vehicles, tasks.step_s, 1);
+      config.sim.faults = randomDelays(c.vehicles, tasks.step_s, seed);
     const auto start = std::chrono::steady_clock::now();
     const warehousim::RunResult result = warehousim::runBatch(graph, mission_planner::MissionPlan(), config);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

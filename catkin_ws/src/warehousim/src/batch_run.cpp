@@ -138,8 +138,11 @@ void feedVehicles(mission_planner::MissionPlanner& planner, const std::vector<ta
       arcs.insert(arcs.end(), report.blocked_arcs.begin(), report.blocked_arcs.end());
       continue;
     }
-    planner.updateVehicle(
-      {report.id, report.last_node, 0.0, report.mission < 0, report.mission >= 0 && report.next_mission < 0});
+    mission_planner::VehicleStatus status{report.id, report.last_node, 0.0, report.mission < 0,
+                                          report.mission >= 0 && report.next_mission < 0};
+    status.driven_m = report.distance_m;
+    status.moving_s = report.metrics.moving_s;
+    planner.updateVehicle(status);
   }
   planner.setBlocked(nodes, arcs);
 }

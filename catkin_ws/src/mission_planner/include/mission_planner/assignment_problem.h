@@ -24,6 +24,13 @@ struct VehicleStatus
   bool idle = true;          ///< idle vehicles are the only ones dispatched now (X_t)
   /// Busy with no next mission: with PlannerParams::dispatch_busy it may be given one now, to start at from.
   bool takes_next = false;
+  /// What it has driven so far and the time it spent moving (driving, turning, lifting; not waiting for the
+  /// supervisor): its pace against the fleet's (MissionPlanner::paces).
+  double driven_m = 0.0;
+  double moving_s = 0.0;
+  /// How much longer than the fleet's usual it takes to drive (1: as usual, 2: twice as long): its driving is
+  /// weighed so, so that a vehicle running slow (a weak battery, a fault) is not the one given the last pallets.
+  double pace = 1.0;
 };
 
 /// The route of one (vehicle, mission) pair: vehicle -> loading station -> truck.
@@ -48,11 +55,17 @@ struct TimeCosts
   std::map<map_processing::NodeId, double> busy_s;
 };
 
+/// Sets each vehicle's pace: its moving time per metre driven against the fleet's (lower) median, where it is at least
+/// 1.5 (below, what differs is how much of the time went to lifts and turns, not the speed), at most 4; 1 for a
+/// vehicle that has driven less than 30 m yet. Over the whole run so far: a vehicle that was stopped for a while
+/// counts as slow until it has driven on for a while.
+void weighPaces(std::vector<VehicleStatus>& vehicles);
+
 class AssignmentProblem
 {
 public:
   /// Costs of every (vehicle, mission) pair: the shortest distance from the vehicle over the best
-  /// loading station of the pallet's type to the truck (plus remaining_m for busy vehicles);
+  /// loading station of the pallet's type to the truck (plus remaining_m for busy vehicles), times its pace;
   /// CostMatrix::kForbidden where no route exists.
   /// With time, costs are the seconds of TimeCosts instead. paths: the graph's paths kept from earlier problems
   /// (the planner's; its graph must be graph), or null for a cache of this problem's own.
