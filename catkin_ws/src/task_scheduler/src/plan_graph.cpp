@@ -106,13 +106,10 @@ VisitId PlanGraph::nextOf(VehicleIndex v) const
   return kNoVisit;
 }
 
-std::size_t PlanGraph::position(VisitId x) const
+void PlanGraph::misplaced(VisitId x)
 {
-  const std::vector<VisitId>& queue = queues_[visits_[x].stage.resource];
-  const std::size_t at = queue_pos_[x];
-  if (at >= queue.size() || queue[at] != x)  // the order of visits is what keeps the fleet safe: never guess
-    throw std::logic_error("PlanGraph: visit " + std::to_string(x) + " is not where its queue index says");
-  return at;
+  // The order of visits is what keeps the fleet safe: never guess.
+  throw std::logic_error("PlanGraph: visit " + std::to_string(x) + " is not where its queue index says");
 }
 
 void PlanGraph::dropPlanned(VehicleIndex v)
@@ -137,6 +134,17 @@ bool PlanGraph::commit(VehicleIndex v, const std::vector<PlannedStage>& stages, 
                        bool fallback)
 {
   // The graph was acyclic: a cycle now must run through one of v's new visits.
+  if (!fallback && nextOf(v) == kNoVisit)
+  {
+    // A joint re-plan's commit (v's plan dropped before): undone without a copy of the graph, which was a tenth of
+    // a 500-vehicle run.
+    const std::size_t visits_before = visits_.size();
+    place(v, stages, &predicted);
+    if (!cycleThrough(plannedOf(v)))
+      return true;
+    undoCommit(v, visits_before);
+    return false;
+  }
   const PlanGraph saved = *this;
   place(v, stages, &predicted);
   if (!cycleThrough(plannedOf(v)) && (!fallback || parkedCheck().empty()))
@@ -149,6 +157,16 @@ bool PlanGraph::commit(VehicleIndex v, const std::vector<PlannedStage>& stages, 
     return true;
   *this = saved;
   return false;
+}
+
+void PlanGraph::undoCommit(VehicleIndex v, std::size_t visits_before)
+{
+  // dropPlanned releases the chain from its end: the visits taken from the back of the free list go back onto it
+  // in the order they were taken from it. Those that were new are dropped from the free list and the table again.
+  dropPlanned(v);
+  free_.erase(std::remove_if(free_.begin(), free_.end(), [&](VisitId x) { return x >= visits_before; }), free_.end());
+  visits_.resize(visits_before);
+  queue_pos_.resize(visits_before);
 }
 
 std::vector<VisitId> PlanGraph::plannedOf(VehicleIndex v) const
@@ -353,16 +371,6 @@ void PlanGraph::left(VehicleIndex v)
   release(x);
 }
 
-bool PlanGraph::pending(std::uint32_t event) const
-{
-  const Visit& visit = visits_[event / 2];
-  if (!visit.used)
-    return false;
-  if (event % 2 == 0)
-    return !visit.entered;
-  return visit.next != kNoVisit;  // the last visit of a chain is never left
-}
-
 template <typename F>
 void PlanGraph::forEachSuccessor(std::uint32_t event, F&& f) const
 {
@@ -563,29 +571,31 @@ std::vector<std::uint32_t> PlanGraph::findCycle() const
 
 bool PlanGraph::cycleThrough(const std::vector<VisitId>& visits) const
 {
-  // Depth-first search from their events; a grey event met again closes a cycle.
+  // Depth-first search from their events; a grey event met again closes a cycle. The successors still to try sit
+  // on one flat stack, each open event's from begin.back() on (a vector per event was most of this search's time).
   std::vector<char> colour(2 * visits_.size(), 0);  // 0 white, 1 grey (on the path), 2 black
-  std::vector<std::pair<std::uint32_t, std::vector<std::uint32_t>>> path;
+  std::vector<std::uint32_t> path, todo;
+  std::vector<std::size_t> begin;
+  const auto open = [&](std::uint32_t e)
+  {
+    colour[e] = 1;
+    path.push_back(e);
+    begin.push_back(todo.size());
+    forEachSuccessor(e, [&](std::uint32_t s, double) { todo.push_back(s); });
+  };
   for (VisitId x : visits)
     for (const std::uint32_t root : {enterEvent(x), exitEvent(x)})
     {
       if (!pending(root) || colour[root] != 0)
         continue;
-      path.clear();
-      const auto open = [&](std::uint32_t e)
-      {
-        colour[e] = 1;
-        path.emplace_back(e, std::vector<std::uint32_t>());
-        forEachSuccessor(e, [&](std::uint32_t s, double) { path.back().second.push_back(s); });
-      };
       open(root);
       while (!path.empty())
       {
-        std::vector<std::uint32_t>& todo = path.back().second;
-        if (todo.empty())
+        if (todo.size() == begin.back())
         {
-          colour[path.back().first] = 2;
+          colour[path.back()] = 2;
           path.pop_back();
+          begin.pop_back();
           continue;
         }
         const std::uint32_t next = todo.back();

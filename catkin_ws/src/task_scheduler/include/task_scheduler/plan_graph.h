@@ -166,12 +166,32 @@ private:
   VisitId allocate(VehicleIndex v, const Stage& stage, const VisitTiming& timing);
   void release(VisitId x);
   void appendToChain(VehicleIndex v, VisitId x);
-  std::size_t position(VisitId x) const;
+  /// Its index in its resource's queue (asked for on every edge of every prediction: inline, the check cold).
+  std::size_t position(VisitId x) const
+  {
+    const std::size_t at = queue_pos_[x];
+    const std::vector<VisitId>& queue = queues_[visits_[x].stage.resource];
+    if (at >= queue.size() || queue[at] != x)
+      misplaced(x);
+    return at;
+  }
+  [[noreturn]] static void misplaced(VisitId x);
+  /// Takes v's new visits out again after a commit that failed, where v had no planned visits before it: the
+  /// graph is then as it was (visit numbers and the free list too), without copying it.
+  void undoCommit(VehicleIndex v, std::size_t visits_before);
   /// Events: 2x is the entry of visit x, 2x + 1 its exit. Calls f(successor, minimum delay) for every edge leaving
   /// a pending event (pending: not yet happened).
   template <typename F>
   void forEachSuccessor(std::uint32_t event, F&& f) const;
-  bool pending(std::uint32_t event) const;
+  bool pending(std::uint32_t event) const
+  {
+    const Visit& visit = visits_[event / 2];
+    if (!visit.used)
+      return false;
+    if (event % 2 == 0)
+      return !visit.entered;
+    return visit.next != kNoVisit;  // the last visit of a chain is never left
+  }
   /// Whether an event of visit target is reachable from an event of the visits in from.
   bool reaches(const std::vector<VisitId>& from, VisitId target) const;
   /// Places the stages (by time if predicted is given, else at the ends of their queues).
