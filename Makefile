@@ -35,7 +35,7 @@ bench: build
 # latency, waiting, wall time per simulated hour, peak memory and the control loop's costs; docs/scale_mapd.svg.
 bench-scale: build
 	@$(CATKIN_MAKE) scale_benchmark > $(CURDIR)/$(WS)/build/benchmarks.log 2>&1 || { cat $(CURDIR)/$(WS)/build/benchmarks.log; exit 1; }
-	@$(DEVEL) && $(WS)/devel/lib/warehousim/scale_benchmark docs/scale_mapd.svg
+	@$(DEVEL) && $(WS)/devel/lib/warehousim/scale_benchmark docs/scale_mapd.svg docs/scale_xl.svg
 
 table: build
 	@tools/table3.py

@@ -3,7 +3,7 @@ supervisor: "tpg"  # tpg (plans in time, a temporal plan graph), or a safety tes
 tpg_headway_s: 2.0  # tpg: predicted gap behind the vehicle ahead on an arc, s
 tpg_slack_s: 3.0  # tpg: how long a new plan may keep a planned visit waiting, s
 tpg_orders: 6  # tpg: priority orders a joint re-plan tries, >= 1
-tpg_joint_max: 0  # tpg: most vehicles a joint re-plan takes, the ones that prompted it first (0: all)
+tpg_plans_max: 72  # tpg: most vehicle plans a joint re-plan makes over its orders; a larger one tries fewer orders (0: no bound)
 tpg_retry_s: 1.0  # tpg: where a joint re-plan takes more than tpg_retry_above vehicles, a route that could not be planned is tried again this much later or at the next pick or delivery, s
 tpg_retry_above: 12  # tpg: the size of a joint re-plan above which tpg_retry_s applies (0: always)
 tpg_rest_at_work: true  # tpg: stay where the last work was (a dead-end station or truck) instead of going back to the dock

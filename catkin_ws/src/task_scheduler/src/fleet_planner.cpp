@@ -12,8 +12,9 @@ using map_processing::NodeId;
 
 }  // namespace
 
-FleetPlanner::FleetPlanner(const MotionModel& motion, const TimedPlanner& planner, std::size_t orders, unsigned seed)
-  : motion_(motion), planner_(planner), orders_(std::max<std::size_t>(1, orders)), seed_(seed)
+FleetPlanner::FleetPlanner(const MotionModel& motion, const TimedPlanner& planner, std::size_t orders,
+                           std::size_t plans_max, unsigned seed)
+  : motion_(motion), planner_(planner), orders_(std::max<std::size_t>(1, orders)), plans_max_(plans_max), seed_(seed)
 {
 }
 
@@ -49,36 +50,12 @@ std::vector<char> ownedByOthers(const std::vector<VehicleIndex>& owners, Vehicle
   return avoid;
 }
 
-void keepCoupled(std::vector<PlanRequest>& requests, const PlanGraph& graph, const std::vector<VehicleIndex>& prompted,
-                 std::size_t max)
+std::size_t FleetPlanner::ordersFor(std::size_t requests) const
 {
-  if (max == 0 || requests.size() <= max)
-    return;
-  // Lower first: the prompting vehicles in their order, then the more resources shared the earlier.
-  std::vector<long> rank(graph.vehicleCount(), 0);
-  std::vector<char> used(graph.model().resources().size(), 0);
-  for (std::size_t i = 0; i < prompted.size(); ++i)
-  {
-    rank.at(prompted[i]) = std::numeric_limits<long>::min() + static_cast<long>(i);
-    for (VisitId x : graph.chain(prompted[i]))
-      used[graph.stageOf(x).resource] = 1;
-  }
-  for (const PlanRequest& request : requests)
-    if (rank[request.vehicle] == 0)
-      for (VisitId x : graph.chain(request.vehicle))
-        rank[request.vehicle] -= used[graph.stageOf(x).resource];
-  std::vector<std::pair<long, std::size_t>> order;
-  for (std::size_t i = 0; i < requests.size(); ++i)
-    order.emplace_back(rank[requests[i].vehicle], i);
-  std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<char> keep(requests.size(), 0);
-  for (std::size_t k = 0; k < max; ++k)
-    keep[order[k].second] = 1;
-  std::vector<PlanRequest> kept;
-  for (std::size_t i = 0; i < requests.size(); ++i)
-    if (keep[i])
-      kept.push_back(std::move(requests[i]));
-  requests = std::move(kept);
+  // Each order plans every request: a large re-plan tries fewer of them.
+  if (plans_max_ == 0 || requests == 0)
+    return orders_;
+  return std::clamp<std::size_t>(plans_max_ / requests, 1, orders_);
 }
 
 std::optional<JointPlan> FleetPlanner::planInOrder(const PlanGraph& graph, const std::vector<const PlanRequest*>& order,
@@ -134,7 +111,8 @@ std::optional<JointPlan> FleetPlanner::plan(const PlanGraph& graph, const std::v
   std::optional<JointPlan> best;
   const std::vector<const PlanRequest*> ranked = order;
   std::size_t failed = kNone, failed_ranked = kNone;
-  for (std::size_t k = 0; k < orders_; ++k)
+  const std::size_t orders = ordersFor(requests.size());
+  for (std::size_t k = 0; k < orders; ++k)
   {
     if (k > 0)
     {

@@ -14,8 +14,8 @@ std::string SchedulerParams::validate() const
     return "tpg_slack_s: must be >= 0 and finite";
   if (tpg_orders < 1)
     return "tpg_orders: must be >= 1";
-  if (tpg_joint_max < 0)
-    return "tpg_joint_max: must be >= 0 (0: every vehicle that can be re-planned)";
+  if (tpg_plans_max < 0)
+    return "tpg_plans_max: must be >= 0 (0: no bound)";
   if (!(tpg_retry_s >= 0.0) || !std::isfinite(tpg_retry_s))
     return "tpg_retry_s: must be >= 0 and finite";
   if (tpg_retry_above < 0)

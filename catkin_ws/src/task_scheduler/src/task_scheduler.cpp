@@ -32,7 +32,8 @@ TaskScheduler::TaskScheduler(const map_processing::LaneGraph& graph, const Sched
     holds_(*physical_.holds),
     motion_(model_, &holds_, graph.motion()),
     planner_(motion_, params.tpg_headway_s, params.tpg_slack_s),
-    fleet_planner_(motion_, planner_, static_cast<std::size_t>(params.tpg_orders), 1),
+    fleet_planner_(motion_, planner_, static_cast<std::size_t>(params.tpg_orders),
+                   static_cast<std::size_t>(params.tpg_plans_max), 1),
     supervisor_(model_, params),
     params_(params),
     link_(link),
@@ -418,7 +419,7 @@ bool TaskScheduler::planRoute(Vehicle& v, double now)
 
 bool TaskScheduler::planRouteNow(Vehicle& v, double now)
 {
-  if (replanAll(now, promptedBy({supervisor_.index(v.id)})) && !v.want_route)
+  if (replanAll(now) && !v.want_route)
     return true;
   const PlanGraph& graph = *supervisor_.planGraph();
   PlanRequest request;
@@ -450,20 +451,7 @@ bool TaskScheduler::planRouteNow(Vehicle& v, double now)
   return true;
 }
 
-std::vector<VehicleIndex> TaskScheduler::promptedBy(std::vector<VehicleIndex> first) const
-{
-  // Then everyone else waiting for a route: one joint re-plan serves them all, not one each, each re-planning
-  // the same neighbours again.
-  for (const auto& [id, v] : vehicles_)
-  {
-    const VehicleIndex index = supervisor_.index(id);
-    if (v.want_route && std::find(first.begin(), first.end(), index) == first.end())
-      first.push_back(index);
-  }
-  return first;
-}
-
-bool TaskScheduler::replanAll(double now, const std::vector<VehicleIndex>& prompted)
+bool TaskScheduler::replanAll(double now)
 {
   const PlanGraph& graph = *supervisor_.planGraph();
   const PlanGraph::Prediction predicted = graph.predict(now);
@@ -482,7 +470,6 @@ bool TaskScheduler::replanAll(double now, const std::vector<VehicleIndex>& promp
   if (moveOnResting(requests, now))
     gather(graph.predict(now));
   replan_large_ = requests.size() > static_cast<std::size_t>(params_.tpg_retry_above);
-  keepCoupled(requests, graph, prompted, static_cast<std::size_t>(params_.tpg_joint_max));
   // A request that must work where a vehicle not re-planned now rests (or is to rest) waits for it to move on.
   std::vector<char> planned(supervisor_.state().vehicleCount(), 0);
   for (const PlanRequest& request : requests)
@@ -773,7 +760,7 @@ void TaskScheduler::settle(double now)
   {
     replan_due_ = false;
     retryRoutesNow();  // a pick or delivery changes what can be fitted
-    replanAll(now, promptedBy(std::exchange(replan_for_, {})));
+    replanAll(now);
   }
   // Grants made by the supervisor's re-checks, and routes that could not be given before, until
   // nothing changes (bounded: each pass either grants, routes, or stops).
@@ -855,7 +842,6 @@ void TaskScheduler::onLifted(const std::string& id, std::uint64_t ref, bool ok, 
   v.reported_at = now;
   v.lift_ref = 0;
   replan_due_ = true;
-  replan_for_.push_back(supervisor_.index(id));
   const int mission = v.mission->id;
   if (!ok && v.loaded)
   {

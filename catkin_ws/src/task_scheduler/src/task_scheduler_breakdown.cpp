@@ -173,7 +173,6 @@ void TaskScheduler::retire(const std::string& id, const std::string& reason, dou
   std::optional<MissionOrder> next = std::exchange(v.next_mission, std::nullopt);
   v.phase = VehiclePhase::Idle;
   replan_due_ = true;
-  replan_for_.push_back(supervisor_.index(id));
   const std::string cause = id + " broke down " + where + ": " + reason;
   if (mission)
   {

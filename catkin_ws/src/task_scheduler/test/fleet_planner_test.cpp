@@ -1,5 +1,5 @@
-// Joint re-plans: which vehicles a capped re-plan takes (keepCoupled), and a request that cannot be planned in any
-// order left out instead of failing everyone's.
+// Joint re-plans: how many priority orders a large one tries (its budget of plans), and a request that cannot be
+// planned in any order left out instead of failing everyone's.
 #include "task_scheduler/fleet_planner.h"
 
 #include <gtest/gtest.h>
@@ -53,12 +53,6 @@ protected:
   }
 
   ResourceId resource(const char* node) const { return model_.nodeResource(b_.id(node)); }
-  /// Commits v's route along the named nodes (from its dock back to it), every visit at the end of its queue.
-  void commitRoute(VehicleIndex v, std::initializer_list<const char*> nodes)
-  {
-    const std::vector<Stage> stages = model_.stages(b_.path(nodes)).stages;
-    ASSERT_TRUE(graph_.commitLast(v, {stages.begin() + 1, stages.end()}));
-  }
   PlanRequest request(VehicleIndex v, const char* from, std::initializer_list<std::pair<const char*, double>> goals)
   {
     PlanRequest r;
@@ -67,13 +61,6 @@ protected:
     for (const auto& [node, dwell] : goals)
       r.goals.push_back({b_.id(node), dwell});
     return r;
-  }
-  static std::vector<VehicleIndex> vehiclesOf(const std::vector<PlanRequest>& requests)
-  {
-    std::vector<VehicleIndex> out;
-    for (const PlanRequest& r : requests)
-      out.push_back(r.vehicle);
-    return out;
   }
   std::vector<VehicleIndex> docksOwned() const
   {
@@ -91,34 +78,32 @@ protected:
   TimedPlanner planner_;
 };
 
-TEST_F(FleetPlannerTest, ACappedReplanTakesThePromptingVehiclesThenTheMostCoupled)
+TEST_F(FleetPlannerTest, ALargeReplanTriesFewerOrdersWithinItsBudgetOfPlans)
 {
-  commitRoute(0, {"D0", "A", "B", "A", "D0"});
-  commitRoute(1, {"D1", "C", "B", "A", "B", "C", "D1"});  // shares A, B and the arc between with vehicle 0
-  commitRoute(2, {"D2", "A", "D2"});                      // shares A
-  // Vehicle 3 stays at its dock: nothing shared.
-  const std::vector<PlanRequest> all{request(3, "D3", {{"D3", 0.0}}), request(2, "D2", {{"D2", 0.0}}),
-                                     request(1, "D1", {{"D1", 0.0}}), request(0, "D0", {{"D0", 0.0}})};
-  std::vector<PlanRequest> kept = all;
-  keepCoupled(kept, graph_, {0}, 2);
-  EXPECT_EQ(vehiclesOf(kept), (std::vector<VehicleIndex>{1, 0}));  // in the requests' order
-  kept = all;
-  keepCoupled(kept, graph_, {0}, 3);
-  EXPECT_EQ(vehiclesOf(kept), (std::vector<VehicleIndex>{2, 1, 0}));
-  kept = all;
-  keepCoupled(kept, graph_, {3, 0}, 1);  // the first prompting vehicle first
-  EXPECT_EQ(vehiclesOf(kept), (std::vector<VehicleIndex>{3}));
-  kept = all;
-  keepCoupled(kept, graph_, {0}, 0);  // no cap
-  EXPECT_EQ(vehiclesOf(kept), vehiclesOf(all));
-  kept = all;
-  keepCoupled(kept, graph_, {0}, 4);
-  EXPECT_EQ(vehiclesOf(kept), vehiclesOf(all));
+  const FleetPlanner fleet(motion_, planner_, 6, 72, 1);
+  EXPECT_EQ(fleet.ordersFor(1), 6u);
+  EXPECT_EQ(fleet.ordersFor(12), 6u);
+  EXPECT_EQ(fleet.ordersFor(13), 5u);
+  EXPECT_EQ(fleet.ordersFor(24), 3u);
+  EXPECT_EQ(fleet.ordersFor(72), 1u);
+  EXPECT_EQ(fleet.ordersFor(500), 1u);                                     // at least the ranked one
+  EXPECT_EQ(FleetPlanner(motion_, planner_, 6, 0, 1).ordersFor(500), 6u);  // no bound
+  // One order is the ranked one: the same plan as a planner that tries only that.
+  const std::vector<PlanRequest> requests{request(0, "D0", {{"B", 1.0}, {"D0", 0.0}}),
+                                          request(2, "D2", {{"B", 1.0}, {"D2", 0.0}}),
+                                          request(1, "D1", {{"A", 1.0}, {"D1", 0.0}})};
+  const std::optional<JointPlan> budget =
+    FleetPlanner(motion_, planner_, 6, 3, 1).plan(graph_, requests, docksOwned(), 0.0);
+  const std::optional<JointPlan> ranked =
+    FleetPlanner(motion_, planner_, 1, 0, 1).plan(graph_, requests, docksOwned(), 0.0);
+  ASSERT_TRUE(budget && ranked);
+  EXPECT_DOUBLE_EQ(budget->score, ranked->score);
+  EXPECT_EQ(budget->graph.key(), ranked->graph.key());
 }
 
 TEST_F(FleetPlannerTest, ARequestThatCannotBePlannedInAnyOrderIsLeftOutNotEveryonesReplan)
 {
-  const FleetPlanner fleet(motion_, planner_, 6, 1);
+  const FleetPlanner fleet(motion_, planner_, 6, 0, 1);
   // Vehicle 0's work is at vehicle 1's dock, which no other vehicle may enter: it cannot be planned, whatever the
   // order. Vehicle 2's can.
   const std::vector<PlanRequest> requests{request(0, "D0", {{"D1", 1.0}, {"D0", 0.0}}),
@@ -142,7 +127,7 @@ TEST_F(FleetPlannerTest, ARequestThatCannotBePlannedInAnyOrderIsLeftOutNotEveryo
 
 TEST_F(FleetPlannerTest, RequestsThatCanAllBePlannedAreAllPlanned)
 {
-  const FleetPlanner fleet(motion_, planner_, 6, 1);
+  const FleetPlanner fleet(motion_, planner_, 6, 0, 1);
   const std::vector<PlanRequest> requests{request(0, "D0", {{"B", 1.0}, {"D0", 0.0}}),
                                           request(2, "D2", {{"B", 1.0}, {"D2", 0.0}}),
                                           request(1, "D1", {{"A", 1.0}, {"D1", 0.0}})};

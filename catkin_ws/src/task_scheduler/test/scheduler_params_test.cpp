@@ -46,7 +46,7 @@ TEST(SchedulerParamsTest, InvalidFieldsAreNamed)
                  "breakdown_timeout_s");
   expectRejected([](auto& p) { p.trapped_timeout_s = std::nan(""); }, "trapped_timeout_s");
   expectRejected([](auto& p) { p.tpg_orders = 0; }, "tpg_orders");
-  expectRejected([](auto& p) { p.tpg_joint_max = -1; }, "tpg_joint_max");
+  expectRejected([](auto& p) { p.tpg_plans_max = -1; }, "tpg_plans_max");
   expectRejected([](auto& p) { p.tpg_retry_s = -0.5; }, "tpg_retry_s");
   expectRejected([](auto& p) { p.tpg_retry_above = -1; }, "tpg_retry_above");
   expectRejected([](auto& p) { p.tpg_retry_s = std::numeric_limits<double>::infinity(); }, "tpg_retry_s");

@@ -2,13 +2,14 @@
 ///
 /// - pibt2's warehouse (maps/mapf, 3 m cells), the MAPD experiment (500 tasks at task frequency 10,
 ///   grid-comparable) with 10 to 50 vehicles (its 50 endpoints): tasks per step;
-/// - maps/xl (make_xl.py: 200 x 150 m, 584 docks), a lifelong stream of truck orders, with 50 to 500 vehicles:
-///   pallets per hour, order latency, waiting.
+/// - maps/xl (make_xl.py: 200 x 150 m, 584 docks), a lifelong stream of truck orders:
+///   pallets per hour, order latency, waiting, over a simulated hour with 10 to 500 vehicles.
 ///
 /// Per run: throughput, latency (lifelong), waiting %, wall seconds per simulated hour, peak memory (each run in a
 /// process of its own), and the cost of the planner's dispatches (assignment) and of the scheduler's handling of
 /// each event (routing, timed planning, grants), median and p99. Writes the MAPD curve as an SVG plot
-/// (docs/scale_mapd.svg, given as the first argument). Prints figures, never fails on them.
+/// (docs/scale_mapd.svg, given as the first argument) and xl's (docs/scale_xl.svg, the second). Prints figures, never
+/// fails on them.
 #include <map_processing/floorplan_reader.h>
 #include <map_processing/lane_builder.h>
 #include <sys/resource.h>
@@ -89,10 +90,17 @@ std::string costs(const warehousim::RunResult& r, double simulated_s)
   return text;
 }
 
-void writeSvg(const std::string& path, const std::vector<Point>& points)
+/// A throughput curve against the fleet, with published figures (red squares) beside it if any.
+struct Plot
 {
-  // tasks per step against vehicles, pibt2's PIBT figures beside it.
-  const double w = 480, h = 320, left = 60, bottom = 40, xmax = 55, ymax = 2.0;
+  std::string title, curve_label, reference_label;
+  double xmax = 55, xstep = 10, ymax = 2.0, ystep = 0.5;
+  std::vector<Point> points, reference;
+};
+
+void writeSvg(const std::string& path, const Plot& plot)
+{
+  const double w = 480, h = 320, left = 60, bottom = 40, xmax = plot.xmax * 1.1, ymax = plot.ymax;
   const auto px = [&](double v) { return left + (w - left - 20) * v / xmax; };
   const auto py = [&](double t) { return h - bottom - (h - bottom - 20) * t / ymax; };
   std::ofstream svg(path);
@@ -101,32 +109,44 @@ void writeSvg(const std::string& path, const std::vector<Point>& points)
   svg << "<line x1=\"" << left << "\" y1=\"" << py(0) << "\" x2=\"" << px(xmax) << "\" y2=\"" << py(0)
       << "\" stroke=\"black\"/>\n<line x1=\"" << left << "\" y1=\"" << py(0) << "\" x2=\"" << left << "\" y2=\""
       << py(ymax) << "\" stroke=\"black\"/>\n";
-  for (int v = 0; v <= 50; v += 10)
+  for (double v = 0; v <= plot.xmax + 1e-9; v += plot.xstep)
     svg << "<text x=\"" << px(v) - 6 << "\" y=\"" << py(0) + 16 << "\">" << v << "</text>\n";
-  for (double t = 0.0; t <= ymax + 1e-9; t += 0.5)
-    svg << "<text x=\"" << left - 30 << "\" y=\"" << py(t) + 4 << "\">" << t << "</text>\n";
-  svg << "<text x=\"" << px(20) << "\" y=\"" << h - 6 << "\">vehicles</text>\n<text x=\"4\" y=\"14\">tasks per step"
-      << " (pibt2 warehouse, 500 tasks, frequency 10)</text>\n<polyline fill=\"none\" stroke=\"#1f77b4\" "
-      << "stroke-width=\"2\" points=\"";
-  for (const Point& p : points)
+  for (double t = 0.0; t <= ymax + 1e-9; t += plot.ystep)
+    svg << "<text x=\"" << left - 34 << "\" y=\"" << py(t) + 4 << "\">" << t << "</text>\n";
+  svg << "<text x=\"" << px(plot.xmax * 0.4) << "\" y=\"" << h - 6 << "\">vehicles</text>\n<text x=\"4\" y=\"14\">"
+      << plot.title << "</text>\n<polyline fill=\"none\" stroke=\"#1f77b4\" stroke-width=\"2\" points=\"";
+  for (const Point& p : plot.points)
     svg << px(p.vehicles) << "," << py(p.throughput) << " ";
   svg << "\"/>\n";
-  for (const Point& p : points)
+  for (const Point& p : plot.points)
     svg << "<circle cx=\"" << px(p.vehicles) << "\" cy=\"" << py(p.throughput) << "\" r=\"3\" fill=\"#1f77b4\"/>\n";
-  // The published PIBT figures (10 and 50 agents).
-  for (const Point& p : {Point{10, 0.44}, Point{50, 1.69}})
+  for (const Point& p : plot.reference)
     svg << "<rect x=\"" << px(p.vehicles) - 3 << "\" y=\"" << py(p.throughput) - 3
         << "\" width=\"6\" height=\"6\" fill=\"#d62728\"/>\n";
-  svg << "<text x=\"" << px(2) << "\" y=\"" << py(1.9) << "\" fill=\"#1f77b4\">tpg, grid-comparable</text>\n<text x=\""
-      << px(2) << "\" y=\"" << py(1.75) << "\" fill=\"#d62728\">pibt2 PIBT (published)</text>\n</svg>\n";
+  svg << "<text x=\"" << px(plot.xmax * 0.04) << "\" y=\"" << py(ymax * 0.95) << "\" fill=\"#1f77b4\">"
+      << plot.curve_label << "</text>\n";
+  if (!plot.reference.empty())
+    svg << "<text x=\"" << px(plot.xmax * 0.04) << "\" y=\"" << py(ymax * 0.875) << "\" fill=\"#d62728\">"
+        << plot.reference_label << "</text>\n";
+  svg << "</svg>\n";
 }
 
 }  // namespace
 
 int main(int argc, char** argv)
 {
-  const std::string svg = argc > 1 ? argv[1] : "";
-  std::vector<Point> curve;
+  // The plots: the MAPD curve, then maps/xl's.
+  const std::string svg = argc > 1 ? argv[1] : "", xl_svg = argc > 2 ? argv[2] : "";
+  Plot mapd{"tasks per step (pibt2 warehouse, 500 tasks, frequency 10)",
+            "tpg, grid-comparable",
+            "pibt2 PIBT (published)",
+            55,
+            10,
+            2.0,
+            0.5,
+            {},
+            {{10, 0.44}, {50, 1.69}}};
+  std::vector<Point>& curve = mapd.points;
   {
     const map_processing::LaneGraph grid = warehousim::pibt2Warehouse(3.0);
     for (std::size_t vehicles : {10, 20, 30, 40, 50})
@@ -155,34 +175,45 @@ int main(int argc, char** argv)
   }
   if (!svg.empty())
   {
-    writeSvg(svg, curve);
+    writeSvg(svg, mapd);
     std::printf("warehousim scale: the MAPD curve in %s\n", svg.c_str());
   }
   const map_processing::LaneGraph xl = map_processing::buildLaneGraph(
     map_processing::readFloorplan(WAREHOUSIM_MAPS "/xl.mif"), map_processing::GraphParams());
-  for (std::size_t vehicles : {50, 100, 200, 500})
-    inChild("warehousim scale map=xl lifelong vehicles=" + std::to_string(vehicles),
-            [&](double& out)
-            {
-              warehousim::RunConfig config;
-              warehousim::selectSupervisor(config, "tpg");
-              config.vehicles = vehicles;
-              mission_planner::StreamParams stream;
-              stream.pallets_per_hour = 6.0 * static_cast<double>(vehicles);  // more than they can carry
-              stream.duration_s = 1800.0;
-              config.arrivals = mission_planner::generateStream(xl, stream);
-              config.duration_s = stream.duration_s;
-              config.warmup_s = 600.0;
-              const warehousim::RunResult r = warehousim::runBatch(xl, mission_planner::MissionPlan(), config);
-              out = r.lifelong ? r.lifelong->throughput_per_h : 0.0;
-              char line[320];
-              std::snprintf(line, sizeof line,
-                            "throughput_per_h=%.1f latency_mean_s=%.0f utilisation_pct=%.1f waiting_pct=%.1f "
-                            "deadlocks=%d collisions=%d ",
-                            out, r.lifelong ? r.lifelong->latency_mean_s : 0.0,
-                            r.lifelong ? r.lifelong->utilisation_pct : 0.0, r.metrics.waiting_pct, r.metrics.deadlocks,
-                            r.metrics.collisions);
-              return std::string(line) + costs(r, config.duration_s);
-            });
+  Plot xl_plot{
+    "pallets per hour (maps/xl, a simulated hour of lifelong truck orders)", "tpg", "", 500, 100, 250, 50, {}, {}};
+  for (std::size_t vehicles : {10, 25, 50, 100, 200, 500})
+  {
+    const double throughput =
+      inChild("warehousim scale map=xl lifelong vehicles=" + std::to_string(vehicles),
+              [&](double& out)
+              {
+                warehousim::RunConfig config;
+                warehousim::selectSupervisor(config, "tpg");
+                config.vehicles = vehicles;
+                mission_planner::StreamParams stream;
+                stream.pallets_per_hour = 6.0 * static_cast<double>(vehicles);  // more than they can carry
+                stream.duration_s = 3600.0;
+                config.arrivals = mission_planner::generateStream(xl, stream);
+                config.duration_s = stream.duration_s;
+                config.warmup_s = 600.0;
+                const warehousim::RunResult r = warehousim::runBatch(xl, mission_planner::MissionPlan(), config);
+                out = r.lifelong ? r.lifelong->throughput_per_h : 0.0;
+                char line[320];
+                std::snprintf(line, sizeof line,
+                              "throughput_per_h=%.1f latency_mean_s=%.0f utilisation_pct=%.1f waiting_pct=%.1f "
+                              "deadlocks=%d collisions=%d ",
+                              out, r.lifelong ? r.lifelong->latency_mean_s : 0.0,
+                              r.lifelong ? r.lifelong->utilisation_pct : 0.0, r.metrics.waiting_pct,
+                              r.metrics.deadlocks, r.metrics.collisions);
+                return std::string(line) + costs(r, config.duration_s);
+              });
+    xl_plot.points.push_back({static_cast<double>(vehicles), throughput});
+  }
+  if (!xl_svg.empty())
+  {
+    writeSvg(xl_svg, xl_plot);
+    std::printf("warehousim scale: the xl curve in %s\n", xl_svg.c_str());
+  }
   return 0;
 }

@@ -31,7 +31,7 @@ po::options_description describe(CommandLine& line, Extra& extra)
   po::options_description options(
     "warehousim --map MAP.mif --orders DIR [--planner NAME] [--supervisor NAME] [--release NAME] [--vehicles N] "
     "[--speed V] [--seed S] [--runs R] [--json OUT] [--cost NAME] [--dispatch-busy 0|1] [--tpg-orders N] "
-    "[--tpg-joint-max N] [--tpg-retry S] "
+    "[--tpg-plans-max N] [--tpg-retry S] "
     "[--tpg-slack S] [--tpg-rest 0|1] [--single-lane] [--roadmaps] [--faults SPEC] [--params FILE] "
     "[--set NAME=VALUE]... [--stream PALLETS_PER_HOUR --duration S [--warmup S]]");
   // --vehicles is read as a signed number: a size_t would take "-1" as 18446744073709551615.
@@ -48,8 +48,8 @@ po::options_description describe(CommandLine& line, Extra& extra)
     "give busy vehicles their next mission (default 0: idle ones only, the paper's)")(
     "tpg-orders", po::value(&config.scheduler.tpg_orders)->default_value(config.scheduler.tpg_orders),
     "tpg: priority orders a joint re-plan tries (task_scheduler's ~tpg_orders)")(
-    "tpg-joint-max", po::value(&config.scheduler.tpg_joint_max)->default_value(config.scheduler.tpg_joint_max),
-    "tpg: most vehicles a joint re-plan takes, 0: all (~tpg_joint_max)")(
+    "tpg-plans-max", po::value(&config.scheduler.tpg_plans_max)->default_value(config.scheduler.tpg_plans_max),
+    "tpg: most vehicle plans a joint re-plan makes over its orders, 0: no bound (~tpg_plans_max)")(
     "tpg-retry", po::value(&config.scheduler.tpg_retry_s)->default_value(config.scheduler.tpg_retry_s),
     "tpg: where a joint re-plan takes more than ~tpg_retry_above (12) vehicles, a route that could not be planned "
     "is tried again this much later, s (~tpg_retry_s)")(

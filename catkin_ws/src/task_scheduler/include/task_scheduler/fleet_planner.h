@@ -54,18 +54,14 @@ std::vector<VehicleIndex> parkingOwners(const FleetState& state);
 /// What vehicle self must not enter: every resource another vehicle owns (owners as parkingOwners gives them).
 std::vector<char> ownedByOthers(const std::vector<VehicleIndex>& owners, VehicleIndex self);
 
-/// Keeps at most max requests (0: all) for a joint re-plan: those of the prompting vehicles (whose pick, delivery or
-/// new mission called for it) first, in their order, then those whose chains in graph share the most resources with the
-/// prompting vehicles' chains, in their given order where equal. The others keep their committed plans, which the new
-/// ones are fitted around, as for any vehicle not re-planned.
-void keepCoupled(std::vector<PlanRequest>& requests, const PlanGraph& graph, const std::vector<VehicleIndex>& prompted,
-                 std::size_t max);
-
 class FleetPlanner
 {
 public:
-  /// orders: priority orders tried (the ranked one, then shuffles); seed for the shuffles.
-  FleetPlanner(const MotionModel& motion, const TimedPlanner& planner, std::size_t orders, unsigned seed);
+  /// orders: priority orders tried (the ranked one, then shuffles); plans_max: most vehicle plans over all orders (0:
+  /// no bound; a re-plan of more than plans_max / orders requests tries fewer orders, at least one); seed for the
+  /// shuffles.
+  FleetPlanner(const MotionModel& motion, const TimedPlanner& planner, std::size_t orders, std::size_t plans_max,
+               unsigned seed);
 
   /// Plans the requests together. owners: per resource, the vehicle it is the parking of (FleetState::parkingOwner;
   /// a vehicle never enters another's: a dock, or where a broken-down vehicle stands). If no order plans everyone, a
@@ -74,6 +70,10 @@ public:
   /// @return nullopt if no order planned everyone and nothing could be left out
   std::optional<JointPlan> plan(const PlanGraph& graph, const std::vector<PlanRequest>& requests,
                                 const std::vector<VehicleIndex>& owners, double now) const;
+
+  /// The priority orders a re-plan of this many requests tries: orders, fewer where that would make more than
+  /// plans_max plans, at least one.
+  std::size_t ordersFor(std::size_t requests) const;
 
   /// The stages of a timed route as they are committed, with their timing and placement.
   PlannedRoute route(const PlanRequest& request, const TimedRoute& timed) const;
@@ -87,6 +87,7 @@ private:
   const MotionModel& motion_;
   const TimedPlanner& planner_;
   std::size_t orders_;
+  std::size_t plans_max_;
   std::uint64_t seed_;
 };
 

@@ -12,10 +12,11 @@ struct SchedulerParams
   double tpg_headway_s = 2.0;      ///< tpg: predicted gap behind the vehicle ahead on an arc, s
   double tpg_slack_s = 3.0;        ///< tpg: how long a new plan may keep a planned visit waiting, s
   int tpg_orders = 6;              ///< tpg: priority orders a joint re-plan tries, >= 1
-  /// tpg: most vehicles a joint re-plan takes (0: all that can be): the ones whose work prompted it, then those whose
-  /// plans share the most resources with theirs. Off by default: on maps/xl, 12 or 24 lowered the throughput of 100
-  /// vehicles (186 -> 156 and 168 pallets/h) and made their runs slower, the vehicles left out asking again.
-  int tpg_joint_max = 0;
+  /// tpg: most vehicle plans a joint re-plan makes over all its orders (0: no bound): one of more than
+  /// tpg_plans_max / tpg_orders vehicles tries fewer orders, at least one. Its cost grows with the vehicles times the
+  /// orders; a large fleet's shuffled orders rarely beat the first (maps/xl, 500 vehicles: 1 order instead of 6 took a
+  /// simulated hour from 86 to 38 s of wall time, 195.6 -> 192.0 pallets/h).
+  int tpg_plans_max = 72;
   /// tpg: where a joint re-plan takes more than tpg_retry_above vehicles, a vehicle whose route could not be planned
   /// (its work cannot be fitted yet) tries again this much later, or at the next pick, delivery, mission or vehicle
   /// coming or going, s (0: at every change). Each try is a joint re-plan: at every step of a large fleet, a few such
@@ -50,7 +51,7 @@ void visitFields(P& p, Visit&& visit)
   visit("tpg_headway_s", p.tpg_headway_s);
   visit("tpg_slack_s", p.tpg_slack_s);
   visit("tpg_orders", p.tpg_orders);
-  visit("tpg_joint_max", p.tpg_joint_max);
+  visit("tpg_plans_max", p.tpg_plans_max);
   visit("tpg_retry_s", p.tpg_retry_s);
   visit("tpg_retry_above", p.tpg_retry_above);
   visit("tpg_rest_at_work", p.tpg_rest_at_work);

@@ -194,11 +194,8 @@ private:
   bool planRouteNow(Vehicle& v, double now);
   /// Routes that could not be planned are tried again at the next chance (something changed that may let them).
   void retryRoutesNow();
-  /// tpg: re-plans every vehicle that can be (FleetPlanner), at most tpg_joint_max of them, the prompting ones and
-  /// those coupled with them first (keepCoupled), and installs the plans; whether it did.
-  bool replanAll(double now, const std::vector<VehicleIndex>& prompted);
-  /// The vehicles prompting a joint re-plan: first, then every other vehicle that wants a route.
-  std::vector<VehicleIndex> promptedBy(std::vector<VehicleIndex> first) const;
+  /// tpg: re-plans every vehicle that can be (FleetPlanner) and installs the plans; whether it did.
+  bool replanAll(double now);
   /// tpg: what a vehicle is to be planned for now, if it can be re-planned now (not in transition, not inside a
   /// cluster or driving to its node).
   /// move_on: also for an idle vehicle at its parking (to be sent home from a rest another plan needs).
@@ -267,11 +264,10 @@ private:
   SchedulerListener& listener_;
   std::function<bool(int)> may_deliver_;
   std::map<std::string, Vehicle> vehicles_;
-  bool replan_due_ = false;               ///< tpg: re-plan the fleet at the next settle()
-  std::vector<VehicleIndex> replan_for_;  ///< tpg: the vehicles whose work made the re-plan due
-  bool replan_large_ = false;             ///< tpg: the last joint re-plan had more vehicles than tpg_retry_above
-  std::size_t retired_ = 0;               ///< vehicles broken down for good
-  double retired_at_ = 0.0;               ///< when the last was retired
+  bool replan_due_ = false;    ///< tpg: re-plan the fleet at the next settle()
+  bool replan_large_ = false;  ///< tpg: the last joint re-plan had more vehicles than tpg_retry_above
+  std::size_t retired_ = 0;    ///< vehicles broken down for good
+  double retired_at_ = 0.0;    ///< when the last was retired
 };
 
 }  // namespace task_scheduler
