@@ -1,6 +1,7 @@
 #include "task_scheduler/task_scheduler.h"
 
 #include <algorithm>
+#include <chrono>
 #include <limits>
 #include <stdexcept>
 #include <utility>
@@ -140,6 +141,21 @@ bool TaskScheduler::stationAction(const Vehicle& v, NodeId node) const
   if (v.phase == VehiclePhase::ToPick)
     return node == v.mission->input;
   return v.phase == VehiclePhase::Carrying && node == v.mission->output && may_deliver_(v.mission->id);
+}
+
+template <typename Plan>
+bool TaskScheduler::timedPlanning(Plan&& plan)
+{
+  if (planning_depth_ > 0)
+    return plan();
+  ++planning_depth_;
+  const auto start = std::chrono::steady_clock::now();
+  const bool planned = plan();
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  --planning_depth_;
+  planning_s_.push_back(took);
+  planning_total_s_ += took;
+  return planned;
 }
 
 bool TaskScheduler::tryRoute(Vehicle& v, double now)
@@ -410,7 +426,7 @@ bool TaskScheduler::planRoute(Vehicle& v, double now)
   // there took the 120 generated halls from 1.434 to 1.445 times lb_tight.
   if (now < v.route_retry_at)
     return false;
-  if (planRouteNow(v, now))
+  if (timedPlanning([&] { return planRouteNow(v, now); }))
     return true;
   if (replan_large_)
     v.route_retry_at = now + params_.tpg_retry_s;
@@ -760,7 +776,7 @@ void TaskScheduler::settle(double now)
   {
     replan_due_ = false;
     retryRoutesNow();  // a pick or delivery changes what can be fitted
-    replanAll(now);
+    timedPlanning([&] { return replanAll(now); });
   }
   // Grants made by the supervisor's re-checks, and routes that could not be given before, until
   // nothing changes (bounded: each pass either grants, routes, or stops).

@@ -6,8 +6,9 @@
 ///   pallets per hour, order latency, waiting, over a simulated hour with 10 to 500 vehicles.
 ///
 /// Per run: throughput, latency (lifelong), waiting %, wall seconds per simulated hour, peak memory (each run in a
-/// process of its own), and the cost of the planner's dispatches (assignment) and of the scheduler's handling of
-/// each event (routing, timed planning, grants), median and p99. Writes the MAPD curve as an SVG plot
+/// process of its own), and the cost of the planner's dispatches (assignment), of the scheduler's timed planning (each
+/// joint re-plan or route planned alone) and of the rest of its handling of each event (grant: the supervisor's
+/// decisions and their bookkeeping), median and p99. Writes the MAPD curve as an SVG plot
 /// (docs/scale_mapd.svg, given as the first argument) and xl's (docs/scale_xl.svg, the second). Prints figures, never
 /// fails on them.
 #include <map_processing/floorplan_reader.h>
@@ -80,13 +81,14 @@ double inChild(const std::string& label, Run run)
 
 std::string costs(const warehousim::RunResult& r, double simulated_s)
 {
-  char text[320];
+  char text[400];
+  const auto ms = [](const std::vector<double>& s, double q) { return 1e3 * quantile(s, q); };
   std::snprintf(text, sizeof text,
-                "wall_s_per_sim_h=%.1f assignment_ms_median=%.2f assignment_ms_p99=%.2f scheduling_ms_median=%.3f "
-                "scheduling_ms_p99=%.2f",
-                simulated_s > 0.0 ? r.wall_s * 3600.0 / simulated_s : 0.0, 1e3 * quantile(r.assignment_s, 0.5),
-                1e3 * quantile(r.assignment_s, 0.99), 1e3 * quantile(r.scheduling_s, 0.5),
-                1e3 * quantile(r.scheduling_s, 0.99));
+                "wall_s_per_sim_h=%.1f assignment_ms_median=%.2f assignment_ms_p99=%.2f planning_ms_median=%.2f "
+                "planning_ms_p99=%.2f grant_ms_median=%.3f grant_ms_p99=%.2f",
+                simulated_s > 0.0 ? r.wall_s * 3600.0 / simulated_s : 0.0, ms(r.assignment_s, 0.5),
+                ms(r.assignment_s, 0.99), ms(r.planning_s, 0.5), ms(r.planning_s, 0.99), ms(r.grant_s, 0.5),
+                ms(r.grant_s, 0.99));
   return text;
 }
 

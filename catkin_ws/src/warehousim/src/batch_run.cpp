@@ -220,6 +220,14 @@ RunResult runBatch(const map_processing::LaneGraph& lanes, const mission_planner
     call();
     into.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   };
+  // The scheduler's handling of one event; of that, what was not timed planning counts as granting.
+  const auto handled = [&](auto&& call)
+  {
+    const double planning_before = scheduler.planningSeconds();
+    timed(result.scheduling_s, call);
+    result.grant_s.push_back(
+      std::max(0.0, result.scheduling_s.back() - (scheduler.planningSeconds() - planning_before)));
+  };
   const auto planAndAssign = [&](double now)
   {
     feedVehicles(planner, scheduler.reports(now));
@@ -235,7 +243,7 @@ RunResult runBatch(const map_processing::LaneGraph& lanes, const mission_planner
         deliverable.insert(mission.id);
     }
     for (const mission_planner::Dispatch& d : dispatched)
-      timed(result.scheduling_s, [&] { scheduler.assign(d.vehicle, {d.mission, d.input, d.output}, now); });
+      handled([&] { scheduler.assign(d.vehicle, {d.mission, d.input, d.output}, now); });
     return !dispatched.empty();
   };
   // After a delivery the vehicles the first answer left free head home before any further answer.
@@ -243,7 +251,7 @@ RunResult runBatch(const map_processing::LaneGraph& lanes, const mission_planner
   {
     bool more = planAndAssign(now);
     if (poke)
-      timed(result.scheduling_s, [&] { scheduler.poke(now); });
+      handled([&] { scheduler.poke(now); });
     while (more)
       more = planAndAssign(now);
   };
@@ -252,8 +260,8 @@ RunResult runBatch(const map_processing::LaneGraph& lanes, const mission_planner
   {
     const std::string name = world.vehicleName(event.vehicle);
     if (event.kind == SimEvent::Kind::Arrived)
-      return timed(result.scheduling_s, [&] { scheduler.onArrived(name, event.ref, world.now()); });
-    timed(result.scheduling_s, [&] { scheduler.onLifted(name, event.ref, event.ok, event.reason, world.now()); });
+      return handled([&] { scheduler.onArrived(name, event.ref, world.now()); });
+    handled([&] { scheduler.onLifted(name, event.ref, event.ok, event.reason, world.now()); });
     answer(world.now(), feed.takeDelivered());
   };
   // Cut links (vehicle_faults.h offline): the scheduler sees the vehicle offline, its reports wait for the link.
@@ -422,6 +430,7 @@ RunResult runBatch(const map_processing::LaneGraph& lanes, const mission_planner
       result.undeliverable.push_back("mission " + std::to_string(mission.id) + " (" + mission.pallet_type + " for " +
                                      mission.truck + "): " + planner.book().reason(mission.id));
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  result.planning_s = scheduler.planningCosts();
   return result;
 }
 

@@ -84,6 +84,28 @@ TEST(BatchRunTest, DeterministicForASeed)
   EXPECT_EQ(a.metrics.loading, b.metrics.loading);
 }
 
+TEST(BatchRunTest, TheControlLoopsCostsAreSplitIntoAssignmentPlanningAndGranting)
+{
+  RunConfig config;
+  selectSupervisor(config, "tpg");
+  const mission_planner::MissionPlan plan = scenario("s1");
+  const RunResult result = runBatch(vmac2011(), plan, config);
+  expectClean(result, plan.missions.size());
+  EXPECT_FALSE(result.assignment_s.empty());
+  EXPECT_FALSE(result.planning_s.empty());
+  ASSERT_EQ(result.grant_s.size(), result.scheduling_s.size());
+  double planning = 0.0, scheduling = 0.0;
+  for (std::size_t k = 0; k < result.grant_s.size(); ++k)
+  {
+    EXPECT_GE(result.grant_s[k], 0.0);
+    EXPECT_LE(result.grant_s[k], result.scheduling_s[k]);
+    scheduling += result.scheduling_s[k];
+  }
+  for (double s : result.planning_s)
+    planning += s;
+  EXPECT_LE(planning, scheduling + 1e-9);  // all planning happens inside the scheduler's handling of events
+}
+
 TEST(BatchRunTest, ASlowVehicleAndOneThatStopsAWhileWithEverySupervisor)
 {
   // Faults of execution, not of planning: agv_2 drives at 40 % of its speed throughout, agv_3 stands still for

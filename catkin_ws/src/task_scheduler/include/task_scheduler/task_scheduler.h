@@ -120,6 +120,11 @@ public:
   void poke(double now);
 
   std::vector<VehicleReport> reports(double now) const;
+
+  /// tpg: the wall seconds of each timed planning (a joint re-plan, or a route planned alone), and their sum: what
+  /// the fleet's size costs, for the scale benchmarks. Measured on the machine's clock; no decision reads it.
+  const std::vector<double>& planningCosts() const { return planning_s_; }
+  double planningSeconds() const { return planning_total_s_; }
   /// One line per vehicle with everything the scheduler knows of it: for reports on a stalled run.
   std::vector<std::string> describe() const;
   const Supervisor& supervisor() const { return supervisor_; }
@@ -266,8 +271,15 @@ private:
   std::map<std::string, Vehicle> vehicles_;
   bool replan_due_ = false;    ///< tpg: re-plan the fleet at the next settle()
   bool replan_large_ = false;  ///< tpg: the last joint re-plan had more vehicles than tpg_retry_above
-  std::size_t retired_ = 0;    ///< vehicles broken down for good
-  double retired_at_ = 0.0;    ///< when the last was retired
+  /// tpg: planningCosts(), planningSeconds(); the planning may nest (a re-plan drives vehicles, which plan), counted
+  /// once, at the outermost.
+  std::vector<double> planning_s_;
+  double planning_total_s_ = 0.0;
+  int planning_depth_ = 0;
+  template <typename Plan>
+  bool timedPlanning(Plan&& plan);
+  std::size_t retired_ = 0;  ///< vehicles broken down for good
+  double retired_at_ = 0.0;  ///< when the last was retired
 };
 
 }  // namespace task_scheduler

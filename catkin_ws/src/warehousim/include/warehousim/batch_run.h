@@ -58,9 +58,11 @@ struct RunResult
   /// complete says whether every order that arrived was done by the end.
   std::optional<warehouse_model::LifelongMetrics> lifelong;
   /// What the control loop cost, in wall seconds per call, for the scale benchmarks (what is decided never depends
-  /// on them): the planner's dispatches (assignment) and the scheduler's handling of each report, assignment and
-  /// poke (routing, timed planning, grants).
-  std::vector<double> assignment_s, scheduling_s;
+  /// on them): the planner's dispatches (assignment); the scheduler's handling of each report, assignment and
+  /// poke (scheduling: routing, timed planning, grants); of that, each timed planning (a joint re-plan or a route
+  /// planned alone, TaskScheduler::planningCosts) and, per handling, what was not planning (grant: the
+  /// supervisor's decisions and the bookkeeping round them).
+  std::vector<double> assignment_s, scheduling_s, planning_s, grant_s;
   double wall_s = 0.0;  ///< the whole run
 };
 
