@@ -209,6 +209,32 @@ TEST(PlanGraphTest, AHeadOnSwapInASingleLaneIsOrderedOneAfterTheOtherNeverCrossw
   EXPECT_TRUE(f.graph().findCycle().empty());
 }
 
+TEST(PlanGraphTest, AJointReplansFailedCommitLeavesTheGraphAsItWas)
+{
+  Fleet f(corridor());
+  const VehicleIndex u = f.add("D0");
+  const VehicleIndex w = f.add("D1");
+  ASSERT_TRUE(f.commitByTime(u, f.route({"D0", "A", "B", "A", "D0"}), 0.0));
+  // w's crosswise placement closes a cycle: without the fallback (a joint re-plan's commit) it fails, undone
+  // without a copy of the graph...
+  const std::vector<Stage> stages = f.route({"D1", "B", "A", "B", "D1"});
+  std::vector<PlannedStage> planned;
+  for (std::size_t i = 1; i < stages.size(); ++i)
+    planned.push_back({stages[i], {1.0, 0.0}, static_cast<double>(i), false, kNoVisit});
+  const PlanGraph before = f.graph();
+  const PlanGraph::Prediction predicted = f.graph().predict(0.0);
+  EXPECT_FALSE(f.graph().commit(w, planned, predicted, false));
+  EXPECT_EQ(f.graph().key(), before.key());
+  EXPECT_EQ(f.graph().chain(w), before.chain(w));
+  // ... and exactly: what comes next gets the visit numbers it would have got.
+  PlanGraph copy = before;
+  ASSERT_TRUE(f.graph().commit(w, planned, predicted));
+  ASSERT_TRUE(copy.commit(w, planned, predicted));
+  EXPECT_EQ(f.graph().key(), copy.key());
+  EXPECT_EQ(f.graph().chain(w), copy.chain(w));
+  EXPECT_EQ(f.graph().check(), "");
+}
+
 TEST(PlanGraphTest, NothingMayBeOrderedAfterAParkedVehicle)
 {
   GraphBuilder b = corridor();

@@ -25,7 +25,7 @@ struct VehicleStatus
   /// Busy with no next mission: with PlannerParams::dispatch_busy it may be given one now, to start at from.
   bool takes_next = false;
   /// What it has driven so far and the time it spent moving (driving, turning, lifting; not waiting for the
-  /// supervisor): its pace against the fleet's (MissionPlanner::paces).
+  /// supervisor): its pace against the fleet's (weighPaces).
   double driven_m = 0.0;
   double moving_s = 0.0;
   /// How much longer than the fleet's usual it takes to drive (1: as usual, 2: twice as long): its driving is
