@@ -3,8 +3,9 @@
 /// production time) and the physical one, and 50 vehicles with delays (a fifth of them at half speed, a tenth
 /// stopped for 20 steps, seeds apart). The grid at 3 m a cell (map_processing movingai.h: the pitch at which each
 /// cell and lane of the Table I vehicle is a resource of its own), a step a cell at 0.5 m/s. Prints one line per
-/// run; never fails on time or on the figure. `mapd_bench [--seed S] [N...]` runs only the cases numbered N (from 0,
-/// in the order below), with the tasks and delays of seed S (default 1).
+/// run; never fails on time or on the figure. `mapd_bench [--seed S] [--tpg-plans-max P] [N...]` runs only the cases
+/// numbered N (from 0, in the order below), with the tasks and delays of seed S (default 1), the scheduler's plan
+/// budget P.
 
 #include <algorithm>
 #include <chrono>
@@ -61,10 +62,13 @@ int main(int argc, char** argv)
                         {10, false, false, "-"},
                         {50, false, false, "-"}};
   unsigned seed = 1;
+  int plans_max = warehousim::RunConfig().scheduler.tpg_plans_max;
   std::vector<int> only;
   for (int a = 1; a < argc; ++a)
     if (std::string(argv[a]) == "--seed" && a + 1 < argc)
       seed = static_cast<unsigned>(std::atoi(argv[++a]));
+    else if (std::string(argv[a]) == "--tpg-plans-max" && a + 1 < argc)
+      plans_max = std::atoi(argv[++a]);
     else
       only.push_back(std::atoi(argv[a]));
   for (std::size_t index = 0; index < sizeof(cases) / sizeof(cases[0]); ++index)
@@ -76,6 +80,7 @@ int main(int argc, char** argv)
     warehousim::selectSupervisor(config, "tpg");
     config.planner.release = "unordered";
     config.vehicles = c.vehicles;
+    config.scheduler.tpg_plans_max = plans_max;
     if (c.grid)
       warehousim::makeGridComparable(config.sim);
     mission_planner::TaskStreamParams tasks;

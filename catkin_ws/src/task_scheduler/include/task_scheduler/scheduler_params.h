@@ -14,7 +14,7 @@ struct SchedulerParams
   int tpg_orders = 6;              ///< tpg: priority orders a joint re-plan tries, >= 1
   /// tpg: most vehicle plans a joint re-plan makes over all its orders (0: no bound): one of more than
   /// tpg_plans_max / tpg_orders vehicles tries fewer orders, at least one. Its cost grows with the vehicles times the
-  /// orders; a large fleet's shuffled orders rarely beat the first (maps/xl, 500 vehicles: a simulated hour in 55 s of
+  /// orders; a large fleet's shuffled orders rarely beat the first (maps/xl, 500 vehicles: a simulated hour in 54 s of
   /// wall time instead of 86, 206.4 pallets/h instead of 195.6).
   int tpg_plans_max = 72;
   /// tpg: where a joint re-plan takes more than tpg_retry_above vehicles, a vehicle whose route could not be planned
