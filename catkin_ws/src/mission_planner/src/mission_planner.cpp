@@ -86,7 +86,19 @@ void MissionPlanner::removeVehicle(const std::string& name)
     vehicles_.end());
   mission_of_.erase(name);
   ends_at_.erase(name);
+  out_of_service_.erase(name);
   ++removed_;
+}
+
+std::string MissionPlanner::setInService(const std::string& name, bool in_service)
+{
+  if (std::none_of(vehicles_.begin(), vehicles_.end(), [&](const VehicleStatus& v) { return v.name == name; }))
+    return "unknown vehicle '" + name + "' (not in the fleet, or broken down)";
+  if (in_service)
+    out_of_service_.erase(name);
+  else
+    out_of_service_.insert(name);
+  return "";
 }
 
 std::string MissionPlanner::adopt(const HeldMission& held)
@@ -200,7 +212,8 @@ bool MissionPlanner::dispatchable(const VehicleStatus& vehicle) const
 {
   // A busy vehicle takes its next mission only if its current one can finish: one carrying a pallet of a later
   // stop waits for the earlier pallets, and if it had one of them as its next mission nobody would ever bring it.
-  return vehicle.idle || (dispatch_busy_ && vehicle.takes_next && !holdsEarlyMission(vehicle.name));
+  return inService(vehicle.name) &&
+         (vehicle.idle || (dispatch_busy_ && vehicle.takes_next && !holdsEarlyMission(vehicle.name)));
 }
 
 std::size_t MissionPlanner::vehiclesHoldingEarlyMissions() const
@@ -218,13 +231,14 @@ std::vector<Dispatch> MissionPlanner::assignAmong(const std::vector<MissionId>& 
   if (missions.empty() || max_pairs == 0)
     return dispatched;
   // Busy vehicles take part (from the end of their mission), so the plan looks ahead; only idle
-  // vehicles' pairs are dispatched now (X_t).
+  // vehicles' pairs are dispatched now (X_t). Vehicles out of service take no part: planned in, they would win
+  // missions that then wait for nobody.
   std::vector<std::size_t> index;  // candidates[i] is vehicles_[index[i]]
   std::vector<VehicleStatus> candidates;
   std::vector<VehicleStatus> weighed = vehicles_;  // each one's pace against the whole fleet's
   weighPaces(weighed);
   for (std::size_t v = 0; v < vehicles_.size(); ++v)
-    if (!holders_out || !holdsEarlyMission(vehicles_[v].name))
+    if (inService(vehicles_[v].name) && (!holders_out || !holdsEarlyMission(vehicles_[v].name)))
     {
       index.push_back(v);
       candidates.push_back(weighed[v]);
@@ -309,8 +323,11 @@ std::vector<Dispatch> MissionPlanner::dispatchOnce()
   std::vector<Dispatch> dispatched = assignAmong(current, vehicles_.size(), true);
   // Early pallets wait on their vehicles; keep one vehicle free of them so that the current
   // groups always have someone to carry them.
+  // Of the vehicles in service: one out of service would count as the free one and never come.
   const std::size_t held = vehiclesHoldingEarlyMissions();
-  const std::size_t cap = vehicles_.size() > 1 + held ? vehicles_.size() - 1 - held : 0;
+  const std::size_t serving = static_cast<std::size_t>(
+    std::count_if(vehicles_.begin(), vehicles_.end(), [&](const VehicleStatus& v) { return inService(v.name); }));
+  const std::size_t cap = serving > 1 + held ? serving - 1 - held : 0;
   for (const Dispatch& d : assignAmong(early, cap, false))
     dispatched.push_back(d);
   return dispatched;

@@ -67,6 +67,9 @@ MissionPlannerRos::MissionPlannerRos(ros::NodeHandle& nh, const ros::NodeHandle&
   results_pub_ = nh.advertise<warehouse_msgs::OrderResult>("order_results", 16);
   orders_sub_ = nh.subscribe("orders", 16, &MissionPlannerRos::onOrder, this);
   submit_srv_ = nh.advertiseService("submit_order", &MissionPlannerRos::onSubmitOrder, this);
+  service_srv_ = nh.advertiseService("set_vehicle_service", &MissionPlannerRos::onSetVehicleService, this);
+  out_of_service_pub_ = nh.advertise<warehouse_msgs::VehicleNames>("vehicles_out_of_service", 1, true);
+  out_of_service_pub_.publish(warehouse_msgs::VehicleNames());
 }
 
 void MissionPlannerRos::noteAccepted(const SubmittedOrder& accepted, const std::vector<MissionId>& ids)
@@ -154,6 +157,28 @@ bool MissionPlannerRos::onSubmitOrder(warehouse_msgs::SubmitOrder::Request& requ
   response.accepted = result.accepted;
   response.reason = result.reason;
   response.mission_ids = result.mission_ids;
+  return true;
+}
+
+bool MissionPlannerRos::onSetVehicleService(warehouse_msgs::SetVehicleService::Request& request,
+                                            warehouse_msgs::SetVehicleService::Response& response)
+{
+  response.reason = planner_ ? planner_->setInService(request.vehicle, request.in_service)
+                             : "the planner has no lane graph yet, so no fleet";
+  response.ok = response.reason.empty();
+  if (!response.ok)
+    return true;
+  ROS_INFO_STREAM("mission_planner: " << request.vehicle << (request.in_service ? " back in" : " out of")
+                                      << " service");
+  warehouse_msgs::VehicleNames names;
+  names.header.stamp = ros::Time::now();
+  names.vehicles.assign(planner_->outOfService().begin(), planner_->outOfService().end());
+  out_of_service_pub_.publish(names);
+  // Back in service, an idle vehicle gets its work at once (an unnumbered answer, as for a submitted order).
+  const std::vector<Dispatch> dispatched = fleet_complete_ ? planner_->dispatch() : std::vector<Dispatch>{};
+  if (!dispatched.empty())
+    publishAssignments(dispatched, 0);
+  publishStatus();
   return true;
 }
 

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "mission_planner/mission_planner.h"
 #include "test_maps.h"
 
@@ -18,7 +20,8 @@ struct Outcome
 
 /// A minimal fleet: each round, every vehicle with a mission picks (if not yet) and delivers
 /// when the truck may take it; idle vehicles are dispatched. Checks the loading order as it goes.
-Outcome runToCompletion(const std::string& scenario, PlannerParams params)
+/// The vehicles (named after their docks) in out_of_service are taken out of service at the start.
+Outcome runFleet(const std::string& scenario, PlannerParams params, const std::set<std::string>& out_of_service)
 {
   const auto& graph = vmac2011();
   MissionPlanner planner(graph, scenarioPlan(scenario), params);
@@ -28,6 +31,8 @@ Outcome runToCompletion(const std::string& scenario, PlannerParams params)
     dock[graph.node(d).name] = d;
     planner.updateVehicle({graph.node(d).name, d, 0.0, true});
   }
+  for (const std::string& vehicle : out_of_service)
+    EXPECT_EQ(planner.setInService(vehicle, false), "");
   std::map<std::string, Dispatch> carrying;
   Outcome outcome;
   while (!planner.book().complete() && outcome.rounds < 1000)
@@ -36,13 +41,16 @@ Outcome runToCompletion(const std::string& scenario, PlannerParams params)
     for (const Dispatch& d : planner.dispatch())
     {
       EXPECT_FALSE(carrying.count(d.vehicle)) << d.vehicle << " got two missions";
+      EXPECT_FALSE(out_of_service.count(d.vehicle)) << d.vehicle << " is out of service";
       carrying[d.vehicle] = d;
       planner.picked(d.mission);
     }
     outcome.idle_vehicle_rounds += static_cast<int>(dock.size() - carrying.size());
     for (auto it = carrying.begin(); it != carrying.end();)
     {
-      if (!planner.book().mayDeliver(it->second.mission))
+      // With part of the fleet out of service, Dock-2 is slow (delivers every fourth round): more interleavings.
+      const bool slow = !out_of_service.empty() && it->first == "Dock-2" && outcome.rounds % 4 != 0;
+      if (slow || !planner.book().mayDeliver(it->second.mission))
       {
         ++it;
         continue;
@@ -56,6 +64,11 @@ Outcome runToCompletion(const std::string& scenario, PlannerParams params)
   EXPECT_TRUE(planner.book().complete());
   EXPECT_EQ(planner.book().count(MissionState::Delivered), planner.book().plan().missions.size());
   return outcome;
+}
+
+Outcome runToCompletion(const std::string& scenario, PlannerParams params)
+{
+  return runFleet(scenario, params, {});
 }
 
 /// Delivered groups never go backwards: the loading order of each truck holds.
@@ -222,6 +235,44 @@ TEST(MissionPlannerTest, OnlyIdleVehiclesAreDispatched)
   planner.returned(first[0].mission);
   planner.updateVehicle({"agv_1", dock, 0.0, true});
   EXPECT_EQ(planner.dispatch().size(), 1u);
+}
+
+TEST(MissionPlannerTest, AVehicleOutOfServiceFinishesWhatItHoldsAndGetsNothingNew)
+{
+  const auto& graph = vmac2011();
+  MissionPlanner planner(graph, scenarioPlan("s1"), PlannerParams());
+  planner.updateVehicle({"agv_1", graph.findStation("Dock-1"), 0.0, true});
+  planner.updateVehicle({"agv_2", graph.findStation("Dock-2"), 0.0, true});
+  EXPECT_NE(planner.setInService("agv_9", false).find("agv_9"), std::string::npos);
+  EXPECT_EQ(planner.setInService("agv_2", false), "");
+  EXPECT_EQ(planner.outOfService(), std::set<std::string>{"agv_2"});
+  const std::vector<Dispatch> first = planner.dispatch();
+  ASSERT_EQ(first.size(), 1u);
+  EXPECT_EQ(first[0].vehicle, "agv_1");
+  // Out of service while busy: it finishes its mission, then stays idle.
+  EXPECT_EQ(planner.setInService("agv_1", false), "");
+  planner.picked(first[0].mission);
+  planner.delivered(first[0].mission);
+  planner.updateVehicle({"agv_1", first[0].output, 0.0, true});
+  EXPECT_TRUE(planner.dispatch().empty());
+  EXPECT_EQ(planner.book().count(MissionState::Undeliverable), 0u);  // the missions wait: nothing is reported lost
+  EXPECT_EQ(planner.setInService("agv_2", true), "");
+  const std::vector<Dispatch> back = planner.dispatch();
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].vehicle, "agv_2");
+}
+
+/// The vehicles in service carry everything, in loading order, one of them slow.
+TEST(MissionPlannerTest, WithHalfTheFleetOutOfServiceEveryPalletStillComesInOrder)
+{
+  expectOrderWithEveryMethod(
+    [](const std::string& scenario, PlannerParams params) {
+      return runFleet(scenario, params, {"Dock-3", "Dock-4"});
+    });
+  expectOrderWithEveryMethod(
+    [](const std::string& scenario, PlannerParams params) {
+      return runFleet(scenario, params, {"Dock-2", "Dock-3", "Dock-4"});
+    });
 }
 
 TEST(MissionPlannerTest, WeighedInTimeABusyVehicleCountsWhatItStillDrives)

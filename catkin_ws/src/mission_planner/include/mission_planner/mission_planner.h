@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,11 @@ public:
 
   /// The vehicle broke down for good: it takes no more missions (what it had comes back by returned()/stranded()).
   void removeVehicle(const std::string& name);
+  /// Takes a vehicle out of service (an operator's choice; it is no fault) or back: out of service, it finishes
+  /// what it holds and is given nothing new, and the rest of the fleet is planned as if it were not there.
+  /// @return "" if done, else why not (a vehicle this planner does not know).
+  std::string setInService(const std::string& name, bool in_service);
+  const std::set<std::string>& outOfService() const { return out_of_service_; }
   /// Lane nodes and arcs broken-down vehicles block for good: from now on missions are planned round them, and
   /// those nobody can reach any more are reported undeliverable. Replaces the previous set.
   void setBlocked(const std::vector<map_processing::NodeId>& nodes, const std::vector<map_processing::ArcId>& arcs);
@@ -95,6 +101,7 @@ private:
   /// Whether a vehicle may be given a mission now: idle, or (dispatch_busy) busy with no next mission.
   bool dispatchable(const VehicleStatus& vehicle) const;
   std::size_t vehiclesHoldingEarlyMissions() const;
+  bool inService(const std::string& vehicle) const { return out_of_service_.count(vehicle) == 0; }
 
   /// Time costs now: each station's service time and the queue already on its way there.
   TimeCosts timeCosts() const;
@@ -117,6 +124,7 @@ private:
   std::unique_ptr<AssignmentStrategy> strategy_;
   std::vector<VehicleStatus> vehicles_;
   std::size_t removed_ = 0;                                ///< vehicles broken down
+  std::set<std::string> out_of_service_;                   ///< known vehicles an operator took out of service
   std::map<std::string, MissionId> mission_of_;            ///< vehicles' current missions
   std::map<std::string, map_processing::NodeId> ends_at_;  ///< where they end (their next mission's start)
   struct StillToDrive

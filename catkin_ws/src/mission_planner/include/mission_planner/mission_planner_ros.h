@@ -8,7 +8,9 @@
 #include <warehouse_msgs/MissionStatus.h>
 #include <warehouse_msgs/OrderResult.h>
 #include <warehouse_msgs/PalletEvent.h>
+#include <warehouse_msgs/SetVehicleService.h>
 #include <warehouse_msgs/SubmitOrder.h>
+#include <warehouse_msgs/VehicleNames.h>
 #include <warehouse_msgs/VehicleStateArray.h>
 #include <warehouse_msgs/WarehouseGraph.h>
 
@@ -90,6 +92,9 @@ private:
   /// A truck order while running (service submit_order, topic orders): checked, kept, planned; or refused.
   warehouse_msgs::OrderResult submit(const warehouse_msgs::TruckOrder& order);
   bool onSubmitOrder(warehouse_msgs::SubmitOrder::Request& request, warehouse_msgs::SubmitOrder::Response& response);
+  /// set_vehicle_service: a vehicle out of service or back (MissionPlanner::setInService); publishes the set.
+  bool onSetVehicleService(warehouse_msgs::SetVehicleService::Request& request,
+                           warehouse_msgs::SetVehicleService::Response& response);
   void onOrder(const ros::MessageEvent<const warehouse_msgs::TruckOrder>& event);
   /// The orders kept by a planner before this one, planned again in the same order (the same mission ids).
   void takeKeptOrders();
@@ -119,6 +124,8 @@ private:
   ros::Subscriber graph_sub_, vehicles_sub_, events_sub_, orders_sub_;
   ros::Publisher assignments_pub_, status_pub_, accepted_pub_, results_pub_;
   ros::ServiceServer submit_srv_;
+  ros::ServiceServer service_srv_;
+  ros::Publisher out_of_service_pub_;  ///< vehicles_out_of_service, latched
   ros::ServiceClient record_client_;
 };
 
