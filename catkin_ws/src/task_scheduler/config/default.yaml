@@ -12,6 +12,7 @@ address: "127.0.0.1"  # GoTo server address (loopback by default)
 port: 7373  # GoTo server TCP port, 1..65535; 0: a free one the OS picks, published as ~bound_port
 heartbeat_timeout_s: 3.0  # a vehicle silent this long is treated as stopped
 max_line_bytes: 4096  # longest GoTo message accepted
+max_connections: 1024  # GoTo connections at once (a fleet of hundreds); more are refused
 breakdown_timeout_s: 120.0  # a vehicle offline this long is taken as broken down for good (retired); 0: never
 trapped_timeout_s: 90.0  # with vehicles broken down, no progress this long retires one stuck vehicle; 0: never
 report_time_tolerance_s: 600.0  # s a report's time= may be off the node's ROS time (and never before the vehicle's last); else ERROR

@@ -14,6 +14,7 @@ goto_protocol::GotoServerOptions serverOptions(const SchedulerParams& params, in
   options.port = port;
   options.heartbeat_timeout_s = params.heartbeat_timeout_s;
   options.max_line_bytes = static_cast<std::size_t>(std::max(0, params.max_line_bytes));
+  options.max_connections = static_cast<std::size_t>(std::max(1, params.max_connections));
   return options;
 }
 

@@ -34,6 +34,8 @@ std::string SchedulerParams::validate() const
     return "trapped_timeout_s: must be >= 0 and finite (0: never)";
   if (max_line_bytes < 64)
     return "max_line_bytes: must be >= 64";
+  if (max_connections < 1)
+    return "max_connections: must be >= 1";
   return "";
 }
 

@@ -41,6 +41,7 @@ TEST(SchedulerParamsTest, InvalidFieldsAreNamed)
   expectRejected([](auto& p) { p.port = -1; }, "port");
   expectRejected([](auto& p) { p.heartbeat_timeout_s = 0.0; }, "heartbeat_timeout_s");
   expectRejected([](auto& p) { p.max_line_bytes = 10; }, "max_line_bytes");
+  expectRejected([](auto& p) { p.max_connections = 0; }, "max_connections");
   expectRejected([](auto& p) { p.breakdown_timeout_s = -1.0; }, "breakdown_timeout_s");
   expectRejected([](auto& p) { p.breakdown_timeout_s = std::numeric_limits<double>::infinity(); },
                  "breakdown_timeout_s");

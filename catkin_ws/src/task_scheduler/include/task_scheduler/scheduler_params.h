@@ -32,6 +32,7 @@ struct SchedulerParams
   int port = 7373;                    ///< GoTo server TCP port, 1..65535; 0: a free one (~bound_port)
   double heartbeat_timeout_s = 3.0;   ///< a vehicle silent this long is treated as stopped
   int max_line_bytes = 4096;          ///< longest GoTo message accepted
+  int max_connections = 1024;         ///< GoTo connections at once (a fleet of hundreds); more are refused
   /// A vehicle offline this long is taken as broken down for good (TaskScheduler::retire); 0: never.
   double breakdown_timeout_s = 120.0;
   /// With vehicles broken down, one that has work but has reported nothing for this long is taken as trapped by
@@ -60,6 +61,7 @@ void visitFields(P& p, Visit&& visit)
   visit("port", p.port);
   visit("heartbeat_timeout_s", p.heartbeat_timeout_s);
   visit("max_line_bytes", p.max_line_bytes);
+  visit("max_connections", p.max_connections);
   visit("breakdown_timeout_s", p.breakdown_timeout_s);
   visit("trapped_timeout_s", p.trapped_timeout_s);
 }
