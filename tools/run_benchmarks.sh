@@ -20,6 +20,8 @@ echo "== tools/restart_sweep.sh NODE=scheduler (task_scheduler killed twice mid-
 NODE=scheduler tools/restart_sweep.sh
 echo "== tools/compare_options.sh: idle vehicles only against busy ones too (120 generated halls and S1-S3)"
 tools/compare_options.sh idle_only "--dispatch-busy 0" busy_too "--dispatch-busy 1"
+echo "== tools/web_bench.py (the operator's page with 200 vehicles on maps/xl: frames rendered, server CPU)"
+/usr/bin/python3 tools/web_bench.py || echo "   (exited with status $?)"
 # The same S1 through the whole ROS graph and the GoTo TCP interface: its wall time, on a master of
 # its own (port 0 for GoTo), so it collides with nothing else on the host.
 echo "== warehouse_bringup/warehouse.launch sim:=des scenario:=s1 (full ROS graph, TCP)"

@@ -8,6 +8,7 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <exec_depend>agv_controller</exec_depend>
+  <exec_depend>warehouse_web</exec_depend>
   <exec_depend>vehicle_bringup</exec_depend>
   <exec_depend>goto_bridge</exec_depend>
   <exec_depend>map_processing</exec_depend>
@@ -23,6 +24,8 @@
   <exec_depend>warehouse_msgs</exec_depend>
   <exec_depend>warehouse_status</exec_depend>
   <exec_depend>warehousim</exec_depend>
+  <test_depend>chromium</test_depend>
+  <test_depend>python3-websocket</test_depend>
   <test_depend>rosgraph</test_depend>
   <test_depend>rosnode</test_depend>
   <test_depend>rostest</test_depend>

@@ -6,7 +6,7 @@
      machine allows, the same figures as its batch runs).
      warehouse_status always runs (status, status_metrics, markers, report at completion);
      on several hosts, run control.launch, the simulator and the vehicles each on their own (README.md);
-     rviz:=true opens rviz/warehouse.rviz; record:=true records every topic (scans only with
+     rviz:=true opens rviz/warehouse.rviz; web:=true serves the operator's page (warehouse_web, address printed); record:=true records every topic (scans only with
      record_scans:=true) into warehouse_<map>_<scenario>_<start time>.bag in the current directory. -->
 <launch>
   <arg name="sim" default="ode"/>
@@ -61,10 +61,19 @@
   <arg name="record" default="false"/>
   <arg name="record_scans" default="false"/>
   <arg name="rviz" default="false"/>
+  <arg name="web" default="false" doc="the operator's page in the browser (warehouse_web): its address is printed"/>
+  <arg name="web_address" default="127.0.0.1" doc="where the page listens; beyond loopback it asks for a token"/>
+  <arg name="web_port" default="8080" doc="0: a free one (printed, and in /warehouse_web/bound_port)"/>
+  <arg name="web_token" default="" doc="the page's token beyond loopback; empty: a random one, printed"/>
   <arg name="map_name" default="$(eval arg('map').split('/')[-1].rsplit('.', 1)[0])"/>
   <arg name="report_dir" default="$(optenv ROS_HOME /tmp)/warehouse_status"/>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find warehouse_bringup)/rviz/warehouse.rviz"/>
+  <include if="$(arg web)" file="$(find warehouse_web)/launch/warehouse_web.launch">
+    <arg name="address" value="$(arg web_address)"/>
+    <arg name="port" value="$(arg web_port)"/>
+    <arg name="token" value="$(arg web_token)"/>
+  </include>
 
   <!-- rosbag names the bag <prefix>_<start time>.bag. The warehouse topics are named, not found
        with -a: rosbag subscribes to named topics at once but looks for others only after a second,
