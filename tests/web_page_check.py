@@ -147,6 +147,8 @@ class WebPageTest(unittest.TestCase):
                 ".includes('Back')"), deadline)
             browser.evaluate(toggle)
             self.wait_for("agv_4 back in service", in_service, deadline)
+            self.wait_for("a few pallets loaded (for the screenshot)", lambda: self.state()["metrics"]["pallets"] >= 3,
+                          deadline)
             self.screenshot(browser)
 
             pallets = rospy.get_param("~pallets", 13)

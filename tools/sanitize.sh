@@ -12,14 +12,15 @@ out=$ws/build_sanitize
 JOBS=${JOBS:-2}
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
-  targets=(map_processing_test mission_planner_test task_scheduler_test goto_protocol_test)
+  targets=(map_processing_test mission_planner_test task_scheduler_test goto_protocol_test warehouse_web_test)
 fi
 # -O1 keeps the tests' run time sane under ASan; frame pointers give readable stacks.
 # UBSan keeps going after a report (GCC's default) so that one run lists them all.
+# -Wno-maybe-uninitialized: GCC 12 at -O1 with ASan warns falsely inside libstdc++ (std::regex), and -Werror stops it.
 san="-fsanitize=address,undefined -fno-omit-frame-pointer"
 mkdir -p "$out/results"
 (cd "$ws" && nice catkin_make --source src --build "$out" -DCATKIN_DEVEL_PREFIX="$out/devel" \
-  -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_FLAGS_SANITIZE="-O1 -g $san" \
+  -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_FLAGS_SANITIZE="-O1 -g $san -Wno-maybe-uninitialized" \
   -DCMAKE_C_FLAGS_SANITIZE="-O1 -g $san" -DCMAKE_EXE_LINKER_FLAGS="$san" -DCMAKE_SHARED_LINKER_FLAGS="$san" \
   -j"$JOBS" "${targets[@]}") >"$out/build.log" 2>&1 || { tail -30 "$out/build.log"; echo "sanitize: build failed, see $out/build.log"; exit 1; }
 
