@@ -4,7 +4,7 @@
 #   tools/fuzz.sh run [NAME...]  run each for FUZZ_SECONDS (default 300); fails on a crash, a leak or a hang
 #   tools/fuzz.sh merge [NAME...] minimise what the runs found into the committed corpus (-merge=1)
 # FUZZ_SECONDS, JOBS (2) and FUZZ_BUILD_DIR (catkin_ws/build_fuzz) may be set in the environment.
-# Names: mif order goto_codec goto_session. Each corpus lives in <package>/fuzz/corpus/<name>/.
+# Names: mif order goto_codec goto_session web_request. Each corpus lives in <package>/fuzz/corpus/<name>/.
 # Runs write new inputs to catkin_ws/build_fuzz/corpus/<name>/ only: the committed corpus changes
 # by `merge`, deliberately. Crash inputs land in catkin_ws/build_fuzz/artifacts/.
 set -euo pipefail
@@ -18,13 +18,14 @@ FUZZ_SECONDS=${FUZZ_SECONDS:-300}
 # Leaks fail too; UBSan reports abort (no recovery) so they count as crashes.
 SAN=(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 CXXFLAGS=(-std=c++17 -O1 -g -Wall -Wextra "${SAN[@]}")
-all=(mif order goto_codec goto_session)
+all=(mif order goto_codec goto_session web_request)
 
 package_of() {
   case $1 in
     mif) echo map_processing ;;
     order) echo mission_planner ;;
     goto_codec | goto_session) echo goto_protocol ;;
+    web_request) echo warehouse_web ;;
     *) echo "fuzz.sh: unknown fuzzer '$1'" >&2; exit 2 ;;
   esac
 }
@@ -45,6 +46,11 @@ sources_of() {
       printf '%s\n' "$src/goto_protocol/src/auth.cpp" "$src/goto_protocol/src/message.cpp" \
         "$src/goto_protocol/src/session.cpp"
       ;;
+    # The routes and the percent-decoding they take from goto_protocol; the sockets are Beast's.
+    web_request)
+      printf '%s\n' "$src/warehouse_web/src/http_routes.cpp" "$src/goto_protocol/src/auth.cpp" \
+        "$src/goto_protocol/src/message.cpp"
+      ;;
   esac
 }
 
@@ -53,6 +59,7 @@ flags_of() {
     mif) echo "-I$src/map_processing/include -I$src/warehouse_geometry/include $(pkg-config --cflags cairo) -I/usr/include/eigen3" ;;
     order) echo "-I$src/mission_planner/include $(pkg-config --cflags tinyxml2)" ;;
     goto_*) echo "-I$src/goto_protocol/include" ;;
+    web_request) echo "-I$src/warehouse_web/include -I$src/goto_protocol/include -DWAREHOUSE_WEB_WWW=\"$PWD/$src/warehouse_web/www\"" ;;
   esac
 }
 
@@ -60,7 +67,7 @@ libs_of() {
   case $1 in
     mif) echo "$(pkg-config --libs cairo) -lyaml-cpp" ;;
     order) pkg-config --libs tinyxml2 ;;
-    goto_*) echo "-lcrypto" ;;  # auth.cpp: HMAC-SHA256 (OpenSSL's libcrypto)
+    goto_* | web_request) echo "-lcrypto" ;;  # auth.cpp: HMAC-SHA256 (OpenSSL's libcrypto)
   esac
 }
 

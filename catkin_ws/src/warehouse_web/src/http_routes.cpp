@@ -1,5 +1,7 @@
 #include "warehouse_web/http_routes.h"
 
+#include "warehouse_web/json_text.h"
+
 #include <goto_protocol/message.h>
 #include <nlohmann/json.hpp>
 
@@ -35,7 +37,7 @@ Response jsonResponse(http::status status, const nlohmann::json& body, const Req
   response.set(http::field::content_type, "application/json");
   response.set(http::field::cache_control, "no-store");
   response.keep_alive(request.keep_alive());
-  response.body() = body.dump();
+  response.body() = jsonText(body);
   response.prepare_payload();
   return response;
 }
@@ -187,7 +189,7 @@ Response errorResponse(http::status status, const std::string& text, unsigned ve
   if (status == http::status::unauthorized)
     response.set(http::field::www_authenticate, "Bearer");
   response.keep_alive(keep_alive);
-  response.body() = nlohmann::json{{"error", text}}.dump();
+  response.body() = jsonText(nlohmann::json{{"error", text}});
   response.prepare_payload();
   return response;
 }
@@ -198,7 +200,9 @@ bool isAction(const Request& request)
   return request.method() == http::verb::post && (route == Route::Order || route == Route::VehicleService);
 }
 
-Response handle(const Request& request, const WebBackend& backend, const StaticFiles& files)
+namespace
+{
+Response route(const Request& request, const WebBackend& backend, const StaticFiles& files)
 {
   const std::string path = targetPath(std::string(request.target()));
   if (path.empty() || path.front() != '/')
@@ -242,6 +246,22 @@ Response handle(const Request& request, const WebBackend& backend, const StaticF
   if (request.method() == http::verb::head)
     response.body().clear();
   return response;
+}
+
+}  // namespace
+
+Response handle(const Request& request, const WebBackend& backend, const StaticFiles& files)
+{
+  // Whatever goes wrong below is this request's answer, not the end of the server.
+  try
+  {
+    return route(request, backend, files);
+  }
+  catch (const std::exception& e)
+  {
+    return errorResponse(http::status::internal_server_error, std::string("internal error: ") + e.what(),
+                         request.version(), false);
+  }
 }
 
 }  // namespace warehouse_web

@@ -1,5 +1,7 @@
 #include "warehouse_web/live_state.h"
 
+#include "warehouse_web/json_text.h"
+
 namespace warehouse_web
 {
 void AlarmLog::add(Alarm alarm)
@@ -119,7 +121,7 @@ std::string LiveState::mapJson() const
   for (const char* key : {"nodes", "arcs"})
     if (!map.contains(key))
       map[key] = nlohmann::json::array();
-  return map.dump();
+  return jsonText(map);
 }
 
 std::string LiveState::stateJson()
@@ -134,7 +136,7 @@ std::string LiveState::stateJson()
   for (const char* key : {"missions", "metrics"})
     state[key] = status_.contains(key) ? status_[key] : nlohmann::json::object();
   state["alarms"] = alarms_.json();
-  return state.dump();
+  return jsonText(state);
 }
 
 std::uint64_t LiveState::revision() const

@@ -244,13 +244,19 @@ void WebServer::Impl::accept()
 
 void WebServer::Impl::tick()
 {
-  const std::uint64_t revision = backend.revision();
-  if (revision != sent_revision)
+  try
   {
-    sent_revision = revision;
-    last_frame = std::make_shared<const std::string>(backend.state_json());
-    for (const auto& socket : std::set<std::shared_ptr<WebSocketSession>>(sockets))
-      socket->send(last_frame);
+    const std::uint64_t revision = backend.revision();
+    if (revision != sent_revision)
+    {
+      last_frame = std::make_shared<const std::string>(backend.state_json());
+      sent_revision = revision;
+      for (const auto& socket : std::set<std::shared_ptr<WebSocketSession>>(sockets))
+        socket->send(last_frame);
+    }
+  }
+  catch (const std::exception&)  // the backend failed this once: the browsers keep the last frame, the beat goes on
+  {
   }
   // On a fixed beat (a tick late does not delay the next), never in a burst to catch up.
   const auto period = std::chrono::microseconds(static_cast<long>(1e6 / params.rate_hz));

@@ -179,6 +179,29 @@ TEST(HttpRoutesTest, AVehiclesServiceChangeGoesToTheBackend)
   EXPECT_FALSE(isAction(request(http::verb::post, "/api/state")));
 }
 
+TEST(HttpRoutesTest, BytesThatAreNotUtf8AreReplacedNotThrown)
+{
+  // Found by the fuzzer (fuzz/web_request_fuzzer.cpp): the bytes of a target quoted in the answer ended the server.
+  FakeBackend fake;
+  fake.order = {ActionResult::Outcome::Refused, "web-1:1: unknown truck '\x8d\xff'", {}};
+  const WebBackend backend = fake.backend();
+  const Response missing = handle(request(http::verb::get, "/a%8D%FF"), backend, files());
+  EXPECT_EQ(missing.result(), http::status::not_found);
+  EXPECT_EQ(nlohmann::json::parse(missing.body())["error"], "no such page: /a\uFFFD\uFFFD");
+  const Response refused = handle(request(http::verb::post, "/api/order", "<truckOrder/>"), backend, files());
+  EXPECT_FALSE(nlohmann::json::parse(refused.body(), nullptr, false).is_discarded());
+}
+
+TEST(HttpRoutesTest, ABackendThatThrowsIsAnInternalErrorNotTheEndOfTheServer)
+{
+  FakeBackend fake;
+  WebBackend backend = fake.backend();
+  backend.state_json = []() -> std::string { throw std::runtime_error("no state"); };
+  const Response response = handle(request(http::verb::get, "/api/state"), backend, files());
+  EXPECT_EQ(response.result(), http::status::internal_server_error);
+  EXPECT_EQ(nlohmann::json::parse(response.body())["error"], "internal error: no state");
+}
+
 TEST(HttpRoutesTest, AMissingPageFileIsNamedAtStart)
 {
   try

@@ -83,6 +83,14 @@ TEST(LiveStateTest, AFrameHoldsEverythingWithEachVehiclesServiceAndANewSeq)
   EXPECT_EQ(first["alarms"], nlohmann::json::array());
 }
 
+TEST(LiveStateTest, AnAlarmQuotingBytesThatAreNotUtf8StillMakesAFrame)
+{
+  LiveState state(10);
+  state.alarm({1.0, "refused", "", "truck order web-1 refused: web-1:1: unknown truck '\xc3('"});
+  const nlohmann::json frame = nlohmann::json::parse(state.stateJson());
+  EXPECT_EQ(frame["alarms"][0]["kind"], "refused");
+}
+
 TEST(LiveStateTest, TheRevisionMovesOnlyWithAChange)
 {
   LiveState state(10);

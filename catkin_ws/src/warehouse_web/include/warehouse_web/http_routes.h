@@ -81,7 +81,8 @@ bool authorised(const Request& request, const std::string& token);
 Response errorResponse(http::status status, const std::string& text, unsigned version, bool keep_alive);
 
 /// The answer to a request that is not a WebSocket upgrade and has passed the token check. Actions call the backend
-/// (they may block for the planner: the server calls this off its network thread for them).
+/// (they may block for the planner: the server calls this off its network thread for them). Never throws: an
+/// exception of the backend's is a 500 with its text.
 Response handle(const Request& request, const WebBackend& backend, const StaticFiles& files);
 /// Whether handle() may block on the backend's actions (POST /api/order, /api/vehicles/.../service).
 bool isAction(const Request& request);
