@@ -31,15 +31,20 @@ bool constantTimeEqual(const std::string& a, const std::string& b)
   return diff == 0;
 }
 
-Response jsonResponse(http::status status, const nlohmann::json& body, const Request& request)
+Response jsonResponse(http::status status, const nlohmann::json& body, unsigned version, bool keep_alive)
 {
-  Response response{status, request.version()};
+  Response response{status, version};
   response.set(http::field::content_type, "application/json");
   response.set(http::field::cache_control, "no-store");
-  response.keep_alive(request.keep_alive());
+  response.keep_alive(keep_alive);
   response.body() = jsonText(body);
   response.prepare_payload();
   return response;
+}
+
+Response jsonResponse(http::status status, const nlohmann::json& body, const Request& request)
+{
+  return jsonResponse(status, body, request.version(), request.keep_alive());
 }
 
 http::status statusOf(ActionResult::Outcome outcome)
@@ -183,14 +188,9 @@ bool authorised(const Request& request, const std::string& token)
 
 Response errorResponse(http::status status, const std::string& text, unsigned version, bool keep_alive)
 {
-  Response response{status, version};
-  response.set(http::field::content_type, "application/json");
-  response.set(http::field::cache_control, "no-store");
+  Response response = jsonResponse(status, {{"error", text}}, version, keep_alive);
   if (status == http::status::unauthorized)
     response.set(http::field::www_authenticate, "Bearer");
-  response.keep_alive(keep_alive);
-  response.body() = jsonText(nlohmann::json{{"error", text}});
-  response.prepare_payload();
   return response;
 }
 

@@ -36,20 +36,22 @@ const char* visitStateName(std::uint8_t state)
   }
 }
 
-/// The pallets a truck takes next: the group of its earliest mission not yet done, from that group's missions.
-nlohmann::json nextPallets(const std::string& truck, const std::set<std::int64_t>& finished,
-                           const std::map<std::uint32_t, warehouse_msgs::Mission>& missions)
+/// The pallets each truck takes next: the group of its earliest mission not yet done, from that group's missions.
+/// One pass over the missions for all trucks (their number grows all day in a lifelong run).
+std::map<std::string, nlohmann::json> nextPallets(const std::set<std::int64_t>& finished,
+                                                  const std::map<std::uint32_t, warehouse_msgs::Mission>& missions)
 {
-  nlohmann::json next = nlohmann::json::array();
-  const warehouse_msgs::Mission* first = nullptr;
+  std::map<std::string, nlohmann::json> next;
+  std::map<std::string, std::uint32_t> group;  // of each truck's earliest mission not done
   for (const auto& [id, mission] : missions)
-    if (mission.output_station == truck && finished.count(id) == 0)
-    {
-      if (!first)
-        first = &mission;
-      if (mission.group == first->group && next.size() < 24)
-        next.push_back({{"type", mission.pallet_type}, {"stop", mission.stop}, {"mission", id}});
-    }
+  {
+    if (finished.count(id) > 0)
+      continue;
+    const auto first = group.emplace(mission.output_station, mission.group).first;
+    nlohmann::json& pallets = next.emplace(mission.output_station, nlohmann::json::array()).first->second;
+    if (mission.group == first->second && pallets.size() < 24)
+      pallets.push_back({{"type", mission.pallet_type}, {"stop", mission.stop}, {"mission", id}});
+  }
   return next;
 }
 
@@ -187,6 +189,7 @@ nlohmann::json statusJson(const warehouse_msgs::WarehouseStatus& status,
                         {"pending", station.pending}});
   std::set<std::int64_t> finished(status.done_ids.begin(), status.done_ids.end());
   finished.insert(status.undeliverable_ids.begin(), status.undeliverable_ids.end());
+  std::map<std::string, nlohmann::json> next = nextPallets(finished, missions);
   for (const warehouse_msgs::TruckStatus& truck : status.trucks)
   {
     nlohmann::json pallets = nlohmann::json::array(), visits = nlohmann::json::array();
@@ -205,7 +208,7 @@ nlohmann::json statusJson(const warehouse_msgs::WarehouseStatus& status,
                       {"loading", truck.loading},
                       {"order_violations", truck.order_violations},
                       {"pallets", std::move(pallets)},
-                      {"next", nextPallets(truck.name, finished, missions)},
+                      {"next", next.count(truck.name) > 0 ? std::move(next[truck.name]) : nlohmann::json::array()},
                       {"visits", std::move(visits)}});
   }
   const warehouse_msgs::Metrics& m = status.metrics;
