@@ -141,12 +141,7 @@ warehouse_msgs::OrderResult MissionPlannerRos::submit(const warehouse_msgs::Truc
   ROS_INFO_STREAM("mission_planner: truck order " << result.source << " accepted: " << result.mission_ids.size()
                                                   << " missions from " << first.id << ", "
                                                   << loadingGroupsLine(planner_->book().plan(), first.truck));
-  // Planned with the live fleet now: idle vehicles get its missions at once (an unnumbered answer, which the
-  // scheduler takes as it comes), and everyone sees them in the status.
-  const std::vector<Dispatch> dispatched = fleet_complete_ ? planner_->dispatch() : std::vector<Dispatch>{};
-  if (!dispatched.empty())
-    publishAssignments(dispatched, 0);
-  publishStatus();
+  dispatchNow();
   return result;
 }
 
@@ -158,6 +153,16 @@ bool MissionPlannerRos::onSubmitOrder(warehouse_msgs::SubmitOrder::Request& requ
   response.reason = result.reason;
   response.mission_ids = result.mission_ids;
   return true;
+}
+
+void MissionPlannerRos::dispatchNow()
+{
+  // Planned with the live fleet now, outside an answer to the vehicle states: idle vehicles get missions at once (an
+  // unnumbered answer, which the scheduler takes as it comes), and everyone sees the change in the status.
+  const std::vector<Dispatch> dispatched = fleet_complete_ ? planner_->dispatch() : std::vector<Dispatch>{};
+  if (!dispatched.empty())
+    publishAssignments(dispatched, 0);
+  publishStatus();
 }
 
 bool MissionPlannerRos::onSetVehicleService(warehouse_msgs::SetVehicleService::Request& request,
@@ -174,11 +179,7 @@ bool MissionPlannerRos::onSetVehicleService(warehouse_msgs::SetVehicleService::R
   names.header.stamp = ros::Time::now();
   names.vehicles.assign(planner_->outOfService().begin(), planner_->outOfService().end());
   out_of_service_pub_.publish(names);
-  // Back in service, an idle vehicle gets its work at once (an unnumbered answer, as for a submitted order).
-  const std::vector<Dispatch> dispatched = fleet_complete_ ? planner_->dispatch() : std::vector<Dispatch>{};
-  if (!dispatched.empty())
-    publishAssignments(dispatched, 0);
-  publishStatus();
+  dispatchNow();  // back in service, an idle vehicle gets its work at once
   return true;
 }
 

@@ -92,6 +92,8 @@ private:
   /// A truck order while running (service submit_order, topic orders): checked, kept, planned; or refused.
   warehouse_msgs::OrderResult submit(const warehouse_msgs::TruckOrder& order);
   bool onSubmitOrder(warehouse_msgs::SubmitOrder::Request& request, warehouse_msgs::SubmitOrder::Response& response);
+  /// Dispatches with the live fleet at once (a submitted order, a vehicle back in service) and publishes the status.
+  void dispatchNow();
   /// set_vehicle_service: a vehicle out of service or back (MissionPlanner::setInService); publishes the set.
   bool onSetVehicleService(warehouse_msgs::SetVehicleService::Request& request,
                            warehouse_msgs::SetVehicleService::Response& response);
